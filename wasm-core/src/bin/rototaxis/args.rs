@@ -1,0 +1,182 @@
+//! Command-line flags: `--name value` pairs, each parsed with an error that names the flag,
+//! the value and the allowed range.
+
+use rototaxis_core::classify::{ClassifySettings, Grid, DEFAULT_DT};
+use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+use rototaxis_core::trajectory::{Method, TrajectorySettings};
+use std::collections::BTreeMap;
+
+/// A usage error: printed as one line, exit code 2.
+#[derive(Debug)]
+pub struct UsageError(pub String);
+
+impl From<FieldError> for UsageError {
+    fn from(e: FieldError) -> Self {
+        UsageError(format!("--{}: {} is not allowed: {}", e.field.replace('_', "-"), e.value, e.allowed))
+    }
+}
+
+pub struct Flags {
+    values: BTreeMap<String, String>,
+    used: std::cell::RefCell<Vec<String>>,
+}
+
+impl Flags {
+    pub fn parse(args: &[String]) -> Result<Self, UsageError> {
+        let mut values = BTreeMap::new();
+        let mut it = args.iter();
+        while let Some(a) = it.next() {
+            let Some(name) = a.strip_prefix("--") else {
+                return Err(UsageError(format!("unexpected argument '{a}': flags are --name value")));
+            };
+            let value = it.next().ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
+            if values.insert(name.to_string(), value.clone()).is_some() {
+                return Err(UsageError(format!("--{name}: given twice")));
+            }
+        }
+        Ok(Flags { values, used: Default::default() })
+    }
+
+    fn raw(&self, name: &str) -> Option<&String> {
+        self.used.borrow_mut().push(name.to_string());
+        self.values.get(name)
+    }
+
+    pub fn f64(&self, name: &str, default: f64) -> Result<f64, UsageError> {
+        match self.raw(name) {
+            None => Ok(default),
+            Some(v) => match v.trim().parse::<f64>() {
+                Ok(x) if x.is_finite() => Ok(x),
+                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: a finite number"))),
+            },
+        }
+    }
+
+    pub fn uint(&self, name: &str, default: u64, lo: u64, hi: u64) -> Result<u64, UsageError> {
+        match self.raw(name) {
+            None => Ok(default),
+            Some(v) => match v.trim().parse::<u64>() {
+                Ok(x) if (lo..=hi).contains(&x) => Ok(x),
+                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"))),
+            },
+        }
+    }
+
+    pub fn string(&self, name: &str) -> Option<String> {
+        self.raw(name).cloned()
+    }
+
+    /// Every flag given must have been read by the subcommand.
+    pub fn finish(&self) -> Result<(), UsageError> {
+        let used = self.used.borrow();
+        for name in self.values.keys() {
+            if !used.contains(name) {
+                return Err(UsageError(format!("--{name}: unknown flag for this subcommand")));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn model(&self) -> Result<ModelKind, UsageError> {
+        match self.raw("model") {
+            None => Ok(ModelKind::Inertial),
+            Some(v) => ModelKind::parse(v)
+                .ok_or_else(|| UsageError(format!("--model: '{v}' is not allowed: one of inertial, overdamped"))),
+        }
+    }
+
+    /// The physical parameters. In paper units v0 follows 1/γ unless --v0 is given.
+    pub fn params(&self) -> Result<Params, UsageError> {
+        let d = Params::default();
+        let gamma = self.f64("gamma", d.gamma)?;
+        let p = Params {
+            m: self.f64("m", d.m)?,
+            mu: self.f64("mu", d.mu)?,
+            l: self.f64("l", d.l)?,
+            gamma,
+            gamma_r: self.f64("gamma-r", d.gamma_r)?,
+            v0: self.f64("v0", if gamma > 0.0 { 1.0 / gamma } else { d.v0 })?,
+            omega: self.f64("omega", d.omega)?,
+            torque_m: self.f64("torque-m", d.torque_m)?,
+            noise_t: self.f64("noise-t", d.noise_t)?,
+            noise_r: self.f64("noise-r", d.noise_r)?,
+            seed: self.uint("seed", d.seed, 0, u64::MAX)?,
+        };
+        p.validate()?;
+        Ok(p)
+    }
+
+    pub fn init_velocity(&self) -> Result<InitVelocity, UsageError> {
+        match self.raw("init-velocity") {
+            None => Ok(InitVelocity::Rest),
+            Some(v) => InitVelocity::parse(v)
+                .ok_or_else(|| UsageError(format!("--init-velocity: '{v}' is not allowed: {}", InitVelocity::ALLOWED))),
+        }
+    }
+
+    pub fn initial(&self) -> Result<Initial, UsageError> {
+        let d = Initial::default();
+        let ic = Initial {
+            r0: self.f64("r0", d.r0)?,
+            theta0: self.f64("theta0", d.theta0)?,
+            phi0: self.f64("phi0", d.phi0)?,
+            init_velocity: self.init_velocity()?,
+        };
+        ic.validate()?;
+        Ok(ic)
+    }
+
+    pub fn method(&self) -> Result<Method, UsageError> {
+        let method = match self.string("method").as_deref() {
+            None | Some("dopri5") => Method::Dopri5 {
+                rtol: self.f64("rtol", 1e-9)?,
+                atol: self.f64("atol", 1e-11)?,
+                dt_max: self.f64("dt-max", 0.1)?,
+            },
+            Some("rk4") => Method::Rk4 { dt: self.f64("dt", 0.01)? },
+            Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, rk4"))),
+        };
+        method.validate()?;
+        Ok(method)
+    }
+
+    pub fn trajectory_settings(&self) -> Result<TrajectorySettings, UsageError> {
+        let d = TrajectorySettings::default();
+        let s = TrajectorySettings {
+            model: self.model()?,
+            method: self.method()?,
+            t_end: self.f64("t", d.t_end)?,
+            samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
+        };
+        s.validate()?;
+        Ok(s)
+    }
+
+    pub fn classify_settings(&self) -> Result<ClassifySettings, UsageError> {
+        let d = ClassifySettings::default();
+        let s = ClassifySettings {
+            model: self.model()?,
+            t_end: self.f64("t", d.t_end)?,
+            cutoff: self.f64("cutoff", d.cutoff)?,
+            dt: self.f64("dt", DEFAULT_DT)?,
+        };
+        s.validate()?;
+        Ok(s)
+    }
+
+    pub fn grid(&self) -> Result<Grid, UsageError> {
+        let d = Grid::default();
+        let g = Grid {
+            nx: self.uint("nx", d.nx as u64, 1, 4096)? as u32,
+            ny: self.uint("ny", d.ny as u64, 1, 4096)? as u32,
+            phi_min: self.f64("phi-min", d.phi_min)?,
+            phi_max: self.f64("phi-max", d.phi_max)?,
+            r_min: self.f64("r-min", d.r_min)?,
+            r_max: self.f64("r-max", d.r_max)?,
+            theta0: self.f64("theta0", d.theta0)?,
+            init_velocity: self.init_velocity()?,
+        };
+        g.validate()?;
+        Ok(g)
+    }
+}

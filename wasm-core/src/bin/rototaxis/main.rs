@@ -1,0 +1,219 @@
+//! `rototaxis`: the physics core on the command line, printing JSON on stdout.
+//! A bad flag or value exits with code 2 and one line naming it.
+
+mod args;
+mod png_map;
+
+use args::{Flags, UsageError};
+use rayon::prelude::*;
+use rototaxis_core::classify::{self, ClassifySettings, Grid, Tile, TileRect};
+use rototaxis_core::limit_cycles;
+use rototaxis_core::overdamped;
+use rototaxis_core::params::Params;
+use rototaxis_core::trajectory::{self, SERIES_NAMES};
+use rototaxis_core::ENGINE_VERSION;
+use serde_json::{json, Map, Value};
+use std::time::Instant;
+
+const USAGE: &str = "usage: rototaxis <trajectory|phase-diagram|classify|limit-cycles|stability|transition|overdamped|linear-accuracy|bench> [--flag value ...]";
+
+fn main() {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    match run(&argv) {
+        Ok(v) => println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))),
+        Err(UsageError(msg)) => {
+            eprintln!("rototaxis: {msg}");
+            std::process::exit(2);
+        }
+    }
+}
+
+fn run(argv: &[String]) -> Result<Value, UsageError> {
+    let Some(cmd) = argv.first() else { return Err(UsageError(USAGE.into())) };
+    let flags = Flags::parse(&argv[1..])?;
+    let out = match cmd.as_str() {
+        "trajectory" => cmd_trajectory(&flags)?,
+        "phase-diagram" => cmd_phase_diagram(&flags)?,
+        "classify" => cmd_classify(&flags)?,
+        "limit-cycles" => cmd_limit_cycles(&flags, false)?,
+        "stability" => cmd_limit_cycles(&flags, true)?,
+        "transition" => cmd_transition(&flags)?,
+        "overdamped" => cmd_overdamped(&flags)?,
+        "linear-accuracy" => cmd_linear_accuracy(&flags)?,
+        "bench" => cmd_bench(&flags)?,
+        "-h" | "--help" | "help" => return Err(UsageError(USAGE.into())),
+        other => return Err(UsageError(format!("unknown subcommand '{other}'; {USAGE}"))),
+    };
+    flags.finish()?;
+    Ok(out)
+}
+
+fn params_json(p: &Params) -> Value {
+    serde_json::to_value(p).unwrap_or(Value::Null)
+}
+
+fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let s = f.trajectory_settings()?;
+    let (series, failure) = trajectory::trajectory(&p, &ic, &s)?;
+    let mut obj = Map::new();
+    for (name, col) in SERIES_NAMES.iter().zip(series.columns()) {
+        obj.insert(name.to_string(), json!(col));
+    }
+    obj.insert("failure".into(), failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null));
+    obj.insert("params".into(), params_json(&p));
+    obj.insert("engine".into(), json!(ENGINE_VERSION));
+    Ok(Value::Object(obj))
+}
+
+/// The whole grid, in bands of rows spread over `threads` threads; the result does not depend on
+/// the number of threads.
+pub fn phase_diagram(p: &Params, g: &Grid, s: &ClassifySettings, threads: usize) -> Result<Tile, UsageError> {
+    let band = 2u32;
+    let rects: Vec<TileRect> = (0..g.ny)
+        .step_by(band as usize)
+        .map(|r| TileRect { col0: 0, row0: r, cols: g.nx, rows: band.min(g.ny - r) })
+        .collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| UsageError(format!("--threads: {e}")))?;
+    let tiles: Vec<Result<Tile, _>> =
+        pool.install(|| rects.par_iter().map(|r| classify::compute_tile(p, g, r, s)).collect());
+    let mut all = Tile::default();
+    for t in tiles {
+        let t = t?;
+        all.codes.extend_from_slice(&t.codes);
+        all.values.extend_from_slice(&t.values);
+        all.steps += t.steps;
+    }
+    Ok(all)
+}
+
+fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let g = f.grid()?;
+    let s = f.classify_settings()?;
+    let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let png = f.string("png");
+    let tile = phase_diagram(&p, &g, &s, threads)?;
+    if let Some(path) = &png {
+        png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
+    }
+    let n = tile.codes.len() as f64;
+    let count = |c: u8| tile.codes.iter().filter(|&&x| x == c).count();
+    Ok(json!({
+        "nx": g.nx, "ny": g.ny,
+        "codes": tile.codes,
+        "values": tile.values,
+        "confined_fraction": count(0) as f64 / n,
+        "escaped_fraction": count(1) as f64 / n,
+        "failed": count(2),
+        "steps": tile.steps,
+        "grid": g, "settings": s, "params": params_json(&p),
+        "engine": ENGINE_VERSION,
+    }))
+}
+
+fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let s = f.classify_settings()?;
+    let c = classify::classify(&p, &ic, &s, 0)?;
+    Ok(json!({
+        "class": c.outcome.name(),
+        "r_final": c.r_final,
+        "t_escape": if c.outcome == classify::Outcome::Escaped { json!(c.value) } else { Value::Null },
+        "steps": c.steps,
+    }))
+}
+
+fn cmd_limit_cycles(f: &Flags, full: bool) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let st = limit_cycles::stability(&p)?;
+    let solutions: Vec<Value> = st
+        .iter()
+        .map(|s| {
+            let mut v = json!({
+                "branch": s.circle.branch.name(), "R0": s.circle.r0, "omega0": s.circle.omega0,
+                "delta": s.circle.delta, "b": s.circle.b,
+                "lambda_star": {"re": s.lambda_star.re, "im": s.lambda_star.im},
+                "stable": s.stable,
+                "residuals": limit_cycles::residuals(&p, &s.circle),
+            });
+            if full {
+                v["eigenvalues"] = json!(s.eigenvalues);
+                v["eigenvalues_numerical"] = json!(s.eigenvalues_numerical);
+            }
+            v
+        })
+        .collect();
+    Ok(json!({ "solutions": solutions, "params": params_json(&p) }))
+}
+
+fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let m_min = f.f64("m-min", 0.01)?;
+    let m_max = f.f64("m-max", 1.0)?;
+    let n = f.uint("n", 400, 8, 100_000)? as usize;
+    let t = limit_cycles::transitions(&p, m_min, m_max, n)
+        .map_err(|e| UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")])))?;
+    let list: Vec<Value> =
+        t.iter().map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction})).collect();
+    Ok(json!({ "m_star": list, "params": params_json(&p) }))
+}
+
+fn rename_field(
+    mut e: rototaxis_core::FieldError,
+    names: &[(&'static str, &'static str)],
+) -> rototaxis_core::FieldError {
+    if let Some((_, to)) = names.iter().find(|(from, _)| *from == e.field) {
+        e.field = to;
+    }
+    e
+}
+
+fn cmd_overdamped(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let s = overdamped::summary(&p, &ic)?;
+    Ok(json!({
+        "kappa0": s.kappa0, "r_star": s.r_star, "linear_frequency": s.linear_frequency,
+        "alpha_int": s.alpha_int, "invariant": s.invariant, "delta_r_max": s.epicycle_amplitude,
+        "params": params_json(&p),
+    }))
+}
+
+fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let dr = f.f64("dr0", 0.1)?;
+    let da = f.f64("dalpha0", 0.1)?;
+    let periods = f.f64("periods", 3.0)?;
+    let a = overdamped::linear_accuracy(&p, dr, da, periods)?;
+    Ok(json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }))
+}
+
+/// Cells per second on the Fig. 4 grid: m = 0.2, γ = 0.5, γ_R = 0.2, μ̃ = 1, 128×128, T = 200,
+/// cut-off 100, single thread.
+fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
+    let p = Params { m: f.f64("m", 0.2)?, ..Params::default() };
+    let n = f.uint("n", 128, 1, 4096)? as u32;
+    let g = Grid { nx: n, ny: n, ..Grid::default() };
+    let s = ClassifySettings {
+        t_end: f.f64("t", 200.0)?,
+        cutoff: f.f64("cutoff", 100.0)?,
+        dt: f.f64("dt", classify::DEFAULT_DT)?,
+        ..ClassifySettings::default()
+    };
+    s.validate()?;
+    let start = Instant::now();
+    let tile = phase_diagram(&p, &g, &s, 1)?;
+    let secs = start.elapsed().as_secs_f64();
+    let cells = tile.codes.len() as f64;
+    eprintln!(
+        "bench: native scalar RK4 dt={} {}x{} T={} cutoff={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        s.dt, n, n, s.t_end, s.cutoff, cells / secs, secs, tile.steps as f64 / secs / 1e6
+    );
+    Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
+}

@@ -1,0 +1,289 @@
+//! The phase-diagram kernel: LANES cells of the noise-free inertial model integrated side by
+//! side in structure-of-arrays form, so the compiler can use SIMD (SSE2/AVX natively, simd128 in
+//! WASM). Every lane does exactly the arithmetic of `rk4_step` on `Inertial::rhs`, in the same
+//! order and without fused multiply-adds, so each cell's result is bit-identical to the scalar
+//! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
+
+use super::{confined, escaped, CellResult, ClassifySettings, Outcome};
+use crate::params::Params;
+
+/// Cells per batch.
+pub const LANES: usize = 8;
+
+// component indices of the batched state
+const X: usize = 0;
+const Y: usize = 1;
+const VX: usize = 2;
+const VY: usize = 3;
+const W: usize = 4;
+const C: usize = 5;
+const S: usize = 6;
+const NC: usize = 7;
+
+type Block = [[f64; LANES]; NC];
+
+/// The coefficients of eqs. (1)-(3), precomputed as in `Inertial::new`.
+#[derive(Clone, Copy)]
+struct Coeffs {
+    gamma: f64,
+    v0: f64,
+    omega: f64,
+    inv_m: f64,
+    torque_m: f64,
+    gamma_r: f64,
+    k: f64,
+    inv_j: f64,
+}
+
+impl Coeffs {
+    fn new(p: &Params) -> Self {
+        Coeffs {
+            gamma: p.gamma,
+            v0: p.v0,
+            omega: p.omega,
+            inv_m: 1.0 / p.m,
+            torque_m: p.torque_m,
+            gamma_r: p.gamma_r,
+            k: p.torque_coefficient(),
+            inv_j: 1.0 / p.inertia(),
+        }
+    }
+}
+
+/// eqs. (1)-(2) lane by lane; the same expressions as `Inertial::rhs`.
+#[inline(always)]
+fn rhs(q: &Coeffs, u: &Block, du: &mut Block) {
+    for l in 0..LANES {
+        let (x, y, vx, vy, w, c, s) = (u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l]);
+        du[X][l] = vx;
+        du[Y][l] = vy;
+        du[VX][l] = q.gamma * (q.v0 * c - (vx + q.omega * y)) * q.inv_m;
+        du[VY][l] = q.gamma * (q.v0 * s - (vy - q.omega * x)) * q.inv_m;
+        du[W][l] = (q.torque_m - q.gamma_r * (w - q.omega) - q.k * (y * c - x * s)) * q.inv_j;
+        du[C][l] = -s * w;
+        du[S][l] = c * w;
+    }
+}
+
+/// One RK4 step for every lane; the same arithmetic, in the same order, as `rk4_step`:
+/// y ← (((y + h/6 k1) + h/3 k2) + h/3 k3) + h/6 k4.
+#[inline(always)]
+fn rk4(q: &Coeffs, y: &mut Block, h: f64) {
+    let (h2, h3, h6) = (0.5 * h, h / 3.0, h / 6.0);
+    let mut k = [[0.0; LANES]; NC];
+    let mut tmp = [[0.0; LANES]; NC];
+    let mut acc = [[0.0; LANES]; NC];
+    rhs(q, y, &mut k);
+    for i in 0..NC {
+        for l in 0..LANES {
+            acc[i][l] = y[i][l] + h6 * k[i][l];
+            tmp[i][l] = y[i][l] + h2 * k[i][l];
+        }
+    }
+    rhs(q, &tmp, &mut k);
+    for i in 0..NC {
+        for l in 0..LANES {
+            acc[i][l] += h3 * k[i][l];
+            tmp[i][l] = y[i][l] + h2 * k[i][l];
+        }
+    }
+    rhs(q, &tmp, &mut k);
+    for i in 0..NC {
+        for l in 0..LANES {
+            acc[i][l] += h3 * k[i][l];
+            tmp[i][l] = y[i][l] + h * k[i][l];
+        }
+    }
+    rhs(q, &tmp, &mut k);
+    for i in 0..NC {
+        for l in 0..LANES {
+            y[i][l] = acc[i][l] + h6 * k[i][l];
+        }
+    }
+}
+
+/// [`run_cells_generic`] compiled for the best instruction set this CPU has (same bits: no FMA).
+pub fn run_cells(
+    p: &Params,
+    settings: &ClassifySettings,
+    next_cell: impl FnMut() -> Option<usize>,
+    initial: impl Fn(usize) -> [f64; 8],
+    keep_going: impl FnMut(u64) -> bool,
+    done: impl FnMut(usize, CellResult),
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { run_cells_avx2(p, settings, next_cell, initial, keep_going, done) };
+            return;
+        }
+    }
+    run_cells_generic(p, settings, next_cell, initial, keep_going, done)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn run_cells_avx2(
+    p: &Params,
+    settings: &ClassifySettings,
+    next_cell: impl FnMut() -> Option<usize>,
+    initial: impl Fn(usize) -> [f64; 8],
+    keep_going: impl FnMut(u64) -> bool,
+    done: impl FnMut(usize, CellResult),
+) {
+    run_cells_generic(p, settings, next_cell, initial, keep_going, done)
+}
+
+/// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its
+/// cell is decided. Stops handing out new cells once `keep_going(steps)` says no and returns
+/// when every started cell is finished. `initial(cell)` gives the 8-component inertial state.
+#[inline(always)]
+fn run_cells_generic(
+    p: &Params,
+    settings: &ClassifySettings,
+    mut next_cell: impl FnMut() -> Option<usize>,
+    initial: impl Fn(usize) -> [f64; 8],
+    mut keep_going: impl FnMut(u64) -> bool,
+    mut done: impl FnMut(usize, CellResult),
+) {
+    let q = Coeffs::new(p);
+    let (n, h) = settings.steps();
+    let rc2 = settings.cutoff * settings.cutoff;
+    let mut y: Block = [[0.0; LANES]; NC];
+    // per lane: its cell, the global step it started at, R² after the previous step
+    let mut cell = [0usize; LANES];
+    let mut start = [0u64; LANES];
+    let mut active = [false; LANES];
+    let mut r2_prev = [0.0f64; LANES];
+    let mut step: u64 = 0;
+    let mut feeding = true;
+    let mut steps_total = 0u64;
+
+    // Load the next cell into lane l (cells that start beyond the cut-off are decided at once);
+    // with no cell left the lane idles in a benign state (no motion, finite arithmetic).
+    macro_rules! load {
+        ($l:expr) => {{
+            let l = $l;
+            active[l] = false;
+            for (i, v) in [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0].into_iter().enumerate() {
+                y[i][l] = v;
+            }
+            r2_prev[l] = 0.0;
+            while feeding {
+                let Some(k) = next_cell() else { break };
+                let u = initial(k);
+                let r2 = u[0] * u[0] + u[1] * u[1];
+                if r2 > rc2 {
+                    done(k, CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2.sqrt(), steps: 0 });
+                    continue;
+                }
+                for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
+                    y[i][l] = v;
+                }
+                cell[l] = k;
+                start[l] = step;
+                active[l] = true;
+                r2_prev[l] = r2;
+                break;
+            }
+        }};
+    }
+
+    for l in 0..LANES {
+        load!(l);
+    }
+    let next_due = |active: &[bool; LANES], start: &[u64; LANES]| {
+        (0..LANES).filter(|&l| active[l]).map(|l| start[l] + n).min()
+    };
+    let mut due = next_due(&active, &start);
+    while let Some(due_step) = due {
+        rk4(&q, &mut y, h);
+        step += 1;
+        let mut r2 = [0.0f64; LANES];
+        let mut out = false;
+        for l in 0..LANES {
+            r2[l] = y[X][l] * y[X][l] + y[Y][l] * y[Y][l];
+            out |= !(r2[l] <= rc2);
+        }
+        if !out && step < due_step {
+            r2_prev = r2;
+            continue;
+        }
+        // the slow path: some lane crossed the cut-off, failed, or reached T
+        for l in 0..LANES {
+            if !active[l] {
+                continue;
+            }
+            let k = step - start[l];
+            let finite = || (0..NC).all(|i| y[i][l].is_finite());
+            let result = if !(r2[l] <= rc2) {
+                Some(if r2[l].is_finite() && finite() {
+                    escaped(k, h, r2_prev[l], r2[l], settings.cutoff)
+                } else {
+                    CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k }
+                })
+            } else if k == n {
+                Some(if finite() {
+                    confined(n, r2[l])
+                } else {
+                    CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
+                })
+            } else {
+                None
+            };
+            match result {
+                Some(r) => {
+                    done(cell[l], r);
+                    steps_total += r.steps;
+                    feeding = feeding && keep_going(steps_total);
+                    load!(l);
+                }
+                None => r2_prev[l] = r2[l],
+            }
+        }
+        due = next_due(&active, &start);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::Inertial;
+    use crate::classify::Grid;
+
+    fn scalar_cell(p: &Params, u0: [f64; 8], settings: &ClassifySettings) -> CellResult {
+        crate::classify::classify_state(&Inertial::new(*p), u0, settings, None)
+    }
+
+    #[test]
+    fn batched_cells_are_bit_identical_to_scalar_ones() {
+        for m in [0.05, 0.1, 0.2, 0.4] {
+            let p = Params { m, gamma_r: 0.2, ..Params::default() };
+            let g = Grid { nx: 23, ny: 17, ..Grid::default() };
+            let s = ClassifySettings { t_end: 60.0, cutoff: 30.0, ..ClassifySettings::default() };
+            let sys = Inertial::new(p);
+            let init = |k: usize| sys.initial_state(&g.initial((k % 23) as u32, (k / 23) as u32));
+            let mut results = vec![None; 23 * 17];
+            let mut next = 0usize;
+            run_cells(
+                &p,
+                &s,
+                || {
+                    next += 1;
+                    (next <= 23 * 17).then_some(next - 1)
+                },
+                init,
+                |_| true,
+                |k, r| results[k] = Some(r),
+            );
+            for (k, r) in results.iter().enumerate() {
+                let r = r.expect("every cell done");
+                let reference = scalar_cell(&p, init(k), &s);
+                assert_eq!(r.outcome, reference.outcome, "cell {k} m {m}");
+                assert_eq!(r.value.to_bits(), reference.value.to_bits(), "cell {k} m {m}");
+                assert_eq!(r.steps, reference.steps);
+            }
+        }
+    }
+}

@@ -1,0 +1,383 @@
+//! Confined or escaping (Fig. 4): a radial cut-off at time T, and phase-diagram tiles.
+//!
+//! A tile is a pure function of its inputs: fixed-step RK4 with cos φ and sin φ carried in the
+//! state, no libm inside the loop, so the same inputs give the same bits natively and in WASM.
+
+mod batch;
+
+pub use batch::LANES;
+
+use crate::integrate::{all_finite, heun_step, rk4_step};
+use crate::models::{Inertial, Overdamped, System};
+use crate::params::{check_range, FieldError, InitVelocity, Initial, ModelKind, Params, R_MAX};
+use crate::rng::Rng;
+use crate::trajectory::T_MAX;
+use serde::{Deserialize, Serialize};
+
+/// The fate of one initial condition.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(u8)]
+pub enum Outcome {
+    /// R(T) ≤ cut-off: negative rototaxis (blue)
+    Confined = 0,
+    /// R crossed the cut-off before T: positive rototaxis (yellow)
+    Escaped = 1,
+    /// the state became non-finite
+    Failed = 2,
+}
+
+impl Outcome {
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Confined => "confined",
+            Outcome::Escaped => "escaped",
+            Outcome::Failed => "failed",
+        }
+    }
+}
+
+/// The result for one cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CellResult {
+    pub outcome: Outcome,
+    /// escape time (escaped), final radius (confined) or the time of failure (failed)
+    pub value: f64,
+    /// the radius when the run stopped (finite or 0 when failed)
+    pub r_final: f64,
+    pub steps: u64,
+}
+
+/// How a phase diagram classifies each cell.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ClassifySettings {
+    pub model: ModelKind,
+    /// final time T (NOTES.md: 200)
+    pub t_end: f64,
+    /// radial cut-off (NOTES.md: 50)
+    pub cutoff: f64,
+    /// RK4 step (the stochastic scheme uses it too)
+    pub dt: f64,
+}
+
+impl Default for ClassifySettings {
+    fn default() -> Self {
+        ClassifySettings { model: ModelKind::Inertial, t_end: 200.0, cutoff: 50.0, dt: DEFAULT_DT }
+    }
+}
+
+/// The RK4 step of the phase diagrams: halving it changes no cell of the 64×64 Fig. 4 maps
+/// (see the dt-halving test and the issue notes).
+pub const DEFAULT_DT: f64 = 0.025;
+
+impl ClassifySettings {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
+        check_range("cutoff", self.cutoff, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
+        check_range("dt", self.dt, 1e-4, 1.0, false, "a finite number in [1e-4, 1]")?;
+        if self.t_end / self.dt > 1e9 {
+            return Err(FieldError {
+                field: "t",
+                value: format!("{}", self.t_end),
+                allowed: "at most 1e9 steps of dt: raise dt or lower t",
+            });
+        }
+        Ok(())
+    }
+
+    /// The number of steps and their size: n = ⌈T/dt⌉ steps of T/n ≤ dt.
+    pub fn steps(&self) -> (u64, f64) {
+        let n = (self.t_end / self.dt - 1e-9).ceil().max(1.0) as u64;
+        (n, self.t_end / n as f64)
+    }
+}
+
+/// Integrate one initial state with fixed steps and stop at the cut-off.
+#[inline]
+pub fn classify_state<S: System<N>, const N: usize>(
+    sys: &S,
+    mut y: [f64; N],
+    settings: &ClassifySettings,
+    rng: Option<&mut Rng>,
+) -> CellResult {
+    let (n, h) = settings.steps();
+    let rc2 = settings.cutoff * settings.cutoff;
+    let r2_0 = y[0] * y[0] + y[1] * y[1];
+    if r2_0 > rc2 {
+        return CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2_0.sqrt(), steps: 0 };
+    }
+    let mut r2_prev = r2_0;
+    let mut rng = rng;
+    for k in 1..=n {
+        match rng.as_deref_mut() {
+            Some(g) => heun_step(sys, &mut y, h, g),
+            None => rk4_step(sys, &mut y, h),
+        }
+        let r2 = y[0] * y[0] + y[1] * y[1];
+        if !(r2 <= rc2) {
+            if !r2.is_finite() || !all_finite(&y) {
+                return CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k };
+            }
+            return escaped(k, h, r2_prev, r2, settings.cutoff);
+        }
+        r2_prev = r2;
+    }
+    if !all_finite(&y) {
+        return CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n };
+    }
+    confined(n, r2_prev)
+}
+
+/// The crossing time, interpolated linearly in R within the last step.
+#[inline]
+fn escaped(k: u64, h: f64, r2_prev: f64, r2: f64, cutoff: f64) -> CellResult {
+    let (r_prev, r) = (r2_prev.sqrt(), r2.sqrt());
+    let t_esc = (k - 1) as f64 * h + h * (cutoff - r_prev) / (r - r_prev);
+    CellResult { outcome: Outcome::Escaped, value: t_esc, r_final: r, steps: k }
+}
+
+#[inline]
+fn confined(n: u64, r2: f64) -> CellResult {
+    let r = r2.sqrt();
+    CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: n }
+}
+
+/// Classify one initial condition; `stream` picks the noise stream (the cell index in a map).
+pub fn classify(
+    p: &Params,
+    ic: &Initial,
+    settings: &ClassifySettings,
+    stream: u64,
+) -> Result<CellResult, FieldError> {
+    p.validate()?;
+    ic.validate()?;
+    settings.validate()?;
+    Ok(classify_unchecked(p, ic, settings, stream))
+}
+
+fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
+    let mut rng = p.has_noise().then(|| Rng::stream(p.seed, stream));
+    match settings.model {
+        ModelKind::Inertial => {
+            let sys = Inertial::new(*p);
+            classify_state(&sys, sys.initial_state(ic), settings, rng.as_mut())
+        }
+        ModelKind::Overdamped => {
+            let sys = Overdamped::new(*p);
+            classify_state(&sys, sys.initial_state(ic), settings, rng.as_mut())
+        }
+    }
+}
+
+/// The (φ_int, R_int) grid of a phase diagram: nx columns in φ, ny rows in R, cell centres.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Grid {
+    pub nx: u32,
+    pub ny: u32,
+    pub phi_min: f64,
+    pub phi_max: f64,
+    pub r_min: f64,
+    pub r_max: f64,
+    /// θ_int of every cell (the paper: 0)
+    pub theta0: f64,
+    pub init_velocity: InitVelocity,
+}
+
+impl Default for Grid {
+    fn default() -> Self {
+        Grid {
+            nx: 128,
+            ny: 128,
+            phi_min: -std::f64::consts::PI,
+            phi_max: std::f64::consts::PI,
+            r_min: 0.0,
+            r_max: 10.0,
+            theta0: 0.0,
+            init_velocity: InitVelocity::Rest,
+        }
+    }
+}
+
+/// Largest grid side.
+pub const GRID_MAX: u32 = 4096;
+
+impl Grid {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        for (field, n) in [("nx", self.nx), ("ny", self.ny)] {
+            if n == 0 || n > GRID_MAX {
+                return Err(FieldError { field, value: n.to_string(), allowed: "an integer in [1, 4096]" });
+            }
+        }
+        const ANG: &str = "a finite number in [-100, 100], phi_min < phi_max";
+        check_range("phi_min", self.phi_min, -100.0, 100.0, false, ANG)?;
+        check_range("phi_max", self.phi_max, -100.0, 100.0, false, ANG)?;
+        if !(self.phi_max > self.phi_min) {
+            return Err(FieldError { field: "phi_max", value: format!("{}", self.phi_max), allowed: ANG });
+        }
+        const RAD: &str = "a finite number in [0, 10000], r_min < r_max";
+        check_range("r_min", self.r_min, 0.0, R_MAX, false, RAD)?;
+        check_range("r_max", self.r_max, 0.0, R_MAX, false, RAD)?;
+        if !(self.r_max > self.r_min) {
+            return Err(FieldError { field: "r_max", value: format!("{}", self.r_max), allowed: RAD });
+        }
+        check_range("theta0", self.theta0, -1e4, 1e4, false, "a finite number in [-10000, 10000]")
+    }
+
+    /// φ_int at the centre of column j: φ_j = φ_min + (j + ½)Δφ.
+    pub fn phi(&self, col: u32) -> f64 {
+        self.phi_min + (col as f64 + 0.5) * (self.phi_max - self.phi_min) / self.nx as f64
+    }
+
+    /// R_int at the centre of row i: R_i = R_min + (i + ½)ΔR (row 0 = smallest R).
+    pub fn r(&self, row: u32) -> f64 {
+        self.r_min + (row as f64 + 0.5) * (self.r_max - self.r_min) / self.ny as f64
+    }
+
+    pub fn initial(&self, col: u32, row: u32) -> Initial {
+        Initial { r0: self.r(row), theta0: self.theta0, phi0: self.phi(col), init_velocity: self.init_velocity }
+    }
+}
+
+/// A rectangular block of the grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TileRect {
+    pub col0: u32,
+    pub row0: u32,
+    pub cols: u32,
+    pub rows: u32,
+}
+
+impl TileRect {
+    pub fn whole(g: &Grid) -> Self {
+        TileRect { col0: 0, row0: 0, cols: g.nx, rows: g.ny }
+    }
+
+    pub fn validate(&self, g: &Grid) -> Result<(), FieldError> {
+        let bad = |field, value: u32| FieldError { field, value: value.to_string(), allowed: "a block inside the grid" };
+        if self.cols == 0 || self.col0 as u64 + self.cols as u64 > g.nx as u64 {
+            return Err(bad("cols", self.cols));
+        }
+        if self.rows == 0 || self.row0 as u64 + self.rows as u64 > g.ny as u64 {
+            return Err(bad("rows", self.rows));
+        }
+        Ok(())
+    }
+
+    pub fn len(&self) -> usize {
+        self.cols as usize * self.rows as usize
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A computed tile, row-major within the block.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Tile {
+    pub codes: Vec<u8>,
+    pub values: Vec<f64>,
+    pub steps: u64,
+}
+
+/// A tile in progress: the caller runs it in chunks and can drop it between chunks.
+pub struct TileJob {
+    p: Params,
+    grid: Grid,
+    rect: TileRect,
+    settings: ClassifySettings,
+    next: usize,
+    finished: usize,
+    pub tile: Tile,
+}
+
+impl TileJob {
+    pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {
+        p.validate()?;
+        grid.validate()?;
+        rect.validate(grid)?;
+        settings.validate()?;
+        let n = rect.len();
+        Ok(TileJob {
+            p: *p,
+            grid: *grid,
+            rect: *rect,
+            settings: *settings,
+            next: 0,
+            finished: 0,
+            tile: Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 },
+        })
+    }
+
+    pub fn cells_done(&self) -> usize {
+        self.finished
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.finished >= self.rect.len()
+    }
+
+    fn cell_position(&self, k: usize) -> (u32, u32) {
+        let k = k as u32;
+        (self.rect.col0 + k % self.rect.cols, self.rect.row0 + k / self.rect.cols)
+    }
+
+    /// Compute cells until at least `step_budget` integration steps are spent or the tile is
+    /// complete; every cell started is finished. Returns true when the tile is complete.
+    pub fn run(&mut self, step_budget: u64) -> bool {
+        let total = self.rect.len();
+        let batched = self.settings.model == ModelKind::Inertial && !self.p.has_noise();
+        if batched {
+            let sys = Inertial::new(self.p);
+            let (grid, rect) = (self.grid, self.rect);
+            let position = |k: usize| (rect.col0 + k as u32 % rect.cols, rect.row0 + k as u32 / rect.cols);
+            let mut next = self.next;
+            let tile = &mut self.tile;
+            let mut finished = 0usize;
+            batch::run_cells(
+                &self.p,
+                &self.settings,
+                || {
+                    let k = next;
+                    next += 1;
+                    (k < total).then_some(k)
+                },
+                |k| {
+                    let (col, row) = position(k);
+                    sys.initial_state(&grid.initial(col, row))
+                },
+                |steps| steps < step_budget,
+                |k, r| {
+                    tile.codes[k] = r.outcome as u8;
+                    tile.values[k] = r.value;
+                    tile.steps += r.steps;
+                    finished += 1;
+                },
+            );
+            self.next = next.min(total);
+            self.finished += finished;
+        } else {
+            let start = self.tile.steps;
+            while self.next < total && self.tile.steps - start < step_budget {
+                let k = self.next;
+                let (col, row) = self.cell_position(k);
+                let stream = row as u64 * self.grid.nx as u64 + col as u64;
+                let c = classify_unchecked(&self.p, &self.grid.initial(col, row), &self.settings, stream);
+                self.tile.codes[k] = c.outcome as u8;
+                self.tile.values[k] = c.value;
+                self.tile.steps += c.steps;
+                self.next += 1;
+                self.finished += 1;
+            }
+        }
+        self.is_done()
+    }
+}
+
+/// A whole tile at once.
+pub fn compute_tile(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Tile, FieldError> {
+    let mut job = TileJob::new(p, grid, rect, settings)?;
+    job.run(u64::MAX);
+    Ok(job.tile)
+}

@@ -1,0 +1,52 @@
+//! Integrators, generic over a [`System`](crate::models::System): fixed-step RK4, adaptive
+//! Dormand–Prince 5(4) with dense output, and stochastic Heun for the noisy models.
+//! None allocates in its inner loop; the caller drives the loop step by step.
+
+mod dopri5;
+mod heun;
+mod rk4;
+
+pub use dopri5::{Dopri5, Tolerances};
+pub use heun::heun_step;
+pub use rk4::rk4_step;
+
+use std::fmt;
+
+/// Why an integration stopped early. Never passed on as NaN.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum IntegrationError {
+    /// The adaptive step fell below its minimum at time t.
+    StepSizeUnderflow { t: f64 },
+    /// The state became NaN or infinite at time t.
+    NonFinite { t: f64 },
+    /// More steps than the budget allows.
+    StepBudget { t: f64 },
+}
+
+impl IntegrationError {
+    pub fn time(&self) -> f64 {
+        match *self {
+            IntegrationError::StepSizeUnderflow { t }
+            | IntegrationError::NonFinite { t }
+            | IntegrationError::StepBudget { t } => t,
+        }
+    }
+}
+
+impl fmt::Display for IntegrationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            IntegrationError::StepSizeUnderflow { t } => write!(f, "step size underflow at t = {t}"),
+            IntegrationError::NonFinite { t } => write!(f, "non-finite state at t = {t}"),
+            IntegrationError::StepBudget { t } => write!(f, "step budget exhausted at t = {t}"),
+        }
+    }
+}
+
+impl std::error::Error for IntegrationError {}
+
+/// True when every component is finite.
+#[inline]
+pub fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
+    y.iter().all(|v| v.is_finite())
+}

@@ -1,0 +1,18 @@
+//! Physics core of Rototaxis Explorer: the self-propelled dumbbell under global rotation of
+//! Zheng & Löwen, "Rototaxis: localization of active motion under rotation",
+//! Phys. Rev. Research 2, 023079 (2020). Plain Rust; the WASM binding lives in `wasm.rs`.
+
+pub mod integrate;
+pub mod models;
+pub mod params;
+pub mod rng;
+pub mod trajectory;
+
+pub use params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+
+/// The engine version carried by exported data.
+pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
+
+pub mod classify;
+pub mod limit_cycles;
+pub mod overdamped;

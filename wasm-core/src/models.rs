@@ -1,0 +1,221 @@
+//! The equations of motion, each as a right-hand side written into an output buffer.
+//!
+//! The Cartesian models carry c = cos φ and s = sin φ in the state (ċ = −s φ̇, ṡ = c φ̇), so the
+//! inner loop needs no trigonometry: it is fast and gives the same bits natively and in WASM.
+
+use crate::params::{InitVelocity, Initial, Params};
+
+/// An autonomous ODE system ẏ = f(y) with a state of N components.
+pub trait System<const N: usize> {
+    fn rhs(&self, y: &[f64; N], dy: &mut [f64; N]);
+
+    /// Additive noise: σ_i such that dy_i gains σ_i dW_i. Zero for deterministic systems.
+    fn noise_amplitudes(&self) -> [f64; N] {
+        [0.0; N]
+    }
+
+    /// Restore invariants after a step that broke them (the noise moves φ but not cos φ, sin φ).
+    fn resync(&self, _y: &mut [f64; N]) {}
+}
+
+/// Indices of the inertial state [x, y, vx, vy, φ, φ̇, cos φ, sin φ].
+pub mod ix {
+    pub const X: usize = 0;
+    pub const Y: usize = 1;
+    pub const VX: usize = 2;
+    pub const VY: usize = 3;
+    pub const PHI: usize = 4;
+    pub const W: usize = 5;
+    pub const C: usize = 6;
+    pub const S: usize = 7;
+}
+
+/// The inertial model, eqs. (1)-(2), in the rest frame.
+#[derive(Debug, Clone, Copy)]
+pub struct Inertial {
+    pub p: Params,
+    inv_m: f64,
+    inv_j: f64,
+    k: f64,
+}
+
+impl Inertial {
+    pub fn new(p: Params) -> Self {
+        Inertial { p, inv_m: 1.0 / p.m, inv_j: 1.0 / p.inertia(), k: p.torque_coefficient() }
+    }
+
+    /// The initial state for (R_int, θ_int, φ_int) and the velocity convention of NOTES.md.
+    pub fn initial_state(&self, ic: &Initial) -> [f64; 8] {
+        let (st, ct) = (libm::sin(ic.theta0), libm::cos(ic.theta0));
+        let (s, c) = (libm::sin(ic.phi0), libm::cos(ic.phi0));
+        let (x, y) = (ic.r0 * ct, ic.r0 * st);
+        let w = self.p.omega;
+        let (vx, vy, phidot) = match ic.init_velocity {
+            InitVelocity::Rest => (0.0, 0.0, 0.0),
+            // ω × R = ω (−y, x)
+            InitVelocity::Fluid => (-w * y, w * x, w),
+            // eq. (eom_o) and (eom_o2)
+            InitVelocity::Swim => {
+                let od = Overdamped::new(self.p);
+                (self.p.v0 * c - w * y, self.p.v0 * s + w * x, od.phi_dot(x, y, c, s))
+            }
+        };
+        [x, y, vx, vy, ic.phi0, phidot, c, s]
+    }
+}
+
+impl System<8> for Inertial {
+    #[inline(always)]
+    fn rhs(&self, u: &[f64; 8], du: &mut [f64; 8]) {
+        let p = &self.p;
+        let [x, y, vx, vy, _phi, w, c, s] = *u;
+        du[ix::X] = vx;
+        du[ix::Y] = vy;
+        // eq. (1): m R̈ = −γ(Ṙ − ω × R) + γ v0 n̂,  ω × R = ω(−y, x)
+        du[ix::VX] = p.gamma * (p.v0 * c - (vx + p.omega * y)) * self.inv_m;
+        du[ix::VY] = p.gamma * (p.v0 * s - (vy - p.omega * x)) * self.inv_m;
+        du[ix::PHI] = w;
+        // eq. (2): J φ̈ = −γ_R(φ̇ − ω) + M + τ, τ from eq. (3) = −(m/2)μ̃lω²(y cos φ − x sin φ)
+        du[ix::W] = (p.torque_m - p.gamma_r * (w - p.omega) - self.k * (y * c - x * s)) * self.inv_j;
+        du[ix::C] = -s * w;
+        du[ix::S] = c * w;
+    }
+
+    fn noise_amplitudes(&self) -> [f64; 8] {
+        // f = γ√(2D_t) ξ enters m v̇; g = γ_R√(2D_r) ξ enters J φ̈
+        let ft = self.p.gamma * (2.0 * self.p.noise_t).sqrt() * self.inv_m;
+        let fr = self.p.gamma_r * (2.0 * self.p.noise_r).sqrt() * self.inv_j;
+        [0.0, 0.0, ft, ft, 0.0, fr, 0.0, 0.0]
+    }
+
+    fn resync(&self, u: &mut [f64; 8]) {
+        u[ix::C] = libm::cos(u[ix::PHI]);
+        u[ix::S] = libm::sin(u[ix::PHI]);
+    }
+}
+
+/// Indices of the overdamped state [x, y, φ, cos φ, sin φ].
+pub mod od {
+    pub const X: usize = 0;
+    pub const Y: usize = 1;
+    pub const PHI: usize = 2;
+    pub const C: usize = 3;
+    pub const S: usize = 4;
+}
+
+/// The overdamped model, eqs. (eom_o)-(eom_o2), with the internal torque M added to τ.
+#[derive(Debug, Clone, Copy)]
+pub struct Overdamped {
+    pub p: Params,
+    inv_gr: f64,
+    k: f64,
+}
+
+impl Overdamped {
+    pub fn new(p: Params) -> Self {
+        Overdamped { p, inv_gr: 1.0 / p.gamma_r, k: p.torque_coefficient() }
+    }
+
+    /// eq. (eom_o2): φ̇ = ω + (M + τ)/γ_R
+    #[inline(always)]
+    pub fn phi_dot(&self, x: f64, y: f64, c: f64, s: f64) -> f64 {
+        self.p.omega + (self.p.torque_m - self.k * (y * c - x * s)) * self.inv_gr
+    }
+
+    pub fn initial_state(&self, ic: &Initial) -> [f64; 5] {
+        let (s, c) = (libm::sin(ic.phi0), libm::cos(ic.phi0));
+        [ic.r0 * libm::cos(ic.theta0), ic.r0 * libm::sin(ic.theta0), ic.phi0, c, s]
+    }
+}
+
+impl System<5> for Overdamped {
+    #[inline(always)]
+    fn rhs(&self, u: &[f64; 5], du: &mut [f64; 5]) {
+        let [x, y, _phi, c, s] = *u;
+        // eq. (eom_o): Ṙ = v0 n̂ + ω × R
+        du[od::X] = self.p.v0 * c - self.p.omega * y;
+        du[od::Y] = self.p.v0 * s + self.p.omega * x;
+        let w = self.phi_dot(x, y, c, s);
+        du[od::PHI] = w;
+        du[od::C] = -s * w;
+        du[od::S] = c * w;
+    }
+
+    fn noise_amplitudes(&self) -> [f64; 5] {
+        // overdamped: f/γ = √(2D_t) ξ, g/γ_R = √(2D_r) ξ
+        let t = (2.0 * self.p.noise_t).sqrt();
+        [t, t, (2.0 * self.p.noise_r).sqrt(), 0.0, 0.0]
+    }
+
+    fn resync(&self, u: &mut [f64; 5]) {
+        u[od::C] = libm::cos(u[od::PHI]);
+        u[od::S] = libm::sin(u[od::PHI]);
+    }
+}
+
+/// The reduced overdamped system in (R, α = θ − φ), eqs. (eom_alpha)-(eom_alpha2);
+/// with an internal torque M, α̇ gains −M/γ_R.
+#[derive(Debug, Clone, Copy)]
+pub struct Reduced {
+    pub v0: f64,
+    pub kappa0: f64,
+    pub m_over_gr: f64,
+}
+
+impl Reduced {
+    pub fn new(p: &Params) -> Self {
+        Reduced { v0: p.v0, kappa0: p.kappa0(), m_over_gr: p.torque_m / p.gamma_r }
+    }
+
+    /// (Ṙ, α̇) at (R, α).
+    #[inline]
+    pub fn velocity(&self, r: f64, alpha: f64) -> (f64, f64) {
+        // eq. (eom_alpha): Ṙ = v0 cos α;  eq. (eom_alpha2): α̇ = (κ0 R − v0/R) sin α
+        (self.v0 * libm::cos(alpha), (self.kappa0 * r - self.v0 / r) * libm::sin(alpha) - self.m_over_gr)
+    }
+}
+
+impl System<2> for Reduced {
+    fn rhs(&self, u: &[f64; 2], du: &mut [f64; 2]) {
+        let (dr, da) = self.velocity(u[0], u[1]);
+        du[0] = dr;
+        du[1] = da;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overdamped_polar_components_match_eqs_eom_oo() {
+        // eqs. (eom_oo)-(eom_oo2): Ṙ = v0 cos(θ−φ), θ̇ = ω − v0 sin(θ−φ)/R
+        let p = Params { v0: 1.7, omega: 0.8, ..Params::default() };
+        let od = Overdamped::new(p);
+        let (r, th, ph) = (3.1_f64, 0.7_f64, -0.4_f64);
+        let u = [r * th.cos(), r * th.sin(), ph, ph.cos(), ph.sin()];
+        let mut du = [0.0; 5];
+        od.rhs(&u, &mut du);
+        let rdot = (u[0] * du[0] + u[1] * du[1]) / r;
+        let thdot = (u[0] * du[1] - u[1] * du[0]) / (r * r);
+        assert!((rdot - p.v0 * (th - ph).cos()).abs() < 1e-13);
+        assert!((thdot - (p.omega - p.v0 * (th - ph).sin() / r)).abs() < 1e-13);
+        // eq. (eom_alpha2) follows: α̇ = θ̇ − φ̇ = (κ0 R − v0/R) sin α
+        let red = Reduced::new(&p);
+        let (_, adot) = red.velocity(r, th - ph);
+        assert!((thdot - du[2] - adot).abs() < 1e-13);
+    }
+
+    #[test]
+    fn initial_velocity_conventions() {
+        let p = Params::default();
+        let m = Inertial::new(p);
+        let ic = Initial { r0: 2.0, theta0: 0.0, phi0: 0.3, init_velocity: InitVelocity::Fluid };
+        let u = m.initial_state(&ic);
+        assert_eq!([u[2], u[3], u[5]], [0.0, p.omega * 2.0, p.omega]);
+        let u = m.initial_state(&Initial { init_velocity: InitVelocity::Rest, ..ic });
+        assert_eq!([u[2], u[3], u[5]], [0.0, 0.0, 0.0]);
+        let u = m.initial_state(&Initial { init_velocity: InitVelocity::Swim, ..ic });
+        assert!((u[2] - p.v0 * 0.3f64.cos()).abs() < 1e-15);
+    }
+}

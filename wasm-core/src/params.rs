@@ -1,0 +1,291 @@
+//! Physical parameters, initial conditions and their validation.
+//!
+//! Units: the paper's (Sec. "Inertial Dynamics"): γv0, l and 1/ω are the units of force,
+//! length and time, so with the defaults l = ω = 1 and v0 = 1/γ.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// An invalid input: names the field, the value given and the allowed range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldError {
+    pub field: &'static str,
+    pub value: String,
+    pub allowed: &'static str,
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {} is not allowed: {}", self.field, self.value, self.allowed)
+    }
+}
+
+impl std::error::Error for FieldError {}
+
+/// Check that `value` is finite and lies in [lo, hi] (or (lo, hi] when `open_lo`).
+pub fn check_range(
+    field: &'static str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    open_lo: bool,
+    allowed: &'static str,
+) -> Result<(), FieldError> {
+    let ok = value.is_finite() && value <= hi && if open_lo { value > lo } else { value >= lo };
+    if ok {
+        Ok(())
+    } else {
+        Err(FieldError { field, value: format_value(value), allowed })
+    }
+}
+
+fn format_value(v: f64) -> String {
+    if v.is_nan() {
+        "NaN".into()
+    } else if v.is_infinite() {
+        if v > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Largest magnitude accepted for any parameter: keeps every product in the equations finite.
+pub const PARAM_MAX: f64 = 1e3;
+
+/// The physical parameters of eqs. (1)-(3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Params {
+    /// total mass m = m1 + m2
+    pub m: f64,
+    /// scaled mass difference μ̃ = (m1 − m2)/m
+    pub mu: f64,
+    /// rod length l
+    pub l: f64,
+    /// translational friction γ
+    pub gamma: f64,
+    /// rotational friction γ_R
+    pub gamma_r: f64,
+    /// self-propulsion speed v0
+    pub v0: f64,
+    /// global rotation ω (> 0: counter-clockwise about +z)
+    pub omega: f64,
+    /// internal torque M (circle swimmers)
+    pub torque_m: f64,
+    /// translational diffusion D_t: f = γ √(2 D_t) ξ(t), ⟨ξ_i(t) ξ_j(t')⟩ = δ_ij δ(t − t')
+    pub noise_t: f64,
+    /// rotational diffusion D_r: g = γ_R √(2 D_r) ξ(t)
+    pub noise_r: f64,
+    /// seed of the noise
+    pub seed: u64,
+}
+
+impl Default for Params {
+    /// The Fig. 4 parameters at m = 0.2, in paper units (v0 = 1/γ).
+    fn default() -> Self {
+        Params {
+            m: 0.2,
+            mu: 1.0,
+            l: 1.0,
+            gamma: 0.5,
+            gamma_r: 0.2,
+            v0: 2.0,
+            omega: 1.0,
+            torque_m: 0.0,
+            noise_t: 0.0,
+            noise_r: 0.0,
+            seed: 1,
+        }
+    }
+}
+
+impl Params {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        const POS: &str = "a finite number in (0, 1000]";
+        const SYM: &str = "a finite number in [-1000, 1000]";
+        const NONNEG: &str = "a finite number in [0, 1000]";
+        check_range("m", self.m, 0.0, PARAM_MAX, true, POS)?;
+        check_range("mu", self.mu, -1.0, 1.0, false, "a finite number in [-1, 1]")?;
+        check_range("l", self.l, 0.0, PARAM_MAX, true, POS)?;
+        check_range("gamma", self.gamma, 0.0, PARAM_MAX, true, POS)?;
+        check_range("gamma_r", self.gamma_r, 0.0, PARAM_MAX, true, POS)?;
+        check_range("v0", self.v0, 0.0, PARAM_MAX, false, NONNEG)?;
+        check_range("omega", self.omega, -PARAM_MAX, PARAM_MAX, false, SYM)?;
+        check_range("torque_m", self.torque_m, -PARAM_MAX, PARAM_MAX, false, SYM)?;
+        check_range("noise_t", self.noise_t, 0.0, PARAM_MAX, false, NONNEG)?;
+        check_range("noise_r", self.noise_r, 0.0, PARAM_MAX, false, NONNEG)?;
+        Ok(())
+    }
+
+    /// J = m l²/4, the moment of inertia of the dumbbell (below eq. 2).
+    pub fn inertia(&self) -> f64 {
+        self.m * self.l * self.l / 4.0
+    }
+
+    /// (m/2) μ̃ l ω²: the prefactor of the rototactic torque, eq. (3).
+    pub fn torque_coefficient(&self) -> f64 {
+        0.5 * self.m * self.mu * self.l * self.omega * self.omega
+    }
+
+    /// κ0 = (m/2) μ̃ l ω² / γ_R (Sec. "Overdamped Dynamics").
+    pub fn kappa0(&self) -> f64 {
+        self.torque_coefficient() / self.gamma_r
+    }
+
+    /// eq. (3): τ = −(m/2) μ̃ l ω² R sin(θ − φ) = −(m/2) μ̃ l ω² (y cos φ − x sin φ).
+    #[inline(always)]
+    pub fn torque(&self, x: f64, y: f64, c: f64, s: f64) -> f64 {
+        -self.torque_coefficient() * (y * c - x * s)
+    }
+
+    pub fn has_noise(&self) -> bool {
+        self.noise_t > 0.0 || self.noise_r > 0.0
+    }
+}
+
+/// Which equations of motion to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// eqs. (1)-(2)
+    Inertial,
+    /// eqs. (eom_o)-(eom_o2)
+    Overdamped,
+}
+
+impl ModelKind {
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "inertial" => Some(ModelKind::Inertial),
+            "overdamped" => Some(ModelKind::Overdamped),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::Inertial => "inertial",
+            ModelKind::Overdamped => "overdamped",
+        }
+    }
+}
+
+/// The initial-velocity convention of the inertial model (NOTES.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InitVelocity {
+    /// Ṙ = 0 and φ̇ = 0 in the rest frame (default)
+    Rest,
+    /// at rest relative to the rotating fluid: Ṙ = ω × R, φ̇ = ω
+    Fluid,
+    /// the overdamped velocities: Ṙ = v0 n̂ + ω × R, φ̇ from eq. (eom_o2)
+    Swim,
+}
+
+impl InitVelocity {
+    pub const ALLOWED: &'static str = "one of rest, fluid, swim";
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rest" => Some(InitVelocity::Rest),
+            "fluid" => Some(InitVelocity::Fluid),
+            "swim" => Some(InitVelocity::Swim),
+            _ => None,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            InitVelocity::Rest => "rest",
+            InitVelocity::Fluid => "fluid",
+            InitVelocity::Swim => "swim",
+        }
+    }
+}
+
+/// The initial condition (R_int, θ_int, φ_int) and the initial-velocity convention.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Initial {
+    pub r0: f64,
+    pub theta0: f64,
+    pub phi0: f64,
+    pub init_velocity: InitVelocity,
+}
+
+impl Default for Initial {
+    /// The Fig. 5 initial condition.
+    fn default() -> Self {
+        Initial { r0: 2.5, theta0: 0.0, phi0: std::f64::consts::FRAC_PI_4, init_velocity: InitVelocity::Rest }
+    }
+}
+
+/// Largest |angle| accepted for θ_int and φ_int.
+pub const ANGLE_MAX: f64 = 1e4;
+/// Largest R_int accepted.
+pub const R_MAX: f64 = 1e4;
+
+impl Initial {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        check_range("r0", self.r0, 0.0, R_MAX, false, "a finite number in [0, 10000]")?;
+        check_range("theta0", self.theta0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
+        check_range("phi0", self.phi0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_in_paper_units() {
+        let p = Params::default();
+        p.validate().unwrap();
+        assert_eq!(p.gamma * p.v0, 1.0);
+        Initial::default().validate().unwrap();
+    }
+
+    #[test]
+    fn each_invalid_parameter_names_its_field() {
+        let cases: Vec<(&str, Box<dyn Fn(&mut Params)>)> = vec![
+            ("m", Box::new(|p| p.m = -1.0)),
+            ("m", Box::new(|p| p.m = 0.0)),
+            ("m", Box::new(|p| p.m = f64::NAN)),
+            ("mu", Box::new(|p| p.mu = 1.5)),
+            ("l", Box::new(|p| p.l = 0.0)),
+            ("gamma", Box::new(|p| p.gamma = -0.5)),
+            ("gamma_r", Box::new(|p| p.gamma_r = f64::INFINITY)),
+            ("v0", Box::new(|p| p.v0 = -1.0)),
+            ("omega", Box::new(|p| p.omega = 1e9)),
+            ("torque_m", Box::new(|p| p.torque_m = f64::NEG_INFINITY)),
+            ("noise_t", Box::new(|p| p.noise_t = -1e-3)),
+            ("noise_r", Box::new(|p| p.noise_r = f64::NAN)),
+        ];
+        for (field, set) in cases {
+            let mut p = Params::default();
+            set(&mut p);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.field, field);
+            let msg = e.to_string();
+            assert!(msg.starts_with(field) && msg.contains(" is not allowed: a finite number in "), "{msg}");
+        }
+    }
+
+    #[test]
+    fn error_message_has_value_and_range() {
+        let mut p = Params::default();
+        p.m = -1.0;
+        assert_eq!(p.validate().unwrap_err().to_string(), "m = -1 is not allowed: a finite number in (0, 1000]");
+        let mut i = Initial::default();
+        i.r0 = f64::NAN;
+        assert_eq!(i.validate().unwrap_err().to_string(), "r0 = NaN is not allowed: a finite number in [0, 10000]");
+    }
+
+    #[test]
+    fn torque_cartesian_equals_polar_form() {
+        // eq. (3): −(m/2)μ̃lω² R sin(θ − φ)
+        let p = Params { m: 0.3, mu: 0.7, l: 1.3, omega: 0.9, ..Params::default() };
+        let (r, th, ph) = (2.3_f64, 0.4_f64, -1.1_f64);
+        let polar = -p.torque_coefficient() * r * (th - ph).sin();
+        let cart = p.torque(r * th.cos(), r * th.sin(), ph.cos(), ph.sin());
+        assert!((polar - cart).abs() < 1e-14);
+    }
+}

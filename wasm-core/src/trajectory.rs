@@ -1,0 +1,516 @@
+//! Trajectories sampled at chosen times, with every series that Figs. 3 and 5 plot.
+//! A [`Simulation`] is driven by its caller (advance to a time, at most k steps), so an
+//! animation can spend a fixed budget per frame.
+
+use crate::integrate::{all_finite, heun_step, rk4_step, Dopri5, IntegrationError, Tolerances};
+use crate::models::{Inertial, Overdamped, System};
+use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::rng::Rng;
+use serde::{Deserialize, Serialize};
+
+/// How to integrate. With noise on, the fixed-step stochastic Heun scheme with `dt` is used.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum Method {
+    /// classical RK4 with a fixed step
+    Rk4 { dt: f64 },
+    /// Dormand–Prince 5(4), adaptive
+    Dopri5 { rtol: f64, atol: f64, dt_max: f64 },
+}
+
+impl Default for Method {
+    fn default() -> Self {
+        Method::Dopri5 { rtol: 1e-9, atol: 1e-11, dt_max: 0.1 }
+    }
+}
+
+impl Method {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        match *self {
+            Method::Rk4 { dt } => check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]"),
+            Method::Dopri5 { rtol, atol, dt_max } => {
+                check_range("rtol", rtol, 1e-14, 1e-2, false, "a finite number in [1e-14, 1e-2]")?;
+                check_range("atol", atol, 1e-16, 1e-2, false, "a finite number in [1e-16, 1e-2]")?;
+                check_range("dt_max", dt_max, 1e-6, 1e3, false, "a finite number in [1e-6, 1000]")
+            }
+        }
+    }
+
+    /// The fixed step used by the stochastic scheme.
+    fn noise_dt(&self) -> f64 {
+        match *self {
+            Method::Rk4 { dt } => dt,
+            Method::Dopri5 { dt_max, .. } => dt_max.min(0.01),
+        }
+    }
+}
+
+/// Largest simulated time accepted.
+pub const T_MAX: f64 = 1e7;
+/// Largest number of samples of one trajectory.
+pub const SAMPLES_MAX: usize = 10_000_000;
+
+/// One instant of a trajectory: everything Figs. 3 and 5 plot.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Sample {
+    pub t: f64,
+    pub x: f64,
+    pub y: f64,
+    pub x_rot: f64,
+    pub y_rot: f64,
+    pub phi: f64,
+    pub theta: f64,
+    pub phi_dot: f64,
+    pub theta_dot: f64,
+    pub r: f64,
+    pub r_dot: f64,
+    pub torque: f64,
+    pub v2: f64,
+}
+
+/// The names of the output series, in the order of [`Series::columns`].
+pub const SERIES_NAMES: [&str; 13] =
+    ["t", "x", "y", "x_rot", "y_rot", "phi", "theta", "phi_dot", "theta_dot", "r", "r_dot", "torque", "v2"];
+
+/// A trajectory as one array per series.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Series {
+    pub t: Vec<f64>,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub x_rot: Vec<f64>,
+    pub y_rot: Vec<f64>,
+    pub phi: Vec<f64>,
+    pub theta: Vec<f64>,
+    pub phi_dot: Vec<f64>,
+    pub theta_dot: Vec<f64>,
+    pub r: Vec<f64>,
+    pub r_dot: Vec<f64>,
+    pub torque: Vec<f64>,
+    pub v2: Vec<f64>,
+}
+
+impl Series {
+    pub fn push(&mut self, s: &Sample) {
+        self.t.push(s.t);
+        self.x.push(s.x);
+        self.y.push(s.y);
+        self.x_rot.push(s.x_rot);
+        self.y_rot.push(s.y_rot);
+        self.phi.push(s.phi);
+        self.theta.push(s.theta);
+        self.phi_dot.push(s.phi_dot);
+        self.theta_dot.push(s.theta_dot);
+        self.r.push(s.r);
+        self.r_dot.push(s.r_dot);
+        self.torque.push(s.torque);
+        self.v2.push(s.v2);
+    }
+
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    pub fn clear(&mut self) {
+        for c in self.columns_mut() {
+            c.clear();
+        }
+    }
+
+    /// The series in the order of [`SERIES_NAMES`].
+    pub fn columns(&self) -> [&Vec<f64>; 13] {
+        [
+            &self.t, &self.x, &self.y, &self.x_rot, &self.y_rot, &self.phi, &self.theta, &self.phi_dot,
+            &self.theta_dot, &self.r, &self.r_dot, &self.torque, &self.v2,
+        ]
+    }
+
+    fn columns_mut(&mut self) -> [&mut Vec<f64>; 13] {
+        [
+            &mut self.t, &mut self.x, &mut self.y, &mut self.x_rot, &mut self.y_rot, &mut self.phi,
+            &mut self.theta, &mut self.phi_dot, &mut self.theta_dot, &mut self.r, &mut self.r_dot,
+            &mut self.torque, &mut self.v2,
+        ]
+    }
+
+    /// Interleaved row-major [n × 13] copy, for transfer to JavaScript in one buffer.
+    pub fn to_rows(&self) -> Vec<f64> {
+        let cols = self.columns();
+        let mut out = Vec::with_capacity(self.len() * 13);
+        for k in 0..self.len() {
+            for c in cols.iter() {
+                out.push(c[k]);
+            }
+        }
+        out
+    }
+}
+
+/// Position, velocity, angle data extracted from a model's state.
+trait Observe<const N: usize>: System<N> {
+    /// (x, y, vx, vy, φ, φ̇, cos φ, sin φ) at state u.
+    fn kinematics(&self, u: &[f64; N]) -> [f64; 8];
+    fn params(&self) -> &Params;
+}
+
+impl Observe<8> for Inertial {
+    fn kinematics(&self, u: &[f64; 8]) -> [f64; 8] {
+        *u
+    }
+    fn params(&self) -> &Params {
+        &self.p
+    }
+}
+
+impl Observe<5> for Overdamped {
+    fn kinematics(&self, u: &[f64; 5]) -> [f64; 8] {
+        let mut du = [0.0; 5];
+        self.rhs(u, &mut du);
+        [u[0], u[1], du[0], du[1], u[2], du[2], u[3], u[4]]
+    }
+    fn params(&self) -> &Params {
+        &self.p
+    }
+}
+
+enum Engine<const N: usize> {
+    Fixed { y: [f64; N], t: f64, dt: f64 },
+    Adaptive(Dopri5<N>),
+    Stochastic { y: [f64; N], t: f64, dt: f64, rng: Rng },
+}
+
+/// A model, its integrator and the sampling clock.
+struct Runner<S, const N: usize> {
+    sys: S,
+    engine: Engine<N>,
+    steps: u64,
+}
+
+impl<S: Observe<N>, const N: usize> Runner<S, N> {
+    fn new(sys: S, y0: [f64; N], method: Method) -> Self {
+        let engine = if sys.params().has_noise() {
+            Engine::Stochastic { y: y0, t: 0.0, dt: method.noise_dt(), rng: Rng::new(sys.params().seed) }
+        } else {
+            match method {
+                Method::Rk4 { dt } => Engine::Fixed { y: y0, t: 0.0, dt },
+                Method::Dopri5 { rtol, atol, dt_max } => {
+                    let mut d = Dopri5::new(0.0, y0, Tolerances { rtol, atol });
+                    d.h_max = dt_max;
+                    Engine::Adaptive(d)
+                }
+            }
+        };
+        Runner { sys, engine, steps: 0 }
+    }
+
+    fn time(&self) -> f64 {
+        match &self.engine {
+            Engine::Fixed { t, .. } | Engine::Stochastic { t, .. } => *t,
+            Engine::Adaptive(d) => d.t,
+        }
+    }
+
+    fn state(&self) -> [f64; N] {
+        match &self.engine {
+            Engine::Fixed { y, .. } | Engine::Stochastic { y, .. } => *y,
+            Engine::Adaptive(d) => d.y,
+        }
+    }
+
+    /// The state at t, which must lie within the last step (dense output for the adaptive method).
+    fn state_at(&self, t: f64) -> [f64; N] {
+        match &self.engine {
+            Engine::Adaptive(d) if t < d.t => d.interpolate(t),
+            _ => self.state(),
+        }
+    }
+
+    /// One step that ends at or before t_stop. Fixed-step methods shorten the step to land on t_stop.
+    fn step(&mut self, t_stop: f64) -> Result<(), IntegrationError> {
+        self.steps += 1;
+        match &mut self.engine {
+            Engine::Fixed { y, t, dt } => {
+                let h = dt.min(t_stop - *t);
+                rk4_step(&self.sys, y, h);
+                *t = if h == *dt { *t + h } else { t_stop };
+                if !all_finite(y) {
+                    return Err(IntegrationError::NonFinite { t: *t });
+                }
+            }
+            Engine::Stochastic { y, t, dt, rng } => {
+                let h = dt.min(t_stop - *t);
+                heun_step(&self.sys, y, h, rng);
+                *t = if h == *dt { *t + h } else { t_stop };
+                if !all_finite(y) {
+                    return Err(IntegrationError::NonFinite { t: *t });
+                }
+            }
+            Engine::Adaptive(d) => d.step(&self.sys, t_stop)?,
+        }
+        Ok(())
+    }
+
+    fn fixed_step(&self) -> bool {
+        !matches!(self.engine, Engine::Adaptive(_))
+    }
+}
+
+enum AnyRunner {
+    Inertial(Runner<Inertial, 8>),
+    Overdamped(Runner<Overdamped, 5>),
+}
+
+/// The settings of one trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrajectorySettings {
+    pub model: ModelKind,
+    pub method: Method,
+    /// final time T
+    pub t_end: f64,
+    /// number of samples, evenly spaced on [0, T]
+    pub samples: usize,
+}
+
+impl Default for TrajectorySettings {
+    fn default() -> Self {
+        TrajectorySettings { model: ModelKind::Inertial, method: Method::default(), t_end: 200.0, samples: 2001 }
+    }
+}
+
+impl TrajectorySettings {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        self.method.validate()?;
+        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
+        if self.samples < 2 || self.samples > SAMPLES_MAX {
+            return Err(FieldError {
+                field: "samples",
+                value: self.samples.to_string(),
+                allowed: "an integer in [2, 10000000]",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// How an `advance` call ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Progress {
+    /// reached the requested time (or T)
+    Reached,
+    /// the step budget of this call ran out first; call again
+    Budget,
+    /// T has been reached: the trajectory is complete
+    Done,
+}
+
+/// A trajectory in progress, sampled at t_k = k T/(n − 1).
+pub struct Simulation {
+    runner: AnyRunner,
+    settings: TrajectorySettings,
+    omega: f64,
+    next_sample: usize,
+    theta_unwrapped: f64,
+    theta_wrapped: f64,
+    failure: Option<IntegrationError>,
+}
+
+fn observe<S: Observe<N>, const N: usize>(sys: &S, u: &[f64; N], t: f64, theta: f64, omega: f64) -> Sample {
+    let [x, y, vx, vy, phi, phi_dot, c, s] = sys.kinematics(u);
+    let r2 = x * x + y * y;
+    let r = r2.sqrt();
+    let (r_dot, theta_dot) = if r2 > 0.0 { ((x * vx + y * vy) / r, (x * vy - y * vx) / r2) } else { (0.0, 0.0) };
+    // rotating frame: rotate the rest-frame position by −ωt
+    let (sw, cw) = (libm::sin(omega * t), libm::cos(omega * t));
+    Sample {
+        t,
+        x,
+        y,
+        x_rot: x * cw + y * sw,
+        y_rot: -x * sw + y * cw,
+        phi,
+        theta,
+        phi_dot,
+        theta_dot,
+        r,
+        r_dot,
+        torque: sys.params().torque(x, y, c, s),
+        v2: vx * vx + vy * vy,
+    }
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut d = a % two_pi;
+    if d > std::f64::consts::PI {
+        d -= two_pi;
+    } else if d < -std::f64::consts::PI {
+        d += two_pi;
+    }
+    d
+}
+
+impl Simulation {
+    pub fn new(p: &Params, ic: &Initial, settings: &TrajectorySettings) -> Result<Self, FieldError> {
+        p.validate()?;
+        ic.validate()?;
+        settings.validate()?;
+        let runner = match settings.model {
+            ModelKind::Inertial => {
+                let sys = Inertial::new(*p);
+                let y0 = sys.initial_state(ic);
+                AnyRunner::Inertial(Runner::new(sys, y0, settings.method))
+            }
+            ModelKind::Overdamped => {
+                let sys = Overdamped::new(*p);
+                let y0 = sys.initial_state(ic);
+                AnyRunner::Overdamped(Runner::new(sys, y0, settings.method))
+            }
+        };
+        let theta0 = libm::atan2(libm::sin(ic.theta0), libm::cos(ic.theta0));
+        Ok(Simulation {
+            runner,
+            settings: *settings,
+            omega: p.omega,
+            next_sample: 0,
+            // θ starts at θ_int itself (unwrapped from there on)
+            theta_unwrapped: ic.theta0,
+            theta_wrapped: theta0,
+            failure: None,
+        })
+    }
+
+    pub fn sample_time(&self, k: usize) -> f64 {
+        self.settings.t_end * k as f64 / (self.settings.samples - 1) as f64
+    }
+
+    pub fn time(&self) -> f64 {
+        match &self.runner {
+            AnyRunner::Inertial(r) => r.time(),
+            AnyRunner::Overdamped(r) => r.time(),
+        }
+    }
+
+    pub fn steps(&self) -> u64 {
+        match &self.runner {
+            AnyRunner::Inertial(r) => r.steps,
+            AnyRunner::Overdamped(r) => r.steps,
+        }
+    }
+
+    pub fn failure(&self) -> Option<IntegrationError> {
+        self.failure
+    }
+
+    pub fn samples_emitted(&self) -> usize {
+        self.next_sample
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.next_sample >= self.settings.samples || self.failure.is_some()
+    }
+
+    fn track_theta(&mut self, x: f64, y: f64) -> f64 {
+        if x != 0.0 || y != 0.0 {
+            let th = libm::atan2(y, x);
+            self.theta_unwrapped += wrap_pi(th - self.theta_wrapped);
+            self.theta_wrapped = th;
+        }
+        self.theta_unwrapped
+    }
+
+    /// Advance until every sample with t_k ≤ t_target is in `out`, taking at most `max_steps`
+    /// steps. Samples are appended to `out` in time order.
+    pub fn advance(&mut self, t_target: f64, max_steps: u64, out: &mut Series) -> Progress {
+        let t_goal = t_target.min(self.settings.t_end);
+        let mut budget = max_steps;
+        loop {
+            // emit every sample the integrator has already passed
+            while self.next_sample < self.settings.samples {
+                let ts = self.sample_time(self.next_sample);
+                if ts > self.time() {
+                    break;
+                }
+                let s = self.sample_at(ts);
+                out.push(&s);
+                self.next_sample += 1;
+            }
+            if self.is_done() {
+                return Progress::Done;
+            }
+            let ts = self.sample_time(self.next_sample);
+            if ts > t_goal {
+                return Progress::Reached;
+            }
+            if budget == 0 {
+                return Progress::Budget;
+            }
+            budget -= 1;
+            // fixed-step methods land exactly on the next sample; the adaptive one interpolates
+            let (result, x, y) = match &mut self.runner {
+                AnyRunner::Inertial(r) => {
+                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
+                    let res = r.step(stop);
+                    let u = r.state();
+                    (res, u[0], u[1])
+                }
+                AnyRunner::Overdamped(r) => {
+                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
+                    let res = r.step(stop);
+                    let u = r.state();
+                    (res, u[0], u[1])
+                }
+            };
+            if let Err(e) = result {
+                self.failure = Some(e);
+                return Progress::Done;
+            }
+            // samples inside this step first (chronological θ unwrapping), then the step end
+            while self.next_sample < self.settings.samples {
+                let ts = self.sample_time(self.next_sample);
+                if ts >= self.time() {
+                    break;
+                }
+                let s = self.sample_at(ts);
+                out.push(&s);
+                self.next_sample += 1;
+            }
+            self.track_theta(x, y);
+        }
+    }
+
+    fn sample_at(&mut self, t: f64) -> Sample {
+        let omega = self.omega;
+        match &self.runner {
+            AnyRunner::Inertial(r) => {
+                let u = r.state_at(t);
+                let th = self.track_theta(u[0], u[1]);
+                let AnyRunner::Inertial(r) = &self.runner else { return Sample::default() };
+                observe(&r.sys, &u, t, th, omega)
+            }
+            AnyRunner::Overdamped(r) => {
+                let u = r.state_at(t);
+                let th = self.track_theta(u[0], u[1]);
+                let AnyRunner::Overdamped(r) = &self.runner else { return Sample::default() };
+                observe(&r.sys, &u, t, th, omega)
+            }
+        }
+    }
+}
+
+/// The whole trajectory at once (the CLI's `trajectory`). Stops early, with the samples so far,
+/// if the integration fails.
+pub fn trajectory(
+    p: &Params,
+    ic: &Initial,
+    settings: &TrajectorySettings,
+) -> Result<(Series, Option<IntegrationError>), FieldError> {
+    let mut sim = Simulation::new(p, ic, settings)?;
+    let mut out = Series::default();
+    while sim.advance(settings.t_end, u64::MAX, &mut out) != Progress::Done {}
+    Ok((out, sim.failure()))
+}

@@ -16,3 +16,6 @@ pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
 pub mod classify;
 pub mod limit_cycles;
 pub mod overdamped;
+
+#[cfg(target_arch = "wasm32")]
+mod wasm;

@@ -95,14 +95,19 @@ fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     0.5 * (a + b)
 }
 
-/// Every circular limit cycle for the parameters. Needs v0 > 0 and ω ≠ 0.
+/// Every circular limit cycle for the parameters (none unless v0 > 0 and ω ≠ 0). Circles whose
+/// numbers overflow (R0 → ∞ as ω → 0) are left out.
 pub fn circles(p: &Params) -> Vec<Circle> {
     if p.v0 <= 0.0 || p.omega == 0.0 {
         return Vec::new();
     }
-    if p.torque_m != 0.0 {
-        return circles_with_torque(p);
-    }
+    let all = if p.torque_m != 0.0 { circles_with_torque(p) } else { circles_without_torque(p) };
+    all.into_iter()
+        .filter(|c| [c.r0, c.omega0, c.delta, c.b].iter().all(|v| v.is_finite()) && c.r0 > 0.0)
+        .collect()
+}
+
+fn circles_without_torque(p: &Params) -> Vec<Circle> {
     let mut out = Vec::new();
     // branch A: ω0 = ω, Δ = π, R0 = γv0/(mω²)
     let r_a = p.gamma * p.v0 / (p.m * p.omega * p.omega);
@@ -248,15 +253,24 @@ pub fn numerical_jacobian(p: &Params, c: &Circle) -> Mat6 {
     a
 }
 
-/// The eigenvalues, sorted by decreasing real part (then imaginary part).
-pub fn eigenvalues(a: &Mat6) -> Vec<Eigen> {
-    let mut e: Vec<Eigen> = a.complex_eigenvalues().iter().map(|z| Eigen { re: z.re, im: z.im }).collect();
+/// The eigenvalues, sorted by decreasing real part (then imaginary part), or None when the
+/// matrix is not finite or the Schur iteration does not converge.
+pub fn eigenvalues(a: &Mat6) -> Option<Vec<Eigen>> {
+    if !a.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, 10_000)?;
+    let mut e: Vec<Eigen> = schur.complex_eigenvalues().iter().map(|z| Eigen { re: z.re, im: z.im }).collect();
+    if !e.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        return None;
+    }
     e.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
-    e
+    Some(e)
 }
 
-/// λ*: the eigenvalue with the largest real part, the zero mode (δθ = δφ) excluded.
-pub fn lambda_star(eigs: &[Eigen]) -> Eigen {
+/// λ*: the eigenvalue with the largest real part, the zero mode (δθ = δφ) excluded; of a
+/// complex pair, the one with Im λ ≥ 0.
+pub fn lambda_star(eigs: &[Eigen]) -> Option<Eigen> {
     let zero = eigs
         .iter()
         .enumerate()
@@ -266,17 +280,16 @@ pub fn lambda_star(eigs: &[Eigen]) -> Eigen {
         .enumerate()
         .filter(|(i, _)| Some(*i) != zero)
         .map(|(_, e)| *e)
-        .max_by(|a, b| a.re.total_cmp(&b.re).then(a.im.abs().total_cmp(&b.im.abs())))
-        .unwrap_or(Eigen { re: f64::NEG_INFINITY, im: 0.0 })
+        .max_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)))
 }
 
-/// A circle with its stability.
+/// A circle with its stability (None where the eigenvalue problem could not be solved).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Stability {
     #[serde(flatten)]
     pub circle: Circle,
-    pub lambda_star: Eigen,
-    pub stable: bool,
+    pub lambda_star: Option<Eigen>,
+    pub stable: Option<bool>,
     pub eigenvalues: Vec<Eigen>,
     pub eigenvalues_numerical: Vec<Eigen>,
 }
@@ -286,14 +299,14 @@ pub fn stability(p: &Params) -> Result<Vec<Stability>, FieldError> {
     Ok(circles(p)
         .into_iter()
         .map(|c| {
-            let eigs = eigenvalues(&linear_matrix(p, &c));
+            let eigs = eigenvalues(&linear_matrix(p, &c)).unwrap_or_default();
             let ls = lambda_star(&eigs);
             Stability {
                 circle: c,
                 lambda_star: ls,
-                stable: ls.re < 0.0,
+                stable: ls.map(|l| l.re < 0.0),
                 eigenvalues: eigs,
-                eigenvalues_numerical: eigenvalues(&numerical_jacobian(p, &c)),
+                eigenvalues_numerical: eigenvalues(&numerical_jacobian(p, &c)).unwrap_or_default(),
             }
         })
         .collect())
@@ -303,7 +316,7 @@ pub fn stability(p: &Params) -> Result<Vec<Stability>, FieldError> {
 pub fn re_lambda_star(p: &Params, branch: Branch, m: f64) -> Option<f64> {
     let q = Params { m, ..*p };
     let c = circles(&q).into_iter().find(|c| c.branch == branch)?;
-    Some(lambda_star(&eigenvalues(&linear_matrix(&q, &c))).re)
+    lambda_star(&eigenvalues(&linear_matrix(&q, &c))?).map(|l| l.re)
 }
 
 /// A mass where Re λ* of a branch crosses zero.

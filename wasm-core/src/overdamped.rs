@@ -14,13 +14,13 @@ pub fn kappa0(p: &Params) -> f64 {
 /// The fixed point radius R* = √(v0/κ0), where κ0 > 0 (μ̃ > 0) and v0 > 0.
 pub fn r_star(p: &Params) -> Option<f64> {
     let k = p.kappa0();
-    (k > 0.0 && p.v0 > 0.0).then(|| (p.v0 / k).sqrt())
+    Some((p.v0 / k).sqrt()).filter(|r| k > 0.0 && p.v0 > 0.0 && r.is_finite())
 }
 
 /// Frequency of small oscillations about (R*, ±π/2): √(2κ0 v0) (the paper's √(2κ0) has v0 = 1).
 pub fn linear_frequency(p: &Params) -> Option<f64> {
     let k = p.kappa0();
-    (k > 0.0 && p.v0 > 0.0).then(|| (2.0 * k * p.v0).sqrt())
+    Some((2.0 * k * p.v0).sqrt()).filter(|w| k > 0.0 && p.v0 > 0.0 && w.is_finite() && *w > 0.0)
 }
 
 /// The invariant of eq. (transcedental): R sin α · exp(−κ0 R²/(2v0)) is constant along orbits
@@ -48,6 +48,7 @@ pub struct Summary {
     pub epicycle_amplitude: Option<f64>,
 }
 
+
 fn wrap(a: f64) -> f64 {
     libm::atan2(libm::sin(a), libm::cos(a))
 }
@@ -60,13 +61,16 @@ pub fn summary(p: &Params, ic: &Initial) -> Result<Summary, FieldError> {
     let amp = rs.map(|rs| {
         let a_star = if alpha >= 0.0 { FRAC_PI_2 } else { -FRAC_PI_2 };
         epicycle_amplitude(p, ic.r0 - rs, alpha - a_star)
-    });
+    })
+    .filter(|a| a.is_finite());
     Ok(Summary {
         kappa0: p.kappa0(),
         r_star: rs,
         linear_frequency: linear_frequency(p),
         alpha_int: alpha,
-        invariant: (p.torque_m == 0.0 && p.v0 > 0.0).then(|| invariant(p, ic.r0, alpha)),
+        invariant: (p.torque_m == 0.0 && p.v0 > 0.0)
+            .then(|| invariant(p, ic.r0, alpha))
+            .filter(|v| v.is_finite()),
         epicycle_amplitude: amp,
     })
 }

@@ -435,9 +435,9 @@ impl Simulation {
                 if ts > self.time() {
                     break;
                 }
-                let s = self.sample_at(ts);
-                out.push(&s);
-                self.next_sample += 1;
+                if !self.emit(ts, out) {
+                    return Progress::Done;
+                }
             }
             if self.is_done() {
                 return Progress::Done;
@@ -475,11 +475,26 @@ impl Simulation {
                 if ts >= self.time() {
                     break;
                 }
-                let s = self.sample_at(ts);
-                out.push(&s);
-                self.next_sample += 1;
+                if !self.emit(ts, out) {
+                    return Progress::Done;
+                }
             }
             self.track_theta(x, y);
+        }
+    }
+
+    /// Push the sample at t; a sample with a non-finite value (an overflow in v², say) ends the
+    /// run as a failure instead. Returns false then.
+    fn emit(&mut self, t: f64, out: &mut Series) -> bool {
+        let s = self.sample_at(t);
+        let values = [s.x, s.y, s.x_rot, s.y_rot, s.phi, s.theta, s.phi_dot, s.theta_dot, s.r, s.r_dot, s.torque, s.v2];
+        if values.iter().all(|v| v.is_finite()) {
+            out.push(&s);
+            self.next_sample += 1;
+            true
+        } else {
+            self.failure = Some(IntegrationError::NonFinite { t });
+            false
         }
     }
 

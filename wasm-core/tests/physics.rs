@@ -291,7 +291,7 @@ fn fig5_circle_is_stable_and_the_transitions_bracket_it() {
     let p = fig5(0.15);
     let st = limit_cycles::stability(&p).unwrap();
     let bplus = st.iter().find(|s| s.circle.branch == Branch::BPlus).unwrap();
-    assert!(bplus.stable);
+    assert_eq!(bplus.stable, Some(true));
     let ts = limit_cycles::transitions(&p, 0.01, 1.0, 200).unwrap();
     let bt: Vec<_> = ts.iter().filter(|t| t.branch == Branch::BPlus).collect();
     assert_eq!(bt.len(), 2, "{ts:?}");

@@ -138,7 +138,7 @@ fn cmd_limit_cycles(f: &Flags, full: bool) -> Result<Value, UsageError> {
             let mut v = json!({
                 "branch": s.circle.branch.name(), "R0": s.circle.r0, "omega0": s.circle.omega0,
                 "delta": s.circle.delta, "b": s.circle.b,
-                "lambda_star": {"re": s.lambda_star.re, "im": s.lambda_star.im},
+                "lambda_star": s.lambda_star.map(|l| json!({"re": l.re, "im": l.im})),
                 "stable": s.stable,
                 "residuals": limit_cycles::residuals(&p, &s.circle),
             });

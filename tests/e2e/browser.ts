@@ -1,0 +1,44 @@
+// Debian's Chromium under playwright-core, with the flags this machine needs.
+import { chromium, type Browser, type Page } from 'playwright-core';
+
+export const CHROMIUM = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+
+export function launch(): Promise<Browser> {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    args: [
+      '--headless',
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+    ],
+  });
+}
+
+export interface Watched {
+  consoleErrors: string[];
+  failedRequests: string[];
+}
+
+/** Record console errors, page errors and failed requests. */
+export function watch(page: Page): Watched {
+  const w: Watched = { consoleErrors: [], failedRequests: [] };
+  page.on('console', (m) => {
+    if (m.type() === 'error') w.consoleErrors.push(m.text());
+  });
+  page.on('pageerror', (e) => w.consoleErrors.push(String(e)));
+  page.on('requestfailed', (r) => w.failedRequests.push(`${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) w.failedRequests.push(`${r.url()} ${r.status()}`);
+  });
+  return w;
+}
+
+/** Wait until the page says everything shown is complete: <html data-state="idle">. */
+export async function waitIdle(page: Page, timeout = 30_000): Promise<void> {
+  await page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout });
+}

@@ -1,0 +1,156 @@
+//! The thin wasm-bindgen layer: JSON in for settings, typed arrays out for bulk data, and a
+//! thrown `Error` whose message names the field, the value and the allowed range.
+
+use crate::classify::{ClassifySettings, Grid, TileJob, TileRect};
+use crate::params::{Initial, Params};
+use crate::trajectory::{Progress, Series, Simulation, TrajectorySettings};
+use crate::{limit_cycles, overdamped, ENGINE_VERSION};
+use serde::de::DeserializeOwned;
+use wasm_bindgen::prelude::*;
+
+fn parse<T: DeserializeOwned>(what: &str, json: &str) -> Result<T, JsError> {
+    serde_json::from_str(json).map_err(|e| JsError::new(&format!("{what}: {e}")))
+}
+
+fn field(e: crate::FieldError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+#[wasm_bindgen(js_name = engineVersion)]
+pub fn engine_version() -> String {
+    ENGINE_VERSION.to_string()
+}
+
+/// Validate parameters: throws the first bad field.
+#[wasm_bindgen(js_name = validateParams)]
+pub fn validate_params(params: &str) -> Result<(), JsError> {
+    parse::<Params>("params", params)?.validate().map_err(field)
+}
+
+/// A trajectory advanced by the caller; samples come out as rows of 13 numbers
+/// (t, x, y, x_rot, y_rot, phi, theta, phi_dot, theta_dot, r, r_dot, torque, v2).
+#[wasm_bindgen]
+pub struct TrajectoryRun {
+    sim: Simulation,
+    buf: Series,
+}
+
+#[wasm_bindgen]
+impl TrajectoryRun {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: &str, initial: &str, settings: &str) -> Result<TrajectoryRun, JsError> {
+        let p: Params = parse("params", params)?;
+        let ic: Initial = parse("initial", initial)?;
+        let s: TrajectorySettings = parse("settings", settings)?;
+        let sim = Simulation::new(&p, &ic, &s).map_err(field)?;
+        Ok(TrajectoryRun { sim, buf: Series::default() })
+    }
+
+    /// Advance to time `t_target` with at most `max_steps` steps; returns the new samples.
+    pub fn advance(&mut self, t_target: f64, max_steps: u32) -> Vec<f64> {
+        self.buf.clear();
+        let _: Progress = self.sim.advance(t_target, max_steps as u64, &mut self.buf);
+        self.buf.to_rows()
+    }
+
+    pub fn done(&self) -> bool {
+        self.sim.is_done()
+    }
+
+    pub fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.sim.steps() as f64
+    }
+
+    /// Why the integration stopped early, if it did.
+    pub fn failure(&self) -> Option<String> {
+        self.sim.failure().map(|e| e.to_string())
+    }
+}
+
+/// A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
+#[wasm_bindgen]
+pub struct TileRun {
+    job: TileJob,
+}
+
+#[wasm_bindgen]
+impl TileRun {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: &str, grid: &str, rect: &str, settings: &str) -> Result<TileRun, JsError> {
+        let p: Params = parse("params", params)?;
+        let g: Grid = parse("grid", grid)?;
+        let r: TileRect = parse("rect", rect)?;
+        let s: ClassifySettings = parse("settings", settings)?;
+        Ok(TileRun { job: TileJob::new(&p, &g, &r, &s).map_err(field)? })
+    }
+
+    /// Spend about `step_budget` integration steps; true when the tile is complete.
+    pub fn run(&mut self, step_budget: f64) -> bool {
+        self.job.run(step_budget.max(1.0) as u64)
+    }
+
+    #[wasm_bindgen(js_name = cellsDone)]
+    pub fn cells_done(&self) -> u32 {
+        self.job.cells_done() as u32
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.job.tile.steps as f64
+    }
+
+    /// 0 confined, 1 escaped, 2 failed; row-major within the tile.
+    pub fn codes(&self) -> Vec<u8> {
+        self.job.tile.codes.clone()
+    }
+
+    /// Escape time (escaped), final radius (confined) or failure time (failed).
+    pub fn values(&self) -> Vec<f64> {
+        self.job.tile.values.clone()
+    }
+}
+
+/// The theory panel: κ0, R*, the linear frequency, the invariant and every circle with its
+/// stability, as JSON.
+#[wasm_bindgen(js_name = analysis)]
+pub fn analysis(params: &str, initial: &str) -> Result<String, JsError> {
+    let p: Params = parse("params", params)?;
+    let ic: Initial = parse("initial", initial)?;
+    let od = overdamped::summary(&p, &ic).map_err(field)?;
+    let circles = limit_cycles::stability(&p).map_err(field)?;
+    let out = serde_json::json!({ "overdamped": od, "circles": circles, "engine": ENGINE_VERSION });
+    Ok(out.to_string())
+}
+
+/// Every m in [m_min, m_max] where Re λ* of a branch crosses zero, as JSON.
+#[wasm_bindgen(js_name = transitions)]
+pub fn transitions(params: &str, m_min: f64, m_max: f64, n: u32) -> Result<String, JsError> {
+    let p: Params = parse("params", params)?;
+    let t = limit_cycles::transitions(&p, m_min, m_max, n as usize).map_err(field)?;
+    serde_json::to_string(&t).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Re λ* of each branch at each mass of `masses` (NaN where a branch does not exist), as JSON.
+#[wasm_bindgen(js_name = stabilityCurve)]
+pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> {
+    let p: Params = parse("params", params)?;
+    p.validate().map_err(field)?;
+    let mut rows = Vec::new();
+    for &m in masses {
+        let q = Params { m, ..p };
+        let list = if q.validate().is_ok() { limit_cycles::stability(&q).unwrap_or_default() } else { Vec::new() };
+        rows.push(serde_json::json!({ "m": m, "circles": list }));
+    }
+    Ok(serde_json::Value::Array(rows).to_string())
+}
+
+/// Fig. 7 at one initial deviation, as JSON.
+#[wasm_bindgen(js_name = linearAccuracy)]
+pub fn linear_accuracy(params: &str, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<String, JsError> {
+    let p: Params = parse("params", params)?;
+    let a = overdamped::linear_accuracy(&p, d_r0, d_alpha0, periods).map_err(field)?;
+    serde_json::to_string(&a).map_err(|e| JsError::new(&e.to_string()))
+}

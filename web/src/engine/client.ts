@@ -1,0 +1,77 @@
+// The page's side of the engine worker: requests with ids, stale answers dropped.
+
+import type { AnalysisResult, Request, Response, TrajectorySettings } from '../shared/protocol';
+import { coreInitial, coreParams, type State } from '../state/schema';
+
+export interface TrajectoryHandlers {
+  onRows(rows: Float64Array, time: number): void;
+  onDone(failure: string | null): void;
+  onError(message: string): void;
+}
+
+/** Samples per unit of time: 20 (a rotation period of 2π gets 125). */
+const SAMPLES_PER_TIME = 20;
+const MAX_SAMPLES = 400_001;
+
+export function trajectorySettings(s: State): TrajectorySettings {
+  const samples = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(s.T * SAMPLES_PER_TIME) + 1));
+  return { model: s.model, method: { kind: 'dopri5', rtol: 1e-9, atol: 1e-11, dt_max: 0.05 }, t_end: s.T, samples };
+}
+
+export class EngineClient {
+  private worker: Worker;
+  private nextId = 1;
+  private trajectoryId = 0;
+  private analysisId = 0;
+  private handlers: TrajectoryHandlers | null = null;
+  private onAnalysis: ((r: AnalysisResult) => void) | null = null;
+  private onAnalysisError: ((m: string) => void) | null = null;
+  engine = '';
+
+  constructor(onFatal: (message: string) => void) {
+    this.worker = new Worker(new URL('../worker/engine.worker.ts', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (e: MessageEvent<Response>) => this.receive(e.data);
+    this.worker.onerror = (e) => onFatal(`the engine worker failed: ${e.message || 'unknown error'}`);
+  }
+
+  private send(req: Request): void {
+    this.worker.postMessage(req);
+  }
+
+  /** Start a trajectory; any running one is cancelled and its late messages are ignored. */
+  trajectory(state: State, handlers: TrajectoryHandlers): void {
+    if (this.trajectoryId) this.send({ type: 'cancel', id: this.trajectoryId });
+    const id = this.nextId++;
+    this.trajectoryId = id;
+    this.handlers = handlers;
+    this.send({ type: 'trajectory', id, params: coreParams(state), initial: coreInitial(state), settings: trajectorySettings(state) });
+  }
+
+  analysis(state: State, onResult: (r: AnalysisResult) => void, onError: (m: string) => void): void {
+    const id = this.nextId++;
+    this.analysisId = id;
+    this.onAnalysis = onResult;
+    this.onAnalysisError = onError;
+    this.send({ type: 'analysis', id, params: coreParams(state), initial: coreInitial(state) });
+  }
+
+  private receive(msg: Response): void {
+    switch (msg.type) {
+      case 'ready':
+        this.engine = msg.engine;
+        break;
+      case 'samples':
+        if (msg.id !== this.trajectoryId || !this.handlers) return;
+        this.handlers.onRows(msg.rows, msg.time);
+        if (msg.done) this.handlers.onDone(msg.failure);
+        break;
+      case 'analysis':
+        if (msg.id === this.analysisId) this.onAnalysis?.(msg.result);
+        break;
+      case 'error':
+        if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
+        else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
+        break;
+    }
+  }
+}

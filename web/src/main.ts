@@ -1,0 +1,239 @@
+// Rototaxis Explorer: wires the store, the engine worker and the views.
+
+import './style.css';
+import { Player } from './app/player';
+import { Status } from './app/status';
+import { EngineClient } from './engine/client';
+import type { AnalysisResult } from './shared/protocol';
+import { PRESETS } from './state/presets';
+import { coreParams, type State } from './state/schema';
+import { Store } from './state/store';
+import { decodeUrl } from './state/url';
+import { TrajectoryBuffer } from './trajectory/buffer';
+import { Controls } from './views/controls';
+import { FrameView, type Overlay } from './views/frames';
+import { Messages } from './views/messages';
+import { TheoryPanel } from './views/theory';
+import { TimeSeriesView } from './views/timeseries';
+
+/** Keys that change only the view, not what is computed. */
+const VIEW_KEYS = new Set<keyof State>(['speed', 'circ', 'play']);
+/** Keys the theory panel depends on. */
+const THEORY_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0', 'iv']);
+
+const metrics = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
+(window as unknown as { __rototaxis: unknown }).__rototaxis = metrics;
+
+function $(id: string): HTMLElement {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`missing #${id}`);
+  return e;
+}
+
+const decoded = decodeUrl(location.search);
+const store = new Store(decoded.state);
+const status = new Status();
+const messages = new Messages($('messages'));
+for (const [i, m] of decoded.messages.entries()) messages.set(`url-${i}`, m.message);
+
+const buffer = new TrajectoryBuffer();
+const rest = new FrameView($('frames'), {
+  kind: 'rest',
+  title: 'rest frame',
+  onPlace: (x, y) => store.set({ R0: round(Math.hypot(x, y)), th0: round(Math.atan2(y, x)) }),
+  onAim: (phi) => store.set({ ph0: round(phi) }),
+});
+const rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
+const series = new TimeSeriesView($('series'));
+const theory = new TheoryPanel($('theory'));
+new Controls($('controls'), store);
+
+function round(v: number): number {
+  return Number(v.toPrecision(4));
+}
+
+// ---- playback ----
+const playButton = $('play') as HTMLButtonElement;
+const clock = $('clock');
+let computing = false;
+let lastCursor = 0;
+const player = new Player(
+  () => (computing ? buffer.lastTime : Infinity),
+  () => store.get().T,
+  (t) => showTime(t),
+  (playing) => {
+    playButton.textContent = playing ? 'Pause' : 'Play';
+    playButton.setAttribute('aria-pressed', String(playing));
+    metrics.fps = player.fps;
+  },
+);
+player.speed = store.get().speed;
+
+function showTime(t: number): void {
+  const i = buffer.indexAt(t);
+  rest.show(i);
+  rotating.show(i);
+  clock.textContent = `t = ${t.toFixed(1)} / ${store.get().T}`;
+  const now = performance.now();
+  if (now - lastCursor > 100) {
+    lastCursor = now;
+    series.setCursor(t);
+  }
+  metrics.fps = player.fps;
+}
+
+playButton.addEventListener('click', () => player.toggle());
+$('reset').addEventListener('click', () => player.reset());
+$('step').addEventListener('click', () => player.step(stepSize()));
+function stepSize(): number {
+  return Math.max(0.05, store.get().T / 400);
+}
+
+// ---- computing ----
+let plotTimer: ReturnType<typeof setTimeout> | undefined;
+let plotting = 0;
+
+function geometry(s: State) {
+  const p = coreParams(s);
+  return { l: p.l, mu: p.mu, omega: p.omega };
+}
+
+function initialPoint(s: State) {
+  return { x: s.R0 * Math.cos(s.th0), y: s.R0 * Math.sin(s.th0), phi: s.ph0 };
+}
+
+let overlays: Overlay[] = [];
+
+function redrawFrames(): void {
+  const s = store.get();
+  const minExtent = Math.max(3, ...overlays.map((o) => (o.r < 50 ? o.r * 1.15 : 0)));
+  rest.setData(buffer, geometry(s), initialPoint(s), minExtent);
+  rotating.setData(buffer, geometry(s), initialPoint(s), minExtent);
+  showTime(player.time);
+}
+
+function replot(): void {
+  clearTimeout(plotTimer);
+  plotTimer = undefined;
+  plotting++;
+  status.set('series', true);
+  void series.update(buffer, store.get().T).finally(() => {
+    plotting--;
+    if (plotting === 0) status.set('series', false);
+  });
+}
+
+function schedulePlot(): void {
+  if (plotTimer === undefined) plotTimer = setTimeout(replot, 250);
+}
+
+function compute(): void {
+  const s = store.get();
+  buffer.clear();
+  computing = true;
+  status.set('trajectory', true);
+  messages.set('engine', '');
+  player.seek(0);
+  engine.trajectory(s, {
+    onRows(rows) {
+      buffer.append(rows);
+      if (Number.isNaN(metrics.firstTrajectoryMs) && buffer.length > 1) {
+        metrics.firstTrajectoryMs = performance.now() - metrics.start;
+      }
+      redrawFrames();
+      schedulePlot();
+    },
+    onDone(failure) {
+      computing = false;
+      if (failure) messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');
+      redrawFrames();
+      replot();
+      status.set('trajectory', false);
+    },
+    onError(message) {
+      computing = false;
+      messages.set('engine', message, 'error');
+      redrawFrames();
+      status.set('trajectory', false);
+    },
+  });
+}
+
+function analyse(): void {
+  status.set('theory', true);
+  theory.busy();
+  engine.analysis(
+    store.get(),
+    (r) => {
+      theory.render(r, store.get());
+      setOverlays(r);
+      status.set('theory', false);
+    },
+    (m) => {
+      theory.error(m);
+      status.set('theory', false);
+    },
+  );
+}
+
+let lastAnalysis: AnalysisResult | null = null;
+function setOverlays(r: AnalysisResult | null): void {
+  lastAnalysis = r;
+  const s = store.get();
+  overlays = [];
+  if (r && s.circ) {
+    if (r.overdamped.r_star !== null && s.model === 'overdamped') overlays.push({ r: r.overdamped.r_star, label: 'R*' });
+    if (s.model === 'inertial') {
+      for (const c of r.circles) if (c.stable) overlays.push({ r: c.b, label: `b (${c.branch})` });
+    }
+  }
+  rest.setOverlays(overlays);
+  rotating.setOverlays(overlays);
+  redrawFrames();
+}
+
+const engine = new EngineClient((m) => {
+  messages.set('engine', m, 'error');
+  status.set('trajectory', false);
+  status.set('theory', false);
+});
+
+store.subscribe((s, changed) => {
+  player.speed = s.speed;
+  if ([...changed].some((k) => !VIEW_KEYS.has(k))) compute();
+  if ([...changed].some((k) => THEORY_KEYS.has(k))) analyse();
+  if (changed.has('circ')) setOverlays(lastAnalysis);
+});
+
+// ---- presets ----
+const presetList = $('presets');
+for (const p of PRESETS) {
+  const a = document.createElement('a');
+  a.href = p.query;
+  a.textContent = p.title;
+  a.title = `${p.caption} (key ${p.hotkey})`;
+  a.dataset.preset = p.id;
+  presetList.appendChild(a);
+}
+
+// ---- keyboard ----
+document.addEventListener('keydown', (e) => {
+  const target = e.target as HTMLElement;
+  if (target.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+  if (e.key === ' ') {
+    if (target.closest('button, a')) return;
+    player.toggle();
+    e.preventDefault();
+  } else if (e.key === 'r') player.reset();
+  else if (e.key === '.') player.step(stepSize());
+  else if (e.key === 'ArrowRight') player.seek(player.time + stepSize() * 4);
+  else if (e.key === 'ArrowLeft') player.seek(player.time - stepSize() * 4);
+  else {
+    const p = PRESETS.find((x) => x.hotkey === e.key);
+    if (p) location.search = p.query;
+  }
+});
+
+compute();
+analyse();
+if (store.get().play) player.play();

@@ -1,0 +1,183 @@
+// The explorer's state: every parameter and view setting, its URL key, default and allowed range.
+// Keys, once published, are never reused with another meaning (schema version v=1).
+
+export const SCHEMA_VERSION = 1;
+
+export type Model = 'inertial' | 'overdamped';
+export type InitVelocity = 'rest' | 'fluid' | 'swim';
+
+export interface State {
+  model: Model;
+  /** paper units: v0 follows 1/γ and l = ω = 1 */
+  pu: boolean;
+  m: number;
+  g: number;
+  gr: number;
+  v0: number;
+  mu: number;
+  w: number;
+  l: number;
+  M: number;
+  Dt: number;
+  Dr: number;
+  seed: number;
+  iv: InitVelocity;
+  R0: number;
+  th0: number;
+  ph0: number;
+  T: number;
+  speed: number;
+  /** draw the predicted circles (R*, b) as dashed lines */
+  circ: boolean;
+  /** start playing on load */
+  play: boolean;
+}
+
+export type NumberKey = { [K in keyof State]: State[K] extends number ? K : never }[keyof State];
+
+export interface NumberField {
+  kind: 'number';
+  key: NumberKey;
+  label: string;
+  /** the symbol shown beside the slider */
+  symbol: string;
+  min: number;
+  max: number;
+  /** the lower bound itself is not allowed */
+  openMin?: boolean;
+  integer?: boolean;
+  /** the slider's own range (the numeric input accepts the whole allowed range) */
+  slider: { min: number; max: number; log?: boolean };
+  /** an angle: written as a multiple of π in links when it is one */
+  angle?: boolean;
+  help: string;
+}
+
+export interface EnumField<K extends keyof State = keyof State> {
+  kind: 'enum';
+  key: K;
+  label: string;
+  options: readonly string[];
+  help: string;
+}
+
+export interface BoolField {
+  kind: 'bool';
+  key: 'pu' | 'circ' | 'play';
+  label: string;
+  help: string;
+}
+
+export type Field = NumberField | EnumField | BoolField;
+
+const PI = Math.PI;
+
+export const DEFAULTS: Readonly<State> = Object.freeze({
+  model: 'inertial',
+  pu: true,
+  m: 0.15,
+  g: 0.5,
+  gr: 0.25,
+  v0: 2,
+  mu: 1,
+  w: 1,
+  l: 1,
+  M: 0,
+  Dt: 0,
+  Dr: 0,
+  seed: 1,
+  iv: 'rest',
+  R0: 2.5,
+  th0: 0,
+  ph0: PI / 4,
+  T: 200,
+  speed: 4,
+  circ: true,
+  play: true,
+});
+
+/** Every field in the order of the controls and of the links. */
+export const FIELDS: readonly Field[] = [
+  { kind: 'enum', key: 'model', label: 'Model', options: ['inertial', 'overdamped'], help: 'inertial: eqs. (1)–(2); overdamped: eqs. (eom_o)–(eom_o2)' },
+  { kind: 'bool', key: 'pu', label: 'Paper units (v0 = 1/γ, l = ω = 1)', help: 'γv0, l and 1/ω are the units of force, length and time' },
+  { kind: 'number', key: 'm', label: 'mass', symbol: 'm', min: 0, openMin: true, max: 1000, slider: { min: 0.01, max: 2, log: true }, help: 'total mass m = m1 + m2' },
+  { kind: 'number', key: 'g', label: 'friction', symbol: 'γ', min: 0, openMin: true, max: 1000, slider: { min: 0.05, max: 5, log: true }, help: 'translational friction γ' },
+  { kind: 'number', key: 'gr', label: 'rotational friction', symbol: 'γ_R', min: 0, openMin: true, max: 1000, slider: { min: 0.01, max: 5, log: true }, help: 'rotational friction γ_R' },
+  { kind: 'number', key: 'v0', label: 'swim speed', symbol: 'v0', min: 0, max: 1000, slider: { min: 0, max: 10 }, help: 'self-propulsion speed v0' },
+  { kind: 'number', key: 'mu', label: 'mass asymmetry', symbol: 'μ̃', min: -1, max: 1, slider: { min: -1, max: 1 }, help: 'μ̃ = (m1 − m2)/m; μ̃ > 0: bottom heavy' },
+  { kind: 'number', key: 'w', label: 'rotation rate', symbol: 'ω', min: -1000, max: 1000, slider: { min: -3, max: 3 }, help: 'global rotation ω (> 0: counter-clockwise)' },
+  { kind: 'number', key: 'l', label: 'rod length', symbol: 'l', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 3 }, help: 'rod length l' },
+  { kind: 'number', key: 'M', label: 'internal torque', symbol: 'M', min: -1000, max: 1000, slider: { min: -1, max: 1 }, help: 'internal torque M (circle swimmers)' },
+  { kind: 'number', key: 'Dt', label: 'translational noise', symbol: 'D_t', min: 0, max: 1000, slider: { min: 0, max: 0.5 }, help: 'f = γ√(2D_t) ξ(t)' },
+  { kind: 'number', key: 'Dr', label: 'rotational noise', symbol: 'D_r', min: 0, max: 1000, slider: { min: 0, max: 0.5 }, help: 'g = γ_R√(2D_r) ξ(t)' },
+  { kind: 'number', key: 'seed', label: 'noise seed', symbol: 'seed', min: 0, max: 2 ** 53 - 1, integer: true, slider: { min: 0, max: 100 }, help: 'seed of the noise' },
+  { kind: 'enum', key: 'iv', label: 'Initial velocity', options: ['rest', 'fluid', 'swim'], help: 'rest: Ṙ = 0, φ̇ = 0; fluid: co-moving with the fluid; swim: the overdamped velocities' },
+  { kind: 'number', key: 'R0', label: 'initial radius', symbol: 'R_int', min: 0, max: 10000, slider: { min: 0, max: 15 }, help: 'initial distance from the rotation centre' },
+  { kind: 'number', key: 'th0', label: 'initial position angle', symbol: 'θ_int', min: -10000, max: 10000, slider: { min: -PI, max: PI }, angle: true, help: 'initial polar angle of the centre R' },
+  { kind: 'number', key: 'ph0', label: 'initial swim direction', symbol: 'φ_int', min: -10000, max: 10000, slider: { min: -PI, max: PI }, angle: true, help: 'initial swim direction n̂ = (cos φ, sin φ)' },
+  { kind: 'number', key: 'T', label: 'duration', symbol: 'T', min: 0, openMin: true, max: 1e6, slider: { min: 10, max: 10000, log: true }, help: 'simulated time, in units of 1/ω' },
+  { kind: 'number', key: 'speed', label: 'playback speed', symbol: 'speed', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 100, log: true }, help: 'simulated time per second of animation (not the integration step)' },
+  { kind: 'bool', key: 'circ', label: 'Predicted circles', help: 'dashed: R* (overdamped fixed point) and b of each limit cycle' },
+  { kind: 'bool', key: 'play', label: 'Play on load', help: 'start the animation when the page opens' },
+];
+
+export const FIELD_BY_KEY: ReadonlyMap<string, Field> = new Map(FIELDS.map((f) => [f.key, f]));
+
+/** "a number in (0, 1000]" */
+export function describeRange(f: NumberField): string {
+  const lo = f.openMin ? '(' : '[';
+  const what = f.integer ? 'an integer' : 'a number';
+  return `${what} in ${lo}${formatBound(f.min)}, ${formatBound(f.max)}]`;
+}
+
+function formatBound(v: number): string {
+  return Math.abs(v) >= 1e5 ? v.toExponential().replace('e+', 'e') : String(v);
+}
+
+export function inRange(f: NumberField, v: number): boolean {
+  if (!Number.isFinite(v)) return false;
+  if (f.integer && !Number.isInteger(v)) return false;
+  return (f.openMin ? v > f.min : v >= f.min) && v <= f.max;
+}
+
+/** The parameters the physics core sees (paper units applied). */
+export interface CoreParams {
+  m: number;
+  mu: number;
+  l: number;
+  gamma: number;
+  gamma_r: number;
+  v0: number;
+  omega: number;
+  torque_m: number;
+  noise_t: number;
+  noise_r: number;
+  seed: number;
+}
+
+export function coreParams(s: State): CoreParams {
+  return {
+    m: s.m,
+    mu: s.mu,
+    l: s.pu ? 1 : s.l,
+    gamma: s.g,
+    gamma_r: s.gr,
+    v0: s.pu ? 1 / s.g : s.v0,
+    omega: s.pu ? 1 : s.w,
+    torque_m: s.M,
+    noise_t: s.Dt,
+    noise_r: s.Dr,
+    seed: s.seed,
+  };
+}
+
+export interface CoreInitial {
+  r0: number;
+  theta0: number;
+  phi0: number;
+  init_velocity: InitVelocity;
+}
+
+export function coreInitial(s: State): CoreInitial {
+  return { r0: s.R0, theta0: s.th0, phi0: s.ph0, init_velocity: s.iv };
+}

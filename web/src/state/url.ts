@@ -1,0 +1,162 @@
+// The URL is the state: `?v=1&m=0.15&g=0.5&gr=0.25…`. Decoding never throws: a bad value keeps
+// its default and yields a message naming the key, the value and the allowed range.
+
+import {
+  DEFAULTS,
+  FIELD_BY_KEY,
+  FIELDS,
+  SCHEMA_VERSION,
+  describeRange,
+  inRange,
+  type Field,
+  type State,
+} from './schema';
+
+export interface UrlMessage {
+  key: string;
+  value: string;
+  message: string;
+}
+
+export interface Decoded {
+  state: State;
+  messages: UrlMessage[];
+}
+
+/** Keys that were renamed keep working forever: old key → current key. None yet. */
+export const ALIASES: Readonly<Record<string, string>> = {};
+
+const MAX_SHOWN = 40;
+
+/** A value as the user typed it, shortened and safe to show as text. */
+export function shown(value: string): string {
+  const v = value.length > MAX_SHOWN ? `${value.slice(0, MAX_SHOWN)}…` : value;
+  return JSON.stringify(v);
+}
+
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+const PI_EXPR = /^([+-]?)(\d+\.?\d*|\.\d+)?\*?(?:pi|π)(?:\/(\d+\.?\d*))?$/i;
+
+/** "0.15", "-2e-3", "pi/4", "-3pi/4", "2π" → a number; anything else → NaN. */
+export function parseNumber(text: string): number {
+  const s = text.trim();
+  if (DECIMAL.test(s)) return Number(s);
+  const m = PI_EXPR.exec(s);
+  if (m) {
+    const k = m[2] === undefined ? 1 : Number(m[2]);
+    const n = m[3] === undefined ? 1 : Number(m[3]);
+    if (n === 0) return NaN;
+    return (m[1] === '-' ? -1 : 1) * ((k * Math.PI) / n);
+  }
+  return NaN;
+}
+
+/** kπ/n for small k, n when v is exactly that number, else the shortest decimal. */
+export function formatNumber(v: number, angle = false): string {
+  if (angle && v !== 0) {
+    for (let n = 1; n <= 12; n++) {
+      const k = Math.round((Math.abs(v) * n) / Math.PI);
+      if (k === 0 || k > 48) continue;
+      if ((k * Math.PI) / n === Math.abs(v)) {
+        const sign = v < 0 ? '-' : '';
+        return `${sign}${k === 1 ? '' : k}pi${n === 1 ? '' : `/${n}`}`;
+      }
+    }
+  }
+  return String(v);
+}
+
+function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok: false; allowed: string } {
+  switch (f.kind) {
+    case 'number': {
+      const v = parseNumber(raw);
+      return inRange(f, v) ? { ok: true, value: v } : { ok: false, allowed: describeRange(f) };
+    }
+    case 'enum':
+      return f.options.includes(raw)
+        ? { ok: true, value: raw }
+        : { ok: false, allowed: `one of ${f.options.join(', ')}` };
+    case 'bool':
+      if (raw === '1' || raw === 'true') return { ok: true, value: true };
+      if (raw === '0' || raw === 'false') return { ok: true, value: false };
+      return { ok: false, allowed: '1 or 0' };
+  }
+}
+
+export function decodeUrl(search: string): Decoded {
+  const state: State = { ...DEFAULTS };
+  const messages: UrlMessage[] = [];
+  let params: URLSearchParams;
+  try {
+    params = new URLSearchParams(search);
+  } catch {
+    return { state, messages: [{ key: '', value: '', message: 'the link could not be read; defaults used' }] };
+  }
+  const seen = new Set<string>();
+  const given = new Set<string>();
+  for (const [rawKey, raw] of params) {
+    const key = ALIASES[rawKey] ?? rawKey;
+    if (key === 'v') {
+      if (raw !== String(SCHEMA_VERSION)) {
+        messages.push({ key, value: raw, message: `v = ${shown(raw)} is not a known link version: read as v=${SCHEMA_VERSION}` });
+      }
+      continue;
+    }
+    const f = FIELD_BY_KEY.get(key);
+    if (!f) {
+      messages.push({ key: rawKey, value: raw, message: `unknown key ${shown(rawKey)} ignored` });
+      continue;
+    }
+    if (seen.has(key)) {
+      messages.push({ key, value: raw, message: `${key} given twice: the first value is used, ${shown(raw)} ignored` });
+      continue;
+    }
+    seen.add(key);
+    const r = decodeValue(f, raw);
+    if (r.ok) {
+      (state as unknown as Record<string, unknown>)[key] = r.value;
+      given.add(key);
+    } else {
+      messages.push({
+        key,
+        value: raw,
+        message: `${key} = ${shown(raw)} is not allowed (${r.allowed}): the default ${formatDefault(f)} is used`,
+      });
+    }
+  }
+  // a link that sets v0, l or ω itself means explicit units, unless it says pu=1
+  if (!given.has('pu') && (given.has('v0') || given.has('l') || given.has('w'))) state.pu = false;
+  if (state.pu) {
+    for (const key of ['v0', 'l', 'w'] as const) {
+      if (given.has(key)) messages.push({ key, value: String(state[key]), message: `${key} is ignored with paper units on (pu=1)` });
+    }
+  }
+  return { state, messages };
+}
+
+function formatDefault(f: Field): string {
+  const v = DEFAULTS[f.key];
+  if (f.kind === 'number') return formatNumber(v as number, f.angle);
+  if (f.kind === 'bool') return v ? '1' : '0';
+  return String(v);
+}
+
+/** The link for a state: v=1 and every value that differs from its default. */
+export function encodeUrl(state: State): string {
+  const parts = [`v=${SCHEMA_VERSION}`];
+  for (const f of FIELDS) {
+    const v = state[f.key];
+    const d = DEFAULTS[f.key];
+    // paper units: v0, l, ω are derived, so not written
+    if (state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w')) continue;
+    // explicit units: write v0, l, ω always, so the link reads the same if defaults ever change
+    const explicit = !state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w' || f.key === 'pu');
+    if (v === d && !explicit) continue;
+    let text: string;
+    if (f.kind === 'number') text = formatNumber(v as number, f.angle);
+    else if (f.kind === 'bool') text = v ? '1' : '0';
+    else text = String(v);
+    parts.push(`${f.key}=${encodeURIComponent(text)}`);
+  }
+  return `?${parts.join('&')}`;
+}

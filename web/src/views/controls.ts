@@ -1,0 +1,152 @@
+// The controls, built from the schema: a slider and a numeric input for every number (the input
+// accepts the whole allowed range and "pi/4"), a select for every choice, a checkbox per switch.
+
+import { FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
+import type { Store } from '../state/store';
+import { formatNumber, parseNumber } from '../state/url';
+
+const GROUPS: { title: string; keys: (keyof State)[] }[] = [
+  { title: 'Model', keys: ['model', 'pu', 'iv'] },
+  { title: 'Parameters', keys: ['m', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M'] },
+  { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'] },
+  { title: 'Noise', keys: ['Dt', 'Dr', 'seed'] },
+  { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
+];
+
+const SLIDER_STEPS = 1000;
+
+function toSlider(f: NumberField, v: number): number {
+  const { min, max, log } = f.slider;
+  const c = Math.min(max, Math.max(min, v));
+  const u = log ? Math.log(c / min) / Math.log(max / min) : (c - min) / (max - min);
+  return Math.round(u * SLIDER_STEPS);
+}
+
+function fromSlider(f: NumberField, s: number): number {
+  const { min, max, log } = f.slider;
+  const u = s / SLIDER_STEPS;
+  const v = log ? min * (max / min) ** u : min + u * (max - min);
+  if (f.integer) return Math.round(v);
+  // a readable value: 4 significant digits
+  return Number(v.toPrecision(4));
+}
+
+/** Fields whose value paper units fix. */
+const DERIVED = new Set<keyof State>(['v0', 'l', 'w']);
+
+export class Controls {
+  private inputs = new Map<keyof State, { field: Field; slider?: HTMLInputElement; input: HTMLInputElement | HTMLSelectElement; note: HTMLElement; error: HTMLElement }>();
+
+  constructor(container: HTMLElement, private readonly store: Store) {
+    for (const g of GROUPS) {
+      const fs = document.createElement('fieldset');
+      const legend = document.createElement('legend');
+      legend.textContent = g.title;
+      fs.appendChild(legend);
+      for (const key of g.keys) {
+        const f = FIELDS.find((x) => x.key === key);
+        if (f) fs.appendChild(this.build(f));
+      }
+      container.appendChild(fs);
+    }
+    store.subscribe((s) => this.render(s));
+    this.render(store.get());
+  }
+
+  private build(f: Field): HTMLElement {
+    const row = document.createElement('div');
+    row.className = `control control-${f.kind}`;
+    row.dataset.key = f.key;
+    const id = `ctl-${f.key}`;
+    const label = document.createElement('label');
+    label.htmlFor = id;
+    label.title = f.help;
+    const note = document.createElement('span');
+    note.className = 'control-note';
+    const error = document.createElement('span');
+    error.className = 'control-error';
+    error.setAttribute('role', 'alert');
+    if (f.kind === 'number') {
+      const sym = document.createElement('span');
+      sym.className = 'symbol';
+      sym.textContent = f.symbol;
+      label.append(sym, ` ${f.label}`);
+      const slider = document.createElement('input');
+      slider.type = 'range';
+      slider.min = '0';
+      slider.max = String(SLIDER_STEPS);
+      slider.step = '1';
+      slider.setAttribute('aria-label', `${f.label} (${f.symbol}) slider`);
+      slider.addEventListener('input', () => {
+        error.textContent = '';
+        this.store.set({ [f.key]: fromSlider(f, Number(slider.value)) } as Partial<State>);
+      });
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.inputMode = 'decimal';
+      input.id = id;
+      input.className = 'number';
+      input.autocomplete = 'off';
+      input.spellcheck = false;
+      input.addEventListener('change', () => {
+        const v = parseNumber(input.value);
+        if (!inRange(f, v)) {
+          error.textContent = `${f.symbol} = ${input.value.slice(0, 40)} is not allowed: ${describeRange(f)}`;
+          input.setAttribute('aria-invalid', 'true');
+          return;
+        }
+        error.textContent = '';
+        input.removeAttribute('aria-invalid');
+        this.store.set({ [f.key]: v } as Partial<State>);
+      });
+      row.append(label, slider, input, note, error);
+      this.inputs.set(f.key, { field: f, slider, input, note, error });
+    } else if (f.kind === 'enum') {
+      label.textContent = f.label;
+      const select = document.createElement('select');
+      select.id = id;
+      for (const o of f.options) {
+        const opt = document.createElement('option');
+        opt.value = o;
+        opt.textContent = o;
+        select.appendChild(opt);
+      }
+      select.addEventListener('change', () => this.store.set({ [f.key]: select.value } as Partial<State>));
+      row.append(label, select, note, error);
+      this.inputs.set(f.key, { field: f, input: select, note, error });
+    } else {
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.id = id;
+      box.addEventListener('change', () => this.store.set({ [f.key]: box.checked } as Partial<State>));
+      label.append(box, ` ${f.label}`);
+      row.append(label, note, error);
+      this.inputs.set(f.key, { field: f, input: box, note, error });
+    }
+    return row;
+  }
+
+  private render(s: State): void {
+    for (const [key, c] of this.inputs) {
+      const f = c.field;
+      const derived = s.pu && DERIVED.has(key);
+      if (f.kind === 'number') {
+        const value = derived ? (key === 'v0' ? 1 / s.g : 1) : (s[key] as number);
+        const text = formatNumber(value, f.angle);
+        if (document.activeElement !== c.input && c.input.value !== text) c.input.value = derived && key === 'v0' ? value.toPrecision(4) : text;
+        const sv = String(toSlider(f, value));
+        if (c.slider && c.slider.value !== sv) c.slider.value = sv;
+        c.input.disabled = derived;
+        if (c.slider) c.slider.disabled = derived;
+        c.note.textContent = derived ? (key === 'v0' ? 'paper units: v0 = 1/γ' : 'paper units: 1') : '';
+      } else if (f.kind === 'enum') {
+        (c.input as HTMLSelectElement).value = s[key] as string;
+      } else {
+        (c.input as HTMLInputElement).checked = Boolean(s[key]);
+      }
+      c.input.closest('.control')?.classList.toggle('derived', derived);
+      const irrelevant = s.model === 'overdamped' && (key === 'iv' || key === 'g');
+      c.input.closest('.control')?.classList.toggle('irrelevant', irrelevant && !(key === 'g' && s.pu));
+    }
+  }
+}

@@ -1,0 +1,304 @@
+// The trajectory in the rest frame or in the rotating frame (Figs. 3a–b, 5a–d): the path on a
+// canvas, and in SVG the axes (units of l), the rotation centre, the predicted circles, the
+// initial (green) and current (red) positions and the dumbbell with its swim direction.
+
+import * as d3 from 'd3';
+import type { TrajectoryBuffer } from '../trajectory/buffer';
+
+export type FrameKind = 'rest' | 'rotating';
+
+export interface Geometry {
+  l: number;
+  mu: number;
+  omega: number;
+}
+
+export interface Overlay {
+  r: number;
+  label: string;
+}
+
+export interface Initial {
+  x: number;
+  y: number;
+  phi: number;
+}
+
+export interface FrameOptions {
+  kind: FrameKind;
+  title: string;
+  /** drag in the view: place the swimmer (rest frame only) */
+  onPlace?: (x: number, y: number) => void;
+  /** drag the initial arrow: set φ_int */
+  onAim?: (phi: number) => void;
+}
+
+const MARGIN = { top: 34, right: 14, bottom: 40, left: 48 };
+const ARROW_PX = 46;
+
+export class FrameView {
+  readonly root: HTMLElement;
+  private canvas: HTMLCanvasElement;
+  private svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
+  private plot: d3.Selection<SVGGElement, unknown, null, undefined>;
+  private x = d3.scaleLinear();
+  private y = d3.scaleLinear();
+  private size = 0;
+  private extent = 3;
+  private buffer: TrajectoryBuffer | null = null;
+  private geometry: Geometry = { l: 1, mu: 1, omega: 1 };
+  private overlays: Overlay[] = [];
+  private initial: Initial = { x: 0, y: 0, phi: 0 };
+  private index = -1;
+  private drawnPoints = 0;
+
+  constructor(container: HTMLElement, private readonly opts: FrameOptions) {
+    this.root = document.createElement('figure');
+    this.root.className = `frame frame-${opts.kind}`;
+    this.root.dataset.frame = opts.kind;
+    container.appendChild(this.root);
+    this.canvas = document.createElement('canvas');
+    this.canvas.setAttribute('aria-hidden', 'true');
+    this.root.appendChild(this.canvas);
+    this.svg = d3.select(this.root).append('svg').attr('role', 'img');
+    this.svg.append('title').text(opts.title);
+    this.plot = this.svg.append('g');
+    this.plot.append('g').attr('class', 'axis axis-x');
+    this.plot.append('g').attr('class', 'axis axis-y');
+    this.plot.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text(opts.kind === 'rest' ? 'x / l' : "x′ / l");
+    this.plot.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text(opts.kind === 'rest' ? 'y / l' : "y′ / l");
+    this.svg.append('text').attr('class', 'frame-title').attr('x', MARGIN.left).attr('y', 22).text(opts.title);
+    this.plot.append('g').attr('class', 'overlays');
+    const centre = this.plot.append('g').attr('class', 'centre');
+    centre.append('line').attr('x1', -7).attr('x2', 7);
+    centre.append('line').attr('y1', -7).attr('y2', 7);
+    this.plot.append('circle').attr('class', 'marker-initial').attr('r', 7);
+    this.plot.append('circle').attr('class', 'marker-current').attr('r', 7);
+    const body = this.plot.append('g').attr('class', 'dumbbell');
+    body.append('line').attr('class', 'rod');
+    body.append('line').attr('class', 'swim').attr('marker-end', `url(#arrow-${opts.kind})`);
+    body.append('circle').attr('class', 'bead bead-heavy');
+    body.append('circle').attr('class', 'bead bead-light');
+    const defs = this.svg.append('defs');
+    defs
+      .append('marker')
+      .attr('id', `arrow-${opts.kind}`)
+      .attr('viewBox', '0 0 10 10')
+      .attr('refX', 8)
+      .attr('refY', 5)
+      .attr('markerWidth', 5)
+      .attr('markerHeight', 5)
+      .attr('orient', 'auto-start-reverse')
+      .append('path')
+      .attr('d', 'M0,0 L10,5 L0,10 z');
+    if (opts.onAim) {
+      const aim = this.plot.append('g').attr('class', 'aim');
+      aim.append('line').attr('marker-end', `url(#arrow-${opts.kind})`);
+      aim.append('circle').attr('class', 'aim-handle').attr('r', 9);
+    }
+    if (opts.onPlace || opts.onAim) this.enableDrag();
+    new ResizeObserver(() => this.resize()).observe(this.root);
+    this.resize();
+  }
+
+  private resize(): void {
+    const size = Math.floor(Math.min(this.root.clientWidth, this.root.clientHeight || this.root.clientWidth));
+    if (size <= 0 || size === this.size) return;
+    this.size = size;
+    const dpr = window.devicePixelRatio || 1;
+    this.canvas.width = size * dpr;
+    this.canvas.height = size * dpr;
+    this.canvas.style.width = `${size}px`;
+    this.canvas.style.height = `${size}px`;
+    this.svg.attr('width', size).attr('height', size).attr('viewBox', `0 0 ${size} ${size}`);
+    this.rescale();
+  }
+
+  private rescale(): void {
+    const inner = this.size - Math.max(MARGIN.left + MARGIN.right, MARGIN.top + MARGIN.bottom);
+    const x0 = MARGIN.left;
+    const y0 = MARGIN.top;
+    this.x.domain([-this.extent, this.extent]).range([x0, x0 + inner]);
+    this.y.domain([-this.extent, this.extent]).range([y0 + inner, y0]);
+    const ticks = this.size > 420 ? 7 : 5;
+    this.plot.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${y0 + inner})`).call(d3.axisBottom(this.x).ticks(ticks));
+    this.plot.select<SVGGElement>('.axis-y').attr('transform', `translate(${x0},0)`).call(d3.axisLeft(this.y).ticks(ticks));
+    this.plot.select('.axis-label-x').attr('x', x0 + inner / 2).attr('y', y0 + inner + 34);
+    this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 36},${y0 + inner / 2}) rotate(-90)`);
+    this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
+    this.drawnPoints = -1;
+    this.draw();
+  }
+
+  /** New data (or more of it): the extent follows the largest radius. */
+  setData(buffer: TrajectoryBuffer, geometry: Geometry, initial: Initial, minExtent: number): void {
+    this.buffer = buffer;
+    this.geometry = geometry;
+    this.initial = initial;
+    const r = buffer.column('r');
+    let rmax = Math.hypot(initial.x, initial.y);
+    for (let i = 0; i < r.length; i++) if (r[i] > rmax) rmax = r[i];
+    const want = niceExtent(Math.max(rmax * 1.08, minExtent, geometry.l * 1.5));
+    if (want !== this.extent) {
+      this.extent = want;
+      this.rescale();
+    } else {
+      this.drawnPoints = -1;
+      this.draw();
+    }
+  }
+
+  setOverlays(overlays: Overlay[]): void {
+    this.overlays = overlays;
+    const sel = this.plot
+      .select('.overlays')
+      .selectAll<SVGGElement, Overlay>('g.overlay')
+      .data(overlays.filter((o) => Number.isFinite(o.r) && o.r > 0));
+    const enter = sel.enter().append('g').attr('class', 'overlay');
+    enter.append('circle');
+    enter.append('text');
+    sel.exit().remove();
+    this.drawOverlays();
+  }
+
+  private drawOverlays(): void {
+    const cx = this.x(0);
+    const cy = this.y(0);
+    const k = this.x(1) - this.x(0);
+    this.plot
+      .select('.overlays')
+      .selectAll<SVGGElement, Overlay>('g.overlay')
+      .each(function (o) {
+        const g = d3.select(this);
+        g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
+        g.select('text').attr('x', cx + (o.r * k) / Math.SQRT2 + 4).attr('y', cy - (o.r * k) / Math.SQRT2 - 4).text(o.label);
+      });
+  }
+
+  /** Show the state at sample `index` (−1: the initial condition only). */
+  show(index: number): void {
+    this.index = index;
+    this.draw();
+  }
+
+  private point(i: number): [number, number, number] {
+    const b = this.buffer!;
+    if (this.opts.kind === 'rest') return [b.column('x')[i], b.column('y')[i], b.column('phi')[i]];
+    const t = b.column('t')[i];
+    return [b.column('x_rot')[i], b.column('y_rot')[i], b.column('phi')[i] - this.geometry.omega * t];
+  }
+
+  private draw(): void {
+    if (this.size <= 0) return;
+    this.drawOverlays();
+    this.drawPath();
+    const { x, y } = this;
+    const init = this.initial;
+    this.plot.select('.marker-initial').attr('cx', x(init.x)).attr('cy', y(init.y));
+    const aim = this.plot.select('.aim');
+    if (!aim.empty()) {
+      const tip = [x(init.x) + ARROW_PX * Math.cos(init.phi), y(init.y) - ARROW_PX * Math.sin(init.phi)];
+      aim.select('line').attr('x1', x(init.x)).attr('y1', y(init.y)).attr('x2', tip[0]).attr('y2', tip[1]);
+      aim.select('.aim-handle').attr('cx', tip[0]).attr('cy', tip[1]);
+    }
+    const n = this.buffer?.length ?? 0;
+    const i = Math.min(this.index, n - 1);
+    const [cx, cy, phi] = i >= 0 ? this.point(i) : [init.x, init.y, init.phi];
+    this.plot.select('.marker-current').attr('cx', x(cx)).attr('cy', y(cy)).attr('visibility', i >= 0 ? 'visible' : 'hidden');
+    // beads: r1 = R − (l/2) n̂ (mass m1, heavy for μ̃ > 0), r2 = R + (l/2) n̂ (eq. above eq. 3)
+    const { l, mu } = this.geometry;
+    const k = x(1) - x(0);
+    const halfPx = Math.max((l / 2) * k, 9);
+    const [nx, ny] = [Math.cos(phi), -Math.sin(phi)];
+    const [px, py] = [x(cx), y(cy)];
+    const body = this.plot.select('.dumbbell');
+    const r1 = [px - halfPx * nx, py - halfPx * ny];
+    const r2 = [px + halfPx * nx, py + halfPx * ny];
+    body.select('.rod').attr('x1', r1[0]).attr('y1', r1[1]).attr('x2', r2[0]).attr('y2', r2[1]);
+    const m1 = (1 + mu) / 2;
+    const m2 = (1 - mu) / 2;
+    body.select('.bead-heavy').attr('cx', r1[0]).attr('cy', r1[1]).attr('r', 3 + 6 * Math.sqrt(m1));
+    body.select('.bead-light').attr('cx', r2[0]).attr('cy', r2[1]).attr('r', 3 + 6 * Math.sqrt(m2));
+    body
+      .select('.swim')
+      .attr('x1', r2[0])
+      .attr('y1', r2[1])
+      .attr('x2', r2[0] + 22 * nx)
+      .attr('y2', r2[1] + 22 * ny);
+    this.root.dataset.points = String(n);
+    this.root.dataset.shown = String(Math.max(i + 1, 0));
+  }
+
+  private drawPath(): void {
+    const ctx = this.canvas.getContext('2d');
+    if (!ctx) return;
+    const dpr = window.devicePixelRatio || 1;
+    const n = this.buffer?.length ?? 0;
+    const upto = Math.min(this.index, n - 1);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, this.size, this.size);
+    if (n < 2) return;
+    const style = getComputedStyle(this.root);
+    const stroke = (from: number, to: number, colour: string, width: number) => {
+      ctx.beginPath();
+      for (let i = from; i <= to; i++) {
+        const [px, py] = this.point(i);
+        if (i === from) ctx.moveTo(this.x(px), this.y(py));
+        else ctx.lineTo(this.x(px), this.y(py));
+      }
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = width;
+      ctx.lineJoin = 'round';
+      ctx.stroke();
+    };
+    const base = parseFloat(style.getPropertyValue('--path-width')) || 1.6;
+    stroke(0, n - 1, style.getPropertyValue('--path-future').trim() || '#bbb', base * 0.75);
+    if (upto > 0) stroke(0, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
+    this.drawnPoints = n;
+  }
+
+  private enableDrag(): void {
+    const svg = this.svg.node()!;
+    let mode: 'place' | 'aim' | null = null;
+    const local = (e: PointerEvent) => {
+      const rect = svg.getBoundingClientRect();
+      return [e.clientX - rect.left, e.clientY - rect.top];
+    };
+    svg.addEventListener('pointerdown', (e) => {
+      const [px, py] = local(e);
+      const init = this.initial;
+      const tip = [this.x(init.x) + ARROW_PX * Math.cos(init.phi), this.y(init.y) - ARROW_PX * Math.sin(init.phi)];
+      if (this.opts.onAim && Math.hypot(px - tip[0], py - tip[1]) < 16) mode = 'aim';
+      else if (this.opts.onPlace) mode = 'place';
+      else return;
+      svg.setPointerCapture(e.pointerId);
+      this.root.classList.add('dragging');
+      move(e);
+      e.preventDefault();
+    });
+    const move = (e: PointerEvent) => {
+      if (!mode) return;
+      const [px, py] = local(e);
+      if (mode === 'place') this.opts.onPlace?.(this.x.invert(px), this.y.invert(py));
+      else {
+        const init = this.initial;
+        this.opts.onAim?.(Math.atan2(-(py - this.y(init.y)), px - this.x(init.x)));
+      }
+    };
+    svg.addEventListener('pointermove', move);
+    const end = () => {
+      mode = null;
+      this.root.classList.remove('dragging');
+    };
+    svg.addEventListener('pointerup', end);
+    svg.addEventListener('pointercancel', end);
+  }
+}
+
+/** 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10^k at or above v. */
+export function niceExtent(v: number): number {
+  if (!(v > 0) || !Number.isFinite(v)) return 3;
+  const p = 10 ** Math.floor(Math.log10(v));
+  for (const s of [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10]) if (s * p >= v) return s * p;
+  return 10 * p;
+}

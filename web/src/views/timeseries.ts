@@ -1,0 +1,123 @@
+// The time series of Figs. 3c–f and 5e–f (Plotly): φ and θ; φ̇ and θ̇; the torque τ; R, Ṙ and v².
+// A vertical cursor follows the animation.
+
+import Plotly from 'plotly.js-dist-min';
+import type { SeriesName } from '../shared/protocol';
+import type { TrajectoryBuffer } from '../trajectory/buffer';
+
+interface Trace {
+  series: SeriesName;
+  name: string;
+  colour: string;
+  dash?: 'dash' | 'solid';
+}
+
+interface Panel {
+  id: string;
+  title: string;
+  yTitle: string;
+  traces: Trace[];
+}
+
+const BLUE = '#1f5fbf';
+const RED = '#c8321e';
+const BLACK = '#222';
+
+export const PANELS: readonly Panel[] = [
+  { id: 'angles', title: 'phases (Fig. 3c, 5e)', yTitle: 'angle / rad', traces: [
+    { series: 'phi', name: 'φ (orientation)', colour: BLUE },
+    { series: 'theta', name: 'θ (position)', colour: RED },
+  ] },
+  { id: 'rates', title: 'phase velocities (Fig. 3d)', yTitle: 'rate · ω⁻¹', traces: [
+    { series: 'phi_dot', name: 'φ̇', colour: BLUE },
+    { series: 'theta_dot', name: 'θ̇', colour: RED },
+  ] },
+  { id: 'torque', title: 'rototactic torque τ, eq. (3) (Fig. 3e, 5f)', yTitle: 'τ', traces: [
+    { series: 'torque', name: 'τ', colour: BLACK },
+  ] },
+  { id: 'radial', title: 'R, Ṙ and v² (Fig. 3f)', yTitle: '', traces: [
+    { series: 'r_dot', name: 'Ṙ', colour: BLACK },
+    { series: 'v2', name: 'v²', colour: BLACK, dash: 'dash' },
+    { series: 'r', name: 'R', colour: BLUE },
+  ] },
+];
+
+/** Plotly draws at most this many points per trace; the buffer is strided down to it. */
+const MAX_POINTS = 4000;
+
+export class TimeSeriesView {
+  private divs: HTMLDivElement[] = [];
+  private pending: Promise<unknown> = Promise.resolve();
+  private cursor = 0;
+
+  constructor(container: HTMLElement) {
+    for (const p of PANELS) {
+      const fig = document.createElement('figure');
+      fig.className = 'series';
+      const div = document.createElement('div');
+      div.className = 'series-plot';
+      div.dataset.panel = p.id;
+      fig.appendChild(div);
+      container.appendChild(fig);
+      this.divs.push(div);
+    }
+  }
+
+  private layout(p: Panel, tMax: number): Partial<Plotly.Layout> {
+    const css = getComputedStyle(document.documentElement);
+    const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
+    return {
+      title: { text: p.title, font: { size: font + 1 }, x: 0.02, xanchor: 'left' },
+      margin: { l: 56, r: 10, t: 30, b: 38 },
+      height: parseFloat(css.getPropertyValue('--plot-height')) || 220,
+      font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
+      paper_bgcolor: 'rgba(0,0,0,0)',
+      plot_bgcolor: 'rgba(0,0,0,0)',
+      xaxis: { title: { text: 't · ω' }, range: [0, tMax], zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
+      yaxis: { title: { text: p.yTitle }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
+      showlegend: true,
+      legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1.02, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)' },
+      shapes: [{ type: 'line', xref: 'x', yref: 'paper', x0: this.cursor, x1: this.cursor, y0: 0, y1: 1, line: { color: '#e08a00', width: 2 } }],
+    };
+  }
+
+  /** Redraw every panel from the buffer; resolves when Plotly has drawn. */
+  update(buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
+    const n = buffer.length;
+    const stride = Math.max(1, Math.ceil(n / MAX_POINTS));
+    const pick = (col: Float64Array) => {
+      const out = new Float64Array(Math.ceil(n / stride));
+      for (let i = 0, j = 0; i < n; i += stride, j++) out[j] = col[i];
+      return out;
+    };
+    const t = pick(buffer.column('t'));
+    const jobs = PANELS.map((p, k) => {
+      const data: Partial<Plotly.PlotData>[] = p.traces.map((tr) => ({
+        x: t,
+        y: pick(buffer.column(tr.series)),
+        type: 'scatter',
+        mode: 'lines',
+        name: tr.name,
+        line: { color: tr.colour, width: 1.6, dash: tr.dash ?? 'solid' },
+        hoverinfo: 'x+y+name',
+      }) as Partial<Plotly.PlotData>);
+      this.divs[k].dataset.points = String(n);
+      return Plotly.react(this.divs[k], data as Plotly.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
+    });
+    this.pending = Promise.all(jobs);
+    return this.pending;
+  }
+
+  /** Move the cursor to time t. */
+  setCursor(t: number): void {
+    this.cursor = t;
+    for (const div of this.divs) {
+      if ((div as unknown as { layout?: unknown }).layout) void Plotly.relayout(div, { 'shapes[0].x0': t, 'shapes[0].x1': t } as Partial<Plotly.Layout>);
+    }
+  }
+
+  /** Re-read the theme (fonts, colours) and redraw. */
+  restyle(buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
+    return this.update(buffer, tMax);
+  }
+}

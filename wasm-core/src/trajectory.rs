@@ -274,18 +274,39 @@ pub struct TrajectorySettings {
     pub t_end: f64,
     /// number of samples, evenly spaced on [0, T]
     pub samples: usize,
+    /// stop once R exceeds this radius: the swimmer has escaped (positive rototaxis). Escape is
+    /// exponential and the rotational equation stiffens like √R, so running on only costs time.
+    pub r_stop: Option<f64>,
+    /// give up (a `StepBudget` failure) after this many steps
+    pub max_steps: u64,
 }
 
 impl Default for TrajectorySettings {
     fn default() -> Self {
-        TrajectorySettings { model: ModelKind::Inertial, method: Method::default(), t_end: 200.0, samples: 2001 }
+        TrajectorySettings {
+            model: ModelKind::Inertial,
+            method: Method::default(),
+            t_end: 200.0,
+            samples: 2001,
+            r_stop: None,
+            max_steps: DEFAULT_MAX_STEPS,
+        }
     }
 }
+
+/// The default step budget of one trajectory.
+pub const DEFAULT_MAX_STEPS: u64 = 50_000_000;
 
 impl TrajectorySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
         self.method.validate()?;
         check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
+        if let Some(r) = self.r_stop {
+            check_range("r_stop", r, 0.0, 1e12, true, "a finite number in (0, 1e12]")?;
+        }
+        if self.max_steps == 0 {
+            return Err(FieldError { field: "max_steps", value: "0".into(), allowed: "an integer ≥ 1" });
+        }
         if self.samples < 2 || self.samples > SAMPLES_MAX {
             return Err(FieldError {
                 field: "samples",
@@ -317,6 +338,7 @@ pub struct Simulation {
     theta_unwrapped: f64,
     theta_wrapped: f64,
     failure: Option<IntegrationError>,
+    escaped: Option<f64>,
 }
 
 fn observe<S: Observe<N>, const N: usize>(sys: &S, u: &[f64; N], t: f64, theta: f64, omega: f64) -> Sample {
@@ -381,6 +403,7 @@ impl Simulation {
             theta_unwrapped: ic.theta0,
             theta_wrapped: theta0,
             failure: None,
+            escaped: None,
         })
     }
 
@@ -410,8 +433,13 @@ impl Simulation {
         self.next_sample
     }
 
+    /// The time at which R passed `r_stop`, if it did.
+    pub fn escaped(&self) -> Option<f64> {
+        self.escaped
+    }
+
     pub fn is_done(&self) -> bool {
-        self.next_sample >= self.settings.samples || self.failure.is_some()
+        self.next_sample >= self.settings.samples || self.failure.is_some() || self.escaped.is_some()
     }
 
     fn track_theta(&mut self, x: f64, y: f64) -> f64 {
@@ -450,6 +478,10 @@ impl Simulation {
                 return Progress::Budget;
             }
             budget -= 1;
+            if self.steps() >= self.settings.max_steps {
+                self.failure = Some(IntegrationError::StepBudget { t: self.time() });
+                return Progress::Done;
+            }
             // fixed-step methods land exactly on the next sample; the adaptive one interpolates
             let (result, x, y) = match &mut self.runner {
                 AnyRunner::Inertial(r) => {
@@ -480,6 +512,12 @@ impl Simulation {
                 }
             }
             self.track_theta(x, y);
+            if let Some(r_stop) = self.settings.r_stop {
+                if x * x + y * y > r_stop * r_stop {
+                    self.escaped = Some(self.time());
+                    return Progress::Done;
+                }
+            }
         }
     }
 

@@ -65,6 +65,11 @@ impl TrajectoryRun {
         self.sim.steps() as f64
     }
 
+    /// The time at which R passed `r_stop` (the run then ends), if it did.
+    pub fn escaped(&self) -> Option<f64> {
+        self.sim.escaped()
+    }
+
     /// Why the integration stopped early, if it did.
     pub fn failure(&self) -> Option<String> {
         self.sim.failure().map(|e| e.to_string())
@@ -133,7 +138,7 @@ pub fn transitions(params: &str, m_min: f64, m_max: f64, n: u32) -> Result<Strin
     serde_json::to_string(&t).map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Re λ* of each branch at each mass of `masses` (NaN where a branch does not exist), as JSON.
+/// Every circle with its stability at each mass of `masses`, as JSON rows {m, circles}.
 #[wasm_bindgen(js_name = stabilityCurve)]
 pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> {
     let p: Params = parse("params", params)?;

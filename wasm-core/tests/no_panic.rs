@@ -6,7 +6,7 @@ use rototaxis_core::classify::{self, ClassifySettings, Grid, TileRect};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
-use rototaxis_core::trajectory::{trajectory, Method, TrajectorySettings};
+use rototaxis_core::trajectory::{Method, Progress, Series, Simulation, TrajectorySettings};
 
 /// Any f64, including NaN, infinities, zero, huge and tiny values.
 fn any_f64() -> impl Strategy<Value = f64> {
@@ -64,16 +64,17 @@ proptest! {
     fn trajectories_are_finite_or_report_failure(p in params(), ic in initial(), od in any::<bool>(), rk in any::<bool>()) {
         let method = if rk { Method::Rk4 { dt: 0.02 } } else { Method::default() };
         let model = if od { ModelKind::Overdamped } else { ModelKind::Inertial };
-        let s = TrajectorySettings { model, method, t_end: 3.0, samples: 31 };
-        match trajectory(&p, &ic, &s) {
+        let s = TrajectorySettings { model, method, t_end: 3.0, samples: 31, r_stop: Some(1e4), max_steps: 2_000_000 };
+        match Simulation::new(&p, &ic, &s) {
             Err(e) => prop_assert!(field_named(&e), "{e}"),
-            Ok((series, failure)) => {
+            Ok(mut sim) => {
+                let mut series = Series::default();
+                while sim.advance(3.0, 100_000, &mut series) != Progress::Done {}
                 for col in series.columns() {
                     prop_assert!(col.iter().all(|v| v.is_finite()));
                 }
-                if failure.is_none() {
-                    prop_assert_eq!(series.len(), 31);
-                }
+                // complete, or ended for a stated reason
+                prop_assert!(series.len() == 31 || sim.failure().is_some() || sim.escaped().is_some());
             }
         }
     }

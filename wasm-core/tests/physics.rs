@@ -24,7 +24,13 @@ fn fig5_initial() -> Initial {
 }
 
 fn tight(model: ModelKind, t_end: f64, samples: usize) -> TrajectorySettings {
-    TrajectorySettings { model, method: Method::Dopri5 { rtol: 1e-12, atol: 1e-13, dt_max: 0.05 }, t_end, samples }
+    TrajectorySettings {
+        model,
+        method: Method::Dopri5 { rtol: 1e-12, atol: 1e-13, dt_max: 0.05 },
+        t_end,
+        samples,
+        ..TrajectorySettings::default()
+    }
 }
 
 fn run(p: &Params, ic: &Initial, s: &TrajectorySettings) -> Series {
@@ -443,6 +449,24 @@ fn trajectory_series_are_consistent() {
     // Ṙ integrates to R
     let integral: f64 = (1..s.len()).map(|k| 0.5 * (s.r_dot[k] + s.r_dot[k - 1]) * (s.t[k] - s.t[k - 1])).sum();
     assert!((integral - (s.r[3000] - s.r[0])).abs() < 1e-4);
+}
+
+#[test]
+fn an_escaping_swimmer_stops_at_r_stop() {
+    // Fig. 4 (d): R_int = 9, φ_int = 0 escapes
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let ic = Initial { r0: 9.0, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Rest };
+    let s = TrajectorySettings { r_stop: Some(100.0), t_end: 200.0, samples: 2001, ..TrajectorySettings::default() };
+    let mut sim = rototaxis_core::trajectory::Simulation::new(&p, &ic, &s).unwrap();
+    let mut out = Series::default();
+    while sim.advance(200.0, 1000, &mut out) != rototaxis_core::trajectory::Progress::Done {}
+    let t = sim.escaped().expect("escapes");
+    assert!(t > 0.0 && t < 100.0 && sim.failure().is_none());
+    assert!(out.len() < 2001 && *out.r.last().unwrap() < 100.0);
+    // and a step budget ends a run as a failure, never a hang
+    let tiny = TrajectorySettings { max_steps: 10, ..s };
+    let (_, failure) = trajectory(&p, &ic, &tiny).unwrap();
+    assert!(matches!(failure, Some(rototaxis_core::integrate::IntegrationError::StepBudget { .. })));
 }
 
 #[test]

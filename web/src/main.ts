@@ -3,7 +3,7 @@
 import './style.css';
 import { Player } from './app/player';
 import { Status } from './app/status';
-import { EngineClient } from './engine/client';
+import { EngineClient, escapeRadius } from './engine/client';
 import type { AnalysisResult } from './shared/protocol';
 import { PRESETS } from './state/presets';
 import { coreParams, type State } from './state/schema';
@@ -56,10 +56,10 @@ function round(v: number): number {
 const playButton = $('play') as HTMLButtonElement;
 const clock = $('clock');
 let computing = false;
-let lastCursor = 0;
+let escapedAt: number | null = null;
 const player = new Player(
   () => (computing ? buffer.lastTime : Infinity),
-  () => store.get().T,
+  () => (escapedAt ?? store.get().T),
   (t) => showTime(t),
   (playing) => {
     playButton.textContent = playing ? 'Pause' : 'Play';
@@ -74,11 +74,7 @@ function showTime(t: number): void {
   rest.show(i);
   rotating.show(i);
   clock.textContent = `t = ${t.toFixed(1)} / ${store.get().T}`;
-  const now = performance.now();
-  if (now - lastCursor > 100) {
-    lastCursor = now;
-    series.setCursor(t);
-  }
+  series.setCursor(t);
   metrics.fps = player.fps;
 }
 
@@ -123,14 +119,27 @@ function replot(): void {
   });
 }
 
+/** While samples stream in, the plots follow once a second (Plotly redraws are not cheap). */
 function schedulePlot(): void {
-  if (plotTimer === undefined) plotTimer = setTimeout(replot, 250);
+  if (plotTimer === undefined) plotTimer = setTimeout(replot, 1000);
+}
+
+/** Frames redraw at most once per animation frame however fast samples arrive. */
+let framePending = false;
+function scheduleFrames(): void {
+  if (framePending) return;
+  framePending = true;
+  requestAnimationFrame(() => {
+    framePending = false;
+    redrawFrames();
+  });
 }
 
 function compute(): void {
   const s = store.get();
   buffer.clear();
   computing = true;
+  escapedAt = null;
   status.set('trajectory', true);
   messages.set('engine', '');
   player.seek(0);
@@ -140,12 +149,17 @@ function compute(): void {
       if (Number.isNaN(metrics.firstTrajectoryMs) && buffer.length > 1) {
         metrics.firstTrajectoryMs = performance.now() - metrics.start;
       }
-      redrawFrames();
+      scheduleFrames();
       schedulePlot();
     },
-    onDone(failure) {
+    onDone(failure, escaped) {
       computing = false;
       if (failure) messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');
+      escapedAt = escaped;
+      messages.set(
+        'escaped',
+        escaped === null ? '' : `Escaped: R passed ${escapeRadius(store.get())} at t = ${escaped.toFixed(1)} (positive rototaxis); the run stops there.`,
+      );
       redrawFrames();
       replot();
       status.set('trajectory', false);

@@ -214,7 +214,8 @@ impl<const N: usize> Dopri5<N> {
                 }
                 continue;
             }
-            let mut fac = 0.9 * err.max(1e-10).powf(-0.2);
+            // libm::pow, not f64::powf: the same bits natively and in WASM
+            let mut fac = 0.9 * libm::pow(err.max(1e-10), -0.2);
             fac = fac.clamp(0.2, 10.0);
             if err <= 1.0 {
                 if rejected_once {

@@ -5,7 +5,7 @@ import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
   onRows(rows: Float64Array, time: number): void;
-  onDone(failure: string | null): void;
+  onDone(failure: string | null, escaped: number | null): void;
   onError(message: string): void;
 }
 
@@ -15,7 +15,18 @@ const MAX_SAMPLES = 400_001;
 
 export function trajectorySettings(s: State): TrajectorySettings {
   const samples = Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(s.T * SAMPLES_PER_TIME) + 1));
-  return { model: s.model, method: { kind: 'dopri5', rtol: 1e-9, atol: 1e-11, dt_max: 0.05 }, t_end: s.T, samples };
+  return {
+    model: s.model,
+    method: { kind: 'dopri5', rtol: 1e-9, atol: 1e-11, dt_max: 0.05 },
+    t_end: s.T,
+    samples,
+    r_stop: escapeRadius(s),
+  };
+}
+
+/** Past this radius a swimmer has escaped: the run stops (escape is exponential). */
+export function escapeRadius(s: State): number {
+  return Math.max(100, 20 * s.R0);
 }
 
 export class EngineClient {
@@ -63,7 +74,7 @@ export class EngineClient {
       case 'samples':
         if (msg.id !== this.trajectoryId || !this.handlers) return;
         this.handlers.onRows(msg.rows, msg.time);
-        if (msg.done) this.handlers.onDone(msg.failure);
+        if (msg.done) this.handlers.onDone(msg.failure, msg.escaped);
         break;
       case 'analysis':
         if (msg.id === this.analysisId) this.onAnalysis?.(msg.result);

@@ -8,6 +8,8 @@ export interface TrajectorySettings {
   method: { kind: 'dopri5'; rtol: number; atol: number; dt_max: number } | { kind: 'rk4'; dt: number };
   t_end: number;
   samples: number;
+  /** stop once R passes this radius: escaped */
+  r_stop: number | null;
 }
 
 /** Columns of a sample row, in order. */
@@ -27,7 +29,7 @@ export interface Requests {
 export interface Responses {
   ready: { engine: string };
   /** new samples, rows of ROW numbers (the buffer is transferred) */
-  samples: { id: number; rows: Float64Array; time: number; done: boolean; failure: string | null };
+  samples: { id: number; rows: Float64Array; time: number; done: boolean; failure: string | null; escaped: number | null };
   analysis: { id: number; result: AnalysisResult };
   error: { id: number; message: string };
 }

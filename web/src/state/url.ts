@@ -156,7 +156,8 @@ export function encodeUrl(state: State): string {
     if (f.kind === 'number') text = formatNumber(v as number, f.angle);
     else if (f.kind === 'bool') text = v ? '1' : '0';
     else text = String(v);
-    parts.push(`${f.key}=${encodeURIComponent(text)}`);
+    // "/" may stand in a query: keep "pi/4" readable
+    parts.push(`${f.key}=${encodeURIComponent(text).replace(/%2F/g, "/")}`);
   }
   return `?${parts.join('&')}`;
 }

@@ -3,6 +3,8 @@
 
 import { ROW, SERIES, type SeriesName } from '../shared/protocol';
 
+const R_COLUMN = SERIES.indexOf('r');
+
 export class TrajectoryBuffer {
   readonly capacity: number;
   private cols: Float64Array[];
@@ -10,6 +12,7 @@ export class TrajectoryBuffer {
   /** keep one incoming sample out of `stride` */
   private stride = 1;
   private seen = 0;
+  private rmax = 0;
 
   constructor(capacity = 40_000) {
     if (capacity < 4 || capacity % 2 !== 0) throw new Error('capacity must be an even number ≥ 4');
@@ -26,7 +29,13 @@ export class TrajectoryBuffer {
     return this.stride;
   }
 
+  /** The largest radius among the kept samples. */
+  get maxRadius(): number {
+    return this.rmax;
+  }
+
   clear(): void {
+    this.rmax = 0;
     this.n = 0;
     this.stride = 1;
     this.seen = 0;
@@ -41,6 +50,8 @@ export class TrajectoryBuffer {
       if (!keep) continue;
       if (this.n === this.capacity) this.halve();
       for (let c = 0; c < ROW; c++) this.cols[c][this.n] = rows[k * ROW + c];
+      const r = rows[k * ROW + R_COLUMN];
+      if (r > this.rmax) this.rmax = r;
       this.n++;
     }
   }

@@ -50,7 +50,9 @@ export class FrameView {
   private overlays: Overlay[] = [];
   private initial: Initial = { x: 0, y: 0, phi: 0 };
   private index = -1;
-  private drawnPoints = 0;
+  /** the whole path, drawn once per data change; each frame adds the trail on top */
+  private pathCache = document.createElement('canvas');
+  private pathDirty = true;
 
   constructor(container: HTMLElement, private readonly opts: FrameOptions) {
     this.root = document.createElement('figure');
@@ -126,7 +128,7 @@ export class FrameView {
     this.plot.select('.axis-label-x').attr('x', x0 + inner / 2).attr('y', y0 + inner + 34);
     this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 36},${y0 + inner / 2}) rotate(-90)`);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
-    this.drawnPoints = -1;
+    this.pathDirty = true;
     this.draw();
   }
 
@@ -135,15 +137,13 @@ export class FrameView {
     this.buffer = buffer;
     this.geometry = geometry;
     this.initial = initial;
-    const r = buffer.column('r');
-    let rmax = Math.hypot(initial.x, initial.y);
-    for (let i = 0; i < r.length; i++) if (r[i] > rmax) rmax = r[i];
+    const rmax = Math.max(buffer.maxRadius, Math.hypot(initial.x, initial.y));
+    this.pathDirty = true;
     const want = niceExtent(Math.max(rmax * 1.08, minExtent, geometry.l * 1.5));
     if (want !== this.extent) {
       this.extent = want;
       this.rescale();
     } else {
-      this.drawnPoints = -1;
       this.draw();
     }
   }
@@ -226,7 +226,21 @@ export class FrameView {
       .attr('x2', r2[0] + 22 * nx)
       .attr('y2', r2[1] + 22 * ny);
     this.root.dataset.points = String(n);
+    this.root.dataset.rLast = n > 0 ? String(this.buffer!.column('r')[n - 1]) : '';
     this.root.dataset.shown = String(Math.max(i + 1, 0));
+  }
+
+  private stroke(ctx: CanvasRenderingContext2D, from: number, to: number, colour: string, width: number): void {
+    ctx.beginPath();
+    for (let i = from; i <= to; i++) {
+      const [px, py] = this.point(i);
+      if (i === from) ctx.moveTo(this.x(px), this.y(py));
+      else ctx.lineTo(this.x(px), this.y(py));
+    }
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.lineJoin = 'round';
+    ctx.stroke();
   }
 
   private drawPath(): void {
@@ -235,26 +249,25 @@ export class FrameView {
     const dpr = window.devicePixelRatio || 1;
     const n = this.buffer?.length ?? 0;
     const upto = Math.min(this.index, n - 1);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, this.size, this.size);
-    if (n < 2) return;
     const style = getComputedStyle(this.root);
-    const stroke = (from: number, to: number, colour: string, width: number) => {
-      ctx.beginPath();
-      for (let i = from; i <= to; i++) {
-        const [px, py] = this.point(i);
-        if (i === from) ctx.moveTo(this.x(px), this.y(py));
-        else ctx.lineTo(this.x(px), this.y(py));
-      }
-      ctx.strokeStyle = colour;
-      ctx.lineWidth = width;
-      ctx.lineJoin = 'round';
-      ctx.stroke();
-    };
     const base = parseFloat(style.getPropertyValue('--path-width')) || 1.6;
-    stroke(0, n - 1, style.getPropertyValue('--path-future').trim() || '#bbb', base * 0.75);
-    if (upto > 0) stroke(0, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
-    this.drawnPoints = n;
+    if (this.pathDirty) {
+      this.pathDirty = false;
+      const cache = this.pathCache;
+      cache.width = this.canvas.width;
+      cache.height = this.canvas.height;
+      const c = cache.getContext('2d');
+      if (c && n >= 2) {
+        c.setTransform(dpr, 0, 0, dpr, 0, 0);
+        this.stroke(c, 0, n - 1, style.getPropertyValue('--path-future').trim() || '#bbb', base * 0.75);
+      }
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    if (n < 2) return;
+    ctx.drawImage(this.pathCache, 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (upto > 0) this.stroke(ctx, 0, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
   }
 
   private enableDrag(): void {

@@ -42,13 +42,17 @@ export const PANELS: readonly Panel[] = [
   ] },
 ];
 
+const MARGIN = { l: 56, r: 10, t: 30, b: 38 };
+
 /** Plotly draws at most this many points per trace; the buffer is strided down to it. */
 const MAX_POINTS = 4000;
 
 export class TimeSeriesView {
   private divs: HTMLDivElement[] = [];
+  private cursors: HTMLDivElement[] = [];
   private pending: Promise<unknown> = Promise.resolve();
   private cursor = 0;
+  private tMax = 1;
 
   constructor(container: HTMLElement) {
     for (const p of PANELS) {
@@ -57,9 +61,14 @@ export class TimeSeriesView {
       const div = document.createElement('div');
       div.className = 'series-plot';
       div.dataset.panel = p.id;
-      fig.appendChild(div);
+      // the animation cursor is a plain element over the plot: moving it costs no Plotly redraw
+      const cursor = document.createElement('div');
+      cursor.className = 'series-cursor';
+      cursor.setAttribute('aria-hidden', 'true');
+      fig.append(div, cursor);
       container.appendChild(fig);
       this.divs.push(div);
+      this.cursors.push(cursor);
     }
   }
 
@@ -68,7 +77,7 @@ export class TimeSeriesView {
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
     return {
       title: { text: p.title, font: { size: font + 1 }, x: 0.02, xanchor: 'left' },
-      margin: { l: 56, r: 10, t: 30, b: 38 },
+      margin: { l: MARGIN.l, r: MARGIN.r, t: MARGIN.t, b: MARGIN.b },
       height: parseFloat(css.getPropertyValue('--plot-height')) || 220,
       font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
       paper_bgcolor: 'rgba(0,0,0,0)',
@@ -77,7 +86,6 @@ export class TimeSeriesView {
       yaxis: { title: { text: p.yTitle }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1.02, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)' },
-      shapes: [{ type: 'line', xref: 'x', yref: 'paper', x0: this.cursor, x1: this.cursor, y0: 0, y1: 1, line: { color: '#e08a00', width: 2 } }],
     };
   }
 
@@ -104,15 +112,26 @@ export class TimeSeriesView {
       this.divs[k].dataset.points = String(n);
       return Plotly.react(this.divs[k], data as Plotly.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
     });
-    this.pending = Promise.all(jobs);
+    this.tMax = tMax;
+    this.pending = Promise.all(jobs).then(() => this.placeCursors());
     return this.pending;
   }
 
   /** Move the cursor to time t. */
   setCursor(t: number): void {
     this.cursor = t;
-    for (const div of this.divs) {
-      if ((div as unknown as { layout?: unknown }).layout) void Plotly.relayout(div, { 'shapes[0].x0': t, 'shapes[0].x1': t } as Partial<Plotly.Layout>);
+    this.placeCursors();
+  }
+
+  private placeCursors(): void {
+    for (let k = 0; k < this.divs.length; k++) {
+      const div = this.divs[k];
+      const width = div.clientWidth - MARGIN.l - MARGIN.r;
+      const u = Math.min(1, Math.max(0, this.cursor / this.tMax));
+      const c = this.cursors[k];
+      c.style.left = `${MARGIN.l + u * width}px`;
+      c.style.top = `${MARGIN.t}px`;
+      c.style.height = `${Math.max(0, div.clientHeight - MARGIN.t - MARGIN.b)}px`;
     }
   }
 

@@ -26,9 +26,9 @@ function stop(): void {
   current = null;
 }
 
-function pump(): void {
-  const job = current;
-  if (!job) return;
+/** Integrate one chunk of `job`; a chunk loop whose job was replaced or cancelled just ends. */
+function pump(job: { id: number; run: TrajectoryRun }): void {
+  if (current !== job) return;
   const parts: Float64Array[] = [];
   let length = 0;
   const start = performance.now();
@@ -48,9 +48,10 @@ function pump(): void {
     offset += p.length;
   }
   const failure = job.run.failure() ?? null;
-  post({ type: 'samples', id: job.id, rows, time: job.run.time(), done, failure }, [rows.buffer]);
+  const escaped = job.run.escaped() ?? null;
+  post({ type: 'samples', id: job.id, rows, time: job.run.time(), done, failure, escaped }, [rows.buffer]);
   if (done) stop();
-  else setTimeout(pump, 0);
+  else setTimeout(() => pump(job), 0);
 }
 
 function handle(req: Request): void {
@@ -60,7 +61,7 @@ function handle(req: Request): void {
       try {
         const run = new TrajectoryRun(JSON.stringify(req.params), JSON.stringify(req.initial), JSON.stringify(req.settings));
         current = { id: req.id, run };
-        pump();
+        pump(current);
       } catch (e) {
         post({ type: 'error', id: req.id, message: message(e) });
       }

@@ -147,6 +147,8 @@ impl Flags {
             method: self.method()?,
             t_end: self.f64("t", d.t_end)?,
             samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
+            r_stop: if self.string("r-stop").is_some() { Some(self.f64("r-stop", 0.0)?) } else { None },
+            max_steps: d.max_steps,
         };
         s.validate()?;
         Ok(s)

@@ -1,0 +1,84 @@
+// `npm test`: everything, in order — the WASM build, cargo tests, the TypeScript type checks,
+// Vitest unit tests (including WASM against the native CLI), the production build and the
+// browser tests in headless Chromium. Ends with one line: `all: N passed, N failed`.
+import { spawn } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
+
+const results = [];
+
+function run(name, cmd, args, opts = {}) {
+  return new Promise((resolve) => {
+    console.log(`\n=== ${name}: ${cmd} ${args.join(' ')}`);
+    const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'], ...opts });
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      process.stdout.write(d);
+    });
+    child.stderr.on('data', (d) => {
+      out += d;
+      process.stderr.write(d);
+    });
+    child.on('close', (code) => resolve({ code: code ?? 1, out }));
+    child.on('error', (e) => resolve({ code: 1, out: String(e) }));
+  });
+}
+
+/** A step that is one check: passed or failed. */
+async function check(name, cmd, args, opts) {
+  const r = await run(name, cmd, args, opts);
+  results.push({ name, passed: r.code === 0 ? 1 : 0, failed: r.code === 0 ? 0 : 1 });
+  return r.code === 0;
+}
+
+async function cargoTests() {
+  const r = await run('cargo test', 'cargo', ['test', '--color', 'never'], { cwd: 'wasm-core' });
+  let passed = 0;
+  let failed = 0;
+  for (const m of r.out.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
+    passed += Number(m[1]);
+    failed += Number(m[2]);
+  }
+  if (r.code !== 0 && failed === 0) failed = 1; // a build error
+  results.push({ name: 'cargo test', passed, failed });
+}
+
+async function vitest(name, config) {
+  mkdirSync('test-results', { recursive: true });
+  const json = join('test-results', `${name.replace(/\W+/g, '-')}.json`);
+  rmSync(json, { force: true });
+  const args = ['vitest', 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${json}`];
+  if (config) args.push('-c', config);
+  const r = await run(name, 'npx', args);
+  let passed = 0;
+  let failed = 0;
+  if (existsSync(json)) {
+    const report = JSON.parse(readFileSync(json, 'utf8'));
+    passed = report.numPassedTests;
+    failed = report.numFailedTests + (report.numRuntimeErrorTestSuites ?? 0);
+  }
+  if (r.code !== 0 && failed === 0) failed = 1;
+  results.push({ name, passed, failed });
+}
+
+const built = await check('build wasm', 'node', ['scripts/build-wasm.mjs']);
+if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core' });
+await cargoTests();
+if (built) {
+  await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
+  await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
+  await vitest('unit tests');
+  if (await check('vite build', 'npx', ['vite', 'build'])) await vitest('browser tests', 'vitest.e2e.config.ts');
+}
+
+console.log('\n=== summary');
+let passed = 0;
+let failed = 0;
+for (const r of results) {
+  console.log(`${r.failed ? 'FAIL' : 'ok  '} ${r.name}: ${r.passed} passed, ${r.failed} failed`);
+  passed += r.passed;
+  failed += r.failed;
+}
+console.log(`all: ${passed} passed, ${failed} failed`);
+process.exit(failed === 0 && passed > 0 ? 0 : 1);

@@ -1,0 +1,145 @@
+// The explorer in headless Chromium: every test waits for <html data-state="idle">, never a sleep,
+// then asserts on what the user sees.
+import { mkdirSync } from 'node:fs';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PRESETS } from '../../web/src/state/presets';
+import { launch, waitIdle, watch, type Watched } from './browser';
+import { startServer } from './server';
+
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+const SHOTS = 'test-results';
+
+beforeAll(async () => {
+  mkdirSync(SHOTS, { recursive: true });
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function open(query: string, viewport = { width: 1280, height: 800 }): Promise<{ page: Page; seen: Watched }> {
+  const page = await browser.newPage({ viewport });
+  const seen = watch(page);
+  await page.goto(`${server.url}${query}`);
+  await waitIdle(page);
+  return { page, seen };
+}
+
+/** Pixels of a frame's canvas that are not background: the drawn path. */
+function inkedPixels(page: Page, frame: 'rest' | 'rotating'): Promise<number> {
+  return page.evaluate((f) => {
+    const canvas = document.querySelector<HTMLCanvasElement>(`.frame-${f} canvas`)!;
+    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+    let n = 0;
+    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) n++;
+    return n;
+  }, frame);
+}
+
+function messages(page: Page): Promise<string[]> {
+  return page.$$eval('#messages li .text', (els) => els.map((e) => e.textContent ?? ''));
+}
+
+const fig5right = PRESETS.find((p) => p.id === 'fig5-right')!;
+
+describe('the Fig. 5 (m = 0.15) link', () => {
+  it('draws the trajectory in both frames and shows b ≈ 2.582 in the theory panel', async () => {
+    const { page, seen } = await open(fig5right.query.replace('&T=200', '&T=200&play=0'));
+    for (const f of ['rest', 'rotating'] as const) {
+      const points = Number(await page.getAttribute(`.frame-${f}`, 'data-points'));
+      expect(points).toBeGreaterThan(1000);
+      expect(await inkedPixels(page, f)).toBeGreaterThan(500);
+    }
+    const bplus = page.locator('.theory tr[data-branch="B+"]');
+    expect(Number(await bplus.getAttribute('data-b'))).toBeCloseTo(2.582, 3);
+    expect(await bplus.getAttribute('data-stable')).toBe('true');
+    expect(await page.locator('.theory tr[data-branch="B+"] td').first().textContent()).toBe('B+');
+    // the time series are plotted from the same samples
+    const panels = await page.$$eval('.series-plot', (els) => els.map((e) => Number((e as HTMLElement).dataset.points)));
+    expect(panels).toHaveLength(4);
+    for (const n of panels) expect(n).toBeGreaterThan(1000);
+    await page.screenshot({ path: `${SHOTS}/fig5-right.png`, fullPage: true });
+    expect(seen.consoleErrors).toEqual([]);
+    expect(seen.failedRequests).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('moving the m slider', () => {
+  it('rewrites the URL and redraws with the new mass', async () => {
+    const { page, seen } = await open(`${fig5right.query}&play=0`);
+    const before = await page.getAttribute('.theory tr[data-branch="A"]', 'data-b');
+    const slider = page.locator('.control[data-key="m"] input[type="range"]');
+    await slider.focus();
+    for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => /[?&]m=0\.1[6-9]|[?&]m=0\.[2-9]/.test(location.search));
+    await waitIdle(page);
+    const url = new URL(page.url());
+    const m = Number(url.searchParams.get('m'));
+    expect(m).toBeGreaterThan(0.15);
+    expect(Number(await page.inputValue('#ctl-m'))).toBe(m);
+    // branch A sits at R0 = γv0/(mω²) = 1/m: the theory panel follows the slider
+    const after = await page.getAttribute('.theory tr[data-branch="A"]', 'data-b');
+    expect(after).not.toBe(before);
+    expect(Number(after)).toBeCloseTo(1 / m, 6);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('a link with bad values', () => {
+  it('names each bad key, value and range, and the rest of the page works', async () => {
+    const { page, seen } = await open('?v=1&m=-1&g=abc&mu=1e999&foo=<b>x</b>&T=50&play=0');
+    const text = (await messages(page)).join('\n');
+    expect(text).toContain('m = "-1" is not allowed (a number in (0, 1000])');
+    expect(text).toContain('g = "abc" is not allowed (a number in (0, 1000])');
+    expect(text).toContain('mu = "1e999" is not allowed (a number in [-1, 1])');
+    expect(text).toContain('unknown key "foo" ignored');
+    // shown as text, not as HTML
+    expect(await page.locator('#messages b').count()).toBe(0);
+    // defaults took their place and the swimmer was computed
+    expect(await page.inputValue('#ctl-m')).toBe('0.15');
+    expect(Number(await page.getAttribute('.frame-rest', 'data-points'))).toBeGreaterThan(500);
+    expect(await page.locator('.theory tr[data-branch="B+"]').count()).toBe(1);
+    // a bad number typed into a field is refused with its range, and the setting is kept
+    await page.fill('#ctl-gr', '-3');
+    await page.press('#ctl-gr', 'Enter');
+    expect(await page.textContent('.control[data-key="gr"] .control-error')).toContain('γ_R = -3 is not allowed: a number in (0, 1000]');
+    expect(new URL(page.url()).searchParams.get('gr')).toBeNull();
+    await page.screenshot({ path: `${SHOTS}/bad-link.png` });
+    expect(seen.consoleErrors).toEqual([]);
+    expect(seen.failedRequests).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('a long run (T = 10⁴)', () => {
+  it('stays interactive, is cancelled by a slider move and keeps its memory bounded', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const seen = watch(page);
+    await page.goto(`${server.url}?v=1&T=10000&m=0.05`);
+    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-points')) > 100);
+    // the main thread answers while the worker integrates
+    expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
+    // change the mass mid-run: the old run is dropped, the new one completes
+    await page.fill('#ctl-m', '0.16');
+    await page.press('#ctl-m', 'Enter');
+    await waitIdle(page, 60_000);
+    expect(new URL(page.url()).searchParams.get('m')).toBe('0.16');
+    const points = Number(await page.getAttribute('.frame-rest', 'data-points'));
+    expect(points).toBeGreaterThan(1000);
+    expect(points).toBeLessThanOrEqual(40_000);
+    // the run that completed is the m = 0.16 one: it ends on its circle b = R* = 2.5, not on the
+    // epicycles of m = 0.05
+    const b = Number(await page.getAttribute('.theory tr[data-branch="B+"]', 'data-b'));
+    expect(b).toBeCloseTo(2.5, 9);
+    expect(Number(await page.getAttribute('.frame-rest', 'data-r-last'))).toBeCloseTo(b, 4);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});

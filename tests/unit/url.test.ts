@@ -1,0 +1,113 @@
+import { describe, expect, it } from 'vitest';
+import { PRESETS } from '../../web/src/state/presets';
+import { DEFAULTS, FIELDS, type State } from '../../web/src/state/schema';
+import { decodeUrl, encodeUrl, formatNumber, parseNumber } from '../../web/src/state/url';
+
+describe('parseNumber(text)', () => {
+  it('reads decimals, exponents and multiples of π', () => {
+    expect(parseNumber('0.15')).toBe(0.15);
+    expect(parseNumber('-2e-3')).toBe(-0.002);
+    expect(parseNumber('pi/4')).toBe(Math.PI / 4);
+    expect(parseNumber('-3pi/4')).toBe(-(3 * Math.PI) / 4);
+    expect(parseNumber('2π')).toBe(2 * Math.PI);
+  });
+  it('rejects everything else', () => {
+    for (const s of ['abc', '', '1,5', '0x10', 'Infinity', 'NaN', '1e', 'pi/0', '<script>']) expect(parseNumber(s)).toBeNaN();
+  });
+});
+
+describe('formatNumber(v, angle)', () => {
+  it('writes exact multiples of π as such and everything else as the shortest decimal', () => {
+    expect(formatNumber(Math.PI / 4, true)).toBe('pi/4');
+    expect(formatNumber(-(3 * Math.PI) / 4, true)).toBe('-3pi/4');
+    expect(formatNumber(0.7853, true)).toBe('0.7853');
+    expect(formatNumber(0.15)).toBe('0.15');
+  });
+});
+
+describe('decodeUrl(search)', () => {
+  it('reads the Fig. 5 link', () => {
+    const { state, messages } = decodeUrl('?v=1&m=0.05&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200');
+    expect(messages).toEqual([]);
+    expect(state).toMatchObject({ m: 0.05, g: 0.5, gr: 0.25, R0: 2.5, th0: 0, ph0: Math.PI / 4, T: 200, pu: true });
+  });
+
+  it('rejects a negative mass with the field name, the value and the range, keeping the default', () => {
+    const { state, messages } = decodeUrl('?v=1&m=-1');
+    expect(state.m).toBe(DEFAULTS.m);
+    expect(messages).toHaveLength(1);
+    expect(messages[0].key).toBe('m');
+    expect(messages[0].message).toBe('m = "-1" is not allowed (a number in (0, 1000]): the default 0.15 is used');
+  });
+
+  it('names a non-number, an overflow and an unknown key', () => {
+    const { state, messages } = decodeUrl('?g=abc&m=1e999&foo=3');
+    expect(state.g).toBe(DEFAULTS.g);
+    expect(state.m).toBe(DEFAULTS.m);
+    const text = messages.map((m) => m.message).join('\n');
+    expect(text).toContain('g = "abc" is not allowed (a number in (0, 1000])');
+    expect(text).toContain('m = "1e999" is not allowed');
+    expect(text).toContain('unknown key "foo" ignored');
+  });
+
+  it('keeps the first of duplicated keys', () => {
+    const { state, messages } = decodeUrl('?m=0.2&m=0.3');
+    expect(state.m).toBe(0.2);
+    expect(messages[0].message).toContain('m given twice');
+  });
+
+  it('turns paper units off when a link sets v0, l or ω itself', () => {
+    expect(decodeUrl('?v0=1.5').state).toMatchObject({ pu: false, v0: 1.5 });
+    const { state, messages } = decodeUrl('?pu=1&v0=1.5');
+    expect(state.pu).toBe(true);
+    expect(messages[0].message).toContain('v0 is ignored with paper units on');
+  });
+
+  it('checks enums and switches', () => {
+    const { state, messages } = decodeUrl('?model=quantum&iv=fluid&circ=maybe');
+    expect(state.model).toBe('inertial');
+    expect(state.iv).toBe('fluid');
+    expect(messages.map((m) => m.key)).toEqual(['model', 'circ']);
+    expect(messages[0].message).toContain('one of inertial, overdamped');
+  });
+
+  it('shows hostile values as quoted, shortened text', () => {
+    const { messages } = decodeUrl(`?m=${encodeURIComponent('<img src=x onerror=alert(1)>'.repeat(5))}`);
+    expect(messages[0].message).toMatch(/^m = "<img src=x onerror=alert\(1\)><img src=x.*…" is not allowed/);
+  });
+});
+
+describe('encodeUrl(state)', () => {
+  it('writes only what differs from the defaults, with v=1', () => {
+    expect(encodeUrl({ ...DEFAULTS })).toBe('?v=1');
+    expect(encodeUrl({ ...DEFAULTS, m: 0.05, ph0: -Math.PI / 2 })).toBe('?v=1&m=0.05&ph0=-pi/2');
+  });
+
+  it('round-trips every preset and random states', () => {
+    for (const p of PRESETS) {
+      const a = decodeUrl(p.query);
+      expect(a.messages).toEqual([]);
+      expect(decodeUrl(encodeUrl(a.state)).state).toEqual(a.state);
+    }
+    let seed = 7;
+    const rand = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    for (let k = 0; k < 500; k++) {
+      const s: State = { ...DEFAULTS };
+      for (const f of FIELDS) {
+        const r = rand();
+        if (f.kind === 'number') {
+          const span = f.slider.max - f.slider.min;
+          let v = Number((f.slider.min + r * span).toPrecision(4));
+          if (f.integer) v = Math.round(v);
+          if (f.openMin && v <= f.min) v = f.slider.max;
+          (s as unknown as Record<string, unknown>)[f.key] = v;
+        } else if (f.kind === 'enum') (s as unknown as Record<string, unknown>)[f.key] = f.options[Math.floor(r * f.options.length)];
+        else (s as unknown as Record<string, unknown>)[f.key] = r < 0.5;
+      }
+      const back = decodeUrl(encodeUrl(s));
+      expect(back.messages).toEqual([]);
+      const expected = s.pu ? { ...s, v0: DEFAULTS.v0, l: DEFAULTS.l, w: DEFAULTS.w } : s;
+      expect(back.state).toEqual(expected);
+    }
+  });
+});

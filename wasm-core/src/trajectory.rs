@@ -45,6 +45,9 @@ impl Method {
     }
 }
 
+/// Dense-output points per adaptive step at which θ is unwrapped.
+const THETA_SUBSTEPS: usize = 8;
+
 /// Largest simulated time accepted.
 pub const T_MAX: f64 = 1e7;
 /// Largest number of samples of one trajectory.
@@ -501,14 +504,28 @@ impl Simulation {
                 self.failure = Some(e);
                 return Progress::Done;
             }
-            // samples inside this step first (chronological θ unwrapping), then the step end
-            while self.next_sample < self.settings.samples {
-                let ts = self.sample_time(self.next_sample);
-                if ts >= self.time() {
-                    break;
+            // θ is unwrapped from positions in time order: the samples inside this step, and
+            // for the adaptive method THETA_SUBSTEPS points of its dense output, so a close pass
+            // by the centre (θ turning fast) is followed without a 2π slip; then the step end.
+            let t_end = self.time();
+            let (t_start, subs) = match self.step_span() {
+                Some(t0) => (t0, THETA_SUBSTEPS),
+                None => (t_end, 1),
+            };
+            for j in 1..=subs {
+                let tj = if j == subs { t_end } else { t_start + (t_end - t_start) * j as f64 / subs as f64 };
+                while self.next_sample < self.settings.samples {
+                    let ts = self.sample_time(self.next_sample);
+                    if ts >= tj {
+                        break;
+                    }
+                    if !self.emit(ts, out) {
+                        return Progress::Done;
+                    }
                 }
-                if !self.emit(ts, out) {
-                    return Progress::Done;
+                if j < subs {
+                    let (xj, yj) = self.position_at(tj);
+                    self.track_theta(xj, yj);
                 }
             }
             self.track_theta(x, y);
@@ -517,6 +534,28 @@ impl Simulation {
                     self.escaped = Some(self.time());
                     return Progress::Done;
                 }
+            }
+        }
+    }
+
+    /// The start of the last step, for the adaptive method (which has dense output).
+    fn step_span(&self) -> Option<f64> {
+        match &self.runner {
+            AnyRunner::Inertial(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
+            AnyRunner::Overdamped(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
+            _ => None,
+        }
+    }
+
+    fn position_at(&self, t: f64) -> (f64, f64) {
+        match &self.runner {
+            AnyRunner::Inertial(r) => {
+                let u = r.state_at(t);
+                (u[0], u[1])
+            }
+            AnyRunner::Overdamped(r) => {
+                let u = r.state_at(t);
+                (u[0], u[1])
             }
         }
     }

@@ -470,6 +470,27 @@ fn an_escaping_swimmer_stops_at_r_stop() {
 }
 
 #[test]
+fn theta_is_unwrapped_through_close_passes_by_the_centre() {
+    // Fig. 3: the rosette passes near the rotation centre, where θ turns by almost π quickly
+    let p = Params { m: 2.0, mu: 1.0, gamma_r: 1.0, v0: 1.0, gamma: 1.0, ..Params::default() };
+    let ic = Initial { r0: 5.0, theta0: FRAC_PI_4, phi0: 0.0, init_velocity: InitVelocity::Rest };
+    let page = TrajectorySettings {
+        model: ModelKind::Overdamped,
+        method: Method::Dopri5 { rtol: 1e-9, atol: 1e-11, dt_max: 0.05 },
+        t_end: 60.0,
+        samples: 1201,
+        ..TrajectorySettings::default()
+    };
+    let a = run(&p, &ic, &page);
+    let fine = TrajectorySettings { method: Method::Rk4 { dt: 0.0005 }, ..page };
+    let b = run(&p, &ic, &fine);
+    let rmin = a.r.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(rmin < 0.3, "the orbit passes close to the centre (R_min = {rmin})");
+    let worst = a.theta.iter().zip(&b.theta).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-3, "θ differs by {worst} from the fine-step reference");
+}
+
+#[test]
 fn rk4_and_dopri5_trajectories_agree() {
     let p = fig5(0.15);
     let a = run(&p, &fig5_initial(), &tight(ModelKind::Inertial, 20.0, 201));

@@ -82,7 +82,7 @@ export class TimeSeriesView {
       font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
       paper_bgcolor: 'rgba(0,0,0,0)',
       plot_bgcolor: 'rgba(0,0,0,0)',
-      xaxis: { title: { text: 't · ω' }, range: [0, tMax], zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
+      xaxis: { title: { text: 't  (1/ω)' }, range: [0, tMax], zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
       yaxis: { title: { text: p.yTitle }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1.02, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)' },

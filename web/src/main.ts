@@ -147,7 +147,8 @@ function compute(): void {
     onRows(rows) {
       buffer.append(rows);
       if (Number.isNaN(metrics.firstTrajectoryMs) && buffer.length > 1) {
-        metrics.firstTrajectoryMs = performance.now() - metrics.start;
+        // since navigation start (performance.timeOrigin)
+        metrics.firstTrajectoryMs = performance.now();
       }
       scheduleFrames();
       schedulePlot();

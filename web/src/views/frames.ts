@@ -308,10 +308,10 @@ export class FrameView {
   }
 }
 
-/** 1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 × 10^k at or above v. */
+/** The first of 1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8 × 10^k at or above v. */
 export function niceExtent(v: number): number {
   if (!(v > 0) || !Number.isFinite(v)) return 3;
   const p = 10 ** Math.floor(Math.log10(v));
-  for (const s of [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10]) if (s * p >= v) return s * p;
+  for (const s of [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 10]) if (s * p >= v) return s * p;
   return 10 * p;
 }

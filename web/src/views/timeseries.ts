@@ -1,7 +1,7 @@
 // The time series of Figs. 3c–f and 5e–f (Plotly): φ and θ; φ̇ and θ̇; the torque τ; R, Ṙ and v².
 // A vertical cursor follows the animation.
 
-import Plotly from 'plotly.js-dist-min';
+import type PlotlyType from 'plotly.js-dist-min';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 
@@ -44,6 +44,14 @@ export const PANELS: readonly Panel[] = [
 
 const MARGIN = { l: 56, r: 10, t: 30, b: 38 };
 
+type PlotlyLib = typeof PlotlyType;
+let plotly: Promise<PlotlyLib> | null = null;
+/** Plotly is large: it loads after the first frames are drawn, not before. */
+function loadPlotly(): Promise<PlotlyLib> {
+  plotly ??= import('plotly.js-dist-min').then((m) => m.default);
+  return plotly;
+}
+
 /** Plotly draws at most this many points per trace; the buffer is strided down to it. */
 const MAX_POINTS = 4000;
 
@@ -72,7 +80,7 @@ export class TimeSeriesView {
     }
   }
 
-  private layout(p: Panel, tMax: number): Partial<Plotly.Layout> {
+  private layout(p: Panel, tMax: number): Partial<PlotlyType.Layout> {
     const css = getComputedStyle(document.documentElement);
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
     return {
@@ -91,6 +99,11 @@ export class TimeSeriesView {
 
   /** Redraw every panel from the buffer; resolves when Plotly has drawn. */
   update(buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
+    this.pending = loadPlotly().then((Plotly) => this.draw(Plotly, buffer, tMax));
+    return this.pending;
+  }
+
+  private draw(Plotly: PlotlyLib, buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
     const n = buffer.length;
     const stride = Math.max(1, Math.ceil(n / MAX_POINTS));
     const pick = (col: Float64Array) => {
@@ -100,7 +113,7 @@ export class TimeSeriesView {
     };
     const t = pick(buffer.column('t'));
     const jobs = PANELS.map((p, k) => {
-      const data: Partial<Plotly.PlotData>[] = p.traces.map((tr) => ({
+      const data: Partial<PlotlyType.PlotData>[] = p.traces.map((tr) => ({
         x: t,
         y: pick(buffer.column(tr.series)),
         type: 'scatter',
@@ -108,13 +121,12 @@ export class TimeSeriesView {
         name: tr.name,
         line: { color: tr.colour, width: 1.6, dash: tr.dash ?? 'solid' },
         hoverinfo: 'x+y+name',
-      }) as Partial<Plotly.PlotData>);
+      }) as Partial<PlotlyType.PlotData>);
       this.divs[k].dataset.points = String(n);
-      return Plotly.react(this.divs[k], data as Plotly.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
+      return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
     });
     this.tMax = tMax;
-    this.pending = Promise.all(jobs).then(() => this.placeCursors());
-    return this.pending;
+    return Promise.all(jobs).then(() => this.placeCursors());
   }
 
   /** Move the cursor to time t. */

@@ -34,14 +34,52 @@ pub mod ix {
 #[derive(Debug, Clone, Copy)]
 pub struct Inertial {
     pub p: Params,
+    /// the coefficients of the right-hand side, folded once (see `rhs`)
+    pub c: InertialCoeffs,
     inv_m: f64,
     inv_j: f64,
-    k: f64,
+}
+
+/// eqs. (1)-(2) divided through by m and J:
+///   v̇ = gv n̂ − gm (v − ω × R),              gv = γv0/m, gm = γ/m
+///   φ̈ = a − b φ̇ − kj (y cos φ − x sin φ),    a = (M + γ_R ω)/J, b = γ_R/J, kj = (m/2)μ̃lω²/J
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InertialCoeffs {
+    pub gv: f64,
+    pub gm: f64,
+    pub omega: f64,
+    pub a: f64,
+    pub b: f64,
+    pub kj: f64,
+}
+
+impl InertialCoeffs {
+    pub fn new(p: &Params) -> Self {
+        let j = p.inertia();
+        InertialCoeffs {
+            gv: p.gamma * p.v0 / p.m,
+            gm: p.gamma / p.m,
+            omega: p.omega,
+            a: (p.torque_m + p.gamma_r * p.omega) / j,
+            b: p.gamma_r / j,
+            kj: p.torque_coefficient() / j,
+        }
+    }
+
+    /// The accelerations (v̇x, v̇y, φ̈); the batched tile kernel uses exactly this arithmetic.
+    #[inline(always)]
+    pub fn accel(&self, x: f64, y: f64, vx: f64, vy: f64, w: f64, c: f64, s: f64) -> (f64, f64, f64) {
+        (
+            self.gv * c - self.gm * (vx + self.omega * y),
+            self.gv * s - self.gm * (vy - self.omega * x),
+            self.a - self.b * w - self.kj * (y * c - x * s),
+        )
+    }
 }
 
 impl Inertial {
     pub fn new(p: Params) -> Self {
-        Inertial { p, inv_m: 1.0 / p.m, inv_j: 1.0 / p.inertia(), k: p.torque_coefficient() }
+        Inertial { p, c: InertialCoeffs::new(&p), inv_m: 1.0 / p.m, inv_j: 1.0 / p.inertia() }
     }
 
     /// The initial state for (R_int, θ_int, φ_int) and the velocity convention of NOTES.md.
@@ -67,16 +105,16 @@ impl Inertial {
 impl System<8> for Inertial {
     #[inline(always)]
     fn rhs(&self, u: &[f64; 8], du: &mut [f64; 8]) {
-        let p = &self.p;
         let [x, y, vx, vy, _phi, w, c, s] = *u;
         du[ix::X] = vx;
         du[ix::Y] = vy;
-        // eq. (1): m R̈ = −γ(Ṙ − ω × R) + γ v0 n̂,  ω × R = ω(−y, x)
-        du[ix::VX] = p.gamma * (p.v0 * c - (vx + p.omega * y)) * self.inv_m;
-        du[ix::VY] = p.gamma * (p.v0 * s - (vy - p.omega * x)) * self.inv_m;
-        du[ix::PHI] = w;
+        // eq. (1): m R̈ = −γ(Ṙ − ω × R) + γ v0 n̂,  ω × R = ω(−y, x);
         // eq. (2): J φ̈ = −γ_R(φ̇ − ω) + M + τ, τ from eq. (3) = −(m/2)μ̃lω²(y cos φ − x sin φ)
-        du[ix::W] = (p.torque_m - p.gamma_r * (w - p.omega) - self.k * (y * c - x * s)) * self.inv_j;
+        let (ax, ay, aw) = self.c.accel(x, y, vx, vy, w, c, s);
+        du[ix::VX] = ax;
+        du[ix::VY] = ay;
+        du[ix::PHI] = w;
+        du[ix::W] = aw;
         du[ix::C] = -s * w;
         du[ix::S] = c * w;
     }

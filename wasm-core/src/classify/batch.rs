@@ -5,10 +5,15 @@
 //! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
 
 use super::{confined, escaped, CellResult, ClassifySettings, Outcome};
+use crate::models::InertialCoeffs;
 use crate::params::Params;
 
-/// Cells per batch.
-pub const LANES: usize = 8;
+/// Cells per batch: four fill AVX2's 256-bit registers natively; in WASM, whose simd128 holds two
+/// f64, two lanes measured fastest (see the issue notes). The lane count changes no bit.
+#[cfg(not(target_arch = "wasm32"))]
+pub const LANES: usize = 4;
+#[cfg(target_arch = "wasm32")]
+pub const LANES: usize = 2;
 
 // component indices of the batched state
 const X: usize = 0;
@@ -22,53 +27,24 @@ const NC: usize = 7;
 
 type Block = [[f64; LANES]; NC];
 
-/// The coefficients of eqs. (1)-(3), precomputed as in `Inertial::new`.
-#[derive(Clone, Copy)]
-struct Coeffs {
-    gamma: f64,
-    v0: f64,
-    omega: f64,
-    inv_m: f64,
-    torque_m: f64,
-    gamma_r: f64,
-    k: f64,
-    inv_j: f64,
-}
-
-impl Coeffs {
-    fn new(p: &Params) -> Self {
-        Coeffs {
-            gamma: p.gamma,
-            v0: p.v0,
-            omega: p.omega,
-            inv_m: 1.0 / p.m,
-            torque_m: p.torque_m,
-            gamma_r: p.gamma_r,
-            k: p.torque_coefficient(),
-            inv_j: 1.0 / p.inertia(),
-        }
-    }
-}
-
-/// eqs. (1)-(2) lane by lane; the same expressions as `Inertial::rhs`.
+/// eqs. (1)-(2) lane by lane, through the same `InertialCoeffs::accel` as `Inertial::rhs`.
 #[inline(always)]
-fn rhs(q: &Coeffs, u: &Block, du: &mut Block) {
+fn rhs(q: &InertialCoeffs, u: &Block, du: &mut Block) {
     for l in 0..LANES {
         let (x, y, vx, vy, w, c, s) = (u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l]);
+        let (ax, ay, aw) = q.accel(x, y, vx, vy, w, c, s);
         du[X][l] = vx;
         du[Y][l] = vy;
-        du[VX][l] = q.gamma * (q.v0 * c - (vx + q.omega * y)) * q.inv_m;
-        du[VY][l] = q.gamma * (q.v0 * s - (vy - q.omega * x)) * q.inv_m;
-        du[W][l] = (q.torque_m - q.gamma_r * (w - q.omega) - q.k * (y * c - x * s)) * q.inv_j;
+        du[VX][l] = ax;
+        du[VY][l] = ay;
+        du[W][l] = aw;
         du[C][l] = -s * w;
         du[S][l] = c * w;
     }
 }
 
-/// One RK4 step for every lane; the same arithmetic, in the same order, as `rk4_step`:
-/// y ← (((y + h/6 k1) + h/3 k2) + h/3 k3) + h/6 k4.
 #[inline(always)]
-fn rk4(q: &Coeffs, y: &mut Block, h: f64) {
+fn rk4(q: &InertialCoeffs, y: &mut Block, h: f64) {
     let (h2, h3, h6) = (0.5 * h, h / 3.0, h / 6.0);
     let mut k = [[0.0; LANES]; NC];
     let mut tmp = [[0.0; LANES]; NC];
@@ -147,7 +123,7 @@ fn run_cells_generic(
     mut keep_going: impl FnMut(u64) -> bool,
     mut done: impl FnMut(usize, CellResult),
 ) {
-    let q = Coeffs::new(p);
+    let q = InertialCoeffs::new(p);
     let (n, h) = settings.steps();
     let rc2 = settings.cutoff * settings.cutoff;
     let mut y: Block = [[0.0; LANES]; NC];

@@ -212,8 +212,8 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
-        "bench: native scalar RK4 dt={} {}x{} T={} cutoff={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
-        s.dt, n, n, s.t_end, s.cutoff, cells / secs, secs, tile.steps as f64 / secs / 1e6
+        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
     Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
 }

@@ -1,0 +1,42 @@
+// `npm run bench`: printed figures, never assertions. The Fig. 4 grid: m = 0.2, γ = 0.5,
+// γ_R = 0.2, μ̃ = 1, 128×128, T = 200, cut-off 100, single thread, native and WASM in one run.
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { initSync, TileRun } from '../web/wasm/pkg/rototaxis_core.js';
+
+const N = 128;
+const T = 200;
+const CUTOFF = 100;
+const DT = 0.025;
+
+const native = JSON.parse(
+  execFileSync('wasm-core/target/release/rototaxis', ['bench', '--n', String(N), '--t', String(T), '--cutoff', String(CUTOFF), '--dt', String(DT)], {
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'ignore'],
+  }),
+);
+
+initSync({ module: readFileSync('web/wasm/pkg/rototaxis_core_bg.wasm') });
+const params = { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 };
+const grid = { nx: N, ny: N, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
+const settings = { model: 'inertial', t_end: T, cutoff: CUTOFF, dt: DT };
+function wasmRun() {
+  const tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify({ col0: 0, row0: 0, cols: N, rows: N }), JSON.stringify(settings));
+  const t0 = performance.now();
+  tile.run(Number.MAX_SAFE_INTEGER);
+  const secs = (performance.now() - t0) / 1000;
+  const codes = tile.codes();
+  tile.free();
+  return { secs, codes };
+}
+wasmRun(); // warm-up: compile tiers
+const best = [wasmRun(), wasmRun()].sort((a, b) => a.secs - b.secs)[0];
+const wasmRate = (N * N) / best.secs;
+const same = JSON.stringify(Array.from(best.codes)) === JSON.stringify(
+  JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--t', String(T), '--cutoff', String(CUTOFF), '--dt', String(DT), '--threads', '2'], { encoding: 'utf8', maxBuffer: 1 << 28 })).codes,
+);
+const fmt = (v) => Math.round(v).toLocaleString('en-US');
+console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${CUTOFF}, RK4 dt = ${DT}, one thread`);
+console.log(`  native: ${fmt(native.cells_per_second)} cells/s`);
+console.log(`  WASM (Node ${process.version}, simd128): ${fmt(wasmRate)} cells/s = ${(wasmRate / native.cells_per_second).toFixed(2)} × native`);
+console.log(`  same codes as native: ${same}`);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
-import { DEFAULTS, FIELDS, type State } from '../../web/src/state/schema';
+import { DEFAULTS, FIELDS, FIG4_MASSES, type State } from '../../web/src/state/schema';
 import { decodeUrl, encodeUrl, formatNumber, parseNumber } from '../../web/src/state/url';
 
 describe('parseNumber(text)', () => {
@@ -63,6 +63,13 @@ describe('decodeUrl(search)', () => {
     expect(messages[0].message).toContain('v0 is ignored with paper units on');
   });
 
+  it('reads the tomography list and rejects a bad entry', () => {
+    expect(decodeUrl('?tomo=0.08,0.1,0.15').state.tomo).toEqual([0.08, 0.1, 0.15]);
+    const { state, messages } = decodeUrl('?tomo=0.08,-1');
+    expect(state.tomo).toEqual([]);
+    expect(messages[0].message).toContain('tomo = "0.08,-1" is not allowed (up to 12 comma-separated numbers, each a number in (0, 1000])');
+  });
+
   it('checks enums and switches', () => {
     const { state, messages } = decodeUrl('?model=quantum&iv=fluid&circ=maybe');
     expect(state.model).toBe('inertial');
@@ -102,6 +109,7 @@ describe('encodeUrl(state)', () => {
           if (f.openMin && v <= f.min) v = f.slider.max;
           (s as unknown as Record<string, unknown>)[f.key] = v;
         } else if (f.kind === 'enum') (s as unknown as Record<string, unknown>)[f.key] = f.options[Math.floor(r * f.options.length)];
+        else if (f.kind === 'list') (s as unknown as Record<string, unknown>)[f.key] = FIG4_MASSES.slice(0, Math.floor(r * 7));
         else (s as unknown as Record<string, unknown>)[f.key] = r < 0.5;
       }
       const back = decodeUrl(encodeUrl(s));

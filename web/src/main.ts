@@ -1,6 +1,7 @@
 // Rototaxis Explorer: wires the store, the engine worker and the views.
 
 import './style.css';
+import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
 import { EngineClient, escapeRadius } from './engine/client';
@@ -16,12 +17,14 @@ import { Messages } from './views/messages';
 import { TheoryPanel } from './views/theory';
 import { TimeSeriesView } from './views/timeseries';
 
-/** Keys that change only the view, not what is computed. */
-const VIEW_KEYS = new Set<keyof State>(['speed', 'circ', 'play']);
+/** Keys that do not change the trajectory. */
+const VIEW_KEYS = new Set<keyof State>(['speed', 'circ', 'play', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 /** Keys the theory panel depends on. */
+declare const ENGINE_VERSION: string;
+
 const THEORY_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0', 'iv']);
 
-const metrics = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
+const metrics: Record<string, unknown> = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
 (window as unknown as { __rototaxis: unknown }).__rototaxis = metrics;
 
 function $(id: string): HTMLElement {
@@ -248,6 +251,16 @@ document.addEventListener('keydown', (e) => {
     if (p) location.search = p.query;
   }
 });
+
+// ---- phase diagrams ----
+const phase = new PhaseSection($('phase'), store, {
+  busy: (view, busy) => status.set(view, busy),
+  message: (id, text) => messages.set(id, text, 'error'),
+  engine: () => ENGINE_VERSION,
+});
+Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
+Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
+Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 
 compute();
 analyse();

@@ -19,6 +19,14 @@ export const PRESETS: readonly Preset[] = [
     query: '?v=1&model=overdamped&pu=0&m=2&g=1&gr=1&v0=1&mu=1&w=1&l=1&R0=5&th0=pi/4&ph0=0&T=60',
   },
   {
+    id: 'fig4',
+    hotkey: '4',
+    title: 'Fig. 4 — phase diagrams over m',
+    caption:
+      'Fates of initial conditions φ_int ∈ (−π, π), R_int ∈ (0, 10) for γ_R = 0.2, γ = 0.5, μ̃ = 1: confined (blue) or escaping (yellow), at m = 0.08 … 0.40. Spiral domain walls; the confined domain grows as m falls.',
+    query: '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4',
+  },
+  {
     id: 'fig5-left',
     hotkey: '2',
     title: 'Fig. 5 left — m = 0.05, epicycles',

@@ -31,6 +31,21 @@ export interface State {
   circ: boolean;
   /** start playing on load */
   play: boolean;
+  /** show the phase diagram of initial conditions (Fig. 4) */
+  map: boolean;
+  /** phase diagram: cells per side */
+  res: number;
+  /** phase diagram: final time T of the classification */
+  mapT: number;
+  /** phase diagram: radial cut-off */
+  cut: number;
+  /** phase diagram box: φ_int ∈ (phmin, phmax), R_int ∈ (rmin, rmax) */
+  phmin: number;
+  phmax: number;
+  rmin: number;
+  rmax: number;
+  /** tomography (Fig. 4): the masses of the small multiples; empty: none */
+  tomo: number[];
 }
 
 export type NumberKey = { [K in keyof State]: State[K] extends number ? K : never }[keyof State];
@@ -63,12 +78,24 @@ export interface EnumField<K extends keyof State = keyof State> {
 
 export interface BoolField {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play';
+  key: 'pu' | 'circ' | 'play' | 'map';
   label: string;
   help: string;
 }
 
-export type Field = NumberField | EnumField | BoolField;
+/** A comma-separated list of numbers. */
+export interface ListField {
+  kind: 'list';
+  key: 'tomo';
+  label: string;
+  min: number;
+  max: number;
+  openMin?: boolean;
+  maxItems: number;
+  help: string;
+}
+
+export type Field = NumberField | EnumField | BoolField | ListField;
 
 const PI = Math.PI;
 
@@ -94,7 +121,19 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   speed: 4,
   circ: true,
   play: true,
+  map: true,
+  res: 128,
+  mapT: 200,
+  cut: 50,
+  phmin: -PI,
+  phmax: PI,
+  rmin: 0,
+  rmax: 10,
+  tomo: [],
 });
+
+/** The masses of Fig. 4 (a)–(f). */
+export const FIG4_MASSES: readonly number[] = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
 
 /** Every field in the order of the controls and of the links. */
 export const FIELDS: readonly Field[] = [
@@ -119,14 +158,23 @@ export const FIELDS: readonly Field[] = [
   { kind: 'number', key: 'speed', label: 'playback speed', symbol: 'speed', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 100, log: true }, help: 'simulated time per second of animation (not the integration step)' },
   { kind: 'bool', key: 'circ', label: 'Predicted circles', help: 'dashed: R* (overdamped fixed point) and b of each limit cycle' },
   { kind: 'bool', key: 'play', label: 'Play on load', help: 'start the animation when the page opens' },
+  { kind: 'bool', key: 'map', label: 'Phase diagram', help: 'the map of initial conditions: confined (blue) or escaping (yellow), Fig. 4' },
+  { kind: 'number', key: 'res', label: 'map resolution', symbol: 'cells', min: 8, max: 512, integer: true, slider: { min: 16, max: 512, log: true }, help: 'cells per side of the phase diagram' },
+  { kind: 'number', key: 'mapT', label: 'classification time', symbol: 'T_map', min: 0, openMin: true, max: 1e5, slider: { min: 10, max: 1000, log: true }, help: 'a cell is confined when R(T) stays below the cut-off (NOTES.md: 200)' },
+  { kind: 'number', key: 'cut', label: 'radial cut-off', symbol: 'R_c', min: 0, openMin: true, max: 1e4, slider: { min: 5, max: 500, log: true }, help: 'escaped once R passes it (NOTES.md: 50; keep it well above γv0/(mω²))' },
+  { kind: 'number', key: 'phmin', label: 'map φ_int from', symbol: 'φ_min', min: -100, max: 100, slider: { min: -PI, max: PI }, angle: true, help: 'left edge of the map' },
+  { kind: 'number', key: 'phmax', label: 'map φ_int to', symbol: 'φ_max', min: -100, max: 100, slider: { min: -PI, max: PI }, angle: true, help: 'right edge of the map' },
+  { kind: 'number', key: 'rmin', label: 'map R_int from', symbol: 'R_min', min: 0, max: 10000, slider: { min: 0, max: 20 }, help: 'bottom edge of the map' },
+  { kind: 'number', key: 'rmax', label: 'map R_int to', symbol: 'R_max', min: 0, openMin: true, max: 10000, slider: { min: 0.5, max: 30 }, help: 'top edge of the map' },
+  { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 
 export const FIELD_BY_KEY: ReadonlyMap<string, Field> = new Map(FIELDS.map((f) => [f.key, f]));
 
 /** "a number in (0, 1000]" */
-export function describeRange(f: NumberField): string {
+export function describeRange(f: NumberField | ListField): string {
   const lo = f.openMin ? '(' : '[';
-  const what = f.integer ? 'an integer' : 'a number';
+  const what = f.kind === 'number' && f.integer ? 'an integer' : 'a number';
   return `${what} in ${lo}${formatBound(f.min)}, ${formatBound(f.max)}]`;
 }
 
@@ -134,9 +182,9 @@ function formatBound(v: number): string {
   return Math.abs(v) >= 1e5 ? v.toExponential().replace('e+', 'e') : String(v);
 }
 
-export function inRange(f: NumberField, v: number): boolean {
+export function inRange(f: NumberField | ListField, v: number): boolean {
   if (!Number.isFinite(v)) return false;
-  if (f.integer && !Number.isInteger(v)) return false;
+  if (f.kind === 'number' && f.integer && !Number.isInteger(v)) return false;
   return (f.openMin ? v > f.min : v >= f.min) && v <= f.max;
 }
 

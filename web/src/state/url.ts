@@ -80,6 +80,13 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
       if (raw === '1' || raw === 'true') return { ok: true, value: true };
       if (raw === '0' || raw === 'false') return { ok: true, value: false };
       return { ok: false, allowed: '1 or 0' };
+    case 'list': {
+      const allowed = `up to ${f.maxItems} comma-separated numbers, each ${describeRange(f)}`;
+      if (raw.trim() === '') return { ok: true, value: [] };
+      const items = raw.split(',').map(parseNumber);
+      if (items.length > f.maxItems || !items.every((v) => inRange(f, v))) return { ok: false, allowed };
+      return { ok: true, value: items };
+    }
   }
 }
 
@@ -135,10 +142,19 @@ export function decodeUrl(search: string): Decoded {
 }
 
 function formatDefault(f: Field): string {
-  const v = DEFAULTS[f.key];
+  return formatValue(f, DEFAULTS[f.key]);
+}
+
+function formatValue(f: Field, v: unknown): string {
   if (f.kind === 'number') return formatNumber(v as number, f.angle);
   if (f.kind === 'bool') return v ? '1' : '0';
+  if (f.kind === 'list') return (v as number[]).map((x) => formatNumber(x)).join(',');
   return String(v);
+}
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
+  return a === b;
 }
 
 /** The link for a state: v=1 and every value that differs from its default. */
@@ -151,13 +167,10 @@ export function encodeUrl(state: State): string {
     if (state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w')) continue;
     // explicit units: write v0, l, ω always, so the link reads the same if defaults ever change
     const explicit = !state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w' || f.key === 'pu');
-    if (v === d && !explicit) continue;
-    let text: string;
-    if (f.kind === 'number') text = formatNumber(v as number, f.angle);
-    else if (f.kind === 'bool') text = v ? '1' : '0';
-    else text = String(v);
+    if (sameValue(v, d) && !explicit) continue;
+    const text = formatValue(f, v);
     // "/" may stand in a query: keep "pi/4" readable
-    parts.push(`${f.key}=${encodeURIComponent(text).replace(/%2F/g, "/")}`);
+    parts.push(`${f.key}=${encodeURIComponent(text).replace(/%2F/g, '/').replace(/%2C/g, ',')}`);
   }
   return `?${parts.join('&')}`;
 }

@@ -11,6 +11,7 @@ const GROUPS: { title: string; keys: (keyof State)[] }[] = [
   { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'] },
   { title: 'Noise', keys: ['Dt', 'Dr', 'seed'] },
   { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
+  { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo'] },
 ];
 
 const SLIDER_STEPS = 1000;
@@ -114,6 +115,25 @@ export class Controls {
       select.addEventListener('change', () => this.store.set({ [f.key]: select.value } as Partial<State>));
       row.append(label, select, note, error);
       this.inputs.set(f.key, { field: f, input: select, note, error });
+    } else if (f.kind === 'list') {
+      label.textContent = f.label;
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.id = id;
+      input.className = 'list';
+      input.placeholder = '0.08,0.1,0.15,0.2,0.25,0.4';
+      input.addEventListener('change', () => {
+        const text = input.value.trim();
+        const items = text === '' ? [] : text.split(',').map(parseNumber);
+        if (items.length > f.maxItems || !items.every((v) => inRange(f, v))) {
+          error.textContent = `${f.label}: "${text.slice(0, 40)}" is not allowed: up to ${f.maxItems} numbers, each ${describeRange(f)}`;
+          return;
+        }
+        error.textContent = '';
+        this.store.set({ [f.key]: items } as Partial<State>);
+      });
+      row.append(label, input, note, error);
+      this.inputs.set(f.key, { field: f, input, note, error });
     } else {
       const box = document.createElement('input');
       box.type = 'checkbox';
@@ -141,6 +161,9 @@ export class Controls {
         c.note.textContent = derived ? (key === 'v0' ? 'paper units: v0 = 1/γ' : 'paper units: 1') : '';
       } else if (f.kind === 'enum') {
         (c.input as HTMLSelectElement).value = s[key] as string;
+      } else if (f.kind === 'list') {
+        const text = (s[key] as number[]).join(',');
+        if (document.activeElement !== c.input && c.input.value !== text) c.input.value = text;
       } else {
         (c.input as HTMLInputElement).checked = Boolean(s[key]);
       }

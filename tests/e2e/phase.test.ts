@@ -1,0 +1,153 @@
+// Phase diagrams in the browser: colours of known cells, the worker (WASM) against the native CLI
+// bit for bit, cancellation when m changes mid-map, the cache, a click that opens a cell.
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PRESETS } from '../../web/src/state/presets';
+import { launch, waitIdle, watch } from './browser';
+import { startServer } from './server';
+
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+const fig4 = PRESETS.find((p) => p.id === 'fig4')!;
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function open(query: string): Promise<Page> {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  await page.goto(`${server.url}${query}`);
+  await waitIdle(page, 60_000);
+  return page;
+}
+
+/** The colour of the main map's cell containing (φ, R). */
+function colourAt(page: Page, phi: number, r: number): Promise<number[]> {
+  return page.evaluate(
+    ([phi, r]) => {
+      const canvas = document.querySelector<HTMLCanvasElement>('#phasemap canvas')!;
+      const n = canvas.width;
+      const col = Math.floor(((phi + Math.PI) / (2 * Math.PI)) * n);
+      const row = Math.floor((r / 10) * n);
+      return Array.from(canvas.getContext('2d')!.getImageData(col, n - 1 - row, 1, 1).data.slice(0, 3));
+    },
+    [phi, r],
+  );
+}
+
+const BLUE = [33, 102, 172];
+const YELLOW = [250, 210, 40];
+
+describe('the Fig. 4 preset at a small resolution', () => {
+  it('paints a known confined cell blue and a known escaping one yellow, in every panel', async () => {
+    const page = await open(`${fig4.query}&res=32&play=0`);
+    const seen = watch(page);
+    expect(await colourAt(page, -2.5, 2.5)).toEqual(BLUE);
+    expect(await colourAt(page, 0.05, 9.2)).toEqual(YELLOW);
+    const panels = await page.$$eval('.tomography .phasemap', (els) => els.map((e) => [(e as HTMLElement).dataset.m, (e as HTMLElement).dataset.state, Number((e as HTMLElement).dataset.confined)]));
+    expect(panels.map((p) => p[0])).toEqual(['0.08', '0.1', '0.15', '0.2', '0.25', '0.4']);
+    expect(panels.every((p) => p[1] === 'idle')).toBe(true);
+    // the confined domain grows as m falls (Fig. 4)
+    const fractions = panels.map((p) => p[2] as number);
+    for (let i = 1; i < fractions.length; i++) expect(fractions[i]).toBeLessThan(fractions[i - 1]);
+    await page.screenshot({ path: 'test-results/fig4.png', fullPage: true });
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe('the map computed in the workers', () => {
+  it('is bit-identical to the native CLI', async () => {
+    const page = await open('?v=1&m=0.15&gr=0.2&res=24&mapT=120&play=0');
+    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
+    const native = JSON.parse(
+      execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--dt', '0.025', '--theta0', '0'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
+    );
+    expect(data.codes).toEqual(native.codes);
+    data.values.forEach((v, k) => expect(v, `cell ${k}`).toBe(native.values[k]));
+    await page.close();
+  });
+});
+
+describe('changing m while the map computes', () => {
+  it('never paints a tile of the old m afterwards, and going back is served from the cache', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
+    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 3);
+    const before = await page.evaluate(() => {
+      const paints = (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints;
+      const n = paints.length;
+      const input = document.querySelector<HTMLInputElement>('#ctl-m')!;
+      input.value = '0.25';
+      input.dispatchEvent(new Event('change'));
+      return n;
+    });
+    await waitIdle(page, 90_000);
+    const after = await page.evaluate(() => (window as unknown as { __rototaxis: { paints: { m: number }[] } }).__rototaxis.paints.map((p) => p.m));
+    expect(after.length).toBeGreaterThan(before);
+    expect(after.slice(before).every((m) => m === 0.25)).toBe(true);
+    // back to m = 0.25 → 0.2 → 0.25: the second visit is complete at once, from the cache
+    const again = await page.evaluate(() => {
+      const input = document.querySelector<HTMLInputElement>('#ctl-m')!;
+      input.value = '0.2';
+      input.dispatchEvent(new Event('change'));
+      input.value = '0.25';
+      input.dispatchEvent(new Event('change'));
+      const map = document.getElementById('phasemap')!;
+      return [map.dataset.state, map.dataset.tilesDone, map.dataset.tilesTotal];
+    });
+    expect(again[0]).toBe('idle');
+    expect(again[1]).toBe(again[2]);
+    await page.close();
+  });
+});
+
+describe('clicking a cell', () => {
+  it('opens that initial condition in the trajectory view', async () => {
+    const page = await open('?v=1&m=0.2&gr=0.2&res=32&play=0');
+    await page.locator('#phasemap canvas').scrollIntoViewIfNeeded();
+    const box = (await page.locator('#phasemap canvas').boundingBox())!;
+    // the cell at 30 % across and 40 % up
+    await page.mouse.move(box.x + 0.3 * box.width, box.y + 0.6 * box.height);
+    const readout = await page.textContent('#phasemap .map-readout');
+    expect(readout).toMatch(/^φ_int = -?\d+\.\d+, R_int = \d+\.\d+: (confined|escapes)/);
+    await page.mouse.click(box.x + 0.3 * box.width, box.y + 0.6 * box.height);
+    await waitIdle(page);
+    const col = Math.floor(0.3 * 32);
+    const row = Math.floor(0.4 * 32);
+    const phi = -Math.PI + ((col + 0.5) * 2 * Math.PI) / 32;
+    const r = ((row + 0.5) * 10) / 32;
+    expect(Number(await page.inputValue('#ctl-ph0'))).toBeCloseTo(phi, 3);
+    expect(Number(await page.inputValue('#ctl-R0'))).toBeCloseTo(r, 3);
+    const url = new URL(page.url());
+    expect(Number(url.searchParams.get('R0'))).toBeCloseTo(r, 3);
+    // the trajectory starts there
+    const start = await page.evaluate(() => {
+      const m = document.querySelector('.frame-rest .marker-initial')!;
+      return [Number(m.getAttribute('cx')), Number(m.getAttribute('cy'))];
+    });
+    expect(start.every(Number.isFinite)).toBe(true);
+    // and the map marks it
+    expect(await page.getAttribute('#phasemap .ic-marker', 'visibility')).toBe('visible');
+    // exports carry the parameters, the link and the engine version
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('.exports button:text("JSON")')]);
+    const json = JSON.parse(readFileSync((await download.path())!, 'utf8'));
+    expect(json.params.m).toBe(0.2);
+    expect(json.link).toContain('R0=');
+    expect(json.engine).toMatch(/^\d+\.\d+\.\d+$/);
+    expect(json.codes).toHaveLength(32 * 32);
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.click('.exports button:text("CSV")')]);
+    const lines = readFileSync((await csv.path())!, 'utf8').trim().split('\n');
+    expect(lines[0]).toContain('Zheng and H. Löwen');
+    expect(lines.filter((l) => !l.startsWith('#'))).toHaveLength(1 + 32 * 32);
+    await page.close();
+  });
+});

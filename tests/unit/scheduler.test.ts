@@ -1,0 +1,165 @@
+import { describe, expect, it } from 'vitest';
+import { TileCache, inputsKey, tileKey } from '../../web/src/phase/cache';
+import { levels } from '../../web/src/phase/controller';
+import { Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
+import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/src/shared/tiles';
+
+/** A worker that records what it is sent and answers when told to. */
+class FakeWorker implements WorkerLike {
+  onmessage: ((e: { data: TileResponse }) => void) | null = null;
+  sent: TileRequest[] = [];
+  current: TileJob | null = null;
+  postMessage(msg: TileRequest): void {
+    this.sent.push(msg);
+    if (msg.type === 'tile') this.current = msg.job;
+    if (msg.type === 'cancel' && this.current && this.current.owner === msg.owner && this.current.gen < msg.gen) {
+      const j = this.current;
+      this.current = null;
+      // the worker notices within one chunk
+      queueMicrotask(() => this.onmessage?.({ data: { type: 'cancelled', owner: j.owner, gen: j.gen, key: j.key } }));
+    }
+  }
+  finish(): void {
+    const j = this.current!;
+    this.current = null;
+    const n = j.rect.cols * j.rect.rows;
+    this.onmessage?.({ data: { type: 'done', owner: j.owner, gen: j.gen, key: j.key, rect: j.rect, codes: new Uint8Array(n), values: new Float64Array(n), steps: n, ms: 1 } });
+  }
+  terminate(): void {}
+}
+
+const inputs: MapInputs = {
+  params: { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 },
+  grid: { nx: 64, ny: 64, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' },
+  settings: { model: 'inertial', t_end: 200, cutoff: 50, dt: 0.025 },
+};
+
+function jobs(owner: string, gen: number, n: number): TileJob[] {
+  return Array.from({ length: n }, (_, i) => ({ owner, gen, key: `${owner}-${gen}-${i}`, inputs, rect: { col0: i, row0: 0, cols: 1, rows: 1 } }));
+}
+
+function setup(size = 2) {
+  const workers: FakeWorker[] = [];
+  const s = new Scheduler(() => {
+    const w = new FakeWorker();
+    workers.push(w);
+    return w;
+  }, size);
+  const got: TileDone[] = [];
+  const owner = { onTile: (r: TileDone) => got.push(r), onError: () => {} };
+  return { s, workers, got, owner };
+}
+
+describe('Scheduler', () => {
+  it('hands out tiles in order, one per worker', () => {
+    const { s, workers, got, owner } = setup(2);
+    s.submit('main', 1, jobs('main', 1, 5), owner);
+    expect(workers.map((w) => w.current?.key)).toEqual(['main-1-0', 'main-1-1']);
+    workers[0].finish();
+    expect(workers[0].current?.key).toBe('main-1-2');
+    workers[1].finish();
+    workers[0].finish();
+    workers[1].finish();
+    workers[0].finish();
+    expect(got.map((r) => r.key)).toEqual(['main-1-0', 'main-1-1', 'main-1-2', 'main-1-3', 'main-1-4']);
+    expect(s.pending('main')).toEqual({ queued: 0, running: 0, generations: [] });
+  });
+
+  it('drops queued tiles of an old generation, cancels running ones and never delivers them', async () => {
+    const { s, workers, got, owner } = setup(2);
+    s.submit('main', 1, jobs('main', 1, 6), owner);
+    s.submit('main', 2, jobs('main', 2, 3), owner);
+    // the running gen-1 tiles were told to stop
+    for (const w of workers) expect(w.sent.some((m) => m.type === 'cancel' && m.gen === 2)).toBe(true);
+    await Promise.resolve();
+    await Promise.resolve();
+    // their slots went to gen-2 tiles: at most one generation is in flight
+    expect(s.pending('main').generations).toEqual([2]);
+    while (workers.some((w) => w.current)) for (const w of workers) if (w.current) w.finish();
+    expect(got.map((r) => r.gen)).toEqual([2, 2, 2]);
+  });
+
+  it('does not deliver a result that arrives after its generation was replaced', () => {
+    const { s, workers, got, owner } = setup(1);
+    const seen: string[] = [];
+    s.onResult = (r) => seen.push(r.key);
+    s.submit('main', 1, jobs('main', 1, 1), owner);
+    // the worker finished before it could see the cancel
+    const w = workers[0];
+    const job = w.current!;
+    w.current = null;
+    s.submit('main', 2, jobs('main', 2, 1), owner);
+    w.onmessage?.({ data: { type: 'done', owner: 'main', gen: 1, key: job.key, rect: job.rect, codes: new Uint8Array(1), values: new Float64Array(1), steps: 1, ms: 1 } });
+    expect(got).toEqual([]);
+    // but it is still a correct tile for its key: the cache may keep it
+    expect(seen).toEqual(['main-1-0']);
+  });
+
+  it('serves owners by priority and keeps them apart', () => {
+    const { s, workers, owner } = setup(1);
+    s.submit('tomo', 1, jobs('tomo', 1, 2), owner, 5);
+    s.submit('main', 1, jobs('main', 1, 2), owner, 0);
+    // the tomography tile already running finishes; then the main map goes first
+    workers[0].finish();
+    expect(workers[0].current?.owner).toBe('main');
+    s.submit('main', 2, [], owner, 0);
+    expect(s.pending('tomo').queued).toBe(1);
+  });
+
+  it('sizes the pool from the cores, at least two workers', () => {
+    expect(poolSize(2)).toBe(2);
+    expect(poolSize(1)).toBe(2);
+    expect(poolSize(undefined)).toBe(2);
+    expect(poolSize(6)).toBe(6);
+    expect(poolSize(64)).toBe(8);
+  });
+});
+
+describe('tileKey(engine, inputs, rect)', () => {
+  const rect = { col0: 0, row0: 0, cols: 16, rows: 16 };
+  it('changes with every input', () => {
+    const base = tileKey('0.1.0', inputs, rect);
+    const variants: MapInputs[] = [];
+    for (const k of Object.keys(inputs.params) as (keyof MapInputs['params'])[]) variants.push({ ...inputs, params: { ...inputs.params, [k]: inputs.params[k] + 1 } });
+    for (const k of Object.keys(inputs.grid) as (keyof MapInputs['grid'])[]) {
+      const v = inputs.grid[k];
+      variants.push({ ...inputs, grid: { ...inputs.grid, [k]: typeof v === 'number' ? v + 1 : 'fluid' } });
+    }
+    for (const k of Object.keys(inputs.settings) as (keyof MapInputs['settings'])[]) {
+      const v = inputs.settings[k];
+      variants.push({ ...inputs, settings: { ...inputs.settings, [k]: typeof v === 'number' ? v * 2 : 'overdamped' } });
+    }
+    const keys = new Set([base, ...variants.map((v) => tileKey('0.1.0', v, rect))]);
+    expect(keys.size).toBe(variants.length + 1);
+    expect(tileKey('0.2.0', inputs, rect)).not.toBe(base);
+    expect(tileKey('0.1.0', inputs, { ...rect, col0: 16 })).not.toBe(base);
+  });
+  it('does not depend on property order', () => {
+    const reordered: MapInputs = { settings: { ...inputs.settings }, grid: { ...inputs.grid }, params: { ...inputs.params } };
+    expect(inputsKey('e', reordered)).toBe(inputsKey('e', inputs));
+  });
+});
+
+describe('TileCache', () => {
+  it('keeps tiles by key and drops the least recently used beyond its budget', () => {
+    const c = new TileCache(3 * 9 * 16);
+    const tile = () => ({ codes: new Uint8Array(16), values: new Float64Array(16) });
+    c.set('a', tile());
+    c.set('b', tile());
+    c.set('c', tile());
+    c.get('a');
+    c.set('d', tile());
+    expect(c.get('b')).toBeUndefined();
+    expect(c.get('a')).toBeDefined();
+    expect(c.size).toBe(3);
+  });
+});
+
+describe('levels(res)', () => {
+  it('draws a coarse 64² level first, then the full map, covering every cell once', () => {
+    const ls = levels(256);
+    expect(ls.map((l) => l.res)).toEqual([64, 256]);
+    for (const l of ls) expect(l.tiles.reduce((n, t) => n + t.cols * t.rows, 0)).toBe(l.res * l.res);
+    expect(levels(48).map((l) => l.res)).toEqual([48]);
+  });
+});

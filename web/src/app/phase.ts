@@ -1,0 +1,263 @@
+// The phase-diagram section: the main map (Fig. 4) and its tomography over masses, fed by one
+// worker pool and one tile cache; exports with provenance.
+
+import { MapController } from '../phase/controller';
+import { TileCache, inputsKey } from '../phase/cache';
+import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
+import type { MapInputs } from '../shared/tiles';
+import { coreParams, type State } from '../state/schema';
+import type { Store } from '../state/store';
+import { PhaseMapView } from '../views/phasemap';
+
+/** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
+export const MAP_DT = 0.025;
+export const CITATION = 'Y. Zheng and H. Löwen, Rototaxis: localization of active motion under rotation, Phys. Rev. Research 2, 023079 (2020)';
+/** Tomography panels are computed at most at this resolution. */
+const TOMO_RES = 128;
+
+/** Keys the maps depend on (the trajectory-only ones are left out). */
+const MAP_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+
+export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
+  return {
+    params: { ...coreParams(s), m },
+    grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
+    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT },
+  };
+}
+
+export interface PhaseSectionHooks {
+  busy(view: string, busy: boolean): void;
+  message(id: string, text: string): void;
+  engine(): string;
+}
+
+export class PhaseSection {
+  readonly scheduler: Scheduler;
+  readonly cache = new TileCache();
+  readonly main: PhaseMapView;
+  private mainCtl: MapController;
+  private tomoViews: PhaseMapView[] = [];
+  private tomoCtls: MapController[] = [];
+  private tomoBox: HTMLElement;
+  private lastMain = '';
+  private lastTomo = '';
+  timings = { changedAt: 0, coarseMs: NaN, fullMs: NaN };
+
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly store: Store,
+    private readonly hooks: PhaseSectionHooks,
+  ) {
+    const factory = (): WorkerLike => new Worker(new URL('../worker/tile.worker.ts', import.meta.url), { type: 'module' }) as unknown as WorkerLike;
+    this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
+    this.scheduler.onResult = (r) => this.cache.set(r.key, { codes: r.codes, values: r.values });
+    const head = document.createElement('div');
+    head.className = 'phase-head';
+    const h = document.createElement('h2');
+    h.textContent = 'Phase diagram of initial conditions (Fig. 4)';
+    head.appendChild(h);
+    head.appendChild(this.exportButtons());
+    root.appendChild(head);
+    const mainBox = document.createElement('div');
+    mainBox.className = 'phase-main';
+    root.appendChild(mainBox);
+    this.main = new PhaseMapView(mainBox, {
+      title: 'confined (blue) · escaping (yellow)',
+      onPick: (phi, r) => this.store.set({ ph0: round(phi), R0: round(r) }),
+    });
+    this.main.root.id = 'phasemap';
+    this.main.onBusy = (b) => this.hooks.busy('map', b);
+    this.main.onComplete = () => {
+      if (Number.isNaN(this.timings.fullMs)) this.timings.fullMs = performance.now() - this.timings.changedAt;
+    };
+    this.mainCtl = new MapController('main', this.scheduler, this.cache, hooks.engine, this.sinkWithTimings(), 0);
+    this.tomoBox = document.createElement('div');
+    this.tomoBox.className = 'tomography';
+    root.appendChild(this.tomoBox);
+    store.subscribe((s, changed) => {
+      if ([...changed].some((k) => MAP_KEYS.has(k))) this.update();
+      if (changed.has('R0') || changed.has('ph0')) this.mark(s);
+    });
+    this.update();
+    this.mark(store.get());
+  }
+
+  /** The main map's sink, timing the coarse level and the full map from the last change. */
+  private sinkWithTimings() {
+    const view = this.main;
+    let coarseTiles = 0;
+    let coarseDone = 0;
+    return {
+      begin: (levels: Parameters<PhaseMapView['begin']>[0], inputs: MapInputs, gen: number) => {
+        coarseTiles = levels[0].tiles.length;
+        coarseDone = 0;
+        view.begin(levels, inputs, gen);
+      },
+      tile: (...a: Parameters<PhaseMapView['tile']>) => {
+        view.tile(...a);
+        if (a[0].index === 0 && ++coarseDone === coarseTiles && Number.isNaN(this.timings.coarseMs)) {
+          this.timings.coarseMs = performance.now() - this.timings.changedAt;
+        }
+      },
+      progress: (d: number, t: number, r: number) => view.progress(d, t, r),
+      complete: () => view.complete(),
+      error: (m: string) => {
+        view.error(m);
+        this.hooks.message('map', `Phase diagram: ${m}`);
+      },
+    };
+  }
+
+  private mark(s: State): void {
+    this.main.setMarker(s.ph0, s.R0);
+  }
+
+  update(): void {
+    const s = this.store.get();
+    this.root.hidden = !s.map;
+    if (!s.map) {
+      this.mainCtl.stop();
+      for (const c of this.tomoCtls) c.stop();
+      this.hooks.busy('map', false);
+      this.hooks.busy('tomography', false);
+      return;
+    }
+    const inputs = mapInputs(s);
+    const key = `${inputsKey(this.hooks.engine(), inputs)}|${s.res}`;
+    if (key !== this.lastMain) {
+      this.lastMain = key;
+      this.hooks.message('map', '');
+      this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
+      this.mainCtl.update(inputs, s.res);
+    }
+    this.updateTomography(s);
+  }
+
+  private updateTomography(s: State): void {
+    const res = Math.min(s.res, TOMO_RES);
+    const key = JSON.stringify([s.tomo, inputsKey(this.hooks.engine(), mapInputs(s, 0, res))]);
+    if (key === this.lastTomo) return;
+    this.lastTomo = key;
+    // rebuild the panels when the list of masses changes
+    if (this.tomoViews.length !== s.tomo.length) {
+      for (const c of this.tomoCtls) c.stop();
+      this.tomoBox.replaceChildren();
+      this.tomoViews = [];
+      this.tomoCtls = [];
+      const letters = 'abcdefghijkl';
+      s.tomo.forEach((_, i) => {
+        const v = new PhaseMapView(this.tomoBox, {
+          title: '',
+          compact: true,
+          onPick: (phi, r) => this.store.set({ m: this.store.get().tomo[i], ph0: round(phi), R0: round(r) }),
+        });
+        v.root.dataset.panel = letters[i];
+        v.onBusy = () => this.hooks.busy('tomography', this.tomoViews.some((x) => x.root.dataset.state === 'busy'));
+        this.tomoViews.push(v);
+        this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, 1 + i));
+      });
+    }
+    this.tomoBox.hidden = s.tomo.length === 0;
+    s.tomo.forEach((m, i) => {
+      const v = this.tomoViews[i];
+      v.root.dataset.m = String(m);
+      v.root.querySelector('.map-title')!.textContent = `(${'abcdefghijkl'[i]}) m = ${m}`;
+      this.tomoCtls[i].update(mapInputs(s, m, res), res);
+    });
+    if (s.tomo.length === 0) this.hooks.busy('tomography', false);
+  }
+
+  private exportButtons(): HTMLElement {
+    const box = document.createElement('div');
+    box.className = 'exports';
+    const button = (label: string, run: () => void) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = label;
+      b.addEventListener('click', run);
+      box.appendChild(b);
+      return b;
+    };
+    button('PNG', () => void this.main.toPng().then((blob) => blob && download(blob, 'phase-diagram.png')));
+    button('CSV', () => {
+      const d = this.exportData();
+      if (d) download(new Blob([toCsv(d)], { type: 'text/csv' }), 'phase-diagram.csv');
+    });
+    button('JSON', () => {
+      const d = this.exportData();
+      if (d) download(new Blob([JSON.stringify(d)], { type: 'application/json' }), 'phase-diagram.json');
+    });
+    return box;
+  }
+
+  /** The map with its provenance: parameters, the link that reproduces it, the engine version. */
+  exportData(): PhaseExport | null {
+    const d = this.main.data();
+    if (!d) return null;
+    this.store.flushUrl();
+    return {
+      citation: CITATION,
+      link: location.href,
+      engine: this.hooks.engine(),
+      params: d.inputs.params,
+      grid: d.inputs.grid,
+      settings: d.inputs.settings,
+      codes_legend: { 0: 'confined', 1: 'escaped', 2: 'failed' },
+      layout: 'row-major, row 0 = smallest R_int, cell centres',
+      nx: d.res,
+      ny: d.res,
+      codes: Array.from(d.codes),
+      values: Array.from(d.values),
+    };
+  }
+}
+
+export interface PhaseExport {
+  citation: string;
+  link: string;
+  engine: string;
+  params: MapInputs['params'];
+  grid: MapInputs['grid'];
+  settings: MapInputs['settings'];
+  codes_legend: Record<number, string>;
+  layout: string;
+  nx: number;
+  ny: number;
+  codes: number[];
+  values: number[];
+}
+
+export function toCsv(d: PhaseExport): string {
+  const lines = [
+    `# ${d.citation}`,
+    `# link: ${d.link}`,
+    `# engine: rototaxis-core ${d.engine}`,
+    `# params: ${JSON.stringify(d.params)}`,
+    `# grid: ${JSON.stringify(d.grid)}`,
+    `# settings: ${JSON.stringify(d.settings)}`,
+    'phi_int,R_int,code,fate,value',
+  ];
+  const g = d.grid;
+  for (let row = 0; row < d.ny; row++) {
+    for (let col = 0; col < d.nx; col++) {
+      const k = row * d.nx + col;
+      const phi = g.phi_min + ((col + 0.5) * (g.phi_max - g.phi_min)) / d.nx;
+      const r = g.r_min + ((row + 0.5) * (g.r_max - g.r_min)) / d.ny;
+      lines.push(`${phi},${r},${d.codes[k]},${d.codes_legend[d.codes[k]] ?? 'unknown'},${d.values[k]}`);
+    }
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+function round(v: number): number {
+  return Number(v.toPrecision(4));
+}
+
+function download(blob: Blob, name: string): void {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}

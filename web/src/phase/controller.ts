@@ -1,0 +1,128 @@
+// One phase diagram: turns inputs into tiles (a coarse level first, then full resolution), takes
+// finished tiles from the cache at once, submits the rest to the scheduler and hands every tile
+// of the current generation to its view.
+
+import type { MapInputs, Rect, TileJob } from '../shared/tiles';
+import { tileKey, type CachedTile, type TileCache } from './cache';
+import type { Scheduler, TileDone } from './scheduler';
+
+/** Side of the coarse level drawn first. */
+export const COARSE = 64;
+
+export interface Level {
+  res: number;
+  /** 0: coarse, 1: full */
+  index: number;
+  tiles: Rect[];
+}
+
+export function tilesFor(res: number, tile: number): Rect[] {
+  const out: Rect[] = [];
+  for (let row0 = 0; row0 < res; row0 += tile) {
+    for (let col0 = 0; col0 < res; col0 += tile) {
+      out.push({ col0, row0, cols: Math.min(tile, res - col0), rows: Math.min(tile, res - row0) });
+    }
+  }
+  return out;
+}
+
+/** The levels of a map of `res` cells per side: coarse 64² first when res is larger. */
+export function levels(res: number): Level[] {
+  const tile = res >= 256 ? 32 : 16;
+  const full: Level = { res, index: 1, tiles: tilesFor(res, tile) };
+  if (res <= COARSE) return [{ ...full, index: 0 }];
+  return [{ res: COARSE, index: 0, tiles: tilesFor(COARSE, 16) }, full];
+}
+
+export interface MapSink {
+  /** a new map starts: clear */
+  begin(levels: Level[], inputs: MapInputs, gen: number): void;
+  tile(level: Level, rect: Rect, tile: CachedTile, fromCache: boolean): void;
+  progress(done: number, total: number, cellsPerSecond: number): void;
+  complete(): void;
+  error(message: string): void;
+}
+
+export class MapController {
+  private gen = 0;
+  private done = 0;
+  private total = 0;
+  private started = 0;
+  private cellsComputed = 0;
+  private levelsNow: Level[] = [];
+  /** the level and rectangle of every outstanding key */
+  private outstanding = new Map<string, { level: Level; rect: Rect }>();
+  complete = true;
+
+  constructor(
+    readonly name: string,
+    private readonly scheduler: Scheduler,
+    private readonly cache: TileCache,
+    private readonly engine: () => string,
+    private readonly sink: MapSink,
+    private readonly priority = 0,
+  ) {}
+
+  get generation(): number {
+    return this.gen;
+  }
+
+  update(inputs: MapInputs, res: number): void {
+    const gen = ++this.gen;
+    this.levelsNow = levels(res);
+    this.outstanding.clear();
+    this.done = 0;
+    this.cellsComputed = 0;
+    this.total = this.levelsNow.reduce((n, l) => n + l.tiles.length, 0);
+    this.started = performance.now();
+    this.complete = false;
+    this.sink.begin(this.levelsNow, inputs, gen);
+    const jobs: TileJob[] = [];
+    for (const level of this.levelsNow) {
+      const levelInputs: MapInputs = { ...inputs, grid: { ...inputs.grid, nx: level.res, ny: level.res } };
+      for (const rect of level.tiles) {
+        const key = tileKey(this.engine(), levelInputs, rect);
+        const hit = this.cache.get(key);
+        if (hit) {
+          this.done++;
+          this.sink.tile(level, rect, hit, true);
+        } else {
+          this.outstanding.set(key, { level, rect });
+          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect });
+        }
+      }
+    }
+    this.scheduler.submit(this.name, gen, jobs, {
+      onTile: (r) => this.receive(r),
+      onError: (m) => this.sink.error(m),
+    }, this.priority);
+    this.report();
+  }
+
+  /** Stop computing (the view was hidden). */
+  stop(): void {
+    this.gen++;
+    this.scheduler.submit(this.name, this.gen, [], { onTile: () => {}, onError: () => {} }, this.priority);
+    this.outstanding.clear();
+    this.complete = true;
+  }
+
+  private receive(r: TileDone): void {
+    const where = this.outstanding.get(r.key);
+    if (!where || r.gen !== this.gen) return;
+    this.outstanding.delete(r.key);
+    this.done++;
+    this.cellsComputed += r.codes.length;
+    this.sink.tile(where.level, where.rect, { codes: r.codes, values: r.values }, false);
+    this.report();
+  }
+
+  private report(): void {
+    const secs = (performance.now() - this.started) / 1000;
+    this.sink.progress(this.done, this.total, secs > 0 ? this.cellsComputed / secs : 0);
+    if (this.done === this.total && !this.complete) {
+      this.complete = true;
+      this.sink.complete();
+    }
+  }
+}

@@ -1,0 +1,126 @@
+// Hands tiles to a pool of workers, one tile per worker at a time. A new submission from an
+// owner drops that owner's queued tiles and cancels its running ones (generation ids); a result
+// of an old generation is never delivered, though it may still be cached (a tile is a pure
+// function of its key).
+
+import type { TileJob, TileRequest, TileResponse, TileResponses } from '../shared/tiles';
+
+export interface WorkerLike {
+  postMessage(msg: TileRequest): void;
+  onmessage: ((e: { data: TileResponse }) => void) | null;
+  onerror?: ((e: unknown) => void) | null;
+  terminate(): void;
+}
+
+export type TileDone = TileResponses['done'];
+
+export interface Owner {
+  /** a tile of the owner's current generation is done */
+  onTile(result: TileDone): void;
+  onError(message: string): void;
+}
+
+interface Slot {
+  worker: WorkerLike;
+  job: TileJob | null;
+}
+
+interface Queued {
+  job: TileJob;
+  priority: number;
+  order: number;
+}
+
+export class Scheduler {
+  private slots: Slot[] = [];
+  private queue: Queued[] = [];
+  private owners = new Map<string, { gen: number; owner: Owner; priority: number }>();
+  private order = 0;
+  /** every result, current or stale, for the cache */
+  onResult: ((r: TileDone) => void) | null = null;
+
+  constructor(
+    private readonly factory: () => WorkerLike,
+    readonly size: number,
+  ) {
+    for (let i = 0; i < size; i++) this.slots.push(this.spawn());
+  }
+
+  private spawn(): Slot {
+    const slot: Slot = { worker: this.factory(), job: null };
+    slot.worker.onmessage = (e) => this.receive(slot, e.data);
+    return slot;
+  }
+
+  /** Replace `owner`'s work with `jobs` (all of generation `gen`), lower priority first. */
+  submit(name: string, gen: number, jobs: TileJob[], owner: Owner, priority = 0): void {
+    const prev = this.owners.get(name);
+    if (prev && prev.gen > gen) throw new Error(`generation went back for ${name}`);
+    this.owners.set(name, { gen, owner, priority });
+    this.queue = this.queue.filter((q) => q.job.owner !== name || q.job.gen >= gen);
+    for (const slot of this.slots) {
+      if (slot.job && slot.job.owner === name && slot.job.gen < gen) slot.worker.postMessage({ type: 'cancel', owner: name, gen });
+    }
+    for (const job of jobs) this.queue.push({ job, priority, order: this.order++ });
+    this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
+    this.dispatch();
+  }
+
+  /** Stop all of `owner`'s work. */
+  cancel(name: string): void {
+    const o = this.owners.get(name);
+    if (!o) return;
+    this.submit(name, o.gen + 1, [], o.owner, o.priority);
+  }
+
+  private dispatch(): void {
+    for (const slot of this.slots) {
+      if (slot.job) continue;
+      const next = this.queue.shift();
+      if (!next) return;
+      slot.job = next.job;
+      slot.worker.postMessage({ type: 'tile', job: next.job });
+    }
+  }
+
+  private receive(slot: Slot, msg: TileResponse): void {
+    if (msg.type === 'ready') return;
+    slot.job = null;
+    const o = this.owners.get(msg.owner);
+    const current = o !== undefined && o.gen === msg.gen;
+    if (msg.type === 'done') {
+      this.onResult?.(msg);
+      if (current) o.owner.onTile(msg);
+    } else if (msg.type === 'error' && current) {
+      o.owner.onError(msg.message);
+    }
+    this.dispatch();
+  }
+
+  /** Tiles waiting and running, by owner and generation (for tests and the progress line). */
+  pending(name: string): { queued: number; running: number; generations: number[] } {
+    const gens = new Set<number>();
+    let running = 0;
+    for (const s of this.slots) {
+      if (s.job?.owner === name) {
+        running++;
+        gens.add(s.job.gen);
+      }
+    }
+    const queued = this.queue.filter((q) => q.job.owner === name);
+    for (const q of queued) gens.add(q.job.gen);
+    return { queued: queued.length, running, generations: [...gens].sort((a, b) => a - b) };
+  }
+
+  terminate(): void {
+    for (const s of this.slots) s.worker.terminate();
+    this.slots = [];
+    this.queue = [];
+  }
+}
+
+/** Workers for this machine: one per core but at least two, at most eight (the main thread only draws). */
+export function poolSize(cores: number | undefined): number {
+  const n = cores && cores > 0 ? cores : 2;
+  return Math.max(2, Math.min(8, n));
+}

@@ -1,0 +1,69 @@
+// The tile workers' message map: the phase-diagram scheduler on the page and the tile workers
+// import these types and nothing else of each other.
+
+import type { CoreParams, InitVelocity, Model } from '../state/schema';
+
+export interface GridSpec {
+  nx: number;
+  ny: number;
+  phi_min: number;
+  phi_max: number;
+  r_min: number;
+  r_max: number;
+  theta0: number;
+  init_velocity: InitVelocity;
+}
+
+export interface ClassifySettings {
+  model: Model;
+  t_end: number;
+  cutoff: number;
+  dt: number;
+}
+
+export interface Rect {
+  col0: number;
+  row0: number;
+  cols: number;
+  rows: number;
+}
+
+/** Everything a tile depends on except its rectangle. */
+export interface MapInputs {
+  params: CoreParams;
+  grid: GridSpec;
+  settings: ClassifySettings;
+}
+
+export interface TileJob {
+  /** who asked (one map on the page) and for which generation of its inputs */
+  owner: string;
+  gen: number;
+  /** cache key of this tile: every input, the rectangle and the engine version */
+  key: string;
+  inputs: MapInputs;
+  rect: Rect;
+}
+
+export interface TileRequests {
+  tile: { job: TileJob };
+  /** drop the running tile if it belongs to `owner` and is older than `gen` */
+  cancel: { owner: string; gen: number };
+}
+
+export interface TileResponses {
+  ready: { engine: string };
+  done: { owner: string; gen: number; key: string; rect: Rect; codes: Uint8Array; values: Float64Array; steps: number; ms: number };
+  cancelled: { owner: string; gen: number; key: string };
+  error: { owner: string; gen: number; key: string; message: string };
+}
+
+export type TileRequest = { [K in keyof TileRequests]: { type: K } & TileRequests[K] }[keyof TileRequests];
+export type TileResponse = { [K in keyof TileResponses]: { type: K } & TileResponses[K] }[keyof TileResponses];
+
+/** Codes of a cell, as the core returns them. */
+export const CONFINED = 0;
+export const ESCAPED = 1;
+export const FAILED = 2;
+/** not computed yet (only on the page) */
+export const UNKNOWN = 255;

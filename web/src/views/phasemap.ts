@@ -1,0 +1,329 @@
+// A phase diagram of initial conditions (Fig. 4): φ_int across, R_int up; confined cells blue,
+// escaping ones yellow, failed ones red; tiles painted as they arrive, coarse first; domain walls
+// as contours; a hover readout; a click opens that initial condition in the trajectory view.
+
+import * as d3 from 'd3';
+import type { Level, MapSink } from '../phase/controller';
+import type { CachedTile } from '../phase/cache';
+import { CONFINED, ESCAPED, FAILED, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
+
+/** The paper's two colours and a third for failed cells (RGB). */
+export const COLOURS: Record<number, [number, number, number]> = {
+  [CONFINED]: [33, 102, 172],
+  [ESCAPED]: [250, 210, 40],
+  [FAILED]: [200, 30, 30],
+};
+const UNKNOWN_RGB: [number, number, number] = [236, 238, 241];
+
+export interface PhaseMapOptions {
+  title: string;
+  /** small multiple: fewer labels */
+  compact?: boolean;
+  onPick?: (phi: number, r: number) => void;
+}
+
+export interface PaintRecord {
+  gen: number;
+  m: number;
+  level: number;
+}
+
+const MARGIN = { top: 28, right: 12, bottom: 42, left: 50 };
+const COMPACT = { top: 22, right: 6, bottom: 22, left: 28 };
+
+export class PhaseMapView implements MapSink {
+  readonly root: HTMLElement;
+  private canvas: HTMLCanvasElement;
+  private svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
+  private readout: HTMLElement;
+  private progressText: HTMLElement;
+  private image: ImageData | null = null;
+  private res = 0;
+  /** codes and values per level; the finest known one answers the hover */
+  private grids: { res: number; codes: Uint8Array; values: Float64Array; known: number }[] = [];
+  private inputs: MapInputs | null = null;
+  private gen = 0;
+  private marker: { phi: number; r: number } | null = null;
+  private x = d3.scaleLinear();
+  private y = d3.scaleLinear();
+  private size = { w: 0, h: 0 };
+  readonly paints: PaintRecord[] = [];
+  onComplete: (() => void) | null = null;
+  onBusy: ((busy: boolean) => void) | null = null;
+
+  constructor(container: HTMLElement, private readonly opts: PhaseMapOptions) {
+    this.root = document.createElement('figure');
+    this.root.className = `phasemap${opts.compact ? ' compact' : ''}`;
+    this.root.dataset.state = 'idle';
+    container.appendChild(this.root);
+    const plot = document.createElement('div');
+    plot.className = 'phasemap-plot';
+    this.root.appendChild(plot);
+    this.canvas = document.createElement('canvas');
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', opts.title);
+    plot.appendChild(this.canvas);
+    this.svg = d3.select(plot).append('svg');
+    const m = this.margin;
+    this.svg.append('text').attr('class', 'map-title').attr('x', m.left).attr('y', m.top - 8).text(opts.title);
+    this.svg.append('g').attr('class', 'axis axis-x');
+    this.svg.append('g').attr('class', 'axis axis-y');
+    if (!opts.compact) {
+      this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('φ_int');
+      this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R_int / l');
+    }
+    this.svg.append('path').attr('class', 'walls');
+    const mk = this.svg.append('g').attr('class', 'ic-marker').attr('visibility', 'hidden');
+    mk.append('circle').attr('r', 7);
+    mk.append('line').attr('x1', -11).attr('x2', 11);
+    mk.append('line').attr('y1', -11).attr('y2', 11);
+    const caption = document.createElement('figcaption');
+    this.progressText = document.createElement('span');
+    this.progressText.className = 'map-progress';
+    this.readout = document.createElement('span');
+    this.readout.className = 'map-readout';
+    caption.append(this.progressText, this.readout);
+    this.root.appendChild(caption);
+    plot.addEventListener('pointermove', (e) => this.hover(e));
+    plot.addEventListener('pointerleave', () => (this.readout.textContent = ''));
+    plot.addEventListener('click', (e) => this.click(e));
+    new ResizeObserver(() => this.layout()).observe(plot);
+  }
+
+  private get margin() {
+    return this.opts.compact ? COMPACT : MARGIN;
+  }
+
+  private layout(): void {
+    const plot = this.canvas.parentElement!;
+    const w = plot.clientWidth;
+    const h = plot.clientHeight;
+    if (w <= 0 || h <= 0) return;
+    this.size = { w, h };
+    const m = this.margin;
+    this.svg.attr('width', w).attr('height', h);
+    Object.assign(this.canvas.style, {
+      left: `${m.left}px`,
+      top: `${m.top}px`,
+      width: `${Math.max(0, w - m.left - m.right)}px`,
+      height: `${Math.max(0, h - m.top - m.bottom)}px`,
+    });
+    this.axes();
+  }
+
+  private axes(): void {
+    if (!this.inputs || this.size.w === 0) return;
+    const g = this.inputs.grid;
+    const m = this.margin;
+    const { w, h } = this.size;
+    this.x.domain([g.phi_min, g.phi_max]).range([m.left, w - m.right]);
+    this.y.domain([g.r_min, g.r_max]).range([h - m.bottom, m.top]);
+    const ticks = this.opts.compact ? 3 : 5;
+    const span = g.phi_max - g.phi_min;
+    const step = this.opts.compact ? Math.PI : span > 1.5 * Math.PI ? Math.PI / 2 : Math.PI / 4;
+    const values: number[] = [];
+    for (let v = Math.ceil(g.phi_min / step - 1e-9) * step; v <= g.phi_max + 1e-9; v += step) values.push(v);
+    const axisX = d3.axisBottom(this.x);
+    const piTicks = span >= Math.PI / 2 ? axisX.tickValues(values).tickFormat((v) => piLabel(Number(v))) : axisX.ticks(ticks);
+    this.svg.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${h - m.bottom})`).call(piTicks);
+    this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(ticks));
+    this.svg.select('.axis-label-x').attr('x', (m.left + w - m.right) / 2).attr('y', h - 8);
+    this.svg.select('.axis-label-y').attr('transform', `translate(14,${(m.top + h - m.bottom) / 2}) rotate(-90)`);
+    this.drawWalls();
+    this.drawMarker();
+  }
+
+  // ---- MapSink ----
+
+  begin(levels: Level[], inputs: MapInputs, gen: number): void {
+    this.inputs = inputs;
+    this.gen = gen;
+    const res = levels[levels.length - 1].res;
+    this.res = res;
+    this.grids = levels.map((l) => ({
+      res: l.res,
+      codes: new Uint8Array(l.res * l.res).fill(UNKNOWN),
+      values: new Float64Array(l.res * l.res),
+      known: 0,
+    }));
+    this.canvas.width = res;
+    this.canvas.height = res;
+    const ctx = this.canvas.getContext('2d')!;
+    this.image = ctx.createImageData(res, res);
+    for (let i = 0; i < res * res; i++) this.image.data.set([...UNKNOWN_RGB, 255], i * 4);
+    ctx.putImageData(this.image, 0, 0);
+    this.svg.select('.walls').attr('d', null);
+    this.root.dataset.state = 'busy';
+    this.root.dataset.res = String(res);
+    this.onBusy?.(true);
+    this.axes();
+  }
+
+  tile(level: Level, rect: Rect, tile: CachedTile, _fromCache: boolean): void {
+    const grid = this.grids[level.index];
+    if (!grid || !this.image) return;
+    for (let k = 0; k < rect.rows * rect.cols; k++) {
+      const col = rect.col0 + (k % rect.cols);
+      const row = rect.row0 + Math.floor(k / rect.cols);
+      const i = row * grid.res + col;
+      if (grid.codes[i] === UNKNOWN) grid.known++;
+      grid.codes[i] = tile.codes[k];
+      grid.values[i] = tile.values[k];
+    }
+    // a coarse tile paints blocks only where the full level has nothing yet
+    const scale = this.res / level.res;
+    const full = this.grids[this.grids.length - 1];
+    const data = this.image.data;
+    const x0 = Math.floor(rect.col0 * scale);
+    const x1 = Math.ceil((rect.col0 + rect.cols) * scale);
+    const y0 = Math.floor(rect.row0 * scale);
+    const y1 = Math.ceil((rect.row0 + rect.rows) * scale);
+    for (let fy = y0; fy < y1; fy++) {
+      for (let fx = x0; fx < x1; fx++) {
+        const fi = fy * this.res + fx;
+        if (level.index === 0 && this.grids.length > 1 && full.codes[fi] !== UNKNOWN) continue;
+        const cc = Math.min(grid.res - 1, Math.floor(fx / scale));
+        const cr = Math.min(grid.res - 1, Math.floor(fy / scale));
+        const rgb = COLOURS[grid.codes[cr * grid.res + cc]] ?? UNKNOWN_RGB;
+        // image row 0 is the top: the largest R_int
+        const pi = ((this.res - 1 - fy) * this.res + fx) * 4;
+        data[pi] = rgb[0];
+        data[pi + 1] = rgb[1];
+        data[pi + 2] = rgb[2];
+      }
+    }
+    const ctx = this.canvas.getContext('2d')!;
+    ctx.putImageData(this.image, 0, 0, x0, this.res - y1, x1 - x0, y1 - y0);
+    this.paints.push({ gen: this.gen, m: this.inputs?.params.m ?? NaN, level: level.index });
+    if (grid.known === grid.res * grid.res) this.drawWalls();
+  }
+
+  progress(done: number, total: number, cellsPerSecond: number): void {
+    const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
+    this.progressText.textContent = `tiles ${done} / ${total}${rate}`;
+    this.root.dataset.tilesDone = String(done);
+    this.root.dataset.tilesTotal = String(total);
+  }
+
+  complete(): void {
+    this.root.dataset.state = 'idle';
+    const full = this.grids[this.grids.length - 1];
+    let confined = 0;
+    for (const c of full.codes) if (c === CONFINED) confined++;
+    const fraction = confined / full.codes.length;
+    this.root.dataset.confined = String(fraction);
+    this.canvas.setAttribute('aria-label', `${this.opts.title}: confined fraction ${(fraction * 100).toFixed(0)} %`);
+    this.drawWalls();
+    this.onBusy?.(false);
+    this.onComplete?.();
+  }
+
+  error(message: string): void {
+    this.progressText.textContent = `error: ${message}`;
+    this.root.dataset.state = 'idle';
+    this.onBusy?.(false);
+  }
+
+  // ---- reading ----
+
+  /** The finest known cell at (φ, R), or null. */
+  cellAt(phi: number, r: number): { code: number; value: number; phi: number; r: number } | null {
+    const g = this.inputs?.grid;
+    if (!g) return null;
+    for (let k = this.grids.length - 1; k >= 0; k--) {
+      const grid = this.grids[k];
+      const col = Math.floor(((phi - g.phi_min) / (g.phi_max - g.phi_min)) * grid.res);
+      const row = Math.floor(((r - g.r_min) / (g.r_max - g.r_min)) * grid.res);
+      if (col < 0 || row < 0 || col >= grid.res || row >= grid.res) return null;
+      const code = grid.codes[row * grid.res + col];
+      if (code === UNKNOWN) continue;
+      // the cell's centre: R_i = R_min + (i + ½)ΔR, φ_j = φ_min + (j + ½)Δφ
+      const cphi = g.phi_min + ((col + 0.5) * (g.phi_max - g.phi_min)) / grid.res;
+      const cr = g.r_min + ((row + 0.5) * (g.r_max - g.r_min)) / grid.res;
+      return { code, value: grid.values[row * grid.res + col], phi: cphi, r: cr };
+    }
+    return null;
+  }
+
+  /** The full-resolution codes (row 0 = smallest R) and values, when complete. */
+  data(): { res: number; codes: Uint8Array; values: Float64Array; inputs: MapInputs } | null {
+    const full = this.grids[this.grids.length - 1];
+    if (!full || !this.inputs) return null;
+    return { res: full.res, codes: full.codes, values: full.values, inputs: this.inputs };
+  }
+
+  setMarker(phi: number, r: number): void {
+    this.marker = { phi, r };
+    this.drawMarker();
+  }
+
+  private drawMarker(): void {
+    const mk = this.svg.select('.ic-marker');
+    const g = this.inputs?.grid;
+    if (!this.marker || !g) return;
+    const { phi, r } = this.marker;
+    const inside = phi >= g.phi_min && phi <= g.phi_max && r >= g.r_min && r <= g.r_max;
+    mk.attr('visibility', inside ? 'visible' : 'hidden').attr('transform', `translate(${this.x(phi)},${this.y(r)})`);
+  }
+
+  private drawWalls(): void {
+    // the finest complete level: walls are the contour between escaped (1) and the rest (0)
+    const grid = [...this.grids].reverse().find((gr) => gr.known === gr.res * gr.res);
+    const g = this.inputs?.grid;
+    if (!grid || !g || this.size.w === 0) return;
+    const escaped = Array.from(grid.codes, (c) => (c === ESCAPED ? 1 : 0));
+    const [wall] = d3.contours().size([grid.res, grid.res]).thresholds([0.5])(escaped);
+    const sx = (this.x.range()[1] - this.x.range()[0]) / grid.res;
+    const sy = (this.y.range()[0] - this.y.range()[1]) / grid.res;
+    const x0 = this.x.range()[0];
+    const yb = this.y.range()[0];
+    const project = d3.geoTransform({
+      point(px, py) {
+        this.stream.point(x0 + px * sx, yb - py * sy);
+      },
+    });
+    this.svg.select('.walls').attr('d', d3.geoPath(project)(wall) ?? null);
+  }
+
+  private local(e: PointerEvent | MouseEvent): { phi: number; r: number } | null {
+    const rect = this.canvas.getBoundingClientRect();
+    if (e.clientX < rect.left || e.clientX > rect.right || e.clientY < rect.top || e.clientY > rect.bottom) return null;
+    const plot = this.canvas.parentElement!.getBoundingClientRect();
+    return { phi: this.x.invert(e.clientX - plot.left), r: this.y.invert(e.clientY - plot.top) };
+  }
+
+  private hover(e: PointerEvent): void {
+    const p = this.local(e);
+    const c = p && this.cellAt(p.phi, p.r);
+    if (!c) {
+      this.readout.textContent = '';
+      return;
+    }
+    const fate =
+      c.code === CONFINED
+        ? `confined, R(T) = ${c.value.toFixed(3)}`
+        : c.code === ESCAPED
+          ? `escapes at t = ${c.value.toFixed(1)}`
+          : `failed at t = ${c.value.toFixed(1)}`;
+    this.readout.textContent = `φ_int = ${c.phi.toFixed(3)}, R_int = ${c.r.toFixed(3)}: ${fate}`;
+  }
+
+  private click(e: MouseEvent): void {
+    const p = this.local(e);
+    const c = p && this.cellAt(p.phi, p.r);
+    if (c && this.opts.onPick) this.opts.onPick(c.phi, c.r);
+  }
+
+  /** The map as a PNG, one pixel per cell. */
+  toPng(): Promise<Blob | null> {
+    return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));
+  }
+}
+
+function piLabel(v: number): string {
+  const k = Math.round((v / Math.PI) * 4);
+  if (Math.abs(v - (k * Math.PI) / 4) > 1e-9) return v.toFixed(1);
+  if (k === 0) return '0';
+  const map: Record<number, string> = { 4: 'π', [-4]: '−π', 2: 'π/2', [-2]: '−π/2', 1: 'π/4', [-1]: '−π/4', 3: '3π/4', [-3]: '−3π/4' };
+  return map[k] ?? `${k / 4}π`;
+}

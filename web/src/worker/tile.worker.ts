@@ -1,0 +1,80 @@
+// A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
+// slider moved) is seen within one chunk.
+
+import init, { TileRun, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
+import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
+
+declare const self: DedicatedWorkerGlobalScope;
+
+/** Integration steps per chunk: a few milliseconds of work. */
+const CHUNK_STEPS = 60_000;
+
+const ready = init();
+let running: { job: TileJob; cancelled: boolean } | null = null;
+const queue: TileJob[] = [];
+
+function post(msg: TileResponse, transfer: Transferable[] = []): void {
+  self.postMessage(msg, transfer);
+}
+
+/** Yield to the event loop (a MessageChannel round trip, not a clamped setTimeout). */
+const channel = new MessageChannel();
+const waiting: (() => void)[] = [];
+channel.port1.onmessage = () => waiting.shift()?.();
+function yieldToInbox(): Promise<void> {
+  return new Promise((resolve) => {
+    waiting.push(resolve);
+    channel.port2.postMessage(null);
+  });
+}
+
+async function compute(job: TileJob): Promise<void> {
+  const current = { job, cancelled: false };
+  running = current;
+  const t0 = performance.now();
+  let tile: TileRun | null = null;
+  try {
+    const { params, grid, settings } = job.inputs;
+    tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings));
+    while (!tile.run(CHUNK_STEPS)) {
+      await yieldToInbox();
+      if (current.cancelled) {
+        post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
+        return;
+      }
+    }
+    const codes = tile.codes();
+    const values = tile.values();
+    post(
+      { type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, steps: tile.steps(), ms: performance.now() - t0 },
+      [codes.buffer, values.buffer],
+    );
+  } catch (e) {
+    post({ type: 'error', owner: job.owner, gen: job.gen, key: job.key, message: e instanceof Error ? e.message : String(e) });
+  } finally {
+    tile?.free();
+    running = null;
+  }
+}
+
+async function drain(): Promise<void> {
+  while (queue.length > 0 && !running) await compute(queue.shift()!);
+}
+
+self.onmessage = (e: MessageEvent<TileRequest>) => {
+  const msg = e.data;
+  if (msg.type === 'tile') {
+    queue.push(msg.job);
+    void ready.then(drain);
+  } else if (msg.type === 'cancel') {
+    if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
+    for (let i = queue.length - 1; i >= 0; i--) {
+      if (queue[i].owner === msg.owner && queue[i].gen < msg.gen) {
+        const [job] = queue.splice(i, 1);
+        post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
+      }
+    }
+  }
+};
+
+void ready.then(() => post({ type: 'ready', engine: engineVersion() }));

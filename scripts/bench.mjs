@@ -40,3 +40,32 @@ console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${CUTOFF}, RK4 d
 console.log(`  native: ${fmt(native.cells_per_second)} cells/s`);
 console.log(`  WASM (Node ${process.version}, simd128): ${fmt(wasmRate)} cells/s = ${(wasmRate / native.cells_per_second).toFixed(2)} × native`);
 console.log(`  same codes as native: ${same}`);
+
+// ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
+const { preview } = await import('vite');
+const { chromium } = await import('playwright-core');
+const server = await preview({ configFile: 'vite.config.ts', preview: { port: 0, host: '127.0.0.1', open: false }, logLevel: 'error' });
+const { port } = server.httpServer.address();
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+await page.goto(`http://127.0.0.1:${port}/?v=1&m=0.2&gr=0.2&res=256&play=0`);
+const idle = () => page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout: 120000 });
+await idle();
+const workers = await page.evaluate(() => Math.max(2, Math.min(8, navigator.hardwareConcurrency || 2)));
+const rows = [];
+for (const m of ['0.21', '0.19', '0.18']) {
+  await page.evaluate((m) => {
+    const input = document.querySelector('#ctl-m');
+    input.value = m;
+    input.dispatchEvent(new Event('change'));
+  }, m);
+  await idle();
+  rows.push({ m, ...(await page.evaluate(() => window.__rototaxis.mapTimings)) });
+}
+await browser.close();
+await server.close();
+console.log(`Browser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
+for (const r of rows) console.log(`  m = ${r.m}: coarse 64×64 map ${Math.round(r.coarseMs)} ms, full 256×256 map ${Math.round(r.fullMs)} ms after the change`);

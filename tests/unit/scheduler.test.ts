@@ -8,20 +8,23 @@ import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/sr
 class FakeWorker implements WorkerLike {
   onmessage: ((e: { data: TileResponse }) => void) | null = null;
   sent: TileRequest[] = [];
-  current: TileJob | null = null;
+  /** the running tile first, then the waiting one (like tile.worker.ts) */
+  jobs: TileJob[] = [];
+  get current(): TileJob | null {
+    return this.jobs[0] ?? null;
+  }
   postMessage(msg: TileRequest): void {
     this.sent.push(msg);
-    if (msg.type === 'tile') this.current = msg.job;
-    if (msg.type === 'cancel' && this.current && this.current.owner === msg.owner && this.current.gen < msg.gen) {
-      const j = this.current;
-      this.current = null;
+    if (msg.type === 'tile') this.jobs.push(msg.job);
+    if (msg.type === 'cancel') {
+      const stale = this.jobs.filter((j) => j.owner === msg.owner && j.gen < msg.gen);
+      this.jobs = this.jobs.filter((j) => !stale.includes(j));
       // the worker notices within one chunk
-      queueMicrotask(() => this.onmessage?.({ data: { type: 'cancelled', owner: j.owner, gen: j.gen, key: j.key } }));
+      for (const j of stale) queueMicrotask(() => this.onmessage?.({ data: { type: 'cancelled', owner: j.owner, gen: j.gen, key: j.key } }));
     }
   }
   finish(): void {
-    const j = this.current!;
-    this.current = null;
+    const j = this.jobs.shift()!;
     const n = j.rect.cols * j.rect.rows;
     this.onmessage?.({ data: { type: 'done', owner: j.owner, gen: j.gen, key: j.key, rect: j.rect, codes: new Uint8Array(n), values: new Float64Array(n), steps: n, ms: 1 } });
   }
@@ -51,12 +54,12 @@ function setup(size = 2) {
 }
 
 describe('Scheduler', () => {
-  it('hands out tiles in order, one per worker', () => {
+  it('hands out tiles in order, two per worker so none idles between tiles', () => {
     const { s, workers, got, owner } = setup(2);
     s.submit('main', 1, jobs('main', 1, 5), owner);
-    expect(workers.map((w) => w.current?.key)).toEqual(['main-1-0', 'main-1-1']);
+    expect(workers.map((w) => w.jobs.map((j) => j.key))).toEqual([['main-1-0', 'main-1-2'], ['main-1-1', 'main-1-3']]);
     workers[0].finish();
-    expect(workers[0].current?.key).toBe('main-1-2');
+    expect(workers[0].jobs.map((j) => j.key)).toEqual(['main-1-2', 'main-1-4']);
     workers[1].finish();
     workers[0].finish();
     workers[1].finish();
@@ -86,8 +89,7 @@ describe('Scheduler', () => {
     s.submit('main', 1, jobs('main', 1, 1), owner);
     // the worker finished before it could see the cancel
     const w = workers[0];
-    const job = w.current!;
-    w.current = null;
+    const job = w.jobs.shift()!;
     s.submit('main', 2, jobs('main', 2, 1), owner);
     w.onmessage?.({ data: { type: 'done', owner: 'main', gen: 1, key: job.key, rect: job.rect, codes: new Uint8Array(1), values: new Float64Array(1), steps: 1, ms: 1 } });
     expect(got).toEqual([]);
@@ -99,11 +101,13 @@ describe('Scheduler', () => {
     const { s, workers, owner } = setup(1);
     s.submit('tomo', 1, jobs('tomo', 1, 2), owner, 5);
     s.submit('main', 1, jobs('main', 1, 2), owner, 0);
-    // the tomography tile already running finishes; then the main map goes first
+    // the tomography tiles already handed out finish; then the main map goes first
+    workers[0].finish();
     workers[0].finish();
     expect(workers[0].current?.owner).toBe('main');
     s.submit('main', 2, [], owner, 0);
-    expect(s.pending('tomo').queued).toBe(1);
+    expect(s.pending('tomo')).toEqual({ queued: 0, running: 0, generations: [] });
+    expect(s.pending('main').generations).toEqual([1]);
   });
 
   it('sizes the pool from the cores, at least two workers', () => {

@@ -260,6 +260,7 @@ const phase = new PhaseSection($('phase'), store, {
 });
 Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
 Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
+Object.defineProperty(metrics, 'phase', { get: () => phase });
 Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 
 compute();

@@ -43,6 +43,8 @@ export class PhaseSection {
   private lastMain = '';
   private lastTomo = '';
   timings = { changedAt: 0, coarseMs: NaN, fullMs: NaN };
+  /** work done inside the tile workers: integration steps, cells, milliseconds */
+  readonly workerStats = { steps: 0, cells: 0, ms: 0 };
 
   constructor(
     private readonly root: HTMLElement,
@@ -51,7 +53,12 @@ export class PhaseSection {
   ) {
     const factory = (): WorkerLike => new Worker(new URL('../worker/tile.worker.ts', import.meta.url), { type: 'module' }) as unknown as WorkerLike;
     this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
-    this.scheduler.onResult = (r) => this.cache.set(r.key, { codes: r.codes, values: r.values });
+    this.scheduler.onResult = (r) => {
+      this.cache.set(r.key, { codes: r.codes, values: r.values });
+      this.workerStats.steps += r.steps;
+      this.workerStats.ms += r.ms;
+      this.workerStats.cells += r.codes.length;
+    };
     const head = document.createElement('div');
     head.className = 'phase-head';
     const h = document.createElement('h2');

@@ -22,8 +22,12 @@ export interface Owner {
 
 interface Slot {
   worker: WorkerLike;
-  job: TileJob | null;
+  /** the tile running and the one waiting behind it: the worker never idles between tiles */
+  jobs: TileJob[];
 }
+
+/** Tiles handed to one worker at a time. */
+export const DEPTH = 2;
 
 interface Queued {
   job: TileJob;
@@ -47,7 +51,7 @@ export class Scheduler {
   }
 
   private spawn(): Slot {
-    const slot: Slot = { worker: this.factory(), job: null };
+    const slot: Slot = { worker: this.factory(), jobs: [] };
     slot.worker.onmessage = (e) => this.receive(slot, e.data);
     return slot;
   }
@@ -59,7 +63,7 @@ export class Scheduler {
     this.owners.set(name, { gen, owner, priority });
     this.queue = this.queue.filter((q) => q.job.owner !== name || q.job.gen >= gen);
     for (const slot of this.slots) {
-      if (slot.job && slot.job.owner === name && slot.job.gen < gen) slot.worker.postMessage({ type: 'cancel', owner: name, gen });
+      if (slot.jobs.some((j) => j.owner === name && j.gen < gen)) slot.worker.postMessage({ type: 'cancel', owner: name, gen });
     }
     for (const job of jobs) this.queue.push({ job, priority, order: this.order++ });
     this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
@@ -74,18 +78,22 @@ export class Scheduler {
   }
 
   private dispatch(): void {
-    for (const slot of this.slots) {
-      if (slot.job) continue;
-      const next = this.queue.shift();
-      if (!next) return;
-      slot.job = next.job;
-      slot.worker.postMessage({ type: 'tile', job: next.job });
+    // fill every worker's first place before any second one
+    for (let depth = 1; depth <= DEPTH; depth++) {
+      for (const slot of this.slots) {
+        if (slot.jobs.length >= depth) continue;
+        const next = this.queue.shift();
+        if (!next) return;
+        slot.jobs.push(next.job);
+        slot.worker.postMessage({ type: 'tile', job: next.job });
+      }
     }
   }
 
   private receive(slot: Slot, msg: TileResponse): void {
     if (msg.type === 'ready') return;
-    slot.job = null;
+    const i = slot.jobs.findIndex((j) => j.key === msg.key && j.gen === msg.gen && j.owner === msg.owner);
+    if (i >= 0) slot.jobs.splice(i, 1);
     const o = this.owners.get(msg.owner);
     const current = o !== undefined && o.gen === msg.gen;
     if (msg.type === 'done') {
@@ -102,9 +110,10 @@ export class Scheduler {
     const gens = new Set<number>();
     let running = 0;
     for (const s of this.slots) {
-      if (s.job?.owner === name) {
+      for (const j of s.jobs) {
+        if (j.owner !== name) continue;
         running++;
-        gens.add(s.job.gen);
+        gens.add(j.gen);
       }
     }
     const queued = this.queue.filter((q) => q.job.owner === name);

@@ -117,3 +117,68 @@ pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Re
     let ratio = if max_dev > 0.0 { linear / max_dev } else { 1.0 };
     Ok(LinearAccuracy { linear, numerical: max_dev, ratio, deviation: (ratio - 1.0).abs() })
 }
+
+/// The overdamped phase portrait (Fig. 2) on a grid of the R–α plane: for each cell centre
+/// (row i: R, column j: α) the invariant I(R, α) and the flow (Ṙ, α̇) of eqs. (eom_alpha)-(eom_alpha2),
+/// interleaved as [I, Ṙ, α̇] row-major, row 0 = smallest R.
+pub fn portrait_grid(
+    p: &Params,
+    r_max: f64,
+    a_min: f64,
+    a_max: f64,
+    nr: usize,
+    na: usize,
+) -> Result<Vec<f64>, FieldError> {
+    p.validate()?;
+    check_range("r_max", r_max, 0.0, 1e4, true, "a finite number in (0, 10000]")?;
+    check_range("a_min", a_min, -10.0, 10.0, false, "a finite number in [-10, 10]")?;
+    check_range("a_max", a_max, a_min, 10.0, true, "a finite number in (a_min, 10]")?;
+    if nr == 0 || na == 0 || nr > 2048 || na > 2048 {
+        return Err(FieldError { field: "n", value: format!("{nr}x{na}"), allowed: "1 to 2048 cells per side" });
+    }
+    let sys = Reduced::new(p);
+    let mut out = Vec::with_capacity(nr * na * 3);
+    for i in 0..nr {
+        let r = r_max * (i as f64 + 0.5) / nr as f64;
+        for j in 0..na {
+            let a = a_min + (a_max - a_min) * (j as f64 + 0.5) / na as f64;
+            let inv = invariant(p, r, a);
+            let (dr, da) = sys.velocity(r, a);
+            // an overflowing invariant (κ0 < 0, large R) is clamped, never NaN
+            out.push(if inv.is_finite() { inv } else { inv.signum() * f64::MAX });
+            out.push(dr);
+            out.push(da);
+        }
+    }
+    Ok(out)
+}
+
+/// Fig. 7 on a block of the (δR0/R*, δα0/π) grid: the deviation |Δ_R − 1| per cell, row-major
+/// within the block, row 0 = smallest δα0. `box` = (x_min, x_max, y_min, y_max) in those units.
+pub fn accuracy_tile(
+    p: &Params,
+    bounds: (f64, f64, f64, f64),
+    nx: usize,
+    ny: usize,
+    rect: (usize, usize, usize, usize),
+    periods: f64,
+) -> Result<Vec<f64>, FieldError> {
+    let rs = r_star(p).ok_or(FieldError { field: "mu", value: format!("{}", p.mu), allowed: "needs mu > 0, v0 > 0 (a fixed point R* exists)" })?;
+    let (x0, x1, y0, y1) = bounds;
+    for (field, v) in [("x_min", x0), ("x_max", x1), ("y_min", y0), ("y_max", y1)] {
+        check_range(field, v, -0.99, 10.0, false, "a finite number in [-0.99, 10]")?;
+    }
+    let (col0, row0, cols, rows) = rect;
+    if nx == 0 || ny == 0 || nx > 1024 || ny > 1024 || cols == 0 || rows == 0 || col0 + cols > nx || row0 + rows > ny {
+        return Err(FieldError { field: "rect", value: format!("{cols}x{rows} at ({col0},{row0})"), allowed: "a block inside a grid of at most 1024 per side" });
+    }
+    let mut out = Vec::with_capacity(cols * rows);
+    for row in row0..row0 + rows {
+        let da = PI * (y0 + (y1 - y0) * (row as f64 + 0.5) / ny as f64);
+        for col in col0..col0 + cols {
+            let dr = rs * (x0 + (x1 - x0) * (col as f64 + 0.5) / nx as f64);
+            out.push(linear_accuracy(p, dr, da, periods)?.deviation);
+        }
+    }
+    Ok(out)
+}

@@ -159,3 +159,39 @@ pub fn linear_accuracy(params: &str, d_r0: f64, d_alpha0: f64, periods: f64) -> 
     let a = overdamped::linear_accuracy(&p, d_r0, d_alpha0, periods).map_err(field)?;
     serde_json::to_string(&a).map_err(|e| JsError::new(&e.to_string()))
 }
+
+/// The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
+#[wasm_bindgen(js_name = portraitGrid)]
+pub fn portrait_grid(params: &str, r_max: f64, a_min: f64, a_max: f64, nr: u32, na: u32) -> Result<Vec<f64>, JsError> {
+    let p: Params = parse("params", params)?;
+    overdamped::portrait_grid(&p, r_max, a_min, a_max, nr as usize, na as usize).map_err(field)
+}
+
+/// A block of the Fig. 7 map: |Δ_R − 1| per cell.
+#[wasm_bindgen(js_name = accuracyTile)]
+#[allow(clippy::too_many_arguments)]
+pub fn accuracy_tile(
+    params: &str,
+    x_min: f64,
+    x_max: f64,
+    y_min: f64,
+    y_max: f64,
+    nx: u32,
+    ny: u32,
+    col0: u32,
+    row0: u32,
+    cols: u32,
+    rows: u32,
+    periods: f64,
+) -> Result<Vec<f64>, JsError> {
+    let p: Params = parse("params", params)?;
+    overdamped::accuracy_tile(
+        &p,
+        (x_min, x_max, y_min, y_max),
+        nx as usize,
+        ny as usize,
+        (col0 as usize, row0 as usize, cols as usize, rows as usize),
+        periods,
+    )
+    .map_err(field)
+}

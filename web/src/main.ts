@@ -1,12 +1,13 @@
 // Rototaxis Explorer: wires the store, the engine worker and the views.
 
 import './style.css';
+import { AnalysisSection } from './app/analysis';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
 import { EngineClient, escapeRadius } from './engine/client';
 import type { AnalysisResult } from './shared/protocol';
-import { PRESETS } from './state/presets';
+import { PRESETS, presetLink } from './state/presets';
 import { coreParams, type State } from './state/schema';
 import { Store } from './state/store';
 import { decodeUrl } from './state/url';
@@ -76,6 +77,7 @@ function showTime(t: number): void {
   const i = buffer.indexAt(t);
   rest.show(i);
   rotating.show(i);
+  analysisView?.show(i);
   clock.textContent = `t = ${t.toFixed(1)} / ${store.get().T}`;
   series.setCursor(t);
   metrics.fps = player.fps;
@@ -102,12 +104,15 @@ function initialPoint(s: State) {
 }
 
 let overlays: Overlay[] = [];
+/** set once the analysis views exist (they follow the trajectory) */
+let analysisView: AnalysisSection | null = null;
 
 function redrawFrames(): void {
   const s = store.get();
   const minExtent = Math.max(3, ...overlays.map((o) => (o.r < 50 ? o.r * 1.15 : 0)));
   rest.setData(buffer, geometry(s), initialPoint(s), minExtent);
   rotating.setData(buffer, geometry(s), initialPoint(s), minExtent);
+  analysisView?.setTrajectory(buffer);
   showTime(player.time);
 }
 
@@ -223,15 +228,26 @@ store.subscribe((s, changed) => {
   if (changed.has('circ')) setOverlays(lastAnalysis);
 });
 
-// ---- presets ----
+// ---- presets: the header links and the gallery ----
 const presetList = $('presets');
+const gallery = $('gallery');
 for (const p of PRESETS) {
   const a = document.createElement('a');
-  a.href = p.query;
-  a.textContent = p.title;
-  a.title = `${p.caption} (key ${p.hotkey})`;
+  a.href = presetLink(p);
+  a.textContent = `Fig. ${p.figure}${p.id.endsWith('left') ? ' L' : p.id.endsWith('right') ? ' R' : ''}`;
+  a.title = `${p.title}: ${p.caption} (key ${p.hotkey})`;
   a.dataset.preset = p.id;
   presetList.appendChild(a);
+  const item = document.createElement('li');
+  const link = document.createElement('a');
+  link.href = presetLink(p);
+  link.textContent = p.title;
+  link.dataset.preset = p.id;
+  const cap = document.createElement('span');
+  cap.className = 'caption';
+  cap.textContent = ` ${p.caption} Tests ${p.equation}. (key ${p.hotkey})`;
+  item.append(link, cap);
+  gallery.querySelector('ul')!.appendChild(item);
 }
 
 // ---- keyboard ----
@@ -248,7 +264,7 @@ document.addEventListener('keydown', (e) => {
   else if (e.key === 'ArrowLeft') player.seek(player.time - stepSize() * 4);
   else {
     const p = PRESETS.find((x) => x.hotkey === e.key);
-    if (p) location.search = p.query;
+    if (p) location.href = presetLink(p);
   }
 });
 
@@ -263,6 +279,13 @@ Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
 Object.defineProperty(metrics, 'phase', { get: () => phase });
 Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 
+// ---- the paper's analysis (Figs. 2, 6, 7) ----
+const analysis = new AnalysisSection($('analysis'), store, engine, phase.scheduler, phase.cache, () => ENGINE_VERSION, (view, busy) => status.set(view, busy));
+analysisView = analysis;
+Object.defineProperty(metrics, 'analysis', { get: () => analysis });
+
 compute();
 analyse();
 if (store.get().play) player.play();
+// a link may name a view to open at (#view-stability …): the views exist only now
+if (location.hash) document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();

@@ -1,6 +1,6 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
-import type { AnalysisResult, Request, Response, TrajectorySettings } from '../shared/protocol';
+import type { AnalysisResult, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
@@ -66,6 +66,35 @@ export class EngineClient {
     this.send({ type: 'analysis', id, params: coreParams(state), initial: coreInitial(state) });
   }
 
+  private portraitId = 0;
+  private onPortrait: ((grid: Float64Array, nr: number, na: number, rMax: number) => void) | null = null;
+  private stabilityId = 0;
+  private onStability: ((rows: StabilityRow[], done: boolean, transitions: Transition[] | null) => void) | null = null;
+  private onOtherError = new Map<number, (m: string) => void>();
+
+  portrait(state: State, rMax: number, nr: number, na: number, onResult: (grid: Float64Array, nr: number, na: number, rMax: number) => void, onError: (m: string) => void): void {
+    const id = this.nextId++;
+    this.portraitId = id;
+    this.onPortrait = onResult;
+    this.onOtherError.set(id, onError);
+    this.send({ type: 'portrait', id, params: coreParams(state), rMax, nr, na });
+  }
+
+  /** Start a Fig. 6 sweep over `masses`; any running one is dropped. */
+  stability(
+    state: State,
+    masses: number[],
+    onRows: (rows: StabilityRow[], done: boolean, transitions: Transition[] | null) => void,
+    onError: (m: string) => void,
+  ): void {
+    if (this.stabilityId) this.send({ type: 'cancel', id: this.stabilityId });
+    const id = this.nextId++;
+    this.stabilityId = id;
+    this.onStability = onRows;
+    this.onOtherError.set(id, onError);
+    this.send({ type: 'stability', id, params: coreParams(state), initial: coreInitial(state), masses, t_end: state.T, model: state.model });
+  }
+
   private receive(msg: Response): void {
     switch (msg.type) {
       case 'ready':
@@ -79,9 +108,16 @@ export class EngineClient {
       case 'analysis':
         if (msg.id === this.analysisId) this.onAnalysis?.(msg.result);
         break;
+      case 'portrait':
+        if (msg.id === this.portraitId) this.onPortrait?.(msg.grid, msg.nr, msg.na, msg.rMax);
+        break;
+      case 'stability':
+        if (msg.id === this.stabilityId) this.onStability?.(msg.rows, msg.done, msg.transitions);
+        break;
       case 'error':
         if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
         else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
+        else if ((msg.id === this.portraitId || msg.id === this.stabilityId) && this.onOtherError.has(msg.id)) this.onOtherError.get(msg.id)?.(msg.message);
         break;
     }
   }

@@ -22,6 +22,10 @@ export interface Requests {
   trajectory: { id: number; params: CoreParams; initial: CoreInitial; settings: TrajectorySettings };
   /** the theory panel */
   analysis: { id: number; params: CoreParams; initial: CoreInitial };
+  /** the overdamped phase portrait (Fig. 2): [I, Ṙ, α̇] on an nr × na grid of R ∈ (0, rMax), α ∈ (−π, π) */
+  portrait: { id: number; params: CoreParams; rMax: number; nr: number; na: number };
+  /** Fig. 6: circles and λ* at each mass, and R(T)/b from simulation */
+  stability: { id: number; params: CoreParams; initial: CoreInitial; masses: number[]; t_end: number; model: Model };
   /** stop request `id` */
   cancel: { id: number };
 }
@@ -31,7 +35,24 @@ export interface Responses {
   /** new samples, rows of ROW numbers (the buffer is transferred) */
   samples: { id: number; rows: Float64Array; time: number; done: boolean; failure: string | null; escaped: number | null };
   analysis: { id: number; result: AnalysisResult };
+  portrait: { id: number; grid: Float64Array; nr: number; na: number; rMax: number };
+  /** rows computed so far (streamed); `transitions` comes with the last */
+  stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
   error: { id: number; message: string };
+}
+
+export interface StabilityRow {
+  m: number;
+  circles: CircleStability[];
+  /** R(T) of the simulation from the current initial condition (null: it failed) */
+  rT: number | null;
+  escaped: boolean;
+}
+
+export interface Transition {
+  branch: CircleStability['branch'];
+  m: number;
+  direction: 'stabilizes' | 'destabilizes';
 }
 
 export type Request = { [K in keyof Requests]: { type: K } & Requests[K] }[keyof Requests];

@@ -43,6 +43,8 @@ export interface TileJob {
   key: string;
   inputs: MapInputs;
   rect: Rect;
+  /** a Fig. 7 tile instead of a classification tile: |Δ_R − 1| per cell of the (δR0/R*, δα0/π) box */
+  accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
 }
 
 export interface TileRequests {

@@ -46,6 +46,19 @@ export interface State {
   rmax: number;
   /** tomography (Fig. 4): the masses of the small multiples; empty: none */
   tomo: number[];
+  /** show the overdamped phase portrait (Fig. 2) */
+  portrait: boolean;
+  /** show the stability of the circular limit cycles against m (Fig. 6) */
+  stab: boolean;
+  /** Fig. 6: the range of masses and their number */
+  smin: number;
+  smax: number;
+  sn: number;
+  /** show the linear-theory accuracy map (Fig. 7) */
+  acc: boolean;
+  /** Fig. 7: the half-width of the box in δR0/R* and δα0/π, and its resolution */
+  accx: number;
+  accn: number;
 }
 
 export type NumberKey = { [K in keyof State]: State[K] extends number ? K : never }[keyof State];
@@ -78,7 +91,7 @@ export interface EnumField<K extends keyof State = keyof State> {
 
 export interface BoolField {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc';
   label: string;
   help: string;
 }
@@ -130,6 +143,14 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   rmin: 0,
   rmax: 10,
   tomo: [],
+  portrait: true,
+  stab: false,
+  smin: 0.02,
+  smax: 1,
+  sn: 60,
+  acc: false,
+  accx: 0.1,
+  accn: 24,
 });
 
 /** The masses of Fig. 4 (a)–(f). */
@@ -166,6 +187,14 @@ export const FIELDS: readonly Field[] = [
   { kind: 'number', key: 'phmax', label: 'map φ_int to', symbol: 'φ_max', min: -100, max: 100, slider: { min: -PI, max: PI }, angle: true, help: 'right edge of the map' },
   { kind: 'number', key: 'rmin', label: 'map R_int from', symbol: 'R_min', min: 0, max: 10000, slider: { min: 0, max: 20 }, help: 'bottom edge of the map' },
   { kind: 'number', key: 'rmax', label: 'map R_int to', symbol: 'R_max', min: 0, openMin: true, max: 10000, slider: { min: 0.5, max: 30 }, help: 'top edge of the map' },
+  { kind: 'bool', key: 'portrait', label: 'Overdamped phase portrait (Fig. 2)', help: 'the R–α plane: flow, closed orbits of the invariant, fixed points' },
+  { kind: 'bool', key: 'stab', label: 'Limit-cycle stability vs m (Fig. 6)', help: 'R(T)/b from simulation and Re, Im λ* from eq. (linearized_eom) against m' },
+  { kind: 'number', key: 'smin', label: 'Fig. 6 m from', symbol: 'm_min', min: 0, openMin: true, max: 1000, slider: { min: 0.005, max: 1, log: true }, help: 'smallest mass of the sweep' },
+  { kind: 'number', key: 'smax', label: 'Fig. 6 m to', symbol: 'm_max', min: 0, openMin: true, max: 1000, slider: { min: 0.05, max: 5, log: true }, help: 'largest mass of the sweep' },
+  { kind: 'number', key: 'sn', label: 'Fig. 6 masses', symbol: 'n_m', min: 4, max: 2000, integer: true, slider: { min: 8, max: 400, log: true }, help: 'number of masses in the sweep' },
+  { kind: 'bool', key: 'acc', label: 'Linear-theory accuracy (Fig. 7)', help: 'Δ_R over δR0/R* and δα0/π, overdamped' },
+  { kind: 'number', key: 'accx', label: 'Fig. 7 half-width', symbol: '±δ', min: 0, openMin: true, max: 0.9, slider: { min: 0.01, max: 0.5, log: true }, help: 'the box is ±δ in δR0/R* and in δα0/π (paper: 0.1)' },
+  { kind: 'number', key: 'accn', label: 'Fig. 7 resolution', symbol: 'cells', min: 4, max: 256, integer: true, slider: { min: 8, max: 128, log: true }, help: 'cells per side of the Fig. 7 map' },
   { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 

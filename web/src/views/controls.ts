@@ -12,6 +12,7 @@ const GROUPS: { title: string; keys: (keyof State)[] }[] = [
   { title: 'Noise', keys: ['Dt', 'Dr', 'seed'] },
   { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
   { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo'] },
+  { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
 ];
 
 const SLIDER_STEPS = 1000;

@@ -1,8 +1,8 @@
 // The engine worker: owns one WASM instance, integrates trajectories in chunks (so a newer
 // request or a cancel is seen between chunks) and answers analysis requests.
 
-import init, { TrajectoryRun, analysis, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
-import type { AnalysisResult, Request, Response } from '../shared/protocol';
+import init, { TrajectoryRun, analysis, engineVersion, portraitGrid, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -54,6 +54,51 @@ function pump(job: { id: number; run: TrajectoryRun }): void {
   else setTimeout(() => pump(job), 0);
 }
 
+/** The running Fig. 6 sweep: one mass per step, so a newer request is seen between masses. */
+let sweep: { id: number } | null = null;
+
+function finalRadius(req: Requests['stability'], m: number): { rT: number | null; escaped: boolean } {
+  const settings = { model: req.model, method: { kind: 'dopri5', rtol: 1e-8, atol: 1e-10, dt_max: 0.1 }, t_end: req.t_end, samples: 2, r_stop: 1e3, max_steps: 5_000_000 };
+  const run = new TrajectoryRun(JSON.stringify({ ...req.params, m }), JSON.stringify(req.initial), JSON.stringify(settings));
+  try {
+    let rows: Float64Array = new Float64Array(0);
+    while (!run.done()) {
+      const r = run.advance(Infinity, 100_000);
+      if (r.length) rows = r;
+    }
+    const escaped = run.escaped() !== undefined;
+    if (run.failure() !== undefined) return { rT: null, escaped };
+    return { rT: escaped ? 1e3 : rows[rows.length - 13 + 9], escaped };
+  } finally {
+    run.free();
+  }
+}
+
+async function stabilitySweep(req: Requests['stability']): Promise<void> {
+  const job = { id: req.id };
+  sweep = job;
+  const params = JSON.stringify(req.params);
+  let batch: StabilityRow[] = [];
+  let last = performance.now();
+  for (let k = 0; k < req.masses.length; k++) {
+    if (sweep !== job) return;
+    const m = req.masses[k];
+    const circles = (JSON.parse(stabilityCurve(params, new Float64Array([m])))[0].circles ?? []) as CircleStability[];
+    batch.push({ m, circles, ...finalRadius(req, m) });
+    if (performance.now() - last > 60) {
+      post({ type: 'stability', id: req.id, rows: batch, done: false, transitions: null });
+      batch = [];
+      last = performance.now();
+      await new Promise((r) => setTimeout(r, 0));
+    }
+  }
+  const lo = Math.min(...req.masses);
+  const hi = Math.max(...req.masses);
+  const ts = JSON.parse(transitions(params, lo, hi, 400)) as Transition[];
+  if (sweep === job) post({ type: 'stability', id: req.id, rows: batch, done: true, transitions: ts });
+  sweep = null;
+}
+
 function handle(req: Request): void {
   switch (req.type) {
     case 'trajectory': {
@@ -69,6 +114,18 @@ function handle(req: Request): void {
     }
     case 'cancel':
       if (current?.id === req.id) stop();
+      if (sweep?.id === req.id) sweep = null;
+      break;
+    case 'portrait':
+      try {
+        const grid = portraitGrid(JSON.stringify(req.params), req.rMax, -Math.PI, Math.PI, req.nr, req.na);
+        post({ type: 'portrait', id: req.id, grid, nr: req.nr, na: req.na, rMax: req.rMax }, [grid.buffer]);
+      } catch (e) {
+        post({ type: 'error', id: req.id, message: message(e) });
+      }
+      break;
+    case 'stability':
+      stabilitySweep(req).catch((e: unknown) => post({ type: 'error', id: req.id, message: message(e) }));
       break;
     case 'analysis':
       try {

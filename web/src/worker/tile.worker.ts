@@ -1,7 +1,7 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import init, { TileRun, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
+import init, { TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
 import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -34,6 +34,14 @@ async function compute(job: TileJob): Promise<void> {
   const t0 = performance.now();
   let tile: TileRun | null = null;
   try {
+    if (job.accuracy) {
+      const a = job.accuracy;
+      const r = job.rect;
+      const values = accuracyTile(JSON.stringify(job.inputs.params), ...a.bounds, a.nx, a.ny, r.col0, r.row0, r.cols, r.rows, a.periods);
+      const codes = new Uint8Array(values.length);
+      post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, steps: 0, ms: performance.now() - t0 }, [codes.buffer, values.buffer]);
+      return;
+    }
     const { params, grid, settings } = job.inputs;
     tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings));
     while (!tile.run(CHUNK_STEPS)) {

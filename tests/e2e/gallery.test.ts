@@ -1,0 +1,67 @@
+// Every "Paper figures" link opens, reaches idle with no console error and shows its plot.
+import { execFileSync } from 'node:child_process';
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PRESETS, presetLink } from '../../web/src/state/presets';
+import { decodeUrl } from '../../web/src/state/url';
+import { launch, waitIdle, watch } from './browser';
+import { startServer } from './server';
+
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** What each view shows once it is complete. */
+const shows: Record<string, string> = {
+  frames: '.frame-rest[data-points]:not([data-points="0"])',
+  phase: '#phasemap[data-state="idle"][data-tiles-done]',
+  'view-portrait': '.portrait[data-state="idle"][data-levels]',
+  'view-stability': '.stability[data-state="idle"][data-m-star]',
+  'view-accuracy': '.accuracy[data-state="idle"][data-max]',
+};
+
+describe('the paper-figures gallery', () => {
+  it('lists figures 2 to 7, each a link', async () => {
+    const page = await browser.newPage();
+    await page.goto(`${server.url}?v=1&map=0&play=0`);
+    await waitIdle(page);
+    const links = await page.$$eval('#gallery a', (as) => as.map((a) => a.getAttribute('href')));
+    expect(links).toEqual(PRESETS.map(presetLink));
+    expect(new Set(PRESETS.map((p) => p.figure))).toEqual(new Set([2, 3, 4, 5, 6, 7]));
+    await page.close();
+  });
+
+  for (const preset of PRESETS) {
+    it(`opens ${preset.title}`, async () => {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+      const seen = watch(page);
+      await page.goto(`${server.url}${presetLink(preset)}`);
+      await waitIdle(page, 90_000);
+      const view = page.locator(shows[preset.view]);
+      expect(await view.count()).toBeGreaterThan(0);
+      await page.locator(`#${preset.view}`).screenshot({ path: `test-results/gallery-${preset.id}.png` });
+      if (preset.id === 'fig6') {
+        const s = decodeUrl(preset.query).state;
+        const mStar = (await page.getAttribute('.stability', 'data-m-star'))!.split(',').map((t) => Number(t.split(':')[1]));
+        const cli = JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)], { encoding: 'utf8' }));
+        expect(mStar).toEqual(cli.m_star.map((t: { m: number }) => t.m));
+      }
+      if (preset.id === 'fig7') {
+        // the paper: within 5 % inside ±10 %
+        expect(Number(await page.getAttribute('.accuracy', 'data-max'))).toBeLessThan(0.05);
+      }
+      expect(seen.consoleErrors).toEqual([]);
+      expect(seen.failedRequests).toEqual([]);
+      await page.close();
+    });
+  }
+});

@@ -1,0 +1,59 @@
+// The analysis views' data come from the core and agree with it.
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import * as d3 from 'd3';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { initSync, TrajectoryRun, portraitGrid, transitions } from '../../web/wasm/pkg/rototaxis_core.js';
+import { sweepMasses } from '../../web/src/app/analysis';
+import { decodeUrl } from '../../web/src/state/url';
+import { PRESETS } from '../../web/src/state/presets';
+import { coreInitial, coreParams } from '../../web/src/state/schema';
+import { wrapAngle } from '../../web/src/views/portrait';
+
+beforeAll(() => {
+  initSync({ module: readFileSync('web/wasm/pkg/rototaxis_core_bg.wasm') });
+});
+
+describe('the Fig. 6 view', () => {
+  it('finds the same m* as `rototaxis transition`', () => {
+    const s = decodeUrl(PRESETS.find((p) => p.id === 'fig6')!.query).state;
+    const masses = sweepMasses(s);
+    const view = JSON.parse(transitions(JSON.stringify(coreParams(s)), Math.min(...masses), Math.max(...masses), 400));
+    const cli = JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)], { encoding: 'utf8' }));
+    expect(view.map((t: { m: number }) => t.m)).toEqual(cli.m_star.map((t: { m: number }) => t.m));
+    expect(view).toHaveLength(2);
+    expect(view[0].m).toBeCloseTo(0.0797, 4);
+  });
+});
+
+describe('the Fig. 2 view', () => {
+  it('draws an invariant contour through the simulated overdamped trajectory', () => {
+    const s = decodeUrl('?v=1&model=overdamped&pu=0&m=2&g=1&gr=1&v0=1&mu=1&w=1&l=1&R0=2.2&th0=2.3&ph0=0&T=20').state;
+    const p = coreParams(s);
+    const kappa0 = (0.5 * p.m * p.mu * p.l) / p.gamma_r;
+    const rMax = 2.6 * Math.sqrt(p.v0 / kappa0);
+    const [nr, na] = [140, 180];
+    const grid = portraitGrid(JSON.stringify(p), rMax, -Math.PI, Math.PI, nr, na);
+    const inv = Array.from({ length: nr * na }, (_, i) => grid[3 * i]);
+    const alpha0 = s.th0 - s.ph0;
+    const level = s.R0 * Math.sin(alpha0) * Math.exp((-kappa0 * s.R0 ** 2) / (2 * p.v0));
+    const contour = d3.contours().size([na, nr]).contour(inv, level);
+    // the contour's vertices in (α, R); d3 places value k at the centre of cell k
+    const pts: [number, number][] = [];
+    for (const poly of contour.coordinates) for (const ring of poly) for (const [x, y] of ring) pts.push([-Math.PI + ((x - 0.5) * 2 * Math.PI) / na, ((y - 0.5) * rMax) / nr]);
+    expect(pts.length).toBeGreaterThan(50);
+    const run = new TrajectoryRun(JSON.stringify(p), JSON.stringify(coreInitial(s)), JSON.stringify({ model: 'overdamped', method: { kind: 'dopri5', rtol: 1e-10, atol: 1e-12, dt_max: 0.05 }, t_end: 20, samples: 401 }));
+    const rows = run.advance(Infinity, 1e7);
+    const cell = Math.hypot((2 * Math.PI) / na, rMax / nr);
+    let worst = 0;
+    for (let k = 0; k < 401; k++) {
+      const r = rows[k * 13 + 9];
+      const a = wrapAngle(rows[k * 13 + 6] - rows[k * 13 + 5]);
+      let best = Infinity;
+      for (const [pa, pr] of pts) best = Math.min(best, Math.hypot(pa - a, pr - r));
+      worst = Math.max(worst, best);
+    }
+    // plotting accuracy: within one grid cell of the drawn curve
+    expect(worst).toBeLessThan(cell);
+  });
+});

@@ -1,0 +1,154 @@
+// The paper's analysis, live (Figs. 2, 6, 7): each view follows the current parameters, is
+// computed in the workers and shows its own busy/idle state.
+
+import type { EngineClient } from '../engine/client';
+import type { TileCache } from '../phase/cache';
+import type { Scheduler } from '../phase/scheduler';
+import { coreInitial, coreParams, type State } from '../state/schema';
+import type { Store } from '../state/store';
+import type { TrajectoryBuffer } from '../trajectory/buffer';
+import { AccuracyView } from '../views/accuracy';
+import { PortraitView } from '../views/portrait';
+import { StabilityView } from '../views/stability';
+import { mapInputs } from './phase';
+
+const PORTRAIT_KEYS: (keyof State)[] = ['portrait', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0'];
+const STABILITY_KEYS: (keyof State)[] = ['stab', 'model', 'pu', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'R0', 'th0', 'ph0', 'T', 'smin', 'smax', 'sn'];
+const ACCURACY_KEYS: (keyof State)[] = ['acc', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'accx', 'accn'];
+
+/** The masses of a Fig. 6 sweep: evenly spaced from smin to smax. */
+export function sweepMasses(s: State): number[] {
+  const n = Math.max(2, s.sn);
+  return Array.from({ length: n }, (_, i) => Number((s.smin + ((s.smax - s.smin) * i) / (n - 1)).toPrecision(6)));
+}
+
+export class AnalysisSection {
+  readonly portrait: PortraitView;
+  readonly stability: StabilityView;
+  readonly accuracy: AccuracyView;
+  private portraitBox: HTMLElement;
+  private stabilityBox: HTMLElement;
+  private accuracyBox: HTMLElement;
+
+  constructor(
+    root: HTMLElement,
+    private readonly store: Store,
+    private readonly engine: EngineClient,
+    scheduler: Scheduler,
+    cache: TileCache,
+    engineVersion: () => string,
+    private readonly busy: (view: string, busy: boolean) => void,
+  ) {
+    const box = (id: string, title: string) => {
+      const s = document.createElement('section');
+      s.id = id;
+      s.className = 'analysis-view';
+      const h = document.createElement('h2');
+      h.textContent = title;
+      s.appendChild(h);
+      root.appendChild(s);
+      return s;
+    };
+    this.portraitBox = box('view-portrait', 'Overdamped phase portrait (Fig. 2)');
+    this.portrait = new PortraitView(this.portraitBox, (r, a) =>
+      this.store.set({ model: 'overdamped', R0: round(r), th0: round(a), ph0: 0 }),
+    );
+    this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
+    this.stability = new StabilityView(this.stabilityBox);
+    this.accuracyBox = box('view-accuracy', 'Accuracy of the linear theory (Fig. 7)');
+    this.accuracy = new AccuracyView(this.accuracyBox, scheduler, cache, engineVersion);
+    this.accuracy.onBusy = (b) => this.busy('accuracy', b);
+    store.subscribe((s, changed) => {
+      if (PORTRAIT_KEYS.some((k) => changed.has(k))) this.updatePortrait(s);
+      if (STABILITY_KEYS.some((k) => changed.has(k))) this.updateStability(s);
+      else if (changed.has('m') && s.stab) void this.stability.draw(s.m);
+      if (ACCURACY_KEYS.some((k) => changed.has(k))) this.updateAccuracy(s);
+    });
+    const s = store.get();
+    this.updatePortrait(s);
+    this.updateStability(s);
+    this.updateAccuracy(s);
+  }
+
+  /** The trajectory (any model) moves on the portrait. */
+  setTrajectory(buffer: TrajectoryBuffer): void {
+    if (this.store.get().portrait) this.portrait.setTrajectory(buffer);
+  }
+
+  show(index: number): void {
+    if (this.store.get().portrait) this.portrait.show(index);
+  }
+
+  private updatePortrait(s: State): void {
+    this.portraitBox.hidden = !s.portrait;
+    if (!s.portrait) {
+      this.busy('portrait', false);
+      return;
+    }
+    const p = coreParams(s);
+    const kappa0 = (0.5 * p.m * p.mu * p.l * p.omega ** 2) / p.gamma_r;
+    const rStar = kappa0 > 0 && p.v0 > 0 ? Math.sqrt(p.v0 / kappa0) : null;
+    const rMax = Math.max(rStar !== null ? 2.6 * rStar : 0, 1.25 * s.R0, 1);
+    this.busy('portrait', true);
+    this.portrait.busy();
+    this.engine.portrait(
+      s,
+      rMax,
+      140,
+      180,
+      (grid, nr, na) => {
+        const alpha = s.th0 - s.ph0;
+        const level = p.v0 > 0 && p.torque_m === 0 ? s.R0 * Math.sin(alpha) * Math.exp((-kappa0 * s.R0 * s.R0) / (2 * p.v0)) : null;
+        this.portrait.set({ grid, nr, na, rMax, rStar, level });
+        this.busy('portrait', false);
+      },
+      () => this.busy('portrait', false),
+    );
+    void coreInitial;
+  }
+
+  private updateStability(s: State): void {
+    this.stabilityBox.hidden = !s.stab;
+    if (!s.stab) {
+      this.busy('stability', false);
+      return;
+    }
+    this.busy('stability', true);
+    this.stability.begin();
+    let last = 0;
+    this.engine.stability(
+      s,
+      sweepMasses(s),
+      (rows, done, transitions) => {
+        this.stability.add(rows);
+        if (done) {
+          this.stability.finish(transitions);
+          void this.stability.draw(this.store.get().m).then(() => {
+            this.stability.done();
+            this.busy('stability', false);
+          });
+        } else if (performance.now() - last > 500) {
+          last = performance.now();
+          void this.stability.draw(this.store.get().m);
+        }
+      },
+      () => {
+        this.stability.done();
+        this.busy('stability', false);
+      },
+    );
+  }
+
+  private updateAccuracy(s: State): void {
+    this.accuracyBox.hidden = !s.acc;
+    if (!s.acc) {
+      this.accuracy.stop();
+      return;
+    }
+    this.accuracy.update(mapInputs(s), s.accn, s.accx);
+  }
+}
+
+function round(v: number): number {
+  return Number(v.toPrecision(4));
+}

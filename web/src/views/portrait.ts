@@ -1,0 +1,217 @@
+// The overdamped phase portrait (Fig. 2) in the R–α plane: the flow of eqs. (eom_alpha)–(eom_alpha2)
+// as arrows, the closed orbits as level curves of the invariant of eq. (transcedental), the fixed
+// points (R*, ±π/2), the invariant lines α = 0, ±π, and the current trajectory moving on it.
+
+import * as d3 from 'd3';
+import type { TrajectoryBuffer } from '../trajectory/buffer';
+
+export interface PortraitData {
+  grid: Float64Array;
+  nr: number;
+  na: number;
+  rMax: number;
+  rStar: number | null;
+  /** the invariant at the current initial condition (its orbit is drawn bold) */
+  level: number | null;
+}
+
+const MARGIN = { top: 30, right: 14, bottom: 44, left: 52 };
+/** Fractions of the largest |I| = R* e^(−1/2) at which the closed orbits are drawn. */
+const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
+
+export function wrapAngle(a: number): number {
+  return Math.atan2(Math.sin(a), Math.cos(a));
+}
+
+export class PortraitView {
+  readonly root: HTMLElement;
+  private svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
+  private x = d3.scaleLinear().domain([-Math.PI, Math.PI]);
+  private y = d3.scaleLinear();
+  private data: PortraitData | null = null;
+  private buffer: TrajectoryBuffer | null = null;
+  private size = { w: 0, h: 0 };
+  private index = -1;
+
+  constructor(container: HTMLElement, private readonly onPick: (r: number, alpha: number) => void) {
+    this.root = document.createElement('figure');
+    this.root.className = 'portrait';
+    this.root.dataset.state = 'idle';
+    container.appendChild(this.root);
+    const plot = document.createElement('div');
+    plot.className = 'portrait-plot';
+    this.root.appendChild(plot);
+    this.svg = d3.select(plot).append('svg').attr('role', 'img').attr('aria-label', 'overdamped phase portrait in the R–α plane');
+    this.svg.append('text').attr('class', 'map-title').attr('x', MARGIN.left).attr('y', 20).text('overdamped phase portrait (Fig. 2), eqs. (eom_alpha), (transcedental)');
+    for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
+    this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('α = θ − φ');
+    this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R / l');
+    const caption = document.createElement('figcaption');
+    caption.textContent = 'Closed curves: R sin α · e^(−κ0R²/2v0) = const. Dots: fixed points (R*, ±π/2). Dashed: α = 0, ±π (straight escape or collapse). Click to start an overdamped run there.';
+    this.root.appendChild(caption);
+    plot.addEventListener('click', (e) => {
+      const rect = plot.getBoundingClientRect();
+      const a = this.x.invert(e.clientX - rect.left);
+      const r = this.y.invert(e.clientY - rect.top);
+      if (this.data && r > 0 && r < this.data.rMax && Math.abs(a) <= Math.PI) this.onPick(r, a);
+    });
+    new ResizeObserver(() => this.resize()).observe(plot);
+  }
+
+  busy(): void {
+    this.root.dataset.state = 'busy';
+  }
+
+  private resize(): void {
+    const plot = this.svg.node()!.parentElement!;
+    this.size = { w: plot.clientWidth, h: plot.clientHeight };
+    this.svg.attr('width', this.size.w).attr('height', this.size.h);
+    this.draw();
+  }
+
+  set(data: PortraitData): void {
+    this.data = data;
+    this.draw();
+    this.root.dataset.state = 'idle';
+  }
+
+  setTrajectory(buffer: TrajectoryBuffer): void {
+    this.buffer = buffer;
+    this.drawTrajectory();
+  }
+
+  show(index: number): void {
+    this.index = index;
+    this.drawNow();
+  }
+
+  private draw(): void {
+    const d = this.data;
+    const { w, h } = this.size;
+    if (!d || w === 0) return;
+    this.x.range([MARGIN.left, w - MARGIN.right]);
+    this.y.domain([0, d.rMax]).range([h - MARGIN.bottom, MARGIN.top]);
+    const ticks = [-Math.PI, -Math.PI / 2, 0, Math.PI / 2, Math.PI];
+    const labels = ['−π', '−π/2', '0', 'π/2', 'π'];
+    this.svg.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${h - MARGIN.bottom})`).call(d3.axisBottom(this.x).tickValues(ticks).tickFormat((_, i) => labels[i]));
+    this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${MARGIN.left},0)`).call(d3.axisLeft(this.y).ticks(6));
+    this.svg.select('.axis-label-x').attr('x', (MARGIN.left + w - MARGIN.right) / 2).attr('y', h - 8);
+    this.svg.select('.axis-label-y').attr('transform', `translate(14,${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
+    // the invariant lines α = 0, ±π
+    this.svg
+      .select('.lines')
+      .selectAll('line')
+      .data([-Math.PI, 0, Math.PI])
+      .join('line')
+      .attr('x1', (a) => this.x(a))
+      .attr('x2', (a) => this.x(a))
+      .attr('y1', this.y(0))
+      .attr('y2', this.y(d.rMax));
+    // closed orbits: contours of I on the grid (cell centres → pixels)
+    const inv = new Float64Array(d.nr * d.na);
+    for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
+    const iMax = d.rStar !== null ? d.rStar * Math.exp(-0.5) : d3.max(inv, Math.abs) ?? 1;
+    const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
+    const contours = d3.contours().size([d.na, d.nr]).thresholds(levels);
+    const sx = (this.x.range()[1] - this.x.range()[0]) / d.na;
+    const sy = (this.y.range()[0] - this.y.range()[1]) / d.nr;
+    const x0 = this.x.range()[0];
+    const yb = this.y.range()[0];
+    const project = d3.geoTransform({
+      point(px, py) {
+        this.stream.point(x0 + px * sx, yb - py * sy);
+      },
+    });
+    const path = d3.geoPath(project);
+    const all = levels.map((v) => contours.contour(Array.from(inv), v));
+    this.svg.select('.orbits').selectAll('path').data(all).join('path').attr('d', (c) => path(c) ?? '');
+    const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(Array.from(inv), d.level)] : [];
+    this.svg.select('.orbit-ic').selectAll('path').data(ic).join('path').attr('d', (c) => path(c) ?? '');
+    this.root.dataset.levels = String(levels.length + ic.length);
+    // the flow as arrows on a coarse subgrid
+    const arrows: { x: number; y: number; dx: number; dy: number }[] = [];
+    const stepR = Math.max(1, Math.round(d.nr / 12));
+    const stepA = Math.max(1, Math.round(d.na / 16));
+    for (let i = Math.floor(stepR / 2); i < d.nr; i += stepR) {
+      for (let j = Math.floor(stepA / 2); j < d.na; j += stepA) {
+        const k = 3 * (i * d.na + j);
+        const r = ((i + 0.5) * d.rMax) / d.nr;
+        const a = -Math.PI + ((j + 0.5) * 2 * Math.PI) / d.na;
+        // screen direction of (α̇, Ṙ)
+        const dx = this.x(a + d.grid[k + 2]) - this.x(a);
+        const dy = this.y(r + d.grid[k + 1]) - this.y(r);
+        const n = Math.hypot(dx, dy);
+        if (n > 0) arrows.push({ x: this.x(a), y: this.y(r), dx: (dx / n) * 11, dy: (dy / n) * 11 });
+      }
+    }
+    this.svg
+      .select('.arrows')
+      .selectAll('line')
+      .data(arrows)
+      .join('line')
+      .attr('x1', (a) => a.x - a.dx / 2)
+      .attr('y1', (a) => a.y - a.dy / 2)
+      .attr('x2', (a) => a.x + a.dx / 2)
+      .attr('y2', (a) => a.y + a.dy / 2)
+      .attr('marker-end', 'url(#portrait-arrow)');
+    if (this.svg.select('defs').empty()) {
+      this.svg
+        .append('defs')
+        .append('marker')
+        .attr('id', 'portrait-arrow')
+        .attr('viewBox', '0 0 10 10')
+        .attr('refX', 6)
+        .attr('refY', 5)
+        .attr('markerWidth', 5)
+        .attr('markerHeight', 5)
+        .attr('orient', 'auto')
+        .append('path')
+        .attr('d', 'M0,0 L10,5 L0,10 z');
+    }
+    const fixed = d.rStar !== null && d.rStar < d.rMax ? [Math.PI / 2, -Math.PI / 2] : [];
+    this.svg
+      .select('.fixed')
+      .selectAll('circle')
+      .data(fixed)
+      .join('circle')
+      .attr('cx', (a) => this.x(a))
+      .attr('cy', this.y(d.rStar ?? 0))
+      .attr('r', 5);
+    this.drawTrajectory();
+  }
+
+  private drawTrajectory(): void {
+    const b = this.buffer;
+    if (!b || !this.data || this.size.w === 0) return;
+    const r = b.column('r');
+    const th = b.column('theta');
+    const ph = b.column('phi');
+    // break the line where α wraps around ±π
+    let d = '';
+    let prev = NaN;
+    for (let i = 0; i < b.length; i++) {
+      const a = wrapAngle(th[i] - ph[i]);
+      const cmd = Number.isNaN(prev) || Math.abs(a - prev) > Math.PI ? 'M' : 'L';
+      d += `${cmd}${this.x(a).toFixed(1)},${this.y(Math.min(r[i], this.data.rMax * 1.05)).toFixed(1)}`;
+      prev = a;
+    }
+    this.svg.select('.trajectory').selectAll('path').data([d]).join('path').attr('d', (s) => s);
+    this.root.dataset.points = String(b.length);
+    this.drawNow();
+  }
+
+  private drawNow(): void {
+    const b = this.buffer;
+    if (!b || !this.data || b.length === 0) return;
+    const i = Math.max(0, Math.min(this.index, b.length - 1));
+    const a = wrapAngle(b.column('theta')[i] - b.column('phi')[i]);
+    this.svg
+      .select('.now')
+      .selectAll('circle')
+      .data([0])
+      .join('circle')
+      .attr('cx', this.x(a))
+      .attr('cy', this.y(Math.min(b.column('r')[i], this.data.rMax)))
+      .attr('r', 6);
+  }
+}

@@ -1,0 +1,128 @@
+// Stability of the circular limit cycle against m (Fig. 6, Plotly): (a) R(T)/b from simulation
+// from the current initial condition, (b) Re λ* and (c) Im λ* from eq. (linearized_eom) for every
+// circle branch, the transitions m* found by root finding, and the current m.
+
+import type PlotlyType from 'plotly.js-dist-min';
+import type { StabilityRow, Transition } from '../shared/protocol';
+
+type PlotlyLib = typeof PlotlyType;
+let plotly: Promise<PlotlyLib> | null = null;
+function loadPlotly(): Promise<PlotlyLib> {
+  plotly ??= import('plotly.js-dist-min').then((m) => m.default);
+  return plotly;
+}
+
+const BRANCH_COLOURS: Record<string, string> = { A: '#7a7a7a', 'B-': '#c8321e', 'B+': '#1f5fbf', M: '#6a3d9a' };
+/** R(T)/b is drawn up to this value; escaping runs sit on the top edge. */
+const RATIO_CLIP = 3;
+
+export class StabilityView {
+  readonly root: HTMLElement;
+  private div: HTMLDivElement;
+  private rows: StabilityRow[] = [];
+  private transitions: Transition[] = [];
+  private zoom = false;
+
+  constructor(container: HTMLElement) {
+    this.root = document.createElement('figure');
+    this.root.className = 'stability';
+    this.root.dataset.state = 'idle';
+    container.appendChild(this.root);
+    const bar = document.createElement('div');
+    bar.className = 'view-bar';
+    const zoom = document.createElement('button');
+    zoom.type = 'button';
+    zoom.textContent = 'Zoom near m*';
+    zoom.setAttribute('aria-pressed', 'false');
+    zoom.addEventListener('click', () => {
+      this.zoom = !this.zoom;
+      zoom.setAttribute('aria-pressed', String(this.zoom));
+      zoom.textContent = this.zoom ? 'Whole range' : 'Zoom near m*';
+      void this.draw(NaN);
+    });
+    bar.appendChild(zoom);
+    this.root.appendChild(bar);
+    this.div = document.createElement('div');
+    this.div.className = 'stability-plot';
+    this.root.appendChild(this.div);
+    const cap = document.createElement('figcaption');
+    cap.textContent =
+      '(a) R(T)/b from simulation (b of branch B+; escaping runs on the top edge). (b) Re λ* and (c) Im λ* of each circle, eq. (linearized_eom), zero mode excluded. Dashed: m* where Re λ* = 0; orange: the current m.';
+    this.root.appendChild(cap);
+  }
+
+  begin(): void {
+    this.rows = [];
+    this.transitions = [];
+    this.root.dataset.state = 'busy';
+  }
+
+  add(rows: StabilityRow[]): void {
+    this.rows.push(...rows);
+  }
+
+  finish(transitions: Transition[] | null): void {
+    this.transitions = transitions ?? [];
+    this.root.dataset.mStar = this.transitions.map((t) => `${t.branch}:${t.m}`).join(',');
+  }
+
+  async draw(currentM: number): Promise<void> {
+    if (!Number.isNaN(currentM)) this.currentM = currentM;
+    const Plotly = await loadPlotly();
+    const ms = this.rows.map((r) => r.m);
+    const ratio = this.rows.map((r) => {
+      const b = r.circles.find((c) => c.branch === 'B+')?.b;
+      if (r.escaped) return RATIO_CLIP;
+      return b && r.rT !== null ? Math.min(RATIO_CLIP, r.rT / b) : null;
+    });
+    const traces: Partial<PlotlyType.PlotData>[] = [
+      { x: ms, y: ratio, mode: 'lines+markers', name: 'R(T)/b', line: { color: '#222', width: 1.5 }, marker: { size: 4 }, xaxis: 'x', yaxis: 'y' },
+    ];
+    for (const branch of ['A', 'B-', 'B+', 'M']) {
+      const re = this.rows.map((r) => r.circles.find((c) => c.branch === branch)?.lambda_star?.re ?? null);
+      const im = this.rows.map((r) => r.circles.find((c) => c.branch === branch)?.lambda_star?.im ?? null);
+      if (re.every((v) => v === null)) continue;
+      const line = { color: BRANCH_COLOURS[branch], width: 2 };
+      traces.push({ x: ms, y: re, mode: 'lines', name: `Re λ* (${branch})`, line, xaxis: 'x', yaxis: 'y2', legendgroup: branch });
+      traces.push({ x: ms, y: im, mode: 'lines', name: `Im λ* (${branch})`, line: { ...line, dash: 'dot' }, xaxis: 'x', yaxis: 'y3', legendgroup: branch, showlegend: false });
+    }
+    const css = getComputedStyle(document.documentElement);
+    const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
+    const vline = (m: number, colour: string, dash: 'dash' | 'solid') => ({
+      type: 'line' as const,
+      xref: 'x' as const,
+      yref: 'paper' as const,
+      x0: m,
+      x1: m,
+      y0: 0,
+      y1: 1,
+      line: { color: colour, width: 1.5, dash },
+    });
+    const shapes = [...this.transitions.map((t) => vline(t.m, BRANCH_COLOURS[t.branch] ?? '#444', 'dash')), ...(Number.isFinite(this.currentM) ? [vline(this.currentM, '#e08a00', 'solid')] : [])];
+    const lower = this.transitions.find((t) => t.branch === 'B+' && t.direction === 'stabilizes') ?? this.transitions[0];
+    const range = this.zoom && lower ? [lower.m * 0.8, lower.m * 1.25] : undefined;
+    const annotations = this.transitions.map((t) => ({ x: t.m, y: 1, xref: 'x' as const, yref: 'paper' as const, text: `m* = ${t.m.toFixed(4)} (${t.branch})`, showarrow: false, yanchor: 'bottom' as const, font: { size: font - 1 } }));
+    const layout: Partial<PlotlyType.Layout> = {
+      height: 560,
+      margin: { l: 64, r: 12, t: 34, b: 44 },
+      font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
+      paper_bgcolor: 'rgba(0,0,0,0)',
+      plot_bgcolor: 'rgba(0,0,0,0)',
+      xaxis: { title: { text: 'm' }, range, anchor: 'y3' },
+      yaxis: { title: { text: 'R(T)/b' }, domain: [0.7, 1], range: [0, RATIO_CLIP * 1.05], anchor: 'x' },
+      yaxis2: { title: { text: 'Re λ*' }, domain: [0.36, 0.66], zeroline: true, zerolinecolor: '#888', anchor: 'x' },
+      yaxis3: { title: { text: 'Im λ*' }, domain: [0, 0.32], anchor: 'x' },
+      shapes,
+      annotations,
+      legend: { orientation: 'h', y: 1.1, x: 0 },
+    };
+    await Plotly.react(this.div, traces as PlotlyType.Data[], layout, { displaylogo: false, responsive: true });
+    this.root.dataset.points = String(this.rows.length);
+  }
+
+  private currentM = NaN;
+
+  done(): void {
+    this.root.dataset.state = 'idle';
+  }
+}

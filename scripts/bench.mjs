@@ -42,16 +42,11 @@ console.log(`  WASM (Node ${process.version}, simd128): ${fmt(wasmRate)} cells/s
 console.log(`  same codes as native: ${same}`);
 
 // ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
-const { preview } = await import('vite');
-const { chromium } = await import('playwright-core');
-const server = await preview({ configFile: 'vite.config.ts', preview: { port: 0, host: '127.0.0.1', open: false }, logLevel: 'error' });
-const { port } = server.httpServer.address();
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const { launchChromium, startPreview } = await import('./chromium.mjs');
+const server = await startPreview();
+const browser = await launchChromium();
 const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-await page.goto(`http://127.0.0.1:${port}/?v=1&m=0.2&gr=0.2&res=256&play=0`);
+await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
 const idle = () => page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout: 120000 });
 await idle();
 const workers = await page.evaluate(() => Math.max(2, Math.min(8, navigator.hardwareConcurrency || 2)));

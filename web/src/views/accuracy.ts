@@ -7,6 +7,7 @@ import type { Scheduler, TileDone } from '../phase/scheduler';
 import type { TileCache } from '../phase/cache';
 import { tileKey } from '../phase/cache';
 import { tilesFor } from '../phase/controller';
+import { gridPath } from './grid-projection';
 import type { MapInputs, Rect, TileJob } from '../shared/tiles';
 
 const MARGIN = { top: 30, right: 70, bottom: 46, left: 60 };
@@ -153,15 +154,7 @@ export class AccuracyView {
   private contour(): void {
     if (this.n === 0) return;
     const [c] = d3.contours().size([this.n, this.n]).thresholds([CONTOUR])(Array.from(this.values));
-    const sx = (this.x.range()[1] - this.x.range()[0]) / this.n;
-    const sy = (this.y.range()[0] - this.y.range()[1]) / this.n;
-    const x0 = this.x.range()[0];
-    const yb = this.y.range()[0];
-    const project = d3.geoTransform({
-      point(px, py) {
-        this.stream.point(x0 + px * sx, yb - py * sy);
-      },
-    });
-    this.svg.select('.contour').selectAll('path').data([c]).join('path').attr('d', (g) => d3.geoPath(project)(g) ?? '');
+    const path = gridPath(this.n, this.n, this.x.range(), this.y.range());
+    this.svg.select('.contour').selectAll('path').data([c]).join('path').attr('d', (g) => path(g) ?? '');
   }
 }

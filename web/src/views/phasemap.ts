@@ -4,6 +4,7 @@
 
 import * as d3 from 'd3';
 import type { Level, MapSink } from '../phase/controller';
+import { gridPath } from './grid-projection';
 import type { CachedTile } from '../phase/cache';
 import { CONFINED, ESCAPED, FAILED, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
 
@@ -273,16 +274,7 @@ export class PhaseMapView implements MapSink {
     if (!grid || !g || this.size.w === 0) return;
     const escaped = Array.from(grid.codes, (c) => (c === ESCAPED ? 1 : 0));
     const [wall] = d3.contours().size([grid.res, grid.res]).thresholds([0.5])(escaped);
-    const sx = (this.x.range()[1] - this.x.range()[0]) / grid.res;
-    const sy = (this.y.range()[0] - this.y.range()[1]) / grid.res;
-    const x0 = this.x.range()[0];
-    const yb = this.y.range()[0];
-    const project = d3.geoTransform({
-      point(px, py) {
-        this.stream.point(x0 + px * sx, yb - py * sy);
-      },
-    });
-    this.svg.select('.walls').attr('d', d3.geoPath(project)(wall) ?? null);
+    this.svg.select('.walls').attr('d', gridPath(grid.res, grid.res, this.x.range(), this.y.range())(wall) ?? null);
   }
 
   private local(e: PointerEvent | MouseEvent): { phi: number; r: number } | null {

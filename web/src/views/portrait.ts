@@ -4,6 +4,7 @@
 
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
+import { gridPath } from './grid-projection';
 
 export interface PortraitData {
   grid: Float64Array;
@@ -113,16 +114,7 @@ export class PortraitView {
     const iMax = d.rStar !== null ? d.rStar * Math.exp(-0.5) : d3.max(inv, Math.abs) ?? 1;
     const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
     const contours = d3.contours().size([d.na, d.nr]).thresholds(levels);
-    const sx = (this.x.range()[1] - this.x.range()[0]) / d.na;
-    const sy = (this.y.range()[0] - this.y.range()[1]) / d.nr;
-    const x0 = this.x.range()[0];
-    const yb = this.y.range()[0];
-    const project = d3.geoTransform({
-      point(px, py) {
-        this.stream.point(x0 + px * sx, yb - py * sy);
-      },
-    });
-    const path = d3.geoPath(project);
+    const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
     const all = levels.map((v) => contours.contour(Array.from(inv), v));
     this.svg.select('.orbits').selectAll('path').data(all).join('path').attr('d', (c) => path(c) ?? '');
     const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(Array.from(inv), d.level)] : [];

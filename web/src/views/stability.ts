@@ -3,14 +3,9 @@
 // circle branch, the transitions m* found by root finding, and the current m.
 
 import type PlotlyType from 'plotly.js-dist-min';
+import { loadPlotly } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
 
-type PlotlyLib = typeof PlotlyType;
-let plotly: Promise<PlotlyLib> | null = null;
-function loadPlotly(): Promise<PlotlyLib> {
-  plotly ??= import('plotly.js-dist-min').then((m) => m.default);
-  return plotly;
-}
 
 const BRANCH_COLOURS: Record<string, string> = { A: '#7a7a7a', 'B-': '#c8321e', 'B+': '#1f5fbf', M: '#6a3d9a' };
 /** R(T)/b is drawn up to this value; escaping runs sit on the top edge. */

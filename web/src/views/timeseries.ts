@@ -2,6 +2,7 @@
 // A vertical cursor follows the animation.
 
 import type PlotlyType from 'plotly.js-dist-min';
+import { loadPlotly, type PlotlyLib } from './plotly';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 
@@ -44,13 +45,6 @@ export const PANELS: readonly Panel[] = [
 
 const MARGIN = { l: 56, r: 10, t: 30, b: 38 };
 
-type PlotlyLib = typeof PlotlyType;
-let plotly: Promise<PlotlyLib> | null = null;
-/** Plotly is large: it loads after the first frames are drawn, not before. */
-function loadPlotly(): Promise<PlotlyLib> {
-  plotly ??= import('plotly.js-dist-min').then((m) => m.default);
-  return plotly;
-}
 
 /** Plotly draws at most this many points per trace; the buffer is strided down to it. */
 const MAX_POINTS = 4000;

@@ -92,6 +92,38 @@ describe('moving the m slider', () => {
   });
 });
 
+describe('dragging in the rest frame', () => {
+  it('places the swimmer, and dragging its arrow aims it', async () => {
+    const { page } = await open(`${fig5right.query}&play=0&map=0`);
+    const svg = page.locator('.frame-rest svg');
+    const box = (await svg.boundingBox())!;
+    // drag from the centre of the plot towards its upper right
+    await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.45);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.7, box.y + box.height * 0.3, { steps: 5 });
+    await page.mouse.up();
+    await waitIdle(page);
+    const url = new URL(page.url());
+    const r0 = Number(url.searchParams.get('R0'));
+    const th0 = Number(url.searchParams.get('th0'));
+    expect(r0).toBeGreaterThan(2.6);
+    expect(th0).toBeGreaterThan(0.3);
+    expect(th0).toBeLessThan(1.3);
+    // the aim handle sits at the arrow tip of the initial position
+    const handle = (await page.locator('.frame-rest .aim-handle').boundingBox())!;
+    await page.mouse.move(handle.x + handle.width / 2, handle.y + handle.height / 2);
+    await page.mouse.down();
+    // aim straight down
+    await page.mouse.move(handle.x, handle.y + 120, { steps: 5 });
+    await page.mouse.up();
+    await waitIdle(page);
+    const ph0 = Number(new URL(page.url()).searchParams.get('ph0'));
+    expect(ph0).toBeLessThan(-0.8);
+    expect(ph0).toBeGreaterThan(-2.4);
+    await page.close();
+  });
+});
+
 describe('a link with bad values', () => {
   it('names each bad key, value and range, and the rest of the page works', async () => {
     const { page, seen } = await open('?v=1&m=-1&g=abc&mu=1e999&foo=<b>x</b>&T=50&play=0');

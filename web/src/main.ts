@@ -37,6 +37,7 @@ function $(id: string): HTMLElement {
 const decoded = decodeUrl(location.search);
 const store = new Store(decoded.state);
 const status = new Status();
+store.onUrlPending = (pending) => status.set('url', pending);
 const messages = new Messages($('messages'));
 for (const [i, m] of decoded.messages.entries()) messages.set(`url-${i}`, m.message);
 
@@ -109,7 +110,7 @@ let analysisView: AnalysisSection | null = null;
 
 function redrawFrames(): void {
   const s = store.get();
-  const minExtent = Math.max(3, ...overlays.map((o) => (o.r < 50 ? o.r * 1.15 : 0)));
+  const minExtent = Math.max(3, ...overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
   rest.setData(buffer, geometry(s), initialPoint(s), minExtent);
   rotating.setData(buffer, geometry(s), initialPoint(s), minExtent);
   analysisView?.setTrajectory(buffer);
@@ -205,9 +206,9 @@ function setOverlays(r: AnalysisResult | null): void {
   const s = store.get();
   overlays = [];
   if (r && s.circ) {
-    if (r.overdamped.r_star !== null && s.model === 'overdamped') overlays.push({ r: r.overdamped.r_star, label: 'R*' });
+    if (r.overdamped.r_star !== null && s.model === 'overdamped') overlays.push({ r: r.overdamped.r_star, label: 'R*', stable: true });
     if (s.model === 'inertial') {
-      for (const c of r.circles) if (c.stable) overlays.push({ r: c.b, label: `b (${c.branch})` });
+      for (const c of r.circles) overlays.push({ r: c.b, label: `b (${c.branch}${c.stable ? '' : ', unstable'})`, stable: c.stable === true });
     }
   }
   rest.setOverlays(overlays);

@@ -10,6 +10,8 @@ export class Store {
   private state: State;
   private listeners = new Set<Listener>();
   private urlTimer: ReturnType<typeof setTimeout> | undefined;
+  /** told when a URL write is pending and when it is done (the page is not idle before) */
+  onUrlPending: ((pending: boolean) => void) | null = null;
 
   constructor(initial: State, private readonly writeUrl: (query: string) => void = defaultWriteUrl) {
     this.state = { ...initial };
@@ -27,7 +29,8 @@ export class Store {
     if (changed.size === 0) return;
     this.state = { ...this.state, ...patch };
     clearTimeout(this.urlTimer);
-    this.urlTimer = setTimeout(() => this.writeUrl(encodeUrl(this.state)), 120);
+    this.onUrlPending?.(true);
+    this.urlTimer = setTimeout(() => this.flushUrl(), 120);
     for (const l of this.listeners) l(this.state, changed);
   }
 
@@ -35,6 +38,7 @@ export class Store {
   flushUrl(): void {
     clearTimeout(this.urlTimer);
     this.writeUrl(encodeUrl(this.state));
+    this.onUrlPending?.(false);
   }
 
   subscribe(l: Listener): () => void {

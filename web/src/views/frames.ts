@@ -16,6 +16,8 @@ export interface Geometry {
 export interface Overlay {
   r: number;
   label: string;
+  /** unstable circles are drawn fainter */
+  stable: boolean;
 }
 
 export interface Initial {
@@ -152,9 +154,9 @@ export class FrameView {
     this.overlays = overlays;
     const sel = this.plot
       .select('.overlays')
-      .selectAll<SVGGElement, Overlay>('g.overlay')
+      .selectAll<SVGGElement, Overlay>('g')
       .data(overlays.filter((o) => Number.isFinite(o.r) && o.r > 0));
-    const enter = sel.enter().append('g').attr('class', 'overlay');
+    const enter = sel.enter().append('g');
     enter.append('circle');
     enter.append('text');
     sel.exit().remove();
@@ -167,9 +169,9 @@ export class FrameView {
     const k = this.x(1) - this.x(0);
     this.plot
       .select('.overlays')
-      .selectAll<SVGGElement, Overlay>('g.overlay')
+      .selectAll<SVGGElement, Overlay>('g')
       .each(function (o) {
-        const g = d3.select(this);
+        const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`);
         g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
         g.select('text').attr('x', cx + (o.r * k) / Math.SQRT2 + 4).attr('y', cy - (o.r * k) / Math.SQRT2 - 4).text(o.label);
       });

@@ -69,7 +69,9 @@ if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
   await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
   await vitest('unit tests');
-  if (await check('vite build', 'npx', ['vite', 'build'])) await vitest('browser tests', 'vitest.e2e.config.ts');
+  const site = await check('vite build', 'npx', ['vite', 'build']);
+  const offline = site && (await check('vite build (offline, one file)', 'npx', ['vite', 'build', '-c', 'vite.offline.config.ts']));
+  if (offline) await vitest('browser tests', 'vitest.e2e.config.ts');
 }
 
 console.log('\n=== summary');

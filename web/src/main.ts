@@ -2,6 +2,7 @@
 
 import './style.css';
 import { AnalysisSection } from './app/analysis';
+import { Lecture } from './app/lecture';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
@@ -19,7 +20,7 @@ import { TheoryPanel } from './views/theory';
 import { TimeSeriesView } from './views/timeseries';
 
 /** Keys that do not change the trajectory. */
-const VIEW_KEYS = new Set<keyof State>(['speed', 'circ', 'play', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+const VIEW_KEYS = new Set<keyof State>(['speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 /** Keys the theory panel depends on. */
 declare const ENGINE_VERSION: string;
 
@@ -227,6 +228,13 @@ store.subscribe((s, changed) => {
   if ([...changed].some((k) => !VIEW_KEYS.has(k))) compute();
   if ([...changed].some((k) => THEORY_KEYS.has(k))) analyse();
   if (changed.has('circ')) setOverlays(lastAnalysis);
+  // type sizes and colours come from the style sheet: redraw with the new ones
+  if (changed.has('pres') || changed.has('theme') || changed.has('ui')) {
+    requestAnimationFrame(() => {
+      redrawFrames();
+      replot();
+    });
+  }
 });
 
 // ---- presets: the header links and the gallery ----
@@ -251,23 +259,8 @@ for (const p of PRESETS) {
   gallery.querySelector('ul')!.appendChild(item);
 }
 
-// ---- keyboard ----
-document.addEventListener('keydown', (e) => {
-  const target = e.target as HTMLElement;
-  if (target.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
-  if (e.key === ' ') {
-    if (target.closest('button, a')) return;
-    player.toggle();
-    e.preventDefault();
-  } else if (e.key === 'r') player.reset();
-  else if (e.key === '.') player.step(stepSize());
-  else if (e.key === 'ArrowRight') player.seek(player.time + stepSize() * 4);
-  else if (e.key === 'ArrowLeft') player.seek(player.time - stepSize() * 4);
-  else {
-    const p = PRESETS.find((x) => x.hotkey === e.key);
-    if (p) location.href = presetLink(p);
-  }
-});
+// ---- lecture: presentation mode, keyboard, help, share ----
+new Lecture(store, player, stepSize);
 
 // ---- phase diagrams ----
 const phase = new PhaseSection($('phase'), store, {

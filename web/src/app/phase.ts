@@ -8,6 +8,7 @@ import type { MapInputs } from '../shared/tiles';
 import { coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
+import { createTileWorker } from './workers';
 
 /** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
 export const MAP_DT = 0.025;
@@ -51,7 +52,7 @@ export class PhaseSection {
     private readonly store: Store,
     private readonly hooks: PhaseSectionHooks,
   ) {
-    const factory = (): WorkerLike => new Worker(new URL('../worker/tile.worker.ts', import.meta.url), { type: 'module' }) as unknown as WorkerLike;
+    const factory = (): WorkerLike => createTileWorker() as unknown as WorkerLike;
     this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
     this.scheduler.onResult = (r) => {
       this.cache.set(r.key, { codes: r.codes, values: r.values });

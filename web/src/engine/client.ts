@@ -1,6 +1,7 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
 import type { AnalysisResult, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
+import { createEngineWorker } from '../app/workers';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
@@ -40,7 +41,7 @@ export class EngineClient {
   engine = '';
 
   constructor(onFatal: (message: string) => void) {
-    this.worker = new Worker(new URL('../worker/engine.worker.ts', import.meta.url), { type: 'module' });
+    this.worker = createEngineWorker();
     this.worker.onmessage = (e: MessageEvent<Response>) => this.receive(e.data);
     this.worker.onerror = (e) => onFatal(`the engine worker failed: ${e.message || 'unknown error'}`);
   }

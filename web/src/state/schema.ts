@@ -59,6 +59,14 @@ export interface State {
   /** Fig. 7: the half-width of the box in δR0/R* and δα0/π, and its resolution */
   accx: number;
   accn: number;
+  /** presentation mode: only play/pause, large type, thick lines */
+  pres: boolean;
+  /** colour theme: the default, or light high contrast for projectors */
+  theme: 'default' | 'projector';
+  /** how much of the interface an embed shows */
+  ui: 'full' | 'basic' | 'none';
+  /** embedded in another page (an iframe): no header */
+  embed: boolean;
 }
 
 export type NumberKey = { [K in keyof State]: State[K] extends number ? K : never }[keyof State];
@@ -91,7 +99,7 @@ export interface EnumField<K extends keyof State = keyof State> {
 
 export interface BoolField {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'pres' | 'embed';
   label: string;
   help: string;
 }
@@ -151,6 +159,10 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   acc: false,
   accx: 0.1,
   accn: 24,
+  pres: false,
+  theme: 'default',
+  ui: 'full',
+  embed: false,
 });
 
 /** The masses of Fig. 4 (a)–(f). */
@@ -195,6 +207,10 @@ export const FIELDS: readonly Field[] = [
   { kind: 'bool', key: 'acc', label: 'Linear-theory accuracy (Fig. 7)', help: 'Δ_R over δR0/R* and δα0/π, overdamped' },
   { kind: 'number', key: 'accx', label: 'Fig. 7 half-width', symbol: '±δ', min: 0, openMin: true, max: 0.9, slider: { min: 0.01, max: 0.5, log: true }, help: 'the box is ±δ in δR0/R* and in δα0/π (paper: 0.1)' },
   { kind: 'number', key: 'accn', label: 'Fig. 7 resolution', symbol: 'cells', min: 4, max: 256, integer: true, slider: { min: 8, max: 128, log: true }, help: 'cells per side of the Fig. 7 map' },
+  { kind: 'bool', key: 'pres', label: 'Presentation mode (h)', help: 'only play/pause, large type and thick lines, for the back of a hall' },
+  { kind: 'enum', key: 'theme', label: 'Theme', options: ['default', 'projector'], help: 'projector: light, high contrast' },
+  { kind: 'enum', key: 'ui', label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
+  { kind: 'bool', key: 'embed', label: 'Embedded', help: 'for an iframe: no page header' },
   { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 

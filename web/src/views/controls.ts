@@ -13,7 +13,11 @@ const GROUPS: { title: string; keys: (keyof State)[] }[] = [
   { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
   { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo'] },
   { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
+  { title: 'Display', keys: ['pres', 'theme', 'ui', 'embed'] },
 ];
+
+/** The controls `ui=basic` keeps: the three the paper varies and the initial condition. */
+export const BASIC_KEYS = new Set<keyof State>(['m', 'g', 'gr', 'R0', 'th0', 'ph0', 'T', 'speed', 'model']);
 
 const SLIDER_STEPS = 1000;
 
@@ -169,6 +173,7 @@ export class Controls {
         (c.input as HTMLInputElement).checked = Boolean(s[key]);
       }
       c.input.closest('.control')?.classList.toggle('derived', derived);
+      c.input.closest('.control')?.classList.toggle('advanced', !BASIC_KEYS.has(key));
       const irrelevant = s.model === 'overdamped' && (key === 'iv' || key === 'g');
       c.input.closest('.control')?.classList.toggle('irrelevant', irrelevant && !(key === 'g' && s.pu));
     }

@@ -35,7 +35,7 @@ export interface FrameOptions {
   onAim?: (phi: number) => void;
 }
 
-const MARGIN = { top: 34, right: 14, bottom: 40, left: 48 };
+const MARGIN = { top: 34, right: 14, bottom: 52, left: 58 };
 const ARROW_PX = 46;
 
 export class FrameView {
@@ -127,8 +127,8 @@ export class FrameView {
     const ticks = this.size > 420 ? 7 : 5;
     this.plot.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${y0 + inner})`).call(d3.axisBottom(this.x).ticks(ticks));
     this.plot.select<SVGGElement>('.axis-y').attr('transform', `translate(${x0},0)`).call(d3.axisLeft(this.y).ticks(ticks));
-    this.plot.select('.axis-label-x').attr('x', x0 + inner / 2).attr('y', y0 + inner + 34);
-    this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 36},${y0 + inner / 2}) rotate(-90)`);
+    this.plot.select('.axis-label-x').attr('x', x0 + inner / 2).attr('y', y0 + inner + 46);
+    this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 44},${y0 + inner / 2}) rotate(-90)`);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
     this.pathDirty = true;
     this.draw();
@@ -150,7 +150,16 @@ export class FrameView {
     }
   }
 
-  setOverlays(overlays: Overlay[]): void {
+  setOverlays(all: Overlay[]): void {
+    // circles of one radius (B− and B+ both sit on R*) share one line and one label
+    const overlays: Overlay[] = [];
+    for (const o of all) {
+      const same = overlays.find((x) => Math.abs(x.r - o.r) <= 1e-9 * Math.max(1, o.r));
+      if (same) {
+        same.label = `${same.label}, ${o.label}`;
+        same.stable ||= o.stable;
+      } else overlays.push({ ...o });
+    }
     this.overlays = overlays;
     const sel = this.plot
       .select('.overlays')

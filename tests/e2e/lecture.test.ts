@@ -1,0 +1,114 @@
+// Lecture and sharing: keys, presentation mode, ui= levels, embeds, the share sheet.
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, waitIdle, watch } from './browser';
+import { startServer } from './server';
+
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+async function open(query: string, viewport = { width: 1280, height: 800 }): Promise<Page> {
+  const page = await browser.newPage({ viewport });
+  await page.goto(`${server.url}${query}`);
+  await waitIdle(page);
+  return page;
+}
+
+describe('the keyboard', () => {
+  it('plays, steps, resets, toggles presentation mode and shows the help', async () => {
+    const page = await open('?v=1&map=0&play=0&portrait=0');
+    const seen = watch(page);
+    await page.locator('body').click({ position: { x: 5, y: 5 } });
+    await page.keyboard.press(' ');
+    expect(await page.getAttribute('#play', 'aria-pressed')).toBe('true');
+    await page.keyboard.press(' ');
+    expect(await page.getAttribute('#play', 'aria-pressed')).toBe('false');
+    await page.keyboard.press('r');
+    expect(await page.textContent('#clock')).toMatch(/^t = 0\.0 /);
+    await page.keyboard.press('.');
+    expect(await page.textContent('#clock')).toMatch(/^t = 0\.5 /);
+    await page.keyboard.press('ArrowRight');
+    expect(await page.textContent('#clock')).toMatch(/^t = 2\.5 /);
+    await page.keyboard.press('?');
+    expect(await page.locator('#help').isVisible()).toBe(true);
+    expect(await page.textContent('#help')).toContain('presentation mode');
+    await page.keyboard.press('Escape');
+    expect(await page.locator('#help').isVisible()).toBe(false);
+    await page.keyboard.press('h');
+    await waitIdle(page);
+    expect(await page.getAttribute('html', 'data-pres')).toBe('1');
+    expect(await page.locator('#controls').isVisible()).toBe(false);
+    expect(await page.locator('#play').isVisible()).toBe(true);
+    expect(await page.locator('#reset').isVisible()).toBe(false);
+    expect(new URL(page.url()).searchParams.get('pres')).toBe('1');
+    await page.keyboard.press('h');
+    expect(await page.locator('#controls').isVisible()).toBe(true);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('reaches every control with Tab, with a visible focus ring', async () => {
+    const page = await open('?v=1&map=0&play=0&portrait=0');
+    const seen = new Set<string>();
+    const wanted = ['play', 'step', 'reset', 'ctl-m', 'ctl-g', 'ctl-gr', 'ctl-model', 'share-button', 'help-button'];
+    for (let i = 0; i < 400 && !wanted.every((w) => seen.has(w)); i++) {
+      await page.keyboard.press('Tab');
+      const info = await page.evaluate(() => {
+        const el = document.activeElement as HTMLElement;
+        return { id: el.id, outline: getComputedStyle(el).outlineStyle };
+      });
+      if (info.id) seen.add(info.id);
+      expect(info.outline).not.toBe('none');
+    }
+    for (const id of wanted) expect(seen.has(id), id).toBe(true);
+    await page.close();
+  });
+});
+
+describe('?ui= levels and embeds', () => {
+  it('basic keeps the paper parameters, none only the views and play', async () => {
+    const basic = await open('?v=1&ui=basic&map=0&play=0');
+    expect(await basic.locator('#ctl-m').isVisible()).toBe(true);
+    expect(await basic.locator('#ctl-gr').isVisible()).toBe(true);
+    expect(await basic.locator('#ctl-Dt').isVisible()).toBe(false);
+    expect(await basic.locator('#ctl-res').isVisible()).toBe(false);
+    await basic.close();
+    const none = await open('?v=1&ui=none&embed=1&map=0&play=0');
+    expect(await none.locator('#controls').isVisible()).toBe(false);
+    expect(await none.locator('header.top').isVisible()).toBe(false);
+    expect(await none.locator('#play').isVisible()).toBe(true);
+    expect(Number(await none.getAttribute('.frame-rest', 'data-points'))).toBeGreaterThan(100);
+    await none.close();
+  });
+});
+
+describe('the share sheet', () => {
+  it('gives the link of the current state and an iframe snippet for the chosen ui level', async () => {
+    const page = await open('?v=1&m=0.05&map=0&play=0');
+    await page.click('#share-button');
+    const link = await page.inputValue('#share-link');
+    expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/\?v=1&m=0\.05/);
+    const snippet = await page.inputValue('#share-snippet');
+    expect(snippet).toContain('<iframe src="');
+    expect(snippet).toContain('ui=basic');
+    expect(snippet).toContain('embed=1');
+    await page.selectOption('#share select', 'none');
+    expect(await page.inputValue('#share-snippet')).toContain('ui=none');
+    // the embedded link opens as an embed
+    const src = /src="([^"]+)"/.exec(await page.inputValue('#share-snippet'))![1];
+    await page.goto(src.replaceAll('&amp;', '&'));
+    await waitIdle(page);
+    expect(await page.locator('header.top').isVisible()).toBe(false);
+    await page.close();
+  });
+});

@@ -1,0 +1,196 @@
+// Lecture and sharing: presentation mode (h), themes, fullscreen (f), the keyboard, the help
+// overlay (?), `ui=` levels for embeds and the share sheet.
+
+import type { Player } from './player';
+import { PRESETS, presetLink } from '../state/presets';
+import type { State } from '../state/schema';
+import type { Store } from '../state/store';
+import { encodeUrl } from '../state/url';
+
+export const KEYS: readonly [string, string][] = [
+  ['space', 'play / pause'],
+  ['r', 'reset to t = 0'],
+  ['.', 'step'],
+  ['← →', 'scrub back / forward'],
+  ['h', 'presentation mode: only play/pause, large type'],
+  ['f', 'fullscreen'],
+  ['1 – 7', 'open a figure of the paper'],
+  ['?', 'this help'],
+  ['Esc', 'close a dialog'],
+];
+
+/** Reflect the display settings on <html> for the style sheet. */
+export function applyDisplay(s: State): void {
+  const html = document.documentElement;
+  html.dataset.pres = s.pres ? '1' : '0';
+  html.dataset.theme = s.theme;
+  html.dataset.ui = s.pres ? 'none' : s.ui;
+  html.dataset.embed = s.embed ? '1' : '0';
+}
+
+function dialog(id: string, title: string): { root: HTMLDialogElement; body: HTMLElement } {
+  const root = document.createElement('dialog');
+  root.id = id;
+  root.setAttribute('aria-labelledby', `${id}-title`);
+  const h = document.createElement('h2');
+  h.id = `${id}-title`;
+  h.textContent = title;
+  const body = document.createElement('div');
+  const close = document.createElement('button');
+  close.type = 'button';
+  close.className = 'dialog-close';
+  close.textContent = 'Close';
+  close.addEventListener('click', () => root.close());
+  root.append(h, body, close);
+  document.body.appendChild(root);
+  return { root, body };
+}
+
+export class Lecture {
+  private help: HTMLDialogElement;
+  private share: HTMLDialogElement;
+  private shareLink!: HTMLInputElement;
+  private shareSnippet!: HTMLTextAreaElement;
+  private shareUi!: HTMLSelectElement;
+
+  constructor(
+    private readonly store: Store,
+    private readonly player: Player,
+    private readonly stepSize: () => number,
+  ) {
+    this.help = this.buildHelp();
+    this.share = this.buildShare();
+    applyDisplay(store.get());
+    store.subscribe((s, changed) => {
+      if (changed.has('pres') || changed.has('theme') || changed.has('ui') || changed.has('embed')) {
+        applyDisplay(s);
+        // plots read sizes and fonts from the style sheet
+        window.dispatchEvent(new Event('resize'));
+      }
+    });
+    document.addEventListener('keydown', (e) => this.key(e));
+    document.getElementById('share-button')?.addEventListener('click', () => this.openShare());
+    document.getElementById('help-button')?.addEventListener('click', () => this.help.showModal());
+  }
+
+  private buildHelp(): HTMLDialogElement {
+    const { root, body } = dialog('help', 'Keyboard');
+    const dl = document.createElement('dl');
+    dl.className = 'keys';
+    for (const [k, what] of KEYS) {
+      const dt = document.createElement('dt');
+      const kbd = document.createElement('kbd');
+      kbd.textContent = k;
+      dt.appendChild(kbd);
+      const dd = document.createElement('dd');
+      dd.textContent = what;
+      dl.append(dt, dd);
+    }
+    body.appendChild(dl);
+    const p = document.createElement('p');
+    p.textContent = `Figures: ${PRESETS.map((x) => `${x.hotkey} ${x.title}`).join(' · ')}`;
+    body.appendChild(p);
+    return root;
+  }
+
+  private buildShare(): HTMLDialogElement {
+    const { root, body } = dialog('share', 'Share this view');
+    const label = (text: string, el: HTMLElement) => {
+      const l = document.createElement('label');
+      l.textContent = text;
+      l.appendChild(el);
+      body.appendChild(l);
+    };
+    this.shareLink = document.createElement('input');
+    this.shareLink.readOnly = true;
+    this.shareLink.id = 'share-link';
+    label('Link', this.shareLink);
+    this.shareUi = document.createElement('select');
+    for (const o of ['basic', 'full', 'none']) {
+      const opt = document.createElement('option');
+      opt.value = o;
+      opt.textContent = `ui=${o}`;
+      this.shareUi.appendChild(opt);
+    }
+    this.shareUi.addEventListener('change', () => this.fillShare());
+    label('Embed with', this.shareUi);
+    this.shareSnippet = document.createElement('textarea');
+    this.shareSnippet.readOnly = true;
+    this.shareSnippet.rows = 3;
+    this.shareSnippet.id = 'share-snippet';
+    label('iframe', this.shareSnippet);
+    const row = document.createElement('div');
+    row.className = 'share-buttons';
+    const copy = (text: string, what: () => string) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = text;
+      b.addEventListener('click', () => {
+        void navigator.clipboard?.writeText(what()).then(
+          () => (b.textContent = 'Copied'),
+          () => (b.textContent = 'Select and copy by hand'),
+        );
+      });
+      row.appendChild(b);
+    };
+    copy('Copy link', () => this.shareLink.value);
+    copy('Copy iframe', () => this.shareSnippet.value);
+    body.appendChild(row);
+    return root;
+  }
+
+  /** The page's address without its query: links work from any host and sub-path. */
+  private base(): string {
+    return `${location.origin === 'null' ? location.href.split('?')[0].split('#')[0] : `${location.origin}${location.pathname}`}`;
+  }
+
+  private fillShare(): void {
+    const s = this.store.get();
+    this.shareLink.value = `${this.base()}${encodeUrl(s)}`;
+    const embed = encodeUrl({ ...s, embed: true, ui: this.shareUi.value as State['ui'], pres: false });
+    this.shareSnippet.value = `<iframe src="${this.base()}${embed}" width="960" height="720" style="border:0" title="Rototaxis Explorer" loading="lazy"></iframe>`;
+  }
+
+  openShare(): void {
+    this.store.flushUrl();
+    this.fillShare();
+    this.share.showModal();
+  }
+
+  private key(e: KeyboardEvent): void {
+    const target = e.target as HTMLElement;
+    if (target.closest('input, select, textarea, dialog') || e.ctrlKey || e.metaKey || e.altKey) return;
+    const s = this.store.get();
+    switch (e.key) {
+      case ' ':
+        if (target.closest('button, a')) return;
+        this.player.toggle();
+        e.preventDefault();
+        return;
+      case 'r':
+        this.player.reset();
+        return;
+      case '.':
+        this.player.step(this.stepSize());
+        return;
+      case 'ArrowRight':
+        this.player.seek(this.player.time + this.stepSize() * 4);
+        return;
+      case 'ArrowLeft':
+        this.player.seek(this.player.time - this.stepSize() * 4);
+        return;
+      case 'h':
+        this.store.set({ pres: !s.pres });
+        return;
+      case 'f':
+        if (document.fullscreenElement) void document.exitFullscreen();
+        else void document.documentElement.requestFullscreen?.().catch(() => {});
+        return;
+      case '?':
+        this.help.showModal();
+        return;
+    }
+    const p = PRESETS.find((x) => x.hotkey === e.key);
+    if (p) location.href = presetLink(p);
+  }
+}

@@ -1,6 +1,6 @@
 // The explorer in headless Chromium: every test waits for <html data-state="idle">, never a sleep,
 // then asserts on what the user sees.
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
@@ -64,6 +64,18 @@ describe('the Fig. 5 (m = 0.15) link', () => {
     expect(panels).toHaveLength(4);
     for (const n of panels) expect(n).toBeGreaterThan(1000);
     await page.screenshot({ path: `${SHOTS}/fig5-right.png`, fullPage: true });
+    // the trajectory exports carry their provenance and parse back
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+    const lines = readFileSync((await csv.path())!, 'utf8').trim().split('\n');
+    expect(lines[0]).toContain('Zheng and H. Löwen');
+    expect(lines.find((l) => l.startsWith('# link: '))).toContain('play=0');
+    const header = lines.find((l) => !l.startsWith('#'))!;
+    expect(header).toBe('t,x,y,x_rot,y_rot,phi,theta,phi_dot,theta_dot,r,r_dot,torque,v2');
+    const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+    const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
+    expect(data.params.m).toBe(0.15);
+    expect(data.engine).toMatch(/^\d+\.\d+\.\d+$/);
+    expect(data.series.r).toHaveLength(lines.length - lines.indexOf(header) - 1);
     expect(seen.consoleErrors).toEqual([]);
     expect(seen.failedRequests).toEqual([]);
     await page.close();

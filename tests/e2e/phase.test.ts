@@ -138,13 +138,13 @@ describe('clicking a cell', () => {
     // and the map marks it
     expect(await page.getAttribute('#phasemap .ic-marker', 'visibility')).toBe('visible');
     // exports carry the parameters, the link and the engine version
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('.exports button:text("JSON")')]);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#phase .exports button:text("JSON")')]);
     const json = JSON.parse(readFileSync((await download.path())!, 'utf8'));
     expect(json.params.m).toBe(0.2);
     expect(json.link).toContain('R0=');
     expect(json.engine).toMatch(/^\d+\.\d+\.\d+$/);
     expect(json.codes).toHaveLength(32 * 32);
-    const [csv] = await Promise.all([page.waitForEvent('download'), page.click('.exports button:text("CSV")')]);
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#phase .exports button:text("CSV")')]);
     const lines = readFileSync((await csv.path())!, 'utf8').trim().split('\n');
     expect(lines[0]).toContain('Zheng and H. Löwen');
     expect(lines.filter((l) => !l.startsWith('#'))).toHaveLength(1 + 32 * 32);

@@ -2,6 +2,7 @@
 
 import './style.css';
 import { AnalysisSection } from './app/analysis';
+import { CITATION, download, trajectoryCsv, trajectoryJson } from './app/export';
 import { Lecture } from './app/lecture';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
@@ -39,6 +40,14 @@ const decoded = decodeUrl(location.search);
 const store = new Store(decoded.state);
 const status = new Status();
 store.onUrlPending = (pending) => status.set('url', pending);
+status.describe = (view) => {
+  if (view === 'map') {
+    const m = document.getElementById('phasemap');
+    return `phase diagram ${m?.dataset.tilesDone ?? 0} of ${m?.dataset.tilesTotal ?? '?'} tiles`;
+  }
+  const names: Record<string, string> = { trajectory: 'trajectory', series: 'time series', theory: 'theory', tomography: 'tomography', portrait: 'phase portrait', stability: 'stability sweep', accuracy: 'linear-theory map' };
+  return names[view] ?? view;
+};
 const messages = new Messages($('messages'));
 for (const [i, m] of decoded.messages.entries()) messages.set(`url-${i}`, m.message);
 
@@ -86,6 +95,13 @@ function showTime(t: number): void {
 }
 
 playButton.addEventListener('click', () => player.toggle());
+function provenance() {
+  store.flushUrl();
+  const s = store.get();
+  return { citation: CITATION, link: location.href, engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: { r0: s.R0, theta0: s.th0, phi0: s.ph0, init_velocity: s.iv }, t_end: s.T };
+}
+$('export-csv').addEventListener('click', () => download(new Blob([trajectoryCsv(provenance(), buffer)], { type: 'text/csv' }), 'trajectory.csv'));
+$('export-json').addEventListener('click', () => download(new Blob([trajectoryJson(provenance(), buffer)], { type: 'application/json' }), 'trajectory.json'));
 $('reset').addEventListener('click', () => player.reset());
 $('step').addEventListener('click', () => player.step(stepSize()));
 function stepSize(): number {

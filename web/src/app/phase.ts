@@ -8,11 +8,11 @@ import type { MapInputs } from '../shared/tiles';
 import { coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
+import { CITATION, download } from './export';
 import { createTileWorker } from './workers';
 
 /** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
 export const MAP_DT = 0.025;
-export const CITATION = 'Y. Zheng and H. Löwen, Rototaxis: localization of active motion under rotation, Phys. Rev. Research 2, 023079 (2020)';
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
@@ -260,12 +260,4 @@ export function toCsv(d: PhaseExport): string {
 
 function round(v: number): number {
   return Number(v.toPrecision(4));
-}
-
-function download(blob: Blob, name: string): void {
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(blob);
-  a.download = name;
-  a.click();
-  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }

@@ -41,6 +41,7 @@ export class AccuracyView {
     this.root.appendChild(plot);
     this.canvas = document.createElement('canvas');
     this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', 'map of the linear-theory deviation |Δ_R − 1|');
     plot.appendChild(this.canvas);
     this.svg = d3.select(plot).append('svg');
     this.svg.append('text').attr('class', 'map-title').attr('x', MARGIN.left).attr('y', 20).text('linear-theory accuracy |Δ_R − 1| (Fig. 7)');
@@ -126,6 +127,7 @@ export class AccuracyView {
   private caption(): void {
     const max = this.maxDeviation();
     this.root.dataset.max = String(max);
+    this.canvas.setAttribute('aria-label', `map of the linear-theory deviation |Δ_R − 1|: largest ${(max * 100).toFixed(1)} % inside ±${(this.half * 100).toFixed(0)} %`);
     this.root.querySelector('.accuracy-caption')!.textContent =
       `tiles ${this.done} / ${this.total} · largest |Δ_R − 1| inside ±${(this.half * 100).toFixed(0)} %: ${(max * 100).toFixed(2)} % · black line: ${CONTOUR * 100} % · overdamped, ${PERIODS} linear periods, Δ_R = δR̃max / max_t |R(t) − R*|`;
   }

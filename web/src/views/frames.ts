@@ -236,6 +236,11 @@ export class FrameView {
       .attr('y1', r2[1])
       .attr('x2', r2[0] + 22 * nx)
       .attr('y2', r2[1] + 22 * ny);
+    if (this.root.dataset.points !== String(n)) {
+      const b = this.buffer;
+      const tEnd = b && n > 0 ? b.column('t')[n - 1] : 0;
+      this.svg.attr('aria-label', `${this.opts.title}: trajectory of ${n} samples up to t = ${tEnd.toFixed(1)}, largest radius ${(b?.maxRadius ?? 0).toFixed(2)} l`);
+    }
     this.root.dataset.points = String(n);
     this.root.dataset.rLast = n > 0 ? String(this.buffer!.column('r')[n - 1]) : '';
     this.root.dataset.shown = String(Math.max(i + 1, 0));

@@ -1,0 +1,51 @@
+// An automated accessibility check (axe-core in the page): no serious or critical violations.
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, waitIdle } from './browser';
+import { startServer } from './server';
+
+const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+interface Violation {
+  id: string;
+  impact: string;
+  help: string;
+  nodes: { target: string[] }[];
+}
+
+for (const [name, query] of [
+  ['the default page', '?v=1&res=32&play=0'],
+  ['presentation mode with the projector theme', '?v=1&pres=1&theme=projector&res=32&play=0'],
+  ['the analysis views', '?v=1&stab=1&sn=12&acc=1&accn=8&map=0&play=0'],
+]) {
+  describe(`accessibility of ${name}`, () => {
+    it('has no serious or critical axe violations', async () => {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+      await page.goto(`${server.url}${query}`);
+      await waitIdle(page, 60_000);
+      await page.addScriptTag({ content: axeSource });
+      const violations = await page.evaluate(async () => {
+        const axe = (window as unknown as { axe: { run: (ctx: unknown, opts: unknown) => Promise<{ violations: Violation[] }> } }).axe;
+        const r = await axe.run(document, { resultTypes: ['violations'] });
+        return r.violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 3).map((n) => ({ target: n.target })) }));
+      });
+      const bad = violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+      expect(bad, JSON.stringify(bad, null, 1)).toEqual([]);
+      await page.close();
+    });
+  });
+}

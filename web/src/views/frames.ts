@@ -182,7 +182,8 @@ export class FrameView {
       .each(function (o) {
         const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`);
         g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
-        g.select('text').attr('x', cx + (o.r * k) / Math.SQRT2 + 4).attr('y', cy - (o.r * k) / Math.SQRT2 - 4).text(o.label);
+        // the label sits on top of its circle: concentric circles stack their labels
+        g.select('text').attr('x', cx).attr('y', cy - o.r * k - 5).attr('text-anchor', 'middle').text(o.label);
       });
   }
 

@@ -1,4 +1,5 @@
 // Lecture and sharing: keys, presentation mode, ui= levels, embeds, the share sheet.
+import { readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launch, waitIdle, watch } from './browser';
@@ -109,6 +110,31 @@ describe('the share sheet', () => {
     await page.goto(src.replaceAll('&amp;', '&'));
     await waitIdle(page);
     expect(await page.locator('header.top').isVisible()).toBe(false);
+    await page.close();
+  });
+});
+
+describe('exports of the views', () => {
+  it('give a PNG and an SVG of a frame, and CSV and JSON of the stability curves, each parsed back', async () => {
+    const page = await open('?v=1&stab=1&sn=8&map=0&play=0');
+    const get = async (selector: string) => {
+      const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+      return readFileSync((await d.path())!);
+    };
+    const png = await get('.frame-rest .figure-exports button:text("PNG")');
+    expect(png.subarray(1, 4).toString()).toBe('PNG');
+    const svg = (await get('.frame-rest .figure-exports button:text("SVG")')).toString();
+    expect(svg).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/);
+    expect(svg).toContain('<image href="data:image/png;base64,');
+    expect(svg).toContain('rest frame');
+    const csv = (await get('.stability .view-bar button:text("CSV")')).toString().trim().split('\n');
+    expect(csv[0]).toContain('Zheng and H. Löwen');
+    const header = csv.findIndex((l) => l.startsWith('m,R_T'));
+    expect(csv.length - header - 1).toBeGreaterThanOrEqual(8);
+    const json = JSON.parse((await get('.stability .view-bar button:text("JSON")')).toString());
+    expect(json.rows).toHaveLength(8);
+    expect(json.transitions.length).toBeGreaterThan(0);
+    expect(json.link).toContain('stab=1');
     await page.close();
   });
 });

@@ -4,6 +4,7 @@ import './style.css';
 import { AnalysisSection } from './app/analysis';
 import { CITATION, download, trajectoryCsv, trajectoryJson } from './app/export';
 import { Lecture } from './app/lecture';
+import { addFigureExports } from './app/snapshot';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
@@ -275,6 +276,10 @@ for (const p of PRESETS) {
   gallery.querySelector('ul')!.appendChild(item);
 }
 
+// ---- PNG and SVG of every drawn view (Plotly's own export for the plots) ----
+addFigureExports(rest.root, 'rest-frame', download);
+addFigureExports(rotating.root, 'rotating-frame', download);
+
 // ---- lecture: presentation mode, keyboard, help, share ----
 new Lecture(store, player, stepSize);
 
@@ -293,6 +298,9 @@ Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() 
 const analysis = new AnalysisSection($('analysis'), store, engine, phase.scheduler, phase.cache, () => ENGINE_VERSION, (view, busy) => status.set(view, busy));
 analysisView = analysis;
 Object.defineProperty(metrics, 'analysis', { get: () => analysis });
+addFigureExports(phase.main.root, 'phase-diagram', download);
+addFigureExports(analysis.portrait.root, 'phase-portrait', download);
+addFigureExports(analysis.accuracy.root, 'linear-accuracy', download);
 
 compute();
 analyse();

@@ -10,6 +10,7 @@ import type { TrajectoryBuffer } from '../trajectory/buffer';
 import { AccuracyView } from '../views/accuracy';
 import { PortraitView } from '../views/portrait';
 import { StabilityView } from '../views/stability';
+import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
 
 const PORTRAIT_KEYS: (keyof State)[] = ['portrait', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0'];
@@ -55,6 +56,13 @@ export class AnalysisSection {
     );
     this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
     this.stability = new StabilityView(this.stabilityBox);
+    this.stability.onExport = (format) => {
+      this.store.flushUrl();
+      const s = this.store.get();
+      const p = { citation: CITATION, link: location.href, engine: engineVersion(), params: coreParams(s), initial: coreInitial(s), t_end: s.T, model: s.model };
+      if (format === 'JSON') download(new Blob([JSON.stringify({ ...p, ...this.stability.data() })], { type: 'application/json' }), 'stability.json');
+      else download(new Blob([`${[...csvHeader({ ...p, transitions: this.stability.data().transitions }), this.stability.csv()].join('\n')}\n`], { type: 'text/csv' }), 'stability.csv');
+    };
     this.accuracyBox = box('view-accuracy', 'Accuracy of the linear theory (Fig. 7)');
     this.accuracy = new AccuracyView(this.accuracyBox, scheduler, cache, engineVersion);
     this.accuracy.onBusy = (b) => this.busy('accuracy', b);
@@ -104,7 +112,6 @@ export class AnalysisSection {
       },
       () => this.busy('portrait', false),
     );
-    void coreInitial;
   }
 
   private updateStability(s: State): void {

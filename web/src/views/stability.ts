@@ -15,6 +15,7 @@ export class StabilityView {
   readonly root: HTMLElement;
   private div: HTMLDivElement;
   private rows: StabilityRow[] = [];
+  onExport: ((format: 'CSV' | 'JSON') => void) | null = null;
   private transitions: Transition[] = [];
   private zoom = false;
 
@@ -36,6 +37,14 @@ export class StabilityView {
       void this.draw(NaN);
     });
     bar.appendChild(zoom);
+    for (const format of ['CSV', 'JSON'] as const) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = format;
+      b.setAttribute('aria-label', `${format} of the stability curves`);
+      b.addEventListener('click', () => this.onExport?.(format));
+      bar.appendChild(b);
+    }
     this.root.appendChild(bar);
     this.div = document.createElement('div');
     this.div.className = 'stability-plot';
@@ -116,6 +125,20 @@ export class StabilityView {
   }
 
   private currentM = NaN;
+
+  /** The curves: per mass, R(T) and every circle with b, ω0, Δ and λ*. */
+  data(): { rows: StabilityRow[]; transitions: Transition[] } {
+    return { rows: this.rows, transitions: this.transitions };
+  }
+
+  csv(): string {
+    const lines = ['m,R_T,escaped,branch,b,omega0,delta,re_lambda_star,im_lambda_star,stable'];
+    for (const r of this.rows) {
+      if (r.circles.length === 0) lines.push(`${r.m},${r.rT ?? ''},${r.escaped},,,,,,,`);
+      for (const c of r.circles) lines.push([r.m, r.rT ?? '', r.escaped, c.branch, c.b, c.omega0, c.delta, c.lambda_star?.re ?? '', c.lambda_star?.im ?? '', c.stable ?? ''].join(','));
+    }
+    return lines.join('\n');
+  }
 
   done(): void {
     this.root.dataset.state = 'idle';

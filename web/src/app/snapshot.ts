@@ -1,0 +1,106 @@
+// PNG and SVG of a view: its SVG layer with the computed styles written inline and its canvas
+// layers embedded as images, so the file looks like the screen without the page's style sheet.
+
+const STYLE_PROPS = [
+  'fill',
+  'fill-opacity',
+  'stroke',
+  'stroke-width',
+  'stroke-dasharray',
+  'stroke-opacity',
+  'opacity',
+  'font-size',
+  'font-family',
+  'font-weight',
+  'visibility',
+  'text-anchor',
+] as const;
+
+function inlineStyles(source: Element, target: Element): void {
+  const cs = getComputedStyle(source);
+  const style = STYLE_PROPS.map((p) => `${p}:${cs.getPropertyValue(p)}`).join(';');
+  target.setAttribute('style', style);
+  for (let i = 0; i < source.children.length; i++) inlineStyles(source.children[i], target.children[i]);
+}
+
+/** A standalone SVG document of a figure (its first <svg> plus every <canvas> in it). */
+export function figureSvg(figure: HTMLElement): string {
+  const svg = figure.querySelector('svg');
+  const box = figure.getBoundingClientRect();
+  const w = Math.round(svg?.clientWidth || box.width);
+  const h = Math.round(svg?.clientHeight || box.height);
+  const ns = 'http://www.w3.org/2000/svg';
+  const out = document.createElementNS(ns, 'svg');
+  out.setAttribute('xmlns', ns);
+  out.setAttribute('width', String(w));
+  out.setAttribute('height', String(h));
+  out.setAttribute('viewBox', `0 0 ${w} ${h}`);
+  const bg = document.createElementNS(ns, 'rect');
+  bg.setAttribute('width', String(w));
+  bg.setAttribute('height', String(h));
+  bg.setAttribute('fill', getComputedStyle(document.documentElement).getPropertyValue('--panel').trim() || '#fff');
+  out.appendChild(bg);
+  const origin = (svg ?? figure).getBoundingClientRect();
+  for (const canvas of figure.querySelectorAll('canvas')) {
+    const r = canvas.getBoundingClientRect();
+    const img = document.createElementNS(ns, 'image');
+    img.setAttribute('href', canvas.toDataURL('image/png'));
+    img.setAttribute('x', String(r.left - origin.left));
+    img.setAttribute('y', String(r.top - origin.top));
+    img.setAttribute('width', String(r.width));
+    img.setAttribute('height', String(r.height));
+    img.setAttribute('preserveAspectRatio', 'none');
+    img.setAttribute('style', 'image-rendering:pixelated');
+    out.appendChild(img);
+  }
+  if (svg) {
+    const copy = svg.cloneNode(true) as SVGSVGElement;
+    inlineStyles(svg, copy);
+    copy.removeAttribute('width');
+    copy.removeAttribute('height');
+    const g = document.createElementNS(ns, 'g');
+    while (copy.firstChild) g.appendChild(copy.firstChild);
+    out.appendChild(g);
+  }
+  return new XMLSerializer().serializeToString(out);
+}
+
+/** The same picture as a PNG at twice the screen size. */
+export function figurePng(figure: HTMLElement, scale = 2): Promise<Blob | null> {
+  const svg = figureSvg(figure);
+  const w = Number(/width="(\d+)"/.exec(svg)?.[1] ?? 800);
+  const h = Number(/height="(\d+)"/.exec(svg)?.[1] ?? 600);
+  return new Promise((resolve) => {
+    const img = new Image();
+    img.onload = () => {
+      const c = document.createElement('canvas');
+      c.width = w * scale;
+      c.height = h * scale;
+      const ctx = c.getContext('2d')!;
+      ctx.scale(scale, scale);
+      ctx.drawImage(img, 0, 0);
+      c.toBlob(resolve, 'image/png');
+    };
+    img.onerror = () => resolve(null);
+    img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`;
+  });
+}
+
+/** A small PNG/SVG toolbar in the corner of a figure. */
+export function addFigureExports(figure: HTMLElement, name: string, download: (blob: Blob, file: string) => void): void {
+  const bar = document.createElement('div');
+  bar.className = 'figure-exports';
+  bar.setAttribute('role', 'group');
+  bar.setAttribute('aria-label', `export ${name}`);
+  const add = (label: string, run: () => void) => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = label;
+    b.setAttribute('aria-label', `${label} of ${name}`);
+    b.addEventListener('click', run);
+    bar.appendChild(b);
+  };
+  add('PNG', () => void figurePng(figure).then((blob) => blob && download(blob, `${name}.png`)));
+  add('SVG', () => download(new Blob([figureSvg(figure)], { type: 'image/svg+xml' }), `${name}.svg`));
+  figure.appendChild(bar);
+}

@@ -137,4 +137,15 @@ describe('exports of the views', () => {
     expect(json.link).toContain('stab=1');
     await page.close();
   });
+
+  it('records the animation as a WebM video', async () => {
+    const page = await open('?v=1&T=4&speed=8&map=0&portrait=0&play=0');
+    const [d] = await Promise.all([page.waitForEvent('download', { timeout: 30_000 }), page.click('#export-video')]);
+    expect(d.suggestedFilename()).toBe('rototaxis.webm');
+    const bytes = readFileSync((await d.path())!);
+    // an EBML (Matroska/WebM) header
+    expect(bytes.subarray(0, 4).toString('hex')).toBe('1a45dfa3');
+    expect(bytes.length).toBeGreaterThan(1000);
+    await page.close();
+  });
 });

@@ -32,3 +32,20 @@ describe('published links', () => {
     });
   }
 });
+
+describe('link length', () => {
+  it('stays far below the ~2000 characters places accept, so no compressed form is needed', async () => {
+    const { encodeUrl } = await import('../../web/src/state/url');
+    const { FIELDS } = await import('../../web/src/state/schema');
+    // every setting away from its default, numbers with many digits, the longest list
+    const s: Record<string, unknown> = { ...DEFAULTS, pu: false };
+    for (const f of FIELDS) {
+      if (f.kind === 'number') s[f.key] = f.integer ? f.max : -123.456789012345;
+      else if (f.kind === 'list') s[f.key] = Array.from({ length: f.maxItems }, (_, i) => 0.123456789012345 + i);
+      else if (f.kind === 'enum') s[f.key] = f.options[f.options.length - 1];
+      else s[f.key] = !DEFAULTS[f.key];
+    }
+    const link = `https://example.org/rototaxis/${encodeUrl(s as unknown as State)}`;
+    expect(link.length).toBeLessThan(1500);
+  });
+});

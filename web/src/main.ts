@@ -5,6 +5,7 @@ import { AnalysisSection } from './app/analysis';
 import { CITATION, download, trajectoryCsv, trajectoryJson } from './app/export';
 import { Lecture } from './app/lecture';
 import { addFigureExports } from './app/snapshot';
+import { recordVideo, videoSupported } from './app/video';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
@@ -103,6 +104,24 @@ function provenance() {
 }
 $('export-csv').addEventListener('click', () => download(new Blob([trajectoryCsv(provenance(), buffer)], { type: 'text/csv' }), 'trajectory.csv'));
 $('export-json').addEventListener('click', () => download(new Blob([trajectoryJson(provenance(), buffer)], { type: 'application/json' }), 'trajectory.json'));
+const videoButton = $('export-video') as HTMLButtonElement;
+if (!videoSupported()) {
+  videoButton.disabled = true;
+  videoButton.title = 'video export needs MediaRecorder with WebM, which this browser lacks';
+}
+videoButton.addEventListener('click', () => {
+  videoButton.disabled = true;
+  videoButton.textContent = 'Recording…';
+  player.reset();
+  player.play();
+  void recordVideo([rest.root, rotating.root], () => !player.playing)
+    .then((blob) => download(blob, 'rototaxis.webm'))
+    .catch((e: unknown) => messages.set('video', `Video export failed: ${e instanceof Error ? e.message : String(e)}`, 'error'))
+    .finally(() => {
+      videoButton.disabled = false;
+      videoButton.textContent = 'Video';
+    });
+});
 $('reset').addEventListener('click', () => player.reset());
 $('step').addEventListener('click', () => player.step(stepSize()));
 function stepSize(): number {

@@ -176,11 +176,13 @@ export class FrameView {
     const cx = this.x(0);
     const cy = this.y(0);
     const k = this.x(1) - this.x(0);
+    const extent = this.extent * 1.02;
     this.plot
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
       .each(function (o) {
-        const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`);
+        // a circle larger than the view is left out rather than drawn across the axes
+        const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`).attr('visibility', o.r <= extent ? 'visible' : 'hidden');
         g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
         // the label sits on top of its circle: concentric circles stack their labels
         g.select('text').attr('x', cx).attr('y', cy - o.r * k - 5).attr('text-anchor', 'middle').text(o.label);

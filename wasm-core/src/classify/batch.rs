@@ -4,6 +4,7 @@
 //! order and without fused multiply-adds, so each cell's result is bit-identical to the scalar
 //! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
 
+use super::early::{Certificates, CHECK_EVERY};
 use super::{confined, escaped, CellResult, ClassifySettings, Outcome};
 use crate::models::InertialCoeffs;
 use crate::params::Params;
@@ -82,6 +83,7 @@ fn rk4(q: &InertialCoeffs, y: &mut Block, h: f64) {
 pub fn run_cells(
     p: &Params,
     settings: &ClassifySettings,
+    cert: &Certificates,
     next_cell: impl FnMut() -> Option<usize>,
     initial: impl Fn(usize) -> [f64; 8],
     keep_going: impl FnMut(u64) -> bool,
@@ -91,11 +93,11 @@ pub fn run_cells(
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { run_cells_avx2(p, settings, next_cell, initial, keep_going, done) };
+            unsafe { run_cells_avx2(p, settings, cert, next_cell, initial, keep_going, done) };
             return;
         }
     }
-    run_cells_generic(p, settings, next_cell, initial, keep_going, done)
+    run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -103,12 +105,13 @@ pub fn run_cells(
 unsafe fn run_cells_avx2(
     p: &Params,
     settings: &ClassifySettings,
+    cert: &Certificates,
     next_cell: impl FnMut() -> Option<usize>,
     initial: impl Fn(usize) -> [f64; 8],
     keep_going: impl FnMut(u64) -> bool,
     done: impl FnMut(usize, CellResult),
 ) {
-    run_cells_generic(p, settings, next_cell, initial, keep_going, done)
+    run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
 /// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its
@@ -118,6 +121,7 @@ unsafe fn run_cells_avx2(
 fn run_cells_generic(
     p: &Params,
     settings: &ClassifySettings,
+    cert: &Certificates,
     mut next_cell: impl FnMut() -> Option<usize>,
     initial: impl Fn(usize) -> [f64; 8],
     mut keep_going: impl FnMut(u64) -> bool,
@@ -134,6 +138,8 @@ fn run_cells_generic(
     let mut r2_prev = [0.0f64; LANES];
     let mut step: u64 = 0;
     let mut feeding = true;
+    let checking = cert.any();
+    let mut countdown = [CHECK_EVERY; LANES];
     let mut steps_total = 0u64;
 
     // Load the next cell into lane l (cells that start beyond the cut-off are decided at once);
@@ -159,6 +165,7 @@ fn run_cells_generic(
                 }
                 cell[l] = k;
                 start[l] = step;
+                countdown[l] = CHECK_EVERY;
                 active[l] = true;
                 r2_prev[l] = r2;
                 break;
@@ -182,12 +189,27 @@ fn run_cells_generic(
             r2[l] = y[X][l] * y[X][l] + y[Y][l] * y[Y][l];
             out |= !(r2[l] <= rc2);
         }
-        if !out && step < due_step {
+        // each cell is checked every CHECK_EVERY of its own steps, so where it stops does not
+        // depend on which lane it ran in or on the lane count (same bits natively and in WASM);
+        // countdowns, not `k % CHECK_EVERY`: no division in the hot loop
+        let mut check = false;
+        if checking {
+            for c in countdown.iter_mut() {
+                *c -= 1;
+                check |= *c == 0;
+            }
+        }
+        if !out && step < due_step && !check {
             r2_prev = r2;
             continue;
         }
-        // the slow path: some lane crossed the cut-off, failed, or reached T
+        // the slow path: some lane crossed the cut-off, failed, reached T, or is due for the
+        // early-stopping certificates
         for l in 0..LANES {
+            let due = countdown[l] == 0;
+            if due {
+                countdown[l] = CHECK_EVERY;
+            }
             if !active[l] {
                 continue;
             }
@@ -205,6 +227,8 @@ fn run_cells_generic(
                 } else {
                     CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
                 })
+            } else if due {
+                certify(cert, &y, l, k, h, r2[l], settings)
             } else {
                 None
             };
@@ -220,6 +244,31 @@ fn run_cells_generic(
         }
         due = next_due(&active, &start);
     }
+}
+
+/// The early-stopping certificates for lane l after k steps (see `early.rs`).
+#[inline(never)]
+fn certify(cert: &Certificates, y: &Block, l: usize, k: u64, h: f64, r2: f64, s: &ClassifySettings) -> Option<CellResult> {
+    let u = [y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l]];
+    if !u.iter().all(|v| v.is_finite()) || r2 == 0.0 {
+        return None;
+    }
+    let r = r2.sqrt();
+    if let Some(region) = &cert.escape {
+        let r_dot = (u[0] * u[2] + u[1] * u[3]) / r;
+        let theta_dot = (u[0] * u[3] - u[1] * u[2]) / r2;
+        if region.contains(r, r_dot, theta_dot) {
+            // R passes the cut-off no later than this: if that is before T, the fate is sealed
+            let t_cross = k as f64 * h + region.time_to(r, s.cutoff);
+            if t_cross <= s.t_end {
+                return Some(CellResult { outcome: Outcome::Escaped, value: t_cross, r_final: r, steps: k });
+            }
+        }
+    }
+    if cert.attractors.settled(u) {
+        return Some(CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: k });
+    }
+    None
 }
 
 #[cfg(test)]
@@ -245,6 +294,7 @@ mod tests {
             run_cells(
                 &p,
                 &s,
+                &Certificates::new(&p, s.cutoff, crate::classify::EarlyStop::OFF),
                 || {
                     next += 1;
                     (next <= 23 * 17).then_some(next - 1)

@@ -4,8 +4,10 @@
 //! state, no libm inside the loop, so the same inputs give the same bits natively and in WASM.
 
 mod batch;
+pub mod early;
 
 pub use batch::LANES;
+pub use early::EarlyStop;
 
 use crate::integrate::{all_finite, heun_step, rk4_step};
 use crate::models::{Inertial, Overdamped, System};
@@ -58,11 +60,19 @@ pub struct ClassifySettings {
     pub cutoff: f64,
     /// RK4 step (the stochastic scheme uses it too)
     pub dt: f64,
+    /// exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
+    pub early: EarlyStop,
 }
 
 impl Default for ClassifySettings {
     fn default() -> Self {
-        ClassifySettings { model: ModelKind::Inertial, t_end: 200.0, cutoff: 50.0, dt: DEFAULT_DT }
+        ClassifySettings {
+            model: ModelKind::Inertial,
+            t_end: 200.0,
+            cutoff: 50.0,
+            dt: DEFAULT_DT,
+            early: EarlyStop::default(),
+        }
     }
 }
 
@@ -330,6 +340,7 @@ impl TileJob {
         let batched = self.settings.model == ModelKind::Inertial && !self.p.has_noise();
         if batched {
             let sys = Inertial::new(self.p);
+            let certificates = early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
             let (grid, rect) = (self.grid, self.rect);
             let position = |k: usize| (rect.col0 + k as u32 % rect.cols, rect.row0 + k as u32 / rect.cols);
             let mut next = self.next;
@@ -338,6 +349,7 @@ impl TileJob {
             batch::run_cells(
                 &self.p,
                 &self.settings,
+                &certificates,
                 || {
                     let k = next;
                     next += 1;

@@ -13,17 +13,24 @@ import { createTileWorker } from './workers';
 
 /** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
 export const MAP_DT = 0.025;
+/** How a map was computed, as its caption says. */
+const MODE_LABELS: Record<State['early'], string> = {
+  settle: 'exact shortcut: cells settled on a stable circle stop early',
+  all: 'exact shortcuts: settled cells and certified escapes stop early (escape times are upper bounds)',
+  off: 'brute force: every cell integrated to T or the cut-off',
+};
+
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
 /** Keys the maps depend on (the trajectory-only ones are left out). */
-const MAP_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+const MAP_KEYS = new Set<keyof State>(['early', 'model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 
 export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
   return {
     params: { ...coreParams(s), m },
     grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
-    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT },
+    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT, early: { escape: s.early === 'all', settle: s.early !== 'off' } },
   };
 }
 
@@ -137,6 +144,7 @@ export class PhaseSection {
       this.lastMain = key;
       this.hooks.message('map', '');
       this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
+      this.main.mode = MODE_LABELS[s.early];
       this.mainCtl.update(inputs, s.res);
     }
     this.updateTomography(s);

@@ -19,6 +19,8 @@ export interface ClassifySettings {
   t_end: number;
   cutoff: number;
   dt: number;
+  /** the core's exact shortcuts (classify/early.rs) */
+  early: { escape: boolean; settle: boolean };
 }
 
 export interface Rect {

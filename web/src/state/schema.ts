@@ -46,6 +46,8 @@ export interface State {
   rmax: number;
   /** tomography (Fig. 4): the masses of the small multiples; empty: none */
   tomo: number[];
+  /** phase diagram shortcuts, all exact: stop cells settled on a stable circle, also certified escapes, or none */
+  early: 'settle' | 'all' | 'off';
   /** show the overdamped phase portrait (Fig. 2) */
   portrait: boolean;
   /** show the stability of the circular limit cycles against m (Fig. 6) */
@@ -151,6 +153,7 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   rmin: 0,
   rmax: 10,
   tomo: [],
+  early: 'settle',
   portrait: true,
   stab: false,
   smin: 0.02,
@@ -211,6 +214,7 @@ export const FIELDS: readonly Field[] = [
   { kind: 'enum', key: 'theme', label: 'Theme', options: ['default', 'projector'], help: 'projector: light, high contrast' },
   { kind: 'enum', key: 'ui', label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
   { kind: 'bool', key: 'embed', label: 'Embedded', help: 'for an iframe: no page header' },
+  { kind: 'enum', key: 'early', label: 'Map shortcuts (exact)', options: ['settle', 'all', 'off'], help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force' },
   { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 

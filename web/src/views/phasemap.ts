@@ -50,6 +50,8 @@ export class PhaseMapView implements MapSink {
   private size = { w: 0, h: 0 };
   readonly paints: PaintRecord[] = [];
   onComplete: (() => void) | null = null;
+  /** how the map is computed (brute force or which exact shortcuts), shown in the caption */
+  mode = '';
   onBusy: ((busy: boolean) => void) | null = null;
 
   constructor(container: HTMLElement, private readonly opts: PhaseMapOptions) {
@@ -201,7 +203,8 @@ export class PhaseMapView implements MapSink {
 
   progress(done: number, total: number, cellsPerSecond: number): void {
     const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
-    this.progressText.textContent = `tiles ${done} / ${total}${rate}`;
+    this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
+    this.root.dataset.mode = this.mode;
     this.root.dataset.tilesDone = String(done);
     this.root.dataset.tilesTotal = String(total);
   }

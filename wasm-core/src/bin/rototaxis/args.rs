@@ -1,7 +1,7 @@
 //! Command-line flags: `--name value` pairs, each parsed with an error that names the flag,
 //! the value and the allowed range.
 
-use rototaxis_core::classify::{ClassifySettings, Grid, DEFAULT_DT};
+use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, DEFAULT_DT};
 use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
 use std::collections::BTreeMap;
@@ -161,9 +161,21 @@ impl Flags {
             t_end: self.f64("t", d.t_end)?,
             cutoff: self.f64("cutoff", d.cutoff)?,
             dt: self.f64("dt", DEFAULT_DT)?,
+            early: self.early()?,
         };
         s.validate()?;
         Ok(s)
+    }
+
+    /// `--early settle|all|escape|off`: the exact shortcuts of the phase diagrams (default settle).
+    pub fn early(&self) -> Result<EarlyStop, UsageError> {
+        Ok(match self.string("early").as_deref() {
+            None | Some("settle") => EarlyStop::default(),
+            Some("all") => EarlyStop { escape: true, settle: true },
+            Some("escape") => EarlyStop { escape: true, settle: false },
+            Some("off") => EarlyStop::OFF,
+            Some(v) => return Err(UsageError(format!("--early: '{v}' is not allowed: one of settle, all, escape, off"))),
+        })
     }
 
     pub fn grid(&self) -> Result<Grid, UsageError> {

@@ -204,6 +204,7 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         t_end: f.f64("t", 200.0)?,
         cutoff: f.f64("cutoff", 100.0)?,
         dt: f.f64("dt", classify::DEFAULT_DT)?,
+        early: f.early()?,
         ..ClassifySettings::default()
     };
     s.validate()?;
@@ -212,8 +213,8 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
-        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
-        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, cells / secs, secs, tile.steps as f64 / secs / 1e6
+        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={} early={:?}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
     Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
 }

@@ -10,7 +10,11 @@ const inlineWorkers = fileURLToPath(new URL('./web/src/app/workers.inline.ts', i
 export default mergeConfig(
   base,
   defineConfig({
-    plugins: [viteSingleFile({ removeViteModuleLoader: true })],
+    plugins: [
+      // everything is inline in the one file, which the page's 'self'-only policy would block
+      { name: 'offline-csp', transformIndexHtml: (html: string) => html.replace(/<!-- only the page's own[^>]*-->\s*<meta\s+http-equiv="Content-Security-Policy"[^>]*\/>/, '') },
+      viteSingleFile({ removeViteModuleLoader: true }),
+    ],
     resolve: { alias: [{ find: /^(\.\.\/app|\.)\/workers$/, replacement: inlineWorkers }] },
     worker: { format: 'iife' },
     build: {

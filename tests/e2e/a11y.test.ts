@@ -34,7 +34,9 @@ for (const [name, query] of [
 ]) {
   describe(`accessibility of ${name}`, () => {
     it('has no serious or critical axe violations', async () => {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+      // axe is injected as an inline script: the test context lets it past the page's CSP
+      const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, bypassCSP: true });
+      const page = await context.newPage();
       await page.goto(`${server.url}${query}`);
       await waitIdle(page, 60_000);
       await page.addScriptTag({ content: axeSource });
@@ -45,7 +47,7 @@ for (const [name, query] of [
       });
       const bad = violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
       expect(bad, JSON.stringify(bad, null, 1)).toEqual([]);
-      await page.close();
+      await context.close();
     });
   });
 }

@@ -187,3 +187,26 @@ describe('a long run (T = 10⁴)', () => {
     await page.close();
   });
 });
+
+describe('the Content Security Policy', () => {
+  it('allows only the page’s own scripts, workers and WASM, and the page works under it', async () => {
+    const page = await browser.newPage();
+    const seen = watch(page);
+    await page.addInitScript(() => {
+      (window as unknown as { __csp: string[] }).__csp = [];
+      document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+    });
+    await page.goto(`${server.url}?v=1&res=16&stab=1&sn=6&play=0`);
+    await waitIdle(page);
+    const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
+    expect(csp).toContain("script-src 'self' 'wasm-unsafe-eval'");
+    // no plain 'unsafe-eval' or 'unsafe-inline' for scripts
+    expect(csp).not.toMatch(/(^|[\s'])unsafe-eval/);
+    expect(csp).toMatch(/script-src 'self' 'wasm-unsafe-eval';/);
+    expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
+    expect(Number(await page.getAttribute('.frame-rest', 'data-points'))).toBeGreaterThan(100);
+    expect(await page.getAttribute('#phasemap', 'data-state')).toBe('idle');
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});

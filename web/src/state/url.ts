@@ -40,13 +40,14 @@ const PI_EXPR = /^([+-]?)(\d+\.?\d*|\.\d+)?\*?(?:pi|π)(?:\/(\d+\.?\d*))?$/i;
 /** "0.15", "-2e-3", "pi/4", "-3pi/4", "2π" → a number; anything else → NaN. */
 export function parseNumber(text: string): number {
   const s = text.trim();
-  if (DECIMAL.test(s)) return Number(s);
+  // + 0 turns −0 into 0: a link must mean the same number whichever zero it writes
+  if (DECIMAL.test(s)) return Number(s) + 0;
   const m = PI_EXPR.exec(s);
   if (m) {
     const k = m[2] === undefined ? 1 : Number(m[2]);
     const n = m[3] === undefined ? 1 : Number(m[3]);
     if (n === 0) return NaN;
-    return (m[1] === '-' ? -1 : 1) * ((k * Math.PI) / n);
+    return (m[1] === '-' ? -1 : 1) * ((k * Math.PI) / n) + 0;
   }
   return NaN;
 }

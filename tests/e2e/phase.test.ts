@@ -151,3 +151,30 @@ describe('clicking a cell', () => {
     await page.close();
   });
 });
+
+describe('a tile worker that dies mid-tile', () => {
+  it('is replaced, its tiles are computed again, and the map completes with no gap and no duplicate', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
+    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
+    const crashedAt = await page.evaluate(() => {
+      const w = window as unknown as { __rototaxis: { phase: { scheduler: { crash: (i: number) => void } } } };
+      w.__rototaxis.phase.scheduler.crash(0);
+      return performance.now();
+    });
+    await waitIdle(page, 90_000);
+    const result = await page.evaluate(() => {
+      const r = (window as unknown as { __rototaxis: { phase: { scheduler: { restarts: number } }; paints: { gen: number; level: number }[] } }).__rototaxis;
+      const map = document.getElementById('phasemap')!;
+      return { restarts: r.phase.scheduler.restarts, paints: r.paints.length, done: map.dataset.tilesDone, total: map.dataset.tilesTotal, now: performance.now() };
+    });
+    expect(result.restarts).toBe(1);
+    expect(result.done).toBe(result.total);
+    // every tile painted exactly once: coarse 16 + full 64
+    expect(result.paints).toBe(Number(result.total));
+    const text = (await page.$$eval('#messages li .text', (els) => els.map((e) => e.textContent))).join(' ');
+    expect(text).toContain('A tile worker crashed and was replaced');
+    console.log(`recovered and completed ${(result.now - crashedAt).toFixed(0)} ms after the crash`);
+    await page.close();
+  });
+});

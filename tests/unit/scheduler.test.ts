@@ -7,6 +7,7 @@ import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/sr
 /** A worker that records what it is sent and answers when told to. */
 class FakeWorker implements WorkerLike {
   onmessage: ((e: { data: TileResponse }) => void) | null = null;
+  onerror: ((e: unknown) => void) | null = null;
   sent: TileRequest[] = [];
   /** the running tile first, then the waiting one (like tile.worker.ts) */
   jobs: TileJob[] = [];
@@ -108,6 +109,33 @@ describe('Scheduler', () => {
     s.submit('main', 2, [], owner, 0);
     expect(s.pending('tomo')).toEqual({ queued: 0, running: 0, generations: [] });
     expect(s.pending('main').generations).toEqual([1]);
+  });
+
+  it('replaces a crashed worker and computes its tiles again, each delivered once', () => {
+    const { s, workers, got, owner } = setup(2);
+    s.submit('main', 1, jobs('main', 1, 6), owner);
+    const dead = workers[0];
+    const lost = dead.jobs.map((j) => j.key);
+    // the worker dies mid-tile: an error event, no answer
+    dead.onerror?.(new Event('error'));
+    expect(s.restarts).toBe(1);
+    expect(workers).toHaveLength(3);
+    const fresh = workers[2];
+    expect(fresh.jobs.map((j) => j.key)).toEqual(lost);
+    while (workers.some((w) => w !== dead && w.current)) for (const w of workers) if (w !== dead && w.current) w.finish();
+    expect(got.map((r) => r.key).sort()).toEqual(jobs('main', 1, 6).map((j) => j.key).sort());
+  });
+
+  it('replaces a worker whose WASM trapped, and reports the error', () => {
+    const errors: string[] = [];
+    const { s, workers } = setup(1);
+    s.submit('main', 1, jobs('main', 1, 2), { onTile: () => {}, onError: (m) => errors.push(m) });
+    const w = workers[0];
+    const j = w.jobs.shift()!;
+    w.onmessage?.({ data: { type: 'error', owner: 'main', gen: 1, key: j.key, message: 'RuntimeError: unreachable' } });
+    expect(errors).toEqual(['RuntimeError: unreachable']);
+    expect(s.restarts).toBe(1);
+    expect(workers[1].jobs.length).toBeGreaterThan(0);
   });
 
   it('sizes the pool from the cores, at least two workers', () => {

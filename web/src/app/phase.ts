@@ -61,6 +61,7 @@ export class PhaseSection {
   ) {
     const factory = (): WorkerLike => createTileWorker() as unknown as WorkerLike;
     this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
+    this.scheduler.onRestart = (reason) => this.hooks.message('worker', `A tile worker ${reason} and was replaced; its tiles are computed again.`);
     this.scheduler.onResult = (r) => {
       this.cache.set(r.key, { codes: r.codes, values: r.values });
       this.workerStats.steps += r.steps;

@@ -52,8 +52,42 @@ export class Scheduler {
 
   private spawn(): Slot {
     const slot: Slot = { worker: this.factory(), jobs: [] };
-    slot.worker.onmessage = (e) => this.receive(slot, e.data);
+    this.attach(slot);
     return slot;
+  }
+
+  private attach(slot: Slot): void {
+    slot.worker.onmessage = (e) => this.receive(slot, e.data);
+    slot.worker.onerror = (e) => {
+      (e as Event | undefined)?.preventDefault?.();
+      this.replace(slot, 'crashed');
+    };
+  }
+
+  /** Workers replaced after a crash or a trap, for the record. */
+  restarts = 0;
+  onRestart: ((reason: string) => void) | null = null;
+
+  /** A dead or poisoned worker: start a new one in its place and hand its tiles out again. */
+  private replace(slot: Slot, reason: string): void {
+    slot.worker.onmessage = null;
+    slot.worker.onerror = null;
+    slot.worker.terminate();
+    slot.worker = this.factory();
+    this.attach(slot);
+    const orphans = slot.jobs;
+    slot.jobs = [];
+    // back to the front of the queue, if their generation is still wanted
+    const wanted = orphans.filter((j) => this.owners.get(j.owner)?.gen === j.gen);
+    this.queue.unshift(...wanted.map((job) => ({ job, priority: this.owners.get(job.owner)?.priority ?? 0, order: -1 })));
+    this.restarts++;
+    this.onRestart?.(reason);
+    this.dispatch();
+  }
+
+  /** Test hook: make worker `i` crash in the middle of its tile. */
+  crash(i: number): void {
+    this.slots[i]?.worker.postMessage({ type: 'crash' });
   }
 
   /** Replace `owner`'s work with `jobs` (all of generation `gen`), lower priority first. */
@@ -99,8 +133,11 @@ export class Scheduler {
     if (msg.type === 'done') {
       this.onResult?.(msg);
       if (current) o.owner.onTile(msg);
-    } else if (msg.type === 'error' && current) {
-      o.owner.onError(msg.message);
+    } else if (msg.type === 'error') {
+      if (current) o.owner.onError(msg.message);
+      // a trap may leave the WASM instance broken: never reuse it
+      this.replace(slot, 'trapped');
+      return;
     }
     this.dispatch();
   }

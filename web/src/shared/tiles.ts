@@ -53,6 +53,8 @@ export interface TileRequests {
   tile: { job: TileJob };
   /** drop the running tile if it belongs to `owner` and is older than `gen` */
   cancel: { owner: string; gen: number };
+  /** test hook: die with an uncaught error between two chunks, as a crashed worker would */
+  crash: { reason?: string };
 }
 
 export interface TileResponses {

@@ -74,6 +74,10 @@ self.onmessage = (e: MessageEvent<TileRequest>) => {
   if (msg.type === 'tile') {
     queue.push(msg.job);
     void ready.then(drain);
+  } else if (msg.type === 'crash') {
+    setTimeout(() => {
+      throw new Error('tile worker crashed (test hook)');
+    });
   } else if (msg.type === 'cancel') {
     if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
     for (let i = queue.length - 1; i >= 0; i--) {

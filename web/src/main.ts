@@ -151,6 +151,7 @@ function redrawFrames(): void {
   rest.setData(buffer, geometry(s), initialPoint(s), minExtent);
   rotating.setData(buffer, geometry(s), initialPoint(s), minExtent);
   analysisView?.setTrajectory(buffer);
+  rest.root.dataset.decimation = String(buffer.decimation);
   showTime(player.time);
 }
 
@@ -192,6 +193,7 @@ function compute(): void {
   engine.trajectory(s, {
     onRows(rows) {
       buffer.append(rows);
+      rest.root.dataset.decimation = String(buffer.decimation);
       if (Number.isNaN(metrics.firstTrajectoryMs) && buffer.length > 1) {
         // since navigation start (performance.timeOrigin)
         metrics.firstTrajectoryMs = performance.now();

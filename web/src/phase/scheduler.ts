@@ -111,13 +111,21 @@ export class Scheduler {
     this.submit(name, o.gen + 1, [], o.owner, o.priority);
   }
 
+  /** True while a worker still holds a tile of `owner` from another generation than `gen`. */
+  private draining(owner: string, gen: number): boolean {
+    return this.slots.some((s) => s.jobs.some((j) => j.owner === owner && j.gen !== gen));
+  }
+
   private dispatch(): void {
-    // fill every worker's first place before any second one
+    // fill every worker's first place before any second one; a new generation waits until the
+    // cancelled tiles of its owner have left the workers (within one chunk), so at most one
+    // generation of an owner is ever in flight
     for (let depth = 1; depth <= DEPTH; depth++) {
       for (const slot of this.slots) {
         if (slot.jobs.length >= depth) continue;
-        const next = this.queue.shift();
-        if (!next) return;
+        const i = this.queue.findIndex((q) => !this.draining(q.job.owner, q.job.gen));
+        if (i < 0) return;
+        const [next] = this.queue.splice(i, 1);
         slot.jobs.push(next.job);
         slot.worker.postMessage({ type: 'tile', job: next.job });
       }

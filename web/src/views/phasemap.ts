@@ -153,7 +153,8 @@ export class PhaseMapView implements MapSink {
     this.canvas.height = res;
     const ctx = this.canvas.getContext('2d')!;
     this.image = ctx.createImageData(res, res);
-    for (let i = 0; i < res * res; i++) this.image.data.set([...UNKNOWN_RGB, 255], i * 4);
+    // one 32-bit fill (little-endian RGBA), not a loop of small arrays: this runs on every change
+    new Uint32Array(this.image.data.buffer).fill((255 << 24) | (UNKNOWN_RGB[2] << 16) | (UNKNOWN_RGB[1] << 8) | UNKNOWN_RGB[0]);
     ctx.putImageData(this.image, 0, 0);
     this.svg.select('.walls').attr('d', null);
     this.root.dataset.state = 'busy';

@@ -1,0 +1,104 @@
+// Load: a slider storm while a 256×256 map computes, and a long run. Figures are printed, not
+// asserted (speed is for benchmarks); what is asserted is correctness under load.
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, waitIdle, watch } from './browser';
+import { startServer } from './server';
+
+let browser: Browser;
+let server: { url: string; close: () => Promise<void> };
+
+beforeAll(async () => {
+  server = await startServer();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+type Rt = { __rototaxis: { paints: { m: number }[]; phase: { scheduler: { pending: (o: string) => { generations: number[] } } } } };
+
+describe('a slider storm', () => {
+  it('200 values of m in 2 s: one stale generation at most in flight, none painted, the page keeps answering', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    const seen = watch(page);
+    await page.addInitScript(() => {
+      (window as unknown as { __long: number[] }).__long = [];
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) (window as unknown as { __long: number[] }).__long.push(e.duration);
+      }).observe({ type: 'longtask', buffered: true });
+    });
+    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0&portrait=0`);
+    // everything loaded first (Plotly's 4.6 MB parse is one long task at start-up, not the storm's)
+    await waitIdle(page, 60_000);
+    const storm = await page.evaluate(
+      () =>
+        new Promise<{ maxGenerations: number; paintsBefore: number; lags: number[] }>((resolve) => {
+          const w = window as unknown as Rt & { __long: number[] };
+          w.__long.length = 0;
+          const slider = document.querySelector<HTMLInputElement>('.control[data-key="m"] input[type="range"]')!;
+          let i = 0;
+          let maxGenerations = 0;
+          const lags: number[] = [];
+          let last = performance.now();
+          const tick = () => {
+            const now = performance.now();
+            lags.push(now - last - 10);
+            last = now;
+            slider.value = String(300 + (i % 100) * 2);
+            slider.dispatchEvent(new Event('input'));
+            maxGenerations = Math.max(maxGenerations, w.__rototaxis.phase.scheduler.pending('main').generations.length);
+            if (++i < 200) setTimeout(tick, 10);
+            else resolve({ maxGenerations, paintsBefore: w.__rototaxis.paints.length, lags });
+          };
+          tick();
+        }),
+    );
+    await waitIdle(page, 120_000);
+    const result = await page.evaluate(() => {
+      const w = window as unknown as Rt & { __long: number[] };
+      const m = Number(new URL(location.href).searchParams.get('m'));
+      return { m, after: w.__rototaxis.paints.slice(0).map((p) => p.m), long: Math.max(0, ...w.__long) };
+    });
+    // while dragging: one generation at most is in the workers (a stale one draining, or the
+    // current one); with the queue, at most two exist
+    expect(storm.maxGenerations).toBeLessThanOrEqual(2);
+    // after the storm, only the final m is painted
+    expect(result.after.slice(storm.paintsBefore).every((m) => m === result.m)).toBe(true);
+    expect(seen.consoleErrors).toEqual([]);
+    console.log(`slider storm: longest main-thread task ${result.long.toFixed(0)} ms, worst timer lag ${Math.max(...storm.lags).toFixed(0)} ms`);
+    await page.close();
+  });
+});
+
+describe("a long run (T = 5000, 100,001 samples)", () => {
+  it('keeps the trajectory memory bounded: samples are thinned, never piled up', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${server.url}?v=1&T=5000&m=0.15&map=0&portrait=0&play=0`);
+    // the buffer keeps at most 40,000 samples: once full it halves and keeps every second one
+    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 500 });
+    const points = Number(await page.getAttribute('.frame-rest', 'data-points'));
+    expect(points).toBeLessThanOrEqual(40_000);
+    const heap = await page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
+    console.log(`long run: ${points} samples kept (decimation ${await page.getAttribute('.frame-rest', 'data-decimation')}), JS heap ${(heap / 1e6).toFixed(0)} MB`);
+    await page.close();
+  });
+});
+
+describe('a 512×512 map', () => {
+  it('completes with every cell known', async () => {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${server.url}?v=1&res=512&mapT=20&T=20&portrait=0&play=0`);
+    await waitIdle(page, 150_000);
+    const map = await page.evaluate(() => {
+      const d = (window as unknown as { __rototaxis: { mapData: () => { codes: number[] } } }).__rototaxis.mapData();
+      return { n: d.codes.length, unknown: d.codes.filter((c) => c > 2).length };
+    });
+    expect(map).toEqual({ n: 512 * 512, unknown: 0 });
+    const heap = await page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
+    console.log(`512×512 map: JS heap ${(heap / 1e6).toFixed(0)} MB`);
+    await page.close();
+  });
+});

@@ -9,6 +9,7 @@ import { coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
 import { CITATION, download } from './export';
+import { addFigureExports } from './snapshot';
 import { createTileWorker } from './workers';
 
 /** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
@@ -170,6 +171,7 @@ export class PhaseSection {
           onPick: (phi, r) => this.store.set({ m: this.store.get().tomo[i], ph0: round(phi), R0: round(r) }),
         });
         v.root.dataset.panel = letters[i];
+        addFigureExports(v.root, `phase-diagram-${letters[i]}`, download);
         v.onBusy = () => this.hooks.busy('tomography', this.tomoViews.some((x) => x.root.dataset.state === 'busy'));
         this.tomoViews.push(v);
         this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, 1 + i));

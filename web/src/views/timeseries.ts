@@ -60,6 +60,7 @@ export class TimeSeriesView {
     for (const p of PANELS) {
       const fig = document.createElement('figure');
       fig.className = 'series';
+      fig.setAttribute('role', 'group');
       const div = document.createElement('div');
       div.className = 'series-plot';
       div.dataset.panel = p.id;
@@ -117,6 +118,8 @@ export class TimeSeriesView {
         hoverinfo: 'x+y+name',
       }) as Partial<PlotlyType.PlotData>);
       this.divs[k].dataset.points = String(n);
+      const fig = this.divs[k].parentElement!;
+      fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);
       return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
     });
     this.tMax = tMax;

@@ -1,24 +1,11 @@
 // An automated accessibility check (axe-core in the page): no serious or critical violations.
 import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, waitIdle } from './browser';
-import { startServer } from './server';
+import { describe, expect, it } from 'vitest';
+import { useEnvironment, waitIdle } from './browser';
 
 const axeSource = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useEnvironment();
 
 interface Violation {
   id: string;
@@ -35,9 +22,9 @@ for (const [name, query] of [
   describe(`accessibility of ${name}`, () => {
     it('has no serious or critical axe violations', async () => {
       // axe is injected as an inline script: the test context lets it past the page's CSP
-      const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, bypassCSP: true });
+      const context = await env.browser.newContext({ viewport: { width: 1280, height: 900 }, bypassCSP: true });
       const page = await context.newPage();
-      await page.goto(`${server.url}${query}`);
+      await page.goto(`${env.url}${query}`);
       await waitIdle(page, 60_000);
       await page.addScriptTag({ content: axeSource });
       const violations = await page.evaluate(async () => {

@@ -1,6 +1,7 @@
 // Debian's Chromium under playwright-core, with the flags this machine needs.
-import type { Page } from 'playwright-core';
-import { launchChromium } from '../../scripts/chromium.mjs';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll } from 'vitest';
+import { launchChromium, startPreview } from '../../scripts/chromium.mjs';
 
 export const launch = launchChromium;
 
@@ -26,4 +27,26 @@ export function watch(page: Page): Watched {
 /** Wait until the page says everything shown is complete: <html data-state="idle">. */
 export async function waitIdle(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout });
+}
+
+export interface Environment {
+  browser: Browser;
+  url: string;
+}
+
+/** One Chromium and one preview server per test file, started before its tests and closed after. */
+export function useEnvironment(): Environment {
+  const env = {} as Environment;
+  let close: (() => Promise<void>) | null = null;
+  beforeAll(async () => {
+    const server = await startPreview();
+    close = server.close;
+    env.url = server.url;
+    env.browser = await launchChromium();
+  });
+  afterAll(async () => {
+    await env.browser?.close();
+    await close?.();
+  });
+  return env;
 }

@@ -1,31 +1,22 @@
 // The explorer in headless Chromium: every test waits for <html data-state="idle">, never a sleep,
 // then asserts on what the user sees.
 import { mkdirSync, readFileSync } from 'node:fs';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
-import { launch, waitIdle, watch, type Watched } from './browser';
-import { startServer } from './server';
+import { useEnvironment, waitIdle, watch, type Watched } from './browser';
 
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
+const env = useEnvironment();
 const SHOTS = 'test-results';
 
-beforeAll(async () => {
+beforeAll(() => {
   mkdirSync(SHOTS, { recursive: true });
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 async function open(query: string, viewport = { width: 1280, height: 800 }): Promise<{ page: Page; seen: Watched }> {
-  const page = await browser.newPage({ viewport });
+  const page = await env.browser.newPage({ viewport });
   const seen = watch(page);
-  await page.goto(`${server.url}${query}`);
+  await page.goto(`${env.url}${query}`);
   await waitIdle(page);
   return { page, seen };
 }
@@ -164,9 +155,9 @@ describe('a link with bad values', () => {
 
 describe('a long run (T = 10⁴)', () => {
   it('stays interactive, is cancelled by a slider move and keeps its memory bounded', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });
     const seen = watch(page);
-    await page.goto(`${server.url}?v=1&T=10000&m=0.05`);
+    await page.goto(`${env.url}?v=1&T=10000&m=0.05`);
     await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-points')) > 100);
     // the main thread answers while the worker integrates
     expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
@@ -190,13 +181,13 @@ describe('a long run (T = 10⁴)', () => {
 
 describe('the Content Security Policy', () => {
   it('allows only the page’s own scripts, workers and WASM, and the page works under it', async () => {
-    const page = await browser.newPage();
+    const page = await env.browser.newPage();
     const seen = watch(page);
     await page.addInitScript(() => {
       (window as unknown as { __csp: string[] }).__csp = [];
       document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
     });
-    await page.goto(`${server.url}?v=1&res=16&stab=1&sn=6&play=0`);
+    await page.goto(`${env.url}?v=1&res=16&stab=1&sn=6&play=0`);
     await waitIdle(page);
     const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
     expect(csp).toContain("script-src 'self' 'wasm-unsafe-eval'");

@@ -1,24 +1,11 @@
 // Every "Paper figures" link opens, reaches idle with no console error and shows its plot.
 import { execFileSync } from 'node:child_process';
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { PRESETS, presetLink } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
-import { launch, waitIdle, watch } from './browser';
-import { startServer } from './server';
+import { useEnvironment, waitIdle, watch } from './browser';
 
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useEnvironment();
 
 /** What each view shows once it is complete. */
 const shows: Record<string, string> = {
@@ -31,8 +18,8 @@ const shows: Record<string, string> = {
 
 describe('the paper-figures gallery', () => {
   it('lists figures 2 to 7, each a link', async () => {
-    const page = await browser.newPage();
-    await page.goto(`${server.url}?v=1&map=0&play=0`);
+    const page = await env.browser.newPage();
+    await page.goto(`${env.url}?v=1&map=0&play=0`);
     await waitIdle(page);
     const links = await page.$$eval('#gallery a', (as) => as.map((a) => a.getAttribute('href')));
     expect(links).toEqual(PRESETS.map(presetLink));
@@ -42,9 +29,9 @@ describe('the paper-figures gallery', () => {
 
   for (const preset of PRESETS) {
     it(`opens ${preset.title}`, async () => {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+      const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
       const seen = watch(page);
-      await page.goto(`${server.url}${presetLink(preset)}`);
+      await page.goto(`${env.url}${presetLink(preset)}`);
       await waitIdle(page, 90_000);
       const view = page.locator(shows[preset.view]);
       expect(await view.count()).toBeGreaterThan(0);

@@ -1,26 +1,14 @@
 // Lecture and sharing: keys, presentation mode, ui= levels, embeds, the share sheet.
 import { readFileSync } from 'node:fs';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, waitIdle, watch } from './browser';
-import { startServer } from './server';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { useEnvironment, waitIdle, watch } from './browser';
 
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useEnvironment();
 
 async function open(query: string, viewport = { width: 1280, height: 800 }): Promise<Page> {
-  const page = await browser.newPage({ viewport });
-  await page.goto(`${server.url}${query}`);
+  const page = await env.browser.newPage({ viewport });
+  await page.goto(`${env.url}${query}`);
   await waitIdle(page);
   return page;
 }

@@ -1,28 +1,15 @@
 // Load: a slider storm while a 256×256 map computes, and a long run. Figures are printed, not
 // asserted (speed is for benchmarks); what is asserted is correctness under load.
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, waitIdle, watch } from './browser';
-import { startServer } from './server';
+import { describe, expect, it } from 'vitest';
+import { useEnvironment, waitIdle, watch } from './browser';
 
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
-
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const env = useEnvironment();
 
 type Rt = { __rototaxis: { paints: { m: number }[]; phase: { scheduler: { pending: (o: string) => { generations: number[] } } } } };
 
 describe('a slider storm', () => {
   it('200 values of m in 2 s: one stale generation at most in flight, none painted, the page keeps answering', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     const seen = watch(page);
     await page.addInitScript(() => {
       (window as unknown as { __long: number[] }).__long = [];
@@ -30,7 +17,7 @@ describe('a slider storm', () => {
         for (const e of list.getEntries()) (window as unknown as { __long: number[] }).__long.push(e.duration);
       }).observe({ type: 'longtask', buffered: true });
     });
-    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0&portrait=0`);
+    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=256&play=0&portrait=0`);
     // everything loaded first (Plotly's 4.6 MB parse is one long task at start-up, not the storm's)
     await waitIdle(page, 60_000);
     const storm = await page.evaluate(
@@ -75,8 +62,8 @@ describe('a slider storm', () => {
 
 describe("a long run (T = 5000, 100,001 samples)", () => {
   it('keeps the trajectory memory bounded: samples are thinned, never piled up', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.goto(`${server.url}?v=1&T=5000&m=0.15&map=0&portrait=0&play=0`);
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${env.url}?v=1&T=5000&m=0.15&map=0&portrait=0&play=0`);
     // the buffer keeps at most 40,000 samples: once full it halves and keeps every second one
     await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 500 });
     const points = Number(await page.getAttribute('.frame-rest', 'data-points'));
@@ -89,8 +76,8 @@ describe("a long run (T = 5000, 100,001 samples)", () => {
 
 describe('a 512×512 map', () => {
   it('completes with every cell known', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.goto(`${server.url}?v=1&res=512&mapT=20&T=20&portrait=0&play=0`);
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${env.url}?v=1&res=512&mapT=20&T=20&portrait=0&play=0`);
     await waitIdle(page, 150_000);
     const map = await page.evaluate(() => {
       const d = (window as unknown as { __rototaxis: { mapData: () => { codes: number[] } } }).__rototaxis.mapData();

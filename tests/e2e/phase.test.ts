@@ -2,29 +2,17 @@
 // bit for bit, cancellation when m changes mid-map, the cache, a click that opens a cell.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
-import { launch, waitIdle, watch } from './browser';
-import { startServer } from './server';
+import { useEnvironment, waitIdle, watch } from './browser';
 
-let browser: Browser;
-let server: { url: string; close: () => Promise<void> };
+const env = useEnvironment();
 const fig4 = PRESETS.find((p) => p.id === 'fig4')!;
 
-beforeAll(async () => {
-  server = await startServer();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
-
 async function open(query: string): Promise<Page> {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-  await page.goto(`${server.url}${query}`);
+  const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+  await page.goto(`${env.url}${query}`);
   await waitIdle(page, 60_000);
   return page;
 }
@@ -79,8 +67,8 @@ describe('the map computed in the workers', () => {
 
 describe('changing m while the map computes', () => {
   it('never paints a tile of the old m afterwards, and going back is served from the cache', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
     await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 3);
     const before = await page.evaluate(() => {
       const paints = (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints;
@@ -154,8 +142,8 @@ describe('clicking a cell', () => {
 
 describe('a tile worker that dies mid-tile', () => {
   it('is replaced, its tiles are computed again, and the map completes with no gap and no duplicate', async () => {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
     await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
     const crashedAt = await page.evaluate(() => {
       const w = window as unknown as { __rototaxis: { phase: { scheduler: { crash: (i: number) => void } } } };

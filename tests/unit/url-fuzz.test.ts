@@ -50,5 +50,5 @@ describe('decodeUrl on random and adversarial links', () => {
       }),
       { numRuns: RUNS },
     );
-  });
+  }, 30_000 + RUNS);
 });

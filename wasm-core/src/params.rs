@@ -114,6 +114,23 @@ impl Params {
         check_range("torque_m", self.torque_m, -PARAM_MAX, PARAM_MAX, false, SYM)?;
         check_range("noise_t", self.noise_t, 0.0, PARAM_MAX, false, NONNEG)?;
         check_range("noise_r", self.noise_r, 0.0, PARAM_MAX, false, NONNEG)?;
+        // each value in range, yet a ratio of the equations may overflow (denormal inputs)
+        let j = self.inertia();
+        let ratios: [(&'static str, f64, f64); 4] = [
+            ("m", self.gamma / self.m, self.m),
+            ("l", self.gamma_r / j, self.l),
+            ("gamma_r", self.kappa0(), self.gamma_r),
+            ("gamma", self.gamma * self.v0 / self.m, self.gamma),
+        ];
+        for (field, ratio, value) in ratios {
+            if !ratio.is_finite() {
+                return Err(FieldError {
+                    field,
+                    value: format_value(value),
+                    allowed: "a value whose ratios in the equations (γ/m, γ_R/J, κ0, γv0/m) stay finite",
+                });
+            }
+        }
         Ok(())
     }
 

@@ -166,3 +166,24 @@ describe('a tile worker that dies mid-tile', () => {
     await page.close();
   });
 });
+
+describe('a WASM trap inside a tile worker', () => {
+  it('is reported, the worker replaced, and the map completes', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
+    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
+    await page.evaluate(() => (window as unknown as { __rototaxis: { phase: { scheduler: { crash: (i: number, r: string) => void } } } }).__rototaxis.phase.scheduler.crash(1, 'trap'));
+    await waitIdle(page, 90_000);
+    const map = await page.evaluate(() => {
+      const m = document.getElementById('phasemap')!;
+      const r = (window as unknown as { __rototaxis: { phase: { scheduler: { restarts: number } } } }).__rototaxis;
+      return { done: m.dataset.tilesDone, total: m.dataset.tilesTotal, restarts: r.phase.scheduler.restarts };
+    });
+    expect(map.done).toBe(map.total);
+    expect(map.restarts).toBeGreaterThanOrEqual(1);
+    const text = (await page.$$eval('#messages li .text', (els) => els.map((e) => e.textContent))).join(' ');
+    expect(text).toContain('trapped and was replaced');
+    expect(text).toContain('Phase diagram: ');
+    await page.close();
+  });
+});

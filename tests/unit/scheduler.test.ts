@@ -138,6 +138,24 @@ describe('Scheduler', () => {
     expect(workers[1].jobs.length).toBeGreaterThan(0);
   });
 
+  it('retries a trapping tile once on a fresh worker, then delivers it as failed cells', () => {
+    const errors: string[] = [];
+    const got: TileDone[] = [];
+    const { s, workers } = setup(1);
+    s.submit('main', 1, jobs('main', 1, 1), { onTile: (r) => got.push(r), onError: (m) => errors.push(m) });
+    const trap = (w: FakeWorker) => {
+      const j = w.jobs.shift()!;
+      w.onmessage?.({ data: { type: 'error', owner: 'main', gen: 1, key: j.key, message: 'RuntimeError: unreachable' } });
+    };
+    trap(workers[0]);
+    expect(workers[1].jobs[0].attempt).toBe(1);
+    trap(workers[1]);
+    expect(s.restarts).toBe(2);
+    expect(got).toHaveLength(1);
+    expect(Array.from(got[0].codes)).toEqual([2]);
+    expect(errors).toHaveLength(2);
+  });
+
   it('sizes the pool from the cores, at least two workers', () => {
     expect(poolSize(2)).toBe(2);
     expect(poolSize(1)).toBe(2);

@@ -195,3 +195,9 @@ pub fn accuracy_tile(
     )
     .map_err(field)
 }
+
+/// Test hook: trap (a Rust panic aborts to a WASM `unreachable`), as a bug in the kernel would.
+#[wasm_bindgen(js_name = trapForTest)]
+pub fn trap_for_test() {
+    panic!("trap requested by a test");
+}

@@ -85,9 +85,9 @@ export class Scheduler {
     this.dispatch();
   }
 
-  /** Test hook: make worker `i` crash in the middle of its tile. */
-  crash(i: number): void {
-    this.slots[i]?.worker.postMessage({ type: 'crash' });
+  /** Test hook: make worker `i` crash (or trap in its WASM) in the middle of its tile. */
+  crash(i: number, reason: 'crash' | 'trap' = 'crash'): void {
+    this.slots[i]?.worker.postMessage({ type: 'crash', reason });
   }
 
   /** Replace `owner`'s work with `jobs` (all of generation `gen`), lower priority first. */
@@ -135,6 +135,7 @@ export class Scheduler {
   private receive(slot: Slot, msg: TileResponse): void {
     if (msg.type === 'ready') return;
     const i = slot.jobs.findIndex((j) => j.key === msg.key && j.gen === msg.gen && j.owner === msg.owner);
+    const failedJob = i >= 0 ? slot.jobs[i] : null;
     if (i >= 0) slot.jobs.splice(i, 1);
     const o = this.owners.get(msg.owner);
     const current = o !== undefined && o.gen === msg.gen;
@@ -142,8 +143,20 @@ export class Scheduler {
       this.onResult?.(msg);
       if (current) o.owner.onTile(msg);
     } else if (msg.type === 'error') {
-      if (current) o.owner.onError(msg.message);
-      // a trap may leave the WASM instance broken: never reuse it
+      // a trap may leave the WASM instance broken: never reuse it. The tile gets one more try on
+      // a fresh worker; if it fails again it is delivered as failed cells (code 2, red), so the
+      // map completes and says so
+      const job = i >= 0 ? failedJob : null;
+      if (current && job) {
+        if ((job.attempt ?? 0) < 1) {
+          this.queue.unshift({ job: { ...job, attempt: (job.attempt ?? 0) + 1 }, priority: o.priority, order: -1 });
+        } else {
+          const n = job.rect.cols * job.rect.rows;
+          const codes = new Uint8Array(n).fill(2);
+          o.owner.onTile({ owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values: new Float64Array(n), steps: 0, ms: 0 });
+        }
+        o.owner.onError(msg.message);
+      }
       this.replace(slot, 'trapped');
       return;
     }

@@ -45,6 +45,8 @@ export interface TileJob {
   key: string;
   inputs: MapInputs;
   rect: Rect;
+  /** how many times this tile was already handed to a worker that failed on it */
+  attempt?: number;
   /** a Fig. 7 tile instead of a classification tile: |Δ_R − 1| per cell of the (δR0/R*, δα0/π) box */
   accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
 }
@@ -53,8 +55,9 @@ export interface TileRequests {
   tile: { job: TileJob };
   /** drop the running tile if it belongs to `owner` and is older than `gen` */
   cancel: { owner: string; gen: number };
-  /** test hook: die with an uncaught error between two chunks, as a crashed worker would */
-  crash: { reason?: string };
+  /** test hook: die with an uncaught error between two chunks (`crash`), or trap inside the
+   * WASM kernel on the next chunk (`trap`) */
+  crash: { reason?: 'crash' | 'trap' };
 }
 
 export interface TileResponses {

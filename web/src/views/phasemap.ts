@@ -223,10 +223,9 @@ export class PhaseMapView implements MapSink {
     this.onComplete?.();
   }
 
+  /** A tile failed; the scheduler still delivers it (as failed cells), so the map completes. */
   error(message: string): void {
     this.progressText.textContent = `error: ${message}`;
-    this.root.dataset.state = 'idle';
-    this.onBusy?.(false);
   }
 
   // ---- reading ----

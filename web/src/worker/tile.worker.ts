@@ -1,7 +1,7 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import init, { TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
+import init, { TileRun, accuracyTile, engineVersion, trapForTest } from '../../wasm/pkg/rototaxis_core.js';
 import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -11,6 +11,8 @@ const CHUNK_STEPS = 60_000;
 
 const ready = init();
 let running: { job: TileJob; cancelled: boolean } | null = null;
+/** test hook: trap inside the kernel at the next chunk */
+let trapNext = false;
 const queue: TileJob[] = [];
 
 function post(msg: TileResponse, transfer: Transferable[] = []): void {
@@ -46,6 +48,10 @@ async function compute(job: TileJob): Promise<void> {
     tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings));
     while (!tile.run(CHUNK_STEPS)) {
       await yieldToInbox();
+      if (trapNext) {
+        trapNext = false;
+        trapForTest();
+      }
       if (current.cancelled) {
         post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
         return;
@@ -75,9 +81,11 @@ self.onmessage = (e: MessageEvent<TileRequest>) => {
     queue.push(msg.job);
     void ready.then(drain);
   } else if (msg.type === 'crash') {
-    setTimeout(() => {
-      throw new Error('tile worker crashed (test hook)');
-    });
+    if (msg.reason === 'trap') trapNext = true;
+    else
+      setTimeout(() => {
+        throw new Error('tile worker crashed (test hook)');
+      });
   } else if (msg.type === 'cancel') {
     if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
     for (let i = queue.length - 1; i >= 0; i--) {

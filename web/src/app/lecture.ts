@@ -6,6 +6,7 @@ import { PRESETS, presetLink } from '../state/presets';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
+import { button } from '../views/button';
 
 export const KEYS: readonly [string, string][] = [
   ['space', 'play / pause'],
@@ -36,11 +37,7 @@ function dialog(id: string, title: string): { root: HTMLDialogElement; body: HTM
   h.id = `${id}-title`;
   h.textContent = title;
   const body = document.createElement('div');
-  const close = document.createElement('button');
-  close.type = 'button';
-  close.className = 'dialog-close';
-  close.textContent = 'Close';
-  close.addEventListener('click', () => root.close());
+  const close = button('Close', () => root.close(), { className: 'dialog-close' });
   root.append(h, body, close);
   document.body.appendChild(root);
   return { root, body };
@@ -121,18 +118,15 @@ export class Lecture {
     label('iframe', this.shareSnippet);
     const row = document.createElement('div');
     row.className = 'share-buttons';
-    const copy = (text: string, what: () => string) => {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = text;
-      b.addEventListener('click', () => {
-        void navigator.clipboard?.writeText(what()).then(
-          () => (b.textContent = 'Copied'),
-          () => (b.textContent = 'Select and copy by hand'),
-        );
-      });
-      row.appendChild(b);
-    };
+    const copy = (text: string, what: () => string) =>
+      row.appendChild(
+        button(text, (b) => {
+          void navigator.clipboard?.writeText(what()).then(
+            () => (b.textContent = 'Copied'),
+            () => (b.textContent = 'Select and copy by hand'),
+          );
+        }),
+      );
     copy('Copy link', () => this.shareLink.value);
     copy('Copy iframe', () => this.shareSnippet.value);
     body.appendChild(row);

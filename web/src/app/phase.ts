@@ -11,6 +11,7 @@ import { PhaseMapView } from '../views/phasemap';
 import { CITATION, download } from './export';
 import { addFigureExports } from './snapshot';
 import { createTileWorker } from './workers';
+import { button } from '../views/button';
 
 /** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
 export const MAP_DT = 0.025;
@@ -190,23 +191,17 @@ export class PhaseSection {
   private exportButtons(): HTMLElement {
     const box = document.createElement('div');
     box.className = 'exports';
-    const button = (label: string, run: () => void) => {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = label;
-      b.addEventListener('click', run);
-      box.appendChild(b);
-      return b;
-    };
-    button('PNG', () => void this.main.toPng().then((blob) => blob && download(blob, 'phase-diagram.png')));
-    button('CSV', () => {
-      const d = this.exportData();
-      if (d) download(new Blob([toCsv(d)], { type: 'text/csv' }), 'phase-diagram.csv');
-    });
-    button('JSON', () => {
-      const d = this.exportData();
-      if (d) download(new Blob([JSON.stringify(d)], { type: 'application/json' }), 'phase-diagram.json');
-    });
+    box.append(
+      button('PNG', () => void this.main.toPng().then((blob) => blob && download(blob, 'phase-diagram.png'))),
+      button('CSV', () => {
+        const d = this.exportData();
+        if (d) download(new Blob([toCsv(d)], { type: 'text/csv' }), 'phase-diagram.csv');
+      }),
+      button('JSON', () => {
+        const d = this.exportData();
+        if (d) download(new Blob([JSON.stringify(d)], { type: 'application/json' }), 'phase-diagram.json');
+      }),
+    );
     return box;
   }
 

@@ -1,6 +1,8 @@
 // PNG and SVG of a view: its SVG layer with the computed styles written inline and its canvas
 // layers embedded as images, so the file looks like the screen without the page's style sheet.
 
+import { button } from '../views/button';
+
 const STYLE_PROPS = [
   'fill',
   'fill-opacity',
@@ -92,14 +94,7 @@ export function addFigureExports(figure: HTMLElement, name: string, download: (b
   bar.className = 'figure-exports';
   bar.setAttribute('role', 'group');
   bar.setAttribute('aria-label', `export ${name}`);
-  const add = (label: string, run: () => void) => {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.textContent = label;
-    b.setAttribute('aria-label', `${label} of ${name}`);
-    b.addEventListener('click', run);
-    bar.appendChild(b);
-  };
+  const add = (label: string, run: () => void) => bar.appendChild(button(label, run, { aria: `${label} of ${name}` }));
   add('PNG', () => void figurePng(figure).then((blob) => blob && download(blob, `${name}.png`)));
   add('SVG', () => download(new Blob([figureSvg(figure)], { type: 'image/svg+xml' }), `${name}.svg`));
   figure.appendChild(bar);

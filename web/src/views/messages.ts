@@ -1,5 +1,7 @@
 // Visible messages: a bad link value, an engine error. Text only, never HTML.
 
+import { button } from './button';
+
 export class Messages {
   private list: HTMLUListElement;
   private sticky = new Map<string, HTMLLIElement>();
@@ -26,12 +28,7 @@ export class Messages {
       li.dataset.id = id;
       const span = document.createElement('span');
       span.className = 'text';
-      const close = document.createElement('button');
-      close.type = 'button';
-      close.className = 'dismiss';
-      close.setAttribute('aria-label', 'dismiss message');
-      close.textContent = '×';
-      close.addEventListener('click', () => this.set(id, ''));
+      const close = button('×', () => this.set(id, ''), { aria: 'dismiss message', className: 'dismiss' });
       li.append(span, close);
       this.list.appendChild(li);
       this.sticky.set(id, li);

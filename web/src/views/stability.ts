@@ -5,6 +5,7 @@
 import type PlotlyType from 'plotly.js-dist-min';
 import { loadPlotly } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
+import { button } from './button';
 
 
 const BRANCH_COLOURS: Record<string, string> = { A: '#7a7a7a', 'B-': '#c8321e', 'B+': '#1f5fbf', M: '#6a3d9a' };
@@ -26,24 +27,16 @@ export class StabilityView {
     container.appendChild(this.root);
     const bar = document.createElement('div');
     bar.className = 'view-bar';
-    const zoom = document.createElement('button');
-    zoom.type = 'button';
-    zoom.textContent = 'Zoom near m*';
-    zoom.setAttribute('aria-pressed', 'false');
-    zoom.addEventListener('click', () => {
+    const zoom = button('Zoom near m*', (b) => {
       this.zoom = !this.zoom;
-      zoom.setAttribute('aria-pressed', String(this.zoom));
-      zoom.textContent = this.zoom ? 'Whole range' : 'Zoom near m*';
+      b.setAttribute('aria-pressed', String(this.zoom));
+      b.textContent = this.zoom ? 'Whole range' : 'Zoom near m*';
       void this.draw(NaN);
     });
+    zoom.setAttribute('aria-pressed', 'false');
     bar.appendChild(zoom);
     for (const format of ['CSV', 'JSON'] as const) {
-      const b = document.createElement('button');
-      b.type = 'button';
-      b.textContent = format;
-      b.setAttribute('aria-label', `${format} of the stability curves`);
-      b.addEventListener('click', () => this.onExport?.(format));
-      bar.appendChild(b);
+      bar.appendChild(button(format, () => this.onExport?.(format), { aria: `${format} of the stability curves` }));
     }
     this.root.appendChild(bar);
     this.div = document.createElement('div');

@@ -39,6 +39,10 @@ function dialog(id: string, title: string): { root: HTMLDialogElement; body: HTM
   const body = document.createElement('div');
   const close = button('Close', () => root.close(), { className: 'dialog-close' });
   root.append(h, body, close);
+  // a closed dialog must not keep the focus: the page's keys would be ignored after it
+  root.addEventListener('close', () => {
+    if (root.contains(document.activeElement)) (document.activeElement as HTMLElement).blur();
+  });
   document.body.appendChild(root);
   return { root, body };
 }
@@ -153,7 +157,7 @@ export class Lecture {
 
   private key(e: KeyboardEvent): void {
     const target = e.target as HTMLElement;
-    if (target.closest('input, select, textarea, dialog') || e.ctrlKey || e.metaKey || e.altKey) return;
+    if (target.closest('input, select, textarea, dialog[open]') || e.ctrlKey || e.metaKey || e.altKey) return;
     const s = this.store.get();
     switch (e.key) {
       case ' ':

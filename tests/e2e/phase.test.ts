@@ -53,16 +53,22 @@ describe('the Fig. 4 preset at a small resolution', () => {
 });
 
 describe('the map computed in the workers', () => {
-  it('is bit-identical to the native CLI', async () => {
-    const page = await open('?v=1&m=0.15&gr=0.2&res=24&mapT=120&play=0');
-    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
-    const native = JSON.parse(
+  const native = () =>
+    JSON.parse(
       execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--dt', '0.025', '--theta0', '0'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
     );
-    expect(data.codes).toEqual(native.codes);
-    data.values.forEach((v, k) => expect(v, `cell ${k}`).toBe(native.values[k]));
-    await page.close();
-  });
+  for (const kernel of ['auto', 'scalar'] as const) {
+    it(`is bit-identical to the native CLI (kernel=${kernel}), and says which build computed it`, async () => {
+      const page = await open(`?v=1&m=0.15&gr=0.2&res=24&mapT=120&play=0&kernel=${kernel}`);
+      const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
+      const ref = native();
+      expect(data.codes).toEqual(ref.codes);
+      data.values.forEach((v, k) => expect(v, `cell ${k}`).toBe(ref.values[k]));
+      // Chromium has SIMD: auto picks the simd128 build
+      expect(await page.textContent('#phasemap .map-progress')).toContain(kernel === 'auto' ? 'WASM simd128' : 'WASM scalar');
+      await page.close();
+    });
+  }
 });
 
 describe('changing m while the map computes', () => {

@@ -23,7 +23,7 @@ import { TheoryPanel } from './views/theory';
 import { TimeSeriesView } from './views/timeseries';
 
 /** Keys that do not change the trajectory. */
-const VIEW_KEYS = new Set<keyof State>(['early', 'speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+const VIEW_KEYS = new Set<keyof State>(['early', 'kernel', 'speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 /** Keys the theory panel depends on. */
 declare const ENGINE_VERSION: string;
 
@@ -255,7 +255,7 @@ function setOverlays(r: AnalysisResult | null): void {
   redrawFrames();
 }
 
-const engine = new EngineClient((m) => {
+const engine = new EngineClient(store.get().kernel, (m) => {
   messages.set('engine', m, 'error');
   status.set('trajectory', false);
   status.set('theory', false);
@@ -267,6 +267,11 @@ store.subscribe((s, changed) => {
   if ([...changed].some((k) => THEORY_KEYS.has(k))) analyse();
   if (changed.has('circ')) setOverlays(lastAnalysis);
   // type sizes and colours come from the style sheet: redraw with the new ones
+  if (changed.has('kernel')) {
+    // the workers load their WASM build once: a new choice takes a fresh start, the URL kept
+    store.flushUrl();
+    location.reload();
+  }
   if (changed.has('pres') || changed.has('theme') || changed.has('ui')) {
     requestAnimationFrame(() => {
       redrawFrames();

@@ -61,8 +61,9 @@ export class PhaseSection {
     private readonly store: Store,
     private readonly hooks: PhaseSectionHooks,
   ) {
-    const factory = (): WorkerLike => createTileWorker() as unknown as WorkerLike;
+    const factory = (): WorkerLike => createTileWorker(store.get().kernel) as unknown as WorkerLike;
     this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
+    this.scheduler.onKernel = () => this.main.setMode(this.modeLabel(this.store.get()));
     this.scheduler.onRestart = (reason) => this.hooks.message('worker', `A tile worker ${reason} and was replaced; its tiles are computed again.`);
     this.scheduler.onResult = (r) => {
       this.cache.set(r.key, { codes: r.codes, values: r.values });
@@ -147,7 +148,7 @@ export class PhaseSection {
       this.lastMain = key;
       this.hooks.message('map', '');
       this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
-      this.main.mode = MODE_LABELS[s.early];
+      this.main.mode = this.modeLabel(s);
       this.mainCtl.update(inputs, s.res);
     }
     this.updateTomography(s);
@@ -205,6 +206,11 @@ export class PhaseSection {
     return box;
   }
 
+  /** The caption's account of how the map is computed: its shortcuts and the WASM build. */
+  private modeLabel(s: State): string {
+    return `${MODE_LABELS[s.early]} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
+  }
+
   /** The map with its provenance: parameters, the link that reproduces it, the engine version. */
   exportData(): PhaseExport | null {
     const d = this.main.data();
@@ -214,6 +220,7 @@ export class PhaseSection {
       citation: CITATION,
       link: location.href,
       engine: this.hooks.engine(),
+      kernel: this.scheduler.kernel,
       params: d.inputs.params,
       grid: d.inputs.grid,
       settings: d.inputs.settings,
@@ -231,6 +238,8 @@ export interface PhaseExport {
   citation: string;
   link: string;
   engine: string;
+  /** the WASM build that computed it (the bits are the same in either) */
+  kernel: string;
   params: MapInputs['params'];
   grid: MapInputs['grid'];
   settings: MapInputs['settings'];
@@ -246,7 +255,7 @@ export function toCsv(d: PhaseExport): string {
   const lines = [
     `# ${d.citation}`,
     `# link: ${d.link}`,
-    `# engine: rototaxis-core ${d.engine}`,
+    `# engine: rototaxis-core ${d.engine} (WASM ${d.kernel})`,
     `# params: ${JSON.stringify(d.params)}`,
     `# grid: ${JSON.stringify(d.grid)}`,
     `# settings: ${JSON.stringify(d.settings)}`,

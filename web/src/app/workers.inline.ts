@@ -4,10 +4,12 @@
 import EngineWorker from '../worker/engine.worker.ts?worker&inline';
 import TileWorker from '../worker/tile.worker.ts?worker&inline';
 
-export function createEngineWorker(): Worker {
-  return new EngineWorker();
+import { workerName, type KernelChoice } from '../shared/kernel';
+
+export function createEngineWorker(kernel: KernelChoice): Worker {
+  return new EngineWorker({ name: workerName('engine', kernel) });
 }
 
-export function createTileWorker(): Worker {
-  return new TileWorker();
+export function createTileWorker(kernel: KernelChoice): Worker {
+  return new TileWorker({ name: workerName('tile', kernel) });
 }

@@ -1,6 +1,7 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
 import type { AnalysisResult, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
+import type { KernelChoice } from '../shared/kernel';
 import { createEngineWorker } from '../app/workers';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
@@ -40,8 +41,11 @@ export class EngineClient {
   private onAnalysisError: ((m: string) => void) | null = null;
   engine = '';
 
-  constructor(onFatal: (message: string) => void) {
-    this.worker = createEngineWorker();
+  /** the WASM build the worker runs */
+  kernel = '';
+
+  constructor(kernel: KernelChoice, onFatal: (message: string) => void) {
+    this.worker = createEngineWorker(kernel);
     this.worker.onmessage = (e: MessageEvent<Response>) => this.receive(e.data);
     this.worker.onerror = (e) => onFatal(`the engine worker failed: ${e.message || 'unknown error'}`);
   }
@@ -100,6 +104,7 @@ export class EngineClient {
     switch (msg.type) {
       case 'ready':
         this.engine = msg.engine;
+        this.kernel = msg.kernel;
         break;
       case 'samples':
         if (msg.id !== this.trajectoryId || !this.handlers) return;

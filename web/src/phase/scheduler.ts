@@ -64,6 +64,10 @@ export class Scheduler {
     };
   }
 
+  /** The WASM build the workers report running ('' until the first says). */
+  kernel = '';
+  onKernel: ((kernel: string) => void) | null = null;
+
   /** Workers replaced after a crash or a trap, for the record. */
   restarts = 0;
   onRestart: ((reason: string) => void) | null = null;
@@ -133,7 +137,13 @@ export class Scheduler {
   }
 
   private receive(slot: Slot, msg: TileResponse): void {
-    if (msg.type === 'ready') return;
+    if (msg.type === 'ready') {
+      if (msg.kernel !== this.kernel) {
+        this.kernel = msg.kernel;
+        this.onKernel?.(msg.kernel);
+      }
+      return;
+    }
     const i = slot.jobs.findIndex((j) => j.key === msg.key && j.gen === msg.gen && j.owner === msg.owner);
     const failedJob = i >= 0 ? slot.jobs[i] : null;
     if (i >= 0) slot.jobs.splice(i, 1);

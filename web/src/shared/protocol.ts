@@ -1,6 +1,7 @@
 // One typed message map shared by the page and the workers. Neither side imports the other's
 // internals: only these types cross the boundary.
 
+import type { Kernel } from './kernel';
 import type { CoreInitial, CoreParams, Model } from '../state/schema';
 
 export interface TrajectorySettings {
@@ -31,7 +32,7 @@ export interface Requests {
 }
 
 export interface Responses {
-  ready: { engine: string };
+  ready: { engine: string; kernel: Kernel };
   /** new samples, rows of ROW numbers (the buffer is transferred) */
   samples: { id: number; rows: Float64Array; time: number; done: boolean; failure: string | null; escaped: number | null };
   analysis: { id: number; result: AnalysisResult };

@@ -1,6 +1,7 @@
 // The tile workers' message map: the phase-diagram scheduler on the page and the tile workers
 // import these types and nothing else of each other.
 
+import type { Kernel } from './kernel';
 import type { CoreParams, InitVelocity, Model } from '../state/schema';
 
 export interface GridSpec {
@@ -61,7 +62,7 @@ export interface TileRequests {
 }
 
 export interface TileResponses {
-  ready: { engine: string };
+  ready: { engine: string; kernel: Kernel };
   done: { owner: string; gen: number; key: string; rect: Rect; codes: Uint8Array; values: Float64Array; steps: number; ms: number };
   cancelled: { owner: string; gen: number; key: string };
   error: { owner: string; gen: number; key: string; message: string };

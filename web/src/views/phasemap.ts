@@ -202,7 +202,16 @@ export class PhaseMapView implements MapSink {
     if (grid.known === grid.res * grid.res) this.drawWalls();
   }
 
+  private lastProgress: [number, number, number] = [0, 0, 0];
+
+  /** Say how the map is computed (the caption's last part). */
+  setMode(mode: string): void {
+    this.mode = mode;
+    this.progress(...this.lastProgress);
+  }
+
   progress(done: number, total: number, cellsPerSecond: number): void {
+    this.lastProgress = [done, total, cellsPerSecond];
     const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
     this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
     this.root.dataset.mode = this.mode;

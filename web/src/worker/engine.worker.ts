@@ -1,7 +1,8 @@
 // The engine worker: owns one WASM instance, integrates trajectories in chunks (so a newer
 // request or a cancel is seen between chunks) and answers analysis requests.
 
-import init, { TrajectoryRun, analysis, engineVersion, portraitGrid, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { TrajectoryRun, analysis, engineVersion, portraitGrid, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { loadCore } from './core';
 import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -10,7 +11,7 @@ declare const self: DedicatedWorkerGlobalScope;
 const CHUNK_MS = 12;
 const STEPS_PER_CALL = 400;
 
-const ready = init();
+const ready = loadCore();
 let current: { id: number; run: TrajectoryRun } | null = null;
 
 function post(msg: Response, transfer: Transferable[] = []): void {
@@ -144,4 +145,4 @@ self.onmessage = (e: MessageEvent<Request>) => {
   });
 };
 
-void ready.then(() => post({ type: 'ready', engine: engineVersion() }));
+void ready.then((kernel) => post({ type: 'ready', engine: engineVersion(), kernel }));

@@ -1,7 +1,8 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import init, { TileRun, accuracyTile, engineVersion, trapForTest } from '../../wasm/pkg/rototaxis_core.js';
+import { TileRun, accuracyTile, engineVersion, trapForTest } from '../../wasm/pkg/rototaxis_core.js';
+import { loadCore } from './core';
 import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -9,7 +10,7 @@ declare const self: DedicatedWorkerGlobalScope;
 /** Integration steps per chunk: a few milliseconds of work. */
 const CHUNK_STEPS = 60_000;
 
-const ready = init();
+const ready = loadCore();
 let running: { job: TileJob; cancelled: boolean } | null = null;
 /** test hook: trap inside the kernel at the next chunk */
 let trapNext = false;
@@ -97,4 +98,4 @@ self.onmessage = (e: MessageEvent<TileRequest>) => {
   }
 };
 
-void ready.then(() => post({ type: 'ready', engine: engineVersion() }));
+void ready.then((kernel) => post({ type: 'ready', engine: engineVersion(), kernel }));

@@ -71,6 +71,23 @@ describe('the map computed in the workers', () => {
   }
 });
 
+describe('boundary refinement (opt-in)', () => {
+  it('is labelled approximate, and equals the native CLI with the same tiles', async () => {
+    const page = await open('?v=1&m=0.1&gr=0.2&res=32&mapT=120&play=0&refine=4');
+    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
+    // the page tiles a 32×32 map in 16×16 tiles
+    const ref = JSON.parse(
+      execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.1', '--gamma-r', '0.2', '--nx', '32', '--ny', '32', '--t', '120', '--cutoff', '50', '--theta0', '0', '--refine', '4', '--tile', '16'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
+    );
+    expect(data.codes).toEqual(ref.codes);
+    const filled = data.values.filter((v) => Number.isNaN(v)).length;
+    expect(filled).toBe(ref.values.filter((v: number | null) => v === null).length);
+    expect(filled).toBeGreaterThan(100);
+    expect(await page.textContent('#phasemap .map-progress')).toContain('APPROXIMATE: boundary refinement');
+    await page.close();
+  });
+});
+
 describe('changing m while the map computes', () => {
   it('never paints a tile of the old m afterwards, and going back is served from the cache', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });

@@ -53,7 +53,8 @@ pub struct Circle {
 
 /// eq. (radius_limit)
 pub fn radius_b(p: &Params, omega0: f64) -> f64 {
-    p.gamma * p.v0 / (p.m * p.m * omega0.powi(4) + p.gamma * p.gamma * (p.omega - omega0).powi(2)).sqrt()
+    p.gamma * p.v0
+        / (p.m * p.m * omega0.powi(4) + p.gamma * p.gamma * (p.omega - omega0).powi(2)).sqrt()
 }
 
 /// The residuals of the three stationary equations (radial, tangential, rotational).
@@ -70,7 +71,13 @@ fn circle(p: &Params, branch: Branch, r0: f64, omega0: f64) -> Circle {
     // Δ from the radial and tangential equations
     let cos_d = -p.m * r0 * omega0 * omega0 / (p.gamma * p.v0);
     let sin_d = -r0 * (omega0 - p.omega) / p.v0;
-    Circle { branch, r0, omega0, delta: libm::atan2(sin_d, cos_d), b: radius_b(p, omega0) }
+    Circle {
+        branch,
+        r0,
+        omega0,
+        delta: libm::atan2(sin_d, cos_d),
+        b: radius_b(p, omega0),
+    }
 }
 
 /// Bisection for a sign change of f on [a, b] to full precision.
@@ -101,7 +108,11 @@ pub fn circles(p: &Params) -> Vec<Circle> {
     if p.v0 <= 0.0 || p.omega == 0.0 {
         return Vec::new();
     }
-    let all = if p.torque_m != 0.0 { circles_with_torque(p) } else { circles_without_torque(p) };
+    let all = if p.torque_m != 0.0 {
+        circles_with_torque(p)
+    } else {
+        circles_without_torque(p)
+    };
     all.into_iter()
         .filter(|c| [c.r0, c.omega0, c.delta, c.b].iter().all(|v| v.is_finite()) && c.r0 > 0.0)
         .collect()
@@ -111,7 +122,13 @@ fn circles_without_torque(p: &Params) -> Vec<Circle> {
     let mut out = Vec::new();
     // branch A: ω0 = ω, Δ = π, R0 = γv0/(mω²)
     let r_a = p.gamma * p.v0 / (p.m * p.omega * p.omega);
-    out.push(Circle { branch: Branch::A, r0: r_a, omega0: p.omega, delta: std::f64::consts::PI, b: radius_b(p, p.omega) });
+    out.push(Circle {
+        branch: Branch::A,
+        r0: r_a,
+        omega0: p.omega,
+        delta: std::f64::consts::PI,
+        b: radius_b(p, p.omega),
+    });
     // branches B±: R0² = v0/κ0 and g(ω0) = m²ω0⁴ + γ²(ω0 − ω)² − γ²v0κ0 = 0 (convex in ω0)
     let kappa0 = p.kappa0();
     if kappa0 > 0.0 {
@@ -148,7 +165,8 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
     let u_of = |r: f64| p.torque_m / (p.gamma_r - k * r * r / p.v0);
     let f = |r: f64| {
         let u = u_of(r);
-        r * r * (p.m * p.m * (p.omega + u).powi(4) + p.gamma * p.gamma * u * u) - (p.gamma * p.v0).powi(2)
+        r * r * (p.m * p.m * (p.omega + u).powi(4) + p.gamma * p.gamma * u * u)
+            - (p.gamma * p.v0).powi(2)
     };
     // scan R0 on a logarithmic grid, skipping the pole of u at K R0² = γ_R v0
     let (lo, hi, n) = (1e-4_f64, 1e5_f64, 4000);
@@ -163,7 +181,8 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
                 let s1 = p.gamma_r - k * r * r / p.v0;
                 (s0 < 0.0) != (s1 < 0.0)
             };
-            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) && !pole_between {
+            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) && !pole_between
+            {
                 let r0 = bisect(f, r_prev, r);
                 out.push(circle(p, Branch::Torque, r0, p.omega + u_of(r0)));
             }
@@ -231,7 +250,14 @@ fn polar_rhs(model: &Inertial, z: &[f64; 6]) -> [f64; 6] {
     let mut du = [0.0; 8];
     model.rhs(&u, &mut du);
     let (ax, ay) = (du[2], du[3]);
-    [rd, thd, phd, ax * c + ay * s + r * thd * thd, (-ax * s + ay * c - 2.0 * rd * thd) / r, du[5]]
+    [
+        rd,
+        thd,
+        phd,
+        ax * c + ay * s + r * thd * thd,
+        (-ax * s + ay * c - 2.0 * rd * thd) / r,
+        du[5],
+    ]
 }
 
 /// A central-difference Jacobian of the full equations at the circle, independent of
@@ -260,7 +286,11 @@ pub fn eigenvalues(a: &Mat6) -> Option<Vec<Eigen>> {
         return None;
     }
     let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, 10_000)?;
-    let mut e: Vec<Eigen> = schur.complex_eigenvalues().iter().map(|z| Eigen { re: z.re, im: z.im }).collect();
+    let mut e: Vec<Eigen> = schur
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| Eigen { re: z.re, im: z.im })
+        .collect();
     if !e.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         return None;
     }
@@ -330,14 +360,36 @@ pub struct Transition {
 
 /// Every m in [m_min, m_max] where Re λ* of a branch crosses zero: a scan of `n` masses,
 /// then bisection of each sign change to full precision.
-pub fn transitions(p: &Params, m_min: f64, m_max: f64, n: usize) -> Result<Vec<Transition>, FieldError> {
+pub fn transitions(
+    p: &Params,
+    m_min: f64,
+    m_max: f64,
+    n: usize,
+) -> Result<Vec<Transition>, FieldError> {
     p.validate()?;
-    check_range("m_min", m_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
-    check_range("m_max", m_max, m_min, 1e3, true, "a finite number in (m_min, 1000]")?;
+    check_range(
+        "m_min",
+        m_min,
+        0.0,
+        1e3,
+        true,
+        "a finite number in (0, 1000]",
+    )?;
+    check_range(
+        "m_max",
+        m_max,
+        m_min,
+        1e3,
+        true,
+        "a finite number in (m_min, 1000]",
+    )?;
     let n = n.clamp(8, 100_000);
     let mut out = Vec::new();
-    let branches: &[Branch] =
-        if p.torque_m == 0.0 { &[Branch::A, Branch::BMinus, Branch::BPlus] } else { &[] };
+    let branches: &[Branch] = if p.torque_m == 0.0 {
+        &[Branch::A, Branch::BMinus, Branch::BPlus]
+    } else {
+        &[]
+    };
     for &branch in branches {
         let mut prev: Option<(f64, f64)> = None;
         for i in 0..=n {
@@ -347,8 +399,16 @@ pub fn transitions(p: &Params, m_min: f64, m_max: f64, n: usize) -> Result<Vec<T
                 if (r0 < 0.0) != (r1 < 0.0) {
                     let f = |m: f64| re_lambda_star(p, branch, m).unwrap_or(f64::NAN);
                     let ms = bisect(f, m0, m1);
-                    let direction = if r0 > 0.0 { "stabilizes" } else { "destabilizes" };
-                    out.push(Transition { branch, m: ms, direction });
+                    let direction = if r0 > 0.0 {
+                        "stabilizes"
+                    } else {
+                        "destabilizes"
+                    };
+                    out.push(Transition {
+                        branch,
+                        m: ms,
+                        direction,
+                    });
                 }
             }
             prev = cur;

@@ -23,7 +23,7 @@ import { TheoryPanel } from './views/theory';
 import { TimeSeriesView } from './views/timeseries';
 
 /** Keys that do not change the trajectory. */
-const VIEW_KEYS = new Set<keyof State>(['early', 'kernel', 'speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+const VIEW_KEYS = new Set<keyof State>(['early', 'refine', 'kernel', 'speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 /** Keys the theory panel depends on. */
 declare const ENGINE_VERSION: string;
 

@@ -5,6 +5,7 @@
 
 mod batch;
 pub mod early;
+pub mod refine;
 
 pub use batch::LANES;
 pub use early::EarlyStop;
@@ -14,6 +15,7 @@ use crate::models::{Inertial, Overdamped, System};
 use crate::params::{check_range, FieldError, InitVelocity, Initial, ModelKind, Params, R_MAX};
 use crate::rng::Rng;
 use crate::trajectory::T_MAX;
+use refine::Refinement;
 use serde::{Deserialize, Serialize};
 
 /// The fate of one initial condition.
@@ -62,6 +64,8 @@ pub struct ClassifySettings {
     pub dt: f64,
     /// exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
     pub early: EarlyStop,
+    /// boundary-only refinement (approximate, opt-in): the coarse lattice spacing; 1 = off
+    pub refine: u32,
 }
 
 impl Default for ClassifySettings {
@@ -72,6 +76,7 @@ impl Default for ClassifySettings {
             cutoff: 50.0,
             dt: DEFAULT_DT,
             early: EarlyStop::default(),
+            refine: 1,
         }
     }
 }
@@ -82,9 +87,31 @@ pub const DEFAULT_DT: f64 = 0.025;
 
 impl ClassifySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
-        check_range("cutoff", self.cutoff, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
-        check_range("dt", self.dt, 1e-4, 1.0, false, "a finite number in [1e-4, 1]")?;
+        check_range(
+            "t",
+            self.t_end,
+            0.0,
+            T_MAX,
+            true,
+            "a finite number in (0, 1e7]",
+        )?;
+        check_range(
+            "cutoff",
+            self.cutoff,
+            0.0,
+            1e6,
+            true,
+            "a finite number in (0, 1e6]",
+        )?;
+        check_range(
+            "dt",
+            self.dt,
+            1e-4,
+            1.0,
+            false,
+            "a finite number in [1e-4, 1]",
+        )?;
+        refine::validate(self.refine)?;
         if self.t_end / self.dt > 1e9 {
             return Err(FieldError {
                 field: "t",
@@ -114,7 +141,12 @@ pub fn classify_state<S: System<N>, const N: usize>(
     let rc2 = settings.cutoff * settings.cutoff;
     let r2_0 = y[0] * y[0] + y[1] * y[1];
     if r2_0 > rc2 {
-        return CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2_0.sqrt(), steps: 0 };
+        return CellResult {
+            outcome: Outcome::Escaped,
+            value: 0.0,
+            r_final: r2_0.sqrt(),
+            steps: 0,
+        };
     }
     let mut r2_prev = r2_0;
     let mut rng = rng;
@@ -126,14 +158,24 @@ pub fn classify_state<S: System<N>, const N: usize>(
         let r2 = y[0] * y[0] + y[1] * y[1];
         if !(r2 <= rc2) {
             if !r2.is_finite() || !all_finite(&y) {
-                return CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k };
+                return CellResult {
+                    outcome: Outcome::Failed,
+                    value: k as f64 * h,
+                    r_final: 0.0,
+                    steps: k,
+                };
             }
             return escaped(k, h, r2_prev, r2, settings.cutoff);
         }
         r2_prev = r2;
     }
     if !all_finite(&y) {
-        return CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n };
+        return CellResult {
+            outcome: Outcome::Failed,
+            value: settings.t_end,
+            r_final: 0.0,
+            steps: n,
+        };
     }
     confined(n, r2_prev)
 }
@@ -143,13 +185,23 @@ pub fn classify_state<S: System<N>, const N: usize>(
 fn escaped(k: u64, h: f64, r2_prev: f64, r2: f64, cutoff: f64) -> CellResult {
     let (r_prev, r) = (r2_prev.sqrt(), r2.sqrt());
     let t_esc = (k - 1) as f64 * h + h * (cutoff - r_prev) / (r - r_prev);
-    CellResult { outcome: Outcome::Escaped, value: t_esc, r_final: r, steps: k }
+    CellResult {
+        outcome: Outcome::Escaped,
+        value: t_esc,
+        r_final: r,
+        steps: k,
+    }
 }
 
 #[inline]
 fn confined(n: u64, r2: f64) -> CellResult {
     let r = r2.sqrt();
-    CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: n }
+    CellResult {
+        outcome: Outcome::Confined,
+        value: r,
+        r_final: r,
+        steps: n,
+    }
 }
 
 /// Classify one initial condition; `stream` picks the noise stream (the cell index in a map).
@@ -165,7 +217,12 @@ pub fn classify(
     Ok(classify_unchecked(p, ic, settings, stream))
 }
 
-fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
+fn classify_unchecked(
+    p: &Params,
+    ic: &Initial,
+    settings: &ClassifySettings,
+    stream: u64,
+) -> CellResult {
     let mut rng = p.has_noise().then(|| Rng::stream(p.seed, stream));
     match settings.model {
         ModelKind::Inertial => {
@@ -216,22 +273,41 @@ impl Grid {
     pub fn validate(&self) -> Result<(), FieldError> {
         for (field, n) in [("nx", self.nx), ("ny", self.ny)] {
             if n == 0 || n > GRID_MAX {
-                return Err(FieldError { field, value: n.to_string(), allowed: "an integer in [1, 4096]" });
+                return Err(FieldError {
+                    field,
+                    value: n.to_string(),
+                    allowed: "an integer in [1, 4096]",
+                });
             }
         }
         const ANG: &str = "a finite number in [-100, 100], phi_min < phi_max";
         check_range("phi_min", self.phi_min, -100.0, 100.0, false, ANG)?;
         check_range("phi_max", self.phi_max, -100.0, 100.0, false, ANG)?;
         if !(self.phi_max > self.phi_min) {
-            return Err(FieldError { field: "phi_max", value: format!("{}", self.phi_max), allowed: ANG });
+            return Err(FieldError {
+                field: "phi_max",
+                value: format!("{}", self.phi_max),
+                allowed: ANG,
+            });
         }
         const RAD: &str = "a finite number in [0, 10000], r_min < r_max";
         check_range("r_min", self.r_min, 0.0, R_MAX, false, RAD)?;
         check_range("r_max", self.r_max, 0.0, R_MAX, false, RAD)?;
         if !(self.r_max > self.r_min) {
-            return Err(FieldError { field: "r_max", value: format!("{}", self.r_max), allowed: RAD });
+            return Err(FieldError {
+                field: "r_max",
+                value: format!("{}", self.r_max),
+                allowed: RAD,
+            });
         }
-        check_range("theta0", self.theta0, -1e4, 1e4, false, "a finite number in [-10000, 10000]")
+        check_range(
+            "theta0",
+            self.theta0,
+            -1e4,
+            1e4,
+            false,
+            "a finite number in [-10000, 10000]",
+        )
     }
 
     /// φ_int at the centre of column j: φ_j = φ_min + (j + ½)Δφ.
@@ -245,7 +321,12 @@ impl Grid {
     }
 
     pub fn initial(&self, col: u32, row: u32) -> Initial {
-        Initial { r0: self.r(row), theta0: self.theta0, phi0: self.phi(col), init_velocity: self.init_velocity }
+        Initial {
+            r0: self.r(row),
+            theta0: self.theta0,
+            phi0: self.phi(col),
+            init_velocity: self.init_velocity,
+        }
     }
 }
 
@@ -260,11 +341,20 @@ pub struct TileRect {
 
 impl TileRect {
     pub fn whole(g: &Grid) -> Self {
-        TileRect { col0: 0, row0: 0, cols: g.nx, rows: g.ny }
+        TileRect {
+            col0: 0,
+            row0: 0,
+            cols: g.nx,
+            rows: g.ny,
+        }
     }
 
     pub fn validate(&self, g: &Grid) -> Result<(), FieldError> {
-        let bad = |field, value: u32| FieldError { field, value: value.to_string(), allowed: "a block inside the grid" };
+        let bad = |field, value: u32| FieldError {
+            field,
+            value: value.to_string(),
+            allowed: "a block inside the grid",
+        };
         if self.cols == 0 || self.col0 as u64 + self.cols as u64 > g.nx as u64 {
             return Err(bad("cols", self.cols));
         }
@@ -297,26 +387,47 @@ pub struct TileJob {
     grid: Grid,
     rect: TileRect,
     settings: ClassifySettings,
+    /// the cells of the current level (refinement), or None: every cell in order
+    order: Option<(Refinement, Vec<u32>)>,
+    /// the next position in the order
     next: usize,
     finished: usize,
+    /// cells given a code from their neighbours without being integrated (refinement)
+    pub filled: usize,
     pub tile: Tile,
 }
 
 impl TileJob {
-    pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {
+    pub fn new(
+        p: &Params,
+        grid: &Grid,
+        rect: &TileRect,
+        settings: &ClassifySettings,
+    ) -> Result<Self, FieldError> {
         p.validate()?;
         grid.validate()?;
         rect.validate(grid)?;
         settings.validate()?;
         let n = rect.len();
+        let order = (settings.refine > 1).then(|| {
+            let mut r = Refinement::new(rect, settings.refine);
+            let first = r.first_level();
+            (r, first)
+        });
         Ok(TileJob {
             p: *p,
             grid: *grid,
             rect: *rect,
             settings: *settings,
+            order,
             next: 0,
             finished: 0,
-            tile: Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 },
+            filled: 0,
+            tile: Tile {
+                codes: vec![0; n],
+                values: vec![0.0; n],
+                steps: 0,
+            },
         })
     }
 
@@ -328,21 +439,58 @@ impl TileJob {
         self.finished >= self.rect.len()
     }
 
-    fn cell_position(&self, k: usize) -> (u32, u32) {
-        let k = k as u32;
-        (self.rect.col0 + k % self.rect.cols, self.rect.row0 + k / self.rect.cols)
-    }
-
     /// Compute cells until at least `step_budget` integration steps are spent or the tile is
     /// complete; every cell started is finished. Returns true when the tile is complete.
     pub fn run(&mut self, step_budget: u64) -> bool {
-        let total = self.rect.len();
+        let start = self.tile.steps;
+        loop {
+            let level_len = self
+                .order
+                .as_ref()
+                .map_or(self.rect.len(), |(_, l)| l.len());
+            if self.next < level_len {
+                let spent = self.tile.steps - start;
+                if spent >= step_budget {
+                    break;
+                }
+                self.run_level(step_budget - spent);
+                continue;
+            }
+            // this level is complete: the next one, if refining
+            let Some((refinement, list)) = self.order.as_mut() else {
+                break;
+            };
+            let mut filled = 0;
+            match refinement.next_level(&mut self.tile.codes, &mut self.tile.values, &mut filled) {
+                Some(l) => {
+                    *list = l;
+                    self.next = 0;
+                    self.filled += filled;
+                    self.finished += filled;
+                }
+                None => break,
+            }
+        }
+        self.is_done()
+    }
+
+    /// Cells of the current level, from `next` on, until about `step_budget` steps are spent.
+    fn run_level(&mut self, step_budget: u64) {
+        let list: Option<&[u32]> = self.order.as_ref().map(|(_, l)| l.as_slice());
+        let level_len = list.map_or(self.rect.len(), |l| l.len());
+        let cell = |i: usize| list.map_or(i, |l| l[i] as usize);
         let batched = self.settings.model == ModelKind::Inertial && !self.p.has_noise();
+        let (grid, rect) = (self.grid, self.rect);
+        let position = |k: usize| {
+            (
+                rect.col0 + k as u32 % rect.cols,
+                rect.row0 + k as u32 / rect.cols,
+            )
+        };
         if batched {
             let sys = Inertial::new(self.p);
-            let certificates = early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
-            let (grid, rect) = (self.grid, self.rect);
-            let position = |k: usize| (rect.col0 + k as u32 % rect.cols, rect.row0 + k as u32 / rect.cols);
+            let certificates =
+                early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
             let mut next = self.next;
             let tile = &mut self.tile;
             let mut finished = 0usize;
@@ -351,9 +499,9 @@ impl TileJob {
                 &self.settings,
                 &certificates,
                 || {
-                    let k = next;
+                    let i = next;
                     next += 1;
-                    (k < total).then_some(k)
+                    (i < level_len).then(|| cell(i))
                 },
                 |k| {
                     let (col, row) = position(k);
@@ -367,15 +515,20 @@ impl TileJob {
                     finished += 1;
                 },
             );
-            self.next = next.min(total);
+            self.next = next.min(level_len);
             self.finished += finished;
         } else {
             let start = self.tile.steps;
-            while self.next < total && self.tile.steps - start < step_budget {
-                let k = self.next;
-                let (col, row) = self.cell_position(k);
+            while self.next < level_len && self.tile.steps - start < step_budget {
+                let k = cell(self.next);
+                let (col, row) = position(k);
                 let stream = row as u64 * self.grid.nx as u64 + col as u64;
-                let c = classify_unchecked(&self.p, &self.grid.initial(col, row), &self.settings, stream);
+                let c = classify_unchecked(
+                    &self.p,
+                    &self.grid.initial(col, row),
+                    &self.settings,
+                    stream,
+                );
                 self.tile.codes[k] = c.outcome as u8;
                 self.tile.values[k] = c.value;
                 self.tile.steps += c.steps;
@@ -383,12 +536,16 @@ impl TileJob {
                 self.finished += 1;
             }
         }
-        self.is_done()
     }
 }
 
 /// A whole tile at once.
-pub fn compute_tile(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Tile, FieldError> {
+pub fn compute_tile(
+    p: &Params,
+    grid: &Grid,
+    rect: &TileRect,
+    settings: &ClassifySettings,
+) -> Result<Tile, FieldError> {
     let mut job = TileJob::new(p, grid, rect, settings)?;
     job.run(u64::MAX);
     Ok(job.tile)

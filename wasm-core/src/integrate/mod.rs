@@ -36,7 +36,9 @@ impl IntegrationError {
 impl fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            IntegrationError::StepSizeUnderflow { t } => write!(f, "step size underflow at t = {t}"),
+            IntegrationError::StepSizeUnderflow { t } => {
+                write!(f, "step size underflow at t = {t}")
+            }
             IntegrationError::NonFinite { t } => write!(f, "non-finite state at t = {t}"),
             IntegrationError::StepBudget { t } => write!(f, "step budget exhausted at t = {t}"),
         }

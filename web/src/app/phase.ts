@@ -26,13 +26,13 @@ const MODE_LABELS: Record<State['early'], string> = {
 const TOMO_RES = 128;
 
 /** Keys the maps depend on (the trajectory-only ones are left out). */
-const MAP_KEYS = new Set<keyof State>(['early', 'model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
+const MAP_KEYS = new Set<keyof State>(['early', 'refine', 'model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 
 export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
   return {
     params: { ...coreParams(s), m },
     grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
-    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT, early: { escape: s.early === 'all', settle: s.early !== 'off' } },
+    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT, early: { escape: s.early === 'all', settle: s.early !== 'off' }, refine: s.refine === 'off' ? 1 : Number(s.refine) },
   };
 }
 
@@ -208,7 +208,8 @@ export class PhaseSection {
 
   /** The caption's account of how the map is computed: its shortcuts and the WASM build. */
   private modeLabel(s: State): string {
-    return `${MODE_LABELS[s.early]} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
+    const refine = s.refine === 'off' ? '' : ` · APPROXIMATE: boundary refinement, every ${s.refine === '2' ? '2nd' : '4th'} cell first, uniform regions filled from neighbours`;
+    return `${MODE_LABELS[s.early]}${refine} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
   }
 
   /** The map with its provenance: parameters, the link that reproduces it, the engine version. */
@@ -259,6 +260,7 @@ export function toCsv(d: PhaseExport): string {
     `# params: ${JSON.stringify(d.params)}`,
     `# grid: ${JSON.stringify(d.grid)}`,
     `# settings: ${JSON.stringify(d.settings)}`,
+    '# value: R(T) when confined, the escape time when escaped; NaN: filled by the boundary refinement, not integrated',
     'phi_int,R_int,code,fate,value',
   ];
   const g = d.grid;

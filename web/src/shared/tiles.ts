@@ -22,6 +22,8 @@ export interface ClassifySettings {
   dt: number;
   /** the core's exact shortcuts (classify/early.rs) */
   early: { escape: boolean; settle: boolean };
+  /** boundary-only refinement (approximate): lattice spacing, 1 = off */
+  refine: number;
 }
 
 export interface Rect {

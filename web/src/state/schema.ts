@@ -50,6 +50,8 @@ export interface State {
   early: 'settle' | 'all' | 'off';
   /** which WASM build the workers run (read at load; results are bit-identical) */
   kernel: 'auto' | 'simd128' | 'scalar';
+  /** boundary-only refinement of the maps (approximate, opt-in) */
+  refine: 'off' | '2' | '4';
   /** show the overdamped phase portrait (Fig. 2) */
   portrait: boolean;
   /** show the stability of the circular limit cycles against m (Fig. 6) */
@@ -157,6 +159,7 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   tomo: [],
   early: 'settle',
   kernel: 'auto',
+  refine: 'off',
   portrait: true,
   stab: false,
   smin: 0.02,
@@ -218,6 +221,7 @@ export const FIELDS: readonly Field[] = [
   { kind: 'enum', key: 'ui', label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
   { kind: 'bool', key: 'embed', label: 'Embedded', help: 'for an iframe: no page header' },
   { kind: 'enum', key: 'early', label: 'Map shortcuts (exact)', options: ['settle', 'all', 'off'], help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force' },
+  { kind: 'enum', key: 'refine', label: 'Boundary refinement (approximate)', options: ['off', '2', '4'], help: 'compute every 2nd or 4th cell first and integrate the rest only near a domain wall; cells in uniform regions are filled from their neighbours and a small island can be missed (at most 6 and 39 of 16,384 cells changed on the Fig. 4 and 5 maps)' },
   { kind: 'enum', key: 'kernel', label: 'WASM kernel', options: ['auto', 'simd128', 'scalar'], help: 'auto: the 128-bit SIMD build where the browser has it, else the scalar one; both give the same bits (changing it reloads the page)' },
   { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];

@@ -11,7 +11,7 @@ const GROUPS: { title: string; keys: (keyof State)[] }[] = [
   { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'] },
   { title: 'Noise', keys: ['Dt', 'Dr', 'seed'] },
   { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
-  { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'kernel', 'tomo'] },
+  { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'refine', 'kernel', 'tomo'] },
   { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
   { title: 'Display', keys: ['pres', 'theme', 'ui', 'embed'] },
 ];

@@ -303,8 +303,9 @@ export class PhaseMapView implements MapSink {
       this.readout.textContent = '';
       return;
     }
-    const fate =
-      c.code === CONFINED
+    const fate = Number.isNaN(c.value)
+      ? `${c.code === CONFINED ? 'confined' : 'escapes'} (filled from its neighbours by the refinement, not integrated)`
+      : c.code === CONFINED
         ? `confined, R(T) = ${c.value.toFixed(3)}`
         : c.code === ESCAPED
           ? `escapes at t = ${c.value.toFixed(1)}`

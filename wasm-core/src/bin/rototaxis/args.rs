@@ -12,7 +12,12 @@ pub struct UsageError(pub String);
 
 impl From<FieldError> for UsageError {
     fn from(e: FieldError) -> Self {
-        UsageError(format!("--{}: {} is not allowed: {}", e.field.replace('_', "-"), e.value, e.allowed))
+        UsageError(format!(
+            "--{}: {} is not allowed: {}",
+            e.field.replace('_', "-"),
+            e.value,
+            e.allowed
+        ))
     }
 }
 
@@ -27,14 +32,21 @@ impl Flags {
         let mut it = args.iter();
         while let Some(a) = it.next() {
             let Some(name) = a.strip_prefix("--") else {
-                return Err(UsageError(format!("unexpected argument '{a}': flags are --name value")));
+                return Err(UsageError(format!(
+                    "unexpected argument '{a}': flags are --name value"
+                )));
             };
-            let value = it.next().ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
+            let value = it
+                .next()
+                .ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
             if values.insert(name.to_string(), value.clone()).is_some() {
                 return Err(UsageError(format!("--{name}: given twice")));
             }
         }
-        Ok(Flags { values, used: Default::default() })
+        Ok(Flags {
+            values,
+            used: Default::default(),
+        })
     }
 
     fn raw(&self, name: &str) -> Option<&String> {
@@ -47,7 +59,9 @@ impl Flags {
             None => Ok(default),
             Some(v) => match v.trim().parse::<f64>() {
                 Ok(x) if x.is_finite() => Ok(x),
-                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: a finite number"))),
+                _ => Err(UsageError(format!(
+                    "--{name}: '{v}' is not allowed: a finite number"
+                ))),
             },
         }
     }
@@ -57,7 +71,9 @@ impl Flags {
             None => Ok(default),
             Some(v) => match v.trim().parse::<u64>() {
                 Ok(x) if (lo..=hi).contains(&x) => Ok(x),
-                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"))),
+                _ => Err(UsageError(format!(
+                    "--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"
+                ))),
             },
         }
     }
@@ -71,7 +87,9 @@ impl Flags {
         let used = self.used.borrow();
         for name in self.values.keys() {
             if !used.contains(name) {
-                return Err(UsageError(format!("--{name}: unknown flag for this subcommand")));
+                return Err(UsageError(format!(
+                    "--{name}: unknown flag for this subcommand"
+                )));
             }
         }
         Ok(())
@@ -80,8 +98,11 @@ impl Flags {
     pub fn model(&self) -> Result<ModelKind, UsageError> {
         match self.raw("model") {
             None => Ok(ModelKind::Inertial),
-            Some(v) => ModelKind::parse(v)
-                .ok_or_else(|| UsageError(format!("--model: '{v}' is not allowed: one of inertial, overdamped"))),
+            Some(v) => ModelKind::parse(v).ok_or_else(|| {
+                UsageError(format!(
+                    "--model: '{v}' is not allowed: one of inertial, overdamped"
+                ))
+            }),
         }
     }
 
@@ -109,8 +130,12 @@ impl Flags {
     pub fn init_velocity(&self) -> Result<InitVelocity, UsageError> {
         match self.raw("init-velocity") {
             None => Ok(InitVelocity::Rest),
-            Some(v) => InitVelocity::parse(v)
-                .ok_or_else(|| UsageError(format!("--init-velocity: '{v}' is not allowed: {}", InitVelocity::ALLOWED))),
+            Some(v) => InitVelocity::parse(v).ok_or_else(|| {
+                UsageError(format!(
+                    "--init-velocity: '{v}' is not allowed: {}",
+                    InitVelocity::ALLOWED
+                ))
+            }),
         }
     }
 
@@ -133,8 +158,14 @@ impl Flags {
                 atol: self.f64("atol", 1e-11)?,
                 dt_max: self.f64("dt-max", 0.1)?,
             },
-            Some("rk4") => Method::Rk4 { dt: self.f64("dt", 0.01)? },
-            Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, rk4"))),
+            Some("rk4") => Method::Rk4 {
+                dt: self.f64("dt", 0.01)?,
+            },
+            Some(v) => {
+                return Err(UsageError(format!(
+                    "--method: '{v}' is not allowed: one of dopri5, rk4"
+                )))
+            }
         };
         method.validate()?;
         Ok(method)
@@ -147,7 +178,11 @@ impl Flags {
             method: self.method()?,
             t_end: self.f64("t", d.t_end)?,
             samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
-            r_stop: if self.string("r-stop").is_some() { Some(self.f64("r-stop", 0.0)?) } else { None },
+            r_stop: if self.string("r-stop").is_some() {
+                Some(self.f64("r-stop", 0.0)?)
+            } else {
+                None
+            },
             max_steps: d.max_steps,
         };
         s.validate()?;
@@ -162,6 +197,7 @@ impl Flags {
             cutoff: self.f64("cutoff", d.cutoff)?,
             dt: self.f64("dt", DEFAULT_DT)?,
             early: self.early()?,
+            refine: self.uint("refine", 1, 1, 16)? as u32,
         };
         s.validate()?;
         Ok(s)
@@ -171,10 +207,20 @@ impl Flags {
     pub fn early(&self) -> Result<EarlyStop, UsageError> {
         Ok(match self.string("early").as_deref() {
             None | Some("settle") => EarlyStop::default(),
-            Some("all") => EarlyStop { escape: true, settle: true },
-            Some("escape") => EarlyStop { escape: true, settle: false },
+            Some("all") => EarlyStop {
+                escape: true,
+                settle: true,
+            },
+            Some("escape") => EarlyStop {
+                escape: true,
+                settle: false,
+            },
             Some("off") => EarlyStop::OFF,
-            Some(v) => return Err(UsageError(format!("--early: '{v}' is not allowed: one of settle, all, escape, off"))),
+            Some(v) => {
+                return Err(UsageError(format!(
+                    "--early: '{v}' is not allowed: one of settle, all, escape, off"
+                )))
+            }
         })
     }
 

@@ -20,7 +20,10 @@ const USAGE: &str = "usage: rototaxis <trajectory|phase-diagram|classify|limit-c
 fn main() {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     match run(&argv) {
-        Ok(v) => println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))),
+        Ok(v) => println!(
+            "{}",
+            serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+        ),
         Err(UsageError(msg)) => {
             eprintln!("rototaxis: {msg}");
             std::process::exit(2);
@@ -29,7 +32,9 @@ fn main() {
 }
 
 fn run(argv: &[String]) -> Result<Value, UsageError> {
-    let Some(cmd) = argv.first() else { return Err(UsageError(USAGE.into())) };
+    let Some(cmd) = argv.first() else {
+        return Err(UsageError(USAGE.into()));
+    };
     let flags = Flags::parse(&argv[1..])?;
     let out = match cmd.as_str() {
         "trajectory" => cmd_trajectory(&flags)?,
@@ -61,31 +66,67 @@ fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
     for (name, col) in SERIES_NAMES.iter().zip(series.columns()) {
         obj.insert(name.to_string(), json!(col));
     }
-    obj.insert("failure".into(), failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null));
+    obj.insert(
+        "failure".into(),
+        failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null),
+    );
     obj.insert("params".into(), params_json(&p));
     obj.insert("engine".into(), json!(ENGINE_VERSION));
     Ok(Value::Object(obj))
 }
 
-/// The whole grid, in bands of rows spread over `threads` threads; the result does not depend on
-/// the number of threads.
-pub fn phase_diagram(p: &Params, g: &Grid, s: &ClassifySettings, threads: usize) -> Result<Tile, UsageError> {
-    let band = 2u32;
+/// The whole grid spread over `threads` threads; the result does not depend on the number of
+/// threads. Brute force goes in bands of rows; with refinement the result depends on the tiles
+/// (their edges are always computed), so it goes in `tile`×`tile` squares as the page does.
+pub fn phase_diagram(
+    p: &Params,
+    g: &Grid,
+    s: &ClassifySettings,
+    threads: usize,
+    tile: u32,
+) -> Result<Tile, UsageError> {
+    let (tw, th) = if s.refine > 1 {
+        (tile, tile)
+    } else {
+        (g.nx, 2)
+    };
     let rects: Vec<TileRect> = (0..g.ny)
-        .step_by(band as usize)
-        .map(|r| TileRect { col0: 0, row0: r, cols: g.nx, rows: band.min(g.ny - r) })
+        .step_by(th as usize)
+        .flat_map(|r| {
+            (0..g.nx).step_by(tw as usize).map(move |c| TileRect {
+                col0: c,
+                row0: r,
+                cols: tw.min(g.nx - c),
+                rows: th.min(g.ny - r),
+            })
+        })
         .collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| UsageError(format!("--threads: {e}")))?;
-    let tiles: Vec<Result<Tile, _>> =
-        pool.install(|| rects.par_iter().map(|r| classify::compute_tile(p, g, r, s)).collect());
-    let mut all = Tile::default();
-    for t in tiles {
+    let tiles: Vec<Result<Tile, _>> = pool.install(|| {
+        rects
+            .par_iter()
+            .map(|r| classify::compute_tile(p, g, r, s))
+            .collect()
+    });
+    let n = g.nx as usize * g.ny as usize;
+    let mut all = Tile {
+        codes: vec![0; n],
+        values: vec![0.0; n],
+        steps: 0,
+    };
+    for (t, r) in tiles.into_iter().zip(&rects) {
         let t = t?;
-        all.codes.extend_from_slice(&t.codes);
-        all.values.extend_from_slice(&t.values);
+        for row in 0..r.rows as usize {
+            let at = (r.row0 as usize + row) * g.nx as usize + r.col0 as usize;
+            let from = row * r.cols as usize;
+            all.codes[at..at + r.cols as usize]
+                .copy_from_slice(&t.codes[from..from + r.cols as usize]);
+            all.values[at..at + r.cols as usize]
+                .copy_from_slice(&t.values[from..from + r.cols as usize]);
+        }
         all.steps += t.steps;
     }
     Ok(all)
@@ -96,10 +137,12 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     let g = f.grid()?;
     let s = f.classify_settings()?;
     let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let tile_side = f.uint("tile", 32, 2, 4096)? as u32;
     let png = f.string("png");
-    let tile = phase_diagram(&p, &g, &s, threads)?;
+    let tile = phase_diagram(&p, &g, &s, threads, tile_side)?;
     if let Some(path) = &png {
-        png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
+        png_map::write(path, g.nx, g.ny, &tile.codes)
+            .map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
     }
     let n = tile.codes.len() as f64;
     let count = |c: u8| tile.codes.iter().filter(|&&x| x == c).count();
@@ -157,10 +200,13 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
     let m_min = f.f64("m-min", 0.01)?;
     let m_max = f.f64("m-max", 1.0)?;
     let n = f.uint("n", 400, 8, 100_000)? as usize;
-    let t = limit_cycles::transitions(&p, m_min, m_max, n)
-        .map_err(|e| UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")])))?;
-    let list: Vec<Value> =
-        t.iter().map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction})).collect();
+    let t = limit_cycles::transitions(&p, m_min, m_max, n).map_err(|e| {
+        UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")]))
+    })?;
+    let list: Vec<Value> = t
+        .iter()
+        .map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction}))
+        .collect();
     Ok(json!({ "m_star": list, "params": params_json(&p) }))
 }
 
@@ -191,30 +237,42 @@ fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
     let da = f.f64("dalpha0", 0.1)?;
     let periods = f.f64("periods", 3.0)?;
     let a = overdamped::linear_accuracy(&p, dr, da, periods)?;
-    Ok(json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }))
+    Ok(
+        json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }),
+    )
 }
 
 /// Cells per second on the Fig. 4 grid: m = 0.2, γ = 0.5, γ_R = 0.2, μ̃ = 1, 128×128, T = 200,
 /// cut-off 100, single thread.
 fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
-    let p = Params { m: f.f64("m", 0.2)?, ..Params::default() };
+    let p = Params {
+        m: f.f64("m", 0.2)?,
+        ..Params::default()
+    };
     let n = f.uint("n", 128, 1, 4096)? as u32;
-    let g = Grid { nx: n, ny: n, ..Grid::default() };
+    let g = Grid {
+        nx: n,
+        ny: n,
+        ..Grid::default()
+    };
     let s = ClassifySettings {
         t_end: f.f64("t", 200.0)?,
         cutoff: f.f64("cutoff", 100.0)?,
         dt: f.f64("dt", classify::DEFAULT_DT)?,
         early: f.early()?,
+        refine: f.uint("refine", 1, 1, 16)? as u32,
         ..ClassifySettings::default()
     };
     s.validate()?;
     let start = Instant::now();
-    let tile = phase_diagram(&p, &g, &s, 1)?;
+    let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, 2, 4096)? as u32)?;
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
-        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={} early={:?}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
-        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, cells / secs, secs, tile.steps as f64 / secs / 1e6
+        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
-    Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
+    Ok(
+        json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }),
+    )
 }

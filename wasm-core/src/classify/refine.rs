@@ -44,7 +44,7 @@ fn bracket(x: u32, h2: u32, n: u32) -> (u32, u32) {
 }
 
 /// The neighbouring lattice points of x (on the lattice of spacing h2) inside 0..n.
-fn prev_on(x: u32, h2: u32, n: u32) -> Option<u32> {
+fn prev_on(x: u32, h2: u32) -> Option<u32> {
     if x == 0 {
         None
     } else if x % h2 != 0 {
@@ -61,7 +61,7 @@ fn next_on(x: u32, h2: u32, n: u32) -> Option<u32> {
 /// The lattice coordinates a cell at x consults: its bracket and one more on each side.
 fn consulted(x: u32, h2: u32, n: u32) -> impl Iterator<Item = u32> {
     let (lo, hi) = bracket(x, h2, n);
-    [prev_on(lo, h2, n), Some(lo), Some(hi), next_on(hi, h2, n)]
+    [prev_on(lo, h2), Some(lo), Some(hi), next_on(hi, h2, n)]
         .into_iter()
         .flatten()
 }

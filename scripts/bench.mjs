@@ -1,72 +1,126 @@
 // `npm run bench`: printed figures, never assertions. The Fig. 4 grid: m = 0.2, γ = 0.5,
-// γ_R = 0.2, μ̃ = 1, 128×128, T = 200, cut-off 100, single thread, native and WASM in one run.
+// γ_R = 0.2, μ̃ = 1, 128×128, T = 200, single thread, native and both WASM builds in one run;
+// then the six Fig. 4 panels with the shortcuts; then the page in Chromium.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import { initSync, TileRun } from '../web/wasm/pkg/rototaxis_core.js';
 
 const N = 128;
 const T = 200;
-const CUTOFF = 100;
-const DT = 0.025;
+const CLI = 'wasm-core/target/release/rototaxis';
+const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
-const nativeBench = (early) =>
+const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16 }) =>
   JSON.parse(
-    execFileSync('wasm-core/target/release/rototaxis', ['bench', '--n', String(N), '--t', String(T), '--cutoff', String(CUTOFF), '--dt', String(DT), '--early', early], {
+    execFileSync(CLI, ['bench', '--m', String(m), '--n', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', early, '--refine', String(refine), '--tile', String(tile)], {
       encoding: 'utf8',
       stdio: ['ignore', 'pipe', 'ignore'],
     }),
   );
-const native = nativeBench('settle');
-const nativeBrute = nativeBench('off');
 
-initSync({ module: readFileSync('web/wasm/pkg/rototaxis_core_bg.wasm') });
+/** One module instance per build: the glue is initialised once per instance. */
+async function wasmBuild(file, tag) {
+  const core = await import(`../web/wasm/pkg/rototaxis_core.js?${tag}`);
+  core.initSync({ module: readFileSync(file) });
+  return core;
+}
+const builds = [
+  { name: 'simd128', core: await wasmBuild('web/wasm/pkg/rototaxis_core_bg.wasm', 'simd128') },
+  { name: 'scalar', core: await wasmBuild('web/wasm/pkg/rototaxis_core_scalar_bg.wasm', 'scalar') },
+];
+
 const params = { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 };
 const grid = { nx: N, ny: N, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
-const settings = { model: 'inertial', t_end: T, cutoff: CUTOFF, dt: DT, early: { escape: false, settle: true } };
-function wasmRun(s = settings) {
-  const tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify({ col0: 0, row0: 0, cols: N, rows: N }), JSON.stringify(s));
-  const t0 = performance.now();
-  tile.run(Number.MAX_SAFE_INTEGER);
-  const secs = (performance.now() - t0) / 1000;
-  const codes = tile.codes();
-  tile.free();
-  return { secs, codes };
+const EARLY = { off: { escape: false, settle: false }, settle: { escape: false, settle: true } };
+
+/** Best of two timed runs (after a warm-up) of the whole grid as one tile. */
+function wasmRate(core, { dt, cutoff, early = 'off' }) {
+  const settings = { model: 'inertial', t_end: T, cutoff, dt, early: EARLY[early], refine: 1 };
+  const run = () => {
+    const tile = new core.TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify({ col0: 0, row0: 0, cols: N, rows: N }), JSON.stringify(settings));
+    const t0 = performance.now();
+    tile.run(Number.MAX_SAFE_INTEGER);
+    const secs = (performance.now() - t0) / 1000;
+    const codes = Array.from(tile.codes());
+    tile.free();
+    return { rate: (N * N) / secs, codes };
+  };
+  run();
+  const [a, b] = [run(), run()];
+  return { rate: Math.max(a.rate, b.rate), codes: a.codes };
 }
-wasmRun(); // warm-up: compile tiers
-const best = [wasmRun(), wasmRun()].sort((a, b) => a.secs - b.secs)[0];
-const wasmRate = (N * N) / best.secs;
-const brute = { ...settings, early: { escape: false, settle: false } };
-const bestBrute = [wasmRun(brute), wasmRun(brute)].sort((a, b) => a.secs - b.secs)[0];
-const wasmBruteRate = (N * N) / bestBrute.secs;
-const same = JSON.stringify(Array.from(best.codes)) === JSON.stringify(
-  JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--t', String(T), '--cutoff', String(CUTOFF), '--dt', String(DT), '--threads', '2'], { encoding: 'utf8', maxBuffer: 1 << 28 })).codes,
-);
-const fmt = (v) => Math.round(v).toLocaleString('en-US');
-console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${CUTOFF}, RK4 dt = ${DT}, one thread`);
-console.log(`  brute force: native ${fmt(nativeBrute.cells_per_second)} cells/s, WASM (Node ${process.version}, simd128) ${fmt(wasmBruteRate)} cells/s = ${(wasmBruteRate / nativeBrute.cells_per_second).toFixed(2)} × native`);
-console.log(`  default (exact shortcut: settled cells stop): native ${fmt(native.cells_per_second)} cells/s, WASM ${fmt(wasmRate)} cells/s = ${(wasmRate / native.cells_per_second).toFixed(2)} × native`);
-console.log(`  same codes as native: ${same}`);
+
+for (const { dt, cutoff, note } of [
+  { dt: 0.1, cutoff: 100, note: "the issue's reference grid" },
+  { dt: 0.025, cutoff: 100, note: 'the step the maps use' },
+]) {
+  console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, RK4 dt = ${dt} (${note}), one thread, brute force`);
+  const native = nativeBench({ dt, cutoff });
+  const nativeCodes = JSON.parse(
+    execFileSync(CLI, ['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', 'off', '--threads', '2'], { encoding: 'utf8', maxBuffer: 1 << 28 }),
+  ).codes;
+  console.log(`  native: ${fmt(native.cells_per_second)} cells/s`);
+  for (const b of builds) {
+    const w = wasmRate(b.core, { dt, cutoff });
+    const same = JSON.stringify(w.codes) === JSON.stringify(nativeCodes);
+    console.log(`  WASM ${b.name} (Node ${process.version}): ${fmt(w.rate)} cells/s = ${(w.rate / native.cells_per_second).toFixed(2)} × native; same codes as native: ${same}`);
+  }
+}
+
+// ---- the shortcuts on the six Fig. 4 panels (native, one thread, the maps' dt and cut-off) ----
+console.log(`\nSix Fig. 4 panels, ${N}×${N}, T = ${T}, cut-off 50, dt = 0.025, native, one thread (16-cell tiles for refinement, as the page at 128²)`);
+const panels = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
+const modes = [
+  { label: 'exact: settled cells stop (default)', early: 'settle' },
+  { label: 'exact: settled cells and certified escapes', early: 'all' },
+  { label: 'APPROXIMATE: default + refinement 2', early: 'settle', refine: 2 },
+  { label: 'APPROXIMATE: default + refinement 4', early: 'settle', refine: 4 },
+];
+const sums = modes.map(() => 0);
+for (const m of panels) {
+  const brute = nativeBench({ m, dt: 0.025, cutoff: 50 });
+  const row = modes.map((mode, i) => {
+    const r = nativeBench({ m, dt: 0.025, cutoff: 50, ...mode });
+    const speedup = brute.seconds / r.seconds;
+    sums[i] += speedup;
+    return `${speedup.toFixed(2)}×`;
+  });
+  console.log(`  m = ${m}: brute force ${fmt(brute.cells_per_second)} cells/s; speed-up ${modes.map((md, i) => `${md.refine ? `refine ${md.refine}` : md.early} ${row[i]}`).join(', ')}`);
+}
+modes.forEach((mode, i) => console.log(`  average speed-up, ${mode.label}: ${(sums[i] / panels.length).toFixed(2)}×`));
+console.log('  cells changed: 0 for the exact modes (tests/early_stopping.rs); refinement: see tests/refinement.rs');
 
 // ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
 const { launchChromium, startPreview } = await import('./chromium.mjs');
 const server = await startPreview();
 const browser = await launchChromium();
 const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
-await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
 const idle = () => page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout: 120000 });
-await idle();
-const workers = await page.evaluate(() => Math.max(2, Math.min(8, navigator.hardwareConcurrency || 2)));
-const rows = [];
-for (const m of ['0.21', '0.19', '0.18']) {
-  await page.evaluate((m) => {
-    const input = document.querySelector('#ctl-m');
-    input.value = m;
-    input.dispatchEvent(new Event('change'));
-  }, m);
+async function browserRows(query) {
+  await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0${query}`);
   await idle();
-  rows.push({ m, ...(await page.evaluate(() => window.__rototaxis.mapTimings)) });
+  const rows = [];
+  for (const m of ['0.21', '0.19', '0.18']) {
+    await page.evaluate((m) => {
+      const input = document.querySelector('#ctl-m');
+      input.value = m;
+      input.dispatchEvent(new Event('change'));
+    }, m);
+    await idle();
+    rows.push({ m, ...(await page.evaluate(() => window.__rototaxis.mapTimings)) });
+  }
+  return rows;
 }
+const workers = await page.evaluate(() => Math.max(2, Math.min(8, navigator.hardwareConcurrency || 2)));
+const runs = [
+  { label: 'default (exact)', query: '' },
+  { label: 'kernel=scalar', query: '&kernel=scalar' },
+  { label: 'APPROXIMATE refine=4', query: '&refine=4' },
+];
+const results = [];
+for (const r of runs) results.push({ ...r, rows: await browserRows(r.query) });
 await browser.close();
 await server.close();
-console.log(`Browser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
-for (const r of rows) console.log(`  m = ${r.m}: coarse 64×64 map ${Math.round(r.coarseMs)} ms, full 256×256 map ${Math.round(r.fullMs)} ms after the change`);
+console.log(`\nBrowser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
+for (const r of results) {
+  for (const row of r.rows) console.log(`  ${r.label}, m = ${row.m}: coarse 64×64 map ${Math.round(row.coarseMs)} ms, full 256×256 map ${Math.round(row.fullMs)} ms after the change`);
+}

@@ -15,6 +15,8 @@ export const CHROMIUM_ARGS = [
   '--disable-background-networking',
   '--disable-component-update',
   '--disable-sync',
+  // window.gc(): the memory tests measure the heap after a full collection
+  '--js-flags=--expose-gc',
 ];
 
 export function launchChromium() {

@@ -5,6 +5,17 @@ import { useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 
+/** The JS heap after a full collection (Chromium runs with --expose-gc), in bytes. */
+declare function heapAfterGc(): number;
+async function installHeapProbe(page: import('playwright-core').Page): Promise<void> {
+  await page.addInitScript(() => {
+    (window as unknown as { heapAfterGc: () => number }).heapAfterGc = () => {
+      (window as unknown as { gc?: () => void }).gc?.();
+      return (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0;
+    };
+  });
+}
+
 type Rt = { __rototaxis: { paints: { m: number }[]; phase: { scheduler: { pending: (o: string) => { generations: number[] } } } } };
 
 describe('a slider storm', () => {
@@ -63,20 +74,55 @@ describe('a slider storm', () => {
 describe("a long run (T = 5000, 100,001 samples)", () => {
   it('keeps the trajectory memory bounded: samples are thinned, never piled up', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await installHeapProbe(page);
     await page.goto(`${env.url}?v=1&T=5000&m=0.15&map=0&portrait=0&play=0`);
     // the buffer keeps at most 40,000 samples: once full it halves and keeps every second one
     await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 500 });
     const points = Number(await page.getAttribute('.frame-rest', 'data-points'));
     expect(points).toBeLessThanOrEqual(40_000);
-    const heap = await page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
-    console.log(`long run: ${points} samples kept (decimation ${await page.getAttribute('.frame-rest', 'data-decimation')}), JS heap ${(heap / 1e6).toFixed(0)} MB`);
+    const heap = await page.evaluate(() => heapAfterGc());
+    console.log(`long run: ${points} samples kept (decimation ${await page.getAttribute('.frame-rest', 'data-decimation')}), JS heap after GC ${(heap / 1e6).toFixed(1)} MB`);
     await page.close();
   });
+});
+
+describe('a run of T = 10⁶ (400,001 samples)', () => {
+  it('keeps its memory bounded to the end: the buffer thins, the heap does not grow with t', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    const seen = watch(page);
+    await installHeapProbe(page);
+    const t0 = Date.now();
+    await page.goto(`${env.url}?v=1&T=1000000&m=0.15&map=0&portrait=0&play=0`);
+    const snapshot = () =>
+      page.evaluate(() => ({
+        heap: heapAfterGc(),
+        points: Number(document.querySelector('.frame-rest')!.getAttribute('data-points')),
+        decimation: Number(document.querySelector('.frame-rest')!.getAttribute('data-decimation')),
+        t: Number(document.querySelector('.frame-rest')!.getAttribute('data-t-last')),
+      }));
+    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 200 });
+    const early = await snapshot();
+    // still running, still answering
+    expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
+    await waitIdle(page, 170_000);
+    const end = await snapshot();
+    expect(end.t).toBe(1e6);
+    expect(end.points).toBeLessThanOrEqual(40_000);
+    expect(end.decimation).toBeGreaterThanOrEqual(10);
+    // five times the samples of `early` have streamed in; kept, they would add > 40 MB
+    expect(end.heap - early.heap).toBeLessThan(10e6);
+    expect(seen.consoleErrors).toEqual([]);
+    console.log(
+      `T = 10⁶ run: ${((Date.now() - t0) / 1000).toFixed(0)} s; at t ≈ ${early.t.toFixed(0)} ${early.points} samples kept, JS heap after GC ${(early.heap / 1e6).toFixed(1)} MB; at t = 10⁶ ${end.points} samples (decimation ${end.decimation}), JS heap after GC ${(end.heap / 1e6).toFixed(1)} MB`,
+    );
+    await page.close();
+  }, 200_000);
 });
 
 describe('a 512×512 map', () => {
   it('completes with every cell known', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    await installHeapProbe(page);
     await page.goto(`${env.url}?v=1&res=512&mapT=20&T=20&portrait=0&play=0`);
     await waitIdle(page, 150_000);
     const map = await page.evaluate(() => {
@@ -84,8 +130,8 @@ describe('a 512×512 map', () => {
       return { n: d.codes.length, unknown: d.codes.filter((c) => c > 2).length };
     });
     expect(map).toEqual({ n: 512 * 512, unknown: 0 });
-    const heap = await page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
-    console.log(`512×512 map: JS heap ${(heap / 1e6).toFixed(0)} MB`);
+    const heap = await page.evaluate(() => heapAfterGc());
+    console.log(`512×512 map: JS heap after GC ${(heap / 1e6).toFixed(1)} MB`);
     await page.close();
   });
 });

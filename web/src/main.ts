@@ -148,8 +148,8 @@ let analysisView: AnalysisSection | null = null;
 function redrawFrames(): void {
   const s = store.get();
   const minExtent = Math.max(3, ...overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
-  rest.setData(buffer, geometry(s), initialPoint(s), minExtent);
-  rotating.setData(buffer, geometry(s), initialPoint(s), minExtent);
+  rest.setData(buffer, geometry(s), initialPoint(s), minExtent, computing);
+  rotating.setData(buffer, geometry(s), initialPoint(s), minExtent, computing);
   analysisView?.setTrajectory(buffer);
   rest.root.dataset.decimation = String(buffer.decimation);
   showTime(player.time);

@@ -38,6 +38,9 @@ export interface FrameOptions {
 const MARGIN = { top: 34, right: 14, bottom: 52, left: 58 };
 const ARROW_PX = 46;
 
+/** Segments per stroke of the path. */
+const STROKE_PIECE = 256;
+
 export class FrameView {
   readonly root: HTMLElement;
   private canvas: HTMLCanvasElement;
@@ -55,6 +58,15 @@ export class FrameView {
   /** the whole path, drawn once per data change; each frame adds the trail on top */
   private pathCache = document.createElement('canvas');
   private pathDirty = true;
+  /** the trail up to sample `pastUpto`, extended as the animation advances */
+  private pastCache = document.createElement('canvas');
+  private pastUpto = -1;
+  private pastDecimation = 1;
+  private lastLength = 0;
+  /** while samples stream in, the whole path is redrawn at most this often (adaptive) */
+  private streaming = false;
+  private nextPathAt = 0;
+  private pathTimer: ReturnType<typeof setTimeout> | undefined;
 
   constructor(container: HTMLElement, private readonly opts: FrameOptions) {
     this.root = document.createElement('figure');
@@ -135,10 +147,15 @@ export class FrameView {
   }
 
   /** New data (or more of it): the extent follows the largest radius. */
-  setData(buffer: TrajectoryBuffer, geometry: Geometry, initial: Initial, minExtent: number): void {
+  setData(buffer: TrajectoryBuffer, geometry: Geometry, initial: Initial, minExtent: number, streaming = false): void {
     this.buffer = buffer;
     this.geometry = geometry;
     this.initial = initial;
+    this.streaming = streaming;
+    // a new run or a thinned buffer: the trail's indices changed
+    if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) this.pastUpto = -1;
+    this.lastLength = buffer.length;
+    this.pastDecimation = buffer.decimation;
     const rmax = Math.max(buffer.maxRadius, Math.hypot(initial.x, initial.y));
     this.pathDirty = true;
     const want = niceExtent(Math.max(rmax * 1.08, minExtent, geometry.l * 1.5));
@@ -246,20 +263,27 @@ export class FrameView {
     }
     this.root.dataset.points = String(n);
     this.root.dataset.rLast = n > 0 ? String(this.buffer!.column('r')[n - 1]) : '';
+    this.root.dataset.tLast = n > 0 ? String(this.buffer!.column('t')[n - 1]) : '';
     this.root.dataset.shown = String(Math.max(i + 1, 0));
   }
 
   private stroke(ctx: CanvasRenderingContext2D, from: number, to: number, colour: string, width: number): void {
-    ctx.beginPath();
-    for (let i = from; i <= to; i++) {
-      const [px, py] = this.point(i);
-      if (i === from) ctx.moveTo(this.x(px), this.y(py));
-      else ctx.lineTo(this.x(px), this.y(py));
-    }
     ctx.strokeStyle = colour;
     ctx.lineWidth = width;
     ctx.lineJoin = 'round';
-    ctx.stroke();
+    ctx.lineCap = 'round';
+    // in pieces: one stroke of tens of thousands of crossing segments (a thinned long run is
+    // all chords) costs a rasteriser seconds; pieces of a few hundred cost it milliseconds
+    for (let start = from; start < to; start += STROKE_PIECE) {
+      const end = Math.min(to, start + STROKE_PIECE);
+      ctx.beginPath();
+      for (let i = start; i <= end; i++) {
+        const [px, py] = this.point(i);
+        if (i === start) ctx.moveTo(this.x(px), this.y(py));
+        else ctx.lineTo(this.x(px), this.y(py));
+      }
+      ctx.stroke();
+    }
   }
 
   private drawPath(): void {
@@ -270,23 +294,53 @@ export class FrameView {
     const upto = Math.min(this.index, n - 1);
     const style = getComputedStyle(this.root);
     const base = parseFloat(style.getPropertyValue('--path-width')) || 1.6;
-    if (this.pathDirty) {
+    const now = performance.now();
+    let rebuilt = false;
+    if (this.pathDirty && this.streaming && now < this.nextPathAt) {
+      // tens of thousands of segments cost a software rasteriser a lot: while samples stream
+      // in, redraw the whole path only after four times the last redraw took
+      if (this.pathTimer === undefined) {
+        this.pathTimer = setTimeout(() => {
+          this.pathTimer = undefined;
+          this.draw();
+        }, this.nextPathAt - now);
+      }
+    } else if (this.pathDirty) {
       this.pathDirty = false;
-      const cache = this.pathCache;
-      cache.width = this.canvas.width;
-      cache.height = this.canvas.height;
-      const c = cache.getContext('2d');
+      this.pastUpto = -1;
+      for (const cache of [this.pathCache, this.pastCache]) {
+        cache.width = this.canvas.width;
+        cache.height = this.canvas.height;
+      }
+      const c = this.pathCache.getContext('2d');
       if (c && n >= 2) {
         c.setTransform(dpr, 0, 0, dpr, 0, 0);
         this.stroke(c, 0, n - 1, style.getPropertyValue('--path-future').trim() || '#bbb', base * 0.75);
       }
+      rebuilt = true;
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     if (n < 2) return;
     ctx.drawImage(this.pathCache, 0, 0);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    if (upto > 0) this.stroke(ctx, 0, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
+    // the first use of a new path rasterises it: that is the cost to space out
+    if (rebuilt) this.nextPathAt = performance.now() + 4 * (performance.now() - now);
+    if (upto > 0) {
+      const past = this.pastCache.getContext('2d');
+      if (!past) return;
+      if (upto < this.pastUpto || this.pastUpto < 0) {
+        past.setTransform(1, 0, 0, 1, 0, 0);
+        past.clearRect(0, 0, this.pastCache.width, this.pastCache.height);
+        this.pastUpto = 0;
+      }
+      if (upto > this.pastUpto) {
+        // only the new part of the trail: drawing it all every frame would cost as much as the path
+        past.setTransform(dpr, 0, 0, dpr, 0, 0);
+        this.stroke(past, this.pastUpto, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
+        this.pastUpto = upto;
+      }
+      ctx.drawImage(this.pastCache, 0, 0);
+    }
   }
 
   private enableDrag(): void {

@@ -119,3 +119,36 @@ describe('encodeUrl(state)', () => {
     }
   });
 });
+
+describe('the published keys', () => {
+  // A key, once published in a link, keeps its meaning for good: this list only ever grows. A
+  // failure here means a key was renamed, removed or changed kind — old links would break.
+  const PUBLISHED: [key: string, kind: string][] = [
+    ['model', 'enum'], ['pu', 'bool'], ['m', 'number'], ['g', 'number'], ['gr', 'number'], ['v0', 'number'], ['mu', 'number'],
+    ['w', 'number'], ['l', 'number'], ['M', 'number'], ['Dt', 'number'], ['Dr', 'number'], ['seed', 'number'], ['iv', 'enum'],
+    ['R0', 'number'], ['th0', 'number'], ['ph0', 'number'], ['T', 'number'], ['speed', 'number'], ['circ', 'bool'], ['play', 'bool'],
+    ['map', 'bool'], ['res', 'number'], ['mapT', 'number'], ['cut', 'number'], ['phmin', 'number'], ['phmax', 'number'],
+    ['rmin', 'number'], ['rmax', 'number'], ['portrait', 'bool'], ['stab', 'bool'], ['smin', 'number'], ['smax', 'number'],
+    ['sn', 'number'], ['acc', 'bool'], ['accx', 'number'], ['accn', 'number'], ['pres', 'bool'], ['theme', 'enum'], ['ui', 'enum'],
+    ['embed', 'bool'], ['early', 'enum'], ['refine', 'enum'], ['kernel', 'enum'], ['tomo', 'list'],
+  ];
+
+  it('are all still read, with the same kind', () => {
+    const byKey = new Map(FIELDS.map((f) => [f.key as string, f.kind as string]));
+    for (const [key, kind] of PUBLISHED) expect(byKey.get(key), key).toBe(kind);
+  });
+
+  it('are the only keys: a new one is added to the list above', () => {
+    expect(FIELDS.map((f) => f.key as string).sort()).toEqual(PUBLISHED.map(([k]) => k).sort());
+  });
+
+  it('keep every option an enum ever offered', () => {
+    const options = (key: string) => (FIELDS.find((f) => f.key === key) as { options: readonly string[] }).options;
+    expect(options('early')).toEqual(expect.arrayContaining(['settle', 'all', 'off']));
+    expect(options('refine')).toEqual(expect.arrayContaining(['off', '2', '4']));
+    expect(options('kernel')).toEqual(expect.arrayContaining(['auto', 'simd128', 'scalar']));
+    expect(options('iv')).toEqual(expect.arrayContaining(['rest', 'fluid', 'swim']));
+    expect(options('model')).toEqual(expect.arrayContaining(['inertial', 'overdamped']));
+    expect(options('ui')).toEqual(expect.arrayContaining(['full', 'basic', 'none']));
+  });
+});

@@ -101,16 +101,17 @@ proptest! {
     }
 
     #[test]
-    fn tiles_complete_with_valid_codes(p in params(), t in prop_oneof![9 => 1.0..30.0f64, 1 => any_f64()], cutoff in prop_oneof![9 => 1.0..100.0f64, 1 => any_f64()], od in any::<bool>()) {
+    fn tiles_complete_with_valid_codes(p in params(), t in prop_oneof![9 => 1.0..30.0f64, 1 => any_f64()], cutoff in prop_oneof![9 => 1.0..100.0f64, 1 => any_f64()], od in any::<bool>(), refine in prop_oneof![6 => Just(1u32), 2 => Just(2u32), 2 => Just(4u32), 1 => 0..40u32]) {
         let model = if od { ModelKind::Overdamped } else { ModelKind::Inertial };
-        let s = ClassifySettings { model, t_end: t, cutoff, dt: 0.05, early: EarlyStop { escape: true, settle: true } };
-        let g = Grid { nx: 3, ny: 2, ..Grid::default() };
+        let s = ClassifySettings { model, t_end: t, cutoff, dt: 0.05, early: EarlyStop { escape: true, settle: true }, refine };
+        let g = Grid { nx: 5, ny: 4, ..Grid::default() };
         match classify::compute_tile(&p, &g, &TileRect::whole(&g), &s) {
             Err(e) => prop_assert!(field_named(&e), "{e}"),
             Ok(tile) => {
-                prop_assert_eq!(tile.codes.len(), 6);
+                prop_assert_eq!(tile.codes.len(), 20);
                 prop_assert!(tile.codes.iter().all(|&c| c <= 2));
-                prop_assert!(tile.values.iter().all(|v| v.is_finite()));
+                // NaN marks a cell the refinement filled instead of integrating; nothing else is
+                prop_assert!(tile.values.iter().all(|v| v.is_finite() || (refine > 1 && v.is_nan())));
             }
         }
     }

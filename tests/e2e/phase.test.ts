@@ -71,6 +71,19 @@ describe('the map computed in the workers', () => {
   }
 });
 
+describe('the WASM kernel control', () => {
+  it('reloads the page with the new build, every other setting kept', async () => {
+    const page = await open('?v=1&m=0.17&res=16&play=0');
+    expect(await page.textContent('#phasemap .map-progress')).toContain('WASM simd128');
+    await Promise.all([page.waitForEvent('load'), page.selectOption('#ctl-kernel', 'scalar')]);
+    await waitIdle(page, 60_000);
+    const url = new URL(page.url());
+    expect([url.searchParams.get('kernel'), url.searchParams.get('m'), url.searchParams.get('res')]).toEqual(['scalar', '0.17', '16']);
+    expect(await page.textContent('#phasemap .map-progress')).toContain('WASM scalar');
+    await page.close();
+  });
+});
+
 describe('boundary refinement (opt-in)', () => {
   it('is labelled approximate, and equals the native CLI with the same tiles', async () => {
     const page = await open('?v=1&m=0.1&gr=0.2&res=32&mapT=120&play=0&refine=4');

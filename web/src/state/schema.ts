@@ -100,6 +100,8 @@ export interface EnumField<K extends keyof State = keyof State> {
   key: K;
   label: string;
   options: readonly string[];
+  /** what the control shows for each option (the link keeps the option itself) */
+  optionLabels?: Readonly<Record<string, string>>;
   help: string;
 }
 
@@ -221,8 +223,8 @@ export const FIELDS: readonly Field[] = [
   { kind: 'enum', key: 'ui', label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
   { kind: 'bool', key: 'embed', label: 'Embedded', help: 'for an iframe: no page header' },
   { kind: 'enum', key: 'early', label: 'Map shortcuts (exact)', options: ['settle', 'all', 'off'], help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force' },
-  { kind: 'enum', key: 'refine', label: 'Boundary refinement (approximate)', options: ['off', '2', '4'], help: 'compute every 2nd or 4th cell first and integrate the rest only near a domain wall; cells in uniform regions are filled from their neighbours and a small island can be missed (at most 6 and 39 of 16,384 cells changed on the Fig. 4 and 5 maps)' },
-  { kind: 'enum', key: 'kernel', label: 'WASM kernel', options: ['auto', 'simd128', 'scalar'], help: 'auto: the 128-bit SIMD build where the browser has it, else the scalar one; both give the same bits (changing it reloads the page)' },
+  { kind: 'enum', key: 'refine', label: 'Boundary refinement (approximate)', options: ['off', '2', '4'], optionLabels: { off: 'off (every cell integrated)', '2': 'every 2nd cell first', '4': 'every 4th cell first' }, help: 'compute every 2nd or 4th cell first and integrate the rest only near a domain wall; cells in uniform regions are filled from their neighbours and a small island can be missed (at most 6 and 39 of 16,384 cells changed on the Fig. 4 and 5 maps)' },
+  { kind: 'enum', key: 'kernel', label: 'WASM kernel', options: ['auto', 'simd128', 'scalar'], optionLabels: { auto: 'auto (SIMD where available)', simd128: 'simd128', scalar: 'scalar' }, help: 'auto: the 128-bit SIMD build where the browser has it, else the scalar one; both give the same bits (changing it reloads the page)' },
   { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 

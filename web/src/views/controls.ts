@@ -114,7 +114,7 @@ export class Controls {
       for (const o of f.options) {
         const opt = document.createElement('option');
         opt.value = o;
-        opt.textContent = o;
+        opt.textContent = f.optionLabels?.[o] ?? o;
         select.appendChild(opt);
       }
       select.addEventListener('change', () => this.store.set({ [f.key]: select.value } as Partial<State>));

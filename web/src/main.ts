@@ -155,14 +155,19 @@ function redrawFrames(): void {
   showTime(player.time);
 }
 
+/** Heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists). */
+let whenCoarseDrawn: (f: () => void) => void = (f) => f();
+
 function replot(): void {
   clearTimeout(plotTimer);
   plotTimer = undefined;
   plotting++;
   status.set('series', true);
-  void series.update(buffer, store.get().T).finally(() => {
-    plotting--;
-    if (plotting === 0) status.set('series', false);
+  whenCoarseDrawn(() => {
+    void series.update(buffer, store.get().T).finally(() => {
+      plotting--;
+      if (plotting === 0) status.set('series', false);
+    });
   });
 }
 
@@ -315,6 +320,7 @@ const phase = new PhaseSection($('phase'), store, {
   message: (id, text) => messages.set(id, text, 'error'),
   engine: () => ENGINE_VERSION,
 });
+whenCoarseDrawn = (f) => phase.afterCoarse(f);
 Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
 Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
 Object.defineProperty(metrics, 'phase', { get: () => phase });

@@ -102,6 +102,34 @@ export class PhaseSection {
     this.mark(store.get());
   }
 
+  /** True from a change until the main map's coarse level is drawn. */
+  private coarsePending = false;
+  private coarseGen = 0;
+  private coarseWaiters: (() => void)[] = [];
+
+  /**
+   * Run `f` once the main map's coarse level is drawn, at most `maxMs` from now: heavy redraws
+   * (Plotly) wait for it, so the workers are fed the map's first tiles without a pause.
+   */
+  afterCoarse(f: () => void, maxMs = 250): void {
+    if (!this.coarsePending) return f();
+    let ran = false;
+    const once = () => {
+      if (ran) return;
+      ran = true;
+      f();
+    };
+    this.coarseWaiters.push(once);
+    setTimeout(once, maxMs);
+  }
+
+  private coarseDrawn(): void {
+    this.coarsePending = false;
+    const waiters = this.coarseWaiters;
+    this.coarseWaiters = [];
+    for (const w of waiters) w();
+  }
+
   /** The main map's sink, timing the coarse level and the full map from the last change. */
   private sinkWithTimings() {
     const view = this.main;
@@ -111,12 +139,17 @@ export class PhaseSection {
       begin: (levels: Parameters<PhaseMapView['begin']>[0], inputs: MapInputs, gen: number) => {
         coarseTiles = levels[0].tiles.length;
         coarseDone = 0;
+        this.coarsePending = true;
+        this.coarseGen = gen;
         view.begin(levels, inputs, gen);
       },
       tile: (...a: Parameters<PhaseMapView['tile']>) => {
         view.tile(...a);
-        if (a[0].index === 0 && ++coarseDone === coarseTiles && Number.isNaN(this.timings.coarseMs)) {
-          this.timings.coarseMs = performance.now() - this.timings.changedAt;
+        if (a[0].index === 0 && ++coarseDone === coarseTiles) {
+          if (Number.isNaN(this.timings.coarseMs)) this.timings.coarseMs = performance.now() - this.timings.changedAt;
+          // after this tile is painted, not inside the loop that paints cached ones
+          const gen = this.coarseGen;
+          queueMicrotask(() => gen === this.coarseGen && this.coarseDrawn());
         }
       },
       progress: (d: number, t: number, r: number) => view.progress(d, t, r),
@@ -136,6 +169,7 @@ export class PhaseSection {
     const s = this.store.get();
     this.root.hidden = !s.map;
     if (!s.map) {
+      this.coarseDrawn();
       this.mainCtl.stop();
       for (const c of this.tomoCtls) c.stop();
       this.hooks.busy('map', false);

@@ -27,7 +27,7 @@ interface Slot {
 }
 
 /** Tiles handed to one worker at a time. */
-export const DEPTH = 2;
+export const DEPTH = 4;
 
 interface Queued {
   job: TileJob;

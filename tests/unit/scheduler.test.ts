@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { TileCache, inputsKey, tileKey } from '../../web/src/phase/cache';
 import { levels } from '../../web/src/phase/controller';
-import { Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
+import { DEPTH, Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
 import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/src/shared/tiles';
 
 /** A worker that records what it is sent and answers when told to. */
@@ -55,17 +55,19 @@ function setup(size = 2) {
 }
 
 describe('Scheduler', () => {
-  it('hands out tiles in order, two per worker so none idles between tiles', () => {
+  it(`hands out tiles in order, ${DEPTH} per worker so none idles between tiles`, () => {
+    expect(DEPTH).toBe(4);
     const { s, workers, got, owner } = setup(2);
-    s.submit('main', 1, jobs('main', 1, 5), owner);
-    expect(workers.map((w) => w.jobs.map((j) => j.key))).toEqual([['main-1-0', 'main-1-2'], ['main-1-1', 'main-1-3']]);
+    s.submit('main', 1, jobs('main', 1, 9), owner);
+    // every worker's first place before any second one
+    expect(workers.map((w) => w.jobs.map((j) => j.key))).toEqual([
+      ['main-1-0', 'main-1-2', 'main-1-4', 'main-1-6'],
+      ['main-1-1', 'main-1-3', 'main-1-5', 'main-1-7'],
+    ]);
     workers[0].finish();
-    expect(workers[0].jobs.map((j) => j.key)).toEqual(['main-1-2', 'main-1-4']);
-    workers[1].finish();
-    workers[0].finish();
-    workers[1].finish();
-    workers[0].finish();
-    expect(got.map((r) => r.key)).toEqual(['main-1-0', 'main-1-1', 'main-1-2', 'main-1-3', 'main-1-4']);
+    expect(workers[0].jobs.map((j) => j.key)).toEqual(['main-1-2', 'main-1-4', 'main-1-6', 'main-1-8']);
+    while (workers.some((w) => w.current)) for (const w of workers) if (w.current) w.finish();
+    expect(got.map((r) => r.key).sort()).toEqual(Array.from({ length: 9 }, (_, i) => `main-1-${i}`).sort());
     expect(s.pending('main')).toEqual({ queued: 0, running: 0, generations: [] });
   });
 

@@ -22,11 +22,13 @@ export interface Owner {
 
 interface Slot {
   worker: WorkerLike;
-  /** the tile running and the one waiting behind it: the worker never idles between tiles */
+  /** the tile running and the ones waiting behind it: the worker never idles between tiles,
+   *  even while the main thread is busy for a moment (a Plotly redraw) */
   jobs: TileJob[];
 }
 
-/** Tiles handed to one worker at a time. */
+/** Tiles handed to one worker at a time (a coarse tile is ~10 ms of work: four bridge a busy
+ *  main thread; a cancel drops the queued ones in the worker at once). */
 export const DEPTH = 4;
 
 interface Queued {

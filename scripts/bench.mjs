@@ -9,9 +9,9 @@ const T = 200;
 const CLI = 'wasm-core/target/release/rototaxis';
 const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
-const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16 }) =>
+const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
   JSON.parse(
-    execFileSync(CLI, ['bench', '--m', String(m), '--n', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', early, '--refine', String(refine), '--tile', String(tile)], {
+    execFileSync(CLI, ['bench', '--m', String(m), '--n', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', early, '--refine', String(refine), '--tile', String(tile), '--isa', isa], {
       encoding: 'utf8',
       stdio: ['ignore', 'pipe', 'ignore'],
     }),
@@ -58,11 +58,14 @@ for (const { dt, cutoff, note } of [
   const nativeCodes = JSON.parse(
     execFileSync(CLI, ['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', 'off', '--threads', '2'], { encoding: 'utf8', maxBuffer: 1 << 28 }),
   ).codes;
-  console.log(`  native: ${fmt(native.cells_per_second)} cells/s`);
+  const baseline = nativeBench({ dt, cutoff, isa: 'baseline' });
+  console.log(`  native (AVX2, 4 f64 per register): ${fmt(native.cells_per_second)} cells/s; native without AVX2 (SSE2, 2 per register, the width of simd128): ${fmt(baseline.cells_per_second)} cells/s`);
   for (const b of builds) {
     const w = wasmRate(b.core, { dt, cutoff });
     const same = JSON.stringify(w.codes) === JSON.stringify(nativeCodes);
-    console.log(`  WASM ${b.name} (Node ${process.version}): ${fmt(w.rate)} cells/s = ${(w.rate / native.cells_per_second).toFixed(2)} × native; same codes as native: ${same}`);
+    console.log(
+      `  WASM ${b.name} (Node ${process.version}): ${fmt(w.rate)} cells/s = ${(w.rate / native.cells_per_second).toFixed(2)} × native, ${(w.rate / baseline.cells_per_second).toFixed(2)} × native at equal SIMD width; same codes as native: ${same}`,
+    );
   }
 }
 

@@ -82,6 +82,11 @@ fn rk4(q: &InertialCoeffs, y: &mut Block, h: f64) {
 }
 
 /// [`run_cells_generic`] compiled for the best instruction set this CPU has (same bits: no FMA).
+/// Benchmarks only: skip the AVX2 path and run the baseline (SSE2, two f64 per register — the
+/// width of WASM's simd128), to compare WASM with native at equal SIMD width. Same bits either way.
+#[cfg(not(target_arch = "wasm32"))]
+pub static BASELINE_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
 pub fn run_cells(
     p: &Params,
     settings: &ClassifySettings,
@@ -93,7 +98,9 @@ pub fn run_cells(
 ) {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed)
+            && std::arch::is_x86_feature_detected!("avx2")
+        {
             // SAFETY: the CPU supports AVX2, checked just above.
             unsafe { run_cells_avx2(p, settings, cert, next_cell, initial, keep_going, done) };
             return;

@@ -7,6 +7,8 @@ mod batch;
 pub mod early;
 pub mod refine;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use batch::BASELINE_ONLY;
 pub use batch::LANES;
 pub use early::EarlyStop;
 

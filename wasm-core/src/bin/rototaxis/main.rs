@@ -264,12 +264,23 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         ..ClassifySettings::default()
     };
     s.validate()?;
+    // `--isa baseline`: no AVX2 (two f64 per register, as in WASM's simd128)
+    let isa = f.string("isa").unwrap_or_else(|| "auto".into());
+    match isa.as_str() {
+        "auto" => classify::BASELINE_ONLY.store(false, std::sync::atomic::Ordering::Relaxed),
+        "baseline" => classify::BASELINE_ONLY.store(true, std::sync::atomic::Ordering::Relaxed),
+        v => {
+            return Err(UsageError(format!(
+                "--isa: '{v}' is not allowed: auto or baseline"
+            )))
+        }
+    }
     let start = Instant::now();
     let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, 2, 4096)? as u32)?;
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
-        "bench: native RK4, {}-cell batches, dt={} {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        "bench: native RK4, {}-cell batches, isa={isa}, dt={} {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
         classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
     Ok(

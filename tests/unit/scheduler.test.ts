@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { TileCache, inputsKey, tileKey } from '../../web/src/phase/cache';
 import { levels } from '../../web/src/phase/controller';
-import { DEPTH, Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
+import { DEPTH_CELLS, DEPTH_MAX, Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
 import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/src/shared/tiles';
 
 /** A worker that records what it is sent and answers when told to. */
@@ -38,8 +38,8 @@ const inputs: MapInputs = {
   settings: { model: 'inertial', t_end: 200, cutoff: 50, dt: 0.025, early: { escape: false, settle: true }, refine: 1 },
 };
 
-function jobs(owner: string, gen: number, n: number): TileJob[] {
-  return Array.from({ length: n }, (_, i) => ({ owner, gen, key: `${owner}-${gen}-${i}`, inputs, rect: { col0: i, row0: 0, cols: 1, rows: 1 } }));
+function jobs(owner: string, gen: number, n: number, cells = 1): TileJob[] {
+  return Array.from({ length: n }, (_, i) => ({ owner, gen, key: `${owner}-${gen}-${i}`, inputs, rect: { col0: i, row0: 0, cols: cells, rows: 1 } }));
 }
 
 function setup(size = 2) {
@@ -55,10 +55,11 @@ function setup(size = 2) {
 }
 
 describe('Scheduler', () => {
-  it(`hands out tiles in order, ${DEPTH} per worker so none idles between tiles`, () => {
-    expect(DEPTH).toBe(4);
+  it('hands out tiles in order, several per worker so none idles between tiles', () => {
     const { s, workers, got, owner } = setup(2);
-    s.submit('main', 1, jobs('main', 1, 9), owner);
+    s.submit('main', 1, jobs('main', 1, 9, 512), owner);
+    // tiles of 512 cells: four fill a worker's DEPTH_CELLS
+    expect([DEPTH_CELLS, DEPTH_MAX]).toEqual([2048, 8]);
     // every worker's first place before any second one
     expect(workers.map((w) => w.jobs.map((j) => j.key))).toEqual([
       ['main-1-0', 'main-1-2', 'main-1-4', 'main-1-6'],
@@ -69,6 +70,17 @@ describe('Scheduler', () => {
     while (workers.some((w) => w.current)) for (const w of workers) if (w.current) w.finish();
     expect(got.map((r) => r.key).sort()).toEqual(Array.from({ length: 9 }, (_, i) => `main-1-${i}`).sort());
     expect(s.pending('main')).toEqual({ queued: 0, running: 0, generations: [] });
+  });
+
+  it('sends all 16 tiles of a coarse map at once, and full-resolution tiles two at a time', () => {
+    const coarse = setup(2);
+    coarse.s.submit('main', 1, jobs('main', 1, 16, 256), coarse.owner);
+    expect(coarse.workers.map((w) => w.jobs.length)).toEqual([8, 8]);
+    const full = setup(2);
+    full.s.submit('main', 1, jobs('main', 1, 64, 1024), full.owner);
+    expect(full.workers.map((w) => w.jobs.length)).toEqual([2, 2]);
+    full.workers[1].finish();
+    expect(full.workers.map((w) => w.jobs.length)).toEqual([2, 2]);
   });
 
   it('drops queued tiles of an old generation, cancels running ones and never delivers them', async () => {

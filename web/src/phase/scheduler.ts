@@ -27,14 +27,22 @@ interface Slot {
   jobs: TileJob[];
 }
 
-/** Tiles handed to one worker at a time (a coarse tile is ~10 ms of work: four bridge a busy
- *  main thread; a cancel drops the queued ones in the worker at once). */
-export const DEPTH = 4;
+/** Cells handed to one worker ahead of time: the 16 tiles of a coarse 64² map all go out at
+ *  once (8 × 256 cells per worker), so they are computed while the main thread is busy with the
+ *  change; full-resolution tiles (1024 cells) two at a time, so the last ones balance. A cancel
+ *  drops queued tiles in the worker at once. */
+export const DEPTH_CELLS = 2048;
+/** and never more tiles than this per worker */
+export const DEPTH_MAX = 8;
 
 interface Queued {
   job: TileJob;
   priority: number;
   order: number;
+}
+
+function cells(jobs: TileJob[]): number {
+  return jobs.reduce((n, j) => n + j.rect.cols * j.rect.rows, 0);
 }
 
 export class Scheduler {
@@ -123,12 +131,13 @@ export class Scheduler {
   }
 
   private dispatch(): void {
-    // fill every worker's first place before any second one; a new generation waits until the
-    // cancelled tiles of its owner have left the workers (within one chunk), so at most one
-    // generation of an owner is ever in flight
-    for (let depth = 1; depth <= DEPTH; depth++) {
+    // one tile per worker per round, so every worker's first place fills before any second one;
+    // a new generation waits until the cancelled tiles of its owner have left the workers
+    // (within one chunk), so at most one generation of an owner is ever in flight
+    for (let round = 0; round < DEPTH_MAX; round++) {
       for (const slot of this.slots) {
-        if (slot.jobs.length >= depth) continue;
+        if (slot.jobs.length > round || slot.jobs.length >= DEPTH_MAX) continue;
+        if (slot.jobs.length > 0 && cells(slot.jobs) >= DEPTH_CELLS) continue;
         const i = this.queue.findIndex((q) => !this.draining(q.job.owner, q.job.gen));
         if (i < 0) return;
         const [next] = this.queue.splice(i, 1);

@@ -68,6 +68,7 @@ await cargoTests();
 if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
   await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
+  await check('typecheck tests', 'npx', ['tsc', '-p', 'tests/tsconfig.json', '--noEmit']);
   await vitest('unit tests');
   const site = await check('vite build', 'npx', ['vite', 'build']);
   const offline = site && (await check('vite build (offline, one file)', 'npx', ['vite', 'build', '-c', 'vite.offline.config.ts']));

@@ -38,6 +38,10 @@ export interface FrameOptions {
 const MARGIN = { top: 34, right: 14, bottom: 52, left: 58 };
 const ARROW_PX = 46;
 
+/** Circles smaller than this carry no label (it would cover the swimmer). */
+const MIN_LABELLED_RADIUS_PX = 14;
+/** Labels closer than this to another are left out. */
+const LABEL_GAP_PX = 13;
 /** Segments per stroke of the path. */
 const STROKE_PIECE = 256;
 
@@ -194,6 +198,9 @@ export class FrameView {
     const cy = this.y(0);
     const k = this.x(1) - this.x(0);
     const extent = this.extent * 1.02;
+    // labels sit on top of their circles; one that would land on another's (concentric circles
+    // a few pixels apart) or on a circle too small to carry it is left out, its circle kept
+    const placed: number[] = [];
     this.plot
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
@@ -201,8 +208,10 @@ export class FrameView {
         // a circle larger than the view is left out rather than drawn across the axes
         const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`).attr('visibility', o.r <= extent ? 'visible' : 'hidden');
         g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
-        // the label sits on top of its circle: concentric circles stack their labels
-        g.select('text').attr('x', cx).attr('y', cy - o.r * k - 5).attr('text-anchor', 'middle').text(o.label);
+        const y = cy - o.r * k - 5;
+        const fits = o.r <= extent && o.r * k >= MIN_LABELLED_RADIUS_PX && placed.every((p) => Math.abs(p - y) >= LABEL_GAP_PX);
+        if (fits) placed.push(y);
+        g.select('text').attr('x', cx).attr('y', y).attr('text-anchor', 'middle').attr('visibility', fits ? null : 'hidden').text(o.label);
       });
   }
 

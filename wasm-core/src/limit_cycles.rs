@@ -53,8 +53,7 @@ pub struct Circle {
 
 /// eq. (radius_limit)
 pub fn radius_b(p: &Params, omega0: f64) -> f64 {
-    p.gamma * p.v0
-        / (p.m * p.m * omega0.powi(4) + p.gamma * p.gamma * (p.omega - omega0).powi(2)).sqrt()
+    p.gamma * p.v0 / (p.m * p.m * omega0.powi(4) + p.gamma * p.gamma * (p.omega - omega0).powi(2)).sqrt()
 }
 
 /// The residuals of the three stationary equations (radial, tangential, rotational).
@@ -71,13 +70,7 @@ fn circle(p: &Params, branch: Branch, r0: f64, omega0: f64) -> Circle {
     // Δ from the radial and tangential equations
     let cos_d = -p.m * r0 * omega0 * omega0 / (p.gamma * p.v0);
     let sin_d = -r0 * (omega0 - p.omega) / p.v0;
-    Circle {
-        branch,
-        r0,
-        omega0,
-        delta: libm::atan2(sin_d, cos_d),
-        b: radius_b(p, omega0),
-    }
+    Circle { branch, r0, omega0, delta: libm::atan2(sin_d, cos_d), b: radius_b(p, omega0) }
 }
 
 /// Bisection for a sign change of f on [a, b] to full precision.
@@ -108,14 +101,8 @@ pub fn circles(p: &Params) -> Vec<Circle> {
     if p.v0 <= 0.0 || p.omega == 0.0 {
         return Vec::new();
     }
-    let all = if p.torque_m != 0.0 {
-        circles_with_torque(p)
-    } else {
-        circles_without_torque(p)
-    };
-    all.into_iter()
-        .filter(|c| [c.r0, c.omega0, c.delta, c.b].iter().all(|v| v.is_finite()) && c.r0 > 0.0)
-        .collect()
+    let all = if p.torque_m != 0.0 { circles_with_torque(p) } else { circles_without_torque(p) };
+    all.into_iter().filter(|c| [c.r0, c.omega0, c.delta, c.b].iter().all(|v| v.is_finite()) && c.r0 > 0.0).collect()
 }
 
 fn circles_without_torque(p: &Params) -> Vec<Circle> {
@@ -165,8 +152,7 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
     let u_of = |r: f64| p.torque_m / (p.gamma_r - k * r * r / p.v0);
     let f = |r: f64| {
         let u = u_of(r);
-        r * r * (p.m * p.m * (p.omega + u).powi(4) + p.gamma * p.gamma * u * u)
-            - (p.gamma * p.v0).powi(2)
+        r * r * (p.m * p.m * (p.omega + u).powi(4) + p.gamma * p.gamma * u * u) - (p.gamma * p.v0).powi(2)
     };
     // scan R0 on a logarithmic grid, skipping the pole of u at K R0² = γ_R v0
     let (lo, hi, n) = (1e-4_f64, 1e5_f64, 4000);
@@ -181,8 +167,7 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
                 let s1 = p.gamma_r - k * r * r / p.v0;
                 (s0 < 0.0) != (s1 < 0.0)
             };
-            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) && !pole_between
-            {
+            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) && !pole_between {
                 let r0 = bisect(f, r_prev, r);
                 out.push(circle(p, Branch::Torque, r0, p.omega + u_of(r0)));
             }
@@ -237,27 +222,11 @@ pub fn linear_matrix(p: &Params, c: &Circle) -> Mat6 {
 fn polar_rhs(model: &Inertial, z: &[f64; 6]) -> [f64; 6] {
     let [r, th, phi, rd, thd, phd] = *z;
     let (s, c) = (libm::sin(th), libm::cos(th));
-    let u = [
-        r * c,
-        r * s,
-        rd * c - r * thd * s,
-        rd * s + r * thd * c,
-        phi,
-        phd,
-        libm::cos(phi),
-        libm::sin(phi),
-    ];
+    let u = [r * c, r * s, rd * c - r * thd * s, rd * s + r * thd * c, phi, phd, libm::cos(phi), libm::sin(phi)];
     let mut du = [0.0; 8];
     model.rhs(&u, &mut du);
     let (ax, ay) = (du[2], du[3]);
-    [
-        rd,
-        thd,
-        phd,
-        ax * c + ay * s + r * thd * thd,
-        (-ax * s + ay * c - 2.0 * rd * thd) / r,
-        du[5],
-    ]
+    [rd, thd, phd, ax * c + ay * s + r * thd * thd, (-ax * s + ay * c - 2.0 * rd * thd) / r, du[5]]
 }
 
 /// A central-difference Jacobian of the full equations at the circle, independent of
@@ -286,11 +255,7 @@ pub fn eigenvalues(a: &Mat6) -> Option<Vec<Eigen>> {
         return None;
     }
     let schur = nalgebra::Schur::try_new(*a, f64::EPSILON, 10_000)?;
-    let mut e: Vec<Eigen> = schur
-        .complex_eigenvalues()
-        .iter()
-        .map(|z| Eigen { re: z.re, im: z.im })
-        .collect();
+    let mut e: Vec<Eigen> = schur.complex_eigenvalues().iter().map(|z| Eigen { re: z.re, im: z.im }).collect();
     if !e.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
         return None;
     }
@@ -301,11 +266,8 @@ pub fn eigenvalues(a: &Mat6) -> Option<Vec<Eigen>> {
 /// λ*: the eigenvalue with the largest real part, the zero mode (δθ = δφ) excluded; of a
 /// complex pair, the one with Im λ ≥ 0.
 pub fn lambda_star(eigs: &[Eigen]) -> Option<Eigen> {
-    let zero = eigs
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.re.hypot(a.1.im).total_cmp(&b.1.re.hypot(b.1.im)))
-        .map(|(i, _)| i);
+    let zero =
+        eigs.iter().enumerate().min_by(|a, b| a.1.re.hypot(a.1.im).total_cmp(&b.1.re.hypot(b.1.im))).map(|(i, _)| i);
     eigs.iter()
         .enumerate()
         .filter(|(i, _)| Some(*i) != zero)
@@ -360,36 +322,13 @@ pub struct Transition {
 
 /// Every m in [m_min, m_max] where Re λ* of a branch crosses zero: a scan of `n` masses,
 /// then bisection of each sign change to full precision.
-pub fn transitions(
-    p: &Params,
-    m_min: f64,
-    m_max: f64,
-    n: usize,
-) -> Result<Vec<Transition>, FieldError> {
+pub fn transitions(p: &Params, m_min: f64, m_max: f64, n: usize) -> Result<Vec<Transition>, FieldError> {
     p.validate()?;
-    check_range(
-        "m_min",
-        m_min,
-        0.0,
-        1e3,
-        true,
-        "a finite number in (0, 1000]",
-    )?;
-    check_range(
-        "m_max",
-        m_max,
-        m_min,
-        1e3,
-        true,
-        "a finite number in (m_min, 1000]",
-    )?;
+    check_range("m_min", m_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
+    check_range("m_max", m_max, m_min, 1e3, true, "a finite number in (m_min, 1000]")?;
     let n = n.clamp(8, 100_000);
     let mut out = Vec::new();
-    let branches: &[Branch] = if p.torque_m == 0.0 {
-        &[Branch::A, Branch::BMinus, Branch::BPlus]
-    } else {
-        &[]
-    };
+    let branches: &[Branch] = if p.torque_m == 0.0 { &[Branch::A, Branch::BMinus, Branch::BPlus] } else { &[] };
     for &branch in branches {
         let mut prev: Option<(f64, f64)> = None;
         for i in 0..=n {
@@ -399,16 +338,8 @@ pub fn transitions(
                 if (r0 < 0.0) != (r1 < 0.0) {
                     let f = |m: f64| re_lambda_star(p, branch, m).unwrap_or(f64::NAN);
                     let ms = bisect(f, m0, m1);
-                    let direction = if r0 > 0.0 {
-                        "stabilizes"
-                    } else {
-                        "destabilizes"
-                    };
-                    out.push(Transition {
-                        branch,
-                        m: ms,
-                        direction,
-                    });
+                    let direction = if r0 > 0.0 { "stabilizes" } else { "destabilizes" };
+                    out.push(Transition { branch, m: ms, direction });
                 }
             }
             prev = cur;

@@ -68,16 +68,7 @@ impl InertialCoeffs {
 
     /// The accelerations (v̇x, v̇y, φ̈); the batched tile kernel uses exactly this arithmetic.
     #[inline(always)]
-    pub fn accel(
-        &self,
-        x: f64,
-        y: f64,
-        vx: f64,
-        vy: f64,
-        w: f64,
-        c: f64,
-        s: f64,
-    ) -> (f64, f64, f64) {
+    pub fn accel(&self, x: f64, y: f64, vx: f64, vy: f64, w: f64, c: f64, s: f64) -> (f64, f64, f64) {
         (
             self.gv * c - self.gm * (vx + self.omega * y),
             self.gv * s - self.gm * (vy - self.omega * x),
@@ -88,12 +79,7 @@ impl InertialCoeffs {
 
 impl Inertial {
     pub fn new(p: Params) -> Self {
-        Inertial {
-            p,
-            c: InertialCoeffs::new(&p),
-            inv_m: 1.0 / p.m,
-            inv_j: 1.0 / p.inertia(),
-        }
+        Inertial { p, c: InertialCoeffs::new(&p), inv_m: 1.0 / p.m, inv_j: 1.0 / p.inertia() }
     }
 
     /// The initial state for (R_int, θ_int, φ_int) and the velocity convention of NOTES.md.
@@ -109,11 +95,7 @@ impl Inertial {
             // eq. (eom_o) and (eom_o2)
             InitVelocity::Swim => {
                 let od = Overdamped::new(self.p);
-                (
-                    self.p.v0 * c - w * y,
-                    self.p.v0 * s + w * x,
-                    od.phi_dot(x, y, c, s),
-                )
+                (self.p.v0 * c - w * y, self.p.v0 * s + w * x, od.phi_dot(x, y, c, s))
             }
         };
         [x, y, vx, vy, ic.phi0, phidot, c, s]
@@ -169,11 +151,7 @@ pub struct Overdamped {
 
 impl Overdamped {
     pub fn new(p: Params) -> Self {
-        Overdamped {
-            p,
-            inv_gr: 1.0 / p.gamma_r,
-            k: p.torque_coefficient(),
-        }
+        Overdamped { p, inv_gr: 1.0 / p.gamma_r, k: p.torque_coefficient() }
     }
 
     /// eq. (eom_o2): φ̇ = ω + (M + τ)/γ_R
@@ -184,13 +162,7 @@ impl Overdamped {
 
     pub fn initial_state(&self, ic: &Initial) -> [f64; 5] {
         let (s, c) = (libm::sin(ic.phi0), libm::cos(ic.phi0));
-        [
-            ic.r0 * libm::cos(ic.theta0),
-            ic.r0 * libm::sin(ic.theta0),
-            ic.phi0,
-            c,
-            s,
-        ]
+        [ic.r0 * libm::cos(ic.theta0), ic.r0 * libm::sin(ic.theta0), ic.phi0, c, s]
     }
 }
 
@@ -230,21 +202,14 @@ pub struct Reduced {
 
 impl Reduced {
     pub fn new(p: &Params) -> Self {
-        Reduced {
-            v0: p.v0,
-            kappa0: p.kappa0(),
-            m_over_gr: p.torque_m / p.gamma_r,
-        }
+        Reduced { v0: p.v0, kappa0: p.kappa0(), m_over_gr: p.torque_m / p.gamma_r }
     }
 
     /// (Ṙ, α̇) at (R, α).
     #[inline]
     pub fn velocity(&self, r: f64, alpha: f64) -> (f64, f64) {
         // eq. (eom_alpha): Ṙ = v0 cos α;  eq. (eom_alpha2): α̇ = (κ0 R − v0/R) sin α
-        (
-            self.v0 * libm::cos(alpha),
-            (self.kappa0 * r - self.v0 / r) * libm::sin(alpha) - self.m_over_gr,
-        )
+        (self.v0 * libm::cos(alpha), (self.kappa0 * r - self.v0 / r) * libm::sin(alpha) - self.m_over_gr)
     }
 }
 
@@ -263,11 +228,7 @@ mod tests {
     #[test]
     fn overdamped_polar_components_match_eqs_eom_oo() {
         // eqs. (eom_oo)-(eom_oo2): Ṙ = v0 cos(θ−φ), θ̇ = ω − v0 sin(θ−φ)/R
-        let p = Params {
-            v0: 1.7,
-            omega: 0.8,
-            ..Params::default()
-        };
+        let p = Params { v0: 1.7, omega: 0.8, ..Params::default() };
         let od = Overdamped::new(p);
         let (r, th, ph) = (3.1_f64, 0.7_f64, -0.4_f64);
         let u = [r * th.cos(), r * th.sin(), ph, ph.cos(), ph.sin()];
@@ -287,23 +248,12 @@ mod tests {
     fn initial_velocity_conventions() {
         let p = Params::default();
         let m = Inertial::new(p);
-        let ic = Initial {
-            r0: 2.0,
-            theta0: 0.0,
-            phi0: 0.3,
-            init_velocity: InitVelocity::Fluid,
-        };
+        let ic = Initial { r0: 2.0, theta0: 0.0, phi0: 0.3, init_velocity: InitVelocity::Fluid };
         let u = m.initial_state(&ic);
         assert_eq!([u[2], u[3], u[5]], [0.0, p.omega * 2.0, p.omega]);
-        let u = m.initial_state(&Initial {
-            init_velocity: InitVelocity::Rest,
-            ..ic
-        });
+        let u = m.initial_state(&Initial { init_velocity: InitVelocity::Rest, ..ic });
         assert_eq!([u[2], u[3], u[5]], [0.0, 0.0, 0.0]);
-        let u = m.initial_state(&Initial {
-            init_velocity: InitVelocity::Swim,
-            ..ic
-        });
+        let u = m.initial_state(&Initial { init_velocity: InitVelocity::Swim, ..ic });
         assert!((u[2] - p.v0 * 0.3f64.cos()).abs() < 1e-15);
     }
 }

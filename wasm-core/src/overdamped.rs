@@ -68,9 +68,7 @@ pub fn summary(p: &Params, ic: &Initial) -> Result<Summary, FieldError> {
         r_star: rs,
         linear_frequency: linear_frequency(p),
         alpha_int: alpha,
-        invariant: (p.torque_m == 0.0 && p.v0 > 0.0)
-            .then(|| invariant(p, ic.r0, alpha))
-            .filter(|v| v.is_finite()),
+        invariant: (p.torque_m == 0.0 && p.v0 > 0.0).then(|| invariant(p, ic.r0, alpha)).filter(|v| v.is_finite()),
         epicycle_amplitude: amp,
     })
 }
@@ -90,47 +88,17 @@ pub struct LinearAccuracy {
 
 /// Δ_R for a start at (R* + δR0, π/2 + δα0): integrate the reduced system for `periods` linear
 /// periods with tight tolerance and take the largest radial excursion. Needs M = 0 and κ0 > 0.
-pub fn linear_accuracy(
-    p: &Params,
-    d_r0: f64,
-    d_alpha0: f64,
-    periods: f64,
-) -> Result<LinearAccuracy, FieldError> {
+pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<LinearAccuracy, FieldError> {
     p.validate()?;
     let allowed = "needs mu > 0, v0 > 0 (a fixed point R* exists)";
-    let rs = r_star(p).ok_or(FieldError {
-        field: "mu",
-        value: format!("{}", p.mu),
-        allowed,
-    })?;
+    let rs = r_star(p).ok_or(FieldError { field: "mu", value: format!("{}", p.mu), allowed })?;
     check_range("dR0", d_r0, -rs, 1e4, true, "a finite number > -R*")?;
-    check_range(
-        "dalpha0",
-        d_alpha0,
-        -PI,
-        PI,
-        false,
-        "a finite number in [-pi, pi]",
-    )?;
-    check_range(
-        "periods",
-        periods,
-        0.0,
-        1e4,
-        true,
-        "a finite number in (0, 10000]",
-    )?;
+    check_range("dalpha0", d_alpha0, -PI, PI, false, "a finite number in [-pi, pi]")?;
+    check_range("periods", periods, 0.0, 1e4, true, "a finite number in (0, 10000]")?;
     let sys = Reduced::new(p);
     let period = 2.0 * PI / linear_frequency(p).unwrap_or(1.0);
     let t_end = periods * period;
-    let mut d = Dopri5::new(
-        0.0,
-        [rs + d_r0, FRAC_PI_2 + d_alpha0],
-        Tolerances {
-            rtol: 1e-12,
-            atol: 1e-13,
-        },
-    );
+    let mut d = Dopri5::new(0.0, [rs + d_r0, FRAC_PI_2 + d_alpha0], Tolerances { rtol: 1e-12, atol: 1e-13 });
     d.h_max = period / 50.0;
     let mut max_dev = d_r0.abs();
     while d.t < t_end {
@@ -145,12 +113,7 @@ pub fn linear_accuracy(
     }
     let linear = epicycle_amplitude(p, d_r0, d_alpha0);
     let ratio = if max_dev > 0.0 { linear / max_dev } else { 1.0 };
-    Ok(LinearAccuracy {
-        linear,
-        numerical: max_dev,
-        ratio,
-        deviation: (ratio - 1.0).abs(),
-    })
+    Ok(LinearAccuracy { linear, numerical: max_dev, ratio, deviation: (ratio - 1.0).abs() })
 }
 
 /// The overdamped phase portrait (Fig. 2) on a grid of the R–α plane: for each cell centre
@@ -165,36 +128,11 @@ pub fn portrait_grid(
     na: usize,
 ) -> Result<Vec<f64>, FieldError> {
     p.validate()?;
-    check_range(
-        "r_max",
-        r_max,
-        0.0,
-        1e4,
-        true,
-        "a finite number in (0, 10000]",
-    )?;
-    check_range(
-        "a_min",
-        a_min,
-        -10.0,
-        10.0,
-        false,
-        "a finite number in [-10, 10]",
-    )?;
-    check_range(
-        "a_max",
-        a_max,
-        a_min,
-        10.0,
-        true,
-        "a finite number in (a_min, 10]",
-    )?;
+    check_range("r_max", r_max, 0.0, 1e4, true, "a finite number in (0, 10000]")?;
+    check_range("a_min", a_min, -10.0, 10.0, false, "a finite number in [-10, 10]")?;
+    check_range("a_max", a_max, a_min, 10.0, true, "a finite number in (a_min, 10]")?;
     if nr == 0 || na == 0 || nr > 2048 || na > 2048 {
-        return Err(FieldError {
-            field: "n",
-            value: format!("{nr}x{na}"),
-            allowed: "1 to 2048 cells per side",
-        });
+        return Err(FieldError { field: "n", value: format!("{nr}x{na}"), allowed: "1 to 2048 cells per side" });
     }
     let sys = Reduced::new(p);
     let mut out = Vec::with_capacity(nr * na * 3);
@@ -205,11 +143,7 @@ pub fn portrait_grid(
             let inv = invariant(p, r, a);
             let (dr, da) = sys.velocity(r, a);
             // an overflowing invariant (κ0 < 0, large R) is clamped, never NaN
-            out.push(if inv.is_finite() {
-                inv
-            } else {
-                inv.signum() * f64::MAX
-            });
+            out.push(if inv.is_finite() { inv } else { inv.signum() * f64::MAX });
             out.push(dr);
             out.push(da);
         }
@@ -234,25 +168,10 @@ pub fn accuracy_tile(
     })?;
     let (x0, x1, y0, y1) = bounds;
     for (field, v) in [("x_min", x0), ("x_max", x1), ("y_min", y0), ("y_max", y1)] {
-        check_range(
-            field,
-            v,
-            -0.99,
-            10.0,
-            false,
-            "a finite number in [-0.99, 10]",
-        )?;
+        check_range(field, v, -0.99, 10.0, false, "a finite number in [-0.99, 10]")?;
     }
     let (col0, row0, cols, rows) = rect;
-    if nx == 0
-        || ny == 0
-        || nx > 1024
-        || ny > 1024
-        || cols == 0
-        || rows == 0
-        || col0 + cols > nx
-        || row0 + rows > ny
-    {
+    if nx == 0 || ny == 0 || nx > 1024 || ny > 1024 || cols == 0 || rows == 0 || col0 + cols > nx || row0 + rows > ny {
         return Err(FieldError {
             field: "rect",
             value: format!("{cols}x{rows} at ({col0},{row0})"),

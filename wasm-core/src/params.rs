@@ -16,11 +16,7 @@ pub struct FieldError {
 
 impl fmt::Display for FieldError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} = {} is not allowed: {}",
-            self.field, self.value, self.allowed
-        )
+        write!(f, "{} = {} is not allowed: {}", self.field, self.value, self.allowed)
     }
 }
 
@@ -39,11 +35,7 @@ pub fn check_range(
     if ok {
         Ok(())
     } else {
-        Err(FieldError {
-            field,
-            value: format_value(value),
-            allowed,
-        })
+        Err(FieldError { field, value: format_value(value), allowed })
     }
 }
 
@@ -117,14 +109,7 @@ impl Params {
         const SYM: &str = "a finite number in [-1000, 1000]";
         const NONNEG: &str = "a finite number in [0, 1000]";
         check_range("m", self.m, 0.0, PARAM_MAX, true, POS)?;
-        check_range(
-            "mu",
-            self.mu,
-            -1.0,
-            1.0,
-            false,
-            "a finite number in [-1, 1]",
-        )?;
+        check_range("mu", self.mu, -1.0, 1.0, false, "a finite number in [-1, 1]")?;
         check_range("l", self.l, 0.0, PARAM_MAX, true, POS)?;
         check_range("gamma", self.gamma, 0.0, PARAM_MAX, true, POS)?;
         check_range("gamma_r", self.gamma_r, 0.0, PARAM_MAX, true, POS)?;
@@ -146,8 +131,7 @@ impl Params {
                 return Err(FieldError {
                     field,
                     value: format_value(value),
-                    allowed:
-                        "a value whose ratios in the equations (γ/m, γ_R/J, κ0, γv0/m) stay finite",
+                    allowed: "a value whose ratios in the equations (γ/m, γ_R/J, κ0, γv0/m) stay finite",
                 });
             }
         }
@@ -250,12 +234,7 @@ pub struct Initial {
 impl Default for Initial {
     /// The Fig. 5 initial condition.
     fn default() -> Self {
-        Initial {
-            r0: 2.5,
-            theta0: 0.0,
-            phi0: std::f64::consts::FRAC_PI_4,
-            init_velocity: InitVelocity::Rest,
-        }
+        Initial { r0: 2.5, theta0: 0.0, phi0: std::f64::consts::FRAC_PI_4, init_velocity: InitVelocity::Rest }
     }
 }
 
@@ -266,30 +245,9 @@ pub const R_MAX: f64 = 1e4;
 
 impl Initial {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range(
-            "r0",
-            self.r0,
-            0.0,
-            R_MAX,
-            false,
-            "a finite number in [0, 10000]",
-        )?;
-        check_range(
-            "theta0",
-            self.theta0,
-            -ANGLE_MAX,
-            ANGLE_MAX,
-            false,
-            "a finite number in [-10000, 10000]",
-        )?;
-        check_range(
-            "phi0",
-            self.phi0,
-            -ANGLE_MAX,
-            ANGLE_MAX,
-            false,
-            "a finite number in [-10000, 10000]",
-        )?;
+        check_range("r0", self.r0, 0.0, R_MAX, false, "a finite number in [0, 10000]")?;
+        check_range("theta0", self.theta0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
+        check_range("phi0", self.phi0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
         Ok(())
     }
 }
@@ -328,10 +286,7 @@ mod tests {
             let e = p.validate().unwrap_err();
             assert_eq!(e.field, field);
             let msg = e.to_string();
-            assert!(
-                msg.starts_with(field) && msg.contains(" is not allowed: a finite number in "),
-                "{msg}"
-            );
+            assert!(msg.starts_with(field) && msg.contains(" is not allowed: a finite number in "), "{msg}");
         }
     }
 
@@ -339,28 +294,16 @@ mod tests {
     fn error_message_has_value_and_range() {
         let mut p = Params::default();
         p.m = -1.0;
-        assert_eq!(
-            p.validate().unwrap_err().to_string(),
-            "m = -1 is not allowed: a finite number in (0, 1000]"
-        );
+        assert_eq!(p.validate().unwrap_err().to_string(), "m = -1 is not allowed: a finite number in (0, 1000]");
         let mut i = Initial::default();
         i.r0 = f64::NAN;
-        assert_eq!(
-            i.validate().unwrap_err().to_string(),
-            "r0 = NaN is not allowed: a finite number in [0, 10000]"
-        );
+        assert_eq!(i.validate().unwrap_err().to_string(), "r0 = NaN is not allowed: a finite number in [0, 10000]");
     }
 
     #[test]
     fn torque_cartesian_equals_polar_form() {
         // eq. (3): −(m/2)μ̃lω² R sin(θ − φ)
-        let p = Params {
-            m: 0.3,
-            mu: 0.7,
-            l: 1.3,
-            omega: 0.9,
-            ..Params::default()
-        };
+        let p = Params { m: 0.3, mu: 0.7, l: 1.3, omega: 0.9, ..Params::default() };
         let (r, th, ph) = (2.3_f64, 0.4_f64, -1.1_f64);
         let polar = -p.torque_coefficient() * r * (th - ph).sin();
         let cart = p.torque(r * th.cos(), r * th.sin(), ph.cos(), ph.sin());

@@ -20,45 +20,18 @@ pub enum Method {
 
 impl Default for Method {
     fn default() -> Self {
-        Method::Dopri5 {
-            rtol: 1e-9,
-            atol: 1e-11,
-            dt_max: 0.1,
-        }
+        Method::Dopri5 { rtol: 1e-9, atol: 1e-11, dt_max: 0.1 }
     }
 }
 
 impl Method {
     pub fn validate(&self) -> Result<(), FieldError> {
         match *self {
-            Method::Rk4 { dt } => {
-                check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]")
-            }
+            Method::Rk4 { dt } => check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]"),
             Method::Dopri5 { rtol, atol, dt_max } => {
-                check_range(
-                    "rtol",
-                    rtol,
-                    1e-14,
-                    1e-2,
-                    false,
-                    "a finite number in [1e-14, 1e-2]",
-                )?;
-                check_range(
-                    "atol",
-                    atol,
-                    1e-16,
-                    1e-2,
-                    false,
-                    "a finite number in [1e-16, 1e-2]",
-                )?;
-                check_range(
-                    "dt_max",
-                    dt_max,
-                    1e-6,
-                    1e3,
-                    false,
-                    "a finite number in [1e-6, 1000]",
-                )
+                check_range("rtol", rtol, 1e-14, 1e-2, false, "a finite number in [1e-14, 1e-2]")?;
+                check_range("atol", atol, 1e-16, 1e-2, false, "a finite number in [1e-16, 1e-2]")?;
+                check_range("dt_max", dt_max, 1e-6, 1e3, false, "a finite number in [1e-6, 1000]")
             }
         }
     }
@@ -99,21 +72,8 @@ pub struct Sample {
 }
 
 /// The names of the output series, in the order of [`Series::columns`].
-pub const SERIES_NAMES: [&str; 13] = [
-    "t",
-    "x",
-    "y",
-    "x_rot",
-    "y_rot",
-    "phi",
-    "theta",
-    "phi_dot",
-    "theta_dot",
-    "r",
-    "r_dot",
-    "torque",
-    "v2",
-];
+pub const SERIES_NAMES: [&str; 13] =
+    ["t", "x", "y", "x_rot", "y_rot", "phi", "theta", "phi_dot", "theta_dot", "r", "r_dot", "torque", "v2"];
 
 /// A trajectory as one array per series.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
@@ -242,18 +202,9 @@ impl Observe<5> for Overdamped {
 }
 
 enum Engine<const N: usize> {
-    Fixed {
-        y: [f64; N],
-        t: f64,
-        dt: f64,
-    },
+    Fixed { y: [f64; N], t: f64, dt: f64 },
     Adaptive(Dopri5<N>),
-    Stochastic {
-        y: [f64; N],
-        t: f64,
-        dt: f64,
-        rng: Rng,
-    },
+    Stochastic { y: [f64; N], t: f64, dt: f64, rng: Rng },
 }
 
 /// A model, its integrator and the sampling clock.
@@ -266,12 +217,7 @@ struct Runner<S, const N: usize> {
 impl<S: Observe<N>, const N: usize> Runner<S, N> {
     fn new(sys: S, y0: [f64; N], method: Method) -> Self {
         let engine = if sys.params().has_noise() {
-            Engine::Stochastic {
-                y: y0,
-                t: 0.0,
-                dt: method.noise_dt(),
-                rng: Rng::new(sys.params().seed),
-            }
+            Engine::Stochastic { y: y0, t: 0.0, dt: method.noise_dt(), rng: Rng::new(sys.params().seed) }
         } else {
             match method {
                 Method::Rk4 { dt } => Engine::Fixed { y: y0, t: 0.0, dt },
@@ -282,11 +228,7 @@ impl<S: Observe<N>, const N: usize> Runner<S, N> {
                 }
             }
         };
-        Runner {
-            sys,
-            engine,
-            steps: 0,
-        }
+        Runner { sys, engine, steps: 0 }
     }
 
     fn time(&self) -> f64 {
@@ -382,23 +324,12 @@ pub const DEFAULT_MAX_STEPS: u64 = 50_000_000;
 impl TrajectorySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
         self.method.validate()?;
-        check_range(
-            "t",
-            self.t_end,
-            0.0,
-            T_MAX,
-            true,
-            "a finite number in (0, 1e7]",
-        )?;
+        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
         if let Some(r) = self.r_stop {
             check_range("r_stop", r, 0.0, 1e12, true, "a finite number in (0, 1e12]")?;
         }
         if self.max_steps == 0 {
-            return Err(FieldError {
-                field: "max_steps",
-                value: "0".into(),
-                allowed: "an integer ≥ 1",
-            });
+            return Err(FieldError { field: "max_steps", value: "0".into(), allowed: "an integer ≥ 1" });
         }
         if self.samples < 2 || self.samples > SAMPLES_MAX {
             return Err(FieldError {
@@ -434,21 +365,11 @@ pub struct Simulation {
     escaped: Option<f64>,
 }
 
-fn observe<S: Observe<N>, const N: usize>(
-    sys: &S,
-    u: &[f64; N],
-    t: f64,
-    theta: f64,
-    omega: f64,
-) -> Sample {
+fn observe<S: Observe<N>, const N: usize>(sys: &S, u: &[f64; N], t: f64, theta: f64, omega: f64) -> Sample {
     let [x, y, vx, vy, phi, phi_dot, c, s] = sys.kinematics(u);
     let r2 = x * x + y * y;
     let r = r2.sqrt();
-    let (r_dot, theta_dot) = if r2 > 0.0 {
-        ((x * vx + y * vy) / r, (x * vy - y * vx) / r2)
-    } else {
-        (0.0, 0.0)
-    };
+    let (r_dot, theta_dot) = if r2 > 0.0 { ((x * vx + y * vy) / r, (x * vy - y * vx) / r2) } else { (0.0, 0.0) };
     // rotating frame: rotate the rest-frame position by −ωt
     let (sw, cw) = (libm::sin(omega * t), libm::cos(omega * t));
     Sample {
@@ -480,11 +401,7 @@ fn wrap_pi(a: f64) -> f64 {
 }
 
 impl Simulation {
-    pub fn new(
-        p: &Params,
-        ic: &Initial,
-        settings: &TrajectorySettings,
-    ) -> Result<Self, FieldError> {
+    pub fn new(p: &Params, ic: &Initial, settings: &TrajectorySettings) -> Result<Self, FieldError> {
         p.validate()?;
         ic.validate()?;
         settings.validate()?;
@@ -546,9 +463,7 @@ impl Simulation {
     }
 
     pub fn is_done(&self) -> bool {
-        self.next_sample >= self.settings.samples
-            || self.failure.is_some()
-            || self.escaped.is_some()
+        self.next_sample >= self.settings.samples || self.failure.is_some() || self.escaped.is_some()
     }
 
     fn track_theta(&mut self, x: f64, y: f64) -> f64 {
@@ -594,21 +509,13 @@ impl Simulation {
             // fixed-step methods land exactly on the next sample; the adaptive one interpolates
             let (result, x, y) = match &mut self.runner {
                 AnyRunner::Inertial(r) => {
-                    let stop = if r.fixed_step() {
-                        ts
-                    } else {
-                        self.settings.t_end
-                    };
+                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
                     let res = r.step(stop);
                     let u = r.state();
                     (res, u[0], u[1])
                 }
                 AnyRunner::Overdamped(r) => {
-                    let stop = if r.fixed_step() {
-                        ts
-                    } else {
-                        self.settings.t_end
-                    };
+                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
                     let res = r.step(stop);
                     let u = r.state();
                     (res, u[0], u[1])
@@ -627,11 +534,7 @@ impl Simulation {
                 None => (t_end, 1),
             };
             for j in 1..=subs {
-                let tj = if j == subs {
-                    t_end
-                } else {
-                    t_start + (t_end - t_start) * j as f64 / subs as f64
-                };
+                let tj = if j == subs { t_end } else { t_start + (t_end - t_start) * j as f64 / subs as f64 };
                 while self.next_sample < self.settings.samples {
                     let ts = self.sample_time(self.next_sample);
                     if ts >= tj {
@@ -659,14 +562,8 @@ impl Simulation {
     /// The start of the last step, for the adaptive method (which has dense output).
     fn step_span(&self) -> Option<f64> {
         match &self.runner {
-            AnyRunner::Inertial(Runner {
-                engine: Engine::Adaptive(d),
-                ..
-            }) => Some(d.t_prev()),
-            AnyRunner::Overdamped(Runner {
-                engine: Engine::Adaptive(d),
-                ..
-            }) => Some(d.t_prev()),
+            AnyRunner::Inertial(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
+            AnyRunner::Overdamped(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
             _ => None,
         }
     }
@@ -688,20 +585,7 @@ impl Simulation {
     /// run as a failure instead. Returns false then.
     fn emit(&mut self, t: f64, out: &mut Series) -> bool {
         let s = self.sample_at(t);
-        let values = [
-            s.x,
-            s.y,
-            s.x_rot,
-            s.y_rot,
-            s.phi,
-            s.theta,
-            s.phi_dot,
-            s.theta_dot,
-            s.r,
-            s.r_dot,
-            s.torque,
-            s.v2,
-        ];
+        let values = [s.x, s.y, s.x_rot, s.y_rot, s.phi, s.theta, s.phi_dot, s.theta_dot, s.r, s.r_dot, s.torque, s.v2];
         if values.iter().all(|v| v.is_finite()) {
             out.push(&s);
             self.next_sample += 1;

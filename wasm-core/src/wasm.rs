@@ -43,10 +43,7 @@ impl TrajectoryRun {
         let ic: Initial = parse("initial", initial)?;
         let s: TrajectorySettings = parse("settings", settings)?;
         let sim = Simulation::new(&p, &ic, &s).map_err(field)?;
-        Ok(TrajectoryRun {
-            sim,
-            buf: Series::default(),
-        })
+        Ok(TrajectoryRun { sim, buf: Series::default() })
     }
 
     /// Advance to time `t_target` with at most `max_steps` steps; returns the new samples.
@@ -93,9 +90,7 @@ impl TileRun {
         let g: Grid = parse("grid", grid)?;
         let r: TileRect = parse("rect", rect)?;
         let s: ClassifySettings = parse("settings", settings)?;
-        Ok(TileRun {
-            job: TileJob::new(&p, &g, &r, &s).map_err(field)?,
-        })
+        Ok(TileRun { job: TileJob::new(&p, &g, &r, &s).map_err(field)? })
     }
 
     /// Spend about `step_budget` integration steps; true when the tile is complete.
@@ -151,11 +146,7 @@ pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> 
     let mut rows = Vec::new();
     for &m in masses {
         let q = Params { m, ..p };
-        let list = if q.validate().is_ok() {
-            limit_cycles::stability(&q).unwrap_or_default()
-        } else {
-            Vec::new()
-        };
+        let list = if q.validate().is_ok() { limit_cycles::stability(&q).unwrap_or_default() } else { Vec::new() };
         rows.push(serde_json::json!({ "m": m, "circles": list }));
     }
     Ok(serde_json::Value::Array(rows).to_string())
@@ -163,12 +154,7 @@ pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> 
 
 /// Fig. 7 at one initial deviation, as JSON.
 #[wasm_bindgen(js_name = linearAccuracy)]
-pub fn linear_accuracy(
-    params: &str,
-    d_r0: f64,
-    d_alpha0: f64,
-    periods: f64,
-) -> Result<String, JsError> {
+pub fn linear_accuracy(params: &str, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<String, JsError> {
     let p: Params = parse("params", params)?;
     let a = overdamped::linear_accuracy(&p, d_r0, d_alpha0, periods).map_err(field)?;
     serde_json::to_string(&a).map_err(|e| JsError::new(&e.to_string()))
@@ -176,14 +162,7 @@ pub fn linear_accuracy(
 
 /// The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
 #[wasm_bindgen(js_name = portraitGrid)]
-pub fn portrait_grid(
-    params: &str,
-    r_max: f64,
-    a_min: f64,
-    a_max: f64,
-    nr: u32,
-    na: u32,
-) -> Result<Vec<f64>, JsError> {
+pub fn portrait_grid(params: &str, r_max: f64, a_min: f64, a_max: f64, nr: u32, na: u32) -> Result<Vec<f64>, JsError> {
     let p: Params = parse("params", params)?;
     overdamped::portrait_grid(&p, r_max, a_min, a_max, nr as usize, na as usize).map_err(field)
 }

@@ -3,10 +3,7 @@
 use std::process::Command;
 
 fn rototaxis(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_rototaxis"))
-        .args(args)
-        .output()
-        .expect("runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_rototaxis")).args(args).output().expect("runs");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -23,60 +20,21 @@ fn json(args: &[&str]) -> serde_json::Value {
 #[test]
 fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
     let cases: &[(&[&str], &str)] = &[
-        (
-            &["classify", "--m", "-1"],
-            "--m: -1 is not allowed: a finite number in (0, 1000]",
-        ),
-        (
-            &["classify", "--gamma", "abc"],
-            "--gamma: 'abc' is not allowed: a finite number",
-        ),
-        (
-            &["classify", "--m", "1e999"],
-            "--m: '1e999' is not allowed: a finite number",
-        ),
-        (
-            &["classify", "--mu", "2"],
-            "--mu: 2 is not allowed: a finite number in [-1, 1]",
-        ),
-        (
-            &["classify", "--gamma-r", "0"],
-            "--gamma-r: 0 is not allowed",
-        ),
-        (
-            &["classify", "--model", "quantum"],
-            "--model: 'quantum' is not allowed: one of inertial, overdamped",
-        ),
-        (
-            &["classify", "--init-velocity", "up"],
-            "--init-velocity: 'up' is not allowed: one of rest, fluid, swim",
-        ),
-        (
-            &["classify", "--cutoff", "-5"],
-            "--cutoff: -5 is not allowed",
-        ),
+        (&["classify", "--m", "-1"], "--m: -1 is not allowed: a finite number in (0, 1000]"),
+        (&["classify", "--gamma", "abc"], "--gamma: 'abc' is not allowed: a finite number"),
+        (&["classify", "--m", "1e999"], "--m: '1e999' is not allowed: a finite number"),
+        (&["classify", "--mu", "2"], "--mu: 2 is not allowed: a finite number in [-1, 1]"),
+        (&["classify", "--gamma-r", "0"], "--gamma-r: 0 is not allowed"),
+        (&["classify", "--model", "quantum"], "--model: 'quantum' is not allowed: one of inertial, overdamped"),
+        (&["classify", "--init-velocity", "up"], "--init-velocity: 'up' is not allowed: one of rest, fluid, swim"),
+        (&["classify", "--cutoff", "-5"], "--cutoff: -5 is not allowed"),
         (&["classify", "--bogus", "1"], "--bogus: unknown flag"),
         (&["classify", "--m"], "--m: missing value"),
-        (
-            &["phase-diagram", "--nx", "0"],
-            "--nx: '0' is not allowed: an integer in [1, 4096]",
-        ),
-        (
-            &["phase-diagram", "--r-min", "5", "--r-max", "2"],
-            "--r-max: 2 is not allowed",
-        ),
-        (
-            &["trajectory", "--samples", "1"],
-            "--samples: '1' is not allowed: an integer in [2, 10000000]",
-        ),
-        (
-            &["trajectory", "--t", "NaN"],
-            "--t: 'NaN' is not allowed: a finite number",
-        ),
-        (
-            &["transition", "--m-min", "0.5", "--m-max", "0.1"],
-            "--m-max: 0.1 is not allowed",
-        ),
+        (&["phase-diagram", "--nx", "0"], "--nx: '0' is not allowed: an integer in [1, 4096]"),
+        (&["phase-diagram", "--r-min", "5", "--r-max", "2"], "--r-max: 2 is not allowed"),
+        (&["trajectory", "--samples", "1"], "--samples: '1' is not allowed: an integer in [2, 10000000]"),
+        (&["trajectory", "--t", "NaN"], "--t: 'NaN' is not allowed: a finite number"),
+        (&["transition", "--m-min", "0.5", "--m-max", "0.1"], "--m-max: 0.1 is not allowed"),
         (&["fly"], "unknown subcommand 'fly'"),
     ];
     for (args, expected) in cases {
@@ -90,32 +48,9 @@ fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
 
 #[test]
 fn trajectory_has_every_series() {
-    let v = json(&[
-        "trajectory",
-        "--m",
-        "0.15",
-        "--gamma-r",
-        "0.25",
-        "--t",
-        "5",
-        "--samples",
-        "11",
-    ]);
-    for name in [
-        "t",
-        "x",
-        "y",
-        "x_rot",
-        "y_rot",
-        "phi",
-        "theta",
-        "phi_dot",
-        "theta_dot",
-        "r",
-        "r_dot",
-        "torque",
-        "v2",
-    ] {
+    let v = json(&["trajectory", "--m", "0.15", "--gamma-r", "0.25", "--t", "5", "--samples", "11"]);
+    for name in ["t", "x", "y", "x_rot", "y_rot", "phi", "theta", "phi_dot", "theta_dot", "r", "r_dot", "torque", "v2"]
+    {
         assert_eq!(v[name].as_array().map(|a| a.len()), Some(11), "{name}");
     }
     assert_eq!(v["r"][0], 2.5);
@@ -123,19 +58,7 @@ fn trajectory_has_every_series() {
 
 #[test]
 fn phase_diagram_codes_are_row_major_from_small_r() {
-    let args = [
-        "phase-diagram",
-        "--m",
-        "0.2",
-        "--nx",
-        "8",
-        "--ny",
-        "6",
-        "--t",
-        "100",
-        "--cutoff",
-        "50",
-    ];
+    let args = ["phase-diagram", "--m", "0.2", "--nx", "8", "--ny", "6", "--t", "100", "--cutoff", "50"];
     let v = json(&args);
     let codes = v["codes"].as_array().unwrap();
     assert_eq!(codes.len(), 48);
@@ -155,17 +78,7 @@ fn phase_diagram_codes_are_row_major_from_small_r() {
 fn phase_diagram_writes_a_png() {
     let path = std::env::temp_dir().join(format!("rototaxis-cli-{}.png", std::process::id()));
     let p = path.to_str().unwrap();
-    json(&[
-        "phase-diagram",
-        "--nx",
-        "4",
-        "--ny",
-        "3",
-        "--t",
-        "10",
-        "--png",
-        p,
-    ]);
+    json(&["phase-diagram", "--nx", "4", "--ny", "3", "--t", "10", "--png", p]);
     let bytes = std::fs::read(&path).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
     assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 4);
@@ -174,44 +87,14 @@ fn phase_diagram_writes_a_png() {
 
 #[test]
 fn classify_limit_cycles_stability_transition_overdamped() {
-    let v = json(&[
-        "classify",
-        "--m",
-        "0.2",
-        "--gamma-r",
-        "0.2",
-        "--r0",
-        "9",
-        "--phi0",
-        "0",
-        "--theta0",
-        "0",
-    ]);
+    let v = json(&["classify", "--m", "0.2", "--gamma-r", "0.2", "--r0", "9", "--phi0", "0", "--theta0", "0"]);
     assert_eq!(v["class"], "escaped");
     assert!(v["t_escape"].as_f64().unwrap() > 0.0);
-    let v = json(&[
-        "classify",
-        "--m",
-        "0.2",
-        "--gamma-r",
-        "0.2",
-        "--r0",
-        "2.5",
-        "--phi0",
-        "-2.5",
-    ]);
+    let v = json(&["classify", "--m", "0.2", "--gamma-r", "0.2", "--r0", "2.5", "--phi0", "-2.5"]);
     assert_eq!(v["class"], "confined");
     assert!(v["t_escape"].is_null());
 
-    let v = json(&[
-        "limit-cycles",
-        "--m",
-        "0.15",
-        "--gamma",
-        "0.5",
-        "--gamma-r",
-        "0.25",
-    ]);
+    let v = json(&["limit-cycles", "--m", "0.15", "--gamma", "0.5", "--gamma-r", "0.25"]);
     let sols = v["solutions"].as_array().unwrap();
     let names: Vec<_> = sols.iter().map(|s| s["branch"].as_str().unwrap()).collect();
     assert_eq!(names, ["A", "B-", "B+"]);
@@ -220,37 +103,11 @@ fn classify_limit_cycles_stability_transition_overdamped() {
     assert_eq!(bplus["stable"], true);
     assert!(bplus["lambda_star"]["re"].as_f64().unwrap() < 0.0);
 
-    let v = json(&[
-        "stability",
-        "--m",
-        "0.15",
-        "--gamma",
-        "0.5",
-        "--gamma-r",
-        "0.25",
-    ]);
-    assert_eq!(
-        v["solutions"][2]["eigenvalues"].as_array().unwrap().len(),
-        6
-    );
+    let v = json(&["stability", "--m", "0.15", "--gamma", "0.5", "--gamma-r", "0.25"]);
+    assert_eq!(v["solutions"][2]["eigenvalues"].as_array().unwrap().len(), 6);
 
-    let v = json(&[
-        "transition",
-        "--gamma",
-        "0.5",
-        "--gamma-r",
-        "0.25",
-        "--m-min",
-        "0.01",
-        "--m-max",
-        "1",
-    ]);
-    let ms: Vec<f64> = v["m_star"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|t| t["m"].as_f64().unwrap())
-        .collect();
+    let v = json(&["transition", "--gamma", "0.5", "--gamma-r", "0.25", "--m-min", "0.01", "--m-max", "1"]);
+    let ms: Vec<f64> = v["m_star"].as_array().unwrap().iter().map(|t| t["m"].as_f64().unwrap()).collect();
     assert_eq!(ms.len(), 2, "{v}");
     assert!(ms[0] > 0.05 && ms[0] < 0.15 && ms[1] > 0.15 && ms[1] < 1.0);
 

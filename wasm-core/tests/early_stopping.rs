@@ -1,79 +1,36 @@
 //! The exact shortcuts against brute force: on the six Fig. 4 panels and the Fig. 5 parameters at
 //! 128×128 the outcome codes must not differ in a single cell.
 
-use rototaxis_core::classify::{
-    compute_tile, ClassifySettings, EarlyStop, Grid, Outcome, TileRect,
-};
+use rototaxis_core::classify::{compute_tile, ClassifySettings, EarlyStop, Grid, Outcome, TileRect};
 use rototaxis_core::params::Params;
 
 fn panels() -> Vec<(&'static str, Params)> {
     let mut v: Vec<(&str, Params)> = [0.08, 0.10, 0.15, 0.20, 0.25, 0.40]
         .iter()
-        .map(|&m| {
-            (
-                "Fig. 4",
-                Params {
-                    m,
-                    gamma_r: 0.2,
-                    ..Params::default()
-                },
-            )
-        })
+        .map(|&m| ("Fig. 4", Params { m, gamma_r: 0.2, ..Params::default() }))
         .collect();
-    v.push((
-        "Fig. 5",
-        Params {
-            m: 0.15,
-            gamma: 0.5,
-            v0: 2.0,
-            gamma_r: 0.25,
-            ..Params::default()
-        },
-    ));
+    v.push(("Fig. 5", Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() }));
     v
 }
 
 #[test]
 fn early_stopping_changes_no_cell() {
-    let g = Grid {
-        nx: 128,
-        ny: 128,
-        ..Grid::default()
-    };
+    let g = Grid { nx: 128, ny: 128, ..Grid::default() };
     let (mut steps_brute, mut steps_early) = (0u64, 0u64);
     for (name, p) in panels() {
         let brute = compute_tile(
             &p,
             &g,
             &TileRect::whole(&g),
-            &ClassifySettings {
-                early: EarlyStop::OFF,
-                ..ClassifySettings::default()
-            },
+            &ClassifySettings { early: EarlyStop::OFF, ..ClassifySettings::default() },
         )
         .unwrap();
         // the default (settled cycles) and every shortcut on
-        let all = ClassifySettings {
-            early: EarlyStop {
-                escape: true,
-                settle: true,
-            },
-            ..ClassifySettings::default()
-        };
+        let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
         let with_all = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
-        assert_eq!(
-            with_all.codes, brute.codes,
-            "{name} m = {}: escape certificates",
-            p.m
-        );
-        let early =
-            compute_tile(&p, &g, &TileRect::whole(&g), &ClassifySettings::default()).unwrap();
-        let differing = brute
-            .codes
-            .iter()
-            .zip(&early.codes)
-            .filter(|(a, b)| a != b)
-            .count();
+        assert_eq!(with_all.codes, brute.codes, "{name} m = {}: escape certificates", p.m);
+        let early = compute_tile(&p, &g, &TileRect::whole(&g), &ClassifySettings::default()).unwrap();
+        let differing = brute.codes.iter().zip(&early.codes).filter(|(a, b)| a != b).count();
         eprintln!(
             "{name} m = {}: {differing} cells differ, {:.2}× fewer steps",
             p.m,
@@ -83,11 +40,7 @@ fn early_stopping_changes_no_cell() {
         // confined cells stopped early sit on their circle: the value is R to within 1e-5
         for (k, (&c, &v)) in early.codes.iter().zip(&early.values).enumerate() {
             if c == Outcome::Confined as u8 {
-                assert!(
-                    (v - brute.values[k]).abs() < 1e-4 * v.max(1.0),
-                    "cell {k}: R {v} vs {}",
-                    brute.values[k]
-                );
+                assert!((v - brute.values[k]).abs() < 1e-4 * v.max(1.0), "cell {k}: R {v} vs {}", brute.values[k]);
             }
         }
         steps_brute += brute.steps;
@@ -99,33 +52,16 @@ fn early_stopping_changes_no_cell() {
 #[test]
 fn certified_escape_times_bound_the_true_crossing() {
     // escaping cells of Fig. 4 (d): the early value is an upper bound on the brute-force crossing
-    let p = Params {
-        m: 0.2,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let g = Grid {
-        nx: 32,
-        ny: 32,
-        ..Grid::default()
-    };
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let g = Grid { nx: 32, ny: 32, ..Grid::default() };
     let brute = compute_tile(
         &p,
         &g,
         &TileRect::whole(&g),
-        &ClassifySettings {
-            early: EarlyStop::OFF,
-            ..ClassifySettings::default()
-        },
+        &ClassifySettings { early: EarlyStop::OFF, ..ClassifySettings::default() },
     )
     .unwrap();
-    let all = ClassifySettings {
-        early: EarlyStop {
-            escape: true,
-            settle: true,
-        },
-        ..ClassifySettings::default()
-    };
+    let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
     let early = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
     assert_eq!(early.codes, brute.codes);
     let mut checked = 0;

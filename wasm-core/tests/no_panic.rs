@@ -39,43 +39,34 @@ fn params() -> impl Strategy<Value = Params> {
         prop_oneof![Just(0.0), 0.0..1.0f64],
         any::<u64>(),
     )
-        .prop_map(
-            |(m, mu, l, gamma, gamma_r, v0, omega, torque_m, noise_t, noise_r, seed)| Params {
-                m,
-                mu,
-                l,
-                gamma,
-                gamma_r,
-                v0,
-                omega,
-                torque_m,
-                noise_t,
-                noise_r,
-                seed,
-            },
-        )
-}
-
-fn initial() -> impl Strategy<Value = Initial> {
-    (
-        prop_oneof![9 => 0.0..12.0f64, 1 => any_f64()],
-        any_f64(),
-        any_f64(),
-        0..3u8,
-    )
-        .prop_map(|(r0, theta0, phi0, iv)| Initial {
-            r0,
-            theta0,
-            phi0,
-            init_velocity: [InitVelocity::Rest, InitVelocity::Fluid, InitVelocity::Swim]
-                [iv as usize],
+        .prop_map(|(m, mu, l, gamma, gamma_r, v0, omega, torque_m, noise_t, noise_r, seed)| Params {
+            m,
+            mu,
+            l,
+            gamma,
+            gamma_r,
+            v0,
+            omega,
+            torque_m,
+            noise_t,
+            noise_r,
+            seed,
         })
 }
 
+fn initial() -> impl Strategy<Value = Initial> {
+    (prop_oneof![9 => 0.0..12.0f64, 1 => any_f64()], any_f64(), any_f64(), 0..3u8).prop_map(|(r0, theta0, phi0, iv)| {
+        Initial {
+            r0,
+            theta0,
+            phi0,
+            init_velocity: [InitVelocity::Rest, InitVelocity::Fluid, InitVelocity::Swim][iv as usize],
+        }
+    })
+}
+
 fn field_named(e: &rototaxis_core::FieldError) -> bool {
-    !e.field.is_empty()
-        && e.to_string().starts_with(e.field)
-        && e.to_string().contains("not allowed")
+    !e.field.is_empty() && e.to_string().starts_with(e.field) && e.to_string().contains("not allowed")
 }
 
 proptest! {

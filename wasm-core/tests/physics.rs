@@ -11,44 +11,22 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// Fig. 7: μ̃ = 1, m = 1, γ_R = 2, so κ0 = 1/4 and R* = √(v0/κ0) = 2 with v0 = 1.
 fn fig7() -> Params {
-    Params {
-        m: 1.0,
-        mu: 1.0,
-        gamma_r: 2.0,
-        v0: 1.0,
-        gamma: 1.0,
-        ..Params::default()
-    }
+    Params { m: 1.0, mu: 1.0, gamma_r: 2.0, v0: 1.0, gamma: 1.0, ..Params::default() }
 }
 
 /// Fig. 5: γ = 0.5 (v0 = 2), γ_R = 0.25, μ̃ = 1.
 fn fig5(m: f64) -> Params {
-    Params {
-        m,
-        gamma: 0.5,
-        v0: 2.0,
-        gamma_r: 0.25,
-        ..Params::default()
-    }
+    Params { m, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() }
 }
 
 fn fig5_initial() -> Initial {
-    Initial {
-        r0: 2.5,
-        theta0: 0.0,
-        phi0: FRAC_PI_4,
-        init_velocity: InitVelocity::Rest,
-    }
+    Initial { r0: 2.5, theta0: 0.0, phi0: FRAC_PI_4, init_velocity: InitVelocity::Rest }
 }
 
 fn tight(model: ModelKind, t_end: f64, samples: usize) -> TrajectorySettings {
     TrajectorySettings {
         model,
-        method: Method::Dopri5 {
-            rtol: 1e-12,
-            atol: 1e-13,
-            dt_max: 0.05,
-        },
+        method: Method::Dopri5 { rtol: 1e-12, atol: 1e-13, dt_max: 0.05 },
         t_end,
         samples,
         ..TrajectorySettings::default()
@@ -66,17 +44,8 @@ fn run(p: &Params, ic: &Initial, s: &TrajectorySettings) -> Series {
 #[test]
 fn overdamped_invariant_is_conserved_to_1e9_over_t200() {
     let p = fig7();
-    for (r0, theta0, phi0) in [
-        (2.3, FRAC_PI_2 + 0.4, 0.0),
-        (5.0, FRAC_PI_4, 0.0),
-        (1.2, 0.3, 2.0),
-    ] {
-        let ic = Initial {
-            r0,
-            theta0,
-            phi0,
-            init_velocity: InitVelocity::Rest,
-        };
+    for (r0, theta0, phi0) in [(2.3, FRAC_PI_2 + 0.4, 0.0), (5.0, FRAC_PI_4, 0.0), (1.2, 0.3, 2.0)] {
+        let ic = Initial { r0, theta0, phi0, init_velocity: InitVelocity::Rest };
         let s = run(&p, &ic, &tight(ModelKind::Overdamped, 200.0, 4001));
         let i0 = overdamped::invariant(&p, r0, theta0 - phi0);
         let worst = (0..s.len())
@@ -88,23 +57,10 @@ fn overdamped_invariant_is_conserved_to_1e9_over_t200() {
 
 #[test]
 fn overdamped_fixed_point_stays_put() {
-    for p in [
-        fig7(),
-        Params {
-            v0: 2.5,
-            gamma_r: 0.5,
-            m: 0.6,
-            ..fig7()
-        },
-    ] {
+    for p in [fig7(), Params { v0: 2.5, gamma_r: 0.5, m: 0.6, ..fig7() }] {
         let rs = overdamped::r_star(&p).unwrap();
         assert!((rs - (p.v0 / p.kappa0()).sqrt()).abs() < 1e-15);
-        let ic = Initial {
-            r0: rs,
-            theta0: FRAC_PI_2,
-            phi0: 0.0,
-            init_velocity: InitVelocity::Rest,
-        };
+        let ic = Initial { r0: rs, theta0: FRAC_PI_2, phi0: 0.0, init_velocity: InitVelocity::Rest };
         let s = run(&p, &ic, &tight(ModelKind::Overdamped, 200.0, 201));
         let worst = s.r.iter().map(|r| (r - rs).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-9 * rs, "R drifted by {worst:e}");
@@ -129,31 +85,15 @@ fn measured_frequency(s: &Series, centre: f64) -> f64 {
 #[test]
 fn small_oscillations_about_r_star_have_frequency_sqrt_2_kappa0_v0() {
     // v0 = 1 (the paper's √(2κ0)) and v0 ≠ 1 (√(2κ0 v0))
-    for p in [
-        fig7(),
-        Params {
-            v0: 2.5,
-            gamma_r: 0.5,
-            m: 0.6,
-            ..fig7()
-        },
-    ] {
+    for p in [fig7(), Params { v0: 2.5, gamma_r: 0.5, m: 0.6, ..fig7() }] {
         let rs = overdamped::r_star(&p).unwrap();
         let w = overdamped::linear_frequency(&p).unwrap();
         assert!((w - (2.0 * p.kappa0() * p.v0).sqrt()).abs() < 1e-15);
-        let ic = Initial {
-            r0: rs * (1.0 + 1e-5),
-            theta0: FRAC_PI_2,
-            phi0: 0.0,
-            init_velocity: InitVelocity::Rest,
-        };
+        let ic = Initial { r0: rs * (1.0 + 1e-5), theta0: FRAC_PI_2, phi0: 0.0, init_velocity: InitVelocity::Rest };
         let t_end = 12.0 * 2.0 * PI / w;
         let s = run(&p, &ic, &tight(ModelKind::Overdamped, t_end, 24001));
         let measured = measured_frequency(&s, rs);
-        assert!(
-            ((measured - w) / w).abs() < 1e-4,
-            "measured {measured}, theory {w}"
-        );
+        assert!(((measured - w) / w).abs() < 1e-4, "measured {measured}, theory {w}");
     }
 }
 
@@ -164,12 +104,7 @@ fn linear_theory_is_exact_in_the_small_amplitude_limit() {
     assert!(a.deviation < 2e-3, "{a:?}");
     // and the paper's claim: within 5 % for ±10 % deviations (on the grid's corners at least)
     let rs = overdamped::r_star(&p).unwrap();
-    for (dr, da) in [
-        (0.1 * rs, 0.0),
-        (-0.1 * rs, 0.0),
-        (0.0, 0.1 * PI),
-        (0.0, -0.1 * PI),
-    ] {
+    for (dr, da) in [(0.1 * rs, 0.0), (-0.1 * rs, 0.0), (0.0, 0.1 * PI), (0.0, -0.1 * PI)] {
         let a = overdamped::linear_accuracy(&p, dr, da, 3.0).unwrap();
         assert!(a.deviation < 0.05, "{dr} {da}: {a:?}");
     }
@@ -188,40 +123,25 @@ fn inertial_end_state(h: f64, t_end: f64) -> [f64; 8] {
 }
 
 fn dist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f64>()
-        .sqrt()
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>().sqrt()
 }
 
 #[test]
 fn rk4_converges_at_order_4() {
     let t = 4.0;
-    let y: Vec<[f64; 8]> = [0.04, 0.02, 0.01, 0.005]
-        .iter()
-        .map(|&h| inertial_end_state(h, t))
-        .collect();
+    let y: Vec<[f64; 8]> = [0.04, 0.02, 0.01, 0.005].iter().map(|&h| inertial_end_state(h, t)).collect();
     let e1 = dist(&y[0], &y[1]);
     let e2 = dist(&y[1], &y[2]);
     let e3 = dist(&y[2], &y[3]);
     // observed order log2(e(h)/e(h/2)) → 4, from above as the h⁵ term fades
     let (p1, p2) = ((e1 / e2).log2(), (e2 / e3).log2());
-    assert!(
-        (p1 - 4.0).abs() < 0.2 && (p2 - 4.0).abs() < 0.1 && p2 < p1,
-        "orders {p1} {p2}"
-    );
+    assert!((p1 - 4.0).abs() < 0.2 && (p2 - 4.0).abs() < 0.1 && p2 < p1, "orders {p1} {p2}");
 }
 
 #[test]
 fn dopri5_converges_at_order_5_and_meets_its_tolerance() {
     let sys = Overdamped::new(fig7());
-    let y0 = sys.initial_state(&Initial {
-        r0: 3.0,
-        theta0: 0.7,
-        phi0: 0.0,
-        init_velocity: InitVelocity::Rest,
-    });
+    let y0 = sys.initial_state(&Initial { r0: 3.0, theta0: 0.7, phi0: 0.0, init_velocity: InitVelocity::Rest });
     let end = |h: f64| {
         let mut d = Dopri5::new(0.0, y0, Tolerances::default());
         for _ in 0..(2.0 / h).round() as usize {
@@ -231,20 +151,10 @@ fn dopri5_converges_at_order_5_and_meets_its_tolerance() {
     };
     let y: Vec<[f64; 5]> = [0.1, 0.05, 0.025].iter().map(|&h| end(h)).collect();
     let ratio = dist(&y[0], &y[1]) / dist(&y[1], &y[2]);
-    assert!(
-        (ratio - 32.0).abs() < 4.0,
-        "error ratio {ratio} (expect 2^5)"
-    );
+    assert!((ratio - 32.0).abs() < 4.0, "error ratio {ratio} (expect 2^5)");
     // adaptive: the global error follows the tolerance
     let adaptive = |rtol: f64| {
-        let mut d = Dopri5::new(
-            0.0,
-            y0,
-            Tolerances {
-                rtol,
-                atol: rtol * 1e-2,
-            },
-        );
+        let mut d = Dopri5::new(0.0, y0, Tolerances { rtol, atol: rtol * 1e-2 });
         while d.t < 2.0 {
             d.step(&sys, 2.0).unwrap();
         }
@@ -253,29 +163,14 @@ fn dopri5_converges_at_order_5_and_meets_its_tolerance() {
     let reference = end(0.001);
     let e6 = dist(&adaptive(1e-6), &reference);
     let e9 = dist(&adaptive(1e-9), &reference);
-    assert!(
-        e9 < e6 / 100.0 && e9 < 1e-7,
-        "e(1e-6) = {e6:e}, e(1e-9) = {e9:e}"
-    );
+    assert!(e9 < e6 / 100.0 && e9 < 1e-7, "e(1e-6) = {e6:e}, e(1e-9) = {e9:e}");
 }
 
 #[test]
 fn dense_output_matches_the_steps_to_fourth_order() {
     let sys = Overdamped::new(fig7());
-    let y0 = sys.initial_state(&Initial {
-        r0: 3.0,
-        theta0: 0.7,
-        phi0: 0.0,
-        init_velocity: InitVelocity::Rest,
-    });
-    let mut d = Dopri5::new(
-        0.0,
-        y0,
-        Tolerances {
-            rtol: 1e-11,
-            atol: 1e-12,
-        },
-    );
+    let y0 = sys.initial_state(&Initial { r0: 3.0, theta0: 0.7, phi0: 0.0, init_velocity: InitVelocity::Rest });
+    let mut d = Dopri5::new(0.0, y0, Tolerances { rtol: 1e-11, atol: 1e-12 });
     d.h_max = 0.5;
     d.step(&sys, 10.0).unwrap();
     d.step(&sys, 10.0).unwrap();
@@ -294,16 +189,9 @@ fn dense_output_matches_the_steps_to_fourth_order() {
 #[test]
 fn fig5_heavy_swimmer_settles_on_the_circle_of_radius_b() {
     let p = fig5(0.15);
-    let circle = limit_cycles::circles(&p)
-        .into_iter()
-        .find(|c| c.branch == Branch::BPlus)
-        .unwrap();
+    let circle = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
     assert!((circle.b - 2.582).abs() < 1e-3);
-    let s = run(
-        &p,
-        &fig5_initial(),
-        &tight(ModelKind::Inertial, 800.0, 8001),
-    );
+    let s = run(&p, &fig5_initial(), &tight(ModelKind::Inertial, 800.0, 8001));
     let tail = &s.r[s.len() - 500..];
     for r in tail {
         assert!((r - circle.b).abs() < 1e-6, "R = {r}, b = {}", circle.b);
@@ -318,21 +206,11 @@ fn fig5_heavy_swimmer_settles_on_the_circle_of_radius_b() {
 
 #[test]
 fn fig5_light_swimmer_stays_epicyclic() {
-    let s = run(
-        &fig5(0.05),
-        &fig5_initial(),
-        &tight(ModelKind::Inertial, 800.0, 8001),
-    );
+    let s = run(&fig5(0.05), &fig5_initial(), &tight(ModelKind::Inertial, 800.0, 8001));
     let tail = &s.r[s.len() - 1000..];
-    let (lo, hi) = tail
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), &r| (a.min(r), b.max(r)));
+    let (lo, hi) = tail.iter().fold((f64::MAX, f64::MIN), |(a, b), &r| (a.min(r), b.max(r)));
     let mean = tail.iter().sum::<f64>() / tail.len() as f64;
-    assert!(
-        (hi - lo) / mean > 0.10,
-        "R oscillates by only {}",
-        (hi - lo) / mean
-    );
+    assert!((hi - lo) / mean > 0.10, "R oscillates by only {}", (hi - lo) / mean);
     assert!(hi < 10.0, "stays confined");
 }
 
@@ -343,25 +221,9 @@ fn parameter_sets() -> Vec<Params> {
         fig5(0.15),
         fig5(0.05),
         Params::default(),
-        Params {
-            m: 0.3,
-            mu: 0.6,
-            l: 1.4,
-            gamma: 0.8,
-            gamma_r: 0.35,
-            v0: 1.7,
-            omega: 1.3,
-            ..Params::default()
-        },
-        Params {
-            torque_m: 0.05,
-            ..fig5(0.15)
-        },
-        Params {
-            torque_m: -0.1,
-            mu: 0.5,
-            ..Params::default()
-        },
+        Params { m: 0.3, mu: 0.6, l: 1.4, gamma: 0.8, gamma_r: 0.35, v0: 1.7, omega: 1.3, ..Params::default() },
+        Params { torque_m: 0.05, ..fig5(0.15) },
+        Params { torque_m: -0.1, mu: 0.5, ..Params::default() },
     ]
 }
 
@@ -374,10 +236,7 @@ fn every_circle_satisfies_the_three_stationary_equations() {
             for r in limit_cycles::residuals(&p, c) {
                 assert!(r.abs() < 1e-12, "{c:?} residual {r:e}");
             }
-            assert!(
-                (c.b - c.r0).abs() < 1e-12 * c.r0,
-                "eq. (radius_limit): b = R0"
-            );
+            assert!((c.b - c.r0).abs() < 1e-12 * c.r0, "eq. (radius_limit): b = R0");
         }
     }
 }
@@ -394,38 +253,16 @@ fn branches_of_notes_md() {
         assert!((b.r0 - rs).abs() < 1e-14, "B± lie on R*");
     }
     // no B branches for μ̃ ≤ 0
-    assert!(limit_cycles::circles(&Params { mu: -0.5, ..p })
-        .iter()
-        .all(|c| c.branch == Branch::A));
+    assert!(limit_cycles::circles(&Params { mu: -0.5, ..p }).iter().all(|c| c.branch == Branch::A));
 }
 
 #[test]
 fn the_papers_matrix_in_paper_units_is_ours() {
     // eq. (linearized_eom) exactly as printed, valid for γv0 = l = ω = 1
-    let p = Params {
-        m: 0.15,
-        gamma: 0.5,
-        v0: 2.0,
-        gamma_r: 0.25,
-        l: 1.0,
-        omega: 1.0,
-        ..Params::default()
-    };
+    let p = Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, l: 1.0, omega: 1.0, ..Params::default() };
     for c in limit_cycles::circles(&p) {
-        let (r0, w0, sd, cd, m, g, mu) = (
-            c.r0,
-            c.omega0,
-            c.delta.sin(),
-            c.delta.cos(),
-            p.m,
-            p.gamma,
-            p.mu,
-        );
-        let damp = [
-            [-g / m, 2.0 * r0 * w0, 0.0],
-            [-2.0 * w0 / r0, -g / m, 0.0],
-            [0.0, 0.0, -4.0 * p.gamma_r / m],
-        ];
+        let (r0, w0, sd, cd, m, g, mu) = (c.r0, c.omega0, c.delta.sin(), c.delta.cos(), p.m, p.gamma, p.mu);
+        let damp = [[-g / m, 2.0 * r0 * w0, 0.0], [-2.0 * w0 / r0, -g / m, 0.0], [0.0, 0.0, -4.0 * p.gamma_r / m]];
         let stiff = [
             [w0 * w0, -sd / m, sd / m],
             [-g * (w0 - 1.0) / (m * r0), -cd / (m * r0), cd / (m * r0)],
@@ -435,10 +272,7 @@ fn the_papers_matrix_in_paper_units_is_ours() {
         for i in 0..3 {
             for j in 0..3 {
                 assert!((a[(3 + i, j)] - stiff[i][j]).abs() < 1e-13, "K[{i}][{j}]");
-                assert!(
-                    (a[(3 + i, 3 + j)] - damp[i][j]).abs() < 1e-13,
-                    "C[{i}][{j}]"
-                );
+                assert!((a[(3 + i, 3 + j)] - damp[i][j]).abs() < 1e-13, "C[{i}][{j}]");
             }
         }
     }
@@ -450,17 +284,10 @@ fn matrix_and_numerical_jacobian_give_the_same_eigenvalues() {
         for st in limit_cycles::stability(&p).unwrap() {
             assert_eq!(st.eigenvalues.len(), 6);
             for (a, b) in st.eigenvalues.iter().zip(&st.eigenvalues_numerical) {
-                assert!(
-                    (a.re - b.re).abs() < 1e-6 && (a.im - b.im).abs() < 1e-6,
-                    "{a:?} vs {b:?}"
-                );
+                assert!((a.re - b.re).abs() < 1e-6 && (a.im - b.im).abs() < 1e-6, "{a:?} vs {b:?}");
             }
             // the zero mode δθ = δφ
-            assert!(
-                st.eigenvalues.iter().any(|e| e.re.hypot(e.im) < 1e-9),
-                "{:?}",
-                st.eigenvalues
-            );
+            assert!(st.eigenvalues.iter().any(|e| e.re.hypot(e.im) < 1e-9), "{:?}", st.eigenvalues);
         }
     }
 }
@@ -469,10 +296,7 @@ fn matrix_and_numerical_jacobian_give_the_same_eigenvalues() {
 fn fig5_circle_is_stable_and_the_transitions_bracket_it() {
     let p = fig5(0.15);
     let st = limit_cycles::stability(&p).unwrap();
-    let bplus = st
-        .iter()
-        .find(|s| s.circle.branch == Branch::BPlus)
-        .unwrap();
+    let bplus = st.iter().find(|s| s.circle.branch == Branch::BPlus).unwrap();
     assert_eq!(bplus.stable, Some(true));
     let ts = limit_cycles::transitions(&p, 0.01, 1.0, 200).unwrap();
     let bt: Vec<_> = ts.iter().filter(|t| t.branch == Branch::BPlus).collect();
@@ -502,88 +326,40 @@ fn cells_well_inside_the_fig4_domains() {
         (0.4, 8.0, 1.0, Outcome::Escaped),
     ];
     for (m, r0, phi0, expected) in cases {
-        let p = Params {
-            m,
-            gamma_r: 0.2,
-            ..Params::default()
-        };
-        let ic = Initial {
-            r0,
-            theta0: 0.0,
-            phi0,
-            init_velocity: InitVelocity::Rest,
-        };
+        let p = Params { m, gamma_r: 0.2, ..Params::default() };
+        let ic = Initial { r0, theta0: 0.0, phi0, init_velocity: InitVelocity::Rest };
         let c = classify::classify(&p, &ic, &s, 0).unwrap();
         assert_eq!(c.outcome, expected, "m={m} R={r0} φ={phi0}");
         if expected == Outcome::Escaped {
-            assert!(
-                c.value > 0.0 && c.value < s.t_end && c.steps < 8000,
-                "stops at the cut-off"
-            );
+            assert!(c.value > 0.0 && c.value < s.t_end && c.steps < 8000, "stops at the cut-off");
         }
     }
     // a confined cell of the m = 0.2 panel ends on the B+ circle, R0 = R* = 2
-    let p = Params {
-        m: 0.2,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let ic = Initial {
-        r0: 2.5,
-        theta0: 0.0,
-        phi0: -2.5,
-        init_velocity: InitVelocity::Rest,
-    };
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let ic = Initial { r0: 2.5, theta0: 0.0, phi0: -2.5, init_velocity: InitVelocity::Rest };
     let c = classify::classify(&p, &ic, &s, 0).unwrap();
     assert!((c.r_final - 2.0).abs() < 1e-6, "{}", c.r_final);
 }
 
 #[test]
 fn overdamped_swimmers_never_escape() {
-    let p = Params {
-        m: 0.4,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let s = ClassifySettings {
-        model: ModelKind::Overdamped,
-        ..ClassifySettings::default()
-    };
-    let g = Grid {
-        nx: 12,
-        ny: 10,
-        ..Grid::default()
-    };
+    let p = Params { m: 0.4, gamma_r: 0.2, ..Params::default() };
+    let s = ClassifySettings { model: ModelKind::Overdamped, ..ClassifySettings::default() };
+    let g = Grid { nx: 12, ny: 10, ..Grid::default() };
     let tile = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
     assert!(tile.codes.iter().all(|&c| c == 0));
 }
 
 #[test]
 fn tiles_do_not_depend_on_how_the_grid_is_cut() {
-    let p = Params {
-        m: 0.1,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let s = ClassifySettings {
-        t_end: 80.0,
-        ..ClassifySettings::default()
-    };
-    let g = Grid {
-        nx: 20,
-        ny: 18,
-        ..Grid::default()
-    };
+    let p = Params { m: 0.1, gamma_r: 0.2, ..Params::default() };
+    let s = ClassifySettings { t_end: 80.0, ..ClassifySettings::default() };
+    let g = Grid { nx: 20, ny: 18, ..Grid::default() };
     let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
     for (cols, rows) in [(7u32, 5u32), (20, 1), (3, 18)] {
         for row0 in (0..18u32).step_by(rows as usize) {
             for col0 in (0..20u32).step_by(cols as usize) {
-                let r = TileRect {
-                    col0,
-                    row0,
-                    cols: cols.min(20 - col0),
-                    rows: rows.min(18 - row0),
-                };
+                let r = TileRect { col0, row0, cols: cols.min(20 - col0), rows: rows.min(18 - row0) };
                 let t = classify::compute_tile(&p, &g, &r, &s).unwrap();
                 for k in 0..r.len() {
                     let (c, rr) = (col0 + k as u32 % r.cols, row0 + k as u32 / r.cols);
@@ -598,20 +374,9 @@ fn tiles_do_not_depend_on_how_the_grid_is_cut() {
 
 #[test]
 fn a_chunked_tile_equals_a_whole_one() {
-    let p = Params {
-        m: 0.15,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let s = ClassifySettings {
-        t_end: 50.0,
-        ..ClassifySettings::default()
-    };
-    let g = Grid {
-        nx: 16,
-        ny: 16,
-        ..Grid::default()
-    };
+    let p = Params { m: 0.15, gamma_r: 0.2, ..Params::default() };
+    let s = ClassifySettings { t_end: 50.0, ..ClassifySettings::default() };
+    let g = Grid { nx: 16, ny: 16, ..Grid::default() };
     let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
     let mut job = classify::TileJob::new(&p, &g, &TileRect::whole(&g), &s).unwrap();
     let mut chunks = 0;
@@ -628,25 +393,13 @@ fn a_chunked_tile_equals_a_whole_one() {
 fn stochastic_scheme_reproduces_free_diffusion() {
     // v0 = 0, ω = 0, R = 0: the torque vanishes, so ⟨Δx²⟩ = 2 D_t t and ⟨Δφ²⟩ = 2 D_r t exactly
     let (dt_, dr_) = (0.3, 0.7);
-    let p = Params {
-        v0: 0.0,
-        omega: 0.0,
-        noise_t: dt_,
-        noise_r: dr_,
-        mu: 0.0,
-        ..Params::default()
-    };
+    let p = Params { v0: 0.0, omega: 0.0, noise_t: dt_, noise_r: dr_, mu: 0.0, ..Params::default() };
     let sys = Overdamped::new(p);
     let (t_end, h, runs) = (2.0, 0.01, 4000);
     let (mut sx, mut sp) = (0.0, 0.0);
     for k in 0..runs {
         let mut rng = rototaxis_core::rng::Rng::stream(9, k);
-        let mut y = sys.initial_state(&Initial {
-            r0: 0.0,
-            theta0: 0.0,
-            phi0: 0.0,
-            init_velocity: InitVelocity::Rest,
-        });
+        let mut y = sys.initial_state(&Initial { r0: 0.0, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Rest });
         for _ in 0..(t_end / h) as usize {
             rototaxis_core::integrate::heun_step(&sys, &mut y, h, &mut rng);
         }
@@ -664,17 +417,8 @@ fn stochastic_scheme_reproduces_free_diffusion() {
 
 #[test]
 fn noisy_runs_repeat_bit_for_bit() {
-    let p = Params {
-        noise_t: 0.01,
-        noise_r: 0.02,
-        seed: 42,
-        ..fig5(0.15)
-    };
-    let s = TrajectorySettings {
-        t_end: 20.0,
-        samples: 201,
-        ..TrajectorySettings::default()
-    };
+    let p = Params { noise_t: 0.01, noise_r: 0.02, seed: 42, ..fig5(0.15) };
+    let s = TrajectorySettings { t_end: 20.0, samples: 201, ..TrajectorySettings::default() };
     let a = run(&p, &fig5_initial(), &s);
     let b = run(&p, &fig5_initial(), &s);
     assert_eq!(a, b);
@@ -703,32 +447,16 @@ fn trajectory_series_are_consistent() {
         assert!((s.theta[k] - s.theta[k - 1]).abs() < 1.0 && (s.phi[k] - s.phi[k - 1]).abs() < 1.0);
     }
     // Ṙ integrates to R
-    let integral: f64 = (1..s.len())
-        .map(|k| 0.5 * (s.r_dot[k] + s.r_dot[k - 1]) * (s.t[k] - s.t[k - 1]))
-        .sum();
+    let integral: f64 = (1..s.len()).map(|k| 0.5 * (s.r_dot[k] + s.r_dot[k - 1]) * (s.t[k] - s.t[k - 1])).sum();
     assert!((integral - (s.r[3000] - s.r[0])).abs() < 1e-4);
 }
 
 #[test]
 fn an_escaping_swimmer_stops_at_r_stop() {
     // Fig. 4 (d): R_int = 9, φ_int = 0 escapes
-    let p = Params {
-        m: 0.2,
-        gamma_r: 0.2,
-        ..Params::default()
-    };
-    let ic = Initial {
-        r0: 9.0,
-        theta0: 0.0,
-        phi0: 0.0,
-        init_velocity: InitVelocity::Rest,
-    };
-    let s = TrajectorySettings {
-        r_stop: Some(100.0),
-        t_end: 200.0,
-        samples: 2001,
-        ..TrajectorySettings::default()
-    };
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let ic = Initial { r0: 9.0, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Rest };
+    let s = TrajectorySettings { r_stop: Some(100.0), t_end: 200.0, samples: 2001, ..TrajectorySettings::default() };
     let mut sim = rototaxis_core::trajectory::Simulation::new(&p, &ic, &s).unwrap();
     let mut out = Series::default();
     while sim.advance(200.0, 1000, &mut out) != rototaxis_core::trajectory::Progress::Done {}
@@ -738,78 +466,37 @@ fn an_escaping_swimmer_stops_at_r_stop() {
     // and a step budget ends a run as a failure, never a hang
     let tiny = TrajectorySettings { max_steps: 10, ..s };
     let (_, failure) = trajectory(&p, &ic, &tiny).unwrap();
-    assert!(matches!(
-        failure,
-        Some(rototaxis_core::integrate::IntegrationError::StepBudget { .. })
-    ));
+    assert!(matches!(failure, Some(rototaxis_core::integrate::IntegrationError::StepBudget { .. })));
 }
 
 #[test]
 fn theta_is_unwrapped_through_close_passes_by_the_centre() {
     // Fig. 3: the rosette passes near the rotation centre, where θ turns by almost π quickly
-    let p = Params {
-        m: 2.0,
-        mu: 1.0,
-        gamma_r: 1.0,
-        v0: 1.0,
-        gamma: 1.0,
-        ..Params::default()
-    };
-    let ic = Initial {
-        r0: 5.0,
-        theta0: FRAC_PI_4,
-        phi0: 0.0,
-        init_velocity: InitVelocity::Rest,
-    };
+    let p = Params { m: 2.0, mu: 1.0, gamma_r: 1.0, v0: 1.0, gamma: 1.0, ..Params::default() };
+    let ic = Initial { r0: 5.0, theta0: FRAC_PI_4, phi0: 0.0, init_velocity: InitVelocity::Rest };
     let page = TrajectorySettings {
         model: ModelKind::Overdamped,
-        method: Method::Dopri5 {
-            rtol: 1e-9,
-            atol: 1e-11,
-            dt_max: 0.05,
-        },
+        method: Method::Dopri5 { rtol: 1e-9, atol: 1e-11, dt_max: 0.05 },
         t_end: 60.0,
         samples: 1201,
         ..TrajectorySettings::default()
     };
     let a = run(&p, &ic, &page);
-    let fine = TrajectorySettings {
-        method: Method::Rk4 { dt: 0.0005 },
-        ..page
-    };
+    let fine = TrajectorySettings { method: Method::Rk4 { dt: 0.0005 }, ..page };
     let b = run(&p, &ic, &fine);
     let rmin = a.r.iter().cloned().fold(f64::MAX, f64::min);
-    assert!(
-        rmin < 0.3,
-        "the orbit passes close to the centre (R_min = {rmin})"
-    );
-    let worst = a
-        .theta
-        .iter()
-        .zip(&b.theta)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max);
-    assert!(
-        worst < 1e-3,
-        "θ differs by {worst} from the fine-step reference"
-    );
+    assert!(rmin < 0.3, "the orbit passes close to the centre (R_min = {rmin})");
+    let worst = a.theta.iter().zip(&b.theta).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-3, "θ differs by {worst} from the fine-step reference");
 }
 
 #[test]
 fn rk4_and_dopri5_trajectories_agree() {
     let p = fig5(0.15);
     let a = run(&p, &fig5_initial(), &tight(ModelKind::Inertial, 20.0, 201));
-    let rk = TrajectorySettings {
-        method: Method::Rk4 { dt: 0.005 },
-        ..tight(ModelKind::Inertial, 20.0, 201)
-    };
+    let rk = TrajectorySettings { method: Method::Rk4 { dt: 0.005 }, ..tight(ModelKind::Inertial, 20.0, 201) };
     let b = run(&p, &fig5_initial(), &rk);
-    let max_diff = |u: &[f64], v: &[f64]| {
-        u.iter()
-            .zip(v)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max)
-    };
+    let max_diff = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     let (ex, ep) = (max_diff(&a.x, &b.x), max_diff(&a.phi, &b.phi));
     assert!(ex < 1e-7 && ep < 1e-7, "{ex:e} {ep:e}");
 }

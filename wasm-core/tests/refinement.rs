@@ -9,47 +9,20 @@ use rototaxis_core::params::Params;
 fn panels() -> Vec<(&'static str, Params)> {
     let mut v: Vec<(&str, Params)> = [0.08, 0.10, 0.15, 0.20, 0.25, 0.40]
         .iter()
-        .map(|&m| {
-            (
-                "Fig. 4",
-                Params {
-                    m,
-                    gamma_r: 0.2,
-                    ..Params::default()
-                },
-            )
-        })
+        .map(|&m| ("Fig. 4", Params { m, gamma_r: 0.2, ..Params::default() }))
         .collect();
-    v.push((
-        "Fig. 5",
-        Params {
-            m: 0.15,
-            gamma: 0.5,
-            v0: 2.0,
-            gamma_r: 0.25,
-            ..Params::default()
-        },
-    ));
+    v.push(("Fig. 5", Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() }));
     v
 }
 
 /// The whole grid in side×side tiles, assembled row-major.
 fn tiled(p: &Params, g: &Grid, s: &ClassifySettings, side: u32) -> (Tile, usize) {
     let n = (g.nx * g.ny) as usize;
-    let mut all = Tile {
-        codes: vec![0; n],
-        values: vec![0.0; n],
-        steps: 0,
-    };
+    let mut all = Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 };
     let mut filled = 0;
     for row0 in (0..g.ny).step_by(side as usize) {
         for col0 in (0..g.nx).step_by(side as usize) {
-            let rect = TileRect {
-                col0,
-                row0,
-                cols: side.min(g.nx - col0),
-                rows: side.min(g.ny - row0),
-            };
+            let rect = TileRect { col0, row0, cols: side.min(g.nx - col0), rows: side.min(g.ny - row0) };
             let mut job = rototaxis_core::classify::TileJob::new(p, g, &rect, s).unwrap();
             // small chunks: a level boundary falls inside a chunk and between chunks
             while !job.run(5_000) {}
@@ -69,43 +42,22 @@ fn tiled(p: &Params, g: &Grid, s: &ClassifySettings, side: u32) -> (Tile, usize)
 
 #[test]
 fn refinement_integrates_exactly_and_reports_what_it_fills() {
-    let g = Grid {
-        nx: 128,
-        ny: 128,
-        ..Grid::default()
-    };
+    let g = Grid { nx: 128, ny: 128, ..Grid::default() };
     let exact = ClassifySettings::default();
     // the most cells changed in one map, per (tile side, stride)
     let mut worst = std::collections::BTreeMap::<(u32, u32), usize>::new();
     for (name, p) in panels() {
         let brute = compute_tile(&p, &g, &TileRect::whole(&g), &exact).unwrap();
         for (side, stride) in [(16, 2), (16, 4), (32, 4), (16, 8)] {
-            let (refined, filled) = tiled(
-                &p,
-                &g,
-                &ClassifySettings {
-                    refine: stride,
-                    ..exact
-                },
-                side,
-            );
+            let (refined, filled) = tiled(&p, &g, &ClassifySettings { refine: stride, ..exact }, side);
             let mut differing = 0;
             for k in 0..brute.codes.len() {
                 if refined.values[k].is_nan() {
                     differing += (refined.codes[k] != brute.codes[k]) as usize;
                 } else {
                     // integrated: the brute-force bits
-                    assert_eq!(
-                        refined.codes[k], brute.codes[k],
-                        "{name} m = {} cell {k}",
-                        p.m
-                    );
-                    assert_eq!(
-                        refined.values[k].to_bits(),
-                        brute.values[k].to_bits(),
-                        "{name} m = {} cell {k}",
-                        p.m
-                    );
+                    assert_eq!(refined.codes[k], brute.codes[k], "{name} m = {} cell {k}", p.m);
+                    assert_eq!(refined.values[k].to_bits(), brute.values[k].to_bits(), "{name} m = {} cell {k}", p.m);
                 }
             }
             assert_eq!(refined.values.iter().filter(|v| v.is_nan()).count(), filled);
@@ -124,19 +76,7 @@ fn refinement_integrates_exactly_and_reports_what_it_fills() {
     // what the page offers (strides 2 and 4; 16-cell tiles at 128², 32 from 256² on), as
     // measured when written (6 and 39 of 16,384 at m = 0.08, the finest spirals, 0 from m = 0.2
     // on); a rise means the refinement rule changed, not the physics
-    assert!(
-        worst[&(16, 2)] <= 8,
-        "stride 2 changed {} cells of a 128×128 map",
-        worst[&(16, 2)]
-    );
-    assert!(
-        worst[&(16, 4)] <= 45,
-        "stride 4 changed {} cells of a 128×128 map",
-        worst[&(16, 4)]
-    );
-    assert!(
-        worst[&(32, 4)] <= 60,
-        "stride 4 changed {} cells of a 128×128 map",
-        worst[&(32, 4)]
-    );
+    assert!(worst[&(16, 2)] <= 8, "stride 2 changed {} cells of a 128×128 map", worst[&(16, 2)]);
+    assert!(worst[&(16, 4)] <= 45, "stride 4 changed {} cells of a 128×128 map", worst[&(16, 4)]);
+    assert!(worst[&(32, 4)] <= 60, "stride 4 changed {} cells of a 128×128 map", worst[&(32, 4)]);
 }

@@ -32,9 +32,7 @@ type Block = [[f64; LANES]; NC];
 #[inline(always)]
 fn rhs(q: &InertialCoeffs, u: &Block, du: &mut Block) {
     for l in 0..LANES {
-        let (x, y, vx, vy, w, c, s) = (
-            u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l],
-        );
+        let (x, y, vx, vy, w, c, s) = (u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l]);
         let (ax, ay, aw) = q.accel(x, y, vx, vy, w, c, s);
         du[X][l] = vx;
         du[Y][l] = vy;
@@ -98,9 +96,7 @@ pub fn run_cells(
 ) {
     #[cfg(target_arch = "x86_64")]
     {
-        if !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed)
-            && std::arch::is_x86_feature_detected!("avx2")
-        {
+        if !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
             unsafe { run_cells_avx2(p, settings, cert, next_cell, initial, keep_going, done) };
             return;
@@ -166,21 +162,10 @@ fn run_cells_generic(
                 let u = initial(k);
                 let r2 = u[0] * u[0] + u[1] * u[1];
                 if r2 > rc2 {
-                    done(
-                        k,
-                        CellResult {
-                            outcome: Outcome::Escaped,
-                            value: 0.0,
-                            r_final: r2.sqrt(),
-                            steps: 0,
-                        },
-                    );
+                    done(k, CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2.sqrt(), steps: 0 });
                     continue;
                 }
-                for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]]
-                    .into_iter()
-                    .enumerate()
-                {
+                for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
                     y[i][l] = v;
                 }
                 cell[l] = k;
@@ -196,12 +181,8 @@ fn run_cells_generic(
     for l in 0..LANES {
         load!(l);
     }
-    let next_due = |active: &[bool; LANES], start: &[u64; LANES]| {
-        (0..LANES)
-            .filter(|&l| active[l])
-            .map(|l| start[l] + n)
-            .min()
-    };
+    let next_due =
+        |active: &[bool; LANES], start: &[u64; LANES]| (0..LANES).filter(|&l| active[l]).map(|l| start[l] + n).min();
     let mut due = next_due(&active, &start);
     while let Some(due_step) = due {
         rk4(&q, &mut y, h);
@@ -242,23 +223,13 @@ fn run_cells_generic(
                 Some(if r2[l].is_finite() && finite() {
                     escaped(k, h, r2_prev[l], r2[l], settings.cutoff)
                 } else {
-                    CellResult {
-                        outcome: Outcome::Failed,
-                        value: k as f64 * h,
-                        r_final: 0.0,
-                        steps: k,
-                    }
+                    CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k }
                 })
             } else if k == n {
                 Some(if finite() {
                     confined(n, r2[l])
                 } else {
-                    CellResult {
-                        outcome: Outcome::Failed,
-                        value: settings.t_end,
-                        r_final: 0.0,
-                        steps: n,
-                    }
+                    CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
                 })
             } else if due {
                 certify(cert, &y, l, k, h, r2[l], settings)
@@ -290,9 +261,7 @@ fn certify(
     r2: f64,
     s: &ClassifySettings,
 ) -> Option<CellResult> {
-    let u = [
-        y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l],
-    ];
+    let u = [y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l]];
     if !u.iter().all(|v| v.is_finite()) || r2 == 0.0 {
         return None;
     }
@@ -304,22 +273,12 @@ fn certify(
             // R passes the cut-off no later than this: if that is before T, the fate is sealed
             let t_cross = k as f64 * h + region.time_to(r, s.cutoff);
             if t_cross <= s.t_end {
-                return Some(CellResult {
-                    outcome: Outcome::Escaped,
-                    value: t_cross,
-                    r_final: r,
-                    steps: k,
-                });
+                return Some(CellResult { outcome: Outcome::Escaped, value: t_cross, r_final: r, steps: k });
             }
         }
     }
     if cert.attractors.settled(u) {
-        return Some(CellResult {
-            outcome: Outcome::Confined,
-            value: r,
-            r_final: r,
-            steps: k,
-        });
+        return Some(CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: k });
     }
     None
 }
@@ -337,21 +296,9 @@ mod tests {
     #[test]
     fn batched_cells_are_bit_identical_to_scalar_ones() {
         for m in [0.05, 0.1, 0.2, 0.4] {
-            let p = Params {
-                m,
-                gamma_r: 0.2,
-                ..Params::default()
-            };
-            let g = Grid {
-                nx: 23,
-                ny: 17,
-                ..Grid::default()
-            };
-            let s = ClassifySettings {
-                t_end: 60.0,
-                cutoff: 30.0,
-                ..ClassifySettings::default()
-            };
+            let p = Params { m, gamma_r: 0.2, ..Params::default() };
+            let g = Grid { nx: 23, ny: 17, ..Grid::default() };
+            let s = ClassifySettings { t_end: 60.0, cutoff: 30.0, ..ClassifySettings::default() };
             let sys = Inertial::new(p);
             let init = |k: usize| sys.initial_state(&g.initial((k % 23) as u32, (k / 23) as u32));
             let mut results = vec![None; 23 * 17];
@@ -372,11 +319,7 @@ mod tests {
                 let r = r.expect("every cell done");
                 let reference = scalar_cell(&p, init(k), &s);
                 assert_eq!(r.outcome, reference.outcome, "cell {k} m {m}");
-                assert_eq!(
-                    r.value.to_bits(),
-                    reference.value.to_bits(),
-                    "cell {k} m {m}"
-                );
+                assert_eq!(r.value.to_bits(), reference.value.to_bits(), "cell {k} m {m}");
                 assert_eq!(r.steps, reference.steps);
             }
         }

@@ -39,18 +39,12 @@ pub struct EarlyStop {
 
 impl Default for EarlyStop {
     fn default() -> Self {
-        EarlyStop {
-            escape: false,
-            settle: true,
-        }
+        EarlyStop { escape: false, settle: true }
     }
 }
 
 impl EarlyStop {
-    pub const OFF: EarlyStop = EarlyStop {
-        escape: false,
-        settle: false,
-    };
+    pub const OFF: EarlyStop = EarlyStop { escape: false, settle: false };
 }
 
 /// Steps between two checks of the certificates (cheap next to the integration).
@@ -88,14 +82,7 @@ impl EscapeRegion {
                 let f3 = g * (w - w1) - a / r1 - 2.0 * kappa * w1;
                 let f4 = w2 * w2 + a / r1 - g * kappa - kappa * kappa;
                 if f3 > 0.0 && f4 < 0.0 && r1.is_finite() && best.is_none_or(|b| r1 < b.r1) {
-                    best = Some(EscapeRegion {
-                        r1,
-                        w1,
-                        w2,
-                        kappa,
-                        g,
-                        a,
-                    });
+                    best = Some(EscapeRegion { r1, w1, w2, kappa, g, a });
                 }
             }
         }
@@ -105,11 +92,7 @@ impl EscapeRegion {
     /// Whether (R, Ṙ, θ̇) lies in S.
     #[inline]
     pub fn contains(&self, r: f64, r_dot: f64, theta_dot: f64) -> bool {
-        r >= self.r1
-            && r_dot >= 0.0
-            && theta_dot >= self.w1
-            && theta_dot <= self.w2
-            && r_dot <= self.kappa * r
+        r >= self.r1 && r_dot >= 0.0 && theta_dot >= self.w1 && theta_dot <= self.w2 && r_dot <= self.kappa * r
     }
 
     /// A time within which R certainly passes `cutoff` from a state in S at radius r (an upper
@@ -188,18 +171,8 @@ pub struct Certificates {
 impl Certificates {
     pub fn new(p: &Params, cutoff: f64, early: EarlyStop) -> Self {
         Certificates {
-            escape: if early.escape {
-                EscapeRegion::new(p)
-            } else {
-                None
-            },
-            attractors: if early.settle {
-                Attractors::new(p, cutoff)
-            } else {
-                Attractors {
-                    circles: Vec::new(),
-                }
-            },
+            escape: if early.escape { EscapeRegion::new(p) } else { None },
+            attractors: if early.settle { Attractors::new(p, cutoff) } else { Attractors { circles: Vec::new() } },
         }
     }
 
@@ -215,11 +188,7 @@ mod tests {
     #[test]
     fn an_escape_region_exists_for_the_fig4_parameters_and_satisfies_its_conditions() {
         for m in [0.08, 0.1, 0.15, 0.2, 0.25, 0.4] {
-            let p = Params {
-                m,
-                gamma_r: 0.2,
-                ..Params::default()
-            };
+            let p = Params { m, gamma_r: 0.2, ..Params::default() };
             let s = EscapeRegion::new(&p).expect("a region");
             let (g, a, w) = (p.gamma / p.m, p.gamma * p.v0 / p.m, p.omega);
             // (F1)-(F4) of the module comment
@@ -230,10 +199,6 @@ mod tests {
             // beyond the co-rotating circle R_A = γv0/(mω²), as NOTES.md says escape must be
             assert!(s.r1 > a / (w * w), "m = {m}: R1 = {}", s.r1);
         }
-        assert!(EscapeRegion::new(&Params {
-            omega: -1.0,
-            ..Params::default()
-        })
-        .is_none());
+        assert!(EscapeRegion::new(&Params { omega: -1.0, ..Params::default() }).is_none());
     }
 }

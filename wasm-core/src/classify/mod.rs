@@ -89,30 +89,9 @@ pub const DEFAULT_DT: f64 = 0.025;
 
 impl ClassifySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range(
-            "t",
-            self.t_end,
-            0.0,
-            T_MAX,
-            true,
-            "a finite number in (0, 1e7]",
-        )?;
-        check_range(
-            "cutoff",
-            self.cutoff,
-            0.0,
-            1e6,
-            true,
-            "a finite number in (0, 1e6]",
-        )?;
-        check_range(
-            "dt",
-            self.dt,
-            1e-4,
-            1.0,
-            false,
-            "a finite number in [1e-4, 1]",
-        )?;
+        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
+        check_range("cutoff", self.cutoff, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
+        check_range("dt", self.dt, 1e-4, 1.0, false, "a finite number in [1e-4, 1]")?;
         refine::validate(self.refine)?;
         if self.t_end / self.dt > 1e9 {
             return Err(FieldError {
@@ -143,12 +122,7 @@ pub fn classify_state<S: System<N>, const N: usize>(
     let rc2 = settings.cutoff * settings.cutoff;
     let r2_0 = y[0] * y[0] + y[1] * y[1];
     if r2_0 > rc2 {
-        return CellResult {
-            outcome: Outcome::Escaped,
-            value: 0.0,
-            r_final: r2_0.sqrt(),
-            steps: 0,
-        };
+        return CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2_0.sqrt(), steps: 0 };
     }
     let mut r2_prev = r2_0;
     let mut rng = rng;
@@ -160,24 +134,14 @@ pub fn classify_state<S: System<N>, const N: usize>(
         let r2 = y[0] * y[0] + y[1] * y[1];
         if !(r2 <= rc2) {
             if !r2.is_finite() || !all_finite(&y) {
-                return CellResult {
-                    outcome: Outcome::Failed,
-                    value: k as f64 * h,
-                    r_final: 0.0,
-                    steps: k,
-                };
+                return CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k };
             }
             return escaped(k, h, r2_prev, r2, settings.cutoff);
         }
         r2_prev = r2;
     }
     if !all_finite(&y) {
-        return CellResult {
-            outcome: Outcome::Failed,
-            value: settings.t_end,
-            r_final: 0.0,
-            steps: n,
-        };
+        return CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n };
     }
     confined(n, r2_prev)
 }
@@ -187,44 +151,24 @@ pub fn classify_state<S: System<N>, const N: usize>(
 fn escaped(k: u64, h: f64, r2_prev: f64, r2: f64, cutoff: f64) -> CellResult {
     let (r_prev, r) = (r2_prev.sqrt(), r2.sqrt());
     let t_esc = (k - 1) as f64 * h + h * (cutoff - r_prev) / (r - r_prev);
-    CellResult {
-        outcome: Outcome::Escaped,
-        value: t_esc,
-        r_final: r,
-        steps: k,
-    }
+    CellResult { outcome: Outcome::Escaped, value: t_esc, r_final: r, steps: k }
 }
 
 #[inline]
 fn confined(n: u64, r2: f64) -> CellResult {
     let r = r2.sqrt();
-    CellResult {
-        outcome: Outcome::Confined,
-        value: r,
-        r_final: r,
-        steps: n,
-    }
+    CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: n }
 }
 
 /// Classify one initial condition; `stream` picks the noise stream (the cell index in a map).
-pub fn classify(
-    p: &Params,
-    ic: &Initial,
-    settings: &ClassifySettings,
-    stream: u64,
-) -> Result<CellResult, FieldError> {
+pub fn classify(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> Result<CellResult, FieldError> {
     p.validate()?;
     ic.validate()?;
     settings.validate()?;
     Ok(classify_unchecked(p, ic, settings, stream))
 }
 
-fn classify_unchecked(
-    p: &Params,
-    ic: &Initial,
-    settings: &ClassifySettings,
-    stream: u64,
-) -> CellResult {
+fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
     let mut rng = p.has_noise().then(|| Rng::stream(p.seed, stream));
     match settings.model {
         ModelKind::Inertial => {
@@ -275,41 +219,22 @@ impl Grid {
     pub fn validate(&self) -> Result<(), FieldError> {
         for (field, n) in [("nx", self.nx), ("ny", self.ny)] {
             if n == 0 || n > GRID_MAX {
-                return Err(FieldError {
-                    field,
-                    value: n.to_string(),
-                    allowed: "an integer in [1, 4096]",
-                });
+                return Err(FieldError { field, value: n.to_string(), allowed: "an integer in [1, 4096]" });
             }
         }
         const ANG: &str = "a finite number in [-100, 100], phi_min < phi_max";
         check_range("phi_min", self.phi_min, -100.0, 100.0, false, ANG)?;
         check_range("phi_max", self.phi_max, -100.0, 100.0, false, ANG)?;
         if !(self.phi_max > self.phi_min) {
-            return Err(FieldError {
-                field: "phi_max",
-                value: format!("{}", self.phi_max),
-                allowed: ANG,
-            });
+            return Err(FieldError { field: "phi_max", value: format!("{}", self.phi_max), allowed: ANG });
         }
         const RAD: &str = "a finite number in [0, 10000], r_min < r_max";
         check_range("r_min", self.r_min, 0.0, R_MAX, false, RAD)?;
         check_range("r_max", self.r_max, 0.0, R_MAX, false, RAD)?;
         if !(self.r_max > self.r_min) {
-            return Err(FieldError {
-                field: "r_max",
-                value: format!("{}", self.r_max),
-                allowed: RAD,
-            });
+            return Err(FieldError { field: "r_max", value: format!("{}", self.r_max), allowed: RAD });
         }
-        check_range(
-            "theta0",
-            self.theta0,
-            -1e4,
-            1e4,
-            false,
-            "a finite number in [-10000, 10000]",
-        )
+        check_range("theta0", self.theta0, -1e4, 1e4, false, "a finite number in [-10000, 10000]")
     }
 
     /// φ_int at the centre of column j: φ_j = φ_min + (j + ½)Δφ.
@@ -323,12 +248,7 @@ impl Grid {
     }
 
     pub fn initial(&self, col: u32, row: u32) -> Initial {
-        Initial {
-            r0: self.r(row),
-            theta0: self.theta0,
-            phi0: self.phi(col),
-            init_velocity: self.init_velocity,
-        }
+        Initial { r0: self.r(row), theta0: self.theta0, phi0: self.phi(col), init_velocity: self.init_velocity }
     }
 }
 
@@ -343,20 +263,12 @@ pub struct TileRect {
 
 impl TileRect {
     pub fn whole(g: &Grid) -> Self {
-        TileRect {
-            col0: 0,
-            row0: 0,
-            cols: g.nx,
-            rows: g.ny,
-        }
+        TileRect { col0: 0, row0: 0, cols: g.nx, rows: g.ny }
     }
 
     pub fn validate(&self, g: &Grid) -> Result<(), FieldError> {
-        let bad = |field, value: u32| FieldError {
-            field,
-            value: value.to_string(),
-            allowed: "a block inside the grid",
-        };
+        let bad =
+            |field, value: u32| FieldError { field, value: value.to_string(), allowed: "a block inside the grid" };
         if self.cols == 0 || self.col0 as u64 + self.cols as u64 > g.nx as u64 {
             return Err(bad("cols", self.cols));
         }
@@ -400,12 +312,7 @@ pub struct TileJob {
 }
 
 impl TileJob {
-    pub fn new(
-        p: &Params,
-        grid: &Grid,
-        rect: &TileRect,
-        settings: &ClassifySettings,
-    ) -> Result<Self, FieldError> {
+    pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {
         p.validate()?;
         grid.validate()?;
         rect.validate(grid)?;
@@ -425,11 +332,7 @@ impl TileJob {
             next: 0,
             finished: 0,
             filled: 0,
-            tile: Tile {
-                codes: vec![0; n],
-                values: vec![0.0; n],
-                steps: 0,
-            },
+            tile: Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 },
         })
     }
 
@@ -446,10 +349,7 @@ impl TileJob {
     pub fn run(&mut self, step_budget: u64) -> bool {
         let start = self.tile.steps;
         loop {
-            let level_len = self
-                .order
-                .as_ref()
-                .map_or(self.rect.len(), |(_, l)| l.len());
+            let level_len = self.order.as_ref().map_or(self.rect.len(), |(_, l)| l.len());
             if self.next < level_len {
                 let spent = self.tile.steps - start;
                 if spent >= step_budget {
@@ -483,16 +383,10 @@ impl TileJob {
         let cell = |i: usize| list.map_or(i, |l| l[i] as usize);
         let batched = self.settings.model == ModelKind::Inertial && !self.p.has_noise();
         let (grid, rect) = (self.grid, self.rect);
-        let position = |k: usize| {
-            (
-                rect.col0 + k as u32 % rect.cols,
-                rect.row0 + k as u32 / rect.cols,
-            )
-        };
+        let position = |k: usize| (rect.col0 + k as u32 % rect.cols, rect.row0 + k as u32 / rect.cols);
         if batched {
             let sys = Inertial::new(self.p);
-            let certificates =
-                early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
+            let certificates = early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
             let mut next = self.next;
             let tile = &mut self.tile;
             let mut finished = 0usize;
@@ -525,12 +419,7 @@ impl TileJob {
                 let k = cell(self.next);
                 let (col, row) = position(k);
                 let stream = row as u64 * self.grid.nx as u64 + col as u64;
-                let c = classify_unchecked(
-                    &self.p,
-                    &self.grid.initial(col, row),
-                    &self.settings,
-                    stream,
-                );
+                let c = classify_unchecked(&self.p, &self.grid.initial(col, row), &self.settings, stream);
                 self.tile.codes[k] = c.outcome as u8;
                 self.tile.values[k] = c.value;
                 self.tile.steps += c.steps;
@@ -542,12 +431,7 @@ impl TileJob {
 }
 
 /// A whole tile at once.
-pub fn compute_tile(
-    p: &Params,
-    grid: &Grid,
-    rect: &TileRect,
-    settings: &ClassifySettings,
-) -> Result<Tile, FieldError> {
+pub fn compute_tile(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Tile, FieldError> {
     let mut job = TileJob::new(p, grid, rect, settings)?;
     job.run(u64::MAX);
     Ok(job.tile)

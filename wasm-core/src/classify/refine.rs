@@ -20,11 +20,7 @@ pub fn validate(stride: u32) -> Result<(), FieldError> {
     if STRIDES.contains(&stride) {
         Ok(())
     } else {
-        Err(FieldError {
-            field: "refine",
-            value: stride.to_string(),
-            allowed: "one of 1 (off), 2, 4, 8, 16",
-        })
+        Err(FieldError { field: "refine", value: stride.to_string(), allowed: "one of 1 (off), 2, 4, 8, 16" })
     }
 }
 
@@ -61,9 +57,7 @@ fn next_on(x: u32, h2: u32, n: u32) -> Option<u32> {
 /// The lattice coordinates a cell at x consults: its bracket and one more on each side.
 fn consulted(x: u32, h2: u32, n: u32) -> impl Iterator<Item = u32> {
     let (lo, hi) = bracket(x, h2, n);
-    [prev_on(lo, h2), Some(lo), Some(hi), next_on(hi, h2, n)]
-        .into_iter()
-        .flatten()
+    [prev_on(lo, h2), Some(lo), Some(hi), next_on(hi, h2, n)].into_iter().flatten()
 }
 
 /// The levels of one tile: which cells to integrate next, and which to fill from their corners.
@@ -78,12 +72,7 @@ pub struct Refinement {
 
 impl Refinement {
     pub fn new(rect: &TileRect, stride: u32) -> Self {
-        Refinement {
-            cols: rect.cols,
-            rows: rect.rows,
-            h: stride.max(1),
-            known: vec![false; rect.len()],
-        }
+        Refinement { cols: rect.cols, rows: rect.rows, h: stride.max(1), known: vec![false; rect.len()] }
     }
 
     /// The cells of the first (coarsest) level, row-major.
@@ -91,11 +80,7 @@ impl Refinement {
         let (h, cols, rows) = (self.h, self.cols, self.rows);
         let cells: Vec<u32> = (0..rows)
             .filter(|&r| on_lattice(r, h, rows))
-            .flat_map(|r| {
-                (0..cols)
-                    .filter(move |&c| on_lattice(c, h, cols))
-                    .map(move |c| r * cols + c)
-            })
+            .flat_map(|r| (0..cols).filter(move |&c| on_lattice(c, h, cols)).map(move |c| r * cols + c))
             .collect();
         for &k in &cells {
             self.known[k as usize] = true;
@@ -106,12 +91,7 @@ impl Refinement {
     /// Once a level's cells are all computed: fill the cells of the next level whose block
     /// corners agree (code written, value NaN) and return the ones to integrate, row-major.
     /// Returns None when the finest level is done. `filled` counts the cells filled.
-    pub fn next_level(
-        &mut self,
-        codes: &mut [u8],
-        values: &mut [f64],
-        filled: &mut usize,
-    ) -> Option<Vec<u32>> {
+    pub fn next_level(&mut self, codes: &mut [u8], values: &mut [f64], filled: &mut usize) -> Option<Vec<u32>> {
         if self.h <= 1 {
             return None;
         }
@@ -127,12 +107,10 @@ impl Refinement {
                     continue;
                 }
                 // the corners of its block and of the eight blocks around it (within the tile)
-                let first =
-                    codes[(bracket(r, h2, rows).0 * cols + bracket(c, h2, cols).0) as usize];
+                let first = codes[(bracket(r, h2, rows).0 * cols + bracket(c, h2, cols).0) as usize];
                 let agree = first != Outcome::Failed as u8
-                    && consulted(r, h2, rows).all(|rr| {
-                        consulted(c, h2, cols).all(|cc| codes[(rr * cols + cc) as usize] == first)
-                    });
+                    && consulted(r, h2, rows)
+                        .all(|rr| consulted(c, h2, cols).all(|cc| codes[(rr * cols + cc) as usize] == first));
                 if agree {
                     codes[k] = first;
                     values[k] = f64::NAN;
@@ -154,12 +132,7 @@ mod tests {
     #[test]
     fn every_cell_is_visited_once() {
         for (cols, rows, stride) in [(32, 32, 8), (16, 16, 16), (7, 5, 4), (1, 1, 2), (33, 2, 16)] {
-            let rect = TileRect {
-                col0: 0,
-                row0: 0,
-                cols,
-                rows,
-            };
+            let rect = TileRect { col0: 0, row0: 0, cols, rows };
             let mut r = Refinement::new(&rect, stride);
             let n = rect.len();
             let mut codes = vec![0u8; n];
@@ -179,21 +152,13 @@ mod tests {
                 }
             }
             assert_eq!(filled, 0);
-            assert!(
-                seen.iter().all(|&s| s == 1),
-                "{cols}x{rows}/{stride}: {seen:?}"
-            );
+            assert!(seen.iter().all(|&s| s == 1), "{cols}x{rows}/{stride}: {seen:?}");
         }
     }
 
     #[test]
     fn a_uniform_tile_integrates_only_its_lattice() {
-        let rect = TileRect {
-            col0: 0,
-            row0: 0,
-            cols: 32,
-            rows: 32,
-        };
+        let rect = TileRect { col0: 0, row0: 0, cols: 32, rows: 32 };
         let mut r = Refinement::new(&rect, 8);
         let mut codes = vec![0u8; 1024];
         let mut values = vec![0.0; 1024];

@@ -49,10 +49,7 @@ pub struct Tolerances {
 
 impl Default for Tolerances {
     fn default() -> Self {
-        Tolerances {
-            rtol: 1e-9,
-            atol: 1e-11,
-        }
+        Tolerances { rtol: 1e-9, atol: 1e-11 }
     }
 }
 
@@ -118,22 +115,12 @@ impl<const N: usize> Dopri5<N> {
             d0 += (self.y[i] / sk).powi(2);
             d1 += (self.k1[i] / sk).powi(2);
         }
-        let h = if d0 < 1e-10 || d1 < 1e-10 {
-            1e-6
-        } else {
-            0.01 * (d0 / d1).sqrt()
-        };
+        let h = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * (d0 / d1).sqrt() };
         h.min(self.h_max)
     }
 
     /// The stages of one step of size h from (t, y): writes y_new and k7, returns the scaled error.
-    fn attempt<S: System<N>>(
-        &mut self,
-        sys: &S,
-        h: f64,
-        y_new: &mut [f64; N],
-        k: &mut [[f64; N]; 6],
-    ) -> f64 {
+    fn attempt<S: System<N>>(&mut self, sys: &S, h: f64, y_new: &mut [f64; N], k: &mut [[f64; N]; 6]) -> f64 {
         let y = &self.y;
         let k1 = &self.k1;
         let mut tmp = [0.0; N];
@@ -154,25 +141,17 @@ impl<const N: usize> Dopri5<N> {
         }
         sys.rhs(&tmp, &mut k[3]); // k5
         for i in 0..N {
-            tmp[i] = y[i]
-                + h * (A61 * k1[i] + A62 * k[0][i] + A63 * k[1][i] + A64 * k[2][i] + A65 * k[3][i]);
+            tmp[i] = y[i] + h * (A61 * k1[i] + A62 * k[0][i] + A63 * k[1][i] + A64 * k[2][i] + A65 * k[3][i]);
         }
         sys.rhs(&tmp, &mut k[4]); // k6
         for i in 0..N {
-            y_new[i] = y[i]
-                + h * (A71 * k1[i] + A73 * k[1][i] + A74 * k[2][i] + A75 * k[3][i] + A76 * k[4][i]);
+            y_new[i] = y[i] + h * (A71 * k1[i] + A73 * k[1][i] + A74 * k[2][i] + A75 * k[3][i] + A76 * k[4][i]);
         }
         sys.rhs(y_new, &mut k[5]); // k7 (first stage of the next step)
         self.stats.rhs_evals += 6;
         let mut err = 0.0;
         for i in 0..N {
-            let e = h
-                * (E1 * k1[i]
-                    + E3 * k[1][i]
-                    + E4 * k[2][i]
-                    + E5 * k[3][i]
-                    + E6 * k[4][i]
-                    + E7 * k[5][i]);
+            let e = h * (E1 * k1[i] + E3 * k[1][i] + E4 * k[2][i] + E5 * k[3][i] + E6 * k[4][i] + E7 * k[5][i]);
             let sk = self.tol.atol + self.tol.rtol * self.y[i].abs().max(y_new[i].abs());
             err += (e / sk) * (e / sk);
         }
@@ -188,13 +167,8 @@ impl<const N: usize> Dopri5<N> {
             self.dense[1][i] = dy;
             self.dense[2][i] = bspl;
             self.dense[3][i] = dy - h * k[5][i] - bspl;
-            self.dense[4][i] = h
-                * (D1 * k1[i]
-                    + D3 * k[1][i]
-                    + D4 * k[2][i]
-                    + D5 * k[3][i]
-                    + D6 * k[4][i]
-                    + D7 * k[5][i]);
+            self.dense[4][i] =
+                h * (D1 * k1[i] + D3 * k[1][i] + D4 * k[2][i] + D5 * k[3][i] + D6 * k[4][i] + D7 * k[5][i]);
         }
         self.t_old = self.t;
         self.h_old = h;

@@ -12,12 +12,7 @@ pub struct UsageError(pub String);
 
 impl From<FieldError> for UsageError {
     fn from(e: FieldError) -> Self {
-        UsageError(format!(
-            "--{}: {} is not allowed: {}",
-            e.field.replace('_', "-"),
-            e.value,
-            e.allowed
-        ))
+        UsageError(format!("--{}: {} is not allowed: {}", e.field.replace('_', "-"), e.value, e.allowed))
     }
 }
 
@@ -32,21 +27,14 @@ impl Flags {
         let mut it = args.iter();
         while let Some(a) = it.next() {
             let Some(name) = a.strip_prefix("--") else {
-                return Err(UsageError(format!(
-                    "unexpected argument '{a}': flags are --name value"
-                )));
+                return Err(UsageError(format!("unexpected argument '{a}': flags are --name value")));
             };
-            let value = it
-                .next()
-                .ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
+            let value = it.next().ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
             if values.insert(name.to_string(), value.clone()).is_some() {
                 return Err(UsageError(format!("--{name}: given twice")));
             }
         }
-        Ok(Flags {
-            values,
-            used: Default::default(),
-        })
+        Ok(Flags { values, used: Default::default() })
     }
 
     fn raw(&self, name: &str) -> Option<&String> {
@@ -59,9 +47,7 @@ impl Flags {
             None => Ok(default),
             Some(v) => match v.trim().parse::<f64>() {
                 Ok(x) if x.is_finite() => Ok(x),
-                _ => Err(UsageError(format!(
-                    "--{name}: '{v}' is not allowed: a finite number"
-                ))),
+                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: a finite number"))),
             },
         }
     }
@@ -71,9 +57,7 @@ impl Flags {
             None => Ok(default),
             Some(v) => match v.trim().parse::<u64>() {
                 Ok(x) if (lo..=hi).contains(&x) => Ok(x),
-                _ => Err(UsageError(format!(
-                    "--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"
-                ))),
+                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"))),
             },
         }
     }
@@ -87,9 +71,7 @@ impl Flags {
         let used = self.used.borrow();
         for name in self.values.keys() {
             if !used.contains(name) {
-                return Err(UsageError(format!(
-                    "--{name}: unknown flag for this subcommand"
-                )));
+                return Err(UsageError(format!("--{name}: unknown flag for this subcommand")));
             }
         }
         Ok(())
@@ -98,11 +80,8 @@ impl Flags {
     pub fn model(&self) -> Result<ModelKind, UsageError> {
         match self.raw("model") {
             None => Ok(ModelKind::Inertial),
-            Some(v) => ModelKind::parse(v).ok_or_else(|| {
-                UsageError(format!(
-                    "--model: '{v}' is not allowed: one of inertial, overdamped"
-                ))
-            }),
+            Some(v) => ModelKind::parse(v)
+                .ok_or_else(|| UsageError(format!("--model: '{v}' is not allowed: one of inertial, overdamped"))),
         }
     }
 
@@ -130,12 +109,8 @@ impl Flags {
     pub fn init_velocity(&self) -> Result<InitVelocity, UsageError> {
         match self.raw("init-velocity") {
             None => Ok(InitVelocity::Rest),
-            Some(v) => InitVelocity::parse(v).ok_or_else(|| {
-                UsageError(format!(
-                    "--init-velocity: '{v}' is not allowed: {}",
-                    InitVelocity::ALLOWED
-                ))
-            }),
+            Some(v) => InitVelocity::parse(v)
+                .ok_or_else(|| UsageError(format!("--init-velocity: '{v}' is not allowed: {}", InitVelocity::ALLOWED))),
         }
     }
 
@@ -158,14 +133,8 @@ impl Flags {
                 atol: self.f64("atol", 1e-11)?,
                 dt_max: self.f64("dt-max", 0.1)?,
             },
-            Some("rk4") => Method::Rk4 {
-                dt: self.f64("dt", 0.01)?,
-            },
-            Some(v) => {
-                return Err(UsageError(format!(
-                    "--method: '{v}' is not allowed: one of dopri5, rk4"
-                )))
-            }
+            Some("rk4") => Method::Rk4 { dt: self.f64("dt", 0.01)? },
+            Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, rk4"))),
         };
         method.validate()?;
         Ok(method)
@@ -178,11 +147,7 @@ impl Flags {
             method: self.method()?,
             t_end: self.f64("t", d.t_end)?,
             samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
-            r_stop: if self.string("r-stop").is_some() {
-                Some(self.f64("r-stop", 0.0)?)
-            } else {
-                None
-            },
+            r_stop: if self.string("r-stop").is_some() { Some(self.f64("r-stop", 0.0)?) } else { None },
             max_steps: d.max_steps,
         };
         s.validate()?;
@@ -207,19 +172,11 @@ impl Flags {
     pub fn early(&self) -> Result<EarlyStop, UsageError> {
         Ok(match self.string("early").as_deref() {
             None | Some("settle") => EarlyStop::default(),
-            Some("all") => EarlyStop {
-                escape: true,
-                settle: true,
-            },
-            Some("escape") => EarlyStop {
-                escape: true,
-                settle: false,
-            },
+            Some("all") => EarlyStop { escape: true, settle: true },
+            Some("escape") => EarlyStop { escape: true, settle: false },
             Some("off") => EarlyStop::OFF,
             Some(v) => {
-                return Err(UsageError(format!(
-                    "--early: '{v}' is not allowed: one of settle, all, escape, off"
-                )))
+                return Err(UsageError(format!("--early: '{v}' is not allowed: one of settle, all, escape, off")))
             }
         })
     }

@@ -20,10 +20,7 @@ const USAGE: &str = "usage: rototaxis <trajectory|phase-diagram|classify|limit-c
 fn main() {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     match run(&argv) {
-        Ok(v) => println!(
-            "{}",
-            serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
-        ),
+        Ok(v) => println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))),
         Err(UsageError(msg)) => {
             eprintln!("rototaxis: {msg}");
             std::process::exit(2);
@@ -66,10 +63,7 @@ fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
     for (name, col) in SERIES_NAMES.iter().zip(series.columns()) {
         obj.insert(name.to_string(), json!(col));
     }
-    obj.insert(
-        "failure".into(),
-        failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null),
-    );
+    obj.insert("failure".into(), failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null));
     obj.insert("params".into(), params_json(&p));
     obj.insert("engine".into(), json!(ENGINE_VERSION));
     Ok(Value::Object(obj))
@@ -85,11 +79,7 @@ pub fn phase_diagram(
     threads: usize,
     tile: u32,
 ) -> Result<Tile, UsageError> {
-    let (tw, th) = if s.refine > 1 {
-        (tile, tile)
-    } else {
-        (g.nx, 2)
-    };
+    let (tw, th) = if s.refine > 1 { (tile, tile) } else { (g.nx, 2) };
     let rects: Vec<TileRect> = (0..g.ny)
         .step_by(th as usize)
         .flat_map(|r| {
@@ -105,27 +95,17 @@ pub fn phase_diagram(
         .num_threads(threads)
         .build()
         .map_err(|e| UsageError(format!("--threads: {e}")))?;
-    let tiles: Vec<Result<Tile, _>> = pool.install(|| {
-        rects
-            .par_iter()
-            .map(|r| classify::compute_tile(p, g, r, s))
-            .collect()
-    });
+    let tiles: Vec<Result<Tile, _>> =
+        pool.install(|| rects.par_iter().map(|r| classify::compute_tile(p, g, r, s)).collect());
     let n = g.nx as usize * g.ny as usize;
-    let mut all = Tile {
-        codes: vec![0; n],
-        values: vec![0.0; n],
-        steps: 0,
-    };
+    let mut all = Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 };
     for (t, r) in tiles.into_iter().zip(&rects) {
         let t = t?;
         for row in 0..r.rows as usize {
             let at = (r.row0 as usize + row) * g.nx as usize + r.col0 as usize;
             let from = row * r.cols as usize;
-            all.codes[at..at + r.cols as usize]
-                .copy_from_slice(&t.codes[from..from + r.cols as usize]);
-            all.values[at..at + r.cols as usize]
-                .copy_from_slice(&t.values[from..from + r.cols as usize]);
+            all.codes[at..at + r.cols as usize].copy_from_slice(&t.codes[from..from + r.cols as usize]);
+            all.values[at..at + r.cols as usize].copy_from_slice(&t.values[from..from + r.cols as usize]);
         }
         all.steps += t.steps;
     }
@@ -141,8 +121,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     let png = f.string("png");
     let tile = phase_diagram(&p, &g, &s, threads, tile_side)?;
     if let Some(path) = &png {
-        png_map::write(path, g.nx, g.ny, &tile.codes)
-            .map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
+        png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
     }
     let n = tile.codes.len() as f64;
     let count = |c: u8| tile.codes.iter().filter(|&&x| x == c).count();
@@ -200,13 +179,10 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
     let m_min = f.f64("m-min", 0.01)?;
     let m_max = f.f64("m-max", 1.0)?;
     let n = f.uint("n", 400, 8, 100_000)? as usize;
-    let t = limit_cycles::transitions(&p, m_min, m_max, n).map_err(|e| {
-        UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")]))
-    })?;
-    let list: Vec<Value> = t
-        .iter()
-        .map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction}))
-        .collect();
+    let t = limit_cycles::transitions(&p, m_min, m_max, n)
+        .map_err(|e| UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")])))?;
+    let list: Vec<Value> =
+        t.iter().map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction})).collect();
     Ok(json!({ "m_star": list, "params": params_json(&p) }))
 }
 
@@ -237,24 +213,15 @@ fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
     let da = f.f64("dalpha0", 0.1)?;
     let periods = f.f64("periods", 3.0)?;
     let a = overdamped::linear_accuracy(&p, dr, da, periods)?;
-    Ok(
-        json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }),
-    )
+    Ok(json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }))
 }
 
 /// Cells per second on the Fig. 4 grid: m = 0.2, γ = 0.5, γ_R = 0.2, μ̃ = 1, 128×128, T = 200,
 /// cut-off 100, single thread.
 fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
-    let p = Params {
-        m: f.f64("m", 0.2)?,
-        ..Params::default()
-    };
+    let p = Params { m: f.f64("m", 0.2)?, ..Params::default() };
     let n = f.uint("n", 128, 1, 4096)? as u32;
-    let g = Grid {
-        nx: n,
-        ny: n,
-        ..Grid::default()
-    };
+    let g = Grid { nx: n, ny: n, ..Grid::default() };
     let s = ClassifySettings {
         t_end: f.f64("t", 200.0)?,
         cutoff: f.f64("cutoff", 100.0)?,
@@ -269,11 +236,7 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     match isa.as_str() {
         "auto" => classify::BASELINE_ONLY.store(false, std::sync::atomic::Ordering::Relaxed),
         "baseline" => classify::BASELINE_ONLY.store(true, std::sync::atomic::Ordering::Relaxed),
-        v => {
-            return Err(UsageError(format!(
-                "--isa: '{v}' is not allowed: auto or baseline"
-            )))
-        }
+        v => return Err(UsageError(format!("--isa: '{v}' is not allowed: auto or baseline"))),
     }
     let start = Instant::now();
     let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, 2, 4096)? as u32)?;
@@ -283,7 +246,5 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         "bench: native RK4, {}-cell batches, isa={isa}, dt={} {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
         classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
-    Ok(
-        json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }),
-    )
+    Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
 }

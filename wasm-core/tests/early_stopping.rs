@@ -4,27 +4,15 @@
 use rototaxis_core::classify::{compute_tile, ClassifySettings, EarlyStop, Grid, Outcome, TileRect};
 use rototaxis_core::params::Params;
 
-fn panels() -> Vec<(&'static str, Params)> {
-    let mut v: Vec<(&str, Params)> = [0.08, 0.10, 0.15, 0.20, 0.25, 0.40]
-        .iter()
-        .map(|&m| ("Fig. 4", Params { m, gamma_r: 0.2, ..Params::default() }))
-        .collect();
-    v.push(("Fig. 5", Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() }));
-    v
-}
+mod common;
+use common::{brute_force, panels};
 
 #[test]
 fn early_stopping_changes_no_cell() {
     let g = Grid { nx: 128, ny: 128, ..Grid::default() };
     let (mut steps_brute, mut steps_early) = (0u64, 0u64);
     for (name, p) in panels() {
-        let brute = compute_tile(
-            &p,
-            &g,
-            &TileRect::whole(&g),
-            &ClassifySettings { early: EarlyStop::OFF, ..ClassifySettings::default() },
-        )
-        .unwrap();
+        let brute = brute_force(&p, &g);
         // the default (settled cycles) and every shortcut on
         let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
         let with_all = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
@@ -54,13 +42,7 @@ fn certified_escape_times_bound_the_true_crossing() {
     // escaping cells of Fig. 4 (d): the early value is an upper bound on the brute-force crossing
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let g = Grid { nx: 32, ny: 32, ..Grid::default() };
-    let brute = compute_tile(
-        &p,
-        &g,
-        &TileRect::whole(&g),
-        &ClassifySettings { early: EarlyStop::OFF, ..ClassifySettings::default() },
-    )
-    .unwrap();
+    let brute = brute_force(&p, &g);
     let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
     let early = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
     assert_eq!(early.codes, brute.codes);

@@ -6,14 +6,8 @@
 use rototaxis_core::classify::{compute_tile, ClassifySettings, Grid, Tile, TileRect};
 use rototaxis_core::params::Params;
 
-fn panels() -> Vec<(&'static str, Params)> {
-    let mut v: Vec<(&str, Params)> = [0.08, 0.10, 0.15, 0.20, 0.25, 0.40]
-        .iter()
-        .map(|&m| ("Fig. 4", Params { m, gamma_r: 0.2, ..Params::default() }))
-        .collect();
-    v.push(("Fig. 5", Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() }));
-    v
-}
+mod common;
+use common::panels;
 
 /// The whole grid in side×side tiles, assembled row-major.
 fn tiled(p: &Params, g: &Grid, s: &ClassifySettings, side: u32) -> (Tile, usize) {

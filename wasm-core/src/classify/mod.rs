@@ -301,6 +301,8 @@ pub struct TileJob {
     grid: Grid,
     rect: TileRect,
     settings: ClassifySettings,
+    /// the early-stopping certificates, worked out once per tile (they need the limit cycles)
+    certificates: early::Certificates,
     /// the cells of the current level (refinement), or None: every cell in order
     order: Option<(Refinement, Vec<u32>)>,
     /// the next position in the order
@@ -328,6 +330,7 @@ impl TileJob {
             grid: *grid,
             rect: *rect,
             settings: *settings,
+            certificates: early::Certificates::new(p, settings.cutoff, settings.early),
             order,
             next: 0,
             finished: 0,
@@ -386,14 +389,13 @@ impl TileJob {
         let position = |k: usize| (rect.col0 + k as u32 % rect.cols, rect.row0 + k as u32 / rect.cols);
         if batched {
             let sys = Inertial::new(self.p);
-            let certificates = early::Certificates::new(&self.p, self.settings.cutoff, self.settings.early);
             let mut next = self.next;
             let tile = &mut self.tile;
             let mut finished = 0usize;
             batch::run_cells(
                 &self.p,
                 &self.settings,
-                &certificates,
+                &self.certificates,
                 || {
                     let i = next;
                     next += 1;

@@ -41,9 +41,6 @@ export class EngineClient {
   private onAnalysisError: ((m: string) => void) | null = null;
   engine = '';
 
-  /** the WASM build the worker runs */
-  kernel = '';
-
   constructor(kernel: KernelChoice, onFatal: (message: string) => void) {
     this.worker = createEngineWorker(kernel);
     this.worker.onmessage = (e: MessageEvent<Response>) => this.receive(e.data);
@@ -104,7 +101,6 @@ export class EngineClient {
     switch (msg.type) {
       case 'ready':
         this.engine = msg.engine;
-        this.kernel = msg.kernel;
         break;
       case 'samples':
         if (msg.id !== this.trajectoryId || !this.handlers) return;

@@ -136,7 +136,7 @@ export class Scheduler {
     // (within one chunk), so at most one generation of an owner is ever in flight
     for (let round = 0; round < DEPTH_MAX; round++) {
       for (const slot of this.slots) {
-        if (slot.jobs.length > round || slot.jobs.length >= DEPTH_MAX) continue;
+        if (slot.jobs.length > round) continue;
         if (slot.jobs.length > 0 && cells(slot.jobs) >= DEPTH_CELLS) continue;
         const i = this.queue.findIndex((q) => !this.draining(q.job.owner, q.job.gen));
         if (i < 0) return;

@@ -1,6 +1,8 @@
 // The explorer's state: every parameter and view setting, its URL key, default and allowed range.
 // Keys, once published, are never reused with another meaning (schema version v=1).
 
+import type { KernelChoice } from '../shared/kernel';
+
 export const SCHEMA_VERSION = 1;
 
 export type Model = 'inertial' | 'overdamped';
@@ -49,7 +51,7 @@ export interface State {
   /** phase diagram shortcuts, all exact: stop cells settled on a stable circle, also certified escapes, or none */
   early: 'settle' | 'all' | 'off';
   /** which WASM build the workers run (read at load; results are bit-identical) */
-  kernel: 'auto' | 'simd128' | 'scalar';
+  kernel: KernelChoice;
   /** boundary-only refinement of the maps (approximate, opt-in) */
   refine: 'off' | '2' | '4';
   /** show the overdamped phase portrait (Fig. 2) */

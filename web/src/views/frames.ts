@@ -283,14 +283,14 @@ export class FrameView {
     ctx.lineCap = 'round';
     // in pieces: one stroke of tens of thousands of crossing segments (a thinned long run is
     // all chords) costs a rasteriser seconds; pieces of a few hundred cost it milliseconds
+    const b = this.buffer!;
+    // the columns once, not per point: a path has tens of thousands of points
+    const [xs, ys] = this.opts.kind === 'rest' ? [b.column('x'), b.column('y')] : [b.column('x_rot'), b.column('y_rot')];
     for (let start = from; start < to; start += STROKE_PIECE) {
       const end = Math.min(to, start + STROKE_PIECE);
       ctx.beginPath();
-      for (let i = start; i <= end; i++) {
-        const [px, py] = this.point(i);
-        if (i === start) ctx.moveTo(this.x(px), this.y(py));
-        else ctx.lineTo(this.x(px), this.y(py));
-      }
+      ctx.moveTo(this.x(xs[start]), this.y(ys[start]));
+      for (let i = start + 1; i <= end; i++) ctx.lineTo(this.x(xs[i]), this.y(ys[i]));
       ctx.stroke();
     }
   }

@@ -3,12 +3,12 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig, mergeConfig } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
-import base from './vite.config';
+import { config } from './vite.config';
 
 const inlineWorkers = fileURLToPath(new URL('./web/src/app/workers.inline.ts', import.meta.url));
 
 export default mergeConfig(
-  base,
+  config('production'),
   defineConfig({
     plugins: [
       // everything is inline in the one file, which the page's 'self'-only policy would block

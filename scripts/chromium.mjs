@@ -23,9 +23,12 @@ export function launchChromium() {
   return chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
 }
 
-/** Serve dist/ on 127.0.0.1; resolves to its URL and a close function. */
-export async function startPreview() {
-  const server = await preview({ configFile: 'vite.config.ts', preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false }, logLevel: 'error' });
+/**
+ * Serve a build on 127.0.0.1: the test build (dist-test/, with the test hooks) or the production
+ * one (dist/); resolves to its URL and a close function.
+ */
+export async function startPreview(mode = 'test') {
+  const server = await preview({ configFile: 'vite.config.ts', mode, preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false }, logLevel: 'error' });
   const address = server.httpServer.address();
   if (!address || typeof address === 'string') throw new Error('preview server has no port');
   return { url: `http://127.0.0.1:${address.port}/`, close: () => server.close() };

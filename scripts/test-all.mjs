@@ -1,16 +1,22 @@
-// `npm test`: everything, in order — the WASM build, cargo tests, the TypeScript type checks,
-// Vitest unit tests (including WASM against the native CLI), the production build and the
-// browser tests in headless Chromium. Ends with one line: `all: N passed, N failed`.
+// `npm test`: everything, in order — what the tests need (installed when missing, see
+// scripts/requirements.mjs), the committed WASM stamp, a fresh WASM build from source, cargo
+// tests, clippy and rustfmt, the TypeScript type checks and lint, Vitest unit tests (including
+// WASM against the native CLI), the production build and the browser tests in headless Chromium.
+// Ends with one line: `all: N passed, N failed`.
 import { spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
+import { ensure } from './requirements.mjs';
+
+// before any test: node_modules, Rust's wasm32 target and tools, wasm-bindgen-cli, Chromium
+const env = ensure(['node_modules', 'cargo', 'clippy', 'rustfmt', 'wasm32', 'wasm-bindgen', 'chromium']);
 
 const results = [];
 
 function run(name, cmd, args, opts = {}) {
   return new Promise((resolve) => {
     console.log(`\n=== ${name}: ${cmd} ${args.join(' ')}`);
-    const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'], ...opts });
+    const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'], env, ...opts });
     let out = '';
     child.stdout.on('data', (d) => {
       out += d;
@@ -62,9 +68,14 @@ async function vitest(name, config) {
   results.push({ name, passed, failed });
 }
 
-const built = await check('build wasm', 'node', ['scripts/build-wasm.mjs']);
+// the committed build (what `npm start` serves without Rust) must come from these sources; the
+// tests then run on a build made here from source
+await check('committed WASM stamp matches the Rust sources', 'node', ['scripts/build-wasm.mjs', '--check']);
+const built = (await check('build wasm from source', 'node', ['scripts/build-wasm.mjs'])) && (await check('build wasm with test hooks', 'node', ['scripts/build-wasm.mjs', '--test-hooks']));
 if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core' });
 await cargoTests();
+await check('cargo fmt --check', 'cargo', ['fmt', '--check'], { cwd: 'wasm-core' });
+await check('cargo clippy -D warnings', 'cargo', ['clippy', '--all-targets', '--color', 'never', '--', '-D', 'warnings'], { cwd: 'wasm-core' });
 if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
   await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
@@ -72,7 +83,8 @@ if (built) {
   await vitest('unit tests');
   const site = await check('vite build', 'npx', ['vite', 'build']);
   const offline = site && (await check('vite build (offline, one file)', 'npx', ['vite', 'build', '-c', 'vite.offline.config.ts']));
-  if (offline) await vitest('browser tests', 'vitest.e2e.config.ts');
+  const testBuild = offline && (await check('vite build --mode test (with test hooks)', 'npx', ['vite', 'build', '--mode', 'test']));
+  if (testBuild) await vitest('browser tests', 'vitest.e2e.config.ts');
 }
 
 console.log('\n=== summary');

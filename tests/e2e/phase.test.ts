@@ -182,8 +182,8 @@ describe('a tile worker that dies mid-tile', () => {
     await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
     await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
     const crashedAt = await page.evaluate(() => {
-      const w = window as unknown as { __rototaxis: { phase: { scheduler: { crash: (i: number) => void } } } };
-      w.__rototaxis.phase.scheduler.crash(0);
+      const w = window as unknown as { __rototaxis: { crashTileWorker: (i: number) => void } };
+      w.__rototaxis.crashTileWorker(0);
       return performance.now();
     });
     await waitIdle(page, 90_000);
@@ -208,7 +208,7 @@ describe('a WASM trap inside a tile worker', () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
     await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
-    await page.evaluate(() => (window as unknown as { __rototaxis: { phase: { scheduler: { crash: (i: number, r: string) => void } } } }).__rototaxis.phase.scheduler.crash(1, 'trap'));
+    await page.evaluate(() => (window as unknown as { __rototaxis: { crashTileWorker: (i: number, r: string) => void } }).__rototaxis.crashTileWorker(1, 'trap'));
     await waitIdle(page, 90_000);
     const map = await page.evaluate(() => {
       const m = document.getElementById('phasemap')!;

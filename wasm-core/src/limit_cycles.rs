@@ -1,7 +1,7 @@
 //! Circular limit cycles of the inertial model (eqs. eom_i_polar, eom_i_polar2, radius_limit),
 //! their linear stability (eq. linearized_eom) and the instability transition m*.
 //!
-//! With R = R0, θ̇ = φ̇ = ω0, θ − φ = Δ the polar equations become (NOTES.md)
+//! With R = R0, θ̇ = φ̇ = ω0, θ − φ = Δ the polar equations become (docs/physics.md)
 //!   radial:      −m R0 ω0² = γ v0 cos Δ
 //!   tangential:  γ R0 (ω0 − ω) = −γ v0 sin Δ
 //!   rotational:  γ_R (ω0 − ω) = M − (m/2) μ̃ l ω² R0 sin Δ

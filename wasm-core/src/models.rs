@@ -68,6 +68,7 @@ impl InertialCoeffs {
 
     /// The accelerations (v̇x, v̇y, φ̈); the batched tile kernel uses exactly this arithmetic.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the state's scalars, kept apart so the batched kernel can share it
     pub fn accel(&self, x: f64, y: f64, vx: f64, vy: f64, w: f64, c: f64, s: f64) -> (f64, f64, f64) {
         (
             self.gv * c - self.gm * (vx + self.omega * y),
@@ -82,7 +83,7 @@ impl Inertial {
         Inertial { p, c: InertialCoeffs::new(&p), inv_m: 1.0 / p.m, inv_j: 1.0 / p.inertia() }
     }
 
-    /// The initial state for (R_int, θ_int, φ_int) and the velocity convention of NOTES.md.
+    /// The initial state for (R_int, θ_int, φ_int) and the velocity convention of docs/physics.md.
     pub fn initial_state(&self, ic: &Initial) -> [f64; 8] {
         let (st, ct) = (libm::sin(ic.theta0), libm::cos(ic.theta0));
         let (s, c) = (libm::sin(ic.phi0), libm::cos(ic.phi0));

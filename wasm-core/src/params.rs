@@ -190,7 +190,7 @@ impl ModelKind {
     }
 }
 
-/// The initial-velocity convention of the inertial model (NOTES.md).
+/// The initial-velocity convention of the inertial model (docs/physics.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum InitVelocity {
@@ -266,7 +266,8 @@ mod tests {
 
     #[test]
     fn each_invalid_parameter_names_its_field() {
-        let cases: Vec<(&str, Box<dyn Fn(&mut Params)>)> = vec![
+        type Set = Box<dyn Fn(&mut Params)>;
+        let cases: Vec<(&str, Set)> = vec![
             ("m", Box::new(|p| p.m = -1.0)),
             ("m", Box::new(|p| p.m = 0.0)),
             ("m", Box::new(|p| p.m = f64::NAN)),
@@ -292,11 +293,9 @@ mod tests {
 
     #[test]
     fn error_message_has_value_and_range() {
-        let mut p = Params::default();
-        p.m = -1.0;
+        let p = Params { m: -1.0, ..Params::default() };
         assert_eq!(p.validate().unwrap_err().to_string(), "m = -1 is not allowed: a finite number in (0, 1000]");
-        let mut i = Initial::default();
-        i.r0 = f64::NAN;
+        let i = Initial { r0: f64::NAN, ..Initial::default() };
         assert_eq!(i.validate().unwrap_err().to_string(), "r0 = NaN is not allowed: a finite number in [0, 10000]");
     }
 

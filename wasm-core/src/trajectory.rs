@@ -283,9 +283,47 @@ impl<S: Observe<N>, const N: usize> Runner<S, N> {
     }
 }
 
-enum AnyRunner {
-    Inertial(Runner<Inertial, 8>),
-    Overdamped(Runner<Overdamped, 5>),
+/// What `Simulation` needs of a runner, whatever its model and state size.
+trait Run {
+    fn time(&self) -> f64;
+    fn steps(&self) -> u64;
+    /// One step towards the next sample at `t_sample` (fixed-step methods land on it; the
+    /// adaptive one steps freely towards `t_end` and interpolates); returns the new (x, y).
+    fn step_towards(&mut self, t_sample: f64, t_end: f64) -> Result<(f64, f64), IntegrationError>;
+    /// The start of the last step, for the adaptive method (which has dense output).
+    fn step_start(&self) -> Option<f64>;
+    /// (x, y) at t within the last step.
+    fn position_at(&self, t: f64) -> (f64, f64);
+    /// The sample at t within the last step, with θ already unwrapped.
+    fn sample_at(&self, t: f64, theta: f64, omega: f64) -> Sample;
+}
+
+impl<S: Observe<N>, const N: usize> Run for Runner<S, N> {
+    fn time(&self) -> f64 {
+        Runner::time(self)
+    }
+    fn steps(&self) -> u64 {
+        self.steps
+    }
+    fn step_towards(&mut self, t_sample: f64, t_end: f64) -> Result<(f64, f64), IntegrationError> {
+        let stop = if self.fixed_step() { t_sample } else { t_end };
+        self.step(stop)?;
+        let u = self.state();
+        Ok((u[0], u[1]))
+    }
+    fn step_start(&self) -> Option<f64> {
+        match &self.engine {
+            Engine::Adaptive(d) => Some(d.t_prev()),
+            _ => None,
+        }
+    }
+    fn position_at(&self, t: f64) -> (f64, f64) {
+        let u = self.state_at(t);
+        (u[0], u[1])
+    }
+    fn sample_at(&self, t: f64, theta: f64, omega: f64) -> Sample {
+        observe(&self.sys, &self.state_at(t), t, theta, omega)
+    }
 }
 
 /// The settings of one trajectory.
@@ -355,7 +393,7 @@ pub enum Progress {
 
 /// A trajectory in progress, sampled at t_k = k T/(n − 1).
 pub struct Simulation {
-    runner: AnyRunner,
+    runner: Box<dyn Run>,
     settings: TrajectorySettings,
     omega: f64,
     next_sample: usize,
@@ -405,16 +443,16 @@ impl Simulation {
         p.validate()?;
         ic.validate()?;
         settings.validate()?;
-        let runner = match settings.model {
+        let runner: Box<dyn Run> = match settings.model {
             ModelKind::Inertial => {
                 let sys = Inertial::new(*p);
                 let y0 = sys.initial_state(ic);
-                AnyRunner::Inertial(Runner::new(sys, y0, settings.method))
+                Box::new(Runner::new(sys, y0, settings.method))
             }
             ModelKind::Overdamped => {
                 let sys = Overdamped::new(*p);
                 let y0 = sys.initial_state(ic);
-                AnyRunner::Overdamped(Runner::new(sys, y0, settings.method))
+                Box::new(Runner::new(sys, y0, settings.method))
             }
         };
         let theta0 = libm::atan2(libm::sin(ic.theta0), libm::cos(ic.theta0));
@@ -436,17 +474,11 @@ impl Simulation {
     }
 
     pub fn time(&self) -> f64 {
-        match &self.runner {
-            AnyRunner::Inertial(r) => r.time(),
-            AnyRunner::Overdamped(r) => r.time(),
-        }
+        self.runner.time()
     }
 
     pub fn steps(&self) -> u64 {
-        match &self.runner {
-            AnyRunner::Inertial(r) => r.steps,
-            AnyRunner::Overdamped(r) => r.steps,
-        }
+        self.runner.steps()
     }
 
     pub fn failure(&self) -> Option<IntegrationError> {
@@ -507,29 +539,18 @@ impl Simulation {
                 return Progress::Done;
             }
             // fixed-step methods land exactly on the next sample; the adaptive one interpolates
-            let (result, x, y) = match &mut self.runner {
-                AnyRunner::Inertial(r) => {
-                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
-                    let res = r.step(stop);
-                    let u = r.state();
-                    (res, u[0], u[1])
-                }
-                AnyRunner::Overdamped(r) => {
-                    let stop = if r.fixed_step() { ts } else { self.settings.t_end };
-                    let res = r.step(stop);
-                    let u = r.state();
-                    (res, u[0], u[1])
+            let (x, y) = match self.runner.step_towards(ts, self.settings.t_end) {
+                Ok(xy) => xy,
+                Err(e) => {
+                    self.failure = Some(e);
+                    return Progress::Done;
                 }
             };
-            if let Err(e) = result {
-                self.failure = Some(e);
-                return Progress::Done;
-            }
             // θ is unwrapped from positions in time order: the samples inside this step, and
             // for the adaptive method THETA_SUBSTEPS points of its dense output, so a close pass
             // by the centre (θ turning fast) is followed without a 2π slip; then the step end.
             let t_end = self.time();
-            let (t_start, subs) = match self.step_span() {
+            let (t_start, subs) = match self.runner.step_start() {
                 Some(t0) => (t0, THETA_SUBSTEPS),
                 None => (t_end, 1),
             };
@@ -545,7 +566,7 @@ impl Simulation {
                     }
                 }
                 if j < subs {
-                    let (xj, yj) = self.position_at(tj);
+                    let (xj, yj) = self.runner.position_at(tj);
                     self.track_theta(xj, yj);
                 }
             }
@@ -555,28 +576,6 @@ impl Simulation {
                     self.escaped = Some(self.time());
                     return Progress::Done;
                 }
-            }
-        }
-    }
-
-    /// The start of the last step, for the adaptive method (which has dense output).
-    fn step_span(&self) -> Option<f64> {
-        match &self.runner {
-            AnyRunner::Inertial(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
-            AnyRunner::Overdamped(Runner { engine: Engine::Adaptive(d), .. }) => Some(d.t_prev()),
-            _ => None,
-        }
-    }
-
-    fn position_at(&self, t: f64) -> (f64, f64) {
-        match &self.runner {
-            AnyRunner::Inertial(r) => {
-                let u = r.state_at(t);
-                (u[0], u[1])
-            }
-            AnyRunner::Overdamped(r) => {
-                let u = r.state_at(t);
-                (u[0], u[1])
             }
         }
     }
@@ -597,25 +596,9 @@ impl Simulation {
     }
 
     fn sample_at(&mut self, t: f64) -> Sample {
-        let omega = self.omega;
-        match &self.runner {
-            AnyRunner::Inertial(r) => {
-                let u = r.state_at(t);
-                let th = self.track_theta(u[0], u[1]);
-                let AnyRunner::Inertial(r) = &self.runner else {
-                    return Sample::default();
-                };
-                observe(&r.sys, &u, t, th, omega)
-            }
-            AnyRunner::Overdamped(r) => {
-                let u = r.state_at(t);
-                let th = self.track_theta(u[0], u[1]);
-                let AnyRunner::Overdamped(r) = &self.runner else {
-                    return Sample::default();
-                };
-                observe(&r.sys, &u, t, th, omega)
-            }
-        }
+        let (x, y) = self.runner.position_at(t);
+        let theta = self.track_theta(x, y);
+        self.runner.sample_at(t, theta, self.omega)
     }
 }
 

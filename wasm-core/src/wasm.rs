@@ -196,7 +196,9 @@ pub fn accuracy_tile(
     .map_err(field)
 }
 
-/// Test hook: trap (a Rust panic aborts to a WASM `unreachable`), as a bug in the kernel would.
+/// Test hook, only in the test build (`--features test-hooks`): trap (a Rust panic aborts to a
+/// WASM `unreachable`), as a bug in the kernel would.
+#[cfg(feature = "test-hooks")]
 #[wasm_bindgen(js_name = trapForTest)]
 pub fn trap_for_test() {
     panic!("trap requested by a test");

@@ -122,10 +122,10 @@ proptest! {
             Err(e) => prop_assert!(field_named(&e)),
             Ok(s) => {
                 prop_assert!(s.kappa0.is_finite() && s.alpha_int.is_finite());
-                prop_assert!(s.r_star.map_or(true, f64::is_finite));
-                prop_assert!(s.invariant.map_or(true, f64::is_finite));
-                prop_assert!(s.linear_frequency.map_or(true, f64::is_finite));
-                prop_assert!(s.epicycle_amplitude.map_or(true, f64::is_finite));
+                prop_assert!(s.r_star.is_none_or(f64::is_finite));
+                prop_assert!(s.invariant.is_none_or(f64::is_finite));
+                prop_assert!(s.linear_frequency.is_none_or(f64::is_finite));
+                prop_assert!(s.epicycle_amplitude.is_none_or(f64::is_finite));
             }
         }
     }

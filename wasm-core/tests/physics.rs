@@ -242,7 +242,7 @@ fn every_circle_satisfies_the_three_stationary_equations() {
 }
 
 #[test]
-fn branches_of_notes_md() {
+fn branches_of_docs_physics_md() {
     let p = fig5(0.15);
     let cs = limit_cycles::circles(&p);
     let a = cs.iter().find(|c| c.branch == Branch::A).unwrap();

@@ -9,6 +9,7 @@ import { recordVideo, videoSupported } from './app/video';
 import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
+import { exposeForTests } from './app/test-hooks';
 import { EngineClient, escapeRadius } from './engine/client';
 import type { AnalysisResult } from './shared/protocol';
 import { PRESETS, presetLink } from './state/presets';
@@ -30,7 +31,7 @@ declare const ENGINE_VERSION: string;
 const THEORY_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0', 'iv']);
 
 const metrics: Record<string, unknown> = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
-(window as unknown as { __rototaxis: unknown }).__rototaxis = metrics;
+exposeForTests(metrics);
 
 function $(id: string): HTMLElement {
   const e = document.getElementById(id);

@@ -10,7 +10,7 @@ use crate::models::InertialCoeffs;
 use crate::params::Params;
 
 /// Cells per batch: four fill AVX2's 256-bit registers natively; in WASM, whose simd128 holds two
-/// f64, two lanes measured fastest (see the issue notes). The lane count changes no bit.
+/// f64, two lanes measured fastest (npm run bench). The lane count changes no bit.
 #[cfg(not(target_arch = "wasm32"))]
 pub const LANES: usize = 4;
 #[cfg(target_arch = "wasm32")]

@@ -196,7 +196,7 @@ mod tests {
             assert!(g * (s.w2 - w) * s.r1 > a);
             assert!(g * (w - s.w1) - a / s.r1 - 2.0 * s.kappa * s.w1 > 0.0);
             assert!(s.w2 * s.w2 + a / s.r1 - g * s.kappa - s.kappa * s.kappa < 0.0);
-            // beyond the co-rotating circle R_A = γv0/(mω²), as NOTES.md says escape must be
+            // beyond the co-rotating circle R_A = γv0/(mω²), as docs/physics.md says escape must be
             assert!(s.r1 > a / (w * w), "m = {m}: R1 = {}", s.r1);
         }
         assert!(EscapeRegion::new(&Params { omega: -1.0, ..Params::default() }).is_none());

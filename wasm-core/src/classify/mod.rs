@@ -58,9 +58,9 @@ pub struct CellResult {
 #[serde(default, deny_unknown_fields)]
 pub struct ClassifySettings {
     pub model: ModelKind,
-    /// final time T (NOTES.md: 200)
+    /// final time T (docs/physics.md: 200)
     pub t_end: f64,
-    /// radial cut-off (NOTES.md: 50)
+    /// radial cut-off (docs/physics.md: 50)
     pub cutoff: f64,
     /// RK4 step (the stochastic scheme uses it too)
     pub dt: f64,
@@ -84,7 +84,7 @@ impl Default for ClassifySettings {
 }
 
 /// The RK4 step of the phase diagrams: halving it changes no cell of the 64×64 Fig. 4 maps
-/// (see the dt-halving test and the issue notes).
+/// (tests/dt_halving.rs; docs/physics.md).
 pub const DEFAULT_DT: f64 = 0.025;
 
 impl ClassifySettings {

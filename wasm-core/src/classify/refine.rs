@@ -26,7 +26,7 @@ pub fn validate(stride: u32) -> Result<(), FieldError> {
 
 /// Is local coordinate x (of n) on the lattice of spacing h?
 fn on_lattice(x: u32, h: u32, n: u32) -> bool {
-    x % h == 0 || x == n - 1
+    x.is_multiple_of(h) || x == n - 1
 }
 
 /// The lattice points of spacing 2h that bracket x: (lo, hi), equal when x is on that lattice.
@@ -43,7 +43,7 @@ fn bracket(x: u32, h2: u32, n: u32) -> (u32, u32) {
 fn prev_on(x: u32, h2: u32) -> Option<u32> {
     if x == 0 {
         None
-    } else if x % h2 != 0 {
+    } else if !x.is_multiple_of(h2) {
         Some(x / h2 * h2) // x is the closing point n - 1
     } else {
         Some(x - h2)

@@ -99,11 +99,6 @@ export class Scheduler {
     this.dispatch();
   }
 
-  /** Test hook: make worker `i` crash (or trap in its WASM) in the middle of its tile. */
-  crash(i: number, reason: 'crash' | 'trap' = 'crash'): void {
-    this.slots[i]?.worker.postMessage({ type: 'crash', reason });
-  }
-
   /** Replace `owner`'s work with `jobs` (all of generation `gen`), lower priority first. */
   submit(name: string, gen: number, jobs: TileJob[], owner: Owner, priority = 0): void {
     const prev = this.owners.get(name);

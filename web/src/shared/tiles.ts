@@ -58,9 +58,6 @@ export interface TileRequests {
   tile: { job: TileJob };
   /** drop the running tile if it belongs to `owner` and is older than `gen` */
   cancel: { owner: string; gen: number };
-  /** test hook: die with an uncaught error between two chunks (`crash`), or trap inside the
-   * WASM kernel on the next chunk (`trap`) */
-  crash: { reason?: 'crash' | 'trap' };
 }
 
 export interface TileResponses {

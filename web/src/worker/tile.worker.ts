@@ -1,8 +1,9 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import { TileRun, accuracyTile, engineVersion, trapForTest } from '../../wasm/pkg/rototaxis_core.js';
+import { TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
+import { betweenChunks, testMessage } from './tile-hooks';
 import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -12,8 +13,6 @@ const CHUNK_STEPS = 60_000;
 
 const ready = loadCore();
 let running: { job: TileJob; cancelled: boolean } | null = null;
-/** test hook: trap inside the kernel at the next chunk */
-let trapNext = false;
 const queue: TileJob[] = [];
 
 function post(msg: TileResponse, transfer: Transferable[] = []): void {
@@ -49,10 +48,7 @@ async function compute(job: TileJob): Promise<void> {
     tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings));
     while (!tile.run(CHUNK_STEPS)) {
       await yieldToInbox();
-      if (trapNext) {
-        trapNext = false;
-        trapForTest();
-      }
+      betweenChunks();
       if (current.cancelled) {
         post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
         return;
@@ -81,12 +77,6 @@ self.onmessage = (e: MessageEvent<TileRequest>) => {
   if (msg.type === 'tile') {
     queue.push(msg.job);
     void ready.then(drain);
-  } else if (msg.type === 'crash') {
-    if (msg.reason === 'trap') trapNext = true;
-    else
-      setTimeout(() => {
-        throw new Error('tile worker crashed (test hook)');
-      });
   } else if (msg.type === 'cancel') {
     if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
     for (let i = queue.length - 1; i >= 0; i--) {
@@ -95,7 +85,7 @@ self.onmessage = (e: MessageEvent<TileRequest>) => {
         post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
       }
     }
-  }
+  } else testMessage(msg);
 };
 
 void ready.then((kernel) => post({ type: 'ready', engine: engineVersion(), kernel }));

@@ -1,0 +1,145 @@
+/* tslint:disable */
+/* eslint-disable */
+
+/**
+ * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
+ */
+export class TileRun {
+    free(): void;
+    [Symbol.dispose](): void;
+    cellsDone(): number;
+    /**
+     * 0 confined, 1 escaped, 2 failed; row-major within the tile.
+     */
+    codes(): Uint8Array;
+    constructor(params: string, grid: string, rect: string, settings: string);
+    /**
+     * Spend about `step_budget` integration steps; true when the tile is complete.
+     */
+    run(step_budget: number): boolean;
+    steps(): number;
+    /**
+     * Escape time (escaped), final radius (confined) or failure time (failed).
+     */
+    values(): Float64Array;
+}
+
+/**
+ * A trajectory advanced by the caller; samples come out as rows of 13 numbers
+ * (t, x, y, x_rot, y_rot, phi, theta, phi_dot, theta_dot, r, r_dot, torque, v2).
+ */
+export class TrajectoryRun {
+    free(): void;
+    [Symbol.dispose](): void;
+    /**
+     * Advance to time `t_target` with at most `max_steps` steps; returns the new samples.
+     */
+    advance(t_target: number, max_steps: number): Float64Array;
+    done(): boolean;
+    /**
+     * The time at which R passed `r_stop` (the run then ends), if it did.
+     */
+    escaped(): number | undefined;
+    /**
+     * Why the integration stopped early, if it did.
+     */
+    failure(): string | undefined;
+    constructor(params: string, initial: string, settings: string);
+    steps(): number;
+    time(): number;
+}
+
+/**
+ * A block of the Fig. 7 map: |Δ_R − 1| per cell.
+ */
+export function accuracyTile(params: string, x_min: number, x_max: number, y_min: number, y_max: number, nx: number, ny: number, col0: number, row0: number, cols: number, rows: number, periods: number): Float64Array;
+
+/**
+ * The theory panel: κ0, R*, the linear frequency, the invariant and every circle with its
+ * stability, as JSON.
+ */
+export function analysis(params: string, initial: string): string;
+
+export function engineVersion(): string;
+
+/**
+ * Fig. 7 at one initial deviation, as JSON.
+ */
+export function linearAccuracy(params: string, d_r0: number, d_alpha0: number, periods: number): string;
+
+/**
+ * The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
+ */
+export function portraitGrid(params: string, r_max: number, a_min: number, a_max: number, nr: number, na: number): Float64Array;
+
+/**
+ * Every circle with its stability at each mass of `masses`, as JSON rows {m, circles}.
+ */
+export function stabilityCurve(params: string, masses: Float64Array | number[]): string;
+
+/**
+ * Every m in [m_min, m_max] where Re λ* of a branch crosses zero, as JSON.
+ */
+export function transitions(params: string, m_min: number, m_max: number, n: number): string;
+
+/**
+ * Validate parameters: throws the first bad field.
+ */
+export function validateParams(params: string): void;
+
+export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembly.Module;
+
+export interface InitOutput {
+    readonly memory: WebAssembly.Memory;
+    readonly __wbg_tilerun_free: (a: number, b: number) => void;
+    readonly __wbg_trajectoryrun_free: (a: number, b: number) => void;
+    readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number, number];
+    readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
+    readonly engineVersion: () => [number, number];
+    readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
+    readonly portraitGrid: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number, number];
+    readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
+    readonly tilerun_cellsDone: (a: number) => number;
+    readonly tilerun_codes: (a: number) => [number, number];
+    readonly tilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number) => [number, number, number];
+    readonly tilerun_run: (a: number, b: number) => number;
+    readonly tilerun_steps: (a: number) => number;
+    readonly tilerun_values: (a: number) => [number, number];
+    readonly trajectoryrun_advance: (a: number, b: number, c: number) => [number, number];
+    readonly trajectoryrun_done: (a: number) => number;
+    readonly trajectoryrun_escaped: (a: number) => [number, number];
+    readonly trajectoryrun_failure: (a: number) => [number, number];
+    readonly trajectoryrun_new: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
+    readonly trajectoryrun_steps: (a: number) => number;
+    readonly trajectoryrun_time: (a: number) => number;
+    readonly transitions: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
+    readonly validateParams: (a: number, b: number) => [number, number];
+    readonly __wbindgen_externrefs: WebAssembly.Table;
+    readonly __wbindgen_malloc: (a: number, b: number) => number;
+    readonly __wbindgen_realloc: (a: number, b: number, c: number, d: number) => number;
+    readonly __wbindgen_free: (a: number, b: number, c: number) => void;
+    readonly __externref_table_dealloc: (a: number) => void;
+    readonly __wbindgen_start: () => void;
+}
+
+export type SyncInitInput = BufferSource | WebAssembly.Module;
+
+/**
+ * Instantiates the given `module`, which can either be bytes or
+ * a precompiled `WebAssembly.Module`.
+ *
+ * @param {{ module: SyncInitInput }} module - Passing `SyncInitInput` directly is deprecated.
+ *
+ * @returns {InitOutput}
+ */
+export function initSync(module: { module: SyncInitInput } | SyncInitInput): InitOutput;
+
+/**
+ * If `module_or_path` is {RequestInfo} or {URL}, makes a request and
+ * for everything else, calls `WebAssembly.instantiate` directly.
+ *
+ * @param {{ module_or_path: InitInput | Promise<InitInput> }} module_or_path - Passing `InitInput` directly is deprecated.
+ *
+ * @returns {Promise<InitOutput>}
+ */
+export default function __wbg_init (module_or_path?: { module_or_path: InitInput | Promise<InitInput> } | InitInput | Promise<InitInput>): Promise<InitOutput>;

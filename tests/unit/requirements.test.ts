@@ -48,7 +48,7 @@ describe('plan(facts)', () => {
     expect(s.action).toBe('stop');
     expect(s.line).toContain('sudo apt-get install -y chromium');
     expect(s.line).toContain('CHROMIUM_PATH');
-    expect(s.line.split('\n')).toHaveLength(1);
+    expect((s.line ?? '').split('\n')).toHaveLength(1);
   });
 
   it('stops without apt, naming CHROMIUM_PATH and the missing path', () => {
@@ -71,7 +71,7 @@ describe('plan(facts)', () => {
     for (const installed of [null, '0.2.100']) {
       const s = step(machine({ wasmBindgen: installed }), 'wasm-bindgen');
       expect(s.action).toBe('run');
-      expect(s.commands[0]).toEqual(['cargo', 'install', 'wasm-bindgen-cli', '--version', '0.2.130', '--no-default-features']);
+      expect(s.commands?.[0]).toEqual(['cargo', 'install', 'wasm-bindgen-cli', '--version', '0.2.130', '--no-default-features']);
     }
   });
 

@@ -6,6 +6,7 @@ pub mod integrate;
 pub mod models;
 pub mod params;
 pub mod rng;
+pub mod schema;
 pub mod trajectory;
 
 pub use params::{FieldError, InitVelocity, Initial, ModelKind, Params};

@@ -53,8 +53,8 @@ fn format_value(v: f64) -> String {
     }
 }
 
-/// Largest magnitude accepted for any parameter: keeps every product in the equations finite.
-pub const PARAM_MAX: f64 = 1e3;
+pub use crate::schema::PARAM_MAX;
+use crate::schema::{initial as initial_ranges, params as ranges};
 
 /// The physical parameters of eqs. (1)-(3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -105,19 +105,16 @@ impl Default for Params {
 
 impl Params {
     pub fn validate(&self) -> Result<(), FieldError> {
-        const POS: &str = "a finite number in (0, 1000]";
-        const SYM: &str = "a finite number in [-1000, 1000]";
-        const NONNEG: &str = "a finite number in [0, 1000]";
-        check_range("m", self.m, 0.0, PARAM_MAX, true, POS)?;
-        check_range("mu", self.mu, -1.0, 1.0, false, "a finite number in [-1, 1]")?;
-        check_range("l", self.l, 0.0, PARAM_MAX, true, POS)?;
-        check_range("gamma", self.gamma, 0.0, PARAM_MAX, true, POS)?;
-        check_range("gamma_r", self.gamma_r, 0.0, PARAM_MAX, true, POS)?;
-        check_range("v0", self.v0, 0.0, PARAM_MAX, false, NONNEG)?;
-        check_range("omega", self.omega, -PARAM_MAX, PARAM_MAX, false, SYM)?;
-        check_range("torque_m", self.torque_m, -PARAM_MAX, PARAM_MAX, false, SYM)?;
-        check_range("noise_t", self.noise_t, 0.0, PARAM_MAX, false, NONNEG)?;
-        check_range("noise_r", self.noise_r, 0.0, PARAM_MAX, false, NONNEG)?;
+        ranges::M.check(self.m)?;
+        ranges::MU.check(self.mu)?;
+        ranges::L.check(self.l)?;
+        ranges::GAMMA.check(self.gamma)?;
+        ranges::GAMMA_R.check(self.gamma_r)?;
+        ranges::V0.check(self.v0)?;
+        ranges::OMEGA.check(self.omega)?;
+        ranges::TORQUE_M.check(self.torque_m)?;
+        ranges::NOISE_T.check(self.noise_t)?;
+        ranges::NOISE_R.check(self.noise_r)?;
         // each value in range, yet a ratio of the equations may overflow (denormal inputs)
         let j = self.inertia();
         let ratios: [(&'static str, f64, f64); 4] = [
@@ -238,16 +235,13 @@ impl Default for Initial {
     }
 }
 
-/// Largest |angle| accepted for θ_int and φ_int.
-pub const ANGLE_MAX: f64 = 1e4;
-/// Largest R_int accepted.
-pub const R_MAX: f64 = 1e4;
+pub use crate::schema::{ANGLE_MAX, R_MAX};
 
 impl Initial {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range("r0", self.r0, 0.0, R_MAX, false, "a finite number in [0, 10000]")?;
-        check_range("theta0", self.theta0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
-        check_range("phi0", self.phi0, -ANGLE_MAX, ANGLE_MAX, false, "a finite number in [-10000, 10000]")?;
+        initial_ranges::R0.check(self.r0)?;
+        initial_ranges::THETA0.check(self.theta0)?;
+        initial_ranges::PHI0.check(self.phi0)?;
         Ok(())
     }
 }

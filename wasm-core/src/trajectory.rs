@@ -5,6 +5,7 @@
 use crate::integrate::{all_finite, heun_step, rk4_step, Dopri5, IntegrationError, Tolerances};
 use crate::models::{Inertial, Overdamped, System};
 use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::schema;
 use crate::rng::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -49,7 +50,7 @@ impl Method {
 const THETA_SUBSTEPS: usize = 8;
 
 /// Largest simulated time accepted.
-pub const T_MAX: f64 = 1e7;
+pub use crate::schema::T_MAX;
 /// Largest number of samples of one trajectory.
 pub const SAMPLES_MAX: usize = 10_000_000;
 
@@ -362,9 +363,9 @@ pub const DEFAULT_MAX_STEPS: u64 = 50_000_000;
 impl TrajectorySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
         self.method.validate()?;
-        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
+        schema::trajectory::T.check(self.t_end)?;
         if let Some(r) = self.r_stop {
-            check_range("r_stop", r, 0.0, 1e12, true, "a finite number in (0, 1e12]")?;
+            schema::trajectory::R_STOP.check(r)?;
         }
         if self.max_steps == 0 {
             return Err(FieldError { field: "max_steps", value: "0".into(), allowed: "an integer ≥ 1" });

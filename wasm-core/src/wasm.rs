@@ -21,6 +21,12 @@ pub fn engine_version() -> String {
     ENGINE_VERSION.to_string()
 }
 
+/// The allowed range of every input field (schema.rs), as JSON.
+#[wasm_bindgen]
+pub fn schema() -> String {
+    crate::schema::schema().to_string()
+}
+
 /// Validate parameters: throws the first bad field.
 #[wasm_bindgen(js_name = validateParams)]
 pub fn validate_params(params: &str) -> Result<(), JsError> {

@@ -131,3 +131,46 @@ fn classify_limit_cycles_stability_transition_overdamped() {
     assert_eq!(v["r_star"], 1.0);
     assert!((v["linear_frequency"].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-15);
 }
+
+#[test]
+fn every_subcommand_accepts_the_common_flags_and_has_help() {
+    let subcommands =
+        ["trajectory", "phase-diagram", "classify", "limit-cycles", "stability", "transition", "overdamped", "linear-accuracy", "schema"];
+    for cmd in subcommands {
+        let (code, out, err) = rototaxis(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{cmd} --help: {err}");
+        assert!(out.starts_with(&format!("rototaxis {cmd} ")) && out.contains("--init-velocity"), "{out}");
+        // the model, parameter and initial-condition flags, in both spellings
+        let mut args = vec![cmd, "--model", "overdamped", "--m=2", "--gamma-r", "1", "--v0", "1", "--r0", "5", "--phi0", "0"];
+        if cmd == "phase-diagram" {
+            args.extend(["--nx", "4", "--ny", "4", "--t", "5"]);
+        }
+        if cmd == "trajectory" || cmd == "classify" {
+            args.extend(["--t", "5"]);
+        }
+        let (code, _, err) = rototaxis(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        // and a bad one is refused by every subcommand, naming it
+        let (code, _, err) = rototaxis(&[cmd, "--gamma-r", "-1"]);
+        assert_eq!((code, err.lines().count()), (2, 1), "{cmd}: {err}");
+        assert!(err.contains("--gamma-r: -1 is not allowed"), "{err}");
+    }
+    let (code, out, _) = rototaxis(&["--help"]);
+    assert_eq!(code, 0);
+    for cmd in subcommands {
+        assert!(out.contains(cmd), "{out}");
+    }
+}
+
+#[test]
+fn schema_prints_the_ranges_the_core_validates() {
+    let v = json(&["schema"]);
+    assert_eq!(v["params"]["m"]["min"], 0.0);
+    assert_eq!(v["params"]["m"]["open_min"], true);
+    assert_eq!(v["params"]["mu"]["max"], 1.0);
+    assert_eq!(v["enums"]["model"], serde_json::json!(["inertial", "overdamped"]));
+    // a value just past a bound is refused with exactly the message the schema states
+    let (code, _, err) = rototaxis(&["classify", "--mu", "1.0000001"]);
+    assert_eq!(code, 2);
+    assert!(err.contains(v["params"]["mu"]["allowed"].as_str().unwrap()), "{err}");
+}

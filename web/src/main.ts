@@ -13,7 +13,7 @@ import { exposeForTests } from './app/test-hooks';
 import { EngineClient, escapeRadius } from './engine/client';
 import type { AnalysisResult } from './shared/protocol';
 import { PRESETS, presetLink } from './state/presets';
-import { coreParams, type State } from './state/schema';
+import { affects, coreParams, type State } from './state/schema';
 import { Store } from './state/store';
 import { decodeUrl } from './state/url';
 import { TrajectoryBuffer } from './trajectory/buffer';
@@ -23,12 +23,7 @@ import { Messages } from './views/messages';
 import { TheoryPanel } from './views/theory';
 import { TimeSeriesView } from './views/timeseries';
 
-/** Keys that do not change the trajectory. */
-const VIEW_KEYS = new Set<keyof State>(['early', 'refine', 'kernel', 'speed', 'circ', 'play', 'pres', 'theme', 'ui', 'embed', 'portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
-/** Keys the theory panel depends on. */
 declare const ENGINE_VERSION: string;
-
-const THEORY_KEYS = new Set<keyof State>(['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0', 'iv']);
 
 const metrics: Record<string, unknown> = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
 exposeForTests(metrics);
@@ -269,8 +264,8 @@ const engine = new EngineClient(store.get().kernel, (m) => {
 
 store.subscribe((s, changed) => {
   player.speed = s.speed;
-  if ([...changed].some((k) => !VIEW_KEYS.has(k))) compute();
-  if ([...changed].some((k) => THEORY_KEYS.has(k))) analyse();
+  if (affects('trajectory', changed)) compute();
+  if (affects('theory', changed)) analyse();
   if (changed.has('circ')) setOverlays(lastAnalysis);
   // type sizes and colours come from the style sheet: redraw with the new ones
   if (changed.has('kernel')) {

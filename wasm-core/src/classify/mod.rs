@@ -14,9 +14,9 @@ pub use early::EarlyStop;
 
 use crate::integrate::{all_finite, heun_step, rk4_step};
 use crate::models::{Inertial, Overdamped, System};
-use crate::params::{check_range, FieldError, InitVelocity, Initial, ModelKind, Params, R_MAX};
+use crate::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+use crate::schema;
 use crate::rng::Rng;
-use crate::trajectory::T_MAX;
 use refine::Refinement;
 use serde::{Deserialize, Serialize};
 
@@ -89,9 +89,9 @@ pub const DEFAULT_DT: f64 = 0.025;
 
 impl ClassifySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range("t", self.t_end, 0.0, T_MAX, true, "a finite number in (0, 1e7]")?;
-        check_range("cutoff", self.cutoff, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
-        check_range("dt", self.dt, 1e-4, 1.0, false, "a finite number in [1e-4, 1]")?;
+        schema::classify::T.check(self.t_end)?;
+        schema::classify::CUTOFF.check(self.cutoff)?;
+        schema::classify::DT.check(self.dt)?;
         refine::validate(self.refine)?;
         if self.t_end / self.dt > 1e9 {
             return Err(FieldError {
@@ -213,7 +213,7 @@ impl Default for Grid {
 }
 
 /// Largest grid side.
-pub const GRID_MAX: u32 = 4096;
+pub const GRID_MAX: u32 = schema::grid::SIDE_MAX;
 
 impl Grid {
     pub fn validate(&self) -> Result<(), FieldError> {
@@ -222,19 +222,18 @@ impl Grid {
                 return Err(FieldError { field, value: n.to_string(), allowed: "an integer in [1, 4096]" });
             }
         }
-        const ANG: &str = "a finite number in [-100, 100], phi_min < phi_max";
-        check_range("phi_min", self.phi_min, -100.0, 100.0, false, ANG)?;
-        check_range("phi_max", self.phi_max, -100.0, 100.0, false, ANG)?;
+        use schema::grid::{PHI_MAX, PHI_MIN, R_MAX_, R_MIN, THETA0};
+        PHI_MIN.check(self.phi_min)?;
+        PHI_MAX.check(self.phi_max)?;
         if !(self.phi_max > self.phi_min) {
-            return Err(FieldError { field: "phi_max", value: format!("{}", self.phi_max), allowed: ANG });
+            return Err(FieldError { field: "phi_max", value: format!("{}", self.phi_max), allowed: PHI_MAX.allowed });
         }
-        const RAD: &str = "a finite number in [0, 10000], r_min < r_max";
-        check_range("r_min", self.r_min, 0.0, R_MAX, false, RAD)?;
-        check_range("r_max", self.r_max, 0.0, R_MAX, false, RAD)?;
+        R_MIN.check(self.r_min)?;
+        R_MAX_.check(self.r_max)?;
         if !(self.r_max > self.r_min) {
-            return Err(FieldError { field: "r_max", value: format!("{}", self.r_max), allowed: RAD });
+            return Err(FieldError { field: "r_max", value: format!("{}", self.r_max), allowed: R_MAX_.allowed });
         }
-        check_range("theta0", self.theta0, -1e4, 1e4, false, "a finite number in [-10000, 10000]")
+        THETA0.check(self.theta0)
     }
 
     /// φ_int at the centre of column j: φ_j = φ_min + (j + ½)Δφ.

@@ -4,7 +4,7 @@
 import type { EngineClient } from '../engine/client';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
-import { coreInitial, coreParams, type State } from '../state/schema';
+import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import { AccuracyView } from '../views/accuracy';
@@ -13,9 +13,6 @@ import { StabilityView } from '../views/stability';
 import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
 
-const PORTRAIT_KEYS: (keyof State)[] = ['portrait', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0'];
-const STABILITY_KEYS: (keyof State)[] = ['stab', 'model', 'pu', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'R0', 'th0', 'ph0', 'T', 'smin', 'smax', 'sn'];
-const ACCURACY_KEYS: (keyof State)[] = ['acc', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'accx', 'accn'];
 
 /** The masses of a Fig. 6 sweep: evenly spaced from smin to smax. */
 export function sweepMasses(s: State): number[] {
@@ -67,10 +64,10 @@ export class AnalysisSection {
     this.accuracy = new AccuracyView(this.accuracyBox, scheduler, cache, engineVersion);
     this.accuracy.onBusy = (b) => this.busy('accuracy', b);
     store.subscribe((s, changed) => {
-      if (PORTRAIT_KEYS.some((k) => changed.has(k))) this.updatePortrait(s);
-      if (STABILITY_KEYS.some((k) => changed.has(k))) this.updateStability(s);
+      if (affects('portrait', changed)) this.updatePortrait(s);
+      if (affects('stability', changed)) this.updateStability(s);
       else if (changed.has('m') && s.stab) void this.stability.draw(s.m);
-      if (ACCURACY_KEYS.some((k) => changed.has(k))) this.updateAccuracy(s);
+      if (affects('accuracy', changed)) this.updateAccuracy(s);
     });
     const s = store.get();
     this.updatePortrait(s);

@@ -5,7 +5,7 @@ import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
 import type { MapInputs } from '../shared/tiles';
-import { coreParams, type State } from '../state/schema';
+import { affects, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
 import { CITATION, download } from './export';
@@ -25,8 +25,6 @@ const MODE_LABELS: Record<State['early'], string> = {
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
-/** Keys the maps depend on (the trajectory-only ones are left out). */
-const MAP_KEYS = new Set<keyof State>(['early', 'refine', 'model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'th0', 'map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'tomo']);
 
 export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
   return {
@@ -95,7 +93,7 @@ export class PhaseSection {
     this.tomoBox.className = 'tomography';
     root.appendChild(this.tomoBox);
     store.subscribe((s, changed) => {
-      if ([...changed].some((k) => MAP_KEYS.has(k))) this.update();
+      if (affects('map', changed)) this.update();
       if (changed.has('R0') || changed.has('ph0')) this.mark(s);
     });
     this.update();

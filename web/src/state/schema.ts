@@ -1,6 +1,7 @@
 // The explorer's state: every parameter and view setting, its URL key, default and allowed range.
 // Keys, once published, are never reused with another meaning (schema version v=1).
 
+import { CORE_SCHEMA } from '../shared/core-schema.generated';
 import type { KernelChoice } from '../shared/kernel';
 
 export const SCHEMA_VERSION = 1;
@@ -77,9 +78,30 @@ export interface State {
   embed: boolean;
 }
 
+/**
+ * What a field is: the physics (a preset or a scene changes it), how a view is set up, or how the
+ * page is shown (`display`: presets, figure keys and scenes keep it).
+ */
+export type Category = 'physics' | 'view' | 'display';
+
+/** The views that recompute when a field changes. */
+export const VIEWS = ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'] as const;
+export type View = (typeof VIEWS)[number];
+
+/** What every field declares about itself, whatever its kind. */
+interface FieldBase {
+  category: Category;
+  /** the views that depend on it (the time series and frames follow `trajectory`) */
+  affects: readonly View[];
+  /** its unit, in the paper's units γv0 (force), l (length), 1/ω (time); '' for a pure number */
+  unit?: string;
+  /** shown in the basic interface (`ui=basic`): the paper's parameters and the initial condition */
+  basic?: true;
+}
+
 export type NumberKey = { [K in keyof State]: State[K] extends number ? K : never }[keyof State];
 
-export interface NumberField {
+export interface NumberField extends FieldBase {
   kind: 'number';
   key: NumberKey;
   label: string;
@@ -89,6 +111,8 @@ export interface NumberField {
   max: number;
   /** the lower bound itself is not allowed */
   openMin?: boolean;
+  /** the core's field it is passed to: its range is the core's, or lies inside it (tested) */
+  core?: CoreRef;
   integer?: boolean;
   /** the slider's own range (the numeric input accepts the whole allowed range) */
   slider: { min: number; max: number; log?: boolean };
@@ -97,7 +121,7 @@ export interface NumberField {
   help: string;
 }
 
-export interface EnumField<K extends keyof State = keyof State> {
+export interface EnumField<K extends keyof State = keyof State> extends FieldBase {
   kind: 'enum';
   key: K;
   label: string;
@@ -107,7 +131,7 @@ export interface EnumField<K extends keyof State = keyof State> {
   help: string;
 }
 
-export interface BoolField {
+export interface BoolField extends FieldBase {
   kind: 'bool';
   key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'pres' | 'embed';
   label: string;
@@ -115,13 +139,14 @@ export interface BoolField {
 }
 
 /** A comma-separated list of numbers. */
-export interface ListField {
+export interface ListField extends FieldBase {
   kind: 'list';
   key: 'tomo';
   label: string;
   min: number;
   max: number;
   openMin?: boolean;
+  core?: CoreRef;
   maxItems: number;
   help: string;
 }
@@ -129,6 +154,17 @@ export interface ListField {
 export type Field = NumberField | EnumField | BoolField | ListField;
 
 const PI = Math.PI;
+
+/** A field of the core: `group.name` in `rototaxis schema` (wasm-core/src/schema.rs). */
+export type CoreRef = `${'params' | 'initial' | 'classify' | 'grid' | 'trajectory'}.${string}`;
+
+/** The range of a core field, as the core validates it: the page's validation is the core's. */
+function core(ref: CoreRef): { core: CoreRef; min: number; max: number; openMin: boolean } {
+  const [group, name] = ref.split('.') as [keyof typeof CORE_SCHEMA, string];
+  const r = (CORE_SCHEMA[group] as Record<string, { min: number; max: number; open_min: boolean }>)[name];
+  if (!r) throw new Error(`the core has no field ${ref}`);
+  return { core: ref, min: r.min, max: r.max, openMin: r.open_min };
+}
 
 export const DEFAULTS: Readonly<State> = Object.freeze({
   model: 'inertial',
@@ -183,54 +219,74 @@ export const FIG4_MASSES: readonly number[] = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
 
 /** Every field in the order of the controls and of the links. */
 export const FIELDS: readonly Field[] = [
-  { kind: 'enum', key: 'model', label: 'Model', options: ['inertial', 'overdamped'], help: 'inertial: eqs. (1)–(2); overdamped: eqs. (eom_o)–(eom_o2)' },
-  { kind: 'bool', key: 'pu', label: 'Paper units (v0 = 1/γ, l = ω = 1)', help: 'γv0, l and 1/ω are the units of force, length and time' },
-  { kind: 'number', key: 'm', label: 'mass', symbol: 'm', min: 0, openMin: true, max: 1000, slider: { min: 0.01, max: 2, log: true }, help: 'total mass m = m1 + m2' },
-  { kind: 'number', key: 'g', label: 'friction', symbol: 'γ', min: 0, openMin: true, max: 1000, slider: { min: 0.05, max: 5, log: true }, help: 'translational friction γ' },
-  { kind: 'number', key: 'gr', label: 'rotational friction', symbol: 'γ_R', min: 0, openMin: true, max: 1000, slider: { min: 0.01, max: 5, log: true }, help: 'rotational friction γ_R' },
-  { kind: 'number', key: 'v0', label: 'swim speed', symbol: 'v0', min: 0, max: 1000, slider: { min: 0, max: 10 }, help: 'self-propulsion speed v0' },
-  { kind: 'number', key: 'mu', label: 'mass asymmetry', symbol: 'μ̃', min: -1, max: 1, slider: { min: -1, max: 1 }, help: 'μ̃ = (m1 − m2)/m; μ̃ > 0: bottom heavy' },
-  { kind: 'number', key: 'w', label: 'rotation rate', symbol: 'ω', min: -1000, max: 1000, slider: { min: -3, max: 3 }, help: 'global rotation ω (> 0: counter-clockwise)' },
-  { kind: 'number', key: 'l', label: 'rod length', symbol: 'l', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 3 }, help: 'rod length l' },
-  { kind: 'number', key: 'M', label: 'internal torque', symbol: 'M', min: -1000, max: 1000, slider: { min: -1, max: 1 }, help: 'internal torque M (circle swimmers)' },
-  { kind: 'number', key: 'Dt', label: 'translational noise', symbol: 'D_t', min: 0, max: 1000, slider: { min: 0, max: 0.5 }, help: 'f = γ√(2D_t) ξ(t)' },
-  { kind: 'number', key: 'Dr', label: 'rotational noise', symbol: 'D_r', min: 0, max: 1000, slider: { min: 0, max: 0.5 }, help: 'g = γ_R√(2D_r) ξ(t)' },
-  { kind: 'number', key: 'seed', label: 'noise seed', symbol: 'seed', min: 0, max: 2 ** 53 - 1, integer: true, slider: { min: 0, max: 100 }, help: 'seed of the noise' },
-  { kind: 'enum', key: 'iv', label: 'Initial velocity', options: ['rest', 'fluid', 'swim'], help: 'rest: Ṙ = 0, φ̇ = 0; fluid: co-moving with the fluid; swim: the overdamped velocities' },
-  { kind: 'number', key: 'R0', label: 'initial radius', symbol: 'R_int', min: 0, max: 10000, slider: { min: 0, max: 15 }, help: 'initial distance from the rotation centre' },
-  { kind: 'number', key: 'th0', label: 'initial position angle', symbol: 'θ_int', min: -10000, max: 10000, slider: { min: -PI, max: PI }, angle: true, help: 'initial polar angle of the centre R' },
-  { kind: 'number', key: 'ph0', label: 'initial swim direction', symbol: 'φ_int', min: -10000, max: 10000, slider: { min: -PI, max: PI }, angle: true, help: 'initial swim direction n̂ = (cos φ, sin φ)' },
-  { kind: 'number', key: 'T', label: 'duration', symbol: 'T', min: 0, openMin: true, max: 1e6, slider: { min: 10, max: 10000, log: true }, help: 'simulated time, in units of 1/ω' },
-  { kind: 'number', key: 'speed', label: 'playback speed', symbol: 'speed', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 100, log: true }, help: 'simulated time per second of animation (not the integration step)' },
-  { kind: 'bool', key: 'circ', label: 'Predicted circles', help: 'dashed: R* (overdamped fixed point) and b of each limit cycle' },
-  { kind: 'bool', key: 'play', label: 'Play on load', help: 'start the animation when the page opens' },
-  { kind: 'bool', key: 'map', label: 'Phase diagram', help: 'the map of initial conditions: confined (blue) or escaping (yellow), Fig. 4' },
-  { kind: 'number', key: 'res', label: 'map resolution', symbol: 'cells', min: 8, max: 512, integer: true, slider: { min: 16, max: 512, log: true }, help: 'cells per side of the phase diagram' },
-  { kind: 'number', key: 'mapT', label: 'classification time', symbol: 'T_map', min: 0, openMin: true, max: 1e5, slider: { min: 10, max: 1000, log: true }, help: 'a cell is confined when R(T) stays below the cut-off (docs/physics.md: 200)' },
-  { kind: 'number', key: 'cut', label: 'radial cut-off', symbol: 'R_c', min: 0, openMin: true, max: 1e4, slider: { min: 5, max: 500, log: true }, help: 'escaped once R passes it (docs/physics.md: 50; keep it well above γv0/(mω²))' },
-  { kind: 'number', key: 'phmin', label: 'map φ_int from', symbol: 'φ_min', min: -100, max: 100, slider: { min: -PI, max: PI }, angle: true, help: 'left edge of the map' },
-  { kind: 'number', key: 'phmax', label: 'map φ_int to', symbol: 'φ_max', min: -100, max: 100, slider: { min: -PI, max: PI }, angle: true, help: 'right edge of the map' },
-  { kind: 'number', key: 'rmin', label: 'map R_int from', symbol: 'R_min', min: 0, max: 10000, slider: { min: 0, max: 20 }, help: 'bottom edge of the map' },
-  { kind: 'number', key: 'rmax', label: 'map R_int to', symbol: 'R_max', min: 0, openMin: true, max: 10000, slider: { min: 0.5, max: 30 }, help: 'top edge of the map' },
-  { kind: 'bool', key: 'portrait', label: 'Overdamped phase portrait (Fig. 2)', help: 'the R–α plane: flow, closed orbits of the invariant, fixed points' },
-  { kind: 'bool', key: 'stab', label: 'Limit-cycle stability vs m (Fig. 6)', help: 'R(T)/b from simulation and Re, Im λ* from eq. (linearized_eom) against m' },
-  { kind: 'number', key: 'smin', label: 'Fig. 6 m from', symbol: 'm_min', min: 0, openMin: true, max: 1000, slider: { min: 0.005, max: 1, log: true }, help: 'smallest mass of the sweep' },
-  { kind: 'number', key: 'smax', label: 'Fig. 6 m to', symbol: 'm_max', min: 0, openMin: true, max: 1000, slider: { min: 0.05, max: 5, log: true }, help: 'largest mass of the sweep' },
-  { kind: 'number', key: 'sn', label: 'Fig. 6 masses', symbol: 'n_m', min: 4, max: 2000, integer: true, slider: { min: 8, max: 400, log: true }, help: 'number of masses in the sweep' },
-  { kind: 'bool', key: 'acc', label: 'Linear-theory accuracy (Fig. 7)', help: 'Δ_R over δR0/R* and δα0/π, overdamped' },
-  { kind: 'number', key: 'accx', label: 'Fig. 7 half-width', symbol: '±δ', min: 0, openMin: true, max: 0.9, slider: { min: 0.01, max: 0.5, log: true }, help: 'the box is ±δ in δR0/R* and in δα0/π (paper: 0.1)' },
-  { kind: 'number', key: 'accn', label: 'Fig. 7 resolution', symbol: 'cells', min: 4, max: 256, integer: true, slider: { min: 8, max: 128, log: true }, help: 'cells per side of the Fig. 7 map' },
-  { kind: 'bool', key: 'pres', label: 'Presentation mode (h)', help: 'only play/pause, large type and thick lines, for the back of a hall' },
-  { kind: 'enum', key: 'theme', label: 'Theme', options: ['default', 'projector'], help: 'projector: light, high contrast' },
-  { kind: 'enum', key: 'ui', label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
-  { kind: 'bool', key: 'embed', label: 'Embedded', help: 'for an iframe: no page header' },
-  { kind: 'enum', key: 'early', label: 'Map shortcuts (exact)', options: ['settle', 'all', 'off'], help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force' },
-  { kind: 'enum', key: 'refine', label: 'Boundary refinement (approximate)', options: ['off', '2', '4'], optionLabels: { off: 'off (every cell integrated)', '2': 'every 2nd cell first', '4': 'every 4th cell first' }, help: 'compute every 2nd or 4th cell first and integrate the rest only near a domain wall; cells in uniform regions are filled from their neighbours and a small island can be missed (at most 6 and 39 of 16,384 cells changed on the Fig. 4 and 5 maps)' },
-  { kind: 'enum', key: 'kernel', label: 'WASM kernel', options: ['auto', 'simd128', 'scalar'], optionLabels: { auto: 'auto (SIMD where available)', simd128: 'simd128', scalar: 'scalar' }, help: 'auto: the 128-bit SIMD build where the browser has it, else the scalar one; both give the same bits (changing it reloads the page)' },
-  { kind: 'list', key: 'tomo', label: 'Tomography masses', min: 0, openMin: true, max: 1000, maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
+  { kind: 'enum', key: 'model', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'map', 'stability'], label: 'Model', options: ['inertial', 'overdamped'], help: 'inertial: eqs. (1)–(2); overdamped: eqs. (eom_o)–(eom_o2)' },
+  { kind: 'bool', key: 'pu', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], label: 'Paper units (v0 = 1/γ, l = ω = 1)', help: 'γv0, l and 1/ω are the units of force, length and time' },
+  { kind: 'number', key: 'm', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'map', 'portrait', 'accuracy'], unit: 'γv0/(lω²)', label: 'mass', symbol: 'm', ...core('params.m'), slider: { min: 0.01, max: 2, log: true }, help: 'total mass m = m1 + m2' },
+  { kind: 'number', key: 'g', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: 'γv0/(lω)', label: 'friction', symbol: 'γ', ...core('params.gamma'), slider: { min: 0.05, max: 5, log: true }, help: 'translational friction γ' },
+  { kind: 'number', key: 'gr', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: 'γv0·l/ω', label: 'rotational friction', symbol: 'γ_R', ...core('params.gamma_r'), slider: { min: 0.01, max: 5, log: true }, help: 'rotational friction γ_R' },
+  { kind: 'number', key: 'v0', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: 'lω', label: 'swim speed', symbol: 'v0', ...core('params.v0'), slider: { min: 0, max: 10 }, help: 'self-propulsion speed v0' },
+  { kind: 'number', key: 'mu', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: '', label: 'mass asymmetry', symbol: 'μ̃', ...core('params.mu'), slider: { min: -1, max: 1 }, help: 'μ̃ = (m1 − m2)/m; μ̃ > 0: bottom heavy' },
+  { kind: 'number', key: 'w', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: 'ω', label: 'rotation rate', symbol: 'ω', ...core('params.omega'), slider: { min: -3, max: 3 }, help: 'global rotation ω (> 0: counter-clockwise)' },
+  { kind: 'number', key: 'l', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'], unit: 'l', label: 'rod length', symbol: 'l', ...core('params.l'), slider: { min: 0.1, max: 3 }, help: 'rod length l' },
+  { kind: 'number', key: 'M', category: 'physics', affects: ['trajectory', 'theory', 'map', 'portrait', 'stability'], unit: 'γv0·l', label: 'internal torque', symbol: 'M', ...core('params.torque_m'), slider: { min: -1, max: 1 }, help: 'internal torque M (circle swimmers)' },
+  { kind: 'number', key: 'Dt', category: 'physics', affects: ['trajectory', 'map', 'stability'], unit: 'l²ω', label: 'translational noise', symbol: 'D_t', ...core('params.noise_t'), slider: { min: 0, max: 0.5 }, help: 'f = γ√(2D_t) ξ(t)' },
+  { kind: 'number', key: 'Dr', category: 'physics', affects: ['trajectory', 'map', 'stability'], unit: 'ω', label: 'rotational noise', symbol: 'D_r', ...core('params.noise_r'), slider: { min: 0, max: 0.5 }, help: 'g = γ_R√(2D_r) ξ(t)' },
+  { kind: 'number', key: 'seed', category: 'physics', affects: ['trajectory', 'map', 'stability'], unit: '', label: 'noise seed', symbol: 'seed', min: 0, max: 2 ** 53 - 1, integer: true, slider: { min: 0, max: 100 }, help: 'seed of the noise' },
+  { kind: 'enum', key: 'iv', category: 'physics', affects: ['trajectory', 'theory', 'map', 'stability'], label: 'Initial velocity', options: ['rest', 'fluid', 'swim'], help: 'rest: Ṙ = 0, φ̇ = 0; fluid: co-moving with the fluid; swim: the overdamped velocities' },
+  { kind: 'number', key: 'R0', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'portrait', 'stability'], unit: 'l', label: 'initial radius', symbol: 'R_int', ...core('initial.r0'), slider: { min: 0, max: 15 }, help: 'initial distance from the rotation centre' },
+  { kind: 'number', key: 'th0', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'map', 'portrait', 'stability'], unit: 'rad', label: 'initial position angle', symbol: 'θ_int', ...core('initial.theta0'), slider: { min: -PI, max: PI }, angle: true, help: 'initial polar angle of the centre R' },
+  { kind: 'number', key: 'ph0', category: 'physics', basic: true, affects: ['trajectory', 'theory', 'portrait', 'stability'], unit: 'rad', label: 'initial swim direction', symbol: 'φ_int', ...core('initial.phi0'), slider: { min: -PI, max: PI }, angle: true, help: 'initial swim direction n̂ = (cos φ, sin φ)' },
+  { kind: 'number', key: 'T', core: 'trajectory.t', category: 'physics', basic: true, affects: ['trajectory', 'stability'], unit: '1/ω', label: 'duration', symbol: 'T', min: 0, openMin: true, max: 1e6, slider: { min: 10, max: 10000, log: true }, help: 'simulated time, in units of 1/ω' },
+  { kind: 'number', key: 'speed', category: 'view', basic: true, affects: [], unit: '(1/ω) per s', label: 'playback speed', symbol: 'speed', min: 0, openMin: true, max: 1000, slider: { min: 0.1, max: 100, log: true }, help: 'simulated time per second of animation (not the integration step)' },
+  { kind: 'bool', key: 'circ', category: 'view', affects: [], label: 'Predicted circles', help: 'dashed: R* (overdamped fixed point) and b of each limit cycle' },
+  { kind: 'bool', key: 'play', category: 'view', affects: [], label: 'Play on load', help: 'start the animation when the page opens' },
+  { kind: 'bool', key: 'map', category: 'view', affects: ['map'], label: 'Phase diagram', help: 'the map of initial conditions: confined (blue) or escaping (yellow), Fig. 4' },
+  { kind: 'number', key: 'res', category: 'view', affects: ['map'], label: 'map resolution', symbol: 'cells', min: 8, max: 512, integer: true, slider: { min: 16, max: 512, log: true }, help: 'cells per side of the phase diagram' },
+  { kind: 'number', key: 'mapT', core: 'classify.t', category: 'view', affects: ['map'], unit: '1/ω', label: 'classification time', symbol: 'T_map', min: 0, openMin: true, max: 1e5, slider: { min: 10, max: 1000, log: true }, help: 'a cell is confined when R(T) stays below the cut-off (docs/physics.md: 200)' },
+  { kind: 'number', key: 'cut', core: 'classify.cutoff', category: 'view', affects: ['map'], unit: 'l', label: 'radial cut-off', symbol: 'R_c', min: 0, openMin: true, max: 1e4, slider: { min: 5, max: 500, log: true }, help: 'escaped once R passes it (docs/physics.md: 50; keep it well above γv0/(mω²))' },
+  { kind: 'number', key: 'phmin', category: 'view', affects: ['map'], unit: 'rad', label: 'map φ_int from', symbol: 'φ_min', ...core('grid.phi_min'), slider: { min: -PI, max: PI }, angle: true, help: 'left edge of the map' },
+  { kind: 'number', key: 'phmax', category: 'view', affects: ['map'], unit: 'rad', label: 'map φ_int to', symbol: 'φ_max', ...core('grid.phi_max'), slider: { min: -PI, max: PI }, angle: true, help: 'right edge of the map' },
+  { kind: 'number', key: 'rmin', category: 'view', affects: ['map'], unit: 'l', label: 'map R_int from', symbol: 'R_min', ...core('grid.r_min'), slider: { min: 0, max: 20 }, help: 'bottom edge of the map' },
+  { kind: 'number', key: 'rmax', core: 'grid.r_max', category: 'view', affects: ['map'], unit: 'l', label: 'map R_int to', symbol: 'R_max', min: 0, openMin: true, max: 10000, slider: { min: 0.5, max: 30 }, help: 'top edge of the map' },
+  { kind: 'bool', key: 'portrait', category: 'view', affects: ['portrait'], label: 'Overdamped phase portrait (Fig. 2)', help: 'the R–α plane: flow, closed orbits of the invariant, fixed points' },
+  { kind: 'bool', key: 'stab', category: 'view', affects: ['stability'], label: 'Limit-cycle stability vs m (Fig. 6)', help: 'R(T)/b from simulation and Re, Im λ* from eq. (linearized_eom) against m' },
+  { kind: 'number', key: 'smin', category: 'view', affects: ['stability'], unit: 'γv0/(lω²)', label: 'Fig. 6 m from', symbol: 'm_min', ...core('params.m'), slider: { min: 0.005, max: 1, log: true }, help: 'smallest mass of the sweep' },
+  { kind: 'number', key: 'smax', category: 'view', affects: ['stability'], unit: 'γv0/(lω²)', label: 'Fig. 6 m to', symbol: 'm_max', ...core('params.m'), slider: { min: 0.05, max: 5, log: true }, help: 'largest mass of the sweep' },
+  { kind: 'number', key: 'sn', category: 'view', affects: ['stability'], label: 'Fig. 6 masses', symbol: 'n_m', min: 4, max: 2000, integer: true, slider: { min: 8, max: 400, log: true }, help: 'number of masses in the sweep' },
+  { kind: 'bool', key: 'acc', category: 'view', affects: ['accuracy'], label: 'Linear-theory accuracy (Fig. 7)', help: 'Δ_R over δR0/R* and δα0/π, overdamped' },
+  { kind: 'number', key: 'accx', category: 'view', affects: ['accuracy'], unit: '', label: 'Fig. 7 half-width', symbol: '±δ', min: 0, openMin: true, max: 0.9, slider: { min: 0.01, max: 0.5, log: true }, help: 'the box is ±δ in δR0/R* and in δα0/π (paper: 0.1)' },
+  { kind: 'number', key: 'accn', category: 'view', affects: ['accuracy'], label: 'Fig. 7 resolution', symbol: 'cells', min: 4, max: 256, integer: true, slider: { min: 8, max: 128, log: true }, help: 'cells per side of the Fig. 7 map' },
+  { kind: 'bool', key: 'pres', category: 'display', affects: [], label: 'Presentation mode (h)', help: 'only play/pause, large type and thick lines, for the back of a hall' },
+  { kind: 'enum', key: 'theme', category: 'display', affects: [], label: 'Theme', options: ['default', 'projector'], help: 'projector: light, high contrast' },
+  { kind: 'enum', key: 'ui', category: 'display', affects: [], label: 'Interface', options: ['full', 'basic', 'none'], help: 'full: every control; basic: the paper\'s parameters and the initial condition; none: the views only' },
+  { kind: 'bool', key: 'embed', category: 'display', affects: [], label: 'Embedded', help: 'for an iframe: no page header' },
+  { kind: 'enum', key: 'early', category: 'view', affects: ['map'], label: 'Map shortcuts (exact)', options: ['settle', 'all', 'off'], help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force' },
+  { kind: 'enum', key: 'refine', category: 'view', affects: ['map'], label: 'Boundary refinement (approximate)', options: ['off', '2', '4'], optionLabels: { off: 'off (every cell integrated)', '2': 'every 2nd cell first', '4': 'every 4th cell first' }, help: 'compute every 2nd or 4th cell first and integrate the rest only near a domain wall; cells in uniform regions are filled from their neighbours and a small island can be missed (at most 6 and 39 of 16,384 cells changed on the Fig. 4 and 5 maps)' },
+  { kind: 'enum', key: 'kernel', category: 'display', affects: [], label: 'WASM kernel', options: ['auto', 'simd128', 'scalar'], optionLabels: { auto: 'auto (SIMD where available)', simd128: 'simd128', scalar: 'scalar' }, help: 'auto: the 128-bit SIMD build where the browser has it, else the scalar one; both give the same bits (changing it reloads the page)' },
+  { kind: 'list', key: 'tomo', category: 'view', affects: ['map'], unit: 'γv0/(lω²)', label: 'Tomography masses', ...core('params.m'), maxItems: 12, help: 'small multiples of the map over these masses, e.g. 0.08,0.1,0.15,0.2,0.25,0.4 (Fig. 4)' },
 ];
 
 export const FIELD_BY_KEY: ReadonlyMap<string, Field> = new Map(FIELDS.map((f) => [f.key, f]));
+
+/** For each view, the keys whose change makes it recompute (derived from the fields). */
+export const KEYS_OF_VIEW = Object.fromEntries(VIEWS.map((v) => [v, new Set(FIELDS.filter((f) => f.affects.includes(v)).map((f) => f.key))])) as unknown as Readonly<
+  Record<View, ReadonlySet<keyof State>>
+>;
+
+/** Does a change of `changed` make `view` recompute? */
+export function affects(view: View, changed: Iterable<keyof State>): boolean {
+  const keys = KEYS_OF_VIEW[view];
+  for (const k of changed) if (keys.has(k)) return true;
+  return false;
+}
+
+/** The keys the basic interface shows. */
+export const BASIC_KEYS: ReadonlySet<keyof State> = new Set(FIELDS.filter((f) => f.basic).map((f) => f.key));
+
+/** The keys of a category. */
+export function keysOf(category: Category): ReadonlySet<keyof State> {
+  return new Set(FIELDS.filter((f) => f.category === category).map((f) => f.key));
+}
 
 /** "a number in (0, 1000]" */
 export function describeRange(f: NumberField | ListField): string {

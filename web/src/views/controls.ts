@@ -1,7 +1,7 @@
 // The controls, built from the schema: a slider and a numeric input for every number (the input
 // accepts the whole allowed range and "pi/4"), a select for every choice, a checkbox per switch.
 
-import { FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
+import { BASIC_KEYS, FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { formatNumber, parseNumber } from '../state/url';
 
@@ -17,7 +17,6 @@ const GROUPS: { title: string; keys: (keyof State)[] }[] = [
 ];
 
 /** The controls `ui=basic` keeps: the three the paper varies and the initial condition. */
-export const BASIC_KEYS = new Set<keyof State>(['m', 'g', 'gr', 'R0', 'th0', 'ph0', 'T', 'speed', 'model']);
 
 const SLIDER_STEPS = 1000;
 

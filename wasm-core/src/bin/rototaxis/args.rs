@@ -1,5 +1,5 @@
-//! Command-line flags: `--name value` pairs, each parsed with an error that names the flag,
-//! the value and the allowed range.
+//! Command-line flags: `--name value` or `--name=value` (tokenised by lexopt), each parsed with
+//! an error that names the flag, the value and the allowed range.
 
 use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, DEFAULT_DT};
 use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
@@ -19,22 +19,43 @@ impl From<FieldError> for UsageError {
 pub struct Flags {
     values: BTreeMap<String, String>,
     used: std::cell::RefCell<Vec<String>>,
+    /// `--help` or `-h` was given
+    pub help: bool,
 }
 
 impl Flags {
     pub fn parse(args: &[String]) -> Result<Self, UsageError> {
+        use lexopt::Arg::{Long, Short, Value};
         let mut values = BTreeMap::new();
-        let mut it = args.iter();
-        while let Some(a) = it.next() {
-            let Some(name) = a.strip_prefix("--") else {
-                return Err(UsageError(format!("unexpected argument '{a}': flags are --name value")));
-            };
-            let value = it.next().ok_or_else(|| UsageError(format!("--{name}: missing value")))?;
-            if values.insert(name.to_string(), value.clone()).is_some() {
-                return Err(UsageError(format!("--{name}: given twice")));
+        let mut help = false;
+        let mut parser = lexopt::Parser::from_args(args);
+        while let Some(arg) = parser.next().map_err(|e| UsageError(e.to_string()))? {
+            match arg {
+                Long("help") | Short('h') => help = true,
+                Long(name) => {
+                    let name = name.to_string();
+                    let value = parser.value().map_err(|_| UsageError(format!("--{name}: missing value")))?;
+                    let value = value.into_string().map_err(|_| UsageError(format!("--{name}: not valid UTF-8")))?;
+                    if values.insert(name.clone(), value).is_some() {
+                        return Err(UsageError(format!("--{name}: given twice")));
+                    }
+                }
+                Short(c) => return Err(UsageError(format!("-{c}: unknown flag; flags are --name value"))),
+                Value(v) => {
+                    return Err(UsageError(format!("unexpected argument '{}': flags are --name value", v.to_string_lossy())))
+                }
             }
         }
-        Ok(Flags { values, used: Default::default() })
+        Ok(Flags { values, used: Default::default(), help })
+    }
+
+    /// The model, parameter and initial-condition flags every subcommand accepts: parsed and
+    /// validated, so a bad one is refused whether or not the subcommand uses it.
+    pub fn common(&self) -> Result<(), UsageError> {
+        self.model()?;
+        self.params()?;
+        self.initial()?;
+        Ok(())
     }
 
     fn raw(&self, name: &str) -> Option<&String> {

@@ -2,6 +2,7 @@
 //! A bad flag or value exits with code 2 and one line naming it.
 
 mod args;
+mod help;
 mod png_map;
 
 use args::{Flags, UsageError};
@@ -15,12 +16,19 @@ use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Map, Value};
 use std::time::Instant;
 
-const USAGE: &str = "usage: rototaxis <trajectory|phase-diagram|classify|limit-cycles|stability|transition|overdamped|linear-accuracy|bench> [--flag value ...]";
+/// What a run prints: JSON, or a help text.
+enum Output {
+    Json(Value),
+    Text(String),
+}
 
 fn main() {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     match run(&argv) {
-        Ok(v) => println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))),
+        Ok(Output::Json(v)) => {
+            println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}")))
+        }
+        Ok(Output::Text(t)) => print!("{t}"),
         Err(UsageError(msg)) => {
             eprintln!("rototaxis: {msg}");
             std::process::exit(2);
@@ -28,11 +36,19 @@ fn main() {
     }
 }
 
-fn run(argv: &[String]) -> Result<Value, UsageError> {
+fn run(argv: &[String]) -> Result<Output, UsageError> {
     let Some(cmd) = argv.first() else {
-        return Err(UsageError(USAGE.into()));
+        return Err(UsageError(help::usage()));
     };
+    if matches!(cmd.as_str(), "-h" | "--help" | "help") {
+        return Ok(Output::Text(help::overview()));
+    }
     let flags = Flags::parse(&argv[1..])?;
+    if flags.help {
+        return help::subcommand(cmd)
+            .map(Output::Text)
+            .ok_or_else(|| UsageError(format!("unknown subcommand '{cmd}'; {}", help::usage())));
+    }
     let out = match cmd.as_str() {
         "trajectory" => cmd_trajectory(&flags)?,
         "phase-diagram" => cmd_phase_diagram(&flags)?,
@@ -43,11 +59,12 @@ fn run(argv: &[String]) -> Result<Value, UsageError> {
         "overdamped" => cmd_overdamped(&flags)?,
         "linear-accuracy" => cmd_linear_accuracy(&flags)?,
         "bench" => cmd_bench(&flags)?,
-        "-h" | "--help" | "help" => return Err(UsageError(USAGE.into())),
-        other => return Err(UsageError(format!("unknown subcommand '{other}'; {USAGE}"))),
+        "schema" => rototaxis_core::schema::schema(),
+        other => return Err(UsageError(format!("unknown subcommand '{other}'; {}", help::usage()))),
     };
+    flags.common()?;
     flags.finish()?;
-    Ok(out)
+    Ok(Output::Json(out))
 }
 
 fn params_json(p: &Params) -> Value {

@@ -1,0 +1,83 @@
+//! `rototaxis --help` and `rototaxis <subcommand> --help`.
+
+/// Each subcommand: its name, what it prints, and the flags of its own.
+pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
+    (
+        "trajectory",
+        "one trajectory: every sample series (t, x, y, x_rot, y_rot, phi, theta, …) as JSON arrays",
+        "  --t T              simulated time (default 200)
+  --samples N        samples evenly spaced on [0, T] (default 2001)
+  --method M         dopri5 (default) or rk4
+  --rtol R --atol A --dt-max H   dopri5 tolerances and largest step
+  --dt H             rk4 step (default 0.01)
+  --r-stop R         stop once R passes this radius (escaped)",
+    ),
+    (
+        "phase-diagram",
+        "the map of initial conditions (Fig. 4): codes 0 confined, 1 escaped, 2 failed, row-major from the smallest R",
+        "  --nx N --ny N      cells in phi and R (default 128)
+  --phi-min A --phi-max B --r-min C --r-max D   the box (default (-pi, pi) x (0, 10))
+  --t T --cutoff C   classification time and radial cut-off (default 200, 50)
+  --dt H             RK4 step (default 0.025)
+  --early E          settle (default), all, escape or off (brute force)
+  --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)
+  --threads K        threads (the result does not depend on them)
+  --tile N           tile side with refinement (default 32)
+  --png FILE         also write the map as a PNG",
+    ),
+    (
+        "classify",
+        "the fate of one initial condition: confined or escaped, R at the end, the escape time",
+        "  --t T --cutoff C --dt H --early E --refine S   as for phase-diagram",
+    ),
+    ("limit-cycles", "the circular limit cycles (branches A, B-, B+) with their stability", ""),
+    ("stability", "as limit-cycles, with every eigenvalue of the linearisation (eq. 23)", ""),
+    (
+        "transition",
+        "the masses m* where Re lambda* of a branch crosses zero",
+        "  --m-min A --m-max B   the mass range (default 0.01, 1)
+  --n N                 masses scanned before bisection (default 400)",
+    ),
+    ("overdamped", "the overdamped quantities: kappa0, R*, the linear frequency, the invariant (eq. 12)", ""),
+    (
+        "linear-accuracy",
+        "Fig. 7 at one initial deviation: the linear theory's amplitude against the numerical one",
+        "  --dr0 D --dalpha0 A   the deviation from (R*, pi/2) (default 0.1, 0.1)
+  --periods P           linear periods integrated (default 3)",
+    ),
+    (
+        "bench",
+        "cells per second of the tile kernel on the Fig. 4 grid, one thread",
+        "  --m M --n N --t T --cutoff C --dt H --early E --refine S --tile N
+  --isa I            auto, or baseline (no AVX2: the SIMD width of WASM's simd128)",
+    ),
+    ("schema", "the allowed range of every input field, as the core validates it (JSON)", ""),
+];
+
+/// The flags every subcommand accepts.
+pub const COMMON: &str = "  --model M          inertial (eqs. 1-2, default) or overdamped (eqs. 5-6)
+  --m --mu --l --gamma --gamma-r --v0 --omega --torque-m   the parameters (paper units:
+                     v0 = 1/gamma unless --v0 is given; default Fig. 4, m = 0.2)
+  --noise-t D --noise-r D --seed K   noise: f = gamma sqrt(2 D_t) xi, g = gamma_R sqrt(2 D_r) xi
+  --r0 R --theta0 T --phi0 P   the initial condition (default 2.5, 0, pi/4)
+  --init-velocity V  rest (default), fluid or swim (docs/physics.md)";
+
+pub fn usage() -> String {
+    let names: Vec<&str> = SUBCOMMANDS.iter().map(|s| s.0).collect();
+    format!("usage: rototaxis <{}> [--flag value ...]; rototaxis <subcommand> --help", names.join("|"))
+}
+
+pub fn overview() -> String {
+    let mut out = format!("{}\n\nThe physics core of Rototaxis Explorer on the command line; prints JSON.\n\n", usage());
+    for (name, what, _) in SUBCOMMANDS {
+        out += &format!("  {name:<16} {what}\n");
+    }
+    out += &format!("\nFlags of every subcommand:\n{COMMON}\n");
+    out
+}
+
+pub fn subcommand(name: &str) -> Option<String> {
+    let (name, what, own) = SUBCOMMANDS.iter().find(|s| s.0 == name)?;
+    let own = if own.is_empty() { String::new() } else { format!("\nFlags:\n{own}\n") };
+    Some(format!("rototaxis {name} [--flag value ...]\n\n{what}\n{own}\nFlags of every subcommand:\n{COMMON}\n"))
+}

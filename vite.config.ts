@@ -17,7 +17,7 @@ function testHooks(): Plugin {
     async resolveId(source, importer, options) {
       if (source.includes('/wasm/pkg/')) return this.resolve(source.replace('/wasm/pkg/', '/wasm/pkg-test/'), importer, { ...options, skipSelf: true });
       const r = await this.resolve(source, importer, { ...options, skipSelf: true });
-      if (!r || !r.id.endsWith('.ts') || r.id.endsWith('.testing.ts')) return r;
+      if (!r?.id.endsWith('.ts') || r.id.endsWith('.testing.ts')) return r;
       const testing = r.id.replace(/\.ts$/, '.testing.ts');
       return existsSync(testing) && importer !== testing ? testing : r;
     },

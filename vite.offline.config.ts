@@ -12,10 +12,13 @@ export default mergeConfig(
   defineConfig({
     plugins: [
       // everything is inline in the one file, which the page's 'self'-only policy would block
-      { name: 'offline-csp', transformIndexHtml: (html: string) => html.replace(/<!-- only the page's own[^>]*-->\s*<meta\s+http-equiv="Content-Security-Policy"[^>]*\/>/, '') },
+      {
+        name: 'offline-csp',
+        transformIndexHtml: (html: string) => html.replace(/<!-- only the page's own[^>]*-->\s*<meta\s+http-equiv="Content-Security-Policy"[^>]*\/>/, ''),
+      },
       viteSingleFile({ removeViteModuleLoader: true }),
     ],
-    resolve: { alias: [{ find: /^(\.\.\/app|\.)\/workers$/, replacement: inlineWorkers }] },
+    resolve: { alias: [{ find: /^(\.\.?\/app|\.)\/workers$/, replacement: inlineWorkers }] },
     worker: { format: 'iife' },
     build: {
       outDir: '../dist/offline',

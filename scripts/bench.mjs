@@ -11,10 +11,34 @@ const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
 const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
   JSON.parse(
-    execFileSync(CLI, ['bench', '--m', String(m), '--n', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', early, '--refine', String(refine), '--tile', String(tile), '--isa', isa], {
-      encoding: 'utf8',
-      stdio: ['ignore', 'pipe', 'ignore'],
-    }),
+    execFileSync(
+      CLI,
+      [
+        'bench',
+        '--m',
+        String(m),
+        '--n',
+        String(N),
+        '--t',
+        String(T),
+        '--cutoff',
+        String(cutoff),
+        '--dt',
+        String(dt),
+        '--early',
+        early,
+        '--refine',
+        String(refine),
+        '--tile',
+        String(tile),
+        '--isa',
+        isa,
+      ],
+      {
+        encoding: 'utf8',
+        stdio: ['ignore', 'pipe', 'ignore'],
+      },
+    ),
   );
 
 /** One module instance per build: the glue is initialised once per instance. */
@@ -36,7 +60,12 @@ const EARLY = { off: { escape: false, settle: false }, settle: { escape: false, 
 function wasmRate(core, { dt, cutoff, early = 'off' }) {
   const settings = { model: 'inertial', t_end: T, cutoff, dt, early: EARLY[early], refine: 1 };
   const run = () => {
-    const tile = new core.TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify({ col0: 0, row0: 0, cols: N, rows: N }), JSON.stringify(settings));
+    const tile = new core.TileRun(
+      JSON.stringify(params),
+      JSON.stringify(grid),
+      JSON.stringify({ col0: 0, row0: 0, cols: N, rows: N }),
+      JSON.stringify(settings),
+    );
     const t0 = performance.now();
     tile.run(Number.MAX_SAFE_INTEGER);
     const secs = (performance.now() - t0) / 1000;
@@ -56,10 +85,36 @@ for (const { dt, cutoff, note } of [
   console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, RK4 dt = ${dt} (${note}), one thread, brute force`);
   const native = nativeBench({ dt, cutoff });
   const nativeCodes = JSON.parse(
-    execFileSync(CLI, ['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--t', String(T), '--cutoff', String(cutoff), '--dt', String(dt), '--early', 'off', '--threads', '2'], { encoding: 'utf8', maxBuffer: 1 << 28 }),
+    execFileSync(
+      CLI,
+      [
+        'phase-diagram',
+        '--m',
+        '0.2',
+        '--gamma-r',
+        '0.2',
+        '--nx',
+        String(N),
+        '--ny',
+        String(N),
+        '--t',
+        String(T),
+        '--cutoff',
+        String(cutoff),
+        '--dt',
+        String(dt),
+        '--early',
+        'off',
+        '--threads',
+        '2',
+      ],
+      { encoding: 'utf8', maxBuffer: 1 << 28 },
+    ),
   ).codes;
   const baseline = nativeBench({ dt, cutoff, isa: 'baseline' });
-  console.log(`  native (AVX2, 4 f64 per register): ${fmt(native.cells_per_second)} cells/s; native without AVX2 (SSE2, 2 per register, the width of simd128): ${fmt(baseline.cells_per_second)} cells/s`);
+  console.log(
+    `  native (AVX2, 4 f64 per register): ${fmt(native.cells_per_second)} cells/s; native without AVX2 (SSE2, 2 per register, the width of simd128): ${fmt(baseline.cells_per_second)} cells/s`,
+  );
   for (const b of builds) {
     const w = wasmRate(b.core, { dt, cutoff });
     const same = JSON.stringify(w.codes) === JSON.stringify(nativeCodes);
@@ -87,9 +142,11 @@ for (const m of panels) {
     sums[i] += speedup;
     return `${speedup.toFixed(2)}×`;
   });
-  console.log(`  m = ${m}: brute force ${fmt(brute.cells_per_second)} cells/s; speed-up ${modes.map((md, i) => `${md.refine ? `refine ${md.refine}` : md.early} ${row[i]}`).join(', ')}`);
+  console.log(
+    `  m = ${m}: brute force ${fmt(brute.cells_per_second)} cells/s; speed-up ${modes.map((md, i) => `${md.refine ? `refine ${md.refine}` : md.early} ${row[i]}`).join(', ')}`,
+  );
 }
-modes.forEach((mode, i) => console.log(`  average speed-up, ${mode.label}: ${(sums[i] / panels.length).toFixed(2)}×`));
+for (const [i, mode] of modes.entries()) console.log(`  average speed-up, ${mode.label}: ${(sums[i] / panels.length).toFixed(2)}×`);
 console.log('  cells changed: 0 for the exact modes (tests/early_stopping.rs); refinement: see tests/refinement.rs');
 
 // ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
@@ -125,5 +182,6 @@ await browser.close();
 await server.close();
 console.log(`\nBrowser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
 for (const r of results) {
-  for (const row of r.rows) console.log(`  ${r.label}, m = ${row.m}: coarse 64×64 map ${Math.round(row.coarseMs)} ms, full 256×256 map ${Math.round(row.fullMs)} ms after the change`);
+  for (const row of r.rows)
+    console.log(`  ${r.label}, m = ${row.m}: coarse 64×64 map ${Math.round(row.coarseMs)} ms, full 256×256 map ${Math.round(row.fullMs)} ms after the change`);
 }

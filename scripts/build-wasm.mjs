@@ -24,7 +24,9 @@ if (mode === '--check') {
     console.log('web/wasm/pkg: the committed WASM build matches the Rust sources');
     process.exit(0);
   }
-  console.error(`web/wasm/pkg: the committed WASM build is ${status === 'stale' ? 'stale (its stamp does not match the Rust sources)' : 'missing'}: run \`npm run build:wasm\` and commit web/wasm/pkg.`);
+  console.error(
+    `web/wasm/pkg: the committed WASM build is ${status === 'stale' ? 'stale (its stamp does not match the Rust sources)' : 'missing'}: run \`npm run build:wasm\` and commit web/wasm/pkg.`,
+  );
   process.exit(1);
 }
 
@@ -58,7 +60,8 @@ ensure(['wasm32', 'wasm-bindgen']);
 // machine's paths out of the binaries, so a build is the same wherever the repository is cloned
 // (CARGO_ENCODED_RUSTFLAGS: one flag per \x1f-separated field, so paths may hold spaces).
 const cargoHome = process.env.CARGO_HOME ?? join(process.env.HOME ?? '', '.cargo');
-const flags = (simd) => ['-C', `target-feature=${simd}simd128`, `--remap-path-prefix=${root}=/rototaxis`, `--remap-path-prefix=${cargoHome}=/cargo`].join('\x1f');
+const flags = (simd) =>
+  ['-C', `target-feature=${simd}simd128`, `--remap-path-prefix=${root}=/rototaxis`, `--remap-path-prefix=${cargoHome}=/cargo`].join('\x1f');
 
 /** Build both into `dir`; `testHooks`: with the core's test-hooks feature (the test build). */
 function buildInto(dir, testHooks) {
@@ -70,7 +73,10 @@ function buildInto(dir, testHooks) {
   const scratch = join(root, 'web', 'wasm', `scalar-glue${suffix}`);
   for (const b of builds) {
     const features = testHooks ? ['--features', 'test-hooks'] : [];
-    run('cargo', ['build', '--lib', '--release', '--target', 'wasm32-unknown-unknown', '--target-dir', b.targetDir, ...features], { cwd: core, env: { ...process.env, RUSTFLAGS: undefined, CARGO_ENCODED_RUSTFLAGS: b.rustflags } });
+    run('cargo', ['build', '--lib', '--release', '--target', 'wasm32-unknown-unknown', '--target-dir', b.targetDir, ...features], {
+      cwd: core,
+      env: { ...process.env, RUSTFLAGS: undefined, CARGO_ENCODED_RUSTFLAGS: b.rustflags },
+    });
     const wasm = join(b.targetDir, 'wasm32-unknown-unknown', 'release', 'rototaxis_core.wasm');
     if (!existsSync(wasm)) throw new Error(`missing ${wasm}`);
     const out = b.name === 'simd128' ? dir : scratch;

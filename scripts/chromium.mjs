@@ -28,7 +28,12 @@ export function launchChromium() {
  * one (dist/); resolves to its URL and a close function.
  */
 export async function startPreview(mode = 'test') {
-  const server = await preview({ configFile: 'vite.config.ts', mode, preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false }, logLevel: 'error' });
+  const server = await preview({
+    configFile: 'vite.config.ts',
+    mode,
+    preview: { port: 0, host: '127.0.0.1', strictPort: false, open: false },
+    logLevel: 'error',
+  });
   const address = server.httpServer.address();
   if (!address || typeof address === 'string') throw new Error('preview server has no port');
   return { url: `http://127.0.0.1:${address.port}/`, close: () => server.close() };

@@ -27,6 +27,8 @@ const fps = await page.evaluate(
     }),
 );
 const playerFps = await page.evaluate(() => window.__rototaxis.fps);
-console.log(`page ${query}: first trajectory drawn ${first.toFixed(0)} ms after navigation started; idle ${idle} ms after navigation; ${fps.toFixed(1)} frames/s while animating (player ${playerFps.toFixed(1)})`);
+console.log(
+  `page ${query}: first trajectory drawn ${first.toFixed(0)} ms after navigation started; idle ${idle} ms after navigation; ${fps.toFixed(1)} frames/s while animating (player ${playerFps.toFixed(1)})`,
+);
 await browser.close();
 await server.close();

@@ -30,7 +30,11 @@ export function plan(facts) {
   const steps = [];
   const want = new Set(facts.need);
   if (want.has('node_modules')) {
-    steps.push(facts.nodeModules ? { what: 'node_modules', action: 'ok' } : { what: 'node_modules', action: 'run', commands: [['npm', 'ci', '--no-audit', '--no-fund']] });
+    steps.push(
+      facts.nodeModules
+        ? { what: 'node_modules', action: 'ok' }
+        : { what: 'node_modules', action: 'run', commands: [['npm', 'ci', '--no-audit', '--no-fund']] },
+    );
   }
   const rust = ['wasm32', 'wasm-bindgen', 'clippy', 'rustfmt', 'cargo'].some((w) => want.has(w));
   if (rust && !facts.cargo) {
@@ -40,17 +44,31 @@ export function plan(facts) {
   if (want.has('cargo')) steps.push({ what: 'cargo', action: 'ok' });
   for (const tool of ['clippy', 'rustfmt']) {
     if (!want.has(tool)) continue;
-    steps.push(facts[tool] ? { what: tool, action: 'ok' } : { what: tool, action: 'stop', line: `cargo ${tool === 'clippy' ? 'clippy' : 'fmt'} is missing: run \`rustup component add ${tool}\`.` });
+    steps.push(
+      facts[tool]
+        ? { what: tool, action: 'ok' }
+        : { what: tool, action: 'stop', line: `cargo ${tool === 'clippy' ? 'clippy' : 'fmt'} is missing: run \`rustup component add ${tool}\`.` },
+    );
   }
   if (want.has('wasm32')) {
     if (facts.wasmTarget) steps.push({ what: 'wasm32', action: 'ok' });
     else if (facts.rustup) steps.push({ what: 'wasm32', action: 'run', commands: [['rustup', 'target', 'add', 'wasm32-unknown-unknown']] });
-    else steps.push({ what: 'wasm32', action: 'stop', line: 'the wasm32-unknown-unknown target is missing and rustup is not here: install the target for your Rust toolchain.' });
+    else
+      steps.push({
+        what: 'wasm32',
+        action: 'stop',
+        line: 'the wasm32-unknown-unknown target is missing and rustup is not here: install the target for your Rust toolchain.',
+      });
   }
   if (want.has('wasm-bindgen')) {
     // --locked fails here (one locked dependency is not served); 3-5 min from source
     if (facts.wasmBindgen === facts.pinned) steps.push({ what: 'wasm-bindgen', action: 'ok' });
-    else steps.push({ what: 'wasm-bindgen', action: 'run', commands: [['cargo', 'install', 'wasm-bindgen-cli', '--version', facts.pinned, '--no-default-features']] });
+    else
+      steps.push({
+        what: 'wasm-bindgen',
+        action: 'run',
+        commands: [['cargo', 'install', 'wasm-bindgen-cli', '--version', facts.pinned, '--no-default-features']],
+      });
   }
   if (want.has('chromium')) steps.push(chromiumStep(facts));
   return steps;
@@ -69,7 +87,7 @@ function chromiumStep(facts) {
       ],
     };
   }
-  const how = facts.aptGet ? 'sudo apt-get install -y chromium' : 'install Debian\'s chromium package';
+  const how = facts.aptGet ? 'sudo apt-get install -y chromium' : "install Debian's chromium package";
   return { what: 'chromium', action: 'stop', line: `Chromium is missing at ${path}: run \`${how}\`, or set CHROMIUM_PATH to a Chromium binary.` };
 }
 

@@ -39,7 +39,8 @@ async function check(name, cmd, args, opts) {
 }
 
 async function cargoTests() {
-  const r = await run('cargo test', 'cargo', ['test', '--color', 'never'], { cwd: 'wasm-core' });
+  // --features ts: also the check that the generated TypeScript wire types are up to date
+  const r = await run('cargo test', 'cargo', ['test', '--features', 'ts', '--color', 'never'], { cwd: 'wasm-core' });
   let passed = 0;
   let failed = 0;
   for (const m of r.out.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
@@ -71,15 +72,21 @@ async function vitest(name, config) {
 // the committed build (what `npm start` serves without Rust) must come from these sources; the
 // tests then run on a build made here from source
 await check('committed WASM stamp matches the Rust sources', 'node', ['scripts/build-wasm.mjs', '--check']);
-const built = (await check('build wasm from source', 'node', ['scripts/build-wasm.mjs'])) && (await check('build wasm with test hooks', 'node', ['scripts/build-wasm.mjs', '--test-hooks']));
+const built =
+  (await check('build wasm from source', 'node', ['scripts/build-wasm.mjs'])) &&
+  (await check('build wasm with test hooks', 'node', ['scripts/build-wasm.mjs', '--test-hooks']));
 if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core' });
 await cargoTests();
 await check('cargo fmt --check', 'cargo', ['fmt', '--check'], { cwd: 'wasm-core' });
-await check('cargo clippy -D warnings', 'cargo', ['clippy', '--all-targets', '--color', 'never', '--', '-D', 'warnings'], { cwd: 'wasm-core' });
+await check('cargo clippy -D warnings', 'cargo', ['clippy', '--all-targets', '--features', 'ts', '--color', 'never', '--', '-D', 'warnings'], {
+  cwd: 'wasm-core',
+});
 if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
   await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
   await check('typecheck tests', 'npx', ['tsc', '-p', 'tests/tsconfig.json', '--noEmit']);
+  await check('biome check (lint and format)', 'npx', ['biome', 'check']);
+  await check('dependency rules (.dependency-cruiser.cjs)', 'npx', ['depcruise', 'web/src', '--config', '.dependency-cruiser.cjs']);
   await vitest('unit tests');
   const site = await check('vite build', 'npx', ['vite', 'build']);
   const offline = site && (await check('vite build (offline, one file)', 'npx', ['vite', 'build', '-c', 'vite.offline.config.ts']));

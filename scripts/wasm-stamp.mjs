@@ -28,7 +28,9 @@ function walk(dir, out) {
 export function sourceFiles() {
   const core = join(root, 'wasm-core');
   const lib = walk(join(core, 'src'), []).filter((p) => !relative(core, p).split(sep).includes('bin') && p.endsWith('.rs'));
-  return [join(core, 'Cargo.toml'), join(core, 'Cargo.lock'), join(core, '.cargo', 'config.toml'), ...lib, join(root, 'scripts', 'build-wasm.mjs')].map((p) => relative(root, p).split(sep).join('/'));
+  return [join(core, 'Cargo.toml'), join(core, 'Cargo.lock'), join(core, '.cargo', 'config.toml'), ...lib, join(root, 'scripts', 'build-wasm.mjs')].map((p) =>
+    relative(root, p).split(sep).join('/'),
+  );
 }
 
 /** SHA-256 over every source file's path and bytes, in a fixed order. */
@@ -62,5 +64,12 @@ export function stampStatus() {
 
 /** SHA-256 of each built file, for the stamp and for comparing a fresh build with the committed one. */
 export function builtHashes() {
-  return Object.fromEntries(pkgFiles.map((f) => [f, createHash('sha256').update(readFileSync(join(pkgDir, f))).digest('hex')]));
+  return Object.fromEntries(
+    pkgFiles.map((f) => [
+      f,
+      createHash('sha256')
+        .update(readFileSync(join(pkgDir, f)))
+        .digest('hex'),
+    ]),
+  );
 }

@@ -57,7 +57,9 @@ describe('the Fig. 5 (m = 0.15) link', () => {
     await page.screenshot({ path: `${SHOTS}/fig5-right.png`, fullPage: true });
     // the trajectory exports carry their provenance and parse back
     const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
-    const lines = readFileSync((await csv.path())!, 'utf8').trim().split('\n');
+    const lines = readFileSync((await csv.path())!, 'utf8')
+      .trim()
+      .split('\n');
     expect(lines[0]).toContain('Zheng and H. Löwen');
     expect(lines.find((l) => l.startsWith('# link: '))).toContain('play=0');
     const header = lines.find((l) => !l.startsWith('#'))!;
@@ -185,7 +187,9 @@ describe('the Content Security Policy', () => {
     const seen = watch(page);
     await page.addInitScript(() => {
       (window as unknown as { __csp: string[] }).__csp = [];
-      document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+      document.addEventListener('securitypolicyviolation', (e) =>
+        (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`),
+      );
     });
     await page.goto(`${env.url}?v=1&res=16&stab=1&sn=6&play=0`);
     await waitIdle(page);

@@ -39,7 +39,13 @@ describe('the paper-figures gallery', () => {
       if (preset.id === 'fig6') {
         const s = decodeUrl(preset.query).state;
         const mStar = (await page.getAttribute('.stability', 'data-m-star'))!.split(',').map((t) => Number(t.split(':')[1]));
-        const cli = JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)], { encoding: 'utf8' }));
+        const cli = JSON.parse(
+          execFileSync(
+            'wasm-core/target/release/rototaxis',
+            ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)],
+            { encoding: 'utf8' },
+          ),
+        );
         expect(mStar).toEqual(cli.m_star.map((t: { m: number }) => t.m));
       }
       if (preset.id === 'fig7') {

@@ -1,7 +1,7 @@
 // Load: a slider storm while a 256×256 map computes, and a long run. Figures are printed, not
 // asserted (speed is for benchmarks); what is asserted is correctness under load.
 import { describe, expect, it } from 'vitest';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { launch, useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 
@@ -71,24 +71,31 @@ describe('a slider storm', () => {
   });
 });
 
-describe("a long run (T = 5000, 100,001 samples)", () => {
+describe('a long run (T = 5000, 100,001 samples)', () => {
   it('keeps the trajectory memory bounded: samples are thinned, never piled up', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     await installHeapProbe(page);
     await page.goto(`${env.url}?v=1&T=5000&m=0.15&map=0&portrait=0&play=0`);
     // the buffer keeps at most 40,000 samples: once full it halves and keeps every second one
-    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 500 });
+    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, {
+      timeout: 150_000,
+      polling: 500,
+    });
     const points = Number(await page.getAttribute('.frame-rest', 'data-points'));
     expect(points).toBeLessThanOrEqual(40_000);
     const heap = await page.evaluate(() => heapAfterGc());
-    console.log(`long run: ${points} samples kept (decimation ${await page.getAttribute('.frame-rest', 'data-decimation')}), JS heap after GC ${(heap / 1e6).toFixed(1)} MB`);
+    console.log(
+      `long run: ${points} samples kept (decimation ${await page.getAttribute('.frame-rest', 'data-decimation')}), JS heap after GC ${(heap / 1e6).toFixed(1)} MB`,
+    );
     await page.close();
   });
 });
 
 describe('a run of T = 10⁶ (400,001 samples)', () => {
   it('keeps its memory bounded to the end: the buffer thins, the heap does not grow with t', async () => {
-    const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
+    // a browser of its own: a renderer that earlier tests' pages shared would lend them its heap
+    const browser = await launch();
+    const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
     const seen = watch(page);
     await installHeapProbe(page);
     const t0 = Date.now();
@@ -100,7 +107,10 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
         decimation: Number(document.querySelector('.frame-rest')!.getAttribute('data-decimation')),
         t: Number(document.querySelector('.frame-rest')!.getAttribute('data-t-last')),
       }));
-    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, { timeout: 150_000, polling: 200 });
+    await page.waitForFunction(() => Number(document.querySelector('.frame-rest')?.getAttribute('data-decimation')) >= 2, undefined, {
+      timeout: 150_000,
+      polling: 200,
+    });
     const early = await snapshot();
     // still running, still answering
     expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
@@ -110,12 +120,12 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     expect(end.points).toBeLessThanOrEqual(40_000);
     expect(end.decimation).toBeGreaterThanOrEqual(10);
     // five times the samples of `early` have streamed in; kept, they would add > 40 MB
-    expect(end.heap - early.heap).toBeLessThan(10e6);
+    expect(end.heap - early.heap, `heap ${(early.heap / 1e6).toFixed(1)} MB at t ≈ ${early.t.toFixed(0)} (${early.points} samples), ${(end.heap / 1e6).toFixed(1)} MB at the end`).toBeLessThan(10e6);
     expect(seen.consoleErrors).toEqual([]);
     console.log(
       `T = 10⁶ run: ${((Date.now() - t0) / 1000).toFixed(0)} s; at t ≈ ${early.t.toFixed(0)} ${early.points} samples kept, JS heap after GC ${(early.heap / 1e6).toFixed(1)} MB; at t = 10⁶ ${end.points} samples (decimation ${end.decimation}), JS heap after GC ${(end.heap / 1e6).toFixed(1)} MB`,
     );
-    await page.close();
+    await browser.close();
   }, 200_000);
 });
 

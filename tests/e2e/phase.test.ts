@@ -25,7 +25,12 @@ function colourAt(page: Page, phi: number, r: number): Promise<number[]> {
       const n = canvas.width;
       const col = Math.floor(((phi + Math.PI) / (2 * Math.PI)) * n);
       const row = Math.floor((r / 10) * n);
-      return Array.from(canvas.getContext('2d')!.getImageData(col, n - 1 - row, 1, 1).data.slice(0, 3));
+      return Array.from(
+        canvas
+          .getContext('2d')!
+          .getImageData(col, n - 1 - row, 1, 1)
+          .data.slice(0, 3),
+      );
     },
     [phi, r],
   );
@@ -40,7 +45,9 @@ describe('the Fig. 4 preset at a small resolution', () => {
     const seen = watch(page);
     expect(await colourAt(page, -2.5, 2.5)).toEqual(BLUE);
     expect(await colourAt(page, 0.05, 9.2)).toEqual(YELLOW);
-    const panels = await page.$$eval('.tomography .phasemap', (els) => els.map((e) => [(e as HTMLElement).dataset.m, (e as HTMLElement).dataset.state, Number((e as HTMLElement).dataset.confined)]));
+    const panels = await page.$$eval('.tomography .phasemap', (els) =>
+      els.map((e) => [(e as HTMLElement).dataset.m, (e as HTMLElement).dataset.state, Number((e as HTMLElement).dataset.confined)]),
+    );
     expect(panels.map((p) => p[0])).toEqual(['0.08', '0.1', '0.15', '0.2', '0.25', '0.4']);
     expect(panels.every((p) => p[1] === 'idle')).toBe(true);
     // the confined domain grows as m falls (Fig. 4)
@@ -55,15 +62,21 @@ describe('the Fig. 4 preset at a small resolution', () => {
 describe('the map computed in the workers', () => {
   const native = () =>
     JSON.parse(
-      execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--dt', '0.025', '--theta0', '0'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
+      execFileSync(
+        'wasm-core/target/release/rototaxis',
+        ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--dt', '0.025', '--theta0', '0'],
+        { encoding: 'utf8', maxBuffer: 1 << 26 },
+      ),
     );
   for (const kernel of ['auto', 'scalar'] as const) {
     it(`is bit-identical to the native CLI (kernel=${kernel}), and says which build computed it`, async () => {
       const page = await open(`?v=1&m=0.15&gr=0.2&res=24&mapT=120&play=0&kernel=${kernel}`);
-      const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
+      const data = await page.evaluate(() =>
+        (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData(),
+      );
       const ref = native();
       expect(data.codes).toEqual(ref.codes);
-      data.values.forEach((v, k) => expect(v, `cell ${k}`).toBe(ref.values[k]));
+      for (const [k, v] of data.values.entries()) expect(v, `cell ${k}`).toBe(ref.values[k]);
       // Chromium has SIMD: auto picks the simd128 build
       expect(await page.textContent('#phasemap .map-progress')).toContain(kernel === 'auto' ? 'WASM simd128' : 'WASM scalar');
       await page.close();
@@ -87,10 +100,36 @@ describe('the WASM kernel control', () => {
 describe('boundary refinement (opt-in)', () => {
   it('is labelled approximate, and equals the native CLI with the same tiles', async () => {
     const page = await open('?v=1&m=0.1&gr=0.2&res=32&mapT=120&play=0&refine=4');
-    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData());
+    const data = await page.evaluate(() =>
+      (window as unknown as { __rototaxis: { mapData: () => { codes: number[]; values: number[] } } }).__rototaxis.mapData(),
+    );
     // the page tiles a 32×32 map in 16×16 tiles
     const ref = JSON.parse(
-      execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', '--m', '0.1', '--gamma-r', '0.2', '--nx', '32', '--ny', '32', '--t', '120', '--cutoff', '50', '--theta0', '0', '--refine', '4', '--tile', '16'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
+      execFileSync(
+        'wasm-core/target/release/rototaxis',
+        [
+          'phase-diagram',
+          '--m',
+          '0.1',
+          '--gamma-r',
+          '0.2',
+          '--nx',
+          '32',
+          '--ny',
+          '32',
+          '--t',
+          '120',
+          '--cutoff',
+          '50',
+          '--theta0',
+          '0',
+          '--refine',
+          '4',
+          '--tile',
+          '16',
+        ],
+        { encoding: 'utf8', maxBuffer: 1 << 26 },
+      ),
     );
     expect(data.codes).toEqual(ref.codes);
     const filled = data.values.filter((v) => Number.isNaN(v)).length;
@@ -169,7 +208,9 @@ describe('clicking a cell', () => {
     expect(json.engine).toMatch(/^\d+\.\d+\.\d+$/);
     expect(json.codes).toHaveLength(32 * 32);
     const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#phase .exports button:text("CSV")')]);
-    const lines = readFileSync((await csv.path())!, 'utf8').trim().split('\n');
+    const lines = readFileSync((await csv.path())!, 'utf8')
+      .trim()
+      .split('\n');
     expect(lines[0]).toContain('Zheng and H. Löwen');
     expect(lines.filter((l) => !l.startsWith('#'))).toHaveLength(1 + 32 * 32);
     await page.close();
@@ -190,7 +231,13 @@ describe('a tile worker that dies mid-tile', () => {
     const result = await page.evaluate(() => {
       const r = (window as unknown as { __rototaxis: { phase: { scheduler: { restarts: number } }; paints: { gen: number; level: number }[] } }).__rototaxis;
       const map = document.getElementById('phasemap')!;
-      return { restarts: r.phase.scheduler.restarts, paints: r.paints.length, done: map.dataset.tilesDone, total: map.dataset.tilesTotal, now: performance.now() };
+      return {
+        restarts: r.phase.scheduler.restarts,
+        paints: r.paints.length,
+        done: map.dataset.tilesDone,
+        total: map.dataset.tilesTotal,
+        now: performance.now(),
+      };
     });
     expect(result.restarts).toBe(1);
     expect(result.done).toBe(result.total);
@@ -208,7 +255,9 @@ describe('a WASM trap inside a tile worker', () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
     await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
-    await page.evaluate(() => (window as unknown as { __rototaxis: { crashTileWorker: (i: number, r: string) => void } }).__rototaxis.crashTileWorker(1, 'trap'));
+    await page.evaluate(() =>
+      (window as unknown as { __rototaxis: { crashTileWorker: (i: number, r: string) => void } }).__rototaxis.crashTileWorker(1, 'trap'),
+    );
     await waitIdle(page, 90_000);
     const map = await page.evaluate(() => {
       const m = document.getElementById('phasemap')!;

@@ -19,7 +19,13 @@ describe('the Fig. 6 view', () => {
     const s = decodeUrl(PRESETS.find((p) => p.id === 'fig6')!.query).state;
     const masses = sweepMasses(s);
     const view = JSON.parse(transitions(JSON.stringify(coreParams(s)), Math.min(...masses), Math.max(...masses), 400));
-    const cli = JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)], { encoding: 'utf8' }));
+    const cli = JSON.parse(
+      execFileSync(
+        'wasm-core/target/release/rototaxis',
+        ['transition', '--m', String(s.m), '--gamma', String(s.g), '--gamma-r', String(s.gr), '--m-min', String(s.smin), '--m-max', String(s.smax)],
+        { encoding: 'utf8' },
+      ),
+    );
     expect(view.map((t: { m: number }) => t.m)).toEqual(cli.m_star.map((t: { m: number }) => t.m));
     expect(view).toHaveLength(2);
     expect(view[0].m).toBeCloseTo(0.0797, 4);
@@ -40,9 +46,14 @@ describe('the Fig. 2 view', () => {
     const contour = d3.contours().size([na, nr]).contour(inv, level);
     // the contour's vertices in (α, R); d3 places value k at the centre of cell k
     const pts: [number, number][] = [];
-    for (const poly of contour.coordinates) for (const ring of poly) for (const [x, y] of ring) pts.push([-Math.PI + ((x - 0.5) * 2 * Math.PI) / na, ((y - 0.5) * rMax) / nr]);
+    for (const poly of contour.coordinates)
+      for (const ring of poly) for (const [x, y] of ring) pts.push([-Math.PI + ((x - 0.5) * 2 * Math.PI) / na, ((y - 0.5) * rMax) / nr]);
     expect(pts.length).toBeGreaterThan(50);
-    const run = new TrajectoryRun(JSON.stringify(p), JSON.stringify(coreInitial(s)), JSON.stringify({ model: 'overdamped', method: { kind: 'dopri5', rtol: 1e-10, atol: 1e-12, dt_max: 0.05 }, t_end: 20, samples: 401 }));
+    const run = new TrajectoryRun(
+      JSON.stringify(p),
+      JSON.stringify(coreInitial(s)),
+      JSON.stringify({ model: 'overdamped', method: { kind: 'dopri5', rtol: 1e-10, atol: 1e-12, dt_max: 0.05 }, t_end: 20, samples: 401 }),
+    );
     const rows = run.advance(Infinity, 1e7);
     const cell = Math.hypot((2 * Math.PI) / na, rMax / nr);
     let worst = 0;

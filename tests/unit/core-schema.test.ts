@@ -24,7 +24,8 @@ describe('FIELDS against the core', () => {
 
   it('maps every physics number and the initial condition to a core field', () => {
     const keys = withCore.map((f) => f.key);
-    for (const k of ['m', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'R0', 'th0', 'ph0', 'T', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax']) expect(keys).toContain(k);
+    for (const k of ['m', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'R0', 'th0', 'ph0', 'T', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax'])
+      expect(keys).toContain(k);
   });
 
   for (const f of withCore) {

@@ -14,8 +14,14 @@ const PUBLISHED: [string, Partial<State>][] = [
     { model: 'overdamped', pu: false, m: 2, g: 1, gr: 1, v0: 1, mu: 1, w: 1, l: 1, R0: 5, th0: PI / 4, ph0: 0, T: 60, map: false },
   ],
   ['?v=1&m=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4', { m: 0.2, gr: 0.2, tomo: [0.08, 0.1, 0.15, 0.2, 0.25, 0.4] }],
-  ['?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&stab=1&smin=0.02&smax=1&sn=60&map=0&play=0', { stab: true, smin: 0.02, smax: 1, sn: 60, map: false, play: false }],
-  ['?v=1&model=overdamped&pu=0&m=1&mu=1&gr=2&v0=1&g=1&w=1&l=1&R0=2.2&th0=pi/2&ph0=0&T=60&acc=1&map=0', { model: 'overdamped', pu: false, m: 1, mu: 1, gr: 2, v0: 1, g: 1, w: 1, l: 1, R0: 2.2, th0: PI / 2, ph0: 0, T: 60, acc: true, map: false }],
+  [
+    '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&stab=1&smin=0.02&smax=1&sn=60&map=0&play=0',
+    { stab: true, smin: 0.02, smax: 1, sn: 60, map: false, play: false },
+  ],
+  [
+    '?v=1&model=overdamped&pu=0&m=1&mu=1&gr=2&v0=1&g=1&w=1&l=1&R0=2.2&th0=pi/2&ph0=0&T=60&acc=1&map=0',
+    { model: 'overdamped', pu: false, m: 1, mu: 1, gr: 2, v0: 1, g: 1, w: 1, l: 1, R0: 2.2, th0: PI / 2, ph0: 0, T: 60, acc: true, map: false },
+  ],
   ['?v=1&iv=fluid&Dt=0.01&Dr=0.02&seed=7&M=0.1&circ=0&speed=10', { iv: 'fluid', Dt: 0.01, Dr: 0.02, seed: 7, M: 0.1, circ: false, speed: 10 }],
   ['?v=1&res=256&mapT=400&cut=100&phmin=-pi/2&phmax=pi/2&rmin=1&rmax=5', { res: 256, mapT: 400, cut: 100, phmin: -PI / 2, phmax: PI / 2, rmin: 1, rmax: 5 }],
   ['?v=1&pres=1&theme=projector', { pres: true, theme: 'projector' }],

@@ -27,7 +27,7 @@ function machine(over: Record<string, unknown> = {}) {
   };
 }
 
-const step = (f: ReturnType<typeof machine>, what: string): Step => plan(f).find((s) => s.what === what) ?? { what, action: "ok" };
+const step = (f: ReturnType<typeof machine>, what: string): Step => plan(f).find((s) => s.what === what) ?? { what, action: 'ok' };
 
 describe('plan(facts)', () => {
   it('does nothing on a machine that has everything', () => {
@@ -111,7 +111,10 @@ describe('node scripts/requirements.mjs chromium', () => {
   });
 
   it('with Chromium missing and no apt: stops at once with one line', () => {
-    const r = spawnSync('node', [script, 'chromium'], { encoding: 'utf8', env: { ...process.env, CHROMIUM_PATH: '/nonexistent/chromium', ROTOTAXIS_APT_GET: '' } });
+    const r = spawnSync('node', [script, 'chromium'], {
+      encoding: 'utf8',
+      env: { ...process.env, CHROMIUM_PATH: '/nonexistent/chromium', ROTOTAXIS_APT_GET: '' },
+    });
     expect(r.status).toBe(1);
     const lines = r.stderr.trim().split('\n');
     expect(lines).toHaveLength(1);

@@ -27,7 +27,9 @@ class FakeWorker implements WorkerLike {
   finish(): void {
     const j = this.jobs.shift()!;
     const n = j.rect.cols * j.rect.rows;
-    this.onmessage?.({ data: { type: 'done', owner: j.owner, gen: j.gen, key: j.key, rect: j.rect, codes: new Uint8Array(n), values: new Float64Array(n), steps: n, ms: 1 } });
+    this.onmessage?.({
+      data: { type: 'done', owner: j.owner, gen: j.gen, key: j.key, rect: j.rect, codes: new Uint8Array(n), values: new Float64Array(n), steps: n, ms: 1 },
+    });
   }
   terminate(): void {}
 }
@@ -106,7 +108,9 @@ describe('Scheduler', () => {
     const w = workers[0];
     const job = w.jobs.shift()!;
     s.submit('main', 2, jobs('main', 2, 1), owner);
-    w.onmessage?.({ data: { type: 'done', owner: 'main', gen: 1, key: job.key, rect: job.rect, codes: new Uint8Array(1), values: new Float64Array(1), steps: 1, ms: 1 } });
+    w.onmessage?.({
+      data: { type: 'done', owner: 'main', gen: 1, key: job.key, rect: job.rect, codes: new Uint8Array(1), values: new Float64Array(1), steps: 1, ms: 1 },
+    });
     expect(got).toEqual([]);
     // but it is still a correct tile for its key: the cache may keep it
     expect(seen).toEqual(['main-1-0']);
@@ -137,7 +141,11 @@ describe('Scheduler', () => {
     const fresh = workers[2];
     expect(fresh.jobs.map((j) => j.key)).toEqual(lost);
     while (workers.some((w) => w !== dead && w.current)) for (const w of workers) if (w !== dead && w.current) w.finish();
-    expect(got.map((r) => r.key).sort()).toEqual(jobs('main', 1, 6).map((j) => j.key).sort());
+    expect(got.map((r) => r.key).sort()).toEqual(
+      jobs('main', 1, 6)
+        .map((j) => j.key)
+        .sort(),
+    );
   });
 
   it('replaces a worker whose WASM trapped, and reports the error', () => {
@@ -184,7 +192,8 @@ describe('tileKey(engine, inputs, rect)', () => {
   it('changes with every input', () => {
     const base = tileKey('0.1.0', inputs, rect);
     const variants: MapInputs[] = [];
-    for (const k of Object.keys(inputs.params) as (keyof MapInputs['params'])[]) variants.push({ ...inputs, params: { ...inputs.params, [k]: inputs.params[k] + 1 } });
+    for (const k of Object.keys(inputs.params) as (keyof MapInputs['params'])[])
+      variants.push({ ...inputs, params: { ...inputs.params, [k]: inputs.params[k] + 1 } });
     for (const k of Object.keys(inputs.grid) as (keyof MapInputs['grid'])[]) {
       const v = inputs.grid[k];
       variants.push({ ...inputs, grid: { ...inputs.grid, [k]: typeof v === 'number' ? v + 1 : 'fluid' } });

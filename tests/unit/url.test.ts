@@ -97,7 +97,10 @@ describe('encodeUrl(state)', () => {
       expect(decodeUrl(encodeUrl(a.state)).state).toEqual(a.state);
     }
     let seed = 7;
-    const rand = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    const rand = () => {
+      seed = (seed * 16807) % 2147483647;
+      return seed / 2147483647;
+    };
     for (let k = 0; k < 500; k++) {
       const s: State = { ...DEFAULTS };
       for (const f of FIELDS) {
@@ -124,13 +127,51 @@ describe('the published keys', () => {
   // A key, once published in a link, keeps its meaning for good: this list only ever grows. A
   // failure here means a key was renamed, removed or changed kind — old links would break.
   const PUBLISHED: [key: string, kind: string][] = [
-    ['model', 'enum'], ['pu', 'bool'], ['m', 'number'], ['g', 'number'], ['gr', 'number'], ['v0', 'number'], ['mu', 'number'],
-    ['w', 'number'], ['l', 'number'], ['M', 'number'], ['Dt', 'number'], ['Dr', 'number'], ['seed', 'number'], ['iv', 'enum'],
-    ['R0', 'number'], ['th0', 'number'], ['ph0', 'number'], ['T', 'number'], ['speed', 'number'], ['circ', 'bool'], ['play', 'bool'],
-    ['map', 'bool'], ['res', 'number'], ['mapT', 'number'], ['cut', 'number'], ['phmin', 'number'], ['phmax', 'number'],
-    ['rmin', 'number'], ['rmax', 'number'], ['portrait', 'bool'], ['stab', 'bool'], ['smin', 'number'], ['smax', 'number'],
-    ['sn', 'number'], ['acc', 'bool'], ['accx', 'number'], ['accn', 'number'], ['pres', 'bool'], ['theme', 'enum'], ['ui', 'enum'],
-    ['embed', 'bool'], ['early', 'enum'], ['refine', 'enum'], ['kernel', 'enum'], ['tomo', 'list'],
+    ['model', 'enum'],
+    ['pu', 'bool'],
+    ['m', 'number'],
+    ['g', 'number'],
+    ['gr', 'number'],
+    ['v0', 'number'],
+    ['mu', 'number'],
+    ['w', 'number'],
+    ['l', 'number'],
+    ['M', 'number'],
+    ['Dt', 'number'],
+    ['Dr', 'number'],
+    ['seed', 'number'],
+    ['iv', 'enum'],
+    ['R0', 'number'],
+    ['th0', 'number'],
+    ['ph0', 'number'],
+    ['T', 'number'],
+    ['speed', 'number'],
+    ['circ', 'bool'],
+    ['play', 'bool'],
+    ['map', 'bool'],
+    ['res', 'number'],
+    ['mapT', 'number'],
+    ['cut', 'number'],
+    ['phmin', 'number'],
+    ['phmax', 'number'],
+    ['rmin', 'number'],
+    ['rmax', 'number'],
+    ['portrait', 'bool'],
+    ['stab', 'bool'],
+    ['smin', 'number'],
+    ['smax', 'number'],
+    ['sn', 'number'],
+    ['acc', 'bool'],
+    ['accx', 'number'],
+    ['accn', 'number'],
+    ['pres', 'bool'],
+    ['theme', 'enum'],
+    ['ui', 'enum'],
+    ['embed', 'bool'],
+    ['early', 'enum'],
+    ['refine', 'enum'],
+    ['kernel', 'enum'],
+    ['tomo', 'list'],
   ];
 
   it('are all still read, with the same kind', () => {

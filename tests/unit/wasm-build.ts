@@ -33,11 +33,33 @@ export function testBuild(file: string, simd128: boolean): void {
   describe('TrajectoryRun (WASM) and `rototaxis trajectory` (native)', () => {
     it('give bit-identical samples for the Fig. 5 swimmer', () => {
       const settings = { model: 'inertial', method: { kind: 'dopri5', rtol: 1e-9, atol: 1e-11, dt_max: 0.1 }, t_end: 50, samples: 501 };
-      const run = new TrajectoryRun(JSON.stringify(fig5), JSON.stringify({ r0: 2.5, theta0: 0, phi0: Math.PI / 4, init_velocity: 'rest' }), JSON.stringify(settings));
+      const run = new TrajectoryRun(
+        JSON.stringify(fig5),
+        JSON.stringify({ r0: 2.5, theta0: 0, phi0: Math.PI / 4, init_velocity: 'rest' }),
+        JSON.stringify(settings),
+      );
       const rows = run.advance(Infinity, 1_000_000);
       expect(run.done()).toBe(true);
       expect(rows.length).toBe(501 * ROW);
-      const native = cli(['trajectory', '--m', '0.15', '--gamma', '0.5', '--gamma-r', '0.25', '--r0', '2.5', '--theta0', '0', '--phi0', String(Math.PI / 4), '--t', '50', '--samples', '501']);
+      const native = cli([
+        'trajectory',
+        '--m',
+        '0.15',
+        '--gamma',
+        '0.5',
+        '--gamma-r',
+        '0.25',
+        '--r0',
+        '2.5',
+        '--theta0',
+        '0',
+        '--phi0',
+        String(Math.PI / 4),
+        '--t',
+        '50',
+        '--samples',
+        '501',
+      ]);
       SERIES.forEach((name, c) => {
         const col = native[name] as number[];
         for (let k = 0; k < 501; k++) expect(rows[k * ROW + c], `${name}[${k}]`).toBe(col[k]);
@@ -56,14 +78,19 @@ export function testBuild(file: string, simd128: boolean): void {
     it('give bit-identical codes and values on a Fig. 4 grid', () => {
       const params = { ...fig5, m: 0.2, gamma_r: 0.2 };
       const grid = { nx: 24, ny: 16, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
-      const tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify({ col0: 0, row0: 0, cols: 24, rows: 16 }), JSON.stringify({ model: 'inertial', t_end: 100, cutoff: 50, dt: 0.025 }));
+      const tile = new TileRun(
+        JSON.stringify(params),
+        JSON.stringify(grid),
+        JSON.stringify({ col0: 0, row0: 0, cols: 24, rows: 16 }),
+        JSON.stringify({ model: 'inertial', t_end: 100, cutoff: 50, dt: 0.025 }),
+      );
       let chunks = 0;
       while (!tile.run(20_000)) chunks++;
       expect(chunks).toBeGreaterThan(2);
       const native = cli(['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', '24', '--ny', '16', '--t', '100', '--cutoff', '50', '--dt', '0.025']);
       expect(Array.from(tile.codes())).toEqual(native.codes);
       const values = native.values as number[];
-      Array.from(tile.values()).forEach((v, k) => expect(v, `cell ${k}`).toBe(values[k]));
+      for (const [k, v] of Array.from(tile.values()).entries()) expect(v, `cell ${k}`).toBe(values[k]);
     });
   });
 

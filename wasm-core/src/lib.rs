@@ -11,6 +11,25 @@ pub mod trajectory;
 
 pub use params::{FieldError, InitVelocity, Initial, ModelKind, Params};
 
+/// The theory panel's answer: the overdamped quantities and every circle with its stability.
+#[derive(Debug, Clone, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct Analysis {
+    pub overdamped: overdamped::Summary,
+    pub circles: Vec<limit_cycles::Stability>,
+    pub engine: String,
+}
+
+impl Analysis {
+    pub fn new(p: &Params, ic: &Initial) -> Result<Self, FieldError> {
+        Ok(Analysis {
+            overdamped: overdamped::summary(p, ic)?,
+            circles: limit_cycles::stability(p)?,
+            engine: ENGINE_VERSION.to_string(),
+        })
+    }
+}
+
 /// The engine version carried by exported data.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
 

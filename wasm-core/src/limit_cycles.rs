@@ -12,6 +12,7 @@ use nalgebra::SMatrix;
 use serde::Serialize;
 
 /// Which family a circle belongs to.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub enum Branch {
     /// ω0 = ω, Δ = π, R0 = γv0/(mω²): co-rotating with the fluid, no torque
@@ -40,6 +41,7 @@ impl Branch {
 }
 
 /// A circular limit cycle: radius R0 = b (eq. radius_limit), frequency ω0, phase lag Δ.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Circle {
     pub branch: Branch,
@@ -180,6 +182,7 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
 pub type Mat6 = SMatrix<f64, 6, 6>;
 
 /// A complex eigenvalue.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Eigen {
     pub re: f64,
@@ -276,6 +279,7 @@ pub fn lambda_star(eigs: &[Eigen]) -> Option<Eigen> {
 }
 
 /// A circle with its stability (None where the eigenvalue problem could not be solved).
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Stability {
     #[serde(flatten)]
@@ -312,11 +316,13 @@ pub fn re_lambda_star(p: &Params, branch: Branch, m: f64) -> Option<f64> {
 }
 
 /// A mass where Re λ* of a branch crosses zero.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Transition {
     pub branch: Branch,
     pub m: f64,
     /// as m increases: "stabilizes" (Re λ* goes from + to −) or "destabilizes"
+    #[cfg_attr(feature = "ts", ts(type = "'stabilizes' | 'destabilizes'"))]
     pub direction: &'static str,
 }
 

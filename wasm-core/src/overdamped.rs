@@ -1,6 +1,6 @@
 //! Analysis of the overdamped model (Sec. "Overdamped Dynamics" and Appendix, Fig. 7).
 
-use crate::integrate::{Dopri5, Tolerances};
+use crate::integrate::{Dopri5, IntegrationError, Tolerances};
 use crate::models::Reduced;
 use crate::params::{check_range, FieldError, Initial, Params};
 use serde::Serialize;
@@ -35,6 +35,7 @@ pub fn epicycle_amplitude(p: &Params, d_r0: f64, d_alpha0: f64) -> f64 {
 }
 
 /// The overdamped summary for a parameter set and an initial condition.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
     pub kappa0: f64,
@@ -74,6 +75,7 @@ pub fn summary(p: &Params, ic: &Initial) -> Result<Summary, FieldError> {
 }
 
 /// Fig. 7's comparison of the linear theory with the numerics at one initial deviation.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LinearAccuracy {
     /// δR̃max of the linear theory
@@ -84,6 +86,10 @@ pub struct LinearAccuracy {
     pub ratio: f64,
     /// |Δ_R − 1|: the relative deviation drawn at 5 % in Fig. 7
     pub deviation: f64,
+    /// the integration stopped before the last period: `numerical` is then a maximum over part
+    /// of the run only, and the cell is a failure, never a result
+    #[cfg_attr(feature = "ts", ts(type = "string | null"))]
+    pub failure: Option<IntegrationError>,
 }
 
 /// Δ_R for a start at (R* + δR0, π/2 + δα0): integrate the reduced system for `periods` linear
@@ -101,8 +107,10 @@ pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Re
     let mut d = Dopri5::new(0.0, [rs + d_r0, FRAC_PI_2 + d_alpha0], Tolerances { rtol: 1e-12, atol: 1e-13 });
     d.h_max = period / 50.0;
     let mut max_dev = d_r0.abs();
+    let mut failure = None;
     while d.t < t_end {
-        if d.step(&sys, t_end).is_err() {
+        if let Err(e) = d.step(&sys, t_end) {
+            failure = Some(e);
             break;
         }
         // the excursion is extremal where Ṙ = v0 cos α = 0: sample the step densely
@@ -113,7 +121,19 @@ pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Re
     }
     let linear = epicycle_amplitude(p, d_r0, d_alpha0);
     let ratio = if max_dev > 0.0 { linear / max_dev } else { 1.0 };
-    Ok(LinearAccuracy { linear, numerical: max_dev, ratio, deviation: (ratio - 1.0).abs() })
+    Ok(LinearAccuracy { linear, numerical: max_dev, ratio, deviation: (ratio - 1.0).abs(), failure })
+}
+
+/// The code of a Fig. 7 cell with a result; a failed one has `Outcome::Failed`'s code, 2, as in
+/// the phase diagrams.
+pub const CELL_OK: u8 = 0;
+
+/// A block of the Fig. 7 map: per cell a code (`CELL_OK`, or `Outcome::Failed as u8` for a failed
+/// integration) and a value (|Δ_R − 1|, or the time of the failure).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AccuracyTile {
+    pub codes: Vec<u8>,
+    pub values: Vec<f64>,
 }
 
 /// The overdamped phase portrait (Fig. 2) on a grid of the R–α plane: for each cell centre
@@ -160,7 +180,7 @@ pub fn accuracy_tile(
     ny: usize,
     rect: (usize, usize, usize, usize),
     periods: f64,
-) -> Result<Vec<f64>, FieldError> {
+) -> Result<AccuracyTile, FieldError> {
     let rs = r_star(p).ok_or(FieldError {
         field: "mu",
         value: format!("{}", p.mu),
@@ -178,12 +198,22 @@ pub fn accuracy_tile(
             allowed: "a block inside a grid of at most 1024 per side",
         });
     }
-    let mut out = Vec::with_capacity(cols * rows);
+    let mut out = AccuracyTile { codes: Vec::with_capacity(cols * rows), values: Vec::with_capacity(cols * rows) };
     for row in row0..row0 + rows {
         let da = PI * (y0 + (y1 - y0) * (row as f64 + 0.5) / ny as f64);
         for col in col0..col0 + cols {
             let dr = rs * (x0 + (x1 - x0) * (col as f64 + 0.5) / nx as f64);
-            out.push(linear_accuracy(p, dr, da, periods)?.deviation);
+            let a = linear_accuracy(p, dr, da, periods)?;
+            match a.failure {
+                None => {
+                    out.codes.push(CELL_OK);
+                    out.values.push(a.deviation);
+                }
+                Some(e) => {
+                    out.codes.push(crate::classify::Outcome::Failed as u8);
+                    out.values.push(e.time());
+                }
+            }
         }
     }
     Ok(out)

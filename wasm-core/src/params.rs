@@ -57,6 +57,7 @@ pub use crate::schema::PARAM_MAX;
 use crate::schema::{initial as initial_ranges, params as ranges};
 
 /// The physical parameters of eqs. (1)-(3).
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Params {
@@ -162,6 +163,7 @@ impl Params {
 }
 
 /// Which equations of motion to integrate.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ModelKind {
@@ -188,6 +190,7 @@ impl ModelKind {
 }
 
 /// The initial-velocity convention of the inertial model (docs/physics.md).
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum InitVelocity {
@@ -219,6 +222,7 @@ impl InitVelocity {
 }
 
 /// The initial condition (R_int, θ_int, φ_int) and the initial-velocity convention.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Initial {

@@ -145,8 +145,15 @@ mod tests {
 
     #[test]
     fn every_message_states_its_range() {
-        for r in params::ALL.iter().chain(&initial::ALL).chain(&classify::ALL).chain(&grid::ALL).chain(&trajectory::ALL) {
-            assert!(r.allowed.starts_with(&r.describe()), "{}: '{}' does not start with '{}'", r.field, r.allowed, r.describe());
+        for r in params::ALL.iter().chain(&initial::ALL).chain(&classify::ALL).chain(&grid::ALL).chain(&trajectory::ALL)
+        {
+            assert!(
+                r.allowed.starts_with(&r.describe()),
+                "{}: '{}' does not start with '{}'",
+                r.field,
+                r.allowed,
+                r.describe()
+            );
         }
     }
 

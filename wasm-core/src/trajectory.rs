@@ -5,11 +5,12 @@
 use crate::integrate::{all_finite, heun_step, rk4_step, Dopri5, IntegrationError, Tolerances};
 use crate::models::{Inertial, Overdamped, System};
 use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
-use crate::schema;
 use crate::rng::Rng;
+use crate::schema;
 use serde::{Deserialize, Serialize};
 
 /// How to integrate. With noise on, the fixed-step stochastic Heun scheme with `dt` is used.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Method {
@@ -328,6 +329,7 @@ impl<S: Observe<N>, const N: usize> Run for Runner<S, N> {
 }
 
 /// The settings of one trajectory.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TrajectorySettings {

@@ -130,10 +130,8 @@ impl TileRun {
 pub fn analysis(params: &str, initial: &str) -> Result<String, JsError> {
     let p: Params = parse("params", params)?;
     let ic: Initial = parse("initial", initial)?;
-    let od = overdamped::summary(&p, &ic).map_err(field)?;
-    let circles = limit_cycles::stability(&p).map_err(field)?;
-    let out = serde_json::json!({ "overdamped": od, "circles": circles, "engine": ENGINE_VERSION });
-    Ok(out.to_string())
+    let a = crate::Analysis::new(&p, &ic).map_err(field)?;
+    serde_json::to_string(&a).map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// Every m in [m_min, m_max] where Re λ* of a branch crosses zero, as JSON.
@@ -144,16 +142,20 @@ pub fn transitions(params: &str, m_min: f64, m_max: f64, n: u32) -> Result<Strin
     serde_json::to_string(&t).map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Every circle with its stability at each mass of `masses`, as JSON rows {m, circles}.
+/// Every circle with its stability at each mass of `masses`, as JSON rows {m, circles, error}:
+/// a mass whose analysis fails has `circles: null` and the reason in `error`, never an empty
+/// list that would read as "no circle".
 #[wasm_bindgen(js_name = stabilityCurve)]
 pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> {
     let p: Params = parse("params", params)?;
     p.validate().map_err(field)?;
     let mut rows = Vec::new();
     for &m in masses {
-        let q = Params { m, ..p };
-        let list = if q.validate().is_ok() { limit_cycles::stability(&q).unwrap_or_default() } else { Vec::new() };
-        rows.push(serde_json::json!({ "m": m, "circles": list }));
+        let row = match limit_cycles::stability(&Params { m, ..p }) {
+            Ok(list) => serde_json::json!({ "m": m, "circles": list, "error": null }),
+            Err(e) => serde_json::json!({ "m": m, "circles": null, "error": e.to_string() }),
+        };
+        rows.push(row);
     }
     Ok(serde_json::Value::Array(rows).to_string())
 }
@@ -173,7 +175,24 @@ pub fn portrait_grid(params: &str, r_max: f64, a_min: f64, a_max: f64, nr: u32, 
     overdamped::portrait_grid(&p, r_max, a_min, a_max, nr as usize, na as usize).map_err(field)
 }
 
-/// A block of the Fig. 7 map: |Δ_R − 1| per cell.
+/// A block of the Fig. 7 map: per cell a code (0 a result, 2 failed) and |Δ_R − 1| (or the
+/// time of the failure).
+#[wasm_bindgen]
+pub struct AccuracyTile {
+    tile: overdamped::AccuracyTile,
+}
+
+#[wasm_bindgen]
+impl AccuracyTile {
+    pub fn codes(&self) -> Vec<u8> {
+        self.tile.codes.clone()
+    }
+    pub fn values(&self) -> Vec<f64> {
+        self.tile.values.clone()
+    }
+}
+
+/// Compute a block of the Fig. 7 map.
 #[wasm_bindgen(js_name = accuracyTile)]
 #[allow(clippy::too_many_arguments)]
 pub fn accuracy_tile(
@@ -189,9 +208,9 @@ pub fn accuracy_tile(
     cols: u32,
     rows: u32,
     periods: f64,
-) -> Result<Vec<f64>, JsError> {
+) -> Result<AccuracyTile, JsError> {
     let p: Params = parse("params", params)?;
-    overdamped::accuracy_tile(
+    let tile = overdamped::accuracy_tile(
         &p,
         (x_min, x_max, y_min, y_max),
         nx as usize,
@@ -199,7 +218,8 @@ pub fn accuracy_tile(
         (col0 as usize, row0 as usize, cols as usize, rows as usize),
         periods,
     )
-    .map_err(field)
+    .map_err(field)?;
+    Ok(AccuracyTile { tile })
 }
 
 /// Test hook, only in the test build (`--features test-hooks`): trap (a Rust panic aborts to a

@@ -134,14 +134,24 @@ fn classify_limit_cycles_stability_transition_overdamped() {
 
 #[test]
 fn every_subcommand_accepts_the_common_flags_and_has_help() {
-    let subcommands =
-        ["trajectory", "phase-diagram", "classify", "limit-cycles", "stability", "transition", "overdamped", "linear-accuracy", "schema"];
+    let subcommands = [
+        "trajectory",
+        "phase-diagram",
+        "classify",
+        "limit-cycles",
+        "stability",
+        "transition",
+        "overdamped",
+        "linear-accuracy",
+        "schema",
+    ];
     for cmd in subcommands {
         let (code, out, err) = rototaxis(&[cmd, "--help"]);
         assert_eq!(code, 0, "{cmd} --help: {err}");
         assert!(out.starts_with(&format!("rototaxis {cmd} ")) && out.contains("--init-velocity"), "{out}");
         // the model, parameter and initial-condition flags, in both spellings
-        let mut args = vec![cmd, "--model", "overdamped", "--m=2", "--gamma-r", "1", "--v0", "1", "--r0", "5", "--phi0", "0"];
+        let mut args =
+            vec![cmd, "--model", "overdamped", "--m=2", "--gamma-r", "1", "--v0", "1", "--r0", "5", "--phi0", "0"];
         if cmd == "phase-diagram" {
             args.extend(["--nx", "4", "--ny", "4", "--t", "5"]);
         }

@@ -107,7 +107,18 @@ fn linear_theory_is_exact_in_the_small_amplitude_limit() {
     for (dr, da) in [(0.1 * rs, 0.0), (-0.1 * rs, 0.0), (0.0, 0.1 * PI), (0.0, -0.1 * PI)] {
         let a = overdamped::linear_accuracy(&p, dr, da, 3.0).unwrap();
         assert!(a.deviation < 0.05, "{dr} {da}: {a:?}");
+        assert_eq!(a.failure, None);
     }
+}
+
+#[test]
+fn a_linear_accuracy_run_that_cannot_finish_says_so() {
+    // a start a hair from the centre, where α̇ ∝ v0/R: the adaptive step underflows at once, so
+    // the maximum over the run so far is no result and must not be read as one
+    let p = fig7();
+    let rs = overdamped::r_star(&p).unwrap();
+    let a = overdamped::linear_accuracy(&p, -rs * (1.0 - 1e-15), 1.5, 3.0).unwrap();
+    assert!(a.failure.is_some(), "{a:?}");
 }
 
 // ---- convergence order ----
@@ -357,17 +368,12 @@ fn tiles_do_not_depend_on_how_the_grid_is_cut() {
     let g = Grid { nx: 20, ny: 18, ..Grid::default() };
     let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
     for (cols, rows) in [(7u32, 5u32), (20, 1), (3, 18)] {
-        for row0 in (0..18u32).step_by(rows as usize) {
-            for col0 in (0..20u32).step_by(cols as usize) {
-                let r = TileRect { col0, row0, cols: cols.min(20 - col0), rows: rows.min(18 - row0) };
-                let t = classify::compute_tile(&p, &g, &r, &s).unwrap();
-                for k in 0..r.len() {
-                    let (c, rr) = (col0 + k as u32 % r.cols, row0 + k as u32 / r.cols);
-                    let w = (rr * 20 + c) as usize;
-                    assert_eq!(t.codes[k], whole.codes[w]);
-                    assert_eq!(t.values[k].to_bits(), whole.values[w].to_bits());
-                }
-            }
+        for threads in [1, 3] {
+            let rects = classify::mosaic::tiles(&g, cols, rows);
+            assert_eq!(rects.iter().map(|r| r.len()).sum::<usize>(), 20 * 18);
+            let m = classify::mosaic::mosaic(&p, &g, &s, &rects, threads).unwrap();
+            assert_eq!(m.codes, whole.codes);
+            assert!(m.values.iter().zip(&whole.values).all(|(a, b)| a.to_bits() == b.to_bits()));
         }
     }
 }

@@ -3,7 +3,7 @@
 //! must carry the brute-force bits; only cells it filled from their neighbours may differ, and how
 //! many do is printed (the UI labels the mode approximate for that reason).
 
-use rototaxis_core::classify::{compute_tile, ClassifySettings, Grid, Tile, TileRect};
+use rototaxis_core::classify::{compute_tile, mosaic, ClassifySettings, Grid, Tile, TileRect};
 use rototaxis_core::params::Params;
 
 mod common;
@@ -11,25 +11,14 @@ use common::panels;
 
 /// The whole grid in side×side tiles, assembled row-major.
 fn tiled(p: &Params, g: &Grid, s: &ClassifySettings, side: u32) -> (Tile, usize) {
-    let n = (g.nx * g.ny) as usize;
-    let mut all = Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 };
+    let mut all = mosaic::empty(g);
     let mut filled = 0;
-    for row0 in (0..g.ny).step_by(side as usize) {
-        for col0 in (0..g.nx).step_by(side as usize) {
-            let rect = TileRect { col0, row0, cols: side.min(g.nx - col0), rows: side.min(g.ny - row0) };
-            let mut job = rototaxis_core::classify::TileJob::new(p, g, &rect, s).unwrap();
-            // small chunks: a level boundary falls inside a chunk and between chunks
-            while !job.run(5_000) {}
-            filled += job.filled;
-            for r in 0..rect.rows as usize {
-                for c in 0..rect.cols as usize {
-                    let at = (row0 as usize + r) * g.nx as usize + col0 as usize + c;
-                    all.codes[at] = job.tile.codes[r * rect.cols as usize + c];
-                    all.values[at] = job.tile.values[r * rect.cols as usize + c];
-                }
-            }
-            all.steps += job.tile.steps;
-        }
+    for rect in mosaic::tiles(g, side, side) {
+        let mut job = rototaxis_core::classify::TileJob::new(p, g, &rect, s).unwrap();
+        // small chunks: a level boundary falls inside a chunk and between chunks
+        while !job.run(5_000) {}
+        filled += job.filled;
+        mosaic::place(&mut all, g, &rect, &job.tile);
     }
     (all, filled)
 }

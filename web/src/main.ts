@@ -10,6 +10,7 @@ import { PhaseSection } from './app/phase';
 import { Player } from './app/player';
 import { Status } from './app/status';
 import { exposeForTests } from './app/test-hooks';
+import { createEngineWorker } from './app/workers';
 import { EngineClient, escapeRadius } from './engine/client';
 import type { AnalysisResult } from './shared/protocol';
 import { PRESETS, presetLink } from './state/presets';
@@ -43,7 +44,15 @@ status.describe = (view) => {
     const m = document.getElementById('phasemap');
     return `phase diagram ${m?.dataset.tilesDone ?? 0} of ${m?.dataset.tilesTotal ?? '?'} tiles`;
   }
-  const names: Record<string, string> = { trajectory: 'trajectory', series: 'time series', theory: 'theory', tomography: 'tomography', portrait: 'phase portrait', stability: 'stability sweep', accuracy: 'linear-theory map' };
+  const names: Record<string, string> = {
+    trajectory: 'trajectory',
+    series: 'time series',
+    theory: 'theory',
+    tomography: 'tomography',
+    portrait: 'phase portrait',
+    stability: 'stability sweep',
+    accuracy: 'linear-theory map',
+  };
   return names[view] ?? view;
 };
 const messages = new Messages($('messages'));
@@ -72,7 +81,7 @@ let computing = false;
 let escapedAt: number | null = null;
 const player = new Player(
   () => (computing ? buffer.lastTime : Infinity),
-  () => (escapedAt ?? store.get().T),
+  () => escapedAt ?? store.get().T,
   (t) => showTime(t),
   (playing) => {
     playButton.textContent = playing ? 'Pause' : 'Play';
@@ -96,7 +105,15 @@ playButton.addEventListener('click', () => player.toggle());
 function provenance() {
   store.flushUrl();
   const s = store.get();
-  return { citation: CITATION, link: location.href, engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: { r0: s.R0, theta0: s.th0, phi0: s.ph0, init_velocity: s.iv }, t_end: s.T };
+  return {
+    citation: CITATION,
+    link: location.href,
+    engine: ENGINE_VERSION,
+    params: coreParams(s),
+    model: s.model,
+    initial: { r0: s.R0, theta0: s.th0, phi0: s.ph0, init_velocity: s.iv },
+    t_end: s.T,
+  };
 }
 $('export-csv').addEventListener('click', () => download(new Blob([trajectoryCsv(provenance(), buffer)], { type: 'text/csv' }), 'trajectory.csv'));
 $('export-json').addEventListener('click', () => download(new Blob([trajectoryJson(provenance(), buffer)], { type: 'application/json' }), 'trajectory.json'));
@@ -256,7 +273,7 @@ function setOverlays(r: AnalysisResult | null): void {
   redrawFrames();
 }
 
-const engine = new EngineClient(store.get().kernel, (m) => {
+const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
   messages.set('engine', m, 'error');
   status.set('trajectory', false);
   status.set('theory', false);
@@ -323,7 +340,15 @@ Object.defineProperty(metrics, 'phase', { get: () => phase });
 Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 
 // ---- the paper's analysis (Figs. 2, 6, 7) ----
-const analysis = new AnalysisSection($('analysis'), store, engine, phase.scheduler, phase.cache, () => ENGINE_VERSION, (view, busy) => status.set(view, busy));
+const analysis = new AnalysisSection(
+  $('analysis'),
+  store,
+  engine,
+  phase.scheduler,
+  phase.cache,
+  () => ENGINE_VERSION,
+  (view, busy) => status.set(view, busy),
+);
 analysisView = analysis;
 Object.defineProperty(metrics, 'analysis', { get: () => analysis });
 addFigureExports(phase.main.root, 'phase-diagram', download);

@@ -30,6 +30,7 @@ use serde::{Deserialize, Serialize};
 /// Which shortcuts a map may take. Both are exact (codes equal to brute force). The escape
 /// certificate is off by default: it saves little (escapes are fast) and its time is only an
 /// upper bound on the crossing (often tens of time units late), where brute force gives the time.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct EarlyStop {

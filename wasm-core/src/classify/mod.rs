@@ -5,6 +5,7 @@
 
 mod batch;
 pub mod early;
+pub mod mosaic;
 pub mod refine;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -15,8 +16,8 @@ pub use early::EarlyStop;
 use crate::integrate::{all_finite, heun_step, rk4_step};
 use crate::models::{Inertial, Overdamped, System};
 use crate::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
-use crate::schema;
 use crate::rng::Rng;
+use crate::schema;
 use refine::Refinement;
 use serde::{Deserialize, Serialize};
 
@@ -54,6 +55,7 @@ pub struct CellResult {
 }
 
 /// How a phase diagram classifies each cell.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ClassifySettings {
@@ -183,6 +185,7 @@ fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, str
 }
 
 /// The (φ_int, R_int) grid of a phase diagram: nx columns in φ, ny rows in R, cell centres.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Grid {
@@ -252,6 +255,7 @@ impl Grid {
 }
 
 /// A rectangular block of the grid.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct TileRect {
     pub col0: u32,

@@ -33,6 +33,13 @@ impl IntegrationError {
     }
 }
 
+/// Written as its message ("step size underflow at t = …") in JSON.
+impl serde::Serialize for IntegrationError {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.to_string())
+    }
+}
+
 impl fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -7,12 +7,12 @@ import type { Scheduler } from '../phase/scheduler';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
-import { AccuracyView } from '../views/accuracy';
+import { MapController } from '../phase/controller';
+import { AccuracyView, PERIODS } from '../views/accuracy';
 import { PortraitView } from '../views/portrait';
 import { StabilityView } from '../views/stability';
 import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
-
 
 /** The masses of a Fig. 6 sweep: evenly spaced from smin to smax. */
 export function sweepMasses(s: State): number[] {
@@ -24,6 +24,7 @@ export class AnalysisSection {
   readonly portrait: PortraitView;
   readonly stability: StabilityView;
   readonly accuracy: AccuracyView;
+  private accuracyMap: MapController;
   private portraitBox: HTMLElement;
   private stabilityBox: HTMLElement;
   private accuracyBox: HTMLElement;
@@ -48,21 +49,32 @@ export class AnalysisSection {
       return s;
     };
     this.portraitBox = box('view-portrait', 'Overdamped phase portrait (Fig. 2)');
-    this.portrait = new PortraitView(this.portraitBox, (r, a) =>
-      this.store.set({ model: 'overdamped', R0: round(r), th0: round(a), ph0: 0 }),
-    );
+    this.portrait = new PortraitView(this.portraitBox, (r, a) => this.store.set({ model: 'overdamped', R0: round(r), th0: round(a), ph0: 0 }));
     this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
     this.stability = new StabilityView(this.stabilityBox);
     this.stability.onExport = (format) => {
       this.store.flushUrl();
       const s = this.store.get();
-      const p = { citation: CITATION, link: location.href, engine: engineVersion(), params: coreParams(s), initial: coreInitial(s), t_end: s.T, model: s.model };
+      const p = {
+        citation: CITATION,
+        link: location.href,
+        engine: engineVersion(),
+        params: coreParams(s),
+        initial: coreInitial(s),
+        t_end: s.T,
+        model: s.model,
+      };
       if (format === 'JSON') download(new Blob([JSON.stringify({ ...p, ...this.stability.data() })], { type: 'application/json' }), 'stability.json');
-      else download(new Blob([`${[...csvHeader({ ...p, transitions: this.stability.data().transitions }), this.stability.csv()].join('\n')}\n`], { type: 'text/csv' }), 'stability.csv');
+      else
+        download(
+          new Blob([`${[...csvHeader({ ...p, transitions: this.stability.data().transitions }), this.stability.csv()].join('\n')}\n`], { type: 'text/csv' }),
+          'stability.csv',
+        );
     };
     this.accuracyBox = box('view-accuracy', 'Accuracy of the linear theory (Fig. 7)');
-    this.accuracy = new AccuracyView(this.accuracyBox, scheduler, cache, engineVersion);
+    this.accuracy = new AccuracyView(this.accuracyBox);
     this.accuracy.onBusy = (b) => this.busy('accuracy', b);
+    this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, 10);
     store.subscribe((s, changed) => {
       if (affects('portrait', changed)) this.updatePortrait(s);
       if (affects('stability', changed)) this.updateStability(s);
@@ -146,10 +158,12 @@ export class AnalysisSection {
   private updateAccuracy(s: State): void {
     this.accuracyBox.hidden = !s.acc;
     if (!s.acc) {
+      this.accuracyMap.stop();
       this.accuracy.stop();
       return;
     }
-    this.accuracy.update(mapInputs(s), s.accn, s.accx);
+    this.accuracy.setBox(s.accx);
+    this.accuracyMap.update(mapInputs(s), s.accn, { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS });
   }
 }
 

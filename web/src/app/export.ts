@@ -1,6 +1,7 @@
 // Files with provenance: each export carries its parameters, the link that reproduces it, the
 // engine version and the paper's citation.
 
+import { csvFormatRows } from 'd3-dsv';
 import { SERIES } from '../shared/protocol';
 import type { CoreParams } from '../state/schema';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
@@ -36,7 +37,7 @@ export function trajectoryJson(p: Provenance, b: TrajectoryBuffer): string {
 
 export function trajectoryCsv(p: Provenance, b: TrajectoryBuffer): string {
   const cols = SERIES.map((n) => b.column(n));
-  const lines = [...csvHeader({ ...p, decimation: b.decimation }), SERIES.join(',')];
-  for (let i = 0; i < b.length; i++) lines.push(cols.map((c) => c[i]).join(','));
-  return `${lines.join('\n')}\n`;
+  const rows: (string | number)[][] = [[...SERIES]];
+  for (let i = 0; i < b.length; i++) rows.push(cols.map((c) => c[i]));
+  return `${[...csvHeader({ ...p, decimation: b.decimation }), csvFormatRows(rows.map((r) => r.map(String)))].join('\n')}\n`;
 }

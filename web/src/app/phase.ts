@@ -1,6 +1,7 @@
 // The phase-diagram section: the main map (Fig. 4) and its tomography over masses, fed by one
 // worker pool and one tile cache; exports with provenance.
 
+import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
@@ -25,12 +26,18 @@ const MODE_LABELS: Record<State['early'], string> = {
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
-
 export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
   return {
     params: { ...coreParams(s), m },
     grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
-    settings: { model: s.model, t_end: s.mapT, cutoff: s.cut, dt: MAP_DT, early: { escape: s.early === 'all', settle: s.early !== 'off' }, refine: s.refine === 'off' ? 1 : Number(s.refine) },
+    settings: {
+      model: s.model,
+      t_end: s.mapT,
+      cutoff: s.cut,
+      dt: MAP_DT,
+      early: { escape: s.early === 'all', settle: s.early !== 'off' },
+      refine: s.refine === 'off' ? 1 : Number(s.refine),
+    },
   };
 }
 
@@ -110,7 +117,10 @@ export class PhaseSection {
    * (Plotly) wait for it, so the workers are fed the map's first tiles without a pause.
    */
   afterCoarse(f: () => void, maxMs = 250): void {
-    if (!this.coarsePending) return f();
+    if (!this.coarsePending) {
+      f();
+      return;
+    }
     let ran = false;
     const once = () => {
       if (ran) return;
@@ -206,7 +216,11 @@ export class PhaseSection {
         });
         v.root.dataset.panel = letters[i];
         addFigureExports(v.root, `phase-diagram-${letters[i]}`, download);
-        v.onBusy = () => this.hooks.busy('tomography', this.tomoViews.some((x) => x.root.dataset.state === 'busy'));
+        v.onBusy = () =>
+          this.hooks.busy(
+            'tomography',
+            this.tomoViews.some((x) => x.root.dataset.state === 'busy'),
+          );
         this.tomoViews.push(v);
         this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, 1 + i));
       });
@@ -240,7 +254,10 @@ export class PhaseSection {
 
   /** The caption's account of how the map is computed: its shortcuts and the WASM build. */
   private modeLabel(s: State): string {
-    const refine = s.refine === 'off' ? '' : ` · APPROXIMATE: boundary refinement, every ${s.refine === '2' ? '2nd' : '4th'} cell first, uniform regions filled from neighbours`;
+    const refine =
+      s.refine === 'off'
+        ? ''
+        : ` · APPROXIMATE: boundary refinement, every ${s.refine === '2' ? '2nd' : '4th'} cell first, uniform regions filled from neighbours`;
     return `${MODE_LABELS[s.early]}${refine} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
   }
 
@@ -293,18 +310,18 @@ export function toCsv(d: PhaseExport): string {
     `# grid: ${JSON.stringify(d.grid)}`,
     `# settings: ${JSON.stringify(d.settings)}`,
     '# value: R(T) when confined, the escape time when escaped; NaN: filled by the boundary refinement, not integrated',
-    'phi_int,R_int,code,fate,value',
   ];
   const g = d.grid;
+  const rows: string[][] = [['phi_int', 'R_int', 'code', 'fate', 'value']];
   for (let row = 0; row < d.ny; row++) {
     for (let col = 0; col < d.nx; col++) {
       const k = row * d.nx + col;
       const phi = g.phi_min + ((col + 0.5) * (g.phi_max - g.phi_min)) / d.nx;
       const r = g.r_min + ((row + 0.5) * (g.r_max - g.r_min)) / d.ny;
-      lines.push(`${phi},${r},${d.codes[k]},${d.codes_legend[d.codes[k]] ?? 'unknown'},${d.values[k]}`);
+      rows.push([String(phi), String(r), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
     }
   }
-  return `${lines.join('\n')}\n`;
+  return `${[...lines, csvFormatRows(rows)].join('\n')}\n`;
 }
 
 function round(v: number): number {

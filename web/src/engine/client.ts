@@ -1,8 +1,6 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
 import type { AnalysisResult, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
-import type { KernelChoice } from '../shared/kernel';
-import { createEngineWorker } from '../app/workers';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
@@ -41,8 +39,9 @@ export class EngineClient {
   private onAnalysisError: ((m: string) => void) | null = null;
   engine = '';
 
-  constructor(kernel: KernelChoice, onFatal: (message: string) => void) {
-    this.worker = createEngineWorker(kernel);
+  /** `worker`: the engine worker (app/workers.ts makes it; the one-file build inlines it). */
+  constructor(worker: Worker, onFatal: (message: string) => void) {
+    this.worker = worker;
     this.worker.onmessage = (e: MessageEvent<Response>) => this.receive(e.data);
     this.worker.onerror = (e) => onFatal(`the engine worker failed: ${e.message || 'unknown error'}`);
   }
@@ -74,7 +73,14 @@ export class EngineClient {
   private onStability: ((rows: StabilityRow[], done: boolean, transitions: Transition[] | null) => void) | null = null;
   private onOtherError = new Map<number, (m: string) => void>();
 
-  portrait(state: State, rMax: number, nr: number, na: number, onResult: (grid: Float64Array, nr: number, na: number, rMax: number) => void, onError: (m: string) => void): void {
+  portrait(
+    state: State,
+    rMax: number,
+    nr: number,
+    na: number,
+    onResult: (grid: Float64Array, nr: number, na: number, rMax: number) => void,
+    onError: (m: string) => void,
+  ): void {
     const id = this.nextId++;
     this.portraitId = id;
     this.onPortrait = onResult;

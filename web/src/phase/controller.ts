@@ -34,6 +34,9 @@ export function levels(res: number): Level[] {
   return [{ res: COARSE, index: 0, tiles: tilesFor(COARSE, 16) }, full];
 }
 
+/** A Fig. 7 map instead of a classification map (the tile job's `accuracy`). */
+export type AccuracySpec = NonNullable<TileJob['accuracy']>;
+
 export interface MapSink {
   /** a new map starts: clear */
   begin(levels: Level[], inputs: MapInputs, gen: number): void;
@@ -67,9 +70,10 @@ export class MapController {
     return this.gen;
   }
 
-  update(inputs: MapInputs, res: number): void {
+  /** A new map of `res` cells per side; with `accuracy`, a Fig. 7 map in one level of 8² tiles. */
+  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec): void {
     const gen = ++this.gen;
-    this.levelsNow = levels(res);
+    this.levelsNow = accuracy ? [{ res, index: 0, tiles: tilesFor(res, 8) }] : levels(res);
     this.outstanding.clear();
     this.done = 0;
     this.cellsComputed = 0;
@@ -81,21 +85,28 @@ export class MapController {
     for (const level of this.levelsNow) {
       const levelInputs: MapInputs = { ...inputs, grid: { ...inputs.grid, nx: level.res, ny: level.res } };
       for (const rect of level.tiles) {
-        const key = tileKey(this.engine(), levelInputs, rect);
+        const base = tileKey(this.engine(), levelInputs, rect);
+        const key = accuracy ? `acc|${JSON.stringify(accuracy)}|${base}` : base;
         const hit = this.cache.get(key);
         if (hit) {
           this.done++;
           this.sink.tile(level, rect, hit, true);
         } else {
           this.outstanding.set(key, { level, rect });
-          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect });
+          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect, ...(accuracy ? { accuracy } : {}) });
         }
       }
     }
-    this.scheduler.submit(this.name, gen, jobs, {
-      onTile: (r) => this.receive(r),
-      onError: (m) => this.sink.error(m),
-    }, this.priority);
+    this.scheduler.submit(
+      this.name,
+      gen,
+      jobs,
+      {
+        onTile: (r) => this.receive(r),
+        onError: (m) => this.sink.error(m),
+      },
+      this.priority,
+    );
     this.report();
   }
 

@@ -1,17 +1,20 @@
 // One typed message map shared by the page and the workers. Neither side imports the other's
 // internals: only these types cross the boundary.
 
+import type { Analysis, Eigen, Initial, ModelKind, Params, Stability, TrajectorySettings as CoreTrajectorySettings, Transition } from './core-types.generated';
 import type { Kernel } from './kernel';
-import type { CoreInitial, CoreParams, Model } from '../state/schema';
 
-export interface TrajectorySettings {
-  model: Model;
-  method: { kind: 'dopri5'; rtol: number; atol: number; dt_max: number } | { kind: 'rk4'; dt: number };
-  t_end: number;
-  samples: number;
-  /** stop once R passes this radius: escaped */
-  r_stop: number | null;
-}
+export type { Eigen, Transition };
+/** The physics core's parameters and initial condition (wasm-core/src/params.rs). */
+export type CoreParams = Params;
+export type CoreInitial = Initial;
+export type Model = ModelKind;
+/** A circle and its linear stability (limit_cycles.rs). */
+export type CircleStability = Stability;
+/** The theory panel's answer (lib.rs `Analysis`). */
+export type AnalysisResult = Analysis;
+/** A trajectory's settings; `max_steps` is left to the core's default. */
+export type TrajectorySettings = Omit<CoreTrajectorySettings, 'max_steps'>;
 
 /** Columns of a sample row, in order. */
 export const SERIES = ['t', 'x', 'y', 'x_rot', 'y_rot', 'phi', 'theta', 'phi_dot', 'theta_dot', 'r', 'r_dot', 'torque', 'v2'] as const;
@@ -44,46 +47,15 @@ export interface Responses {
 
 export interface StabilityRow {
   m: number;
+  /** every circle at this mass; empty when there is none (and `error` is null) */
   circles: CircleStability[];
-  /** R(T) of the simulation from the current initial condition (null: it failed) */
+  /** why the limit-cycle analysis failed at this mass: the point is a failure, not "no circle" */
+  error: string | null;
+  /** R(T) of the simulation from the current initial condition (null: it failed, see rTFailure) */
   rT: number | null;
+  rTFailure: string | null;
   escaped: boolean;
-}
-
-export interface Transition {
-  branch: CircleStability['branch'];
-  m: number;
-  direction: 'stabilizes' | 'destabilizes';
 }
 
 export type Request = { [K in keyof Requests]: { type: K } & Requests[K] }[keyof Requests];
 export type Response = { [K in keyof Responses]: { type: K } & Responses[K] }[keyof Responses];
-
-export interface Eigen {
-  re: number;
-  im: number;
-}
-
-export interface CircleStability {
-  branch: 'A' | 'B-' | 'B+' | 'M';
-  R0: number;
-  omega0: number;
-  delta: number;
-  b: number;
-  lambda_star: Eigen | null;
-  stable: boolean | null;
-  eigenvalues: Eigen[];
-}
-
-export interface AnalysisResult {
-  overdamped: {
-    kappa0: number;
-    r_star: number | null;
-    linear_frequency: number | null;
-    alpha_int: number;
-    invariant: number | null;
-    epicycle_amplitude: number | null;
-  };
-  circles: CircleStability[];
-  engine: string;
-}

@@ -1,41 +1,17 @@
 // The tile workers' message map: the phase-diagram scheduler on the page and the tile workers
 // import these types and nothing else of each other.
 
+import type { ClassifySettings, Grid, Params, TileRect } from './core-types.generated';
 import type { Kernel } from './kernel';
-import type { CoreParams, InitVelocity, Model } from '../state/schema';
 
-export interface GridSpec {
-  nx: number;
-  ny: number;
-  phi_min: number;
-  phi_max: number;
-  r_min: number;
-  r_max: number;
-  theta0: number;
-  init_velocity: InitVelocity;
-}
-
-export interface ClassifySettings {
-  model: Model;
-  t_end: number;
-  cutoff: number;
-  dt: number;
-  /** the core's exact shortcuts (classify/early.rs) */
-  early: { escape: boolean; settle: boolean };
-  /** boundary-only refinement (approximate): lattice spacing, 1 = off */
-  refine: number;
-}
-
-export interface Rect {
-  col0: number;
-  row0: number;
-  cols: number;
-  rows: number;
-}
+export type { ClassifySettings };
+/** The box of initial conditions of a map (classify/mod.rs `Grid`). */
+export type GridSpec = Grid;
+export type Rect = TileRect;
 
 /** Everything a tile depends on except its rectangle. */
 export interface MapInputs {
-  params: CoreParams;
+  params: Params;
   grid: GridSpec;
   settings: ClassifySettings;
 }

@@ -65,8 +65,7 @@ export const PRESETS: readonly Preset[] = [
     hotkey: '5',
     figure: 5,
     title: 'Fig. 5 right — m = 0.15, limit cycle',
-    caption:
-      'Heavier swimmer (m = 0.15): the phases lock, the torque becomes constant and the orbit settles on the circle of radius b ≈ 2.582 (branch B+).',
+    caption: 'Heavier swimmer (m = 0.15): the phases lock, the torque becomes constant and the orbit settles on the circle of radius b ≈ 2.582 (branch B+).',
     equation: 'eq. (radius_limit)',
     query: '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200',
     view: 'frames',

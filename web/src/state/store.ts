@@ -13,7 +13,10 @@ export class Store {
   /** told when a URL write is pending and when it is done (the page is not idle before) */
   onUrlPending: ((pending: boolean) => void) | null = null;
 
-  constructor(initial: State, private readonly writeUrl: (query: string) => void = defaultWriteUrl) {
+  constructor(
+    initial: State,
+    private readonly writeUrl: (query: string) => void = defaultWriteUrl,
+  ) {
     this.state = { ...initial };
   }
 

@@ -1,16 +1,7 @@
 // The URL is the state: `?v=1&m=0.15&g=0.5&gr=0.25…`. Decoding never throws: a bad value keeps
 // its default and yields a message naming the key, the value and the allowed range.
 
-import {
-  DEFAULTS,
-  FIELD_BY_KEY,
-  FIELDS,
-  SCHEMA_VERSION,
-  describeRange,
-  inRange,
-  type Field,
-  type State,
-} from './schema';
+import { DEFAULTS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
 
 export interface UrlMessage {
   key: string;
@@ -74,9 +65,7 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
       return inRange(f, v) ? { ok: true, value: v } : { ok: false, allowed: describeRange(f) };
     }
     case 'enum':
-      return f.options.includes(raw)
-        ? { ok: true, value: raw }
-        : { ok: false, allowed: `one of ${f.options.join(', ')}` };
+      return f.options.includes(raw) ? { ok: true, value: raw } : { ok: false, allowed: `one of ${f.options.join(', ')}` };
     case 'bool':
       if (raw === '1' || raw === 'true') return { ok: true, value: true };
       if (raw === '0' || raw === 'false') return { ok: true, value: false };

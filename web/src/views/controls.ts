@@ -40,9 +40,15 @@ function fromSlider(f: NumberField, s: number): number {
 const DERIVED = new Set<keyof State>(['v0', 'l', 'w']);
 
 export class Controls {
-  private inputs = new Map<keyof State, { field: Field; slider?: HTMLInputElement; input: HTMLInputElement | HTMLSelectElement; note: HTMLElement; error: HTMLElement }>();
+  private inputs = new Map<
+    keyof State,
+    { field: Field; slider?: HTMLInputElement; input: HTMLInputElement | HTMLSelectElement; note: HTMLElement; error: HTMLElement }
+  >();
 
-  constructor(container: HTMLElement, private readonly store: Store) {
+  constructor(
+    container: HTMLElement,
+    private readonly store: Store,
+  ) {
     for (const g of GROUPS) {
       const fs = document.createElement('fieldset');
       const legend = document.createElement('legend');

@@ -56,7 +56,6 @@ export class FrameView {
   private extent = 3;
   private buffer: TrajectoryBuffer | null = null;
   private geometry: Geometry = { l: 1, mu: 1, omega: 1 };
-  private overlays: Overlay[] = [];
   private initial: Initial = { x: 0, y: 0, phi: 0 };
   private index = -1;
   /** the whole path, drawn once per data change; each frame adds the trail on top */
@@ -72,7 +71,10 @@ export class FrameView {
   private nextPathAt = 0;
   private pathTimer: ReturnType<typeof setTimeout> | undefined;
 
-  constructor(container: HTMLElement, private readonly opts: FrameOptions) {
+  constructor(
+    container: HTMLElement,
+    private readonly opts: FrameOptions,
+  ) {
     this.root = document.createElement('figure');
     this.root.className = `frame frame-${opts.kind}`;
     this.root.dataset.frame = opts.kind;
@@ -85,8 +87,16 @@ export class FrameView {
     this.plot = this.svg.append('g');
     this.plot.append('g').attr('class', 'axis axis-x');
     this.plot.append('g').attr('class', 'axis axis-y');
-    this.plot.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text(opts.kind === 'rest' ? 'x / l' : "x′ / l");
-    this.plot.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text(opts.kind === 'rest' ? 'y / l' : "y′ / l");
+    this.plot
+      .append('text')
+      .attr('class', 'axis-label axis-label-x')
+      .attr('text-anchor', 'middle')
+      .text(opts.kind === 'rest' ? 'x / l' : 'x′ / l');
+    this.plot
+      .append('text')
+      .attr('class', 'axis-label axis-label-y')
+      .attr('text-anchor', 'middle')
+      .text(opts.kind === 'rest' ? 'y / l' : 'y′ / l');
     this.svg.append('text').attr('class', 'frame-title').attr('x', MARGIN.left).attr('y', 22).text(opts.title);
     this.plot.append('g').attr('class', 'overlays');
     const centre = this.plot.append('g').attr('class', 'centre');
@@ -141,9 +151,15 @@ export class FrameView {
     this.x.domain([-this.extent, this.extent]).range([x0, x0 + inner]);
     this.y.domain([-this.extent, this.extent]).range([y0 + inner, y0]);
     const ticks = this.size > 420 ? 7 : 5;
-    this.plot.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${y0 + inner})`).call(d3.axisBottom(this.x).ticks(ticks));
+    this.plot
+      .select<SVGGElement>('.axis-x')
+      .attr('transform', `translate(0,${y0 + inner})`)
+      .call(d3.axisBottom(this.x).ticks(ticks));
     this.plot.select<SVGGElement>('.axis-y').attr('transform', `translate(${x0},0)`).call(d3.axisLeft(this.y).ticks(ticks));
-    this.plot.select('.axis-label-x').attr('x', x0 + inner / 2).attr('y', y0 + inner + 46);
+    this.plot
+      .select('.axis-label-x')
+      .attr('x', x0 + inner / 2)
+      .attr('y', y0 + inner + 46);
     this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 44},${y0 + inner / 2}) rotate(-90)`);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
     this.pathDirty = true;
@@ -181,7 +197,7 @@ export class FrameView {
         same.stable ||= o.stable;
       } else overlays.push({ ...o });
     }
-    this.overlays = overlays;
+
     const sel = this.plot
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
@@ -206,12 +222,23 @@ export class FrameView {
       .selectAll<SVGGElement, Overlay>('g')
       .each(function (o) {
         // a circle larger than the view is left out rather than drawn across the axes
-        const g = d3.select(this).attr('class', `overlay${o.stable ? '' : ' unstable'}`).attr('visibility', o.r <= extent ? 'visible' : 'hidden');
-        g.select('circle').attr('cx', cx).attr('cy', cy).attr('r', o.r * k);
+        const g = d3
+          .select(this)
+          .attr('class', `overlay${o.stable ? '' : ' unstable'}`)
+          .attr('visibility', o.r <= extent ? 'visible' : 'hidden');
+        g.select('circle')
+          .attr('cx', cx)
+          .attr('cy', cy)
+          .attr('r', o.r * k);
         const y = cy - o.r * k - 5;
         const fits = o.r <= extent && o.r * k >= MIN_LABELLED_RADIUS_PX && placed.every((p) => Math.abs(p - y) >= LABEL_GAP_PX);
         if (fits) placed.push(y);
-        g.select('text').attr('x', cx).attr('y', y).attr('text-anchor', 'middle').attr('visibility', fits ? null : 'hidden').text(o.label);
+        g.select('text')
+          .attr('x', cx)
+          .attr('y', y)
+          .attr('text-anchor', 'middle')
+          .attr('visibility', fits ? null : 'hidden')
+          .text(o.label);
       });
   }
 
@@ -244,7 +271,11 @@ export class FrameView {
     const n = this.buffer?.length ?? 0;
     const i = Math.min(this.index, n - 1);
     const [cx, cy, phi] = i >= 0 ? this.point(i) : [init.x, init.y, init.phi];
-    this.plot.select('.marker-current').attr('cx', x(cx)).attr('cy', y(cy)).attr('visibility', i >= 0 ? 'visible' : 'hidden');
+    this.plot
+      .select('.marker-current')
+      .attr('cx', x(cx))
+      .attr('cy', y(cy))
+      .attr('visibility', i >= 0 ? 'visible' : 'hidden');
     // beads: r1 = R − (l/2) n̂ (mass m1, heavy for μ̃ > 0), r2 = R + (l/2) n̂ (eq. above eq. 3)
     const { l, mu } = this.geometry;
     const k = x(1) - x(0);
@@ -257,8 +288,16 @@ export class FrameView {
     body.select('.rod').attr('x1', r1[0]).attr('y1', r1[1]).attr('x2', r2[0]).attr('y2', r2[1]);
     const m1 = (1 + mu) / 2;
     const m2 = (1 - mu) / 2;
-    body.select('.bead-heavy').attr('cx', r1[0]).attr('cy', r1[1]).attr('r', 3 + 6 * Math.sqrt(m1));
-    body.select('.bead-light').attr('cx', r2[0]).attr('cy', r2[1]).attr('r', 3 + 6 * Math.sqrt(m2));
+    body
+      .select('.bead-heavy')
+      .attr('cx', r1[0])
+      .attr('cy', r1[1])
+      .attr('r', 3 + 6 * Math.sqrt(m1));
+    body
+      .select('.bead-light')
+      .attr('cx', r2[0])
+      .attr('cy', r2[1])
+      .attr('r', 3 + 6 * Math.sqrt(m2));
     body
       .select('.swim')
       .attr('x1', r2[0])
@@ -268,7 +307,10 @@ export class FrameView {
     if (this.root.dataset.points !== String(n)) {
       const b = this.buffer;
       const tEnd = b && n > 0 ? b.column('t')[n - 1] : 0;
-      this.svg.attr('aria-label', `${this.opts.title}: trajectory of ${n} samples up to t = ${tEnd.toFixed(1)}, largest radius ${(b?.maxRadius ?? 0).toFixed(2)} l`);
+      this.svg.attr(
+        'aria-label',
+        `${this.opts.title}: trajectory of ${n} samples up to t = ${tEnd.toFixed(1)}, largest radius ${(b?.maxRadius ?? 0).toFixed(2)} l`,
+      );
     }
     this.root.dataset.points = String(n);
     this.root.dataset.rLast = n > 0 ? String(this.buffer!.column('r')[n - 1]) : '';

@@ -54,7 +54,10 @@ export class PhaseMapView implements MapSink {
   mode = '';
   onBusy: ((busy: boolean) => void) | null = null;
 
-  constructor(container: HTMLElement, private readonly opts: PhaseMapOptions) {
+  constructor(
+    container: HTMLElement,
+    private readonly opts: PhaseMapOptions,
+  ) {
     this.root = document.createElement('figure');
     this.root.className = `phasemap${opts.compact ? ' compact' : ''}`;
     this.root.dataset.state = 'idle';
@@ -68,7 +71,12 @@ export class PhaseMapView implements MapSink {
     plot.appendChild(this.canvas);
     this.svg = d3.select(plot).append('svg');
     const m = this.margin;
-    this.svg.append('text').attr('class', 'map-title').attr('x', m.left).attr('y', m.top - 8).text(opts.title);
+    this.svg
+      .append('text')
+      .attr('class', 'map-title')
+      .attr('x', m.left)
+      .attr('y', m.top - 8)
+      .text(opts.title);
     this.svg.append('g').attr('class', 'axis axis-x');
     this.svg.append('g').attr('class', 'axis axis-y');
     if (!opts.compact) {
@@ -128,9 +136,15 @@ export class PhaseMapView implements MapSink {
     for (let v = Math.ceil(g.phi_min / step - 1e-9) * step; v <= g.phi_max + 1e-9; v += step) values.push(v);
     const axisX = d3.axisBottom(this.x);
     const piTicks = span >= Math.PI / 2 ? axisX.tickValues(values).tickFormat((v) => piLabel(Number(v))) : axisX.ticks(ticks);
-    this.svg.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${h - m.bottom})`).call(piTicks);
+    this.svg
+      .select<SVGGElement>('.axis-x')
+      .attr('transform', `translate(0,${h - m.bottom})`)
+      .call(piTicks);
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(ticks));
-    this.svg.select('.axis-label-x').attr('x', (m.left + w - m.right) / 2).attr('y', h - 8);
+    this.svg
+      .select('.axis-label-x')
+      .attr('x', (m.left + w - m.right) / 2)
+      .attr('y', h - 8);
     this.svg.select('.axis-label-y').attr('transform', `translate(14,${(m.top + h - m.bottom) / 2}) rotate(-90)`);
     this.drawWalls();
     this.drawMarker();

@@ -34,7 +34,10 @@ export class PortraitView {
   private size = { w: 0, h: 0 };
   private index = -1;
 
-  constructor(container: HTMLElement, private readonly onPick: (r: number, alpha: number) => void) {
+  constructor(
+    container: HTMLElement,
+    private readonly onPick: (r: number, alpha: number) => void,
+  ) {
     this.root = document.createElement('figure');
     this.root.className = 'portrait';
     this.root.dataset.state = 'idle';
@@ -43,12 +46,18 @@ export class PortraitView {
     plot.className = 'portrait-plot';
     this.root.appendChild(plot);
     this.svg = d3.select(plot).append('svg').attr('role', 'img').attr('aria-label', 'overdamped phase portrait in the R–α plane');
-    this.svg.append('text').attr('class', 'map-title').attr('x', MARGIN.left).attr('y', 20).text('overdamped phase portrait (Fig. 2), eqs. (eom_alpha), (transcedental)');
+    this.svg
+      .append('text')
+      .attr('class', 'map-title')
+      .attr('x', MARGIN.left)
+      .attr('y', 20)
+      .text('overdamped phase portrait (Fig. 2), eqs. (eom_alpha), (transcedental)');
     for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
     this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('α = θ − φ');
     this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R / l');
     const caption = document.createElement('figcaption');
-    caption.textContent = 'Closed curves: R sin α · e^(−κ0R²/2v0) = const. Dots: fixed points (R*, ±π/2). Dashed: α = 0, ±π (straight escape or collapse). Click to start an overdamped run there.';
+    caption.textContent =
+      'Closed curves: R sin α · e^(−κ0R²/2v0) = const. Dots: fixed points (R*, ±π/2). Dashed: α = 0, ±π (straight escape or collapse). Click to start an overdamped run there.';
     this.root.appendChild(caption);
     plot.addEventListener('click', (e) => {
       const rect = plot.getBoundingClientRect();
@@ -94,9 +103,20 @@ export class PortraitView {
     this.y.domain([0, d.rMax]).range([h - MARGIN.bottom, MARGIN.top]);
     const ticks = [-Math.PI, -Math.PI / 2, 0, Math.PI / 2, Math.PI];
     const labels = ['−π', '−π/2', '0', 'π/2', 'π'];
-    this.svg.select<SVGGElement>('.axis-x').attr('transform', `translate(0,${h - MARGIN.bottom})`).call(d3.axisBottom(this.x).tickValues(ticks).tickFormat((_, i) => labels[i]));
+    this.svg
+      .select<SVGGElement>('.axis-x')
+      .attr('transform', `translate(0,${h - MARGIN.bottom})`)
+      .call(
+        d3
+          .axisBottom(this.x)
+          .tickValues(ticks)
+          .tickFormat((_, i) => labels[i]),
+      );
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${MARGIN.left},0)`).call(d3.axisLeft(this.y).ticks(6));
-    this.svg.select('.axis-label-x').attr('x', (MARGIN.left + w - MARGIN.right) / 2).attr('y', h - 8);
+    this.svg
+      .select('.axis-label-x')
+      .attr('x', (MARGIN.left + w - MARGIN.right) / 2)
+      .attr('y', h - 8);
     this.svg.select('.axis-label-y').attr('transform', `translate(14,${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
     // the invariant lines α = 0, ±π
     this.svg
@@ -111,14 +131,24 @@ export class PortraitView {
     // closed orbits: contours of I on the grid (cell centres → pixels)
     const inv = new Float64Array(d.nr * d.na);
     for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
-    const iMax = d.rStar !== null ? d.rStar * Math.exp(-0.5) : d3.max(inv, Math.abs) ?? 1;
+    const iMax = d.rStar !== null ? d.rStar * Math.exp(-0.5) : (d3.max(inv, Math.abs) ?? 1);
     const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
     const contours = d3.contours().size([d.na, d.nr]).thresholds(levels);
     const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
     const all = levels.map((v) => contours.contour(Array.from(inv), v));
-    this.svg.select('.orbits').selectAll('path').data(all).join('path').attr('d', (c) => path(c) ?? '');
+    this.svg
+      .select('.orbits')
+      .selectAll('path')
+      .data(all)
+      .join('path')
+      .attr('d', (c) => path(c) ?? '');
     const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(Array.from(inv), d.level)] : [];
-    this.svg.select('.orbit-ic').selectAll('path').data(ic).join('path').attr('d', (c) => path(c) ?? '');
+    this.svg
+      .select('.orbit-ic')
+      .selectAll('path')
+      .data(ic)
+      .join('path')
+      .attr('d', (c) => path(c) ?? '');
     this.root.dataset.levels = String(levels.length + ic.length);
     // the flow as arrows on a coarse subgrid
     const arrows: { x: number; y: number; dx: number; dy: number }[] = [];
@@ -187,7 +217,12 @@ export class PortraitView {
       d += `${cmd}${this.x(a).toFixed(1)},${this.y(Math.min(r[i], this.data.rMax * 1.05)).toFixed(1)}`;
       prev = a;
     }
-    this.svg.select('.trajectory').selectAll('path').data([d]).join('path').attr('d', (s) => s);
+    this.svg
+      .select('.trajectory')
+      .selectAll('path')
+      .data([d])
+      .join('path')
+      .attr('d', (s) => s);
     this.root.dataset.points = String(b.length);
     this.drawNow();
   }

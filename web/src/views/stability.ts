@@ -6,7 +6,7 @@ import type PlotlyType from 'plotly.js-dist-min';
 import { loadPlotly } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
 import { button } from './button';
-
+import { csvFormat } from 'd3-dsv';
 
 const BRANCH_COLOURS: Record<string, string> = { A: '#7a7a7a', 'B-': '#c8321e', 'B+': '#1f5fbf', M: '#6a3d9a' };
 /** R(T)/b is drawn up to this value; escaping runs sit on the top edge. */
@@ -19,6 +19,7 @@ export class StabilityView {
   onExport: ((format: 'CSV' | 'JSON') => void) | null = null;
   private transitions: Transition[] = [];
   private zoom = false;
+  private failureNote: HTMLElement;
 
   constructor(container: HTMLElement) {
     this.root = document.createElement('figure');
@@ -42,6 +43,11 @@ export class StabilityView {
     this.div = document.createElement('div');
     this.div.className = 'stability-plot';
     this.root.appendChild(this.div);
+    this.failureNote = document.createElement('p');
+    this.failureNote.className = 'failure-note';
+    this.failureNote.setAttribute('role', 'status');
+    this.failureNote.hidden = true;
+    this.root.appendChild(this.failureNote);
     const cap = document.createElement('figcaption');
     cap.textContent =
       '(a) R(T)/b from simulation (b of branch B+; escaping runs on the top edge). (b) Re λ* and (c) Im λ* of each circle, eq. (linearized_eom), zero mode excluded. Dashed: m* where Re λ* = 0; orange: the current m.';
@@ -81,7 +87,17 @@ export class StabilityView {
       if (re.every((v) => v === null)) continue;
       const line = { color: BRANCH_COLOURS[branch], width: 2 };
       traces.push({ x: ms, y: re, mode: 'lines', name: `Re λ* (${branch})`, line, xaxis: 'x', yaxis: 'y2', legendgroup: branch });
-      traces.push({ x: ms, y: im, mode: 'lines', name: `Im λ* (${branch})`, line: { ...line, dash: 'dot' }, xaxis: 'x', yaxis: 'y3', legendgroup: branch, showlegend: false });
+      traces.push({
+        x: ms,
+        y: im,
+        mode: 'lines',
+        name: `Im λ* (${branch})`,
+        line: { ...line, dash: 'dot' },
+        xaxis: 'x',
+        yaxis: 'y3',
+        legendgroup: branch,
+        showlegend: false,
+      });
     }
     const css = getComputedStyle(document.documentElement);
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
@@ -95,10 +111,22 @@ export class StabilityView {
       y1: 1,
       line: { color: colour, width: 1.5, dash },
     });
-    const shapes = [...this.transitions.map((t) => vline(t.m, BRANCH_COLOURS[t.branch] ?? '#444', 'dash')), ...(Number.isFinite(this.currentM) ? [vline(this.currentM, '#e08a00', 'solid')] : [])];
+    const shapes = [
+      ...this.transitions.map((t) => vline(t.m, BRANCH_COLOURS[t.branch] ?? '#444', 'dash')),
+      ...(Number.isFinite(this.currentM) ? [vline(this.currentM, '#e08a00', 'solid')] : []),
+    ];
     const lower = this.transitions.find((t) => t.branch === 'B+' && t.direction === 'stabilizes') ?? this.transitions[0];
     const range = this.zoom && lower ? [lower.m * 0.8, lower.m * 1.25] : undefined;
-    const annotations = this.transitions.map((t) => ({ x: t.m, y: 1, xref: 'x' as const, yref: 'paper' as const, text: `m* = ${t.m.toFixed(4)} (${t.branch})`, showarrow: false, yanchor: 'bottom' as const, font: { size: font - 1 } }));
+    const annotations = this.transitions.map((t) => ({
+      x: t.m,
+      y: 1,
+      xref: 'x' as const,
+      yref: 'paper' as const,
+      text: `m* = ${t.m.toFixed(4)} (${t.branch})`,
+      showarrow: false,
+      yanchor: 'bottom' as const,
+      font: { size: font - 1 },
+    }));
     const layout: Partial<PlotlyType.Layout> = {
       height: 560,
       margin: { l: 64, r: 12, t: 34, b: 44 },
@@ -115,6 +143,12 @@ export class StabilityView {
     };
     await Plotly.react(this.div, traces as PlotlyType.Data[], layout, { displaylogo: false, responsive: true });
     this.root.dataset.points = String(this.rows.length);
+    const failed = this.failures();
+    this.root.dataset.failed = String(failed.length);
+    this.failureNote.hidden = failed.length === 0;
+    this.failureNote.textContent = failed.length
+      ? `${failed.length} of ${this.rows.length} masses failed and are left out (gaps): m = ${failed[0].m.toPrecision(4)}: ${failed[0].error ?? failed[0].rTFailure}`
+      : '';
   }
 
   private currentM = NaN;
@@ -124,13 +158,30 @@ export class StabilityView {
     return { rows: this.rows, transitions: this.transitions };
   }
 
+  /** Masses where the analysis or the run failed: drawn as gaps, named in the caption and the exports. */
+  failures(): StabilityRow[] {
+    return this.rows.filter((r) => r.error !== null || r.rTFailure !== null);
+  }
+
   csv(): string {
-    const lines = ['m,R_T,escaped,branch,b,omega0,delta,re_lambda_star,im_lambda_star,stable'];
+    const rows: Record<string, unknown>[] = [];
     for (const r of this.rows) {
-      if (r.circles.length === 0) lines.push(`${r.m},${r.rT ?? ''},${r.escaped},,,,,,,`);
-      for (const c of r.circles) lines.push([r.m, r.rT ?? '', r.escaped, c.branch, c.b, c.omega0, c.delta, c.lambda_star?.re ?? '', c.lambda_star?.im ?? '', c.stable ?? ''].join(','));
+      const failure = [r.error && `analysis failed: ${r.error}`, r.rTFailure && `R(T) failed: ${r.rTFailure}`].filter(Boolean).join('; ');
+      const base = { m: r.m, R_T: r.rT ?? '', escaped: r.escaped, failure };
+      if (r.circles.length === 0) rows.push(base);
+      for (const c of r.circles)
+        rows.push({
+          ...base,
+          branch: c.branch,
+          b: c.b,
+          omega0: c.omega0,
+          delta: c.delta,
+          re_lambda_star: c.lambda_star?.re ?? '',
+          im_lambda_star: c.lambda_star?.im ?? '',
+          stable: c.stable ?? '',
+        });
     }
-    return lines.join('\n');
+    return csvFormat(rows, ['m', 'R_T', 'escaped', 'branch', 'b', 'omega0', 'delta', 're_lambda_star', 'im_lambda_star', 'stable', 'failure']);
   }
 
   done(): void {

@@ -25,26 +25,38 @@ const RED = '#c8321e';
 const BLACK = '#222';
 
 export const PANELS: readonly Panel[] = [
-  { id: 'angles', title: 'phases (Fig. 3c, 5e)', yTitle: 'angle / rad', traces: [
-    { series: 'phi', name: 'φ (orientation)', colour: BLUE },
-    { series: 'theta', name: 'θ (position)', colour: RED },
-  ] },
-  { id: 'rates', title: 'phase velocities (Fig. 3d)', yTitle: 'rate · ω⁻¹', traces: [
-    { series: 'phi_dot', name: 'φ̇', colour: BLUE },
-    { series: 'theta_dot', name: 'θ̇', colour: RED },
-  ] },
-  { id: 'torque', title: 'rototactic torque τ, eq. (3) (Fig. 3e, 5f)', yTitle: 'τ', traces: [
-    { series: 'torque', name: 'τ', colour: BLACK },
-  ] },
-  { id: 'radial', title: 'R, Ṙ and v² (Fig. 3f)', yTitle: '', traces: [
-    { series: 'r_dot', name: 'Ṙ', colour: BLACK },
-    { series: 'v2', name: 'v²', colour: BLACK, dash: 'dash' },
-    { series: 'r', name: 'R', colour: BLUE },
-  ] },
+  {
+    id: 'angles',
+    title: 'phases (Fig. 3c, 5e)',
+    yTitle: 'angle / rad',
+    traces: [
+      { series: 'phi', name: 'φ (orientation)', colour: BLUE },
+      { series: 'theta', name: 'θ (position)', colour: RED },
+    ],
+  },
+  {
+    id: 'rates',
+    title: 'phase velocities (Fig. 3d)',
+    yTitle: 'rate · ω⁻¹',
+    traces: [
+      { series: 'phi_dot', name: 'φ̇', colour: BLUE },
+      { series: 'theta_dot', name: 'θ̇', colour: RED },
+    ],
+  },
+  { id: 'torque', title: 'rototactic torque τ, eq. (3) (Fig. 3e, 5f)', yTitle: 'τ', traces: [{ series: 'torque', name: 'τ', colour: BLACK }] },
+  {
+    id: 'radial',
+    title: 'R, Ṙ and v² (Fig. 3f)',
+    yTitle: '',
+    traces: [
+      { series: 'r_dot', name: 'Ṙ', colour: BLACK },
+      { series: 'v2', name: 'v²', colour: BLACK, dash: 'dash' },
+      { series: 'r', name: 'R', colour: BLUE },
+    ],
+  },
 ];
 
 const MARGIN = { l: 56, r: 10, t: 30, b: 38 };
-
 
 /** Plotly draws at most this many points per trace; the buffer is strided down to it. */
 const MAX_POINTS = 4000;
@@ -108,15 +120,18 @@ export class TimeSeriesView {
     };
     const t = pick(buffer.column('t'));
     const jobs = PANELS.map((p, k) => {
-      const data: Partial<PlotlyType.PlotData>[] = p.traces.map((tr) => ({
-        x: t,
-        y: pick(buffer.column(tr.series)),
-        type: 'scatter',
-        mode: 'lines',
-        name: tr.name,
-        line: { color: tr.colour, width: 1.6, dash: tr.dash ?? 'solid' },
-        hoverinfo: 'x+y+name',
-      }) as Partial<PlotlyType.PlotData>);
+      const data: Partial<PlotlyType.PlotData>[] = p.traces.map(
+        (tr) =>
+          ({
+            x: t,
+            y: pick(buffer.column(tr.series)),
+            type: 'scatter',
+            mode: 'lines',
+            name: tr.name,
+            line: { color: tr.colour, width: 1.6, dash: tr.dash ?? 'solid' },
+            hoverinfo: 'x+y+name',
+          }) as Partial<PlotlyType.PlotData>,
+      );
       this.divs[k].dataset.points = String(n);
       const fig = this.divs[k].parentElement!;
       fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);

@@ -58,8 +58,15 @@ function pump(job: { id: number; run: TrajectoryRun }): void {
 /** The running Fig. 6 sweep: one mass per step, so a newer request is seen between masses. */
 let sweep: { id: number } | null = null;
 
-function finalRadius(req: Requests['stability'], m: number): { rT: number | null; escaped: boolean } {
-  const settings = { model: req.model, method: { kind: 'dopri5', rtol: 1e-8, atol: 1e-10, dt_max: 0.1 }, t_end: req.t_end, samples: 2, r_stop: 1e3, max_steps: 5_000_000 };
+function finalRadius(req: Requests['stability'], m: number): { rT: number | null; rTFailure: string | null; escaped: boolean } {
+  const settings = {
+    model: req.model,
+    method: { kind: 'dopri5', rtol: 1e-8, atol: 1e-10, dt_max: 0.1 },
+    t_end: req.t_end,
+    samples: 2,
+    r_stop: 1e3,
+    max_steps: 5_000_000,
+  };
   const run = new TrajectoryRun(JSON.stringify({ ...req.params, m }), JSON.stringify(req.initial), JSON.stringify(settings));
   try {
     let rows: Float64Array = new Float64Array(0);
@@ -68,8 +75,9 @@ function finalRadius(req: Requests['stability'], m: number): { rT: number | null
       if (r.length) rows = r;
     }
     const escaped = run.escaped() !== undefined;
-    if (run.failure() !== undefined) return { rT: null, escaped };
-    return { rT: escaped ? 1e3 : rows[rows.length - 13 + 9], escaped };
+    const failure = run.failure();
+    if (failure !== undefined) return { rT: null, rTFailure: failure, escaped };
+    return { rT: escaped ? 1e3 : rows[rows.length - 13 + 9], rTFailure: null, escaped };
   } finally {
     run.free();
   }
@@ -84,8 +92,8 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
   for (let k = 0; k < req.masses.length; k++) {
     if (sweep !== job) return;
     const m = req.masses[k];
-    const circles = (JSON.parse(stabilityCurve(params, new Float64Array([m])))[0].circles ?? []) as CircleStability[];
-    batch.push({ m, circles, ...finalRadius(req, m) });
+    const row = JSON.parse(stabilityCurve(params, new Float64Array([m])))[0] as { circles: CircleStability[] | null; error: string | null };
+    batch.push({ m, circles: row.circles ?? [], error: row.error, ...finalRadius(req, m) });
     if (performance.now() - last > 60) {
       post({ type: 'stability', id: req.id, rows: batch, done: false, transitions: null });
       batch = [];
@@ -140,9 +148,11 @@ function handle(req: Request): void {
 }
 
 self.onmessage = (e: MessageEvent<Request>) => {
-  void ready.then(() => handle(e.data)).catch((err: unknown) => {
-    post({ type: 'error', id: 'id' in e.data ? e.data.id : -1, message: `engine failed to start: ${message(err)}` });
-  });
+  void ready
+    .then(() => handle(e.data))
+    .catch((err: unknown) => {
+      post({ type: 'error', id: 'id' in e.data ? e.data.id : -1, message: `engine failed to start: ${message(err)}` });
+    });
 };
 
 void ready.then((kernel) => post({ type: 'ready', engine: engineVersion(), kernel }));

@@ -1,9 +1,10 @@
 // The tile worker's test hooks, in the test build only (vite.config.ts swaps tile-hooks.ts for
-// this file in `--mode test`, and the WASM glue for the one built with `--features test-hooks`):
+// this file in `--mode test`, and every import of web/wasm/pkg/ for web/wasm/pkg-test/, the core
+// built with `--features test-hooks`, which this file imports directly):
 //   { type: 'crash' }                  die with an uncaught error before the next chunk
 //   { type: 'crash', reason: 'trap' }  trap inside the WASM kernel at the next chunk
 
-import { trapForTest } from '../../wasm/pkg/rototaxis_core.js';
+import { trapForTest } from '../../wasm/pkg-test/rototaxis_core.js';
 
 let trapNext = false;
 

@@ -39,9 +39,14 @@ async function compute(job: TileJob): Promise<void> {
     if (job.accuracy) {
       const a = job.accuracy;
       const r = job.rect;
-      const values = accuracyTile(JSON.stringify(job.inputs.params), ...a.bounds, a.nx, a.ny, r.col0, r.row0, r.cols, r.rows, a.periods);
-      const codes = new Uint8Array(values.length);
-      post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, steps: 0, ms: performance.now() - t0 }, [codes.buffer, values.buffer]);
+      const t = accuracyTile(JSON.stringify(job.inputs.params), ...a.bounds, a.nx, a.ny, r.col0, r.row0, r.cols, r.rows, a.periods);
+      const codes = t.codes();
+      const values = t.values();
+      t.free();
+      post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, steps: 0, ms: performance.now() - t0 }, [
+        codes.buffer,
+        values.buffer,
+      ]);
       return;
     }
     const { params, grid, settings } = job.inputs;
@@ -56,10 +61,10 @@ async function compute(job: TileJob): Promise<void> {
     }
     const codes = tile.codes();
     const values = tile.values();
-    post(
-      { type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, steps: tile.steps(), ms: performance.now() - t0 },
-      [codes.buffer, values.buffer],
-    );
+    post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, steps: tile.steps(), ms: performance.now() - t0 }, [
+      codes.buffer,
+      values.buffer,
+    ]);
   } catch (e) {
     post({ type: 'error', owner: job.owner, gen: job.gen, key: job.key, message: e instanceof Error ? e.message : String(e) });
   } finally {

@@ -2,6 +2,18 @@
 /* eslint-disable */
 
 /**
+ * A block of the Fig. 7 map: per cell a code (0 a result, 2 failed) and |Δ_R − 1| (or the
+ * time of the failure).
+ */
+export class AccuracyTile {
+    private constructor();
+    free(): void;
+    [Symbol.dispose](): void;
+    codes(): Uint8Array;
+    values(): Float64Array;
+}
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -50,9 +62,9 @@ export class TrajectoryRun {
 }
 
 /**
- * A block of the Fig. 7 map: |Δ_R − 1| per cell.
+ * Compute a block of the Fig. 7 map.
  */
-export function accuracyTile(params: string, x_min: number, x_max: number, y_min: number, y_max: number, nx: number, ny: number, col0: number, row0: number, cols: number, rows: number, periods: number): Float64Array;
+export function accuracyTile(params: string, x_min: number, x_max: number, y_min: number, y_max: number, nx: number, ny: number, col0: number, row0: number, cols: number, rows: number, periods: number): AccuracyTile;
 
 /**
  * The theory panel: κ0, R*, the linear frequency, the invariant and every circle with its
@@ -73,7 +85,14 @@ export function linearAccuracy(params: string, d_r0: number, d_alpha0: number, p
 export function portraitGrid(params: string, r_max: number, a_min: number, a_max: number, nr: number, na: number): Float64Array;
 
 /**
- * Every circle with its stability at each mass of `masses`, as JSON rows {m, circles}.
+ * The allowed range of every input field (schema.rs), as JSON.
+ */
+export function schema(): string;
+
+/**
+ * Every circle with its stability at each mass of `masses`, as JSON rows {m, circles, error}:
+ * a mass whose analysis fails has `circles: null` and the reason in `error`, never an empty
+ * list that would read as "no circle".
  */
 export function stabilityCurve(params: string, masses: Float64Array | number[]): string;
 
@@ -91,13 +110,17 @@ export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembl
 
 export interface InitOutput {
     readonly memory: WebAssembly.Memory;
+    readonly __wbg_accuracytile_free: (a: number, b: number) => void;
     readonly __wbg_tilerun_free: (a: number, b: number) => void;
     readonly __wbg_trajectoryrun_free: (a: number, b: number) => void;
-    readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number, number];
+    readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number];
+    readonly accuracytile_codes: (a: number) => [number, number];
+    readonly accuracytile_values: (a: number) => [number, number];
     readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly engineVersion: () => [number, number];
     readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
     readonly portraitGrid: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number, number];
+    readonly schema: () => [number, number];
     readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly tilerun_cellsDone: (a: number) => number;
     readonly tilerun_codes: (a: number) => [number, number];

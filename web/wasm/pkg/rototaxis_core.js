@@ -1,6 +1,48 @@
 /* @ts-self-types="./rototaxis_core.d.ts" */
 
 /**
+ * A block of the Fig. 7 map: per cell a code (0 a result, 2 failed) and |Δ_R − 1| (or the
+ * time of the failure).
+ */
+export class AccuracyTile {
+    static __wrap(ptr) {
+        const obj = Object.create(AccuracyTile.prototype);
+        obj.__wbg_ptr = ptr;
+        AccuracyTileFinalization.register(obj, obj.__wbg_ptr, obj);
+        return obj;
+    }
+    __destroy_into_raw() {
+        const ptr = this.__wbg_ptr;
+        this.__wbg_ptr = 0;
+        AccuracyTileFinalization.unregister(this);
+        return ptr;
+    }
+    free() {
+        const ptr = this.__destroy_into_raw();
+        wasm.__wbg_accuracytile_free(ptr, 0);
+    }
+    /**
+     * @returns {Uint8Array}
+     */
+    codes() {
+        const ret = wasm.accuracytile_codes(this.__wbg_ptr);
+        var v1 = getArrayU8FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+        return v1;
+    }
+    /**
+     * @returns {Float64Array}
+     */
+    values() {
+        const ret = wasm.accuracytile_values(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+}
+if (Symbol.dispose) AccuracyTile.prototype[Symbol.dispose] = AccuracyTile.prototype.free;
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -193,7 +235,7 @@ export class TrajectoryRun {
 if (Symbol.dispose) TrajectoryRun.prototype[Symbol.dispose] = TrajectoryRun.prototype.free;
 
 /**
- * A block of the Fig. 7 map: |Δ_R − 1| per cell.
+ * Compute a block of the Fig. 7 map.
  * @param {string} params
  * @param {number} x_min
  * @param {number} x_max
@@ -206,7 +248,7 @@ if (Symbol.dispose) TrajectoryRun.prototype[Symbol.dispose] = TrajectoryRun.prot
  * @param {number} cols
  * @param {number} rows
  * @param {number} periods
- * @returns {Float64Array}
+ * @returns {AccuracyTile}
  */
 export function accuracyTile(params, x_min, x_max, y_min, y_max, nx, ny, col0, row0, cols, rows, periods) {
     const val2 = +x_min;
@@ -223,12 +265,10 @@ export function accuracyTile(params, x_min, x_max, y_min, y_max, nx, ny, col0, r
     const ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
     const len0 = WASM_VECTOR_LEN;
     const ret = wasm.accuracyTile(ptr0, len0, val2, val3, val4, val5, val6, val7, val8, val9, val10, val11, val12);
-    if (ret[3]) {
-        throw takeFromExternrefTable0(ret[2]);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
     }
-    var v13 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
-    wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
-    return v13;
+    return AccuracyTile.__wrap(ret[0]);
 }
 
 /**
@@ -344,7 +384,26 @@ export function portraitGrid(params, r_max, a_min, a_max, nr, na) {
 }
 
 /**
- * Every circle with its stability at each mass of `masses`, as JSON rows {m, circles}.
+ * The allowed range of every input field (schema.rs), as JSON.
+ * @returns {string}
+ */
+export function schema() {
+    let deferred1_0;
+    let deferred1_1;
+    try {
+        const ret = wasm.schema();
+        deferred1_0 = ret[0];
+        deferred1_1 = ret[1];
+        return getStringFromWasm0(ret[0], ret[1]);
+    } finally {
+        wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
+    }
+}
+
+/**
+ * Every circle with its stability at each mass of `masses`, as JSON rows {m, circles, error}:
+ * a mass whose analysis fails has `circles: null` and the reason in `error`, never an empty
+ * list that would read as "no circle".
  * @param {string} params
  * @param {Float64Array | number[]} masses
  * @returns {string}
@@ -448,6 +507,9 @@ function __wbg_get_imports() {
     };
 }
 
+const AccuracyTileFinalization = (typeof FinalizationRegistry === 'undefined')
+    ? { register: () => {}, unregister: () => {} }
+    : new FinalizationRegistry(ptr => wasm.__wbg_accuracytile_free(ptr, 1));
 const TileRunFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_tilerun_free(ptr, 1));

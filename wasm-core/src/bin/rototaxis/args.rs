@@ -42,7 +42,10 @@ impl Flags {
                 }
                 Short(c) => return Err(UsageError(format!("-{c}: unknown flag; flags are --name value"))),
                 Value(v) => {
-                    return Err(UsageError(format!("unexpected argument '{}': flags are --name value", v.to_string_lossy())))
+                    return Err(UsageError(format!(
+                        "unexpected argument '{}': flags are --name value",
+                        v.to_string_lossy()
+                    )))
                 }
             }
         }

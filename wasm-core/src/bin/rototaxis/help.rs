@@ -68,7 +68,8 @@ pub fn usage() -> String {
 }
 
 pub fn overview() -> String {
-    let mut out = format!("{}\n\nThe physics core of Rototaxis Explorer on the command line; prints JSON.\n\n", usage());
+    let mut out =
+        format!("{}\n\nThe physics core of Rototaxis Explorer on the command line; prints JSON.\n\n", usage());
     for (name, what, _) in SUBCOMMANDS {
         out += &format!("  {name:<16} {what}\n");
     }

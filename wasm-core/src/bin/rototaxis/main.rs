@@ -6,8 +6,7 @@ mod help;
 mod png_map;
 
 use args::{Flags, UsageError};
-use rayon::prelude::*;
-use rototaxis_core::classify::{self, ClassifySettings, Grid, Tile, TileRect};
+use rototaxis_core::classify::{self, mosaic, ClassifySettings, Grid, Tile};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::Params;
@@ -86,9 +85,7 @@ fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
     Ok(Value::Object(obj))
 }
 
-/// The whole grid spread over `threads` threads; the result does not depend on the number of
-/// threads. Brute force goes in bands of rows; with refinement the result depends on the tiles
-/// (their edges are always computed), so it goes in `tile`×`tile` squares as the page does.
+/// The whole grid on `threads` threads, cut as `classify::mosaic::cli_tiles` cuts it.
 pub fn phase_diagram(
     p: &Params,
     g: &Grid,
@@ -96,37 +93,7 @@ pub fn phase_diagram(
     threads: usize,
     tile: u32,
 ) -> Result<Tile, UsageError> {
-    let (tw, th) = if s.refine > 1 { (tile, tile) } else { (g.nx, 2) };
-    let rects: Vec<TileRect> = (0..g.ny)
-        .step_by(th as usize)
-        .flat_map(|r| {
-            (0..g.nx).step_by(tw as usize).map(move |c| TileRect {
-                col0: c,
-                row0: r,
-                cols: tw.min(g.nx - c),
-                rows: th.min(g.ny - r),
-            })
-        })
-        .collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .map_err(|e| UsageError(format!("--threads: {e}")))?;
-    let tiles: Vec<Result<Tile, _>> =
-        pool.install(|| rects.par_iter().map(|r| classify::compute_tile(p, g, r, s)).collect());
-    let n = g.nx as usize * g.ny as usize;
-    let mut all = Tile { codes: vec![0; n], values: vec![0.0; n], steps: 0 };
-    for (t, r) in tiles.into_iter().zip(&rects) {
-        let t = t?;
-        for row in 0..r.rows as usize {
-            let at = (r.row0 as usize + row) * g.nx as usize + r.col0 as usize;
-            let from = row * r.cols as usize;
-            all.codes[at..at + r.cols as usize].copy_from_slice(&t.codes[from..from + r.cols as usize]);
-            all.values[at..at + r.cols as usize].copy_from_slice(&t.values[from..from + r.cols as usize]);
-        }
-        all.steps += t.steps;
-    }
-    Ok(all)
+    Ok(mosaic::mosaic(p, g, s, &mosaic::cli_tiles(g, s, tile), threads)?)
 }
 
 fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
@@ -230,7 +197,7 @@ fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
     let da = f.f64("dalpha0", 0.1)?;
     let periods = f.f64("periods", 3.0)?;
     let a = overdamped::linear_accuracy(&p, dr, da, periods)?;
-    Ok(json!({ "linear": a.linear, "numerical": a.numerical, "ratio": a.ratio, "deviation": a.deviation }))
+    Ok(serde_json::to_value(a).unwrap_or(Value::Null))
 }
 
 /// Cells per second on the Fig. 4 grid: m = 0.2, γ = 0.5, γ_R = 0.2, μ̃ = 1, 128×128, T = 200,

@@ -1,0 +1,16 @@
+// A failed cell is a failure: left out of every statistic, never read as a result.
+import { describe, expect, it } from 'vitest';
+import { summarize } from '../../web/src/views/accuracy';
+
+describe('summarize(values, known) of the Fig. 7 map', () => {
+  it('takes the largest deviation over the cells with a result only, and counts the failed ones', () => {
+    // a failed cell carries its failure time (here 7.5), which must not read as a deviation
+    const values = Float64Array.from([0.01, 7.5, 0.03, 0]);
+    const known = Uint8Array.from([1, 2, 1, 0]);
+    expect(summarize(values, known)).toEqual({ max: 0.03, failed: 1 });
+  });
+
+  it('a map of failures only has no largest deviation', () => {
+    expect(summarize(Float64Array.from([3, 4]), Uint8Array.from([2, 2]))).toEqual({ max: 0, failed: 2 });
+  });
+});

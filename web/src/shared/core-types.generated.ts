@@ -1,0 +1,168 @@
+// Generated from the Rust types by ts-rs (wasm-core/tests/ts_bindings.rs; `npm run gen`): do not edit.
+// The types that cross the worker boundary as JSON, as the core reads and writes them.
+
+export type Params = { 
+/**
+ * total mass m = m1 + m2
+ */
+m: number, 
+/**
+ * scaled mass difference μ̃ = (m1 − m2)/m
+ */
+mu: number, 
+/**
+ * rod length l
+ */
+l: number, 
+/**
+ * translational friction γ
+ */
+gamma: number, 
+/**
+ * rotational friction γ_R
+ */
+gamma_r: number, 
+/**
+ * self-propulsion speed v0
+ */
+v0: number, 
+/**
+ * global rotation ω (> 0: counter-clockwise about +z)
+ */
+omega: number, 
+/**
+ * internal torque M (circle swimmers)
+ */
+torque_m: number, 
+/**
+ * translational diffusion D_t: f = γ √(2 D_t) ξ(t), ⟨ξ_i(t) ξ_j(t')⟩ = δ_ij δ(t − t')
+ */
+noise_t: number, 
+/**
+ * rotational diffusion D_r: g = γ_R √(2 D_r) ξ(t)
+ */
+noise_r: number, 
+/**
+ * seed of the noise
+ */
+seed: number, };
+
+export type ModelKind = "inertial" | "overdamped";
+
+export type InitVelocity = "rest" | "fluid" | "swim";
+
+export type Initial = { r0: number, theta0: number, phi0: number, init_velocity: InitVelocity, };
+
+export type ClassifySettings = { model: ModelKind, 
+/**
+ * final time T (docs/physics.md: 200)
+ */
+t_end: number, 
+/**
+ * radial cut-off (docs/physics.md: 50)
+ */
+cutoff: number, 
+/**
+ * RK4 step (the stochastic scheme uses it too)
+ */
+dt: number, 
+/**
+ * exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
+ */
+early: EarlyStop, 
+/**
+ * boundary-only refinement (approximate, opt-in): the coarse lattice spacing; 1 = off
+ */
+refine: number, };
+
+export type EarlyStop = { escape: boolean, settle: boolean, };
+
+export type Grid = { nx: number, ny: number, phi_min: number, phi_max: number, r_min: number, r_max: number, 
+/**
+ * θ_int of every cell (the paper: 0)
+ */
+theta0: number, init_velocity: InitVelocity, };
+
+export type TileRect = { col0: number, row0: number, cols: number, rows: number, };
+
+export type Method = { "kind": "rk4", dt: number, } | { "kind": "dopri5", rtol: number, atol: number, dt_max: number, };
+
+export type TrajectorySettings = { model: ModelKind, method: Method, 
+/**
+ * final time T
+ */
+t_end: number, 
+/**
+ * number of samples, evenly spaced on [0, T]
+ */
+samples: number, 
+/**
+ * stop once R exceeds this radius: the swimmer has escaped (positive rototaxis). Escape is
+ * exponential and the rotational equation stiffens like √R, so running on only costs time.
+ */
+r_stop: number | null, 
+/**
+ * give up (a `StepBudget` failure) after this many steps
+ */
+max_steps: number, };
+
+export type Summary = { kappa0: number, r_star: number | null, linear_frequency: number | null, 
+/**
+ * α_int = θ_int − φ_int, wrapped to (−π, π]
+ */
+alpha_int: number, 
+/**
+ * the invariant's value at the initial condition (None when M ≠ 0: it is not conserved)
+ */
+invariant: number | null, 
+/**
+ * δR̃max about (R*, ±π/2), the sign chosen by the sign of sin α_int
+ */
+epicycle_amplitude: number | null, };
+
+export type LinearAccuracy = { 
+/**
+ * δR̃max of the linear theory
+ */
+linear: number, 
+/**
+ * max_t |R(t) − R*| of the full overdamped model
+ */
+numerical: number, 
+/**
+ * Δ_R = δR̃max / max_t |R(t) − R*| (the paper's ratio)
+ */
+ratio: number, 
+/**
+ * |Δ_R − 1|: the relative deviation drawn at 5 % in Fig. 7
+ */
+deviation: number, 
+/**
+ * the integration stopped before the last period: `numerical` is then a maximum over part
+ * of the run only, and the cell is a failure, never a result
+ */
+failure: string | null, };
+
+export type Branch = "A" | "B-" | "B+" | "M";
+
+export type Circle = { branch: Branch, R0: number, omega0: number, delta: number, 
+/**
+ * eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
+ */
+b: number, };
+
+export type Eigen = { re: number, im: number, };
+
+export type Stability = { lambda_star: Eigen | null, stable: boolean | null, eigenvalues: Array<Eigen>, eigenvalues_numerical: Array<Eigen>, branch: Branch, R0: number, omega0: number, delta: number, 
+/**
+ * eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
+ */
+b: number, };
+
+export type Transition = { branch: Branch, m: number, 
+/**
+ * as m increases: "stabilizes" (Re λ* goes from + to −) or "destabilizes"
+ */
+direction: 'stabilizes' | 'destabilizes', };
+
+export type Analysis = { overdamped: Summary, circles: Array<Stability>, engine: string, };

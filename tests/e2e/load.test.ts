@@ -120,7 +120,10 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     expect(end.points).toBeLessThanOrEqual(40_000);
     expect(end.decimation).toBeGreaterThanOrEqual(10);
     // five times the samples of `early` have streamed in; kept, they would add > 40 MB
-    expect(end.heap - early.heap, `heap ${(early.heap / 1e6).toFixed(1)} MB at t ≈ ${early.t.toFixed(0)} (${early.points} samples), ${(end.heap / 1e6).toFixed(1)} MB at the end`).toBeLessThan(10e6);
+    expect(
+      end.heap - early.heap,
+      `heap ${(early.heap / 1e6).toFixed(1)} MB at t ≈ ${early.t.toFixed(0)} (${early.points} samples), ${(end.heap / 1e6).toFixed(1)} MB at the end`,
+    ).toBeLessThan(10e6);
     expect(seen.consoleErrors).toEqual([]);
     console.log(
       `T = 10⁶ run: ${((Date.now() - t0) / 1000).toFixed(0)} s; at t ≈ ${early.t.toFixed(0)} ${early.points} samples kept, JS heap after GC ${(early.heap / 1e6).toFixed(1)} MB; at t = 10⁶ ${end.points} samples (decimation ${end.decimation}), JS heap after GC ${(end.heap / 1e6).toFixed(1)} MB`,

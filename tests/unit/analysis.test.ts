@@ -3,7 +3,7 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import * as d3 from 'd3';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { initSync, TrajectoryRun, portraitGrid, transitions } from '../../web/wasm/pkg/rototaxis_core.js';
+import { initSync, TrajectoryRun, portrait, transitions } from '../../web/wasm/pkg/rototaxis_core.js';
 import { sweepMasses } from '../../web/src/app/analysis';
 import { decodeUrl } from '../../web/src/state/url';
 import { PRESETS } from '../../web/src/state/presets';
@@ -36,13 +36,17 @@ describe('the Fig. 2 view', () => {
   it('draws an invariant contour through the simulated overdamped trajectory', () => {
     const s = decodeUrl('?v=1&model=overdamped&pu=0&m=2&g=1&gr=1&v0=1&mu=1&w=1&l=1&R0=2.2&th0=2.3&ph0=0&T=20').state;
     const p = coreParams(s);
-    const kappa0 = (0.5 * p.m * p.mu * p.l) / p.gamma_r;
-    const rMax = 2.6 * Math.sqrt(p.v0 / kappa0);
     const [nr, na] = [140, 180];
-    const grid = portraitGrid(JSON.stringify(p), rMax, -Math.PI, Math.PI, nr, na);
+    // what the page draws: the core's portrait, with the invariant's value at the start
+    const pt = portrait(JSON.stringify(p), JSON.stringify(coreInitial(s)), nr, na);
+    const grid = pt.grid();
+    const rMax = pt.rMax();
+    const level = pt.level()!;
+    // eq. (12) at the start, written out here independently: R sin α e^(−κ0R²/2v0)
+    const kappa0 = (0.5 * p.m * p.mu * p.l) / p.gamma_r;
+    expect(rMax).toBeCloseTo(Math.max(2.6 * Math.sqrt(p.v0 / kappa0), 1.25 * s.R0, 1), 12);
+    expect(level).toBeCloseTo(s.R0 * Math.sin(s.th0 - s.ph0) * Math.exp((-kappa0 * s.R0 ** 2) / (2 * p.v0)), 14);
     const inv = Array.from({ length: nr * na }, (_, i) => grid[3 * i]);
-    const alpha0 = s.th0 - s.ph0;
-    const level = s.R0 * Math.sin(alpha0) * Math.exp((-kappa0 * s.R0 ** 2) / (2 * p.v0));
     const contour = d3.contours().size([na, nr]).contour(inv, level);
     // the contour's vertices in (α, R); d3 places value k at the centre of cell k
     const pts: [number, number][] = [];

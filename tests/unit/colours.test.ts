@@ -16,7 +16,7 @@ const toLinear = (c: number) => {
   return v <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4;
 };
 
-function simulate(rgb: number[]): number[] {
+function simulate(rgb: readonly number[]): number[] {
   const lin = rgb.map(toLinear);
   return DEUTERANOPIA.map((row) => Math.min(1, Math.max(0, row[0] * lin[0] + row[1] * lin[1] + row[2] * lin[2])));
 }

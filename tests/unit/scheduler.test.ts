@@ -28,7 +28,19 @@ class FakeWorker implements WorkerLike {
     const j = this.jobs.shift()!;
     const n = j.rect.cols * j.rect.rows;
     this.onmessage?.({
-      data: { type: 'done', owner: j.owner, gen: j.gen, key: j.key, rect: j.rect, codes: new Uint8Array(n), values: new Float64Array(n), steps: n, ms: 1 },
+      data: {
+        type: 'done',
+        owner: j.owner,
+        gen: j.gen,
+        key: j.key,
+        rect: j.rect,
+        codes: new Uint8Array(n),
+        values: new Float64Array(n),
+        phis: new Float64Array(j.rect.cols),
+        radii: new Float64Array(j.rect.rows),
+        steps: n,
+        ms: 1,
+      },
     });
   }
   terminate(): void {}
@@ -109,7 +121,19 @@ describe('Scheduler', () => {
     const job = w.jobs.shift()!;
     s.submit('main', 2, jobs('main', 2, 1), owner);
     w.onmessage?.({
-      data: { type: 'done', owner: 'main', gen: 1, key: job.key, rect: job.rect, codes: new Uint8Array(1), values: new Float64Array(1), steps: 1, ms: 1 },
+      data: {
+        type: 'done',
+        owner: 'main',
+        gen: 1,
+        key: job.key,
+        rect: job.rect,
+        codes: new Uint8Array(1),
+        values: new Float64Array(1),
+        phis: new Float64Array(1),
+        radii: new Float64Array(1),
+        steps: 1,
+        ms: 1,
+      },
     });
     expect(got).toEqual([]);
     // but it is still a correct tile for its key: the cache may keep it
@@ -216,7 +240,7 @@ describe('tileKey(engine, inputs, rect)', () => {
 describe('TileCache', () => {
   it('keeps tiles by key and drops the least recently used beyond its budget', () => {
     const c = new TileCache(3 * 9 * 16);
-    const tile = () => ({ codes: new Uint8Array(16), values: new Float64Array(16) });
+    const tile = () => ({ codes: new Uint8Array(16), values: new Float64Array(16), phis: new Float64Array(0), radii: new Float64Array(0) });
     c.set('a', tile());
     c.set('b', tile());
     c.set('c', tile());

@@ -136,6 +136,42 @@ pub struct AccuracyTile {
     pub values: Vec<f64>,
 }
 
+/// The overdamped phase portrait of Fig. 2 around an initial condition, with everything the view
+/// draws besides the grid: the extent, the fixed point and the invariant's values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Portrait {
+    /// [I, Ṙ, α̇] per cell, row-major, row 0 = smallest R (see `portrait_grid`)
+    pub grid: Vec<f64>,
+    /// R ∈ (0, r_max), α ∈ (−π, π): r_max = max(2.6 R*, 1.25 R_int, 1)
+    pub r_max: f64,
+    /// R of each row's centre and α of each column's centre
+    pub r_centres: Vec<f64>,
+    pub alpha_centres: Vec<f64>,
+    /// the fixed point (R*, ±π/2), if there is one
+    pub r_star: Option<f64>,
+    /// I at the fixed point, R* e^(−1/2): the largest |I| of the closed orbits
+    pub fixed_point_invariant: Option<f64>,
+    /// I at the initial condition (its orbit is drawn bold); None when M ≠ 0 (I is not conserved)
+    pub level: Option<f64>,
+}
+
+/// The portrait of Fig. 2 on an nr × na grid, sized to show R* and the initial condition.
+pub fn portrait(p: &Params, ic: &Initial, nr: usize, na: usize) -> Result<Portrait, FieldError> {
+    let s = summary(p, ic)?;
+    let r_max = (2.6 * s.r_star.unwrap_or(0.0)).max(1.25 * ic.r0).max(1.0);
+    let grid = portrait_grid(p, r_max, -PI, PI, nr, na)?;
+    Ok(Portrait {
+        grid,
+        r_max,
+        r_centres: (0..nr).map(|i| r_max * (i as f64 + 0.5) / nr as f64).collect(),
+        alpha_centres: (0..na).map(|j| -PI + 2.0 * PI * (j as f64 + 0.5) / na as f64).collect(),
+        r_star: s.r_star,
+        // eq. (12) at (R*, π/2) with κ0 R*² = v0: R* · 1 · e^(−1/2)
+        fixed_point_invariant: s.r_star.filter(|_| p.torque_m == 0.0).map(|rs| invariant(p, rs, FRAC_PI_2)),
+        level: s.invariant,
+    })
+}
+
 /// The overdamped phase portrait (Fig. 2) on a grid of the R–α plane: for each cell centre
 /// (row i: R, column j: α) the invariant I(R, α) and the flow (Ṙ, α̇) of eqs. (eom_alpha)-(eom_alpha2),
 /// interleaved as [I, Ṙ, α̇] row-major, row 0 = smallest R.

@@ -136,6 +136,10 @@ pub fn schema() -> Value {
             "refine": crate::classify::refine::STRIDES,
         },
         "grid_side_max": grid::SIDE_MAX,
+        "outcomes": crate::classify::Outcome::ALL
+            .iter()
+            .map(|o| json!({ "code": *o as u8, "name": o.name(), "rgb": o.colour() }))
+            .collect::<Vec<_>>(),
     })
 }
 

@@ -113,6 +113,16 @@ impl TileRun {
         self.job.tile.steps as f64
     }
 
+    /// φ_int at the centre of each column of the tile (Grid::phi).
+    pub fn phis(&self) -> Vec<f64> {
+        self.job.centres().0
+    }
+
+    /// R_int at the centre of each row of the tile (Grid::r).
+    pub fn radii(&self) -> Vec<f64> {
+        self.job.centres().1
+    }
+
     /// 0 confined, 1 escaped, 2 failed; row-major within the tile.
     pub fn codes(&self) -> Vec<u8> {
         self.job.tile.codes.clone()
@@ -168,11 +178,49 @@ pub fn linear_accuracy(params: &str, d_r0: f64, d_alpha0: f64, periods: f64) -> 
     serde_json::to_string(&a).map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
-#[wasm_bindgen(js_name = portraitGrid)]
-pub fn portrait_grid(params: &str, r_max: f64, a_min: f64, a_max: f64, nr: u32, na: u32) -> Result<Vec<f64>, JsError> {
+/// The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
+#[wasm_bindgen]
+pub struct Portrait {
+    inner: overdamped::Portrait,
+}
+
+#[wasm_bindgen]
+impl Portrait {
+    /// [I, Ṙ, α̇] per cell of the nr × na grid, row-major, row 0 = smallest R
+    pub fn grid(&self) -> Vec<f64> {
+        self.inner.grid.clone()
+    }
+    #[wasm_bindgen(js_name = rMax)]
+    pub fn r_max(&self) -> f64 {
+        self.inner.r_max
+    }
+    #[wasm_bindgen(js_name = rCentres)]
+    pub fn r_centres(&self) -> Vec<f64> {
+        self.inner.r_centres.clone()
+    }
+    #[wasm_bindgen(js_name = alphaCentres)]
+    pub fn alpha_centres(&self) -> Vec<f64> {
+        self.inner.alpha_centres.clone()
+    }
+    #[wasm_bindgen(js_name = rStar)]
+    pub fn r_star(&self) -> Option<f64> {
+        self.inner.r_star
+    }
+    #[wasm_bindgen(js_name = fixedPointInvariant)]
+    pub fn fixed_point_invariant(&self) -> Option<f64> {
+        self.inner.fixed_point_invariant
+    }
+    pub fn level(&self) -> Option<f64> {
+        self.inner.level
+    }
+}
+
+/// The portrait around an initial condition on an nr × na grid of the R–α plane.
+#[wasm_bindgen(js_name = portrait)]
+pub fn portrait(params: &str, initial: &str, nr: u32, na: u32) -> Result<Portrait, JsError> {
     let p: Params = parse("params", params)?;
-    overdamped::portrait_grid(&p, r_max, a_min, a_max, nr as usize, na as usize).map_err(field)
+    let ic: Initial = parse("initial", initial)?;
+    Ok(Portrait { inner: overdamped::portrait(&p, &ic, nr as usize, na as usize).map_err(field)? })
 }
 
 /// A block of the Fig. 7 map: per cell a code (0 a result, 2 failed) and |Δ_R − 1| (or the

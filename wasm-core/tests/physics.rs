@@ -506,3 +506,24 @@ fn rk4_and_dopri5_trajectories_agree() {
     let (ex, ep) = (max_diff(&a.x, &b.x), max_diff(&a.phi, &b.phi));
     assert!(ex < 1e-7 && ep < 1e-7, "{ex:e} {ep:e}");
 }
+
+#[test]
+fn the_portrait_knows_its_fixed_point_and_the_orbit_of_the_start() {
+    // Fig. 2/3: κ0 = v0 = 1, so R* = 1 and I(R*, π/2) = R* e^(−κ0R*²/2v0) = e^(−1/2)
+    let p = Params { m: 2.0, mu: 1.0, l: 1.0, gamma: 1.0, gamma_r: 1.0, v0: 1.0, omega: 1.0, ..Params::default() };
+    let ic = rototaxis_core::params::Initial { r0: 5.0, theta0: PI / 4.0, phi0: 0.0, ..Default::default() };
+    let pt = overdamped::portrait(&p, &ic, 20, 30).unwrap();
+    assert_eq!(pt.r_star, Some(1.0));
+    assert!((pt.fixed_point_invariant.unwrap() - (-0.5f64).exp()).abs() < 1e-15);
+    // the extent shows R* and the start: max(2.6 R*, 1.25 R_int, 1)
+    assert_eq!(pt.r_max, 6.25);
+    // eq. (12) at the start: R sin α e^(−κ0 R²/2v0), α = π/4
+    let want = 5.0 * (PI / 4.0).sin() * (-12.5f64).exp();
+    assert!((pt.level.unwrap() - want).abs() < 1e-18, "{:?}", pt.level);
+    assert_eq!((pt.grid.len(), pt.r_centres.len(), pt.alpha_centres.len()), (20 * 30 * 3, 20, 30));
+    assert!((pt.r_centres[0] - 6.25 / 40.0).abs() < 1e-15 && (pt.alpha_centres[0] + PI - PI / 30.0).abs() < 1e-15);
+    // with an internal torque the invariant is not conserved: no orbit of the start, no level
+    let q = Params { torque_m: 0.1, ..p };
+    let pt = overdamped::portrait(&q, &ic, 4, 4).unwrap();
+    assert_eq!((pt.level, pt.fixed_point_invariant), (None, None));
+}

@@ -34,11 +34,23 @@ pub enum Outcome {
 }
 
 impl Outcome {
+    pub const ALL: [Outcome; 3] = [Outcome::Confined, Outcome::Escaped, Outcome::Failed];
+
     pub fn name(self) -> &'static str {
         match self {
             Outcome::Confined => "confined",
             Outcome::Escaped => "escaped",
             Outcome::Failed => "failed",
+        }
+    }
+
+    /// The map colour (sRGB): the paper's blue and yellow, which stay apart under colour-vision
+    /// deficiency (tested on the page's side), and red for a failure.
+    pub fn colour(self) -> [u8; 3] {
+        match self {
+            Outcome::Confined => [33, 102, 172],
+            Outcome::Escaped => [250, 210, 40],
+            Outcome::Failed => [200, 30, 30],
         }
     }
 }
@@ -317,6 +329,12 @@ pub struct TileJob {
 }
 
 impl TileJob {
+    /// The cell centres of the tile: φ_int of each column and R_int of each row.
+    pub fn centres(&self) -> (Vec<f64>, Vec<f64>) {
+        let r = &self.rect;
+        ((r.col0..r.col0 + r.cols).map(|c| self.grid.phi(c)).collect(), (r.row0..r.row0 + r.rows).map(|i| self.grid.r(i)).collect())
+    }
+
     pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {
         p.validate()?;
         grid.validate()?;

@@ -102,21 +102,14 @@ export class AnalysisSection {
       this.busy('portrait', false);
       return;
     }
-    const p = coreParams(s);
-    const kappa0 = (0.5 * p.m * p.mu * p.l * p.omega ** 2) / p.gamma_r;
-    const rStar = kappa0 > 0 && p.v0 > 0 ? Math.sqrt(p.v0 / kappa0) : null;
-    const rMax = Math.max(rStar !== null ? 2.6 * rStar : 0, 1.25 * s.R0, 1);
     this.busy('portrait', true);
     this.portrait.busy();
     this.engine.portrait(
       s,
-      rMax,
       140,
       180,
-      (grid, nr, na) => {
-        const alpha = s.th0 - s.ph0;
-        const level = p.v0 > 0 && p.torque_m === 0 ? s.R0 * Math.sin(alpha) * Math.exp((-kappa0 * s.R0 * s.R0) / (2 * p.v0)) : null;
-        this.portrait.set({ grid, nr, na, rMax, rStar, level });
+      (data) => {
+        this.portrait.set(data);
         this.busy('portrait', false);
       },
       () => this.busy('portrait', false),

@@ -5,7 +5,7 @@ import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
-import type { MapInputs } from '../shared/tiles';
+import { OUTCOMES, type MapInputs } from '../shared/tiles';
 import { affects, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
@@ -71,7 +71,7 @@ export class PhaseSection {
     this.scheduler.onKernel = () => this.main.setMode(this.modeLabel(this.store.get()));
     this.scheduler.onRestart = (reason) => this.hooks.message('worker', `A tile worker ${reason} and was replaced; its tiles are computed again.`);
     this.scheduler.onResult = (r) => {
-      this.cache.set(r.key, { codes: r.codes, values: r.values });
+      this.cache.set(r.key, { codes: r.codes, values: r.values, phis: r.phis, radii: r.radii });
       this.workerStats.steps += r.steps;
       this.workerStats.ms += r.ms;
       this.workerStats.cells += r.codes.length;
@@ -274,10 +274,12 @@ export class PhaseSection {
       params: d.inputs.params,
       grid: d.inputs.grid,
       settings: d.inputs.settings,
-      codes_legend: { 0: 'confined', 1: 'escaped', 2: 'failed' },
+      codes_legend: Object.fromEntries(OUTCOMES.map((o) => [o.code, o.name])),
       layout: 'row-major, row 0 = smallest R_int, cell centres',
       nx: d.res,
       ny: d.res,
+      phi_int: Array.from(d.phis),
+      R_int: Array.from(d.radii),
       codes: Array.from(d.codes),
       values: Array.from(d.values),
     };
@@ -297,6 +299,9 @@ export interface PhaseExport {
   layout: string;
   nx: number;
   ny: number;
+  /** the core's cell centres: φ_int of each column, R_int of each row */
+  phi_int: number[];
+  R_int: number[];
   codes: number[];
   values: number[];
 }
@@ -311,14 +316,11 @@ export function toCsv(d: PhaseExport): string {
     `# settings: ${JSON.stringify(d.settings)}`,
     '# value: R(T) when confined, the escape time when escaped; NaN: filled by the boundary refinement, not integrated',
   ];
-  const g = d.grid;
   const rows: string[][] = [['phi_int', 'R_int', 'code', 'fate', 'value']];
   for (let row = 0; row < d.ny; row++) {
     for (let col = 0; col < d.nx; col++) {
       const k = row * d.nx + col;
-      const phi = g.phi_min + ((col + 0.5) * (g.phi_max - g.phi_min)) / d.nx;
-      const r = g.r_min + ((row + 0.5) * (g.r_max - g.r_min)) / d.ny;
-      rows.push([String(phi), String(r), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
+      rows.push([String(d.phi_int[col]), String(d.R_int[row]), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
     }
   }
   return `${[...lines, csvFormatRows(rows)].join('\n')}\n`;

@@ -1,6 +1,6 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
-import type { AnalysisResult, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
+import type { AnalysisResult, PortraitData, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
@@ -68,24 +68,18 @@ export class EngineClient {
   }
 
   private portraitId = 0;
-  private onPortrait: ((grid: Float64Array, nr: number, na: number, rMax: number) => void) | null = null;
+  private onPortrait: ((p: PortraitData) => void) | null = null;
   private stabilityId = 0;
   private onStability: ((rows: StabilityRow[], done: boolean, transitions: Transition[] | null) => void) | null = null;
   private onOtherError = new Map<number, (m: string) => void>();
 
-  portrait(
-    state: State,
-    rMax: number,
-    nr: number,
-    na: number,
-    onResult: (grid: Float64Array, nr: number, na: number, rMax: number) => void,
-    onError: (m: string) => void,
-  ): void {
+  /** The Fig. 2 portrait around the state's initial condition on an nr × na grid. */
+  portrait(state: State, nr: number, na: number, onResult: (p: PortraitData) => void, onError: (m: string) => void): void {
     const id = this.nextId++;
     this.portraitId = id;
     this.onPortrait = onResult;
     this.onOtherError.set(id, onError);
-    this.send({ type: 'portrait', id, params: coreParams(state), rMax, nr, na });
+    this.send({ type: 'portrait', id, params: coreParams(state), initial: coreInitial(state), nr, na });
   }
 
   /** Start a Fig. 6 sweep over `masses`; any running one is dropped. */
@@ -117,7 +111,7 @@ export class EngineClient {
         if (msg.id === this.analysisId) this.onAnalysis?.(msg.result);
         break;
       case 'portrait':
-        if (msg.id === this.portraitId) this.onPortrait?.(msg.grid, msg.nr, msg.na, msg.rMax);
+        if (msg.id === this.portraitId) this.onPortrait?.(msg.portrait);
         break;
       case 'stability':
         if (msg.id === this.stabilityId) this.onStability?.(msg.rows, msg.done, msg.transitions);

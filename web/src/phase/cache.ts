@@ -6,6 +6,9 @@ import type { MapInputs, Rect } from '../shared/tiles';
 export interface CachedTile {
   codes: Uint8Array;
   values: Float64Array;
+  /** the core's cell centres: φ_int of each column, R_int of each row (Grid::phi, Grid::r) */
+  phis: Float64Array;
+  radii: Float64Array;
 }
 
 export class TileCache {
@@ -27,7 +30,7 @@ export class TileCache {
   set(key: string, tile: CachedTile): void {
     if (this.map.has(key)) return;
     this.map.set(key, tile);
-    this.bytes += tile.codes.byteLength + tile.values.byteLength;
+    this.bytes += tile.codes.byteLength + tile.values.byteLength + tile.phis.byteLength + tile.radii.byteLength;
     for (const [k, t] of this.map) {
       if (this.bytes <= this.maxBytes) break;
       this.map.delete(k);

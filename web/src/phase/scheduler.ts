@@ -3,7 +3,7 @@
 // of an old generation is never delivered, though it may still be cached (a tile is a pure
 // function of its key).
 
-import type { TileJob, TileRequest, TileResponse, TileResponses } from '../shared/tiles';
+import { FAILED, type TileJob, type TileRequest, type TileResponse, type TileResponses } from '../shared/tiles';
 
 export interface WorkerLike {
   postMessage(msg: TileRequest): void;
@@ -168,8 +168,21 @@ export class Scheduler {
           this.queue.unshift({ job: { ...job, attempt: (job.attempt ?? 0) + 1 }, priority: o.priority, order: -1 });
         } else {
           const n = job.rect.cols * job.rect.rows;
-          const codes = new Uint8Array(n).fill(2);
-          o.owner.onTile({ owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values: new Float64Array(n), steps: 0, ms: 0 });
+          const codes = new Uint8Array(n).fill(FAILED);
+          // no centres: the map takes them from the tiles that share its columns and rows
+          const none = new Float64Array(0);
+          o.owner.onTile({
+            owner: job.owner,
+            gen: job.gen,
+            key: job.key,
+            rect: job.rect,
+            codes,
+            values: new Float64Array(n),
+            phis: none,
+            radii: none,
+            steps: 0,
+            ms: 0,
+          });
         }
         o.owner.onError(msg.message);
       }

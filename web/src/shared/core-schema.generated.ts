@@ -93,6 +93,35 @@ export const CORE_SCHEMA = {
       "open_min": false
     }
   },
+  "outcomes": [
+    {
+      "code": 0,
+      "name": "confined",
+      "rgb": [
+        33,
+        102,
+        172
+      ]
+    },
+    {
+      "code": 1,
+      "name": "escaped",
+      "rgb": [
+        250,
+        210,
+        40
+      ]
+    },
+    {
+      "code": 2,
+      "name": "failed",
+      "rgb": [
+        200,
+        30,
+        30
+      ]
+    }
+  ],
   "params": {
     "gamma": {
       "allowed": "a finite number in (0, 1000]",

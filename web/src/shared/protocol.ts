@@ -27,7 +27,7 @@ export interface Requests {
   /** the theory panel */
   analysis: { id: number; params: CoreParams; initial: CoreInitial };
   /** the overdamped phase portrait (Fig. 2): [I, Ṙ, α̇] on an nr × na grid of R ∈ (0, rMax), α ∈ (−π, π) */
-  portrait: { id: number; params: CoreParams; rMax: number; nr: number; na: number };
+  portrait: { id: number; params: CoreParams; initial: CoreInitial; nr: number; na: number };
   /** Fig. 6: circles and λ* at each mass, and R(T)/b from simulation */
   stability: { id: number; params: CoreParams; initial: CoreInitial; masses: number[]; t_end: number; model: Model };
   /** stop request `id` */
@@ -39,10 +39,27 @@ export interface Responses {
   /** new samples, rows of ROW numbers (the buffer is transferred) */
   samples: { id: number; rows: Float64Array; time: number; done: boolean; failure: string | null; escaped: number | null };
   analysis: { id: number; result: AnalysisResult };
-  portrait: { id: number; grid: Float64Array; nr: number; na: number; rMax: number };
+  portrait: { id: number; portrait: PortraitData };
   /** rows computed so far (streamed); `transitions` comes with the last */
   stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
   error: { id: number; message: string };
+}
+
+/** The overdamped phase portrait (Fig. 2) as the core computes it (overdamped.rs `Portrait`). */
+export interface PortraitData {
+  /** [I, Ṙ, α̇] per cell, row-major, row 0 = smallest R */
+  grid: Float64Array;
+  nr: number;
+  na: number;
+  rMax: number;
+  /** R of each row's centre, α of each column's centre */
+  rCentres: Float64Array;
+  alphaCentres: Float64Array;
+  rStar: number | null;
+  /** I at the fixed point, the largest |I| of the closed orbits (null when M ≠ 0) */
+  fixedPointInvariant: number | null;
+  /** I at the initial condition: its orbit is drawn bold (null when M ≠ 0) */
+  level: number | null;
 }
 
 export interface StabilityRow {

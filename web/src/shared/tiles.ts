@@ -2,6 +2,7 @@
 // import these types and nothing else of each other.
 
 import type { ClassifySettings, Grid, Params, TileRect } from './core-types.generated';
+import { CORE_SCHEMA } from './core-schema.generated';
 import type { Kernel } from './kernel';
 
 export type { ClassifySettings };
@@ -38,7 +39,19 @@ export interface TileRequests {
 
 export interface TileResponses {
   ready: { engine: string; kernel: Kernel };
-  done: { owner: string; gen: number; key: string; rect: Rect; codes: Uint8Array; values: Float64Array; steps: number; ms: number };
+  /** `phis`, `radii`: the cell centres of the tile's columns and rows (empty for a Fig. 7 tile) */
+  done: {
+    owner: string;
+    gen: number;
+    key: string;
+    rect: Rect;
+    codes: Uint8Array;
+    values: Float64Array;
+    phis: Float64Array;
+    radii: Float64Array;
+    steps: number;
+    ms: number;
+  };
   cancelled: { owner: string; gen: number; key: string };
   error: { owner: string; gen: number; key: string; message: string };
 }
@@ -46,9 +59,12 @@ export interface TileResponses {
 export type TileRequest = { [K in keyof TileRequests]: { type: K } & TileRequests[K] }[keyof TileRequests];
 export type TileResponse = { [K in keyof TileResponses]: { type: K } & TileResponses[K] }[keyof TileResponses];
 
+/** The fate of a cell: its code, name and map colour, as the core defines them (classify::Outcome). */
+export const OUTCOMES = CORE_SCHEMA.outcomes;
+const code = (name: string): number => OUTCOMES.find((o) => o.name === name)!.code;
 /** Codes of a cell, as the core returns them. */
-export const CONFINED = 0;
-export const ESCAPED = 1;
-export const FAILED = 2;
+export const CONFINED = code('confined');
+export const ESCAPED = code('escaped');
+export const FAILED = code('failed');
 /** not computed yet (only on the page) */
 export const UNKNOWN = 255;

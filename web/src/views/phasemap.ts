@@ -6,14 +6,10 @@ import * as d3 from 'd3';
 import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
 import type { CachedTile } from '../phase/cache';
-import { CONFINED, ESCAPED, FAILED, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
+import { CONFINED, ESCAPED, OUTCOMES, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
 
-/** The paper's two colours and a third for failed cells (RGB). */
-export const COLOURS: Record<number, [number, number, number]> = {
-  [CONFINED]: [33, 102, 172],
-  [ESCAPED]: [250, 210, 40],
-  [FAILED]: [200, 30, 30],
-};
+/** The paper's two colours and a third for failed cells (RGB), as the core defines them. */
+export const COLOURS: Record<number, readonly [number, number, number]> = Object.fromEntries(OUTCOMES.map((o) => [o.code, o.rgb]));
 const UNKNOWN_RGB: [number, number, number] = [236, 238, 241];
 
 export interface PhaseMapOptions {
@@ -41,7 +37,8 @@ export class PhaseMapView implements MapSink {
   private image: ImageData | null = null;
   private res = 0;
   /** codes and values per level; the finest known one answers the hover */
-  private grids: { res: number; codes: Uint8Array; values: Float64Array; known: number }[] = [];
+  /** per level: codes and values row-major, and the core's cell centres of each column and row */
+  private grids: { res: number; codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; known: number }[] = [];
   private inputs: MapInputs | null = null;
   private gen = 0;
   private marker: { phi: number; r: number } | null = null;
@@ -161,6 +158,8 @@ export class PhaseMapView implements MapSink {
       res: l.res,
       codes: new Uint8Array(l.res * l.res).fill(UNKNOWN),
       values: new Float64Array(l.res * l.res),
+      phis: new Float64Array(l.res).fill(Number.NaN),
+      radii: new Float64Array(l.res).fill(Number.NaN),
       known: 0,
     }));
     this.canvas.width = res;
@@ -180,6 +179,13 @@ export class PhaseMapView implements MapSink {
   tile(level: Level, rect: Rect, tile: CachedTile, _fromCache: boolean): void {
     const grid = this.grids[level.index];
     if (!grid || !this.image) return;
+    // the core's centres (a tile that failed in its worker brings none: its neighbours have them)
+    tile.phis.forEach((v, j) => {
+      grid.phis[rect.col0 + j] = v;
+    });
+    tile.radii.forEach((v, i) => {
+      grid.radii[rect.row0 + i] = v;
+    });
     for (let k = 0; k < rect.rows * rect.cols; k++) {
       const col = rect.col0 + (k % rect.cols);
       const row = rect.row0 + Math.floor(k / rect.cols);
@@ -264,19 +270,17 @@ export class PhaseMapView implements MapSink {
       if (col < 0 || row < 0 || col >= grid.res || row >= grid.res) return null;
       const code = grid.codes[row * grid.res + col];
       if (code === UNKNOWN) continue;
-      // the cell's centre: R_i = R_min + (i + ½)ΔR, φ_j = φ_min + (j + ½)Δφ
-      const cphi = g.phi_min + ((col + 0.5) * (g.phi_max - g.phi_min)) / grid.res;
-      const cr = g.r_min + ((row + 0.5) * (g.r_max - g.r_min)) / grid.res;
-      return { code, value: grid.values[row * grid.res + col], phi: cphi, r: cr };
+      // the cell's centre, as the core sampled it
+      return { code, value: grid.values[row * grid.res + col], phi: grid.phis[col], r: grid.radii[row] };
     }
     return null;
   }
 
   /** The full-resolution codes (row 0 = smallest R) and values, when complete. */
-  data(): { res: number; codes: Uint8Array; values: Float64Array; inputs: MapInputs } | null {
+  data(): { res: number; codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; inputs: MapInputs } | null {
     const full = this.grids[this.grids.length - 1];
     if (!full || !this.inputs) return null;
-    return { res: full.res, codes: full.codes, values: full.values, inputs: this.inputs };
+    return { res: full.res, codes: full.codes, values: full.values, phis: full.phis, radii: full.radii, inputs: this.inputs };
   }
 
   setMarker(phi: number, r: number): void {

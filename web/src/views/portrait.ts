@@ -4,20 +4,11 @@
 
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
+import type { PortraitData } from '../shared/protocol';
 import { gridPath } from './grid-projection';
 
-export interface PortraitData {
-  grid: Float64Array;
-  nr: number;
-  na: number;
-  rMax: number;
-  rStar: number | null;
-  /** the invariant at the current initial condition (its orbit is drawn bold) */
-  level: number | null;
-}
-
 const MARGIN = { top: 30, right: 14, bottom: 44, left: 52 };
-/** Fractions of the largest |I| = R* e^(−1/2) at which the closed orbits are drawn. */
+/** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
 const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
 
 export function wrapAngle(a: number): number {
@@ -131,7 +122,7 @@ export class PortraitView {
     // closed orbits: contours of I on the grid (cell centres → pixels)
     const inv = new Float64Array(d.nr * d.na);
     for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
-    const iMax = d.rStar !== null ? d.rStar * Math.exp(-0.5) : (d3.max(inv, Math.abs) ?? 1);
+    const iMax = d.fixedPointInvariant ?? d3.max(inv, Math.abs) ?? 1;
     const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
     const contours = d3.contours().size([d.na, d.nr]).thresholds(levels);
     const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
@@ -157,8 +148,8 @@ export class PortraitView {
     for (let i = Math.floor(stepR / 2); i < d.nr; i += stepR) {
       for (let j = Math.floor(stepA / 2); j < d.na; j += stepA) {
         const k = 3 * (i * d.na + j);
-        const r = ((i + 0.5) * d.rMax) / d.nr;
-        const a = -Math.PI + ((j + 0.5) * 2 * Math.PI) / d.na;
+        const r = d.rCentres[i];
+        const a = d.alphaCentres[j];
         // screen direction of (α̇, Ṙ)
         const dx = this.x(a + d.grid[k + 2]) - this.x(a);
         const dy = this.y(r + d.grid[k + 1]) - this.y(r);

@@ -1,7 +1,7 @@
 // The engine worker: owns one WASM instance, integrates trajectories in chunks (so a newer
 // request or a cancel is seen between chunks) and answers analysis requests.
 
-import { TrajectoryRun, analysis, engineVersion, portraitGrid, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
 import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
 
@@ -127,8 +127,20 @@ function handle(req: Request): void {
       break;
     case 'portrait':
       try {
-        const grid = portraitGrid(JSON.stringify(req.params), req.rMax, -Math.PI, Math.PI, req.nr, req.na);
-        post({ type: 'portrait', id: req.id, grid, nr: req.nr, na: req.na, rMax: req.rMax }, [grid.buffer]);
+        const p = portrait(JSON.stringify(req.params), JSON.stringify(req.initial), req.nr, req.na);
+        const data = {
+          grid: p.grid(),
+          nr: req.nr,
+          na: req.na,
+          rMax: p.rMax(),
+          rCentres: p.rCentres(),
+          alphaCentres: p.alphaCentres(),
+          rStar: p.rStar() ?? null,
+          fixedPointInvariant: p.fixedPointInvariant() ?? null,
+          level: p.level() ?? null,
+        };
+        p.free();
+        post({ type: 'portrait', id: req.id, portrait: data }, [data.grid.buffer]);
       } catch (e) {
         post({ type: 'error', id: req.id, message: message(e) });
       }

@@ -43,10 +43,11 @@ async function compute(job: TileJob): Promise<void> {
       const codes = t.codes();
       const values = t.values();
       t.free();
-      post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, steps: 0, ms: performance.now() - t0 }, [
-        codes.buffer,
-        values.buffer,
-      ]);
+      const none = new Float64Array(0);
+      post(
+        { type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, phis: none, radii: none, steps: 0, ms: performance.now() - t0 },
+        [codes.buffer, values.buffer],
+      );
       return;
     }
     const { params, grid, settings } = job.inputs;
@@ -61,10 +62,10 @@ async function compute(job: TileJob): Promise<void> {
     }
     const codes = tile.codes();
     const values = tile.values();
-    post({ type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, steps: tile.steps(), ms: performance.now() - t0 }, [
-      codes.buffer,
-      values.buffer,
-    ]);
+    const phis = tile.phis();
+    const radii = tile.radii();
+    const done = { owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, phis, radii, steps: tile.steps(), ms: performance.now() - t0 };
+    post({ type: 'done', ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
   } catch (e) {
     post({ type: 'error', owner: job.owner, gen: job.gen, key: job.key, message: e instanceof Error ? e.message : String(e) });
   } finally {

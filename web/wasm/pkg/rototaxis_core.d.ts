@@ -14,6 +14,25 @@ export class AccuracyTile {
 }
 
 /**
+ * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
+ */
+export class Portrait {
+    private constructor();
+    free(): void;
+    [Symbol.dispose](): void;
+    alphaCentres(): Float64Array;
+    fixedPointInvariant(): number | undefined;
+    /**
+     * [I, Ṙ, α̇] per cell of the nr × na grid, row-major, row 0 = smallest R
+     */
+    grid(): Float64Array;
+    level(): number | undefined;
+    rCentres(): Float64Array;
+    rMax(): number;
+    rStar(): number | undefined;
+}
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -25,6 +44,14 @@ export class TileRun {
      */
     codes(): Uint8Array;
     constructor(params: string, grid: string, rect: string, settings: string);
+    /**
+     * φ_int at the centre of each column of the tile (Grid::phi).
+     */
+    phis(): Float64Array;
+    /**
+     * R_int at the centre of each row of the tile (Grid::r).
+     */
+    radii(): Float64Array;
     /**
      * Spend about `step_budget` integration steps; true when the tile is complete.
      */
@@ -80,9 +107,9 @@ export function engineVersion(): string;
 export function linearAccuracy(params: string, d_r0: number, d_alpha0: number, periods: number): string;
 
 /**
- * The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
+ * The portrait around an initial condition on an nr × na grid of the R–α plane.
  */
-export function portraitGrid(params: string, r_max: number, a_min: number, a_max: number, nr: number, na: number): Float64Array;
+export function portrait(params: string, initial: string, nr: number, na: number): Portrait;
 
 /**
  * The allowed range of every input field (schema.rs), as JSON.
@@ -111,6 +138,7 @@ export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembl
 export interface InitOutput {
     readonly memory: WebAssembly.Memory;
     readonly __wbg_accuracytile_free: (a: number, b: number) => void;
+    readonly __wbg_portrait_free: (a: number, b: number) => void;
     readonly __wbg_tilerun_free: (a: number, b: number) => void;
     readonly __wbg_trajectoryrun_free: (a: number, b: number) => void;
     readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number];
@@ -119,12 +147,21 @@ export interface InitOutput {
     readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly engineVersion: () => [number, number];
     readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
-    readonly portraitGrid: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number, number];
+    readonly portrait: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
+    readonly portrait_alphaCentres: (a: number) => [number, number];
+    readonly portrait_fixedPointInvariant: (a: number) => [number, number];
+    readonly portrait_grid: (a: number) => [number, number];
+    readonly portrait_level: (a: number) => [number, number];
+    readonly portrait_rCentres: (a: number) => [number, number];
+    readonly portrait_rMax: (a: number) => number;
+    readonly portrait_rStar: (a: number) => [number, number];
     readonly schema: () => [number, number];
     readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly tilerun_cellsDone: (a: number) => number;
     readonly tilerun_codes: (a: number) => [number, number];
     readonly tilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number) => [number, number, number];
+    readonly tilerun_phis: (a: number) => [number, number];
+    readonly tilerun_radii: (a: number) => [number, number];
     readonly tilerun_run: (a: number, b: number) => number;
     readonly tilerun_steps: (a: number) => number;
     readonly tilerun_values: (a: number) => [number, number];

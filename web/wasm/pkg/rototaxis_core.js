@@ -43,6 +43,85 @@ export class AccuracyTile {
 if (Symbol.dispose) AccuracyTile.prototype[Symbol.dispose] = AccuracyTile.prototype.free;
 
 /**
+ * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
+ */
+export class Portrait {
+    static __wrap(ptr) {
+        const obj = Object.create(Portrait.prototype);
+        obj.__wbg_ptr = ptr;
+        PortraitFinalization.register(obj, obj.__wbg_ptr, obj);
+        return obj;
+    }
+    __destroy_into_raw() {
+        const ptr = this.__wbg_ptr;
+        this.__wbg_ptr = 0;
+        PortraitFinalization.unregister(this);
+        return ptr;
+    }
+    free() {
+        const ptr = this.__destroy_into_raw();
+        wasm.__wbg_portrait_free(ptr, 0);
+    }
+    /**
+     * @returns {Float64Array}
+     */
+    alphaCentres() {
+        const ret = wasm.portrait_alphaCentres(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * @returns {number | undefined}
+     */
+    fixedPointInvariant() {
+        const ret = wasm.portrait_fixedPointInvariant(this.__wbg_ptr);
+        return ret[0] === 0 ? undefined : ret[1];
+    }
+    /**
+     * [I, Ṙ, α̇] per cell of the nr × na grid, row-major, row 0 = smallest R
+     * @returns {Float64Array}
+     */
+    grid() {
+        const ret = wasm.portrait_grid(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * @returns {number | undefined}
+     */
+    level() {
+        const ret = wasm.portrait_level(this.__wbg_ptr);
+        return ret[0] === 0 ? undefined : ret[1];
+    }
+    /**
+     * @returns {Float64Array}
+     */
+    rCentres() {
+        const ret = wasm.portrait_rCentres(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * @returns {number}
+     */
+    rMax() {
+        const ret = wasm.portrait_rMax(this.__wbg_ptr);
+        return ret;
+    }
+    /**
+     * @returns {number | undefined}
+     */
+    rStar() {
+        const ret = wasm.portrait_rStar(this.__wbg_ptr);
+        return ret[0] === 0 ? undefined : ret[1];
+    }
+}
+if (Symbol.dispose) Portrait.prototype[Symbol.dispose] = Portrait.prototype.free;
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -104,6 +183,26 @@ export class TileRun {
         this.__wbg_ptr = ret[0];
         TileRunFinalization.register(this, this.__wbg_ptr, this);
         return this;
+    }
+    /**
+     * φ_int at the centre of each column of the tile (Grid::phi).
+     * @returns {Float64Array}
+     */
+    phis() {
+        const ret = wasm.tilerun_phis(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * R_int at the centre of each row of the tile (Grid::r).
+     * @returns {Float64Array}
+     */
+    radii() {
+        const ret = wasm.tilerun_radii(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
     }
     /**
      * Spend about `step_budget` integration steps; true when the tile is complete.
@@ -357,30 +456,32 @@ export function linearAccuracy(params, d_r0, d_alpha0, periods) {
 }
 
 /**
- * The overdamped phase portrait of Fig. 2: [I, Ṙ, α̇] per cell of an nr × na grid of the R–α plane.
+ * The portrait around an initial condition on an nr × na grid of the R–α plane.
  * @param {string} params
- * @param {number} r_max
- * @param {number} a_min
- * @param {number} a_max
+ * @param {string} initial
  * @param {number} nr
  * @param {number} na
- * @returns {Float64Array}
+ * @returns {Portrait}
  */
-export function portraitGrid(params, r_max, a_min, a_max, nr, na) {
-    const val2 = +r_max;
-    const val3 = +a_min;
-    const val4 = +a_max;
-    const val5 = +nr;
-    const val6 = +na;
-    const ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
-    const len0 = WASM_VECTOR_LEN;
-    const ret = wasm.portraitGrid(ptr0, len0, val2, val3, val4, val5, val6);
-    if (ret[3]) {
-        throw takeFromExternrefTable0(ret[2]);
+export function portrait(params, initial, nr, na) {
+    const val3 = +nr;
+    const val4 = +na;
+    let ptr0, len0, ptr1, len1;
+    try {
+        ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len0 = WASM_VECTOR_LEN;
+        ptr1 = passStringToWasm0(initial, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len1 = WASM_VECTOR_LEN;
+    } catch (e) {
+        if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+        if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+        throw e;
     }
-    var v7 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
-    wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
-    return v7;
+    const ret = wasm.portrait(ptr0, len0, ptr1, len1, val3, val4);
+    if (ret[2]) {
+        throw takeFromExternrefTable0(ret[1]);
+    }
+    return Portrait.__wrap(ret[0]);
 }
 
 /**
@@ -510,6 +611,9 @@ function __wbg_get_imports() {
 const AccuracyTileFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_accuracytile_free(ptr, 1));
+const PortraitFinalization = (typeof FinalizationRegistry === 'undefined')
+    ? { register: () => {}, unregister: () => {} }
+    : new FinalizationRegistry(ptr => wasm.__wbg_portrait_free(ptr, 1));
 const TileRunFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_tilerun_free(ptr, 1));

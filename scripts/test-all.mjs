@@ -85,7 +85,7 @@ if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);
   await check('typecheck worker', 'npx', ['tsc', '-p', 'web/src/worker/tsconfig.json', '--noEmit']);
   await check('typecheck tests', 'npx', ['tsc', '-p', 'tests/tsconfig.json', '--noEmit']);
-  await check('biome check (lint and format)', 'npx', ['biome', 'check']);
+  await check('biome check (lint and format)', 'npx', ['biome', 'check', '--error-on-warnings']);
   await check('dependency rules (.dependency-cruiser.cjs)', 'npx', ['depcruise', 'web/src', '--config', '.dependency-cruiser.cjs']);
   await vitest('unit tests');
   const site = await check('vite build', 'npx', ['vite', 'build']);

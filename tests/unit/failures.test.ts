@@ -1,5 +1,6 @@
 // A failed cell is a failure: left out of every statistic, never read as a result.
 import { describe, expect, it } from 'vitest';
+import { failureOf } from '../../web/src/shared/failure';
 import { summarize } from '../../web/src/views/accuracy';
 
 describe('summarize(values, known) of the Fig. 7 map', () => {
@@ -12,5 +13,20 @@ describe('summarize(values, known) of the Fig. 7 map', () => {
 
   it('a map of failures only has no largest deviation', () => {
     expect(summarize(Float64Array.from([3, 4]), Uint8Array.from([2, 2]))).toEqual({ max: 0, failed: 2 });
+  });
+});
+
+describe('failureOf(e)', () => {
+  it('reads the core refusing a value as invalid input, naming the field', () => {
+    expect(failureOf(new Error('m = -1 is not allowed: a finite number in (0, 1000]'))).toEqual({
+      code: 'invalid-input',
+      message: 'm = -1 is not allowed: a finite number in (0, 1000]',
+    });
+    expect(failureOf(new Error('grid: unknown field `nz`')).code).toBe('invalid-input');
+  });
+  it('reads a WASM trap as a trap, and anything else as internal', () => {
+    expect(failureOf(new WebAssembly.RuntimeError('unreachable')).code).toBe('trap');
+    expect(failureOf(new TypeError('x is undefined')).code).toBe('internal');
+    expect(failureOf('plain text')).toEqual({ code: 'internal', message: 'plain text' });
   });
 });

@@ -2,26 +2,27 @@ import { describe, expect, it } from 'vitest';
 import { TileCache, inputsKey, tileKey } from '../../web/src/phase/cache';
 import { levels } from '../../web/src/phase/controller';
 import { DEPTH_CELLS, DEPTH_MAX, Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
-import type { MapInputs, TileJob, TileRequest, TileResponse } from '../../web/src/shared/tiles';
+import type { Request, Response } from '../../web/src/shared/protocol';
+import type { MapInputs, TileJob } from '../../web/src/shared/tiles';
 
 /** A worker that records what it is sent and answers when told to. */
 class FakeWorker implements WorkerLike {
-  onmessage: ((e: { data: TileResponse }) => void) | null = null;
+  onmessage: ((e: { data: Response }) => void) | null = null;
   onerror: ((e: unknown) => void) | null = null;
-  sent: TileRequest[] = [];
-  /** the running tile first, then the waiting one (like tile.worker.ts) */
-  jobs: TileJob[] = [];
+  sent: Request[] = [];
+  /** the running tile first, then the waiting one (like tile.worker.ts), with their request ids */
+  jobs: (TileJob & { id: number })[] = [];
   get current(): TileJob | null {
     return this.jobs[0] ?? null;
   }
-  postMessage(msg: TileRequest): void {
+  postMessage(msg: Request): void {
     this.sent.push(msg);
-    if (msg.type === 'tile') this.jobs.push(msg.job);
-    if (msg.type === 'cancel') {
+    if (msg.type === 'tile') this.jobs.push({ ...msg.job, id: msg.id });
+    if (msg.type === 'cancelTiles') {
       const stale = this.jobs.filter((j) => j.owner === msg.owner && j.gen < msg.gen);
       this.jobs = this.jobs.filter((j) => !stale.includes(j));
       // the worker notices within one chunk
-      for (const j of stale) queueMicrotask(() => this.onmessage?.({ data: { type: 'cancelled', owner: j.owner, gen: j.gen, key: j.key } }));
+      for (const j of stale) queueMicrotask(() => this.onmessage?.({ data: { type: 'tileCancelled', id: j.id, owner: j.owner, gen: j.gen, key: j.key } }));
     }
   }
   finish(): void {
@@ -29,7 +30,8 @@ class FakeWorker implements WorkerLike {
     const n = j.rect.cols * j.rect.rows;
     this.onmessage?.({
       data: {
-        type: 'done',
+        type: 'tile',
+        id: j.id,
         owner: j.owner,
         gen: j.gen,
         key: j.key,
@@ -102,7 +104,7 @@ describe('Scheduler', () => {
     s.submit('main', 1, jobs('main', 1, 6), owner);
     s.submit('main', 2, jobs('main', 2, 3), owner);
     // the running gen-1 tiles were told to stop
-    for (const w of workers) expect(w.sent.some((m) => m.type === 'cancel' && m.gen === 2)).toBe(true);
+    for (const w of workers) expect(w.sent.some((m) => m.type === 'cancelTiles' && m.gen === 2)).toBe(true);
     await Promise.resolve();
     await Promise.resolve();
     // their slots went to gen-2 tiles: at most one generation is in flight
@@ -122,7 +124,8 @@ describe('Scheduler', () => {
     s.submit('main', 2, jobs('main', 2, 1), owner);
     w.onmessage?.({
       data: {
-        type: 'done',
+        type: 'tile',
+        id: job.id,
         owner: 'main',
         gen: 1,
         key: job.key,
@@ -178,7 +181,7 @@ describe('Scheduler', () => {
     s.submit('main', 1, jobs('main', 1, 2), { onTile: () => {}, onError: (m) => errors.push(m) });
     const w = workers[0];
     const j = w.jobs.shift()!;
-    w.onmessage?.({ data: { type: 'error', owner: 'main', gen: 1, key: j.key, message: 'RuntimeError: unreachable' } });
+    w.onmessage?.({ data: { type: 'error', id: j.id, code: 'trap', message: 'RuntimeError: unreachable' } });
     expect(errors).toEqual(['RuntimeError: unreachable']);
     expect(s.restarts).toBe(1);
     expect(workers[1].jobs.length).toBeGreaterThan(0);
@@ -191,7 +194,7 @@ describe('Scheduler', () => {
     s.submit('main', 1, jobs('main', 1, 1), { onTile: (r) => got.push(r), onError: (m) => errors.push(m) });
     const trap = (w: FakeWorker) => {
       const j = w.jobs.shift()!;
-      w.onmessage?.({ data: { type: 'error', owner: 'main', gen: 1, key: j.key, message: 'RuntimeError: unreachable' } });
+      w.onmessage?.({ data: { type: 'error', id: j.id, code: 'trap', message: 'RuntimeError: unreachable' } });
     };
     trap(workers[0]);
     expect(workers[1].jobs[0].attempt).toBe(1);
@@ -200,6 +203,31 @@ describe('Scheduler', () => {
     expect(got).toHaveLength(1);
     expect(Array.from(got[0].codes)).toEqual([2]);
     expect(errors).toHaveLength(2);
+  });
+
+  it('delivers a tile the core refused as failed cells at once, naming the field, and keeps the worker', () => {
+    const errors: string[] = [];
+    const got: TileDone[] = [];
+    const { s, workers } = setup(1);
+    s.submit('main', 1, jobs('main', 1, 2), { onTile: (r) => got.push(r), onError: (m) => errors.push(m) });
+    const w = workers[0];
+    const j = w.jobs.shift()!;
+    w.onmessage?.({ data: { type: 'error', id: j.id, code: 'invalid-input', message: 'm = -1 is not allowed: a finite number in (0, 1000]' } });
+    expect(errors).toEqual(['m = -1 is not allowed: a finite number in (0, 1000]']);
+    expect(s.restarts).toBe(0);
+    expect(workers).toHaveLength(1);
+    expect(got.map((r) => [r.key, Array.from(r.codes)])).toEqual([[j.key, [2]]]);
+    // no retry: the other tile goes on in the same worker
+    expect(w.jobs.map((x) => x.key)).toEqual(['main-1-1']);
+  });
+
+  it('ignores an answer whose id it never sent', () => {
+    const { s, workers, got, owner } = setup(1);
+    s.submit('main', 1, jobs('main', 1, 1), owner);
+    workers[0].onmessage?.({ data: { type: 'error', id: 9999, code: 'trap', message: 'stray' } });
+    expect(s.restarts).toBe(0);
+    workers[0].finish();
+    expect(got).toHaveLength(1);
   });
 
   it('sizes the pool from the cores, at least two workers', () => {

@@ -527,3 +527,27 @@ fn the_portrait_knows_its_fixed_point_and_the_orbit_of_the_start() {
     let pt = overdamped::portrait(&q, &ic, 4, 4).unwrap();
     assert_eq!((pt.level, pt.fixed_point_invariant), (None, None));
 }
+
+#[test]
+fn a_start_beyond_the_cut_off_has_escaped_at_once_in_both_paths() {
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let s = ClassifySettings { cutoff: 5.0, ..ClassifySettings::default() };
+    // scalar path
+    let c = classify::classify(&p, &Initial { r0: 5.5, ..Initial::default() }, &s, 0).unwrap();
+    assert_eq!((c.outcome, c.value, c.steps), (Outcome::Escaped, 0.0, 0));
+    assert_eq!(c.r_final, 5.5);
+    // batched path: a grid whose upper rows start outside R < 5, the lower ones inside
+    let g = Grid { nx: 4, ny: 10, r_min: 0.0, r_max: 10.0, ..Grid::default() };
+    let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+    for row in 0..10 {
+        let r = g.r(row);
+        for col in 0..4 {
+            let k = (row * 4 + col) as usize;
+            if r > 5.0 {
+                assert_eq!((t.codes[k], t.values[k]), (Outcome::Escaped as u8, 0.0), "row {row}");
+            } else {
+                assert!(t.values[k] > 0.0, "row {row} col {col}: a start inside runs");
+            }
+        }
+    }
+}

@@ -5,7 +5,7 @@
 //! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
 
 use super::early::{Certificates, CHECK_EVERY};
-use super::{confined, escaped, CellResult, ClassifySettings, Outcome};
+use super::{decide, starts_beyond, CellResult, ClassifySettings, Outcome};
 use crate::models::InertialCoeffs;
 use crate::params::Params;
 
@@ -119,9 +119,124 @@ unsafe fn run_cells_avx2(
     run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
+/// LANES cells in flight: their batched state, which cell each lane holds, the global step it
+/// started at, R² after its previous step, and its countdown to the next certificate check.
+struct Lanes {
+    y: Block,
+    cell: [usize; LANES],
+    start: [u64; LANES],
+    active: [bool; LANES],
+    r2_prev: [f64; LANES],
+    countdown: [u64; LANES],
+}
+
+impl Lanes {
+    fn new() -> Self {
+        let mut lanes = Lanes {
+            y: [[0.0; LANES]; NC],
+            cell: [0; LANES],
+            start: [0; LANES],
+            active: [false; LANES],
+            r2_prev: [0.0; LANES],
+            countdown: [CHECK_EVERY; LANES],
+        };
+        for l in 0..LANES {
+            lanes.clear(l);
+        }
+        lanes
+    }
+
+    /// Leave lane l empty, in a benign state (no motion, finite arithmetic).
+    #[inline(always)]
+    fn clear(&mut self, l: usize) {
+        self.active[l] = false;
+        for (i, v) in [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0].into_iter().enumerate() {
+            self.y[i][l] = v;
+        }
+        self.r2_prev[l] = 0.0;
+    }
+
+    /// Start cell k, inertial state u (R² = r2, inside the cut-off), in lane l at global `step`.
+    #[inline(always)]
+    fn load(&mut self, l: usize, k: usize, u: &[f64; 8], r2: f64, step: u64) {
+        // φ itself (u[4]) is not carried: cos φ and sin φ are
+        for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
+            self.y[i][l] = v;
+        }
+        self.cell[l] = k;
+        self.start[l] = step;
+        self.countdown[l] = CHECK_EVERY;
+        self.active[l] = true;
+        self.r2_prev[l] = r2;
+    }
+
+    /// One RK4 step of every lane: R² per lane, and whether any lane is past the cut-off (or NaN).
+    #[inline(always)]
+    fn step(&mut self, q: &InertialCoeffs, h: f64, rc2: f64) -> ([f64; LANES], bool) {
+        rk4(q, &mut self.y, h);
+        let mut r2 = [0.0f64; LANES];
+        let mut out = false;
+        for (l, r) in r2.iter_mut().enumerate() {
+            *r = self.y[X][l] * self.y[X][l] + self.y[Y][l] * self.y[Y][l];
+            out |= !(*r <= rc2);
+        }
+        (r2, out)
+    }
+
+    /// Count every lane's steps to its next certificate check; true when one is due. Each cell
+    /// is checked every CHECK_EVERY of its own steps, so where it stops depends neither on its
+    /// lane nor on the lane count (same bits natively and in WASM); countdowns, not
+    /// `k % CHECK_EVERY`: no division in the hot loop.
+    #[inline(always)]
+    fn tick(&mut self) -> bool {
+        let mut check = false;
+        for c in self.countdown.iter_mut() {
+            *c -= 1;
+            check |= *c == 0;
+        }
+        check
+    }
+
+    /// The first global step at which an active lane reaches T.
+    fn next_due(&self, n: u64) -> Option<u64> {
+        (0..LANES).filter(|&l| self.active[l]).map(|l| self.start[l] + n).min()
+    }
+}
+
+/// Fill lane l with the next cell `next_cell()` hands out while `feeding`; a cell that starts
+/// beyond the cut-off is decided at once, and with no cell left the lane stays empty.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)] // the kernel's closures, kept generic so they inline
+fn refill(
+    lanes: &mut Lanes,
+    l: usize,
+    step: u64,
+    feeding: bool,
+    settings: &ClassifySettings,
+    next_cell: &mut impl FnMut() -> Option<usize>,
+    initial: &impl Fn(usize) -> [f64; 8],
+    done: &mut impl FnMut(usize, CellResult),
+) {
+    lanes.clear(l);
+    if !feeding {
+        return;
+    }
+    while let Some(k) = next_cell() {
+        let u = initial(k);
+        let r2 = u[0] * u[0] + u[1] * u[1];
+        if let Some(r) = starts_beyond(r2, settings) {
+            done(k, r);
+            continue;
+        }
+        lanes.load(l, k, &u, r2, step);
+        break;
+    }
+}
+
 /// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its
-/// cell is decided. Stops handing out new cells once `keep_going(steps)` says no and returns
-/// when every started cell is finished. `initial(cell)` gives the 8-component inertial state.
+/// cell is decided (by `decide`, the rules the scalar path uses too, or by a certificate).
+/// Stops handing out new cells once `keep_going(steps)` says no and returns when every started
+/// cell is finished. `initial(cell)` gives the 8-component inertial state.
 #[inline(always)]
 fn run_cells_generic(
     p: &Params,
@@ -135,118 +250,52 @@ fn run_cells_generic(
     let q = InertialCoeffs::new(p);
     let (n, h) = settings.steps();
     let rc2 = settings.cutoff * settings.cutoff;
-    let mut y: Block = [[0.0; LANES]; NC];
-    // per lane: its cell, the global step it started at, R² after the previous step
-    let mut cell = [0usize; LANES];
-    let mut start = [0u64; LANES];
-    let mut active = [false; LANES];
-    let mut r2_prev = [0.0f64; LANES];
+    let checking = cert.any();
+    let mut lanes = Lanes::new();
     let mut step: u64 = 0;
     let mut feeding = true;
-    let checking = cert.any();
-    let mut countdown = [CHECK_EVERY; LANES];
     let mut steps_total = 0u64;
-
-    // Load the next cell into lane l (cells that start beyond the cut-off are decided at once);
-    // with no cell left the lane idles in a benign state (no motion, finite arithmetic).
-    macro_rules! load {
-        ($l:expr) => {{
-            let l = $l;
-            active[l] = false;
-            for (i, v) in [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0].into_iter().enumerate() {
-                y[i][l] = v;
-            }
-            r2_prev[l] = 0.0;
-            while feeding {
-                let Some(k) = next_cell() else { break };
-                let u = initial(k);
-                let r2 = u[0] * u[0] + u[1] * u[1];
-                if r2 > rc2 {
-                    done(k, CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2.sqrt(), steps: 0 });
-                    continue;
-                }
-                for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
-                    y[i][l] = v;
-                }
-                cell[l] = k;
-                start[l] = step;
-                countdown[l] = CHECK_EVERY;
-                active[l] = true;
-                r2_prev[l] = r2;
-                break;
-            }
-        }};
-    }
-
     for l in 0..LANES {
-        load!(l);
+        refill(&mut lanes, l, step, feeding, settings, &mut next_cell, &initial, &mut done);
     }
-    let next_due =
-        |active: &[bool; LANES], start: &[u64; LANES]| (0..LANES).filter(|&l| active[l]).map(|l| start[l] + n).min();
-    let mut due = next_due(&active, &start);
+    let mut due = lanes.next_due(n);
     while let Some(due_step) = due {
-        rk4(&q, &mut y, h);
+        let (r2, out) = lanes.step(&q, h, rc2);
         step += 1;
-        let mut r2 = [0.0f64; LANES];
-        let mut out = false;
-        for l in 0..LANES {
-            r2[l] = y[X][l] * y[X][l] + y[Y][l] * y[Y][l];
-            out |= !(r2[l] <= rc2);
-        }
-        // each cell is checked every CHECK_EVERY of its own steps, so where it stops does not
-        // depend on which lane it ran in or on the lane count (same bits natively and in WASM);
-        // countdowns, not `k % CHECK_EVERY`: no division in the hot loop
-        let mut check = false;
-        if checking {
-            for c in countdown.iter_mut() {
-                *c -= 1;
-                check |= *c == 0;
-            }
-        }
+        let check = checking && lanes.tick();
         if !out && step < due_step && !check {
-            r2_prev = r2;
+            lanes.r2_prev = r2;
             continue;
         }
         // the slow path: some lane crossed the cut-off, failed, reached T, or is due for the
         // early-stopping certificates
         for l in 0..LANES {
-            let due = countdown[l] == 0;
-            if due {
-                countdown[l] = CHECK_EVERY;
+            let check_due = lanes.countdown[l] == 0;
+            if check_due {
+                lanes.countdown[l] = CHECK_EVERY;
             }
-            if !active[l] {
+            if !lanes.active[l] {
                 continue;
             }
-            let k = step - start[l];
+            let k = step - lanes.start[l];
+            let y = &lanes.y;
             let finite = || (0..NC).all(|i| y[i][l].is_finite());
-            let result = if !(r2[l] <= rc2) {
-                Some(if r2[l].is_finite() && finite() {
-                    escaped(k, h, r2_prev[l], r2[l], settings.cutoff)
-                } else {
-                    CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k }
-                })
-            } else if k == n {
-                Some(if finite() {
-                    confined(n, r2[l])
-                } else {
-                    CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
-                })
-            } else if due {
-                certify(cert, &y, l, k, h, r2[l], settings)
-            } else {
-                None
+            let result = match decide(k, n, h, lanes.r2_prev[l], r2[l], settings, finite) {
+                Some(r) => Some(r),
+                None if check_due => certify(cert, &lanes.y, l, k, h, r2[l], settings),
+                None => None,
             };
             match result {
                 Some(r) => {
-                    done(cell[l], r);
+                    done(lanes.cell[l], r);
                     steps_total += r.steps;
                     feeding = feeding && keep_going(steps_total);
-                    load!(l);
+                    refill(&mut lanes, l, step, feeding, settings, &mut next_cell, &initial, &mut done);
                 }
-                None => r2_prev[l] = r2[l],
+                None => lanes.r2_prev[l] = r2[l],
             }
         }
-        due = next_due(&active, &start);
+        due = lanes.next_due(n);
     }
 }
 

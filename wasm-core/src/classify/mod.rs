@@ -133,31 +133,70 @@ pub fn classify_state<S: System<N>, const N: usize>(
     rng: Option<&mut Rng>,
 ) -> CellResult {
     let (n, h) = settings.steps();
-    let rc2 = settings.cutoff * settings.cutoff;
     let r2_0 = y[0] * y[0] + y[1] * y[1];
-    if r2_0 > rc2 {
-        return CellResult { outcome: Outcome::Escaped, value: 0.0, r_final: r2_0.sqrt(), steps: 0 };
+    if let Some(r) = starts_beyond(r2_0, settings) {
+        return r;
     }
     let mut r2_prev = r2_0;
     let mut rng = rng;
-    for k in 1..=n {
+    // `decide` ends the run at step n at the latest (n ≥ 1)
+    let mut k = 0;
+    loop {
+        k += 1;
         match rng.as_deref_mut() {
             Some(g) => heun_step(sys, &mut y, h, g),
             None => rk4_step(sys, &mut y, h),
         }
         let r2 = y[0] * y[0] + y[1] * y[1];
-        if !(r2 <= rc2) {
-            if !r2.is_finite() || !all_finite(&y) {
-                return CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k };
-            }
-            return escaped(k, h, r2_prev, r2, settings.cutoff);
+        if let Some(r) = decide(k, n, h, r2_prev, r2, settings, || all_finite(&y)) {
+            return r;
         }
         r2_prev = r2;
     }
-    if !all_finite(&y) {
-        return CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n };
+}
+
+/// A cell that starts beyond the cut-off has escaped at t = 0.
+#[inline(always)]
+pub(crate) fn starts_beyond(r2: f64, settings: &ClassifySettings) -> Option<CellResult> {
+    (r2 > settings.cutoff * settings.cutoff).then(|| CellResult {
+        outcome: Outcome::Escaped,
+        value: 0.0,
+        r_final: r2.sqrt(),
+        steps: 0,
+    })
+}
+
+/// The decision rules of a cell after its step k of n, R² = `r2` (and `r2_prev` a step before),
+/// written once for the scalar and the batched path:
+/// - R past the cut-off (or not a number): escaped at the interpolated crossing time, or failed
+///   at t = k h if the state is not finite;
+/// - k = n: confined with R(T), or failed at T if the state is not finite;
+/// - else `None`: keep integrating.
+#[inline(always)]
+pub(crate) fn decide(
+    k: u64,
+    n: u64,
+    h: f64,
+    r2_prev: f64,
+    r2: f64,
+    settings: &ClassifySettings,
+    finite: impl Fn() -> bool,
+) -> Option<CellResult> {
+    if !(r2 <= settings.cutoff * settings.cutoff) {
+        return Some(if r2.is_finite() && finite() {
+            escaped(k, h, r2_prev, r2, settings.cutoff)
+        } else {
+            CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k }
+        });
     }
-    confined(n, r2_prev)
+    if k == n {
+        return Some(if finite() {
+            confined(n, r2)
+        } else {
+            CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
+        });
+    }
+    None
 }
 
 /// The crossing time, interpolated linearly in R within the last step.
@@ -332,7 +371,10 @@ impl TileJob {
     /// The cell centres of the tile: φ_int of each column and R_int of each row.
     pub fn centres(&self) -> (Vec<f64>, Vec<f64>) {
         let r = &self.rect;
-        ((r.col0..r.col0 + r.cols).map(|c| self.grid.phi(c)).collect(), (r.row0..r.row0 + r.rows).map(|i| self.grid.r(i)).collect())
+        (
+            (r.col0..r.col0 + r.cols).map(|c| self.grid.phi(c)).collect(),
+            (r.row0..r.row0 + r.rows).map(|i| self.grid.r(i)).collect(),
+        )
     }
 
     pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {

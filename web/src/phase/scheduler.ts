@@ -3,16 +3,17 @@
 // of an old generation is never delivered, though it may still be cached (a tile is a pure
 // function of its key).
 
-import { FAILED, type TileJob, type TileRequest, type TileResponse, type TileResponses } from '../shared/tiles';
+import type { Request, Response } from '../shared/protocol';
+import { FAILED, type TileJob, type TileResult } from '../shared/tiles';
 
 export interface WorkerLike {
-  postMessage(msg: TileRequest): void;
-  onmessage: ((e: { data: TileResponse }) => void) | null;
+  postMessage(msg: Request): void;
+  onmessage: ((e: { data: Response }) => void) | null;
   onerror?: ((e: unknown) => void) | null;
   terminate(): void;
 }
 
-export type TileDone = TileResponses['done'];
+export type TileDone = TileResult;
 
 export interface Owner {
   /** a tile of the owner's current generation is done */
@@ -24,7 +25,7 @@ interface Slot {
   worker: WorkerLike;
   /** the tile running and the ones waiting behind it: the worker never idles between tiles,
    *  even while the main thread is busy for a moment (a Plotly redraw) */
-  jobs: TileJob[];
+  jobs: Dispatched[];
 }
 
 /** Cells handed to one worker ahead of time: the 16 tiles of a coarse 64² map all go out at
@@ -41,8 +42,30 @@ interface Queued {
   order: number;
 }
 
+/** A tile handed to a worker, with the id of its request (every answer carries it). */
+type Dispatched = TileJob & { id: number };
+
 function cells(jobs: TileJob[]): number {
   return jobs.reduce((n, j) => n + j.rect.cols * j.rect.rows, 0);
+}
+
+/** A tile delivered as failed cells (code 2, red), so the map completes and says so. No centres:
+ *  the map takes them from the tiles that share its columns and rows. */
+function failedTile(job: TileJob): TileResult {
+  const n = job.rect.cols * job.rect.rows;
+  const none = new Float64Array(0);
+  return {
+    owner: job.owner,
+    gen: job.gen,
+    key: job.key,
+    rect: job.rect,
+    codes: new Uint8Array(n).fill(FAILED),
+    values: new Float64Array(n),
+    phis: none,
+    radii: none,
+    steps: 0,
+    ms: 0,
+  };
 }
 
 export class Scheduler {
@@ -106,7 +129,7 @@ export class Scheduler {
     this.owners.set(name, { gen, owner, priority });
     this.queue = this.queue.filter((q) => q.job.owner !== name || q.job.gen >= gen);
     for (const slot of this.slots) {
-      if (slot.jobs.some((j) => j.owner === name && j.gen < gen)) slot.worker.postMessage({ type: 'cancel', owner: name, gen });
+      if (slot.jobs.some((j) => j.owner === name && j.gen < gen)) slot.worker.postMessage({ type: 'cancelTiles', owner: name, gen });
     }
     for (const job of jobs) this.queue.push({ job, priority, order: this.order++ });
     this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
@@ -136,13 +159,16 @@ export class Scheduler {
         const i = this.queue.findIndex((q) => !this.draining(q.job.owner, q.job.gen));
         if (i < 0) return;
         const [next] = this.queue.splice(i, 1);
-        slot.jobs.push(next.job);
-        slot.worker.postMessage({ type: 'tile', job: next.job });
+        const id = this.nextId++;
+        slot.jobs.push({ ...next.job, id });
+        slot.worker.postMessage({ type: 'tile', id, job: next.job });
       }
     }
   }
 
-  private receive(slot: Slot, msg: TileResponse): void {
+  private nextId = 1;
+
+  private receive(slot: Slot, msg: Response): void {
     if (msg.type === 'ready') {
       if (msg.kernel !== this.kernel) {
         this.kernel = msg.kernel;
@@ -150,39 +176,30 @@ export class Scheduler {
       }
       return;
     }
-    const i = slot.jobs.findIndex((j) => j.key === msg.key && j.gen === msg.gen && j.owner === msg.owner);
-    const failedJob = i >= 0 ? slot.jobs[i] : null;
-    if (i >= 0) slot.jobs.splice(i, 1);
-    const o = this.owners.get(msg.owner);
-    const current = o !== undefined && o.gen === msg.gen;
-    if (msg.type === 'done') {
-      this.onResult?.(msg);
-      if (current) o.owner.onTile(msg);
+    if (msg.type !== 'tile' && msg.type !== 'tileCancelled' && msg.type !== 'error') return;
+    const i = slot.jobs.findIndex((j) => j.id === msg.id);
+    if (i < 0) return;
+    const [{ id: _id, ...job }] = slot.jobs.splice(i, 1);
+    const o = this.owners.get(job.owner);
+    const current = o !== undefined && o.gen === job.gen;
+    if (msg.type === 'tile') {
+      const { id: _answer, type: _type, ...result } = msg;
+      this.onResult?.(result);
+      if (current) o.owner.onTile(result);
+    } else if (msg.type === 'error' && msg.code === 'invalid-input') {
+      // the core refused an input: the worker is sound and a retry would fail the same way
+      if (current) {
+        o.owner.onTile(failedTile(job));
+        o.owner.onError(msg.message);
+      }
     } else if (msg.type === 'error') {
       // a trap may leave the WASM instance broken: never reuse it. The tile gets one more try on
-      // a fresh worker; if it fails again it is delivered as failed cells (code 2, red), so the
-      // map completes and says so
-      const job = i >= 0 ? failedJob : null;
-      if (current && job) {
+      // a fresh worker; if it fails again it is delivered as failed cells
+      if (current) {
         if ((job.attempt ?? 0) < 1) {
           this.queue.unshift({ job: { ...job, attempt: (job.attempt ?? 0) + 1 }, priority: o.priority, order: -1 });
         } else {
-          const n = job.rect.cols * job.rect.rows;
-          const codes = new Uint8Array(n).fill(FAILED);
-          // no centres: the map takes them from the tiles that share its columns and rows
-          const none = new Float64Array(0);
-          o.owner.onTile({
-            owner: job.owner,
-            gen: job.gen,
-            key: job.key,
-            rect: job.rect,
-            codes,
-            values: new Float64Array(n),
-            phis: none,
-            radii: none,
-            steps: 0,
-            ms: 0,
-          });
+          o.owner.onTile(failedTile(job));
         }
         o.owner.onError(msg.message);
       }

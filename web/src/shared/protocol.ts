@@ -1,8 +1,18 @@
-// One typed message map shared by the page and the workers. Neither side imports the other's
-// internals: only these types cross the boundary.
+// One typed message map shared by the page and both workers (the engine worker answers the
+// trajectory, analysis, portrait and stability requests; a tile worker the tile ones). Every
+// request carries an id and every answer the id of its request; a failure carries a code.
+// Neither side imports the other's internals: only these types cross the boundary.
 
 import type { Analysis, Eigen, Initial, ModelKind, Params, Stability, TrajectorySettings as CoreTrajectorySettings, Transition } from './core-types.generated';
 import type { Kernel } from './kernel';
+import type { TileJob, TileResult } from './tiles';
+
+/**
+ * Why a request failed: `invalid-input` (the core refused a value, the message names the field
+ * and the allowed range: retrying cannot help), `trap` (the WASM instance trapped: the worker
+ * must be replaced) or `internal` (anything else).
+ */
+export type FailureCode = 'invalid-input' | 'trap' | 'internal';
 
 export type { Eigen, Transition };
 /** The physics core's parameters and initial condition (wasm-core/src/params.rs). */
@@ -32,6 +42,10 @@ export interface Requests {
   stability: { id: number; params: CoreParams; initial: CoreInitial; masses: number[]; t_end: number; model: Model };
   /** stop request `id` */
   cancel: { id: number };
+  /** a tile worker: compute one tile */
+  tile: { id: number; job: TileJob };
+  /** a tile worker: drop the queued and running tiles of `owner` older than `gen` */
+  cancelTiles: { owner: string; gen: number };
 }
 
 export interface Responses {
@@ -42,7 +56,10 @@ export interface Responses {
   portrait: { id: number; portrait: PortraitData };
   /** rows computed so far (streamed); `transitions` comes with the last */
   stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
-  error: { id: number; message: string };
+  /** a tile is done, or was dropped by a `cancelTiles` */
+  tile: { id: number } & TileResult;
+  tileCancelled: { id: number; owner: string; gen: number; key: string };
+  error: { id: number; code: FailureCode; message: string };
 }
 
 /** The overdamped phase portrait (Fig. 2) as the core computes it (overdamped.rs `Portrait`). */

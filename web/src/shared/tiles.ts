@@ -3,7 +3,6 @@
 
 import type { ClassifySettings, Grid, Params, TileRect } from './core-types.generated';
 import { CORE_SCHEMA } from './core-schema.generated';
-import type { Kernel } from './kernel';
 
 export type { ClassifySettings };
 /** The box of initial conditions of a map (classify/mod.rs `Grid`). */
@@ -31,33 +30,19 @@ export interface TileJob {
   accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
 }
 
-export interface TileRequests {
-  tile: { job: TileJob };
-  /** drop the running tile if it belongs to `owner` and is older than `gen` */
-  cancel: { owner: string; gen: number };
+/** A finished tile. `phis`, `radii`: the cell centres of its columns and rows (empty for a Fig. 7 tile). */
+export interface TileResult {
+  owner: string;
+  gen: number;
+  key: string;
+  rect: Rect;
+  codes: Uint8Array;
+  values: Float64Array;
+  phis: Float64Array;
+  radii: Float64Array;
+  steps: number;
+  ms: number;
 }
-
-export interface TileResponses {
-  ready: { engine: string; kernel: Kernel };
-  /** `phis`, `radii`: the cell centres of the tile's columns and rows (empty for a Fig. 7 tile) */
-  done: {
-    owner: string;
-    gen: number;
-    key: string;
-    rect: Rect;
-    codes: Uint8Array;
-    values: Float64Array;
-    phis: Float64Array;
-    radii: Float64Array;
-    steps: number;
-    ms: number;
-  };
-  cancelled: { owner: string; gen: number; key: string };
-  error: { owner: string; gen: number; key: string; message: string };
-}
-
-export type TileRequest = { [K in keyof TileRequests]: { type: K } & TileRequests[K] }[keyof TileRequests];
-export type TileResponse = { [K in keyof TileResponses]: { type: K } & TileResponses[K] }[keyof TileResponses];
 
 /** The fate of a cell: its code, name and map colour, as the core defines them (classify::Outcome). */
 export const OUTCOMES = CORE_SCHEMA.outcomes;

@@ -2,6 +2,7 @@
 // request or a cancel is seen between chunks) and answers analysis requests.
 
 import { TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { failureOf } from '../shared/failure';
 import { loadCore } from './core';
 import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
 
@@ -16,10 +17,6 @@ let current: { id: number; run: TrajectoryRun } | null = null;
 
 function post(msg: Response, transfer: Transferable[] = []): void {
   self.postMessage(msg, transfer);
-}
-
-function message(e: unknown): string {
-  return e instanceof Error ? e.message : String(e);
 }
 
 function stop(): void {
@@ -117,7 +114,7 @@ function handle(req: Request): void {
         current = { id: req.id, run };
         pump(current);
       } catch (e) {
-        post({ type: 'error', id: req.id, message: message(e) });
+        post({ type: 'error', id: req.id, ...failureOf(e) });
       }
       break;
     }
@@ -142,18 +139,22 @@ function handle(req: Request): void {
         p.free();
         post({ type: 'portrait', id: req.id, portrait: data }, [data.grid.buffer]);
       } catch (e) {
-        post({ type: 'error', id: req.id, message: message(e) });
+        post({ type: 'error', id: req.id, ...failureOf(e) });
       }
       break;
     case 'stability':
-      stabilitySweep(req).catch((e: unknown) => post({ type: 'error', id: req.id, message: message(e) }));
+      stabilitySweep(req).catch((e: unknown) => post({ type: 'error', id: req.id, ...failureOf(e) }));
+      break;
+    case 'tile':
+    case 'cancelTiles':
+      post({ type: 'error', id: 'id' in req ? req.id : -1, code: 'internal', message: `the engine worker computes no tiles (${req.type})` });
       break;
     case 'analysis':
       try {
         const result = JSON.parse(analysis(JSON.stringify(req.params), JSON.stringify(req.initial))) as AnalysisResult;
         post({ type: 'analysis', id: req.id, result });
       } catch (e) {
-        post({ type: 'error', id: req.id, message: message(e) });
+        post({ type: 'error', id: req.id, ...failureOf(e) });
       }
       break;
   }
@@ -163,7 +164,8 @@ self.onmessage = (e: MessageEvent<Request>) => {
   void ready
     .then(() => handle(e.data))
     .catch((err: unknown) => {
-      post({ type: 'error', id: 'id' in e.data ? e.data.id : -1, message: `engine failed to start: ${message(err)}` });
+      const id = 'id' in e.data ? e.data.id : -1;
+      post({ type: 'error', id, code: 'internal', message: `engine failed to start: ${failureOf(err).message}` });
     });
 };
 

@@ -4,7 +4,9 @@
 import { TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
 import { betweenChunks, testMessage } from './tile-hooks';
-import type { TileJob, TileRequest, TileResponse } from '../shared/tiles';
+import { failureOf } from '../shared/failure';
+import type { Request, Response } from '../shared/protocol';
+import type { TileJob } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -12,10 +14,15 @@ declare const self: DedicatedWorkerGlobalScope;
 const CHUNK_STEPS = 60_000;
 
 const ready = loadCore();
-let running: { job: TileJob; cancelled: boolean } | null = null;
-const queue: TileJob[] = [];
+/** a tile job with the id of the request that brought it */
+interface Queued {
+  id: number;
+  job: TileJob;
+}
+let running: { id: number; job: TileJob; cancelled: boolean } | null = null;
+const queue: Queued[] = [];
 
-function post(msg: TileResponse, transfer: Transferable[] = []): void {
+function post(msg: Response, transfer: Transferable[] = []): void {
   self.postMessage(msg, transfer);
 }
 
@@ -30,8 +37,8 @@ function yieldToInbox(): Promise<void> {
   });
 }
 
-async function compute(job: TileJob): Promise<void> {
-  const current = { job, cancelled: false };
+async function compute({ id, job }: Queued): Promise<void> {
+  const current = { id, job, cancelled: false };
   running = current;
   const t0 = performance.now();
   let tile: TileRun | null = null;
@@ -45,7 +52,20 @@ async function compute(job: TileJob): Promise<void> {
       t.free();
       const none = new Float64Array(0);
       post(
-        { type: 'done', owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, phis: none, radii: none, steps: 0, ms: performance.now() - t0 },
+        {
+          type: 'tile',
+          id,
+          owner: job.owner,
+          gen: job.gen,
+          key: job.key,
+          rect: r,
+          codes,
+          values,
+          phis: none,
+          radii: none,
+          steps: 0,
+          ms: performance.now() - t0,
+        },
         [codes.buffer, values.buffer],
       );
       return;
@@ -56,7 +76,7 @@ async function compute(job: TileJob): Promise<void> {
       await yieldToInbox();
       betweenChunks();
       if (current.cancelled) {
-        post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
+        post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
         return;
       }
     }
@@ -65,9 +85,9 @@ async function compute(job: TileJob): Promise<void> {
     const phis = tile.phis();
     const radii = tile.radii();
     const done = { owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, phis, radii, steps: tile.steps(), ms: performance.now() - t0 };
-    post({ type: 'done', ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
+    post({ type: 'tile', id, ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
   } catch (e) {
-    post({ type: 'error', owner: job.owner, gen: job.gen, key: job.key, message: e instanceof Error ? e.message : String(e) });
+    post({ type: 'error', id, ...failureOf(e) });
   } finally {
     tile?.free();
     running = null;
@@ -78,20 +98,23 @@ async function drain(): Promise<void> {
   while (queue.length > 0 && !running) await compute(queue.shift()!);
 }
 
-self.onmessage = (e: MessageEvent<TileRequest>) => {
-  const msg = e.data;
+self.onmessage = (e: MessageEvent<Request | { type: string }>) => {
+  const msg = e.data as Request;
   if (msg.type === 'tile') {
-    queue.push(msg.job);
+    queue.push({ id: msg.id, job: msg.job });
     void ready.then(drain);
-  } else if (msg.type === 'cancel') {
+  } else if (msg.type === 'cancelTiles') {
     if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
     for (let i = queue.length - 1; i >= 0; i--) {
-      if (queue[i].owner === msg.owner && queue[i].gen < msg.gen) {
-        const [job] = queue.splice(i, 1);
-        post({ type: 'cancelled', owner: job.owner, gen: job.gen, key: job.key });
+      if (queue[i].job.owner === msg.owner && queue[i].job.gen < msg.gen) {
+        const [{ id, job }] = queue.splice(i, 1);
+        post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
       }
     }
-  } else testMessage(msg);
+  } else if (!testMessage(e.data)) {
+    const id = 'id' in msg ? msg.id : -1;
+    post({ type: 'error', id, code: 'internal', message: `a tile worker computes no ${msg.type}` });
+  }
 };
 
 void ready.then((kernel) => post({ type: 'ready', engine: engineVersion(), kernel }));

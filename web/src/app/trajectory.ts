@@ -1,0 +1,277 @@
+// The trajectory section: the two frames, the time series and the theory panel, fed by one
+// trajectory from the engine worker and played back by the player; its exports (CSV, JSON,
+// video, PNG/SVG of the frames).
+
+import { type EngineClient, escapeRadius } from '../engine/client';
+import type { AnalysisResult } from '../shared/protocol';
+import { affects, coreInitial, coreParams } from '../state/schema';
+import type { Store } from '../state/store';
+import { TrajectoryBuffer } from '../trajectory/buffer';
+import { FrameView, type Overlay } from '../views/frames';
+import type { Messages } from '../views/messages';
+import { TheoryPanel } from '../views/theory';
+import { TimeSeriesView } from '../views/timeseries';
+import { CITATION, download, trajectoryCsv, trajectoryJson } from './export';
+import { Player } from './player';
+import { addFigureExports } from './snapshot';
+import type { Status } from './status';
+import { recordVideo, videoSupported } from './video';
+
+declare const ENGINE_VERSION: string;
+
+/** Views elsewhere on the page that follow the trajectory (the phase portrait draws it too). */
+export interface TrajectoryFollower {
+  show(index: number): void;
+  setTrajectory(buffer: TrajectoryBuffer): void;
+}
+
+function $(id: string): HTMLElement {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`missing #${id}`);
+  return e;
+}
+
+/** Four significant digits: what a drag writes into the link. */
+function round(v: number): number {
+  return Number(v.toPrecision(4));
+}
+
+export class TrajectorySection {
+  readonly buffer = new TrajectoryBuffer();
+  readonly rest: FrameView;
+  readonly rotating: FrameView;
+  readonly player: Player;
+  private series: TimeSeriesView;
+  private theory: TheoryPanel;
+  private computing = false;
+  private escapedAt: number | null = null;
+  private overlays: Overlay[] = [];
+  private lastAnalysis: AnalysisResult | null = null;
+  private follower: TrajectoryFollower | null = null;
+  private plotTimer: ReturnType<typeof setTimeout> | undefined;
+  private plotting = 0;
+  private framePending = false;
+  /** heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists) */
+  whenCoarseDrawn: (f: () => void) => void = (f) => f();
+
+  constructor(
+    private readonly store: Store,
+    private readonly engine: EngineClient,
+    private readonly status: Status,
+    private readonly messages: Messages,
+    private readonly metrics: Record<string, unknown>,
+  ) {
+    this.rest = new FrameView($('frames'), {
+      kind: 'rest',
+      title: 'rest frame',
+      onPlace: (x, y) => store.set({ R0: round(Math.hypot(x, y)), th0: round(Math.atan2(y, x)) }),
+      onAim: (phi) => store.set({ ph0: round(phi) }),
+    });
+    this.rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
+    this.series = new TimeSeriesView($('series'));
+    this.theory = new TheoryPanel($('theory'));
+    this.player = this.makePlayer();
+    this.wireExports();
+    addFigureExports(this.rest.root, 'rest-frame', download);
+    addFigureExports(this.rotating.root, 'rotating-frame', download);
+    store.subscribe((s, changed) => {
+      this.player.speed = s.speed;
+      if (affects('trajectory', changed)) this.compute();
+      if (affects('theory', changed)) this.analyse();
+      if (changed.has('circ')) this.setOverlays(this.lastAnalysis);
+      // type sizes and colours come from the style sheet: redraw with the new ones
+      if (changed.has('pres') || changed.has('theme') || changed.has('ui')) {
+        requestAnimationFrame(() => {
+          this.redrawFrames();
+          this.replot();
+        });
+      }
+    });
+  }
+
+  /** The analysis views follow the trajectory once they exist. */
+  follow(f: TrajectoryFollower): void {
+    this.follower = f;
+    f.setTrajectory(this.buffer);
+  }
+
+  /** The step of the Step button and key: T/400, at least 0.05. */
+  stepSize = (): number => Math.max(0.05, this.store.get().T / 400);
+
+  private makePlayer(): Player {
+    const playButton = $('play') as HTMLButtonElement;
+    const player = new Player(
+      () => (this.computing ? this.buffer.lastTime : Infinity),
+      () => this.escapedAt ?? this.store.get().T,
+      (t) => this.showTime(t),
+      (playing) => {
+        playButton.textContent = playing ? 'Pause' : 'Play';
+        playButton.setAttribute('aria-pressed', String(playing));
+        this.metrics.fps = player.fps;
+      },
+    );
+    player.speed = this.store.get().speed;
+    playButton.addEventListener('click', () => player.toggle());
+    $('reset').addEventListener('click', () => player.reset());
+    $('step').addEventListener('click', () => player.step(this.stepSize()));
+    return player;
+  }
+
+  private showTime(t: number): void {
+    const i = this.buffer.indexAt(t);
+    this.rest.show(i);
+    this.rotating.show(i);
+    this.follower?.show(i);
+    $('clock').textContent = `t = ${t.toFixed(1)} / ${this.store.get().T}`;
+    this.series.setCursor(t);
+    this.metrics.fps = this.player.fps;
+  }
+
+  private provenance() {
+    this.store.flushUrl();
+    const s = this.store.get();
+    return { citation: CITATION, link: location.href, engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
+  }
+
+  private wireExports(): void {
+    $('export-csv').addEventListener('click', () =>
+      download(new Blob([trajectoryCsv(this.provenance(), this.buffer)], { type: 'text/csv' }), 'trajectory.csv'),
+    );
+    $('export-json').addEventListener('click', () =>
+      download(new Blob([trajectoryJson(this.provenance(), this.buffer)], { type: 'application/json' }), 'trajectory.json'),
+    );
+    const video = $('export-video') as HTMLButtonElement;
+    if (!videoSupported()) {
+      video.disabled = true;
+      video.title = 'video export needs MediaRecorder with WebM, which this browser lacks';
+    }
+    video.addEventListener('click', () => {
+      video.disabled = true;
+      video.textContent = 'Recording…';
+      this.player.reset();
+      this.player.play();
+      void recordVideo([this.rest.root, this.rotating.root], () => !this.player.playing)
+        .then((blob) => download(blob, 'rototaxis.webm'))
+        .catch((e: unknown) => this.messages.set('video', `Video export failed: ${e instanceof Error ? e.message : String(e)}`, 'error'))
+        .finally(() => {
+          video.disabled = false;
+          video.textContent = 'Video';
+        });
+    });
+  }
+
+  private redrawFrames(): void {
+    const s = this.store.get();
+    const p = coreParams(s);
+    const geometry = { l: p.l, mu: p.mu, omega: p.omega };
+    const start = { x: s.R0 * Math.cos(s.th0), y: s.R0 * Math.sin(s.th0), phi: s.ph0 };
+    const minExtent = Math.max(3, ...this.overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
+    this.rest.setData(this.buffer, geometry, start, minExtent, this.computing);
+    this.rotating.setData(this.buffer, geometry, start, minExtent, this.computing);
+    this.follower?.setTrajectory(this.buffer);
+    this.rest.root.dataset.decimation = String(this.buffer.decimation);
+    this.showTime(this.player.time);
+  }
+
+  private replot(): void {
+    clearTimeout(this.plotTimer);
+    this.plotTimer = undefined;
+    this.plotting++;
+    this.status.set('series', true);
+    this.whenCoarseDrawn(() => {
+      void this.series.update(this.buffer, this.store.get().T).finally(() => {
+        this.plotting--;
+        if (this.plotting === 0) this.status.set('series', false);
+      });
+    });
+  }
+
+  /** While samples stream in, the plots follow once a second (Plotly redraws are not cheap). */
+  private schedulePlot(): void {
+    if (this.plotTimer === undefined) this.plotTimer = setTimeout(() => this.replot(), 1000);
+  }
+
+  /** Frames redraw at most once per animation frame however fast samples arrive. */
+  private scheduleFrames(): void {
+    if (this.framePending) return;
+    this.framePending = true;
+    requestAnimationFrame(() => {
+      this.framePending = false;
+      this.redrawFrames();
+    });
+  }
+
+  /** A new trajectory for the current state; the running one is dropped. */
+  compute(): void {
+    const s = this.store.get();
+    this.buffer.clear();
+    this.computing = true;
+    this.escapedAt = null;
+    this.status.set('trajectory', true);
+    this.messages.set('engine', '');
+    this.player.seek(0);
+    this.engine.trajectory(s, {
+      onRows: (rows) => {
+        this.buffer.append(rows);
+        this.rest.root.dataset.decimation = String(this.buffer.decimation);
+        if (Number.isNaN(this.metrics.firstTrajectoryMs) && this.buffer.length > 1) {
+          // since navigation start (performance.timeOrigin)
+          this.metrics.firstTrajectoryMs = performance.now();
+        }
+        this.scheduleFrames();
+        this.schedulePlot();
+      },
+      onDone: (failure, escaped) => {
+        this.computing = false;
+        if (failure) this.messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');
+        this.escapedAt = escaped;
+        this.messages.set(
+          'escaped',
+          escaped === null ? '' : `Escaped: R passed ${escapeRadius(this.store.get())} at t = ${escaped.toFixed(1)} (positive rototaxis); the run stops there.`,
+        );
+        this.redrawFrames();
+        this.replot();
+        this.status.set('trajectory', false);
+      },
+      onError: (message) => {
+        this.computing = false;
+        this.messages.set('engine', message, 'error');
+        this.redrawFrames();
+        this.status.set('trajectory', false);
+      },
+    });
+  }
+
+  /** The theory panel and the predicted circles of the frames. */
+  analyse(): void {
+    this.status.set('theory', true);
+    this.theory.busy();
+    this.engine.analysis(
+      this.store.get(),
+      (r) => {
+        this.theory.render(r, this.store.get());
+        this.setOverlays(r);
+        this.status.set('theory', false);
+      },
+      (m) => {
+        this.theory.error(m);
+        this.status.set('theory', false);
+      },
+    );
+  }
+
+  private setOverlays(r: AnalysisResult | null): void {
+    this.lastAnalysis = r;
+    const s = this.store.get();
+    this.overlays = [];
+    if (r && s.circ) {
+      if (r.overdamped.r_star !== null && s.model === 'overdamped') this.overlays.push({ r: r.overdamped.r_star, label: 'R*', stable: true });
+      if (s.model === 'inertial') {
+        for (const c of r.circles) this.overlays.push({ r: c.b, label: `b (${c.branch}${c.stable ? '' : ', unstable'})`, stable: c.stable === true });
+      }
+    }
+    this.rest.setOverlays(this.overlays);
+    this.rotating.setOverlays(this.overlays);
+    this.redrawFrames();
+  }
+}

@@ -3,6 +3,7 @@
 //! 1. lengths ×λ: R, l, v0 ×λ; γ_R, M, D_t ×λ²;
 //! 2. time ÷s: ω, v0, M ×s; m ÷s; T ÷s;
 //! 3. forces ×c: m, γ, γ_R, M ×c.
+//!
 //! Powers of two scale floating point exactly, so there the phase-diagram tiles agree bit for bit.
 
 use rototaxis_core::classify::{self, ClassifySettings, EarlyStop, Grid, TileRect};

@@ -288,6 +288,9 @@ pub struct Stability {
     pub stable: Option<bool>,
     pub eigenvalues: Vec<Eigen>,
     pub eigenvalues_numerical: Vec<Eigen>,
+    /// why the stability is unknown (`stable` is then None): the linearisation was not finite or
+    /// its eigenvalues did not converge; never an empty list read as "no eigenvalue"
+    pub failure: Option<String>,
 }
 
 pub fn stability(p: &Params) -> Result<Vec<Stability>, FieldError> {
@@ -295,14 +298,19 @@ pub fn stability(p: &Params) -> Result<Vec<Stability>, FieldError> {
     Ok(circles(p)
         .into_iter()
         .map(|c| {
-            let eigs = eigenvalues(&linear_matrix(p, &c)).unwrap_or_default();
+            let (eigs, failure) = match eigenvalues(&linear_matrix(p, &c)) {
+                Some(e) => (e, None),
+                None => (Vec::new(), Some("the eigenvalues of eq. (23) could not be computed".to_string())),
+            };
             let ls = lambda_star(&eigs);
             Stability {
                 circle: c,
                 lambda_star: ls,
                 stable: ls.map(|l| l.re < 0.0),
                 eigenvalues: eigs,
+                // a cross-check only (tests, `rototaxis stability`): empty when it fails
                 eigenvalues_numerical: eigenvalues(&numerical_jacobian(p, &c)).unwrap_or_default(),
+                failure,
             }
         })
         .collect())

@@ -153,7 +153,12 @@ b: number, };
 
 export type Eigen = { re: number, im: number, };
 
-export type Stability = { lambda_star: Eigen | null, stable: boolean | null, eigenvalues: Array<Eigen>, eigenvalues_numerical: Array<Eigen>, branch: Branch, R0: number, omega0: number, delta: number, 
+export type Stability = { lambda_star: Eigen | null, stable: boolean | null, eigenvalues: Array<Eigen>, eigenvalues_numerical: Array<Eigen>, 
+/**
+ * why the stability is unknown (`stable` is then None): the linearisation was not finite or
+ * its eigenvalues did not converge; never an empty list read as "no eigenvalue"
+ */
+failure: string | null, branch: Branch, R0: number, omega0: number, delta: number, 
 /**
  * eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
  */

@@ -64,6 +64,8 @@ export class Controls {
     this.render(store.get());
   }
 
+  /** One control row for a field. Long on purpose: one branch per field kind (number, enum,
+   *  bool, list), so that a new kind of field is added in this one place. */
   private build(f: Field): HTMLElement {
     const row = document.createElement('div');
     row.className = `control control-${f.kind}`;

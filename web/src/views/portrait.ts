@@ -109,7 +109,14 @@ export class PortraitView {
       .attr('x', (MARGIN.left + w - MARGIN.right) / 2)
       .attr('y', h - 8);
     this.svg.select('.axis-label-y').attr('transform', `translate(14,${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
-    // the invariant lines α = 0, ±π
+    this.drawOrbits(d);
+    this.drawFlow(d);
+    this.drawFixedPoints(d);
+    this.drawTrajectory();
+  }
+
+  /** The invariant lines α = 0, ±π and the closed orbits: level curves of the invariant, eq. (12). */
+  private drawOrbits(d: PortraitData): void {
     this.svg
       .select('.lines')
       .selectAll('line')
@@ -141,7 +148,10 @@ export class PortraitView {
       .join('path')
       .attr('d', (c) => path(c) ?? '');
     this.root.dataset.levels = String(levels.length + ic.length);
-    // the flow as arrows on a coarse subgrid
+  }
+
+  /** The flow (Ṙ, α̇) of eqs. (10)–(11) as arrows on a coarse subgrid of the core's cells. */
+  private drawFlow(d: PortraitData): void {
     const arrows: { x: number; y: number; dx: number; dy: number }[] = [];
     const stepR = Math.max(1, Math.round(d.nr / 12));
     const stepA = Math.max(1, Math.round(d.na / 16));
@@ -181,6 +191,10 @@ export class PortraitView {
         .append('path')
         .attr('d', 'M0,0 L10,5 L0,10 z');
     }
+  }
+
+  /** The fixed points (R*, ±π/2). */
+  private drawFixedPoints(d: PortraitData): void {
     const fixed = d.rStar !== null && d.rStar < d.rMax ? [Math.PI / 2, -Math.PI / 2] : [];
     this.svg
       .select('.fixed')
@@ -190,7 +204,6 @@ export class PortraitView {
       .attr('cx', (a) => this.x(a))
       .attr('cy', this.y(d.rStar ?? 0))
       .attr('r', 5);
-    this.drawTrajectory();
   }
 
   private drawTrajectory(): void {

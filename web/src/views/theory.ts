@@ -72,8 +72,10 @@ export class TheoryPanel {
         tr.dataset.stable = String(c.stable);
         const cells = [c.branch, fmt(c.b), fmt(c.omega0), fmt(c.delta), fmt(c.lambda_star?.re), fmt(c.lambda_star?.im)];
         for (const v of cells) tr.appendChild(el('td', v));
-        const verdict = c.stable === null ? 'unknown' : c.stable ? 'stable' : 'unstable';
-        tr.appendChild(el('td', verdict, `verdict ${verdict}`));
+        const verdict = c.failure !== null ? 'failed' : c.stable === null ? 'unknown' : c.stable ? 'stable' : 'unstable';
+        const cell = el('td', verdict, `verdict ${verdict}`);
+        if (c.failure !== null) cell.title = c.failure;
+        tr.appendChild(cell);
         tbody.appendChild(tr);
       }
       table.appendChild(tbody);

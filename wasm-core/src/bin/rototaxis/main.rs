@@ -146,6 +146,7 @@ fn cmd_limit_cycles(f: &Flags, full: bool) -> Result<Value, UsageError> {
                 "delta": s.circle.delta, "b": s.circle.b,
                 "lambda_star": s.lambda_star.map(|l| json!({"re": l.re, "im": l.im})),
                 "stable": s.stable,
+                "failure": s.failure,
                 "residuals": limit_cycles::residuals(&p, &s.circle),
             });
             if full {

@@ -21,8 +21,10 @@ describe('the paper-figures gallery', () => {
     const page = await env.browser.newPage();
     await page.goto(`${env.url}?v=1&map=0&play=0`);
     await waitIdle(page);
-    const links = await page.$$eval('#gallery a', (as) => as.map((a) => a.getAttribute('href')));
-    expect(links).toEqual(PRESETS.map(presetLink));
+    const links = await page.$$eval('#gallery a', (as) => as.map((a) => a.getAttribute('href')!));
+    // each opens its view with the preset's state (the display fields are the page's own)
+    expect(links.map((l) => l.split('#')[1])).toEqual(PRESETS.map((p) => p.view));
+    for (const [i, l] of links.entries()) expect(decodeUrl(l.split('#')[0]).state).toEqual(decodeUrl(PRESETS[i].query).state);
     expect(new Set(PRESETS.map((p) => p.figure))).toEqual(new Set([2, 3, 4, 5, 6, 7]));
     await page.close();
   });
@@ -56,5 +58,28 @@ describe('the paper-figures gallery', () => {
       expect(seen.failedRequests).toEqual([]);
       await page.close();
     });
+  }
+});
+
+describe('a figure link lands on its view', () => {
+  for (const viewport of [
+    { width: 1280, height: 720 },
+    { width: 1920, height: 1080 },
+  ]) {
+    it(`at ${viewport.width}×${viewport.height}: each view's top in the top third of the screen`, async () => {
+      const page = await env.browser.newPage({ viewport });
+      const missed: string[] = [];
+      for (const preset of PRESETS) {
+        await page.goto(`${env.url}${presetLink(preset)}`);
+        await waitIdle(page, 90_000);
+        // the layout settles (plots take their size) after idle too: what a person sees a moment later
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        const top = await page.evaluate((id) => document.getElementById(id)!.getBoundingClientRect().top, preset.view);
+        if (!(top >= -2 && top <= viewport.height / 3)) missed.push(`${preset.id}: #${preset.view} at ${top.toFixed(0)} px`);
+        if (viewport.width === 1280) await page.screenshot({ path: `test-results/landing-${preset.id}-1280.png` });
+      }
+      expect(missed).toEqual([]);
+      await page.close();
+    }, 240_000);
   }
 });

@@ -4,6 +4,7 @@ import './style.css';
 import { AnalysisSection } from './app/analysis';
 import { download } from './app/export';
 import { buildGallery } from './app/gallery';
+import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
 import { PhaseSection } from './app/phase';
 import { addFigureExports } from './app/snapshot';
@@ -61,7 +62,7 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
 });
 new Controls($('controls'), store);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
-buildGallery($('presets'), $('gallery'));
+buildGallery($('presets'), $('gallery'), store);
 new Lecture(store, trajectory.player, trajectory.stepSize);
 
 const phase = new PhaseSection($('phase'), store, {
@@ -104,4 +105,6 @@ trajectory.compute();
 trajectory.analyse();
 if (store.get().play) trajectory.player.play();
 // a link may name a view to open at (#view-stability …): the views exist only now
-if (location.hash) document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();
+if (location.hash) landOnView(decodeURIComponent(location.hash.slice(1)));
+// and a link within the page (Fig. 2 → Fig. 3 share their state and differ in the view)
+addEventListener('hashchange', () => landOnView(decodeURIComponent(location.hash.slice(1))));

@@ -1,25 +1,43 @@
-// The paper's figures as links: in the header (short) and in the gallery (with captions).
+// The paper's figures as links: in the header (short) and in the gallery (with captions). The
+// links carry the current display fields, so a lecturer in presentation mode and the projector
+// theme stays in them: they are rewritten whenever one changes.
 
-import { PRESETS, presetLink } from '../state/presets';
+import { PRESETS, presetHref } from '../state/presets';
+import { keysOf } from '../state/schema';
+import type { Store } from '../state/store';
 
-export function buildGallery(header: HTMLElement, gallery: HTMLElement): void {
+/** The key that opens a preset, as the help and the captions name it. */
+export function keyName(hotkey: string): string {
+  return hotkey === 'l' ? 'L' : hotkey;
+}
+
+export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: Store): void {
   const list = gallery.querySelector('ul');
+  const links: { a: HTMLAnchorElement; preset: (typeof PRESETS)[number] }[] = [];
   for (const p of PRESETS) {
     const a = document.createElement('a');
-    a.href = presetLink(p);
     a.textContent = `Fig. ${p.figure}${p.id.endsWith('left') ? ' L' : p.id.endsWith('right') ? ' R' : ''}`;
-    a.title = `${p.title}: ${p.caption} (key ${p.hotkey})`;
+    a.title = `${p.title}: ${p.caption} (key ${keyName(p.hotkey)})`;
     a.dataset.preset = p.id;
     header.appendChild(a);
     const item = document.createElement('li');
     const link = document.createElement('a');
-    link.href = presetLink(p);
     link.textContent = p.title;
     link.dataset.preset = p.id;
     const cap = document.createElement('span');
     cap.className = 'caption';
-    cap.textContent = ` ${p.caption} Tests ${p.equation}. (key ${p.hotkey})`;
+    cap.textContent = ` ${p.caption} Tests ${p.equation}. (key ${keyName(p.hotkey)})`;
     item.append(link, cap);
     list?.appendChild(item);
+    links.push({ a, preset: p }, { a: link, preset: p });
   }
+  const display = keysOf('display');
+  const update = () => {
+    const s = store.get();
+    for (const { a, preset } of links) a.href = presetHref(preset, s);
+  };
+  update();
+  store.subscribe((_s, changed) => {
+    if ([...changed].some((k) => display.has(k))) update();
+  });
 }

@@ -2,7 +2,8 @@
 // overlay (?), `ui=` levels for embeds and the share sheet.
 
 import type { Player } from './player';
-import { PRESETS, presetLink } from '../state/presets';
+import { PRESETS, presetHref } from '../state/presets';
+import { keyName } from './gallery';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
@@ -14,8 +15,10 @@ export const KEYS: readonly [string, string][] = [
   ['.', 'step'],
   ['← →', 'scrub back / forward'],
   ['h', 'presentation mode: only play/pause, large type'],
+  ['t', 'theme: default or projector (light, high contrast)'],
   ['f', 'fullscreen'],
-  ['1 – 7', 'open a figure of the paper'],
+  ['2 – 7', 'open Fig. 2 … Fig. 7 of the paper (5: Fig. 5 right, the limit cycle)'],
+  ['l', 'open Fig. 5 left (epicycles)'],
   ['?', 'this help'],
   ['Esc', 'close a dialog'],
 ];
@@ -89,7 +92,7 @@ export class Lecture {
     }
     body.appendChild(dl);
     const p = document.createElement('p');
-    p.textContent = `Figures: ${PRESETS.map((x) => `${x.hotkey} ${x.title}`).join(' · ')}`;
+    p.textContent = `Figures (presentation mode and the theme are kept): ${PRESETS.map((x) => `${keyName(x.hotkey)} ${x.title}`).join(' · ')}`;
     body.appendChild(p);
     return root;
   }
@@ -180,6 +183,9 @@ export class Lecture {
       case 'h':
         this.store.set({ pres: !s.pres });
         return;
+      case 't':
+        this.store.set({ theme: s.theme === 'projector' ? 'default' : 'projector' });
+        return;
       case 'f':
         if (document.fullscreenElement) void document.exitFullscreen();
         else void document.documentElement.requestFullscreen?.().catch(() => {});
@@ -188,7 +194,10 @@ export class Lecture {
         this.help.showModal();
         return;
     }
-    const p = PRESETS.find((x) => x.hotkey === e.key);
-    if (p) location.href = presetLink(p);
+    const p = PRESETS.find((x) => x.hotkey === e.key.toLowerCase());
+    if (p) {
+      this.store.flushUrl();
+      location.href = presetHref(p, this.store.get());
+    }
   }
 }

@@ -83,7 +83,7 @@ export class TrajectorySection {
       if (changed.has('pres') || changed.has('theme') || changed.has('ui')) {
         requestAnimationFrame(() => {
           this.redrawFrames();
-          this.replot();
+          this.replot(true);
         });
       }
     });
@@ -173,13 +173,15 @@ export class TrajectorySection {
     this.showTime(this.player.time);
   }
 
-  private replot(): void {
+  /** Redraw the time series; `fit`: the layout changed, so fit the plots to their boxes too. */
+  private replot(fit = false): void {
     clearTimeout(this.plotTimer);
     this.plotTimer = undefined;
     this.plotting++;
     this.status.set('series', true);
     this.whenCoarseDrawn(() => {
-      void this.series.update(this.buffer, this.store.get().T).finally(() => {
+      const drawn = this.series.update(this.buffer, this.store.get().T);
+      void (fit ? drawn.then(() => this.series.fit()) : drawn).finally(() => {
         this.plotting--;
         if (this.plotting === 0) this.status.set('series', false);
       });

@@ -1,9 +1,13 @@
-// The paper's figures as links: the header, the gallery, the `1`–`9` keys and the tests all use
-// this list.
+// The paper's figures as links: the header, the gallery, the figure keys (key n opens Fig. n;
+// `l` opens Fig. 5 left) and the tests all use this list. A preset sets the physics and the
+// views; the display fields (presentation mode, theme, ui, embed, kernel) stay as they are.
+
+import { keysOf, type State } from './schema';
+import { decodeUrl, encodeUrl } from './url';
 
 export interface Preset {
   id: string;
-  /** the key that opens it (1–9) */
+  /** the key that opens it: the figure's number, `l` for Fig. 5 left */
   hotkey: string;
   /** the paper's figure number */
   figure: number;
@@ -19,7 +23,7 @@ export interface Preset {
 export const PRESETS: readonly Preset[] = [
   {
     id: 'fig2',
-    hotkey: '1',
+    hotkey: '2',
     figure: 2,
     title: 'Fig. 2 — overdamped phase portrait',
     caption: 'The R–α plane: the flow, closed orbits around the fixed points (R*, ±π/2), and the lines α = 0, ±π that no other orbit reaches.',
@@ -29,7 +33,7 @@ export const PRESETS: readonly Preset[] = [
   },
   {
     id: 'fig3',
-    hotkey: '2',
+    hotkey: '3',
     figure: 3,
     title: 'Fig. 3 — overdamped rosette',
     caption:
@@ -40,7 +44,7 @@ export const PRESETS: readonly Preset[] = [
   },
   {
     id: 'fig4',
-    hotkey: '3',
+    hotkey: '4',
     figure: 4,
     title: 'Fig. 4 — phase diagrams over m',
     caption:
@@ -51,7 +55,7 @@ export const PRESETS: readonly Preset[] = [
   },
   {
     id: 'fig5-left',
-    hotkey: '4',
+    hotkey: 'l',
     figure: 5,
     title: 'Fig. 5 left — m = 0.05, epicycles',
     caption:
@@ -97,4 +101,13 @@ export const PRESETS: readonly Preset[] = [
 /** The link of a preset, opening at its view. */
 export function presetLink(p: Preset): string {
   return `${p.query}#${p.view}`;
+}
+
+/** The link of a preset from the current state: its physics and views, the current display
+ *  fields (pres, theme, ui, embed, kernel), opening at its view. */
+export function presetHref(p: Preset, current: State): string {
+  const target = decodeUrl(p.query).state;
+  const display: Partial<Record<keyof State, unknown>> = {};
+  for (const k of keysOf('display')) display[k] = current[k];
+  return `${encodeUrl({ ...target, ...display } as State)}#${p.view}`;
 }

@@ -159,6 +159,13 @@ export class TimeSeriesView {
     }
   }
 
+  /** Fit every plot to its container's current size (after presentation mode, a theme, the
+   *  interface level): Plotly's own resize follows the window on a timer, too late for a page
+   *  that says it is idle. */
+  fit(): Promise<unknown> {
+    return loadPlotly().then((Plotly) => Promise.all(this.divs.map((d) => Plotly.Plots.resize(d)))).then(() => this.placeCursors());
+  }
+
   /** Re-read the theme (fonts, colours) and redraw. */
   restyle(buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
     return this.update(buffer, tMax);

@@ -146,3 +146,77 @@ describe('the figure keys in a lecture', () => {
     await page.close();
   });
 });
+
+describe('presentation mode, read from the back row (1920×1080, projector theme)', () => {
+  it('ticks ≥ 22 px, titles ≥ 26 px, thick lines, labels clear of the plot and of each other, a parameter strip, no status captions', async () => {
+    const page = await open(`${BASE}&pres=1`, { width: 1920, height: 1080 });
+    const m = await page.evaluate(() => {
+      const size = (sel: string) =>
+        [...document.querySelectorAll(sel)]
+          .filter((e) => (e as SVGGraphicsElement).getBBox?.().width !== 0)
+          .map((e) => parseFloat(getComputedStyle(e).fontSize));
+      const rects = (sel: string) =>
+        [...document.querySelectorAll(sel)]
+          .filter((e) => getComputedStyle(e).visibility !== 'hidden' && e.getBoundingClientRect().width > 0)
+          .map((e) => e.getBoundingClientRect());
+      const frame = document.querySelector('.frame-rest')!;
+      const plotTop = frame.querySelector('.axis-y')!.getBoundingClientRect().top;
+      return {
+        frameTicks: size('.frame .axis .tick text'),
+        frameTitles: size('.frame .frame-title, .frame .axis-label'),
+        mapTicks: size('#phasemap .axis .tick text'),
+        mapTitles: size('#phasemap .map-title, #phasemap .axis-label'),
+        plotTicks: size('#series .xtick text, #series .ytick text'),
+        plotTitles: size('#series .gtitle, #series .xtitle, #series .ytitle'),
+        path: parseFloat(getComputedStyle(document.documentElement).getPropertyValue('--path-width')),
+        labels: rects('.frame-rest .overlay text').map((r) => ({ top: r.top, bottom: r.bottom, left: r.left, right: r.right })),
+        title: frame.querySelector('.frame-title')!.getBoundingClientRect().right,
+        plotTop,
+        strip: document.getElementById('param-strip')!.textContent,
+        stripSize: parseFloat(getComputedStyle(document.getElementById('param-strip')!).fontSize),
+        captions: rects('#phase figcaption').length,
+        mapWidth: document.getElementById('phasemap')!.getBoundingClientRect().width,
+        viewsWidth: document.querySelector('.views')!.getBoundingClientRect().width,
+      };
+    });
+    for (const [what, sizes, min] of [
+      ['frame ticks', m.frameTicks, 22],
+      ['frame titles', m.frameTitles, 26],
+      ['map ticks', m.mapTicks, 22],
+      ['map titles', m.mapTitles, 26],
+      ['time-series ticks', m.plotTicks, 22],
+      ['time-series titles', m.plotTitles, 26],
+    ] as const) {
+      expect(sizes.length, what).toBeGreaterThan(0);
+      expect(Math.min(...sizes), what).toBeGreaterThanOrEqual(min);
+    }
+    expect(m.path).toBeGreaterThanOrEqual(3);
+    // the circles' labels: above the plot, right of the title, apart from each other
+    expect(m.labels.length).toBeGreaterThan(0);
+    for (const [i, a] of m.labels.entries()) {
+      expect(a.bottom).toBeLessThanOrEqual(m.plotTop + 1);
+      expect(a.left).toBeGreaterThan(m.title);
+      for (const b of m.labels.slice(i + 1)) expect(a.right <= b.left || b.right <= a.left || a.bottom <= b.top || b.bottom <= a.top).toBe(true);
+    }
+    expect(m.strip).toContain('m = 0.15');
+    expect(m.strip).toContain('γ_R = 0.25');
+    expect(m.strip).toContain('φ_int = π/4');
+    expect(m.stripSize).toBeGreaterThanOrEqual(26);
+    expect(m.captions).toBe(0);
+    expect(m.mapWidth).toBeGreaterThanOrEqual(m.viewsWidth / 2);
+    await page.screenshot({ path: 'test-results/presentation-1920.png' });
+    await page.close();
+  });
+
+  it('shows the six Fig. 4 panels on one screen', async () => {
+    const fig4 = PRESETS.find((p) => p.id === 'fig4')!;
+    const page = await open(`${fig4.query}&pres=1&theme=projector#phase`, { width: 1920, height: 1080 });
+    const panels = await page.$$eval('.tomography .phasemap', (els) =>
+      els.map((e) => e.getBoundingClientRect()).map((r) => ({ top: r.top, bottom: r.bottom })),
+    );
+    expect(panels).toHaveLength(6);
+    const span = Math.max(...panels.map((p) => p.bottom)) - Math.min(...panels.map((p) => p.top));
+    expect(span).toBeLessThanOrEqual(1080);
+    await page.close();
+  });
+});

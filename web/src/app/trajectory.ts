@@ -4,7 +4,8 @@
 
 import { type EngineClient, escapeRadius } from '../engine/client';
 import type { AnalysisResult } from '../shared/protocol';
-import { affects, coreInitial, coreParams } from '../state/schema';
+import { affects, coreInitial, coreParams, type State } from '../state/schema';
+import { formatNumber } from '../state/url';
 import type { Store } from '../state/store';
 import { TrajectoryBuffer } from '../trajectory/buffer';
 import { FrameView, type Overlay } from '../views/frames';
@@ -74,8 +75,10 @@ export class TrajectorySection {
     this.wireExports();
     addFigureExports(this.rest.root, 'rest-frame', download);
     addFigureExports(this.rotating.root, 'rotating-frame', download);
+    this.showParameters(store.get());
     store.subscribe((s, changed) => {
       this.player.speed = s.speed;
+      if (affects('trajectory', changed)) this.showParameters(s);
       if (affects('trajectory', changed)) this.compute();
       if (affects('theory', changed)) this.analyse();
       if (changed.has('circ')) this.setOverlays(this.lastAnalysis);
@@ -87,6 +90,17 @@ export class TrajectorySection {
         });
       }
     });
+  }
+
+  /** The strip of presentation mode: the parameters and the start of what is on screen. */
+  private showParameters(s: State): void {
+    const n = (v: number, angle = false) => {
+      const f = formatNumber(v, angle);
+      return f.includes('pi') ? f.replace('pi', 'π') : String(Number(v.toPrecision(4)));
+    };
+    const model = s.model === 'overdamped' ? 'overdamped · ' : '';
+    $('param-strip').textContent =
+      `${model}m = ${n(s.m)}   γ = ${n(s.g)}   γ_R = ${n(s.gr)}   ·   R_int = ${n(s.R0)}   θ_int = ${n(s.th0, true)}   φ_int = ${n(s.ph0, true)}`;
   }
 
   /** The analysis views follow the trajectory once they exist. */

@@ -35,13 +35,14 @@ export interface FrameOptions {
   onAim?: (phi: number) => void;
 }
 
-const MARGIN = { top: 34, right: 14, bottom: 52, left: 58 };
+/** Margins and axis-label offsets, for the page's type and presentation mode's larger type. */
+const MARGINS = {
+  normal: { top: 34, right: 14, bottom: 52, left: 58, labelX: 46, labelY: 44 },
+  pres: { top: 46, right: 18, bottom: 78, left: 92, labelX: 70, labelY: 70 },
+};
+const margin = () => (document.documentElement.dataset.pres === '1' ? MARGINS.pres : MARGINS.normal);
 const ARROW_PX = 46;
 
-/** Circles smaller than this carry no label (it would cover the swimmer). */
-const MIN_LABELLED_RADIUS_PX = 14;
-/** Labels closer than this to another are left out. */
-const LABEL_GAP_PX = 13;
 /** Segments per stroke of the path. */
 const STROKE_PIECE = 256;
 
@@ -53,6 +54,7 @@ export class FrameView {
   private x = d3.scaleLinear();
   private y = d3.scaleLinear();
   private size = 0;
+  private margin: (typeof MARGINS)['normal'] = MARGINS.normal;
   private extent = 3;
   private buffer: TrajectoryBuffer | null = null;
   private geometry: Geometry = { l: 1, mu: 1, omega: 1 };
@@ -97,7 +99,7 @@ export class FrameView {
       .attr('class', 'axis-label axis-label-y')
       .attr('text-anchor', 'middle')
       .text(opts.kind === 'rest' ? 'y / l' : 'y′ / l');
-    this.svg.append('text').attr('class', 'frame-title').attr('x', MARGIN.left).attr('y', 22).text(opts.title);
+    this.svg.append('text').attr('class', 'frame-title').attr('x', MARGINS.normal.left).attr('y', 22).text(opts.title);
     this.plot.append('g').attr('class', 'overlays');
     const centre = this.plot.append('g').attr('class', 'centre');
     centre.append('line').attr('x1', -7).attr('x2', 7);
@@ -133,8 +135,10 @@ export class FrameView {
 
   private resize(): void {
     const size = Math.floor(Math.min(this.root.clientWidth, this.root.clientHeight || this.root.clientWidth));
-    if (size <= 0 || size === this.size) return;
+    const m = margin();
+    if (size <= 0 || (size === this.size && m === this.margin)) return;
     this.size = size;
+    this.margin = m;
     const dpr = window.devicePixelRatio || 1;
     this.canvas.width = size * dpr;
     this.canvas.height = size * dpr;
@@ -145,9 +149,10 @@ export class FrameView {
   }
 
   private rescale(): void {
-    const inner = this.size - Math.max(MARGIN.left + MARGIN.right, MARGIN.top + MARGIN.bottom);
-    const x0 = MARGIN.left;
-    const y0 = MARGIN.top;
+    const M = this.margin;
+    const inner = this.size - Math.max(M.left + M.right, M.top + M.bottom);
+    const x0 = M.left;
+    const y0 = M.top;
     this.x.domain([-this.extent, this.extent]).range([x0, x0 + inner]);
     this.y.domain([-this.extent, this.extent]).range([y0 + inner, y0]);
     const ticks = this.size > 420 ? 7 : 5;
@@ -159,8 +164,12 @@ export class FrameView {
     this.plot
       .select('.axis-label-x')
       .attr('x', x0 + inner / 2)
-      .attr('y', y0 + inner + 46);
-    this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - 44},${y0 + inner / 2}) rotate(-90)`);
+      .attr('y', y0 + inner + M.labelX);
+    this.plot.select('.axis-label-y').attr('transform', `translate(${x0 - M.labelY},${y0 + inner / 2}) rotate(-90)`);
+    this.svg
+      .select('.frame-title')
+      .attr('x', x0)
+      .attr('y', M.top - 12);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
     this.pathDirty = true;
     this.draw();
@@ -168,6 +177,8 @@ export class FrameView {
 
   /** New data (or more of it): the extent follows the largest radius. */
   setData(buffer: TrajectoryBuffer, geometry: Geometry, initial: Initial, minExtent: number, streaming = false): void {
+    // presentation mode changes the margins even where the frame keeps its size
+    this.resize();
     this.buffer = buffer;
     this.geometry = geometry;
     this.initial = initial;
@@ -204,6 +215,7 @@ export class FrameView {
       .data(overlays.filter((o) => Number.isFinite(o.r) && o.r > 0));
     const enter = sel.enter().append('g');
     enter.append('circle');
+    enter.append('line');
     enter.append('text');
     sel.exit().remove();
     this.drawOverlays();
@@ -214,31 +226,42 @@ export class FrameView {
     const cy = this.y(0);
     const k = this.x(1) - this.x(0);
     const extent = this.extent * 1.02;
-    // labels sit on top of their circles; one that would land on another's (concentric circles
-    // a few pixels apart) or on a circle too small to carry it is left out, its circle kept
-    const placed: number[] = [];
+    const M = this.margin;
+    // the circles' labels form a legend in the row above the plot, right-aligned, each after a
+    // sample of its circle's line: a label never lies on the path, on a circle or on another
+    // label. One that would reach the frame's title is left out, its circle kept.
+    const title = (this.svg.select<SVGTextElement>('.frame-title').node()?.getBBox?.().width ?? 0) + M.left + 16;
+    // and clear of the frame's PNG/SVG buttons, where they are shown
+    const exports = this.root.querySelector<HTMLElement>('.figure-exports');
+    const reserved = exports && exports.offsetWidth > 0 ? exports.offsetWidth + 10 : 0;
+    let right = this.size - M.right - reserved;
+    const baseline = M.top - 12;
     this.plot
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
       .each(function (o) {
         // a circle larger than the view is left out rather than drawn across the axes
+        const visible = o.r <= extent;
         const g = d3
           .select(this)
           .attr('class', `overlay${o.stable ? '' : ' unstable'}`)
-          .attr('visibility', o.r <= extent ? 'visible' : 'hidden');
+          .attr('visibility', visible ? 'visible' : 'hidden');
         g.select('circle')
           .attr('cx', cx)
           .attr('cy', cy)
           .attr('r', o.r * k);
-        const y = cy - o.r * k - 5;
-        const fits = o.r <= extent && o.r * k >= MIN_LABELLED_RADIUS_PX && placed.every((p) => Math.abs(p - y) >= LABEL_GAP_PX);
-        if (fits) placed.push(y);
-        g.select('text')
-          .attr('x', cx)
-          .attr('y', y)
-          .attr('text-anchor', 'middle')
-          .attr('visibility', fits ? null : 'hidden')
-          .text(o.label);
+        const text = g.select<SVGTextElement>('text').attr('text-anchor', 'end').attr('x', right).attr('y', baseline).text(o.label);
+        const w = visible ? (text.node()?.getComputedTextLength?.() ?? 0) : 0;
+        const sample = Math.max(18, 0.03 * right);
+        const fits = visible && right - w - sample - 8 >= title;
+        text.attr('visibility', fits ? null : 'hidden');
+        g.select('line')
+          .attr('x1', right - w - sample - 6)
+          .attr('x2', right - w - 6)
+          .attr('y1', baseline - 5)
+          .attr('y2', baseline - 5)
+          .attr('visibility', fits ? null : 'hidden');
+        if (fits) right -= w + sample + 24;
       });
   }
 

@@ -25,8 +25,12 @@ export interface PaintRecord {
   level: number;
 }
 
-const MARGIN = { top: 28, right: 12, bottom: 42, left: 50 };
-const COMPACT = { top: 22, right: 6, bottom: 22, left: 28 };
+/** Margins (and where the axis titles sit) for the page's type, small multiples, and presentation
+ *  mode's larger type (ticks 24 px, titles 28 px). */
+const MARGIN = { top: 28, right: 12, bottom: 42, left: 50, labelX: 8, labelY: 14 };
+const COMPACT = { top: 22, right: 6, bottom: 22, left: 28, labelX: 4, labelY: 10 };
+const MARGIN_PRES = { top: 44, right: 18, bottom: 80, left: 92, labelX: 10, labelY: 26 };
+const COMPACT_PRES = { top: 40, right: 12, bottom: 44, left: 64, labelX: 4, labelY: 22 };
 
 export class PhaseMapView implements MapSink {
   readonly root: HTMLElement;
@@ -99,7 +103,9 @@ export class PhaseMapView implements MapSink {
   }
 
   private get margin() {
-    return this.opts.compact ? COMPACT : MARGIN;
+    const pres = document.documentElement.dataset.pres === '1';
+    if (this.opts.compact) return pres ? COMPACT_PRES : COMPACT;
+    return pres ? MARGIN_PRES : MARGIN;
   }
 
   private layout(): void {
@@ -141,8 +147,12 @@ export class PhaseMapView implements MapSink {
     this.svg
       .select('.axis-label-x')
       .attr('x', (m.left + w - m.right) / 2)
-      .attr('y', h - 8);
-    this.svg.select('.axis-label-y').attr('transform', `translate(14,${(m.top + h - m.bottom) / 2}) rotate(-90)`);
+      .attr('y', h - m.labelX);
+    this.svg.select('.axis-label-y').attr('transform', `translate(${m.labelY},${(m.top + h - m.bottom) / 2}) rotate(-90)`);
+    this.svg
+      .select('.map-title')
+      .attr('x', m.left)
+      .attr('y', m.top - 10);
     this.drawWalls();
     this.drawMarker();
   }

@@ -7,7 +7,12 @@ import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { gridPath } from './grid-projection';
 
-const MARGIN = { top: 30, right: 14, bottom: 44, left: 52 };
+/** Margins (and where the axis titles sit) for the page's type and presentation mode's. */
+const MARGINS = {
+  normal: { top: 30, right: 14, bottom: 44, left: 52, labelX: 8, labelY: 14 },
+  pres: { top: 46, right: 18, bottom: 82, left: 84, labelX: 10, labelY: 26 },
+};
+const margin = () => (document.documentElement.dataset.pres === '1' ? MARGINS.pres : MARGINS.normal);
 /** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
 const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
 
@@ -40,9 +45,9 @@ export class PortraitView {
     this.svg
       .append('text')
       .attr('class', 'map-title')
-      .attr('x', MARGIN.left)
+      .attr('x', MARGINS.normal.left)
       .attr('y', 20)
-      .text('overdamped phase portrait (Fig. 2), eqs. (eom_alpha), (transcedental)');
+      .text('the R–α plane: flow (eqs. 10–11), closed orbits of I (eq. 12)');
     for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
     this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('α = θ − φ');
     this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R / l');
@@ -90,6 +95,7 @@ export class PortraitView {
     const d = this.data;
     const { w, h } = this.size;
     if (!d || w === 0) return;
+    const MARGIN = margin();
     this.x.range([MARGIN.left, w - MARGIN.right]);
     this.y.domain([0, d.rMax]).range([h - MARGIN.bottom, MARGIN.top]);
     const ticks = [-Math.PI, -Math.PI / 2, 0, Math.PI / 2, Math.PI];
@@ -107,8 +113,12 @@ export class PortraitView {
     this.svg
       .select('.axis-label-x')
       .attr('x', (MARGIN.left + w - MARGIN.right) / 2)
-      .attr('y', h - 8);
-    this.svg.select('.axis-label-y').attr('transform', `translate(14,${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
+      .attr('y', h - MARGIN.labelX);
+    this.svg.select('.axis-label-y').attr('transform', `translate(${MARGIN.labelY},${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
+    this.svg
+      .select('.map-title')
+      .attr('x', MARGIN.left)
+      .attr('y', MARGIN.top - 10);
     this.drawOrbits(d);
     this.drawFlow(d);
     this.drawFixedPoints(d);

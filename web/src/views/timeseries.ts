@@ -56,7 +56,11 @@ export const PANELS: readonly Panel[] = [
   },
 ];
 
-const MARGIN = { l: 56, r: 10, t: 30, b: 38 };
+/** The plot's margins for tick labels of `font` px and titles of `title` px: room for both, so an
+ *  axis title never sits on the tick labels whatever the type size. */
+function margins(font: number, title: number): { l: number; r: number; t: number; b: number } {
+  return { l: Math.round(2.6 * font + 1.3 * title), r: 10, t: Math.round(1.6 * title + 8), b: Math.round(1.4 * font + 1.4 * title) };
+}
 
 /** Plotly draws at most this many points per trace; the buffer is strided down to it. */
 const MAX_POINTS = 4000;
@@ -67,6 +71,7 @@ export class TimeSeriesView {
   private pending: Promise<unknown> = Promise.resolve();
   private cursor = 0;
   private tMax = 1;
+  private margin = margins(13, 14);
 
   constructor(container: HTMLElement) {
     for (const p of PANELS) {
@@ -90,15 +95,22 @@ export class TimeSeriesView {
   private layout(p: Panel, tMax: number): Partial<PlotlyType.Layout> {
     const css = getComputedStyle(document.documentElement);
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
+    const title = parseFloat(css.getPropertyValue('--plot-title-font')) || font + 1;
+    this.margin = margins(font, title);
     return {
-      title: { text: p.title, font: { size: font + 1 }, x: 0.02, xanchor: 'left' },
-      margin: { l: MARGIN.l, r: MARGIN.r, t: MARGIN.t, b: MARGIN.b },
+      title: { text: p.title, font: { size: title }, x: 0.02, xanchor: 'left' },
+      margin: this.margin,
       height: parseFloat(css.getPropertyValue('--plot-height')) || 220,
       font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
       paper_bgcolor: 'rgba(0,0,0,0)',
       plot_bgcolor: 'rgba(0,0,0,0)',
-      xaxis: { title: { text: 't  (1/ω)' }, range: [0, tMax], zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
-      yaxis: { title: { text: p.yTitle }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
+      xaxis: {
+        title: { text: 't  (1/ω)', font: { size: title } },
+        range: [0, tMax],
+        zeroline: false,
+        gridcolor: css.getPropertyValue('--grid').trim() || '#ddd',
+      },
+      yaxis: { title: { text: p.yTitle, font: { size: title } }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1.02, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)' },
     };
@@ -150,12 +162,13 @@ export class TimeSeriesView {
   private placeCursors(): void {
     for (let k = 0; k < this.divs.length; k++) {
       const div = this.divs[k];
-      const width = div.clientWidth - MARGIN.l - MARGIN.r;
+      const m = this.margin;
+      const width = div.clientWidth - m.l - m.r;
       const u = Math.min(1, Math.max(0, this.cursor / this.tMax));
       const c = this.cursors[k];
-      c.style.left = `${MARGIN.l + u * width}px`;
-      c.style.top = `${MARGIN.t}px`;
-      c.style.height = `${Math.max(0, div.clientHeight - MARGIN.t - MARGIN.b)}px`;
+      c.style.left = `${m.l + u * width}px`;
+      c.style.top = `${m.t}px`;
+      c.style.height = `${Math.max(0, div.clientHeight - m.t - m.b)}px`;
     }
   }
 
@@ -163,7 +176,9 @@ export class TimeSeriesView {
    *  interface level): Plotly's own resize follows the window on a timer, too late for a page
    *  that says it is idle. */
   fit(): Promise<unknown> {
-    return loadPlotly().then((Plotly) => Promise.all(this.divs.map((d) => Plotly.Plots.resize(d)))).then(() => this.placeCursors());
+    return loadPlotly()
+      .then((Plotly) => Promise.all(this.divs.map((d) => Plotly.Plots.resize(d))))
+      .then(() => this.placeCursors());
   }
 
   /** Re-read the theme (fonts, colours) and redraw. */

@@ -220,3 +220,23 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
     await page.close();
   });
 });
+
+describe('equations are cited by their numbers', () => {
+  it('no LaTeX label of the source appears in the page text, its tooltips or its labels', async () => {
+    const page = await open('?v=1&play=0&stab=1&acc=1', { width: 1366, height: 768 });
+    const text = await page.evaluate(() => {
+      const parts = [document.body.textContent ?? ''];
+      for (const e of document.querySelectorAll('[title], [aria-label]')) parts.push(e.getAttribute('title') ?? '', e.getAttribute('aria-label') ?? '');
+      for (const e of document.querySelectorAll('svg text')) parts.push(e.textContent ?? '');
+      return parts.join('\n');
+    });
+    await page.keyboard.press('?');
+    const help = (await page.textContent('#help')) ?? '';
+    for (const label of ['eom', 'transcedental', 'radius_limit', 'linearized', 'eq:']) {
+      expect(text.includes(label) || help.includes(label), label).toBe(false);
+    }
+    expect(text).not.toMatch(/Sec\. Overdamped(?! Dynamics)/);
+    expect(text).toContain('eq. (12)');
+    await page.close();
+  });
+});

@@ -27,7 +27,7 @@ export const PRESETS: readonly Preset[] = [
     figure: 2,
     title: 'Fig. 2 — overdamped phase portrait',
     caption: 'The R–α plane: the flow, closed orbits around the fixed points (R*, ±π/2), and the lines α = 0, ±π that no other orbit reaches.',
-    equation: 'eqs. (eom_alpha)–(eom_alpha2), invariant eq. (transcedental)',
+    equation: 'eqs. (10)–(11), invariant eq. (12)',
     query: '?v=1&model=overdamped&pu=0&m=2&g=1&gr=1&v0=1&mu=1&w=1&l=1&R0=5&th0=pi/4&ph0=0&T=60&map=0',
     view: 'view-portrait',
   },
@@ -38,7 +38,7 @@ export const PRESETS: readonly Preset[] = [
     title: 'Fig. 3 — overdamped rosette',
     caption:
       'Overdamped swimmer from R_int = 5, θ_int = π/4, φ_int = 0 with κ0 = v0 = 1: a rosette about R* = 1, closed in (R, α) but quasi-periodic in real space.',
-    equation: 'eqs. (eom_o)–(eom_o2), R* = √(v0/κ0)',
+    equation: 'eqs. (5)–(6), R* = √(v0/κ0)',
     query: '?v=1&model=overdamped&pu=0&m=2&g=1&gr=1&v0=1&mu=1&w=1&l=1&R0=5&th0=pi/4&ph0=0&T=60&map=0',
     view: 'frames',
   },
@@ -49,7 +49,7 @@ export const PRESETS: readonly Preset[] = [
     title: 'Fig. 4 — phase diagrams over m',
     caption:
       'Fates of initial conditions φ_int ∈ (−π, π), R_int ∈ (0, 10) for γ_R = 0.2, γ = 0.5, μ̃ = 1: confined (blue) or escaping (yellow) at m = 0.08 … 0.40. Spiral domain walls; the confined domain grows as m falls.',
-    equation: 'eqs. (1)–(3) with a radial cut-off at time T',
+    equation: 'eqs. (1), (2), (4) with a radial cut-off at time T',
     query: '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4',
     view: 'phase',
   },
@@ -60,7 +60,7 @@ export const PRESETS: readonly Preset[] = [
     title: 'Fig. 5 left — m = 0.05, epicycles',
     caption:
       'Light swimmer (m = 0.05, γ = 0.5, γ_R = 0.25) from R_int = 2.5, φ_int = π/4: below m* the circle is unstable and the orbit stays epicyclic, with an oscillating torque.',
-    equation: 'eqs. (1)–(3)',
+    equation: 'eqs. (1), (2), (4)',
     query: '?v=1&m=0.05&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200',
     view: 'frames',
   },
@@ -70,7 +70,7 @@ export const PRESETS: readonly Preset[] = [
     figure: 5,
     title: 'Fig. 5 right — m = 0.15, limit cycle',
     caption: 'Heavier swimmer (m = 0.15): the phases lock, the torque becomes constant and the orbit settles on the circle of radius b ≈ 2.582 (branch B+).',
-    equation: 'eq. (radius_limit)',
+    equation: 'eq. (22)',
     query: '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200',
     view: 'frames',
   },
@@ -81,7 +81,7 @@ export const PRESETS: readonly Preset[] = [
     title: 'Fig. 6 — stability of the circle',
     caption:
       'R(T)/b from simulation and Re, Im λ* of the linearisation against m, for the Fig. 5 parameters and initial condition: the circle is stable between the two transitions m*.',
-    equation: 'eq. (linearized_eom), Re λ*(m*) = 0',
+    equation: 'eq. (23), Re λ*(m*) = 0',
     query: '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&stab=1&smin=0.02&smax=1&sn=60&map=0&play=0',
     view: 'view-stability',
   },

@@ -229,7 +229,7 @@ export const FIELDS: readonly Field[] = [
     affects: ['trajectory', 'theory', 'map', 'stability'],
     label: 'Model',
     options: ['inertial', 'overdamped'],
-    help: 'inertial: eqs. (1)–(2); overdamped: eqs. (eom_o)–(eom_o2)',
+    help: 'inertial: eqs. (1)–(2); overdamped: eqs. (5)–(6)',
   },
   {
     kind: 'bool',
@@ -584,7 +584,7 @@ export const FIELDS: readonly Field[] = [
     category: 'view',
     affects: ['stability'],
     label: 'Limit-cycle stability vs m (Fig. 6)',
-    help: 'R(T)/b from simulation and Re, Im λ* from eq. (linearized_eom) against m',
+    help: 'R(T)/b from simulation and Re, Im λ* from eq. (23) against m',
   },
   {
     kind: 'number',

@@ -1,5 +1,5 @@
-// The overdamped phase portrait (Fig. 2) in the R–α plane: the flow of eqs. (eom_alpha)–(eom_alpha2)
-// as arrows, the closed orbits as level curves of the invariant of eq. (transcedental), the fixed
+// The overdamped phase portrait (Fig. 2) in the R–α plane: the flow of eqs. (10)–(11)
+// as arrows, the closed orbits as level curves of the invariant of eq. (12), the fixed
 // points (R*, ±π/2), the invariant lines α = 0, ±π, and the current trajectory moving on it.
 
 import * as d3 from 'd3';

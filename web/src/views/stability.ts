@@ -1,5 +1,5 @@
 // Stability of the circular limit cycle against m (Fig. 6, Plotly): (a) R(T)/b from simulation
-// from the current initial condition, (b) Re λ* and (c) Im λ* from eq. (linearized_eom) for every
+// from the current initial condition, (b) Re λ* and (c) Im λ* from eq. (23) for every
 // circle branch, the transitions m* found by root finding, and the current m.
 
 import type PlotlyType from 'plotly.js-dist-min';
@@ -50,7 +50,7 @@ export class StabilityView {
     this.root.appendChild(this.failureNote);
     const cap = document.createElement('figcaption');
     cap.textContent =
-      '(a) R(T)/b from simulation (b of branch B+; escaping runs on the top edge). (b) Re λ* and (c) Im λ* of each circle, eq. (linearized_eom), zero mode excluded. Dashed: m* where Re λ* = 0; orange: the current m.';
+      '(a) R(T)/b from simulation (b of branch B+; escaping runs on the top edge). (b) Re λ* and (c) Im λ* of each circle, eq. (23), zero mode excluded. Dashed: m* where Re λ* = 0; orange: the current m.';
     this.root.appendChild(cap);
   }
 

@@ -46,16 +46,16 @@ export class TheoryPanel {
       dd.append(v, el('span', eq, 'eq'));
       dl.append(dt, dd);
     };
-    add('κ0 = (m/2)μ̃lω²/γ_R', fmt(od.kappa0), 'Sec. Overdamped', 'kappa0');
+    add('κ0 = (m/2)μ̃lω²/γ_R', fmt(od.kappa0), 'Sec. "Overdamped Dynamics"', 'kappa0');
     add('R* = √(v0/κ0)', fmt(od.r_star), 'fixed point (R*, ±π/2)', 'r_star');
     add('√(2κ0 v0)', fmt(od.linear_frequency), 'linear frequency about R*', 'linear_frequency');
-    add('R sin α · e^(−κ0R²/2v0)', fmt(od.invariant), 'invariant, eq. (transcedental)', 'invariant');
+    add('R sin α · e^(−κ0R²/2v0)', fmt(od.invariant), 'invariant, eq. (12)', 'invariant');
     add('δR̃max', fmt(od.epicycle_amplitude), 'epicycle amplitude (linear)', 'epicycle_amplitude');
     const parts: HTMLElement[] = [dl];
     if (s.model === 'overdamped') {
       parts.push(el('p', 'The overdamped rosette is closed in the (R, α) plane but quasi-periodic in real space: it does not close.', 'note'));
     }
-    const h = el('h3', 'Circular limit cycles — eq. (radius_limit), stability from eq. (linearized_eom)');
+    const h = el('h3', 'Circular limit cycles — eq. (22), stability from eq. (23)');
     parts.push(h);
     if (r.circles.length === 0) {
       parts.push(el('p', s.M !== 0 ? 'No circular orbit for these parameters.' : 'No circular orbit (needs v0 > 0 and ω ≠ 0).', 'note'));

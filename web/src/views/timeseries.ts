@@ -43,7 +43,7 @@ export const PANELS: readonly Panel[] = [
       { series: 'theta_dot', name: 'θ̇', colour: RED },
     ],
   },
-  { id: 'torque', title: 'rototactic torque τ, eq. (3) (Fig. 3e, 5f)', yTitle: 'τ', traces: [{ series: 'torque', name: 'τ', colour: BLACK }] },
+  { id: 'torque', title: 'rototactic torque τ, eq. (4) (Fig. 3e, 5f)', yTitle: 'τ', traces: [{ series: 'torque', name: 'τ', colour: BLACK }] },
   {
     id: 'radial',
     title: 'R, Ṙ and v² (Fig. 3f)',

@@ -87,8 +87,8 @@ function chromiumStep(facts) {
       ],
     };
   }
-  const how = facts.aptGet ? 'sudo apt-get install -y chromium' : "install Debian's chromium package";
-  return { what: 'chromium', action: 'stop', line: `Chromium is missing at ${path}: run \`${how}\`, or set CHROMIUM_PATH to a Chromium binary.` };
+  const how = facts.aptGet ? 'run `sudo apt-get install -y chromium`' : 'install Chromium with your package manager';
+  return { what: 'chromium', action: 'stop', line: `Chromium is missing at ${path}: ${how}, or set CHROMIUM_PATH to a Chromium binary.` };
 }
 
 function ran(cmd, args) {

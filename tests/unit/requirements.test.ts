@@ -118,6 +118,8 @@ describe('node scripts/requirements.mjs chromium', () => {
     expect(r.status).toBe(1);
     const lines = r.stderr.trim().split('\n');
     expect(lines).toHaveLength(1);
-    expect(lines[0]).toMatch(/^npm test cannot run: Chromium is missing at \/nonexistent\/chromium: run `.+`, or set CHROMIUM_PATH/);
+    expect(lines[0]).toBe(
+      'npm test cannot run: Chromium is missing at /nonexistent/chromium: install Chromium with your package manager, or set CHROMIUM_PATH to a Chromium binary.',
+    );
   });
 });

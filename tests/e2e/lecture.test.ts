@@ -71,6 +71,12 @@ describe('?ui= levels and embeds', () => {
     expect(await basic.locator('#ctl-gr').isVisible()).toBe(true);
     expect(await basic.locator('#ctl-Dt').isVisible()).toBe(false);
     expect(await basic.locator('#ctl-res').isVisible()).toBe(false);
+    // basic can be left from the page: the interface control is there, and full brings every control back
+    expect(await basic.locator('#ctl-ui').isVisible()).toBe(true);
+    await basic.selectOption('#ctl-ui', 'full');
+    expect(await basic.locator('#ctl-Dt').isVisible()).toBe(true);
+    // the link follows (written shortly after the change)
+    await basic.waitForURL((u) => u.searchParams.get('ui') === null);
     await basic.close();
     const none = await open('?v=1&ui=none&embed=1&map=0&play=0');
     expect(await none.locator('#controls').isVisible()).toBe(false);

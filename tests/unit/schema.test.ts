@@ -75,6 +75,7 @@ describe('KEYS_OF_VIEW', () => {
   });
 
   it('the basic interface shows the paper parameters and the initial condition', () => {
-    expect(sorted(BASIC_KEYS)).toEqual(['R0', 'T', 'g', 'gr', 'm', 'model', 'ph0', 'speed', 'th0']);
+    // and the interface level itself, so that basic can be left from the page
+    expect(sorted(BASIC_KEYS)).toEqual(['R0', 'T', 'g', 'gr', 'm', 'model', 'ph0', 'speed', 'th0', 'ui']);
   });
 });

@@ -671,6 +671,8 @@ export const FIELDS: readonly Field[] = [
     kind: 'enum',
     key: 'ui',
     category: 'display',
+    // shown in the basic interface too: the way back to every control
+    basic: true,
     affects: [],
     label: 'Interface',
     options: ['full', 'basic', 'none'],

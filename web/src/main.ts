@@ -52,6 +52,8 @@ status.describe = (view) => {
   return VIEW_NAMES[view] ?? view;
 };
 const messages = new Messages($('messages'));
+// a drag, a slider or a key that wrote a value out of range: clamped or refused, and said so
+store.onAdjusted = (key, message) => messages.set(`adjusted-${String(key)}`, message);
 for (const [i, m] of decoded.messages.entries()) messages.set(`url-${i}`, m.message);
 
 // ---- the sections ----

@@ -780,3 +780,42 @@ export function coreParams(s: State): CoreParams {
 export function coreInitial(s: State): CoreInitial {
   return { r0: s.R0, theta0: s.th0, phi0: s.ph0, init_velocity: s.iv };
 }
+
+/**
+ * A value the UI is about to write (a drag, a slider, a key), admitted as a link would be: a
+ * number past a bound is clamped to it, one that cannot be (NaN, the open lower bound) or an
+ * unknown option is refused. `message` names the field and the allowed range when the value
+ * was changed or refused; `value` is undefined when refused.
+ */
+export function admit<K extends keyof State>(key: K, value: State[K]): { value: State[K] | undefined; message?: string } {
+  const f = FIELD_BY_KEY.get(key);
+  if (!f) return { value };
+  const name = f.kind === 'number' ? f.symbol : key;
+  switch (f.kind) {
+    case 'number': {
+      const v = value as number;
+      // + 0: −0 is written as 0, as a link reads it
+      if (inRange(f, v)) return { value: (v + 0) as State[K] };
+      const allowed = describeRange(f);
+      if (Number.isFinite(v)) {
+        if (v > f.max) return { value: f.max as State[K], message: `${name} = ${v} is past ${allowed}: set to ${f.max}` };
+        if (!f.openMin && v < f.min) return { value: f.min as State[K], message: `${name} = ${v} is past ${allowed}: set to ${f.min}` };
+        if (f.integer && inRange(f, Math.round(v))) return { value: Math.round(v) as State[K] };
+      }
+      return { value: undefined, message: `${name} = ${v} is not allowed (${allowed}): the value is kept` };
+    }
+    case 'enum':
+      return f.options.includes(value as string)
+        ? { value }
+        : { value: undefined, message: `${key} = ${String(value)} is not one of ${f.options.join(', ')}: the value is kept` };
+    case 'list': {
+      const items = value as number[];
+      const kept = items.filter((x) => inRange(f, x)).slice(0, f.maxItems);
+      return kept.length === items.length
+        ? { value }
+        : { value: kept as State[K], message: `${key}: ${items.length - kept.length} value(s) outside ${describeRange(f)} or past ${f.maxItems} left out` };
+    }
+    case 'bool':
+      return { value: Boolean(value) as State[K] };
+  }
+}

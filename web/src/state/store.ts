@@ -1,7 +1,7 @@
 // One store; views subscribe and render from it. Every change is written to the URL with
 // history.replaceState (no history entries), after a short pause so a drag writes it once.
 
-import type { State } from './schema';
+import { admit, type State } from './schema';
 import { encodeUrl } from './url';
 
 export type Listener = (state: State, changed: ReadonlySet<keyof State>) => void;
@@ -12,6 +12,8 @@ export class Store {
   private urlTimer: ReturnType<typeof setTimeout> | undefined;
   /** told when a URL write is pending and when it is done (the page is not idle before) */
   onUrlPending: ((pending: boolean) => void) | null = null;
+  /** told when a written value was clamped or refused: it names the field and the range */
+  onAdjusted: ((key: keyof State, message: string) => void) | null = null;
 
   constructor(
     initial: State,
@@ -24,13 +26,22 @@ export class Store {
     return this.state;
   }
 
+  /** Change some fields. Every value is admitted as a link would be (clamped into its range or
+   *  refused, with a message), whatever wrote it: so the state is always one a link may hold. */
   set(patch: Partial<State>): void {
     const changed = new Set<keyof State>();
+    const next = { ...this.state };
     for (const [k, v] of Object.entries(patch) as [keyof State, State[keyof State]][]) {
-      if (this.state[k] !== v) changed.add(k);
+      const a = admit(k, v);
+      if (a.message) this.onAdjusted?.(k, a.message);
+      if (a.value === undefined) continue;
+      if (!sameValue(this.state[k], a.value)) {
+        changed.add(k);
+        (next as Record<keyof State, unknown>)[k] = a.value;
+      }
     }
     if (changed.size === 0) return;
-    this.state = { ...this.state, ...patch };
+    this.state = next;
     clearTimeout(this.urlTimer);
     this.onUrlPending?.(true);
     this.urlTimer = setTimeout(() => this.flushUrl(), 120);
@@ -48,6 +59,11 @@ export class Store {
     this.listeners.add(l);
     return () => this.listeners.delete(l);
   }
+}
+
+function sameValue(a: unknown, b: unknown): boolean {
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
+  return a === b;
 }
 
 function defaultWriteUrl(query: string): void {

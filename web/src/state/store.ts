@@ -2,7 +2,7 @@
 // history.replaceState (no history entries), after a short pause so a drag writes it once.
 
 import { admit, type State } from './schema';
-import { encodeUrl } from './url';
+import { encodeUrl, sameValue } from './url';
 
 export type Listener = (state: State, changed: ReadonlySet<keyof State>) => void;
 
@@ -59,11 +59,6 @@ export class Store {
     this.listeners.add(l);
     return () => this.listeners.delete(l);
   }
-}
-
-function sameValue(a: unknown, b: unknown): boolean {
-  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
-  return a === b;
 }
 
 function defaultWriteUrl(query: string): void {

@@ -142,7 +142,8 @@ function formatValue(f: Field, v: unknown): string {
   return String(v);
 }
 
-function sameValue(a: unknown, b: unknown): boolean {
+/** Two values of a field are the same (lists element by element). */
+export function sameValue(a: unknown, b: unknown): boolean {
   if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, i) => x === b[i]);
   return a === b;
 }

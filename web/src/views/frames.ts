@@ -4,6 +4,7 @@
 
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
+import { marginsFor } from './plot-margins';
 
 export type FrameKind = 'rest' | 'rotating';
 
@@ -40,7 +41,7 @@ const MARGINS = {
   normal: { top: 34, right: 14, bottom: 52, left: 58, labelX: 46, labelY: 44 },
   pres: { top: 46, right: 18, bottom: 78, left: 92, labelX: 70, labelY: 70 },
 };
-const margin = () => (document.documentElement.dataset.pres === '1' ? MARGINS.pres : MARGINS.normal);
+const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 const ARROW_PX = 46;
 
 /** Segments per stroke of the path. */
@@ -208,6 +209,9 @@ export class FrameView {
         same.stable ||= o.stable;
       } else overlays.push({ ...o });
     }
+    // the legend is filled from the right in this order, and what does not fit is left out:
+    // the stable circles (where the swimmer may settle) come first
+    overlays.sort((a, b) => Number(b.stable) - Number(a.stable));
 
     const sel = this.plot
       .select('.overlays')

@@ -5,6 +5,7 @@
 import * as d3 from 'd3';
 import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
+import { type Margins, marginsFor, placeTitles } from './plot-margins';
 import type { CachedTile } from '../phase/cache';
 import { CONFINED, ESCAPED, OUTCOMES, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
 
@@ -102,10 +103,8 @@ export class PhaseMapView implements MapSink {
     new ResizeObserver(() => this.layout()).observe(plot);
   }
 
-  private get margin() {
-    const pres = document.documentElement.dataset.pres === '1';
-    if (this.opts.compact) return pres ? COMPACT_PRES : COMPACT;
-    return pres ? MARGIN_PRES : MARGIN;
+  private get margin(): Margins {
+    return this.opts.compact ? marginsFor(COMPACT, COMPACT_PRES) : marginsFor(MARGIN, MARGIN_PRES);
   }
 
   private layout(): void {
@@ -144,15 +143,7 @@ export class PhaseMapView implements MapSink {
       .attr('transform', `translate(0,${h - m.bottom})`)
       .call(piTicks);
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(ticks));
-    this.svg
-      .select('.axis-label-x')
-      .attr('x', (m.left + w - m.right) / 2)
-      .attr('y', h - m.labelX);
-    this.svg.select('.axis-label-y').attr('transform', `translate(${m.labelY},${(m.top + h - m.bottom) / 2}) rotate(-90)`);
-    this.svg
-      .select('.map-title')
-      .attr('x', m.left)
-      .attr('y', m.top - 10);
+    placeTitles(this.svg, m, w, h);
     this.drawWalls();
     this.drawMarker();
   }

@@ -6,13 +6,14 @@ import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { gridPath } from './grid-projection';
+import { marginsFor, placeTitles } from './plot-margins';
 
 /** Margins (and where the axis titles sit) for the page's type and presentation mode's. */
 const MARGINS = {
   normal: { top: 30, right: 14, bottom: 44, left: 52, labelX: 8, labelY: 14 },
   pres: { top: 46, right: 18, bottom: 82, left: 84, labelX: 10, labelY: 26 },
 };
-const margin = () => (document.documentElement.dataset.pres === '1' ? MARGINS.pres : MARGINS.normal);
+const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 /** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
 const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
 
@@ -110,15 +111,7 @@ export class PortraitView {
           .tickFormat((_, i) => labels[i]),
       );
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${MARGIN.left},0)`).call(d3.axisLeft(this.y).ticks(6));
-    this.svg
-      .select('.axis-label-x')
-      .attr('x', (MARGIN.left + w - MARGIN.right) / 2)
-      .attr('y', h - MARGIN.labelX);
-    this.svg.select('.axis-label-y').attr('transform', `translate(${MARGIN.labelY},${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
-    this.svg
-      .select('.map-title')
-      .attr('x', MARGIN.left)
-      .attr('y', MARGIN.top - 10);
+    placeTitles(this.svg, MARGIN, w, h);
     this.drawOrbits(d);
     this.drawFlow(d);
     this.drawFixedPoints(d);

@@ -41,4 +41,22 @@ describe('the offline build (dist/offline/index.html)', () => {
     expect(requests).toEqual([]);
     await context.close();
   });
+
+  it('runs the lecture sequence from file://: a scene with its numbers, PageDown to the next', async () => {
+    const context = await browser.newContext({ offline: true, viewport: { width: 1920, height: 1080 } });
+    const page = await context.newPage();
+    const seen = watch(page);
+    await page.goto(`${pathToFileURL(FILE).href}?scene=4&pres=1&theme=projector`);
+    await waitIdle(page, 60_000);
+    expect(await page.locator('.scene-count').textContent()).toBe('Scene 4 of 7');
+    expect(await page.locator('.scene-text').textContent()).toMatch(/m\* = 0\.0796\d/);
+    await page.keyboard.press('PageDown');
+    await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 5 of 7');
+    await waitIdle(page, 120_000);
+    expect(await page.getAttribute('#phasemap', 'data-tiles-done')).toBe(await page.getAttribute('#phasemap', 'data-tiles-total'));
+    expect(new URL(page.url()).searchParams.get('scene')).toBe('5');
+    expect(await page.evaluate(() => document.documentElement.dataset.pres)).toBe('1');
+    expect(seen.consoleErrors).toEqual([]);
+    await context.close();
+  });
 });

@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle, watch } from './browser';
+import { legibility } from './legibility';
 
 const env = useEnvironment();
 
@@ -207,6 +208,19 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
     await page.screenshot({ path: 'test-results/presentation-1920.png' });
     await page.close();
   });
+
+  for (const id of ['fig2', 'fig4', 'fig5-right', 'fig6', 'fig7']) {
+    it(`${id}: every label ≥ 22 px and title ≥ 26 px, none clipped or overprinted`, async () => {
+      const p = PRESETS.find((x) => x.id === id)!;
+      const page = await open(`${p.query}&pres=1&theme=projector#${p.view}`, { width: 1920, height: 1080 });
+      const read = await legibility(page);
+      expect(read.smallestTick).toBeGreaterThanOrEqual(22);
+      expect(read.smallestTitle).toBeGreaterThanOrEqual(26);
+      expect(read.clipped).toEqual([]);
+      expect(read.overprinted).toEqual([]);
+      await page.close();
+    });
+  }
 
   it('shows the six Fig. 4 panels on one screen', async () => {
     const fig4 = PRESETS.find((p) => p.id === 'fig4')!;

@@ -49,6 +49,8 @@ describe('link length', () => {
       if (f.kind === 'number') s[f.key] = f.integer ? f.max : -123.456789012345;
       else if (f.kind === 'list') s[f.key] = Array.from({ length: f.maxItems }, (_, i) => 0.123456789012345 + i);
       else if (f.kind === 'enum') s[f.key] = f.options[f.options.length - 1];
+      // a lecturer's own sequence is the one field that may be long: it is compressed (sequence.ts)
+      else if (f.kind === 'text') s[f.key] = '';
       else s[f.key] = !DEFAULTS[f.key];
     }
     const link = `https://example.org/rototaxis/${encodeUrl(s as unknown as State)}`;

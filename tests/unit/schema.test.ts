@@ -10,7 +10,7 @@ describe('FIELDS', () => {
     expect(FIELDS.map((f) => f.key).sort()).toEqual(Object.keys(DEFAULTS).sort());
     expect(new Set(FIELDS.map((f) => f.key)).size).toBe(FIELDS.length);
     for (const f of FIELDS) {
-      expect(['physics', 'view', 'display']).toContain(f.category);
+      expect(['physics', 'view', 'display', 'lecture']).toContain(f.category);
       for (const v of f.affects) expect(VIEWS).toContain(v);
     }
   });

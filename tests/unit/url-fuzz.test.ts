@@ -4,6 +4,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { FIELDS, inRange, type State } from '../../web/src/state/schema';
 import { decodeUrl, encodeUrl } from '../../web/src/state/url';
+import { decodeSequence } from '../../web/src/state/sequence';
 
 const RUNS = Number(process.env.FUZZ_RUNS ?? 10_000);
 
@@ -49,11 +50,14 @@ const query = fc.oneof(
 );
 
 function valid(s: State): boolean {
+  const scenes = decodeSequence(s.seq);
+  if (scenes.ok && s.scene > scenes.scenes.length) return false;
   return FIELDS.every((f) => {
     const v = s[f.key];
     if (f.kind === 'number') return inRange(f, v as number);
     if (f.kind === 'enum') return f.options.includes(v as string);
     if (f.kind === 'bool') return typeof v === 'boolean';
+    if (f.kind === 'text') return typeof v === 'string' && v.length <= f.maxLength && decodeSequence(v).ok;
     return Array.isArray(v) && v.length <= f.maxItems && v.every((x) => inRange(f, x));
   });
 }

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
 import { DEFAULTS, FIELDS, FIG4_MASSES, type State } from '../../web/src/state/schema';
-import { decodeUrl, encodeUrl, formatNumber, parseNumber } from '../../web/src/state/url';
+import { decodeUrl, encodeUrl, formatNumber, parseNumber, sceneBase } from '../../web/src/state/url';
+import { SCENES } from '../../web/src/state/scenes';
 
 describe('parseNumber(text)', () => {
   it('reads decimals, exponents and multiples of π', () => {
@@ -110,14 +111,18 @@ describe('encodeUrl(state)', () => {
           let v = Number((f.slider.min + r * span).toPrecision(4));
           if (f.integer) v = Math.round(v);
           if (f.openMin && v <= f.min) v = f.slider.max;
+          // a scene of the built-in sequence (0: none): the link is then written against its state
+          if (f.key === 'scene') v = Math.floor(r * (SCENES.length + 1));
           (s as unknown as Record<string, unknown>)[f.key] = v;
         } else if (f.kind === 'enum') (s as unknown as Record<string, unknown>)[f.key] = f.options[Math.floor(r * f.options.length)];
         else if (f.kind === 'list') (s as unknown as Record<string, unknown>)[f.key] = FIG4_MASSES.slice(0, Math.floor(r * 7));
+        else if (f.kind === 'text') (s as unknown as Record<string, unknown>)[f.key] = '';
         else (s as unknown as Record<string, unknown>)[f.key] = r < 0.5;
       }
       const back = decodeUrl(encodeUrl(s));
       expect(back.messages).toEqual([]);
-      const expected = s.pu ? { ...s, v0: DEFAULTS.v0, l: DEFAULTS.l, w: DEFAULTS.w } : s;
+      const base = s.scene > 0 ? sceneBase('', s.scene) : DEFAULTS;
+      const expected = s.pu ? { ...s, v0: base.v0, l: base.l, w: base.w } : s;
       expect(back.state).toEqual(expected);
     }
   });
@@ -172,6 +177,8 @@ describe('the published keys', () => {
     ['refine', 'enum'],
     ['kernel', 'enum'],
     ['tomo', 'list'],
+    ['scene', 'number'],
+    ['seq', 'text'],
   ];
 
   it('are all still read, with the same kind', () => {

@@ -6,6 +6,7 @@ import { download } from './app/export';
 import { buildGallery } from './app/gallery';
 import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
+import { SequenceSection } from './app/sequence';
 import { PhaseSection } from './app/phase';
 import { addFigureExports } from './app/snapshot';
 import { Status } from './app/status';
@@ -43,6 +44,7 @@ const VIEW_NAMES: Record<string, string> = {
   portrait: 'phase portrait',
   stability: 'stability sweep',
   accuracy: 'linear-theory map',
+  scene: 'lecture scene',
 };
 status.describe = (view) => {
   if (view === 'map') {
@@ -65,7 +67,10 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
 new Controls($('controls'), store);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
 buildGallery($('presets'), $('gallery'), store);
-new Lecture(store, trajectory.player, trajectory.stepSize);
+const sequence = new SequenceSection(store, engine, status);
+trajectory.onAnalysed = (r) => sequence.setAnalysis(r);
+sequence.onLayout = () => trajectory.relayout();
+new Lecture(store, trajectory.player, trajectory.stepSize, sequence);
 
 const phase = new PhaseSection($('phase'), store, {
   busy: (view, busy) => status.set(view, busy),

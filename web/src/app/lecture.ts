@@ -2,6 +2,7 @@
 // overlay (?), `ui=` levels for embeds and the share sheet.
 
 import type { Player } from './player';
+import type { SequenceSection } from './sequence';
 import { PRESETS, presetHref } from '../state/presets';
 import { keyName } from './gallery';
 import type { State } from '../state/schema';
@@ -19,6 +20,8 @@ export const KEYS: readonly [string, string][] = [
   ['f', 'fullscreen'],
   ['2 – 7', 'open Fig. 2 … Fig. 7 of the paper (5: Fig. 5 right, the limit cycle)'],
   ['l', 'open Fig. 5 left (epicycles)'],
+  ['s', 'lecture sequence: start at scene 1, or leave it'],
+  ['PageDown PageUp', 'next / previous scene (what a presentation clicker sends)'],
   ['?', 'this help'],
   ['Esc', 'close a dialog'],
 ];
@@ -61,6 +64,7 @@ export class Lecture {
     private readonly store: Store,
     private readonly player: Player,
     private readonly stepSize: () => number,
+    private readonly sequence: SequenceSection,
   ) {
     this.help = this.buildHelp();
     this.share = this.buildShare();
@@ -192,6 +196,18 @@ export class Lecture {
         return;
       case '?':
         this.help.showModal();
+        return;
+      case 's':
+        if (this.sequence.active) this.sequence.leave();
+        else this.sequence.go(1);
+        return;
+      case 'PageDown':
+      case 'PageUp':
+        // outside a sequence the keys scroll the page, as everywhere
+        if (!this.sequence.active) return;
+        if (e.key === 'PageDown') this.sequence.next();
+        else this.sequence.previous();
+        e.preventDefault();
         return;
     }
     const p = PRESETS.find((x) => x.hotkey === e.key.toLowerCase());

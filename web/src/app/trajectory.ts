@@ -52,6 +52,8 @@ export class TrajectorySection {
   private plotTimer: ReturnType<typeof setTimeout> | undefined;
   private plotting = 0;
   private framePending = false;
+  /** told each analysis the theory panel shows (the lecture card names its numbers) */
+  onAnalysed: (r: AnalysisResult) => void = () => {};
   /** heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists) */
   whenCoarseDrawn: (f: () => void) => void = (f) => f();
 
@@ -83,12 +85,16 @@ export class TrajectorySection {
       if (affects('theory', changed)) this.analyse();
       if (changed.has('circ')) this.setOverlays(this.lastAnalysis);
       // type sizes and colours come from the style sheet: redraw with the new ones
-      if (changed.has('pres') || changed.has('theme') || changed.has('ui')) {
-        requestAnimationFrame(() => {
-          this.redrawFrames();
-          this.replot(true);
-        });
-      }
+      if (changed.has('pres') || changed.has('theme') || changed.has('ui')) this.relayout();
+    });
+  }
+
+  /** Redraw the frames and refit the time series to their boxes (after a display change, or a
+   *  scene that shows or hides them). */
+  relayout(): void {
+    requestAnimationFrame(() => {
+      this.redrawFrames();
+      this.replot(true);
     });
   }
 
@@ -241,9 +247,12 @@ export class TrajectorySection {
         this.computing = false;
         if (failure) this.messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');
         this.escapedAt = escaped;
+        // the note is about the frames: a scene that hides them does not show it
         this.messages.set(
           'escaped',
-          escaped === null ? '' : `Escaped: R passed ${escapeRadius(this.store.get())} at t = ${escaped.toFixed(1)} (positive rototaxis); the run stops there.`,
+          escaped === null || $('frames').hidden
+            ? ''
+            : `Escaped: R passed ${escapeRadius(this.store.get())} at t = ${escaped.toFixed(1)} (positive rototaxis); the run stops there.`,
         );
         this.redrawFrames();
         this.replot();
@@ -267,6 +276,7 @@ export class TrajectorySection {
       (r) => {
         this.theory.render(r, this.store.get());
         this.setOverlays(r);
+        this.onAnalysed(r);
         this.status.set('theory', false);
       },
       (m) => {

@@ -97,6 +97,19 @@ export class EngineClient {
     this.send({ type: 'stability', id, params: coreParams(state), initial: coreInitial(state), masses, t_end: state.T, model: state.model });
   }
 
+  private transitionsId = 0;
+  private onTransitions: ((t: Transition[]) => void) | null = null;
+
+  /** The masses m* in [lo, hi] where a circle changes stability (eq. 24); a newer request
+   *  supersedes an older one. */
+  transitions(state: State, lo: number, hi: number, onResult: (t: Transition[]) => void, onError: (m: string) => void): void {
+    const id = this.nextId++;
+    this.transitionsId = id;
+    this.onTransitions = onResult;
+    this.onOtherError.set(id, onError);
+    this.send({ type: 'transitions', id, params: coreParams(state), lo, hi });
+  }
+
   private receive(msg: Response): void {
     switch (msg.type) {
       case 'ready':
@@ -116,10 +129,16 @@ export class EngineClient {
       case 'stability':
         if (msg.id === this.stabilityId) this.onStability?.(msg.rows, msg.done, msg.transitions);
         break;
+      case 'transitions':
+        if (msg.id === this.transitionsId) this.onTransitions?.(msg.transitions);
+        this.onOtherError.delete(msg.id);
+        break;
       case 'error':
         if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
         else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
-        else if ((msg.id === this.portraitId || msg.id === this.stabilityId) && this.onOtherError.has(msg.id)) this.onOtherError.get(msg.id)?.(msg.message);
+        else if ((msg.id === this.portraitId || msg.id === this.stabilityId || msg.id === this.transitionsId) && this.onOtherError.has(msg.id)) {
+          this.onOtherError.get(msg.id)?.(msg.message);
+        }
         break;
     }
   }

@@ -40,6 +40,8 @@ export interface Requests {
   portrait: { id: number; params: CoreParams; initial: CoreInitial; nr: number; na: number };
   /** Fig. 6: circles and λ* at each mass, and R(T)/b from simulation */
   stability: { id: number; params: CoreParams; initial: CoreInitial; masses: number[]; t_end: number; model: Model };
+  /** the masses m* in [lo, hi] where Re λ* of a circle crosses zero (eq. 24), for a scene's card */
+  transitions: { id: number; params: CoreParams; lo: number; hi: number };
   /** stop request `id` */
   cancel: { id: number };
   /** a tile worker: compute one tile */
@@ -56,6 +58,7 @@ export interface Responses {
   portrait: { id: number; portrait: PortraitData };
   /** rows computed so far (streamed); `transitions` comes with the last */
   stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
+  transitions: { id: number; transitions: Transition[] };
   /** a tile is done, or was dropped by a `cancelTiles` */
   tile: { id: number } & TileResult;
   tileCancelled: { id: number; owner: string; gen: number; key: string };

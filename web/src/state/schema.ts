@@ -78,13 +78,19 @@ export interface State {
   ui: 'full' | 'basic' | 'none';
   /** embedded in another page (an iframe): no header */
   embed: boolean;
+  /** the lecture sequence's scene on screen, counted from 1; 0: none */
+  scene: number;
+  /** a lecturer's own sequence (state/sequence.ts); '': the built-in one */
+  seq: string;
 }
 
 /**
- * What a field is: the physics (a preset or a scene changes it), how a view is set up, or how the
- * page is shown (`display`: presets, figure keys and scenes keep it).
+ * What a field is: the physics (a preset or a scene changes it), how a view is set up, how the
+ * page is shown (`display`: presets, figure keys and scenes keep it), or where a lecture
+ * sequence stands (`lecture`: a scene's state is the base its link is written against; a preset
+ * leaves the sequence).
  */
-export type Category = 'physics' | 'view' | 'display';
+export type Category = 'physics' | 'view' | 'display' | 'lecture';
 
 /** The views that recompute when a field changes. */
 export const VIEWS = ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'] as const;
@@ -153,7 +159,16 @@ export interface ListField extends FieldBase {
   help: string;
 }
 
-export type Field = NumberField | EnumField | BoolField | ListField;
+/** Free text (a lecture sequence); what it holds is checked where it is read. */
+export interface TextField extends FieldBase {
+  kind: 'text';
+  key: 'seq';
+  label: string;
+  maxLength: number;
+  help: string;
+}
+
+export type Field = NumberField | EnumField | BoolField | ListField | TextField;
 
 const PI = Math.PI;
 
@@ -214,6 +229,8 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   theme: 'default',
   ui: 'full',
   embed: false,
+  scene: 0,
+  seq: '',
 });
 
 /** The masses of Fig. 4 (a)–(f). */
@@ -680,6 +697,28 @@ export const FIELDS: readonly Field[] = [
   },
   { kind: 'bool', key: 'embed', category: 'display', affects: [], label: 'Embedded', help: 'for an iframe: no page header' },
   {
+    kind: 'number',
+    key: 'scene',
+    category: 'lecture',
+    affects: [],
+    label: 'Lecture scene',
+    symbol: 'scene',
+    min: 0,
+    max: 30,
+    integer: true,
+    slider: { min: 0, max: 30 },
+    help: 'the scene of the lecture sequence on screen, counted from 1 (0: none)',
+  },
+  {
+    kind: 'text',
+    key: 'seq',
+    category: 'lecture',
+    affects: [],
+    label: 'Lecture sequence',
+    maxLength: 20000,
+    help: "a lecturer's own sequence of scenes; empty: the built-in one",
+  },
+  {
     kind: 'enum',
     key: 'early',
     category: 'view',
@@ -817,5 +856,9 @@ export function admit<K extends keyof State>(key: K, value: State[K]): { value: 
     }
     case 'bool':
       return { value: Boolean(value) as State[K] };
+    case 'text':
+      return typeof value === 'string' && value.length <= f.maxLength
+        ? { value }
+        : { value: undefined, message: `${key} is not text of at most ${f.maxLength} characters: the value is kept` };
   }
 }

@@ -2,6 +2,7 @@
 // history.replaceState (no history entries), after a short pause so a drag writes it once.
 
 import { admit, type State } from './schema';
+import { admitLecture } from './sequence';
 import { encodeUrl, sameValue } from './url';
 
 export type Listener = (state: State, changed: ReadonlySet<keyof State>) => void;
@@ -39,6 +40,14 @@ export class Store {
         changed.add(k);
         (next as Record<keyof State, unknown>)[k] = a.value;
       }
+    }
+    // the one rule across fields: a scene lies within its sequence
+    if (changed.has('scene') || changed.has('seq')) {
+      const lecture = admitLecture(next, this.state.seq);
+      if (lecture.message) this.onAdjusted?.(changed.has('seq') ? 'seq' : 'scene', lecture.message);
+      next.scene = lecture.scene;
+      next.seq = lecture.seq;
+      for (const k of ['scene', 'seq'] as const) if (next[k] === this.state[k]) changed.delete(k);
     }
     if (changed.size === 0) return;
     this.state = next;

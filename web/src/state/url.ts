@@ -1,7 +1,9 @@
 // The URL is the state: `?v=1&m=0.15&g=0.5&gr=0.25…`. Decoding never throws: a bad value keeps
 // its default and yields a message naming the key, the value and the allowed range.
 
+import { SCENES } from './scenes';
 import { DEFAULTS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
+import { decodeSequence } from './sequence';
 
 export interface UrlMessage {
   key: string;
@@ -70,6 +72,8 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
       if (raw === '1' || raw === 'true') return { ok: true, value: true };
       if (raw === '0' || raw === 'false') return { ok: true, value: false };
       return { ok: false, allowed: '1 or 0' };
+    case 'text':
+      return raw.length <= f.maxLength ? { ok: true, value: raw } : { ok: false, allowed: `text of at most ${f.maxLength} characters` };
     case 'list': {
       const allowed = `up to ${f.maxItems} comma-separated numbers, each ${describeRange(f)}`;
       if (raw.trim() === '') return { ok: true, value: [] };
@@ -81,18 +85,75 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
 }
 
 export function decodeUrl(search: string): Decoded {
-  const state: State = { ...DEFAULTS };
   const messages: UrlMessage[] = [];
   let params: URLSearchParams;
   try {
     params = new URLSearchParams(search);
   } catch {
-    return { state, messages: [{ key: '', value: '', message: 'the link could not be read; defaults used' }] };
+    return { state: { ...DEFAULTS }, messages: [{ key: '', value: '', message: 'the link could not be read; defaults used' }] };
   }
+  // the lecture sequence first: a scene's state is the base the rest of the link is read against
+  const lecture = decodeLecture(params, messages);
+  const base = lecture.scene > 0 ? sceneBase(lecture.seq, lecture.scene, messages) : DEFAULTS;
+  const state = decodeInto(params, { ...base, ...lecture }, messages, LECTURE_KEYS);
+  return { state, messages };
+}
+
+const LECTURE_KEYS: ReadonlySet<string> = new Set(['scene', 'seq']);
+
+/** `scene=` and `seq=`: a bad sequence falls back to the built-in one, a scene past its end to
+ *  its last scene, each with a message. */
+function decodeLecture(params: URLSearchParams, messages: UrlMessage[]): { scene: number; seq: string } {
+  const picked = decodeInto(new URLSearchParams([...params].filter(([k]) => LECTURE_KEYS.has(ALIASES[k] ?? k))), { ...DEFAULTS }, messages, new Set());
+  let { seq, scene } = picked;
+  const decoded = decodeSequence(seq);
+  if (!decoded.ok) {
+    messages.push({ key: 'seq', value: seq, message: `seq = ${shown(seq)} is not a lecture sequence (${decoded.reason}): the built-in sequence is used` });
+    seq = '';
+  }
+  const count = decoded.ok ? decoded.scenes.length : SCENES.length;
+  if (scene > count) {
+    messages.push({
+      key: 'scene',
+      value: String(scene),
+      message: `scene = ${scene} is past the sequence's ${count} scenes (an integer in [1, ${count}]): scene ${count} is opened`,
+    });
+    scene = count;
+  }
+  return { scene, seq };
+}
+
+const baseCache = new Map<string, { state: State; messages: UrlMessage[] }>();
+
+/** The state of scene `n` (from 1) of a sequence: its query over the defaults, with the display
+ *  and lecture fields at their defaults. */
+export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): State {
+  const key = `${n}|${seq}`;
+  let hit = baseCache.get(key);
+  if (!hit) {
+    const decoded = decodeSequence(seq);
+    const scenes = decoded.ok ? decoded.scenes : SCENES;
+    const scene = scenes[Math.min(Math.max(1, n), scenes.length) - 1];
+    const own: UrlMessage[] = [];
+    const state = decodeInto(new URLSearchParams(scene.query), { ...DEFAULTS }, own, new Set());
+    for (const f of FIELDS) if (f.category === 'display' || f.category === 'lecture') (state as unknown as Record<string, unknown>)[f.key] = DEFAULTS[f.key];
+    hit = { state, messages: own.map((m) => ({ ...m, message: `scene ${n}: ${m.message}` })) };
+    if (baseCache.size > 64) baseCache.clear();
+    baseCache.set(key, hit);
+  }
+  messages.push(...hit.messages);
+  return hit.state;
+}
+
+/** Read the keys of a link onto `base`, skipping `skip`; every refused value keeps the base's
+ *  and says why. */
+function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[], skip: ReadonlySet<string>): State {
+  const state: State = { ...base };
   const seen = new Set<string>();
   const given = new Set<string>();
   for (const [rawKey, raw] of params) {
     const key = ALIASES[rawKey] ?? rawKey;
+    if (skip.has(key)) continue;
     if (key === 'v') {
       if (raw !== String(SCHEMA_VERSION)) {
         messages.push({ key, value: raw, message: `v = ${shown(raw)} is not a known link version: read as v=${SCHEMA_VERSION}` });
@@ -117,7 +178,7 @@ export function decodeUrl(search: string): Decoded {
       messages.push({
         key,
         value: raw,
-        message: `${key} = ${shown(raw)} is not allowed (${r.allowed}): the default ${formatDefault(f)} is used`,
+        message: `${key} = ${shown(raw)} is not allowed (${r.allowed}): the ${base === DEFAULTS || sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's"} ${formatValue(f, base[f.key])} is used`,
       });
     }
   }
@@ -128,11 +189,7 @@ export function decodeUrl(search: string): Decoded {
       if (given.has(key)) messages.push({ key, value: String(state[key]), message: `${key} is ignored with paper units on (pu=1)` });
     }
   }
-  return { state, messages };
-}
-
-function formatDefault(f: Field): string {
-  return formatValue(f, DEFAULTS[f.key]);
+  return state;
 }
 
 function formatValue(f: Field, v: unknown): string {
@@ -148,12 +205,14 @@ export function sameValue(a: unknown, b: unknown): boolean {
   return a === b;
 }
 
-/** The link for a state: v=1 and every value that differs from its default. */
+/** The link for a state: v=1 and every value that differs from its default; in a lecture
+ *  sequence, `scene=` (and `seq=`) and every value that differs from the scene's. */
 export function encodeUrl(state: State): string {
   const parts = [`v=${SCHEMA_VERSION}`];
+  const base = state.scene > 0 ? sceneBase(state.seq, state.scene) : DEFAULTS;
   for (const f of FIELDS) {
     const v = state[f.key];
-    const d = DEFAULTS[f.key];
+    const d = f.category === 'lecture' ? DEFAULTS[f.key] : base[f.key];
     // paper units: v0, l, ω are derived, so not written
     if (state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w')) continue;
     // explicit units: write v0, l, ω always, so the link reads the same if defaults ever change

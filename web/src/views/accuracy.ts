@@ -7,9 +7,12 @@ import * as d3 from 'd3';
 import type { CachedTile } from '../phase/cache';
 import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
+import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 import { FAILED, type Rect } from '../shared/tiles';
 
-const MARGIN = { top: 30, right: 70, bottom: 46, left: 60 };
+const MARGIN = { top: 30, right: 70, bottom: 46, left: 60, labelX: 8, labelY: 16 };
+/** presentation mode: room for 24 px ticks and 28 px titles (tests/e2e/presentation.test.ts) */
+const MARGIN_PRES = { top: 54, right: 118, bottom: 86, left: 104, labelX: 12, labelY: 30 };
 /** The colour scale saturates at this deviation. */
 const SCALE_MAX = 0.1;
 export const CONTOUR = 0.05;
@@ -55,8 +58,8 @@ export class AccuracyView implements MapSink {
     this.canvas.setAttribute('aria-label', 'map of the linear-theory deviation |Δ_R − 1|');
     plot.appendChild(this.canvas);
     this.svg = d3.select(plot).append('svg');
-    this.svg.append('text').attr('class', 'map-title').attr('x', MARGIN.left).attr('y', 20).text('linear-theory accuracy |Δ_R − 1| (Fig. 7)');
-    for (const c of ['axis-x', 'axis-y', 'contour', 'legend']) this.svg.append('g').attr('class', c);
+    this.svg.append('text').attr('class', 'map-title').text('linear-theory accuracy |Δ_R − 1| (Fig. 7)');
+    for (const c of ['axis axis-x', 'axis axis-y', 'contour', 'legend axis']) this.svg.append('g').attr('class', c);
     this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('δR0 / R*');
     this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('δα0 / π');
     const cap = document.createElement('figcaption');
@@ -154,31 +157,28 @@ export class AccuracyView implements MapSink {
     const w = plot.clientWidth;
     const h = plot.clientHeight;
     if (w <= 0) return;
+    const m = marginsFor(MARGIN, MARGIN_PRES);
     this.svg.attr('width', w).attr('height', h);
     Object.assign(this.canvas.style, {
-      left: `${MARGIN.left}px`,
-      top: `${MARGIN.top}px`,
-      width: `${w - MARGIN.left - MARGIN.right}px`,
-      height: `${h - MARGIN.top - MARGIN.bottom}px`,
+      left: `${m.left}px`,
+      top: `${m.top}px`,
+      width: `${w - m.left - m.right}px`,
+      height: `${h - m.top - m.bottom}px`,
     });
-    this.x.domain([-this.half, this.half]).range([MARGIN.left, w - MARGIN.right]);
-    this.y.domain([-this.half, this.half]).range([h - MARGIN.bottom, MARGIN.top]);
+    this.x.domain([-this.half, this.half]).range([m.left, w - m.right]);
+    this.y.domain([-this.half, this.half]).range([h - m.bottom, m.top]);
     this.svg
       .select<SVGGElement>('.axis-x')
-      .attr('transform', `translate(0,${h - MARGIN.bottom})`)
-      .call(d3.axisBottom(this.x).ticks(5));
-    this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${MARGIN.left},0)`).call(d3.axisLeft(this.y).ticks(5));
-    this.svg
-      .select('.axis-label-x')
-      .attr('x', (MARGIN.left + w - MARGIN.right) / 2)
-      .attr('y', h - 8);
-    this.svg.select('.axis-label-y').attr('transform', `translate(16,${(MARGIN.top + h - MARGIN.bottom) / 2}) rotate(-90)`);
+      .attr('transform', `translate(0,${h - m.bottom})`)
+      .call(d3.axisBottom(this.x).ticks(5).tickPadding(xTickPadding()));
+    this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(5));
+    placeTitles(this.svg, m, w, h);
     // colour legend
     const ly = d3
       .scaleLinear()
       .domain([0, SCALE_MAX])
-      .range([h - MARGIN.bottom, MARGIN.top]);
-    const legend = this.svg.select<SVGGElement>('.legend').attr('transform', `translate(${w - MARGIN.right + 12},0)`);
+      .range([h - m.bottom, m.top]);
+    const legend = this.svg.select<SVGGElement>('.legend').attr('transform', `translate(${w - m.right + 12},0)`);
     legend
       .selectAll('rect')
       .data(d3.range(0, 1, 0.02))

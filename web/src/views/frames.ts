@@ -4,7 +4,7 @@
 
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
-import { marginsFor } from './plot-margins';
+import { marginsFor, xTickPadding } from './plot-margins';
 
 export type FrameKind = 'rest' | 'rotating';
 
@@ -39,7 +39,7 @@ export interface FrameOptions {
 /** Margins and axis-label offsets, for the page's type and presentation mode's larger type. */
 const MARGINS = {
   normal: { top: 34, right: 14, bottom: 52, left: 58, labelX: 46, labelY: 44 },
-  pres: { top: 46, right: 18, bottom: 78, left: 92, labelX: 70, labelY: 70 },
+  pres: { top: 46, right: 18, bottom: 78, left: 92, labelX: 70, labelY: 62 },
 };
 const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 const ARROW_PX = 46;
@@ -160,7 +160,7 @@ export class FrameView {
     this.plot
       .select<SVGGElement>('.axis-x')
       .attr('transform', `translate(0,${y0 + inner})`)
-      .call(d3.axisBottom(this.x).ticks(ticks));
+      .call(d3.axisBottom(this.x).ticks(ticks).tickPadding(xTickPadding()));
     this.plot.select<SVGGElement>('.axis-y').attr('transform', `translate(${x0},0)`).call(d3.axisLeft(this.y).ticks(ticks));
     this.plot
       .select('.axis-label-x')

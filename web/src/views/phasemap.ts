@@ -5,7 +5,7 @@
 import * as d3 from 'd3';
 import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
-import { type Margins, marginsFor, placeTitles } from './plot-margins';
+import { type Margins, marginsFor, placeTitles, xTickPadding } from './plot-margins';
 import type { CachedTile } from '../phase/cache';
 import { CONFINED, ESCAPED, OUTCOMES, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
 
@@ -30,8 +30,8 @@ export interface PaintRecord {
  *  mode's larger type (ticks 24 px, titles 28 px). */
 const MARGIN = { top: 28, right: 12, bottom: 42, left: 50, labelX: 8, labelY: 14 };
 const COMPACT = { top: 22, right: 6, bottom: 22, left: 28, labelX: 4, labelY: 10 };
-const MARGIN_PRES = { top: 44, right: 18, bottom: 80, left: 92, labelX: 10, labelY: 26 };
-const COMPACT_PRES = { top: 40, right: 12, bottom: 44, left: 64, labelX: 4, labelY: 22 };
+const MARGIN_PRES = { top: 54, right: 18, bottom: 80, left: 92, labelX: 10, labelY: 26 };
+const COMPACT_PRES = { top: 52, right: 12, bottom: 44, left: 64, labelX: 4, labelY: 22 };
 
 export class PhaseMapView implements MapSink {
   readonly root: HTMLElement;
@@ -136,7 +136,7 @@ export class PhaseMapView implements MapSink {
     const step = this.opts.compact ? Math.PI : span > 1.5 * Math.PI ? Math.PI / 2 : Math.PI / 4;
     const values: number[] = [];
     for (let v = Math.ceil(g.phi_min / step - 1e-9) * step; v <= g.phi_max + 1e-9; v += step) values.push(v);
-    const axisX = d3.axisBottom(this.x);
+    const axisX = d3.axisBottom(this.x).tickPadding(xTickPadding());
     const piTicks = span >= Math.PI / 2 ? axisX.tickValues(values).tickFormat((v) => piLabel(Number(v))) : axisX.ticks(ticks);
     this.svg
       .select<SVGGElement>('.axis-x')

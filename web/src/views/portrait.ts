@@ -6,12 +6,12 @@ import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { gridPath } from './grid-projection';
-import { marginsFor, placeTitles } from './plot-margins';
+import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 
 /** Margins (and where the axis titles sit) for the page's type and presentation mode's. */
 const MARGINS = {
   normal: { top: 30, right: 14, bottom: 44, left: 52, labelX: 8, labelY: 14 },
-  pres: { top: 46, right: 18, bottom: 82, left: 84, labelX: 10, labelY: 26 },
+  pres: { top: 54, right: 18, bottom: 82, left: 84, labelX: 10, labelY: 26 },
 };
 const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 /** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
@@ -43,12 +43,7 @@ export class PortraitView {
     plot.className = 'portrait-plot';
     this.root.appendChild(plot);
     this.svg = d3.select(plot).append('svg').attr('role', 'img').attr('aria-label', 'overdamped phase portrait in the R–α plane');
-    this.svg
-      .append('text')
-      .attr('class', 'map-title')
-      .attr('x', MARGINS.normal.left)
-      .attr('y', 20)
-      .text('the R–α plane: flow (eqs. 10–11), closed orbits of I (eq. 12)');
+    this.svg.append('text').attr('class', 'map-title').attr('x', MARGINS.normal.left).attr('y', 20).text('flow, eqs. (10)–(11); orbits of I, eq. (12)');
     for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
     this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('α = θ − φ');
     this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R / l');
@@ -107,6 +102,7 @@ export class PortraitView {
       .call(
         d3
           .axisBottom(this.x)
+          .tickPadding(xTickPadding())
           .tickValues(ticks)
           .tickFormat((_, i) => labels[i]),
       );

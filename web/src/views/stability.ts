@@ -103,6 +103,9 @@ export class StabilityView {
     }
     const css = getComputedStyle(document.documentElement);
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
+    const titleFont = parseFloat(css.getPropertyValue('--plot-title-font')) || font;
+    const height = parseFloat(css.getPropertyValue('--stability-height')) || 560;
+    const axisTitle = (text: string) => ({ text, font: { size: titleFont } });
     const vline = (m: number, colour: string, dash: 'dash' | 'solid') => ({
       type: 'line' as const,
       xref: 'x' as const,
@@ -124,24 +127,25 @@ export class StabilityView {
       y: 1,
       xref: 'x' as const,
       yref: 'paper' as const,
-      text: `m* = ${t.m.toFixed(4)} (${t.branch})`,
+      text: `m* = ${Number(t.m.toPrecision(4))} (${t.branch})`,
       showarrow: false,
       yanchor: 'bottom' as const,
-      font: { size: font - 1 },
+      font: { size: font },
     }));
     const layout: Partial<PlotlyType.Layout> = {
-      height: 560,
-      margin: { l: 64, r: 12, t: 34, b: 44 },
+      height,
+      // the m* labels above the plot, the legend below the m axis: neither on the other
+      margin: { l: 3.2 * font + titleFont, r: 12, t: font * 1.8, b: titleFont * 1.8 + font * 3.2 },
       font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
       paper_bgcolor: 'rgba(0,0,0,0)',
       plot_bgcolor: 'rgba(0,0,0,0)',
-      xaxis: { title: { text: 'm' }, range, anchor: 'y3' },
-      yaxis: { title: { text: 'R(T)/b' }, domain: [0.7, 1], range: [0, RATIO_CLIP * 1.05], anchor: 'x' },
-      yaxis2: { title: { text: 'Re λ*' }, domain: [0.36, 0.66], zeroline: true, zerolinecolor: '#888', anchor: 'x' },
-      yaxis3: { title: { text: 'Im λ*' }, domain: [0, 0.32], anchor: 'x' },
+      xaxis: { title: axisTitle('m'), range, anchor: 'y3' },
+      yaxis: { title: axisTitle('R(T)/b'), domain: [0.7, 1], range: [0, RATIO_CLIP * 1.05], anchor: 'x' },
+      yaxis2: { title: axisTitle('Re λ*'), domain: [0.36, 0.66], zeroline: true, zerolinecolor: '#888', anchor: 'x' },
+      yaxis3: { title: axisTitle('Im λ*'), domain: [0, 0.32], anchor: 'x' },
       shapes,
       annotations,
-      legend: { orientation: 'h', y: 1.1, x: 0 },
+      legend: { orientation: 'h', x: 0, y: 0, yref: 'container', yanchor: 'bottom' },
     };
     await Plotly.react(this.div, traces as PlotlyType.Data[], layout, { displaylogo: false, responsive: true });
     this.root.dataset.points = String(this.rows.length);

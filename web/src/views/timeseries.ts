@@ -97,10 +97,13 @@ export class TimeSeriesView {
     const font = parseFloat(css.getPropertyValue('--plot-font')) || 13;
     const title = parseFloat(css.getPropertyValue('--plot-title-font')) || font + 1;
     this.margin = margins(font, title);
+    const height = parseFloat(css.getPropertyValue('--plot-height')) || 220;
+    // as many y ticks as fit apart, and the y labels clear of the x axis's first label
+    const yTicks = Math.max(2, Math.floor((height - this.margin.t - this.margin.b) / (font * 1.9)));
     return {
       title: { text: p.title, font: { size: title }, x: 0.02, xanchor: 'left' },
       margin: this.margin,
-      height: parseFloat(css.getPropertyValue('--plot-height')) || 220,
+      height,
       font: { size: font, color: css.getPropertyValue('--fg').trim() || '#222' },
       paper_bgcolor: 'rgba(0,0,0,0)',
       plot_bgcolor: 'rgba(0,0,0,0)',
@@ -110,7 +113,14 @@ export class TimeSeriesView {
         zeroline: false,
         gridcolor: css.getPropertyValue('--grid').trim() || '#ddd',
       },
-      yaxis: { title: { text: p.yTitle, font: { size: title } }, zeroline: false, gridcolor: css.getPropertyValue('--grid').trim() || '#ddd' },
+      yaxis: {
+        title: { text: p.yTitle, font: { size: title } },
+        zeroline: false,
+        gridcolor: css.getPropertyValue('--grid').trim() || '#ddd',
+        nticks: yTicks,
+        // Plotly ≥ 2.29 (the bundled typings predate it)
+        ...({ ticklabelstandoff: Math.round(font * 0.4) } as object),
+      },
       showlegend: true,
       legend: { orientation: 'h', x: 1, xanchor: 'right', y: 1.02, yanchor: 'bottom', bgcolor: 'rgba(0,0,0,0)' },
     };

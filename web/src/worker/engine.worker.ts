@@ -80,6 +80,9 @@ function finalRadius(req: Requests['stability'], m: number): { rT: number | null
   }
 }
 
+/** Masses sampled for a sign change of Re λ* before the root is refined. */
+const TRANSITION_SAMPLES = 400;
+
 async function stabilitySweep(req: Requests['stability']): Promise<void> {
   const job = { id: req.id };
   sweep = job;
@@ -100,7 +103,7 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
   }
   const lo = Math.min(...req.masses);
   const hi = Math.max(...req.masses);
-  const ts = JSON.parse(transitions(params, lo, hi, 400)) as Transition[];
+  const ts = JSON.parse(transitions(params, lo, hi, TRANSITION_SAMPLES)) as Transition[];
   if (sweep === job) post({ type: 'stability', id: req.id, rows: batch, done: true, transitions: ts });
   sweep = null;
 }
@@ -148,6 +151,17 @@ function handle(req: Request): void {
     case 'tile':
     case 'cancelTiles':
       post({ type: 'error', id: 'id' in req ? req.id : -1, code: 'internal', message: `the engine worker computes no tiles (${req.type})` });
+      break;
+    case 'transitions':
+      try {
+        post({
+          type: 'transitions',
+          id: req.id,
+          transitions: JSON.parse(transitions(JSON.stringify(req.params), req.lo, req.hi, TRANSITION_SAMPLES)) as Transition[],
+        });
+      } catch (e) {
+        post({ type: 'error', id: req.id, ...failureOf(e) });
+      }
       break;
     case 'analysis':
       try {

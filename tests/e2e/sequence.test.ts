@@ -198,9 +198,16 @@ describe('the lecture sequence', () => {
     await page.click('.scene-add');
     expect(await page.locator('.scene-list li').count()).toBe(8);
     await page.locator('.scene-list li').nth(7).locator('.scene-up').click();
-    const title = page.locator('.scene-list li').nth(6).locator('input');
-    await title.fill('Heavy swimmer');
-    await title.dispatchEvent('change');
+    const item = page.locator('.scene-list li').nth(6);
+    for (const [field, text] of [
+      ['title', 'Heavy swimmer'],
+      ['equation', 'eq. (22)'],
+      ['text', 'Past m* = {m*hi} the circle is lost again; here m = {m}.'],
+    ]) {
+      const input = item.locator(`[data-field="${field}-6"]`);
+      await input.fill(text);
+      await input.dispatchEvent('change');
+    }
     await page.waitForFunction(() => (document.querySelector('#sequence-link') as HTMLInputElement).value.includes('seq='));
     const link = await page.locator('#sequence-link').inputValue();
     const seq = new URL(link).searchParams.get('seq')!;
@@ -214,6 +221,9 @@ describe('the lecture sequence', () => {
     await other.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 7 of 8');
     await waitIdle(other, 60_000);
     expect((await card(other)).title).toBe('Heavy swimmer');
+    // the lecturer's own text gets its numbers from the core and the state too
+    expect((await card(other)).text).toMatch(/^Past m\* = 0\.\d{3,4} the circle is lost again; here m = 0\.3\.$/);
+    expect(await other.locator('.scene-equation').textContent()).toBe('eq. (22)');
     expect(await other.locator('#param-strip').textContent()).toContain('m = 0.3');
     expect(new URL(other.url()).searchParams.get('seq')).toBe(seq);
     await page.close();

@@ -40,8 +40,16 @@ describe('the built-in sequence', () => {
       expect(sentences.length, what).toBeGreaterThanOrEqual(1);
       expect(sentences.length, what).toBeLessThanOrEqual(3);
       expect(s.equation, what).toMatch(/^eqs?\. \(\d+\)/);
+      // the card writes no number of its own: values come from tokens (symbols such as v0,
+      // figure numbers, the lines α = 0, the condition Re λ* < 0 and the paper's 5 % aside)
+      for (const text of [s.text, s.tryThis]) {
+        const rest = text.replace(/\{[^{}]+\}|Fig\. \d+|α = 0|5 %|\(2v0\)|< 0/g, '');
+        expect(rest, what).not.toMatch(/(^|[\s=(±])[\d.]*\d/);
+      }
       for (const t of [s.text, s.equation, s.tryThis].flatMap((x) => [...x.matchAll(/\{([^{}]+)\}/g)].map((m) => m[1]))) {
-        expect(CORE_TOKENS.has(t) || FIELD_BY_KEY.has(t), `${what}: {${t}}`).toBe(true);
+        const tried = t.startsWith('try:') ? t.slice(4) : null;
+        if (tried) expect(new URLSearchParams(s.tryQuery).has(tried), `${what}: {${t}} is set by the try-this`).toBe(true);
+        else expect(CORE_TOKENS.has(t) || FIELD_BY_KEY.has(t), `${what}: {${t}}`).toBe(true);
       }
       for (const b of s.show) expect(SCENE_BLOCKS).toContain(b);
       // a scene shows something: a block of the trajectory or a view of its own

@@ -155,8 +155,10 @@ export class SequenceSection {
         const v = this.numbers[key as keyof CoreNumbers];
         return v === undefined || (key.startsWith('m*') && this.pendingTransitions) ? '…' : show(v);
       }
-      const f = FIELDS.find((x) => x.key === key);
-      if (f?.kind === 'number') return formatNumber(s[f.key], f.angle).replace('pi', 'π');
+      // {try:m}: the value the scene's "Do it" sets; {m}: the current one
+      const [from, name] = key.startsWith('try:') ? [this.tryState(), key.slice(4)] : [s, key];
+      const f = FIELDS.find((x) => x.key === name);
+      if (f?.kind === 'number') return formatNumber(from[f.key], f.angle).replace('pi', 'π');
       return whole;
     });
   }
@@ -232,13 +234,24 @@ export class SequenceSection {
     this.root.querySelector('.scene-try')?.toggleAttribute('hidden', scene.tryThis === '');
   }
 
-  /** The "Do it" of a scene: the fields of its try-this, admitted as a link's would be. */
-  private tryIt(scene: Scene): void {
+  /** The current state with the scene's try-this applied (what "Do it" would make it). */
+  private tryState(): State {
+    const scene = this.scene();
+    return { ...this.store.get(), ...(scene ? this.tryPatch(scene) : {}) } as State;
+  }
+
+  /** The fields of a scene's try-this, read as a link's would be. */
+  private tryPatch(scene: Scene): Partial<State> {
     const given = new Set(new URLSearchParams(scene.tryQuery).keys());
     const decoded = decodeUrl(`?${scene.tryQuery}`).state;
     const patch: Partial<Record<keyof State, unknown>> = {};
     for (const k of given) if (k in decoded) patch[k as keyof State] = decoded[k as keyof State];
-    this.store.set(patch as Partial<State>);
+    return patch as Partial<State>;
+  }
+
+  /** The "Do it" of a scene: its try-this, admitted as a link's would be. */
+  private tryIt(scene: Scene): void {
+    this.store.set(this.tryPatch(scene));
   }
 
   // ---- the editor: add this view as a scene, reorder, share ----
@@ -280,7 +293,7 @@ export class SequenceSection {
     const help = document.createElement('p');
     help.className = 'editor-help';
     help.textContent =
-      'Each scene is a view of the page with its card. In the texts, {R*}, {kappa0}, {b}, {m*} and {m*hi} are numbers from the core, and {m}, {gr}, … the current value of that field.';
+      'Each scene is a view of the page with its card. In the texts, {R*}, {kappa0}, {b}, {m*} and {m*hi} are numbers from the core, {m}, {gr}, … the current value of that field, and {try:m} … the value its "Do it" sets.';
     const list = document.createElement('ol');
     list.className = 'scene-list';
     const row = document.createElement('div');
@@ -300,7 +313,8 @@ export class SequenceSection {
       );
     });
     const close = button('Close', () => root.close(), { className: 'dialog-close' });
-    root.append(h, help, list, row, link, copy, close);
+    // the actions first: a long list scrolls below them
+    root.append(h, help, row, link, copy, list, close);
     root.addEventListener('close', () => {
       if (root.contains(document.activeElement)) (document.activeElement as HTMLElement).blur();
     });
@@ -324,12 +338,20 @@ export class SequenceSection {
         title.dataset.field = `title-${i}`;
         title.setAttribute('aria-label', `title of scene ${i + 1}`);
         title.addEventListener('change', () => this.edit(i, { title: title.value.trim() || `Scene ${i + 1}` }));
-        const text = document.createElement('textarea');
-        text.value = scene.text;
-        text.rows = 2;
-        text.dataset.field = `text-${i}`;
-        text.setAttribute('aria-label', `text of scene ${i + 1}`);
-        text.addEventListener('change', () => this.edit(i, { text: text.value }));
+        const field = (key: 'text' | 'equation' | 'tryThis', label: string, multiline: boolean) => {
+          const e = document.createElement(multiline ? 'textarea' : 'input');
+          e.value = scene[key];
+          if (e instanceof HTMLTextAreaElement) e.rows = 2;
+          e.placeholder = label;
+          e.dataset.field = `${key}-${i}`;
+          e.className = `scene-field-${key}`;
+          e.setAttribute('aria-label', `${label} of scene ${i + 1}`);
+          e.addEventListener('change', () => this.edit(i, { [key]: e.value }));
+          return e;
+        };
+        const text = field('text', 'text', true);
+        const equation = field('equation', 'equation, cited by its number', false);
+        const tryThis = field('tryThis', 'try this', false);
         const move = (d: number) => () => {
           const scenes = [...this.scenes];
           const [s] = scenes.splice(i, 1);
@@ -343,7 +365,7 @@ export class SequenceSection {
         const remove = button('✕', () => this.write(this.scenes.filter((_, k) => k !== i)), { aria: `remove scene ${i + 1}`, className: 'scene-remove' });
         remove.disabled = this.scenes.length === 1;
         const open = button('Open', () => this.go(i + 1), { aria: `open scene ${i + 1}`, className: 'scene-open' });
-        li.append(title, text, up, down, remove, open);
+        li.append(title, up, down, remove, open, text, equation, tryThis);
         return li;
       }),
     );

@@ -4,8 +4,8 @@
 // one equation it is about (by its number in the published paper) and one "try this".
 //
 // Numbers in the card's text are never written here: `{R*}`, `{kappa0}`, `{b}`, `{m*}` and
-// `{m*hi}` are filled from the core (app/sequence.ts), and `{m}`, `{gr}`, … (any field key) from
-// the current state. `tryQuery` is what the card's "Do it" button sets.
+// `{m*hi}` are filled from the core (app/sequence.ts), `{m}`, `{gr}`, … (any field key) from the
+// current state, and `{try:m}` … from `tryQuery`, which is what the card's "Do it" button sets.
 
 /** The blocks of the trajectory view a scene may show; the phase diagram and the analysis views
  *  follow their own switches in the scene's query (map, portrait, stab, acc). */
@@ -39,7 +39,7 @@ export const SCENES: readonly Scene[] = [
     title: 'The swimmer and the rototactic torque',
     text: 'A dumbbell of two unequal beads swims at speed v0 through a fluid that rotates at ω. The centrifugal force pulls harder on the heavier bead and turns the swimmer, with a torque that vanishes when it swims along the radius.',
     equation: 'eqs. (3)–(4): τ = −(m/2) μ̃ l ω² R sin(θ − φ)',
-    tryThis: 'Aim the swimmer straight out along the radius (φ_int = θ_int): the torque in the time series starts at zero.',
+    tryThis: 'Aim the swimmer straight out along the radius (φ_int = θ_int = {try:ph0}): the torque in the time series starts at zero.',
     tryQuery: 'ph0=0',
     query: only([], `${FIG5}&T=60`),
     show: ['frames', 'series'],
@@ -48,7 +48,7 @@ export const SCENES: readonly Scene[] = [
     title: 'Overdamped: rosettes about R*',
     text: 'Without inertia the distance R and the angle α = θ − φ go round a closed orbit about the fixed point R* = {R*}. In the rest frame that orbit is a rosette: the swimmer never leaves the centre. Each orbit is one level line of the invariant.',
     equation: 'eq. (12): I = R sin α e^(−κ0R²/(2v0)), κ0 = {kappa0}',
-    tryThis: 'Start the swimmer farther out, at R_int = 8: a larger rosette, still closed.',
+    tryThis: 'Start the swimmer farther out, at R_int = {try:R0}: a larger rosette, still closed.',
     tryQuery: 'R0=8',
     query: only(['portrait'], `${OVERDAMPED}&R0=5&th0=pi/4&ph0=0&T=60`),
     show: ['frames'],
@@ -57,7 +57,7 @@ export const SCENES: readonly Scene[] = [
     title: 'Any noise localizes the overdamped swimmer',
     text: 'Only the lines α = 0 and α = ±π lead out to infinity, and they are unstable: a small deviation grows like e^(κ0R²/(2v0)). With rotational noise D_r = {Dr} the swimmer is turned back almost at once and circles R* = {R*}.',
     equation: 'eq. (11): α̇ = (κ0R − v0/R) sin α',
-    tryThis: 'Switch the noise off: the swimmer runs much farther out along the line before the round-off of the integrator, 10⁻¹⁶, turns it back.',
+    tryThis: 'Switch the noise off (D_r = {try:Dr}): the swimmer runs much farther out along the line before the round-off of the integrator turns it back.',
     tryQuery: 'Dr=0',
     query: only([], `${OVERDAMPED}&R0=1.5&th0=0&ph0=0&Dr=0.01&T=60`),
     show: ['frames', 'series'],
@@ -66,7 +66,7 @@ export const SCENES: readonly Scene[] = [
     title: 'With inertia: lock on or escape',
     text: 'Give the swimmer a mass m. Above m* = {m*} it locks onto a circle of radius b = {b}: the phases lock and the torque becomes constant. Lighter swimmers stay on epicycles.',
     equation: 'eq. (22): b = γv0 / √(m²ω0⁴ + γ²(ω − ω0)²)',
-    tryThis: 'Make the swimmer lighter, m = 0.05 (below m*): the circle is unstable and the orbit stays epicyclic, as in Fig. 5 left.',
+    tryThis: 'Make the swimmer lighter, m = {try:m} (below m*): the circle is unstable and the orbit stays epicyclic, as in Fig. 5 left.',
     tryQuery: 'm=0.05',
     query: only([], `${FIG5}&T=200`),
     show: ['frames', 'series'],
@@ -75,7 +75,7 @@ export const SCENES: readonly Scene[] = [
     title: 'Spiral basins: which starts stay confined',
     text: 'Each cell is one initial condition (φ_int, R_int): blue stays confined, yellow escapes past the cut-off R = {cut} by T = {mapT}. The domain walls spiral, and the confined domain grows as m falls.',
     equation: 'eqs. (1)–(2), classified at time T',
-    tryThis: 'Make the swimmer heavier, m = 0.4: the main map loses most of its blue.',
+    tryThis: 'Make the swimmer heavier, m = {try:m}: the main map loses most of its blue.',
     tryQuery: 'm=0.4',
     query: only(['map'], 'm=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4'),
     show: [],
@@ -84,7 +84,7 @@ export const SCENES: readonly Scene[] = [
     title: 'The circle is stable between two masses m*',
     text: 'Linearising about the circle gives six eigenvalues λ. The circle is stable while Re λ* < 0: from m* = {m*} up to m* = {m*hi}, for γ_R = {gr}.',
     equation: 'eq. (23), with Re λ*(m*) = 0 (eq. 24)',
-    tryThis: 'Raise the rotational friction to γ_R = 0.5: both transitions m* move.',
+    tryThis: 'Raise the rotational friction to γ_R = {try:gr}: both transitions m* move.',
     tryQuery: 'gr=0.5',
     query: only(['stab'], `${FIG5}&T=200&smin=0.02&smax=1&sn=60&play=0`),
     show: [],
@@ -93,7 +93,7 @@ export const SCENES: readonly Scene[] = [
     title: 'How good is the linear theory?',
     text: 'Near the fixed point R* = {R*} the linear theory predicts the epicycle amplitude. The map shows how far it is from the full overdamped equations over initial deviations of ±{accx}; the black contour, where there is one, marks 5 %.',
     equation: 'eq. (17): δR̃max = √(v0δα0²/(2κ0) + δR0²)',
-    tryThis: 'Widen the box to ±0.3: the agreement is lost far from the fixed point.',
+    tryThis: 'Widen the box to ±{try:accx}: the agreement is lost far from the fixed point.',
     tryQuery: 'accx=0.3',
     query: only(['acc'], 'model=overdamped&pu=0&m=1&mu=1&gr=2&v0=1&g=1&w=1&l=1&R0=2.2&th0=pi/2&ph0=0&T=60'),
     show: [],

@@ -79,7 +79,7 @@ describe('moving the m slider', () => {
   it('rewrites the URL and redraws with the new mass', async () => {
     const { page, seen } = await open(`${fig5right.query}&play=0`);
     const before = await page.getAttribute('.theory tr[data-branch="A"]', 'data-b');
-    const slider = page.locator('.control[data-key="m"] input[type="range"]');
+    const slider = page.locator('#controls .control[data-key="m"] input[type="range"]');
     await slider.focus();
     for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight');
     await page.waitForFunction(() => /[?&]m=0\.1[6-9]|[?&]m=0\.[2-9]/.test(location.search));
@@ -98,12 +98,21 @@ describe('moving the m slider', () => {
 });
 
 describe('dragging in the rest frame', () => {
-  it('places the swimmer, and dragging its arrow aims it', async () => {
+  it('places the swimmer by its start marker, and dragging its arrow aims it; elsewhere nothing moves', async () => {
     const { page } = await open(`${fig5right.query}&play=0&map=0`);
     const svg = page.locator('.frame-rest svg');
     const box = (await svg.boundingBox())!;
-    // drag from the centre of the plot towards its upper right
-    await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.45);
+    // a drag that does not start on the swimmer changes nothing
+    const before = page.url();
+    await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.7);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.2, box.y + box.height * 0.2, { steps: 5 });
+    await page.mouse.up();
+    await waitIdle(page);
+    expect(page.url()).toBe(before);
+    // drag the start marker towards the upper right
+    const marker = (await page.locator('.frame-rest .marker-initial').boundingBox())!;
+    await page.mouse.move(marker.x + marker.width / 2, marker.y + marker.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + box.width * 0.7, box.y + box.height * 0.3, { steps: 5 });
     await page.mouse.up();

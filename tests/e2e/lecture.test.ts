@@ -74,6 +74,9 @@ describe('?ui= levels and embeds', () => {
     // basic can be left from the page: the interface control is there, and full brings every control back
     expect(await basic.locator('#ctl-ui').isVisible()).toBe(true);
     await basic.selectOption('#ctl-ui', 'full');
+    // every group is back; the noise group, collapsed on a first visit, opens with a click
+    expect(await basic.locator('details[data-group="Noise"]').getAttribute('open')).toBeNull();
+    await basic.click('details[data-group="Noise"] > summary');
     expect(await basic.locator('#ctl-Dt').isVisible()).toBe(true);
     // the link follows (written shortly after the change)
     await basic.waitForURL((u) => u.searchParams.get('ui') === null);

@@ -88,6 +88,8 @@ describe('the WASM kernel control', () => {
   it('reloads the page with the new build, every other setting kept', async () => {
     const page = await open('?v=1&m=0.17&res=16&play=0');
     expect(await page.textContent('#phasemap .map-progress')).toContain('WASM simd128');
+    // its group opens when the link sets one of its values (res here); open it either way
+    await page.locator('details[data-group="Phase diagram"]').evaluate((d) => ((d as HTMLDetailsElement).open = true));
     await Promise.all([page.waitForEvent('load'), page.selectOption('#ctl-kernel', 'scalar')]);
     await waitIdle(page, 60_000);
     const url = new URL(page.url());

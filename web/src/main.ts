@@ -7,8 +7,9 @@ import { buildGallery } from './app/gallery';
 import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
 import { SequenceSection } from './app/sequence';
+import { showWelcome } from './app/welcome';
 import { PhaseSection } from './app/phase';
-import { addFigureExports } from './app/snapshot';
+import { addFigureExports, exportMenu } from './app/snapshot';
 import { Status } from './app/status';
 import { exposeForTests } from './app/test-hooks';
 import { TrajectorySection } from './app/trajectory';
@@ -16,7 +17,8 @@ import { createEngineWorker } from './app/workers';
 import { EngineClient } from './engine/client';
 import { Store } from './state/store';
 import { decodeUrl } from './state/url';
-import { Controls } from './views/controls';
+import { Controls, QUICK } from './views/controls';
+import { Drawer, trackStrip } from './views/drawer';
 import { Messages } from './views/messages';
 
 declare const ENGINE_VERSION: string;
@@ -65,6 +67,10 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
   status.set('theory', false);
 });
 new Controls($('controls'), store);
+// on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer
+new Controls($('quick'), store, QUICK, 'quick-');
+new Drawer($('controls'), $('controls-button'));
+trackStrip(document.querySelector('.playbar')!);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
 buildGallery($('presets'), $('gallery'), store);
 const sequence = new SequenceSection(store, engine, status);
@@ -78,6 +84,7 @@ const phase = new PhaseSection($('phase'), store, {
   engine: () => ENGINE_VERSION,
 });
 trajectory.whenCoarseDrawn = (f) => phase.afterCoarse(f);
+trajectory.onComplete = (buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped);
 
 const analysis = new AnalysisSection(
   $('analysis'),
@@ -89,9 +96,9 @@ const analysis = new AnalysisSection(
   (view, busy) => status.set(view, busy),
 );
 trajectory.follow(analysis);
-addFigureExports(phase.main.root, 'phase-diagram', download);
-addFigureExports(analysis.portrait.root, 'phase-portrait', download);
-addFigureExports(analysis.accuracy.root, 'linear-accuracy', download);
+addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
+addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
+addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));
 
 Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
 Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
@@ -106,6 +113,12 @@ store.subscribe((_s, changed) => {
     location.reload();
   }
 });
+
+// a first visit says what the page shows and what its symbols mean (not on a projector or in an embed)
+{
+  const s = store.get();
+  showWelcome(document.querySelector('.views')!, s.pres || s.embed || s.scene > 0 || s.ui === 'none');
+}
 
 // ---- start ----
 trajectory.compute();

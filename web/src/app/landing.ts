@@ -13,8 +13,10 @@ export function landOnView(id: string): void {
   let done = false;
   const place = () => {
     if (done) return;
+    // below the phone's sticky strip, when there is one
+    const offset = OFFSET + (parseFloat(getComputedStyle(document.documentElement).getPropertyValue('--strip')) || 0);
     const top = target.getBoundingClientRect().top;
-    if (Math.abs(top - OFFSET) > 1) window.scrollTo({ top: window.scrollY + top - OFFSET, behavior: 'instant' });
+    if (Math.abs(top - offset) > 1) window.scrollTo({ top: window.scrollY + top - offset, behavior: 'instant' });
   };
   const layout = new ResizeObserver(place);
   layout.observe(document.body);

@@ -9,6 +9,7 @@ import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
 import { button } from '../views/button';
+import { symbolLegend } from './welcome';
 
 export const KEYS: readonly [string, string][] = [
   ['space', 'play / pause'],
@@ -95,6 +96,9 @@ export class Lecture {
       dl.append(dt, dd);
     }
     body.appendChild(dl);
+    const legend = document.createElement('h3');
+    legend.textContent = 'What the frames show';
+    body.append(legend, symbolLegend());
     const p = document.createElement('p');
     p.textContent = `Figures (presentation mode and the theme are kept): ${PRESETS.map((x) => `${keyName(x.hotkey)} ${x.title}`).join(' · ')}`;
     body.appendChild(p);

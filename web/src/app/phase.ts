@@ -10,7 +10,8 @@ import { affects, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
 import { CITATION, download } from './export';
-import { addFigureExports } from './snapshot';
+import { TrajectoryPreview } from '../views/preview';
+import { addFigureExports, exportMenu } from './snapshot';
 import { createTileWorker } from './workers';
 import { button } from '../views/button';
 
@@ -51,6 +52,10 @@ export class PhaseSection {
   readonly scheduler: Scheduler;
   readonly cache = new TileCache();
   readonly main: PhaseMapView;
+  /** the picked cell's trajectory, under the map (shown on a phone) */
+  readonly preview: TrajectoryPreview;
+  /** the touch menu of the maps' PNG and SVG exports */
+  readonly exportMenu: HTMLElement;
   private mainCtl: MapController;
   private tomoViews: PhaseMapView[] = [];
   private tomoCtls: MapController[] = [];
@@ -83,13 +88,18 @@ export class PhaseSection {
     head.appendChild(h);
     head.appendChild(this.exportButtons());
     root.appendChild(head);
+    this.exportMenu = exportMenu(head);
     const mainBox = document.createElement('div');
     mainBox.className = 'phase-main';
     root.appendChild(mainBox);
     this.main = new PhaseMapView(mainBox, {
       title: 'confined (blue) · escaping (yellow)',
-      onPick: (phi, r) => this.store.set({ ph0: round(phi), R0: round(r) }),
+      onPick: (phi, r) => {
+        this.preview.show();
+        this.store.set({ ph0: round(phi), R0: round(r) });
+      },
     });
+    this.preview = new TrajectoryPreview(mainBox);
     this.main.root.id = 'phasemap';
     this.main.onBusy = (b) => this.hooks.busy('map', b);
     this.main.onComplete = () => {
@@ -205,6 +215,8 @@ export class PhaseSection {
     if (this.tomoViews.length !== s.tomo.length) {
       for (const c of this.tomoCtls) c.stop();
       this.tomoBox.replaceChildren();
+      // the small multiples' exports in the touch menu go with their panels
+      for (const b of this.exportMenu.querySelectorAll('[data-panel]')) b.remove();
       this.tomoViews = [];
       this.tomoCtls = [];
       const letters = 'abcdefghijkl';
@@ -212,10 +224,15 @@ export class PhaseSection {
         const v = new PhaseMapView(this.tomoBox, {
           title: '',
           compact: true,
-          onPick: (phi, r) => this.store.set({ m: this.store.get().tomo[i], ph0: round(phi), R0: round(r) }),
+          onPick: (phi, r) => {
+            this.preview.show();
+            this.store.set({ m: this.store.get().tomo[i], ph0: round(phi), R0: round(r) });
+          },
         });
         v.root.dataset.panel = letters[i];
-        addFigureExports(v.root, `phase-diagram-${letters[i]}`, download);
+        const before = this.exportMenu.children.length;
+        addFigureExports(v.root, `phase-diagram-${letters[i]}`, download, this.exportMenu);
+        for (const b of [...this.exportMenu.children].slice(before)) (b as HTMLElement).dataset.panel = letters[i];
         v.onBusy = () =>
           this.hooks.busy(
             'tomography',

@@ -88,14 +88,35 @@ export function figurePng(figure: HTMLElement, scale = 2): Promise<Blob | null> 
   });
 }
 
-/** A small PNG/SVG toolbar in the corner of a figure. */
-export function addFigureExports(figure: HTMLElement, name: string, download: (blob: Blob, file: string) => void): void {
+/**
+ * A small PNG/SVG toolbar in the corner of a figure, for a mouse. On touch it would cover the
+ * figure's title and legend: the same two exports go into `menu` (see `exportMenu`) instead, and
+ * the style sheet shows one or the other by the kind of pointer.
+ */
+export function addFigureExports(figure: HTMLElement, name: string, download: (blob: Blob, file: string) => void, menu?: HTMLElement): void {
   const bar = document.createElement('div');
   bar.className = 'figure-exports';
   bar.setAttribute('role', 'group');
   bar.setAttribute('aria-label', `export ${name}`);
-  const add = (label: string, run: () => void) => bar.appendChild(button(label, run, { aria: `${label} of ${name}` }));
-  add('PNG', () => void figurePng(figure).then((blob) => blob && download(blob, `${name}.png`)));
-  add('SVG', () => download(new Blob([figureSvg(figure)], { type: 'image/svg+xml' }), `${name}.svg`));
+  const png = () => void figurePng(figure).then((blob) => blob && download(blob, `${name}.png`));
+  const svg = () => download(new Blob([figureSvg(figure)], { type: 'image/svg+xml' }), `${name}.svg`);
+  bar.append(button('PNG', png, { aria: `PNG of ${name}` }), button('SVG', svg, { aria: `SVG of ${name}` }));
   figure.appendChild(bar);
+  const words = name.replace(/-/g, ' ');
+  menu?.append(button(`${words} PNG`, png), button(`${words} SVG`, svg));
+}
+
+/** An "Export" menu for touch, right after `anchor` (a view's heading); returns the box its
+ *  buttons go in. */
+export function exportMenu(anchor: Element): HTMLElement {
+  const details = document.createElement('details');
+  details.className = 'export-menu';
+  const summary = document.createElement('summary');
+  summary.textContent = 'Export';
+  const box = document.createElement('div');
+  box.className = 'export-menu-items';
+  box.setAttribute('role', 'group');
+  details.append(summary, box);
+  anchor.after(details);
+  return box;
 }

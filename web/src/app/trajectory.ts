@@ -14,7 +14,7 @@ import { TheoryPanel } from '../views/theory';
 import { TimeSeriesView } from '../views/timeseries';
 import { CITATION, download, trajectoryCsv, trajectoryJson } from './export';
 import { Player } from './player';
-import { addFigureExports } from './snapshot';
+import { addFigureExports, exportMenu } from './snapshot';
 import type { Status } from './status';
 import { recordVideo, videoSupported } from './video';
 
@@ -52,6 +52,8 @@ export class TrajectorySection {
   private plotTimer: ReturnType<typeof setTimeout> | undefined;
   private plotting = 0;
   private framePending = false;
+  /** told when a trajectory is complete (the map's preview draws it) */
+  onComplete: (buffer: TrajectoryBuffer, escaped: boolean) => void = () => {};
   /** told each analysis the theory panel shows (the lecture card names its numbers) */
   onAnalysed: (r: AnalysisResult) => void = () => {};
   /** heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists) */
@@ -75,8 +77,13 @@ export class TrajectorySection {
     this.theory = new TheoryPanel($('theory'));
     this.player = this.makePlayer();
     this.wireExports();
-    addFigureExports(this.rest.root, 'rest-frame', download);
-    addFigureExports(this.rotating.root, 'rotating-frame', download);
+    // on touch the playbar's exports and the frames' go into one menu, under the frames (the
+    // sticky strip on a phone keeps only play and the three main parameters)
+    const exports = document.querySelector('.playbar-exports')!;
+    const menu = exportMenu($('frames'));
+    if (matchMedia('(pointer: coarse)').matches) menu.append(...exports.children);
+    addFigureExports(this.rest.root, 'rest-frame', download, menu);
+    addFigureExports(this.rotating.root, 'rotating-frame', download, menu);
     this.showParameters(store.get());
     store.subscribe((s, changed) => {
       this.player.speed = s.speed;
@@ -256,6 +263,7 @@ export class TrajectorySection {
         );
         this.redrawFrames();
         this.replot();
+        this.onComplete(this.buffer, escaped !== null);
         this.status.set('trajectory', false);
       },
       onError: (message) => {

@@ -1,20 +1,33 @@
 // The controls, built from the schema: a slider and a numeric input for every number (the input
 // accepts the whole allowed range and "pi/4"), a select for every choice, a checkbox per switch.
 
-import { BASIC_KEYS, FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
+import { BASIC_KEYS, DEFAULTS, FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
 import type { Store } from '../state/store';
-import { formatNumber, parseNumber } from '../state/url';
+import { formatNumber, parseNumber, sameValue } from '../state/url';
 
-const GROUPS: { title: string; keys: (keyof State)[] }[] = [
-  { title: 'Model', keys: ['model', 'pu', 'iv'] },
-  { title: 'Parameters', keys: ['m', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M'] },
-  { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'] },
+export interface Group {
+  title: string;
+  keys: (keyof State)[];
+  /** open on a first visit: the paper's parameters and the most used controls */
+  open?: boolean;
+}
+
+/** The control panel: what the paper varies first and open, the rest in collapsed groups. */
+export const GROUPS: readonly Group[] = [
+  { title: 'Model', keys: ['model', 'pu', 'iv'], open: true },
+  { title: 'Parameters', keys: ['m', 'g', 'gr'], open: true },
+  { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'], open: true },
+  // the interface level in an open group: ui=basic can always be left from the page
+  { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play', 'ui'], open: true },
+  { title: 'More parameters', keys: ['v0', 'mu', 'w', 'l', 'M'] },
   { title: 'Noise', keys: ['Dt', 'Dr', 'seed'] },
-  { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play'] },
   { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'refine', 'kernel', 'tomo'] },
   { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
-  { title: 'Display', keys: ['pres', 'theme', 'ui', 'embed'] },
+  { title: 'Display', keys: ['pres', 'theme', 'embed'] },
 ];
+
+/** The phone's sticky strip: the three the paper varies, beside the views. */
+export const QUICK: readonly Group[] = [{ title: 'Quick', keys: ['m', 'g', 'gr'], open: true }];
 
 /** The controls `ui=basic` keeps: the three the paper varies and the initial condition. */
 
@@ -45,20 +58,30 @@ export class Controls {
     { field: Field; slider?: HTMLInputElement; input: HTMLInputElement | HTMLSelectElement; note: HTMLElement; error: HTMLElement }
   >();
 
+  /** `groups`: which controls, in which groups; `idPrefix` keeps ids unique when a second set
+   *  (the phone's strip) shows some of them again. */
   constructor(
     container: HTMLElement,
     private readonly store: Store,
+    groups: readonly Group[] = GROUPS,
+    private readonly idPrefix = 'ctl-',
   ) {
-    for (const g of GROUPS) {
-      const fs = document.createElement('fieldset');
-      const legend = document.createElement('legend');
-      legend.textContent = g.title;
-      fs.appendChild(legend);
+    for (const g of groups) {
+      // a group is a <details>: the summary opens and closes it, with the keyboard too
+      const group = document.createElement('details');
+      group.className = 'group';
+      // open on a first visit, or when the link sets one of its values
+      const s = store.get();
+      group.open = g.open === true || g.keys.some((k) => !sameValue(s[k], DEFAULTS[k]));
+      group.dataset.group = g.title;
+      const summary = document.createElement('summary');
+      summary.textContent = g.title;
+      group.appendChild(summary);
       for (const key of g.keys) {
         const f = FIELDS.find((x) => x.key === key);
-        if (f) fs.appendChild(this.build(f));
+        if (f) group.appendChild(this.build(f));
       }
-      container.appendChild(fs);
+      container.appendChild(group);
     }
     store.subscribe((s) => this.render(s));
     this.render(store.get());
@@ -70,7 +93,7 @@ export class Controls {
     const row = document.createElement('div');
     row.className = `control control-${f.kind}`;
     row.dataset.key = f.key;
-    const id = `ctl-${f.key}`;
+    const id = `${this.idPrefix}${f.key}`;
     const label = document.createElement('label');
     label.htmlFor = id;
     label.title = f.help;

@@ -30,7 +30,7 @@ export interface Initial {
 export interface FrameOptions {
   kind: FrameKind;
   title: string;
-  /** drag in the view: place the swimmer (rest frame only) */
+  /** drag the swimmer's start marker: place it (rest frame only) */
   onPlace?: (x: number, y: number) => void;
   /** drag the initial arrow: set φ_int */
   onAim?: (phi: number) => void;
@@ -43,6 +43,8 @@ const MARGINS = {
 };
 const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 const ARROW_PX = 46;
+/** half the side of a drag's touch target */
+const HIT_RADIUS = 22;
 
 /** Segments per stroke of the path. */
 const STROKE_PIECE = 256;
@@ -129,6 +131,9 @@ export class FrameView {
       aim.append('line').attr('marker-end', `url(#arrow-${opts.kind})`);
       aim.append('circle').attr('class', 'aim-handle').attr('r', 9);
     }
+    // the touch targets of the two drags, 44 px across (WCAG 2.5.5): elsewhere a swipe scrolls
+    if (opts.onPlace) this.plot.append('circle').attr('class', 'hit hit-place').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
+    if (opts.onAim) this.plot.append('circle').attr('class', 'hit hit-aim').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
     if (opts.onPlace || opts.onAim) this.enableDrag();
     new ResizeObserver(() => this.resize()).observe(this.root);
     this.resize();
@@ -289,11 +294,13 @@ export class FrameView {
     const { x, y } = this;
     const init = this.initial;
     this.plot.select('.marker-initial').attr('cx', x(init.x)).attr('cy', y(init.y));
+    this.plot.select('.hit-place').attr('cx', x(init.x)).attr('cy', y(init.y));
     const aim = this.plot.select('.aim');
     if (!aim.empty()) {
       const tip = [x(init.x) + ARROW_PX * Math.cos(init.phi), y(init.y) - ARROW_PX * Math.sin(init.phi)];
       aim.select('line').attr('x1', x(init.x)).attr('y1', y(init.y)).attr('x2', tip[0]).attr('y2', tip[1]);
       aim.select('.aim-handle').attr('cx', tip[0]).attr('cy', tip[1]);
+      this.plot.select('.hit-aim').attr('cx', tip[0]).attr('cy', tip[1]);
     }
     const n = this.buffer?.length ?? 0;
     const i = Math.min(this.index, n - 1);
@@ -421,37 +428,48 @@ export class FrameView {
     }
   }
 
+  /**
+   * Dragging the start marker places the swimmer, dragging the arrow's handle aims it; a press
+   * anywhere else does nothing, so a swipe over the view scrolls the page. The scales are frozen
+   * for the drag: the view rescaling under the pointer (an escaping run) cannot throw it out.
+   */
   private enableDrag(): void {
     const svg = this.svg.node()!;
-    let mode: 'place' | 'aim' | null = null;
+    let drag: { mode: 'place' | 'aim'; x: d3.ScaleLinear<number, number>; y: d3.ScaleLinear<number, number> } | null = null;
     const local = (e: PointerEvent) => {
       const rect = svg.getBoundingClientRect();
       return [e.clientX - rect.left, e.clientY - rect.top];
     };
     svg.addEventListener('pointerdown', (e) => {
-      const [px, py] = local(e);
-      const init = this.initial;
-      const tip = [this.x(init.x) + ARROW_PX * Math.cos(init.phi), this.y(init.y) - ARROW_PX * Math.sin(init.phi)];
-      if (this.opts.onAim && Math.hypot(px - tip[0], py - tip[1]) < 16) mode = 'aim';
-      else if (this.opts.onPlace) mode = 'place';
-      else return;
+      const target = e.target as Element;
+      const mode = target.classList.contains('hit-aim') ? 'aim' : target.classList.contains('hit-place') ? 'place' : null;
+      if (!mode) return;
+      drag = { mode, x: this.x.copy(), y: this.y.copy() };
       svg.setPointerCapture(e.pointerId);
       this.root.classList.add('dragging');
-      move(e);
       e.preventDefault();
     });
     const move = (e: PointerEvent) => {
-      if (!mode) return;
+      if (!drag) return;
       const [px, py] = local(e);
-      if (mode === 'place') this.opts.onPlace?.(this.x.invert(px), this.y.invert(py));
+      if (drag.mode === 'place') this.opts.onPlace?.(drag.x.invert(px), drag.y.invert(py));
       else {
         const init = this.initial;
-        this.opts.onAim?.(Math.atan2(-(py - this.y(init.y)), px - this.x(init.x)));
+        this.opts.onAim?.(Math.atan2(-(py - drag.y(init.y)), px - drag.x(init.x)));
       }
     };
+    // a touch that starts on a handle is a drag, not a scroll (touch-action on an SVG shape is not
+    // honoured everywhere, so the touch is held here)
+    svg.addEventListener(
+      'touchstart',
+      (e) => {
+        if (e.cancelable && (e.target as Element).classList.contains('hit')) e.preventDefault();
+      },
+      { passive: false },
+    );
     svg.addEventListener('pointermove', move);
     const end = () => {
-      mode = null;
+      drag = null;
       this.root.classList.remove('dragging');
     };
     svg.addEventListener('pointerup', end);

@@ -10,3 +10,13 @@ export function loadPlotly(): Promise<PlotlyLib> {
   plotly ??= import('plotly.js-dist-min').then((m) => m.default);
   return plotly;
 }
+
+/** How every plot is configured: no logo. On touch a static plot: no toolbar over the title and
+ *  legend (the data go out through the page's own exports), and no drag handlers that would hold
+ *  a swipe meant to scroll the page. */
+export function plotConfig(): Partial<PlotlyType.Config> {
+  // the touch keys only on touch: naming Plotly's defaults with a mouse too held about 7 MB more
+  // at the end of a T = 10⁶ run (measured by tests/e2e/load.test.ts)
+  const touch = matchMedia('(pointer: coarse)').matches;
+  return touch ? { displaylogo: false, responsive: true, displayModeBar: false, staticPlot: true } : { displaylogo: false, responsive: true };
+}

@@ -3,7 +3,7 @@
 // circle branch, the transitions m* found by root finding, and the current m.
 
 import type PlotlyType from 'plotly.js-dist-min';
-import { loadPlotly } from './plotly';
+import { loadPlotly, plotConfig } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
 import { button } from './button';
 import { csvFormat } from 'd3-dsv';
@@ -147,7 +147,7 @@ export class StabilityView {
       annotations,
       legend: { orientation: 'h', x: 0, y: 0, yref: 'container', yanchor: 'bottom' },
     };
-    await Plotly.react(this.div, traces as PlotlyType.Data[], layout, { displaylogo: false, responsive: true });
+    await Plotly.react(this.div, traces as PlotlyType.Data[], layout, plotConfig());
     this.root.dataset.points = String(this.rows.length);
     const failed = this.failures();
     this.root.dataset.failed = String(failed.length);

@@ -2,7 +2,7 @@
 // A vertical cursor follows the animation.
 
 import type PlotlyType from 'plotly.js-dist-min';
-import { loadPlotly, type PlotlyLib } from './plotly';
+import { loadPlotly, type PlotlyLib, plotConfig } from './plotly';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 
@@ -157,7 +157,7 @@ export class TimeSeriesView {
       this.divs[k].dataset.points = String(n);
       const fig = this.divs[k].parentElement!;
       fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);
-      return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), { displaylogo: false, responsive: true });
+      return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), plotConfig());
     });
     this.tMax = tMax;
     return Promise.all(jobs).then(() => this.placeCursors());

@@ -49,11 +49,11 @@ pub struct Circle {
     pub r0: f64,
     pub omega0: f64,
     pub delta: f64,
-    /// eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
+    /// eq. (22): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
     pub b: f64,
 }
 
-/// eq. (radius_limit)
+/// eq. (22)
 pub fn radius_b(p: &Params, omega0: f64) -> f64 {
     p.gamma * p.v0 / (p.m * p.m * omega0.powi(4) + p.gamma * p.gamma * (p.omega - omega0).powi(2)).sqrt()
 }
@@ -189,7 +189,7 @@ pub struct Eigen {
     pub im: f64,
 }
 
-/// eq. (linearized_eom), for general parameters, as a first-order system in
+/// eq. (23), for general parameters, as a first-order system in
 /// z = (δR, δθ, δφ, δṘ, δθ̇, δφ̇): ż = A z with A = [[0, I], [K, C]].
 pub fn linear_matrix(p: &Params, c: &Circle) -> Mat6 {
     let (r0, w0, sd, cd) = (c.r0, c.omega0, libm::sin(c.delta), libm::cos(c.delta));

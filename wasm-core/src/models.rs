@@ -93,7 +93,7 @@ impl Inertial {
             InitVelocity::Rest => (0.0, 0.0, 0.0),
             // ω × R = ω (−y, x)
             InitVelocity::Fluid => (-w * y, w * x, w),
-            // eq. (eom_o) and (eom_o2)
+            // eq. (5) and (6)
             InitVelocity::Swim => {
                 let od = Overdamped::new(self.p);
                 (self.p.v0 * c - w * y, self.p.v0 * s + w * x, od.phi_dot(x, y, c, s))
@@ -142,7 +142,7 @@ pub mod od {
     pub const S: usize = 4;
 }
 
-/// The overdamped model, eqs. (eom_o)-(eom_o2), with the internal torque M added to τ.
+/// The overdamped model, eqs. (5)-(6), with the internal torque M added to τ.
 #[derive(Debug, Clone, Copy)]
 pub struct Overdamped {
     pub p: Params,
@@ -155,7 +155,7 @@ impl Overdamped {
         Overdamped { p, inv_gr: 1.0 / p.gamma_r, k: p.torque_coefficient() }
     }
 
-    /// eq. (eom_o2): φ̇ = ω + (M + τ)/γ_R
+    /// eq. (6): φ̇ = ω + (M + τ)/γ_R
     #[inline(always)]
     pub fn phi_dot(&self, x: f64, y: f64, c: f64, s: f64) -> f64 {
         self.p.omega + (self.p.torque_m - self.k * (y * c - x * s)) * self.inv_gr
@@ -171,7 +171,7 @@ impl System<5> for Overdamped {
     #[inline(always)]
     fn rhs(&self, u: &[f64; 5], du: &mut [f64; 5]) {
         let [x, y, _phi, c, s] = *u;
-        // eq. (eom_o): Ṙ = v0 n̂ + ω × R
+        // eq. (5): Ṙ = v0 n̂ + ω × R
         du[od::X] = self.p.v0 * c - self.p.omega * y;
         du[od::Y] = self.p.v0 * s + self.p.omega * x;
         let w = self.phi_dot(x, y, c, s);
@@ -192,7 +192,7 @@ impl System<5> for Overdamped {
     }
 }
 
-/// The reduced overdamped system in (R, α = θ − φ), eqs. (eom_alpha)-(eom_alpha2);
+/// The reduced overdamped system in (R, α = θ − φ), eqs. (10)-(11);
 /// with an internal torque M, α̇ gains −M/γ_R.
 #[derive(Debug, Clone, Copy)]
 pub struct Reduced {
@@ -209,7 +209,7 @@ impl Reduced {
     /// (Ṙ, α̇) at (R, α).
     #[inline]
     pub fn velocity(&self, r: f64, alpha: f64) -> (f64, f64) {
-        // eq. (eom_alpha): Ṙ = v0 cos α;  eq. (eom_alpha2): α̇ = (κ0 R − v0/R) sin α
+        // eq. (10): Ṙ = v0 cos α;  eq. (11): α̇ = (κ0 R − v0/R) sin α
         (self.v0 * libm::cos(alpha), (self.kappa0 * r - self.v0 / r) * libm::sin(alpha) - self.m_over_gr)
     }
 }
@@ -228,7 +228,7 @@ mod tests {
 
     #[test]
     fn overdamped_polar_components_match_eqs_eom_oo() {
-        // eqs. (eom_oo)-(eom_oo2): Ṙ = v0 cos(θ−φ), θ̇ = ω − v0 sin(θ−φ)/R
+        // eqs. (7)-(8): Ṙ = v0 cos(θ−φ), θ̇ = ω − v0 sin(θ−φ)/R
         let p = Params { v0: 1.7, omega: 0.8, ..Params::default() };
         let od = Overdamped::new(p);
         let (r, th, ph) = (3.1_f64, 0.7_f64, -0.4_f64);
@@ -239,7 +239,7 @@ mod tests {
         let thdot = (u[0] * du[1] - u[1] * du[0]) / (r * r);
         assert!((rdot - p.v0 * (th - ph).cos()).abs() < 1e-13);
         assert!((thdot - (p.omega - p.v0 * (th - ph).sin() / r)).abs() < 1e-13);
-        // eq. (eom_alpha2) follows: α̇ = θ̇ − φ̇ = (κ0 R − v0/R) sin α
+        // eq. (11) follows: α̇ = θ̇ − φ̇ = (κ0 R − v0/R) sin α
         let red = Reduced::new(&p);
         let (_, adot) = red.velocity(r, th - ph);
         assert!((thdot - du[2] - adot).abs() < 1e-13);

@@ -1,4 +1,4 @@
-//! Analysis of the overdamped model (Sec. "Overdamped Dynamics" and Appendix, Fig. 7).
+//! Analysis of the overdamped model (the section on overdamped dynamics and Appendix, Fig. 7).
 
 use crate::integrate::{Dopri5, IntegrationError, Tolerances};
 use crate::models::Reduced;
@@ -23,7 +23,7 @@ pub fn linear_frequency(p: &Params) -> Option<f64> {
     Some((2.0 * k * p.v0).sqrt()).filter(|w| k > 0.0 && p.v0 > 0.0 && w.is_finite() && *w > 0.0)
 }
 
-/// The invariant of eq. (transcedental): R sin α · exp(−κ0 R²/(2v0)) is constant along orbits
+/// The invariant of eq. (12): R sin α · exp(−κ0 R²/(2v0)) is constant along orbits
 /// (valid for M = 0).
 pub fn invariant(p: &Params, r: f64, alpha: f64) -> f64 {
     r * libm::sin(alpha) * libm::exp(-p.kappa0() * r * r / (2.0 * p.v0))
@@ -173,7 +173,7 @@ pub fn portrait(p: &Params, ic: &Initial, nr: usize, na: usize) -> Result<Portra
 }
 
 /// The overdamped phase portrait (Fig. 2) on a grid of the R–α plane: for each cell centre
-/// (row i: R, column j: α) the invariant I(R, α) and the flow (Ṙ, α̇) of eqs. (eom_alpha)-(eom_alpha2),
+/// (row i: R, column j: α) the invariant I(R, α) and the flow (Ṙ, α̇) of eqs. (10)-(11),
 /// interleaved as [I, Ṙ, α̇] row-major, row 0 = smallest R.
 pub fn portrait_grid(
     p: &Params,

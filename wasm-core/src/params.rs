@@ -146,7 +146,7 @@ impl Params {
         0.5 * self.m * self.mu * self.l * self.omega * self.omega
     }
 
-    /// κ0 = (m/2) μ̃ l ω² / γ_R (Sec. "Overdamped Dynamics").
+    /// κ0 = (m/2) μ̃ l ω² / γ_R (the section on overdamped dynamics).
     pub fn kappa0(&self) -> f64 {
         self.torque_coefficient() / self.gamma_r
     }
@@ -169,7 +169,7 @@ impl Params {
 pub enum ModelKind {
     /// eqs. (1)-(2)
     Inertial,
-    /// eqs. (eom_o)-(eom_o2)
+    /// eqs. (5)-(6)
     Overdamped,
 }
 
@@ -198,7 +198,7 @@ pub enum InitVelocity {
     Rest,
     /// at rest relative to the rotating fluid: Ṙ = ω × R, φ̇ = ω
     Fluid,
-    /// the overdamped velocities: Ṙ = v0 n̂ + ω × R, φ̇ from eq. (eom_o2)
+    /// the overdamped velocities: Ṙ = v0 n̂ + ω × R, φ̇ from eq. (6)
     Swim,
 }
 
@@ -287,6 +287,62 @@ mod tests {
             let msg = e.to_string();
             assert!(msg.starts_with(field) && msg.contains(" is not allowed: a finite number in "), "{msg}");
         }
+    }
+
+    #[test]
+    fn the_model_and_initial_velocity_parsers_read_exactly_their_names() {
+        // every accepted spelling, and its name back
+        for m in [ModelKind::Inertial, ModelKind::Overdamped] {
+            assert_eq!(ModelKind::parse(m.name()), Some(m));
+        }
+        assert_eq!(ModelKind::parse("inertial"), Some(ModelKind::Inertial));
+        assert_eq!(ModelKind::parse("overdamped"), Some(ModelKind::Overdamped));
+        for v in [InitVelocity::Rest, InitVelocity::Fluid, InitVelocity::Swim] {
+            assert_eq!(InitVelocity::parse(v.name()), Some(v));
+        }
+        assert_eq!(InitVelocity::parse("rest"), Some(InitVelocity::Rest));
+        assert_eq!(InitVelocity::parse("fluid"), Some(InitVelocity::Fluid));
+        assert_eq!(InitVelocity::parse("swim"), Some(InitVelocity::Swim));
+        // and every near miss refused: case, spaces, abbreviations, the other enum's names
+        for bad in ["", "Inertial", "INERTIAL", " inertial", "inertial ", "overdamp", "over-damped", "rest", "1"] {
+            assert_eq!(ModelKind::parse(bad), None, "{bad:?}");
+        }
+        for bad in ["", "Rest", "REST", " rest", "swimming", "fluid ", "inertial", "0"] {
+            assert_eq!(InitVelocity::parse(bad), None, "{bad:?}");
+        }
+        assert_eq!(InitVelocity::ALLOWED, "one of rest, fluid, swim");
+    }
+
+    #[test]
+    fn each_bound_itself_is_allowed_or_refused_as_the_range_says() {
+        // m is (0, 1000]: 0 refused, the smallest positive number and 1000 allowed, past it refused
+        let with = |m: f64| Params { m, ..Params::default() }.validate();
+        assert!(with(0.0).is_err());
+        assert!(with(1e-3).is_ok());
+        assert!(with(1000.0).is_ok());
+        assert!(with(1000.0 * (1.0 + f64::EPSILON)).is_err());
+        // μ̃ is [-1, 1]: both ends allowed, just past either refused
+        for mu in [-1.0, 0.0, 1.0] {
+            assert!(Params { mu, ..Params::default() }.validate().is_ok(), "mu = {mu}");
+        }
+        for mu in [-1.0 - 1e-12, 1.0 + 1e-12] {
+            assert_eq!(Params { mu, ..Params::default() }.validate().unwrap_err().field, "mu");
+        }
+        // the noise strengths are [0, …): zero is no noise and allowed
+        assert!(Params { noise_t: 0.0, noise_r: 0.0, ..Params::default() }.validate().is_ok());
+        // R_int is [0, 10000]: the centre itself is a start
+        assert!(Initial { r0: 0.0, ..Initial::default() }.validate().is_ok());
+        assert_eq!(Initial { r0: -1e-9, ..Initial::default() }.validate().unwrap_err().field, "r0");
+        assert_eq!(Initial { theta0: f64::INFINITY, ..Initial::default() }.validate().unwrap_err().field, "theta0");
+        assert_eq!(Initial { phi0: f64::NAN, ..Initial::default() }.validate().unwrap_err().field, "phi0");
+    }
+
+    #[test]
+    fn has_noise_is_either_strength_above_zero() {
+        assert!(!Params::default().has_noise());
+        assert!(Params { noise_t: 1e-9, ..Params::default() }.has_noise());
+        assert!(Params { noise_r: 1e-9, ..Params::default() }.has_noise());
+        assert!(Params { noise_t: 0.1, noise_r: 0.2, ..Params::default() }.has_noise());
     }
 
     #[test]

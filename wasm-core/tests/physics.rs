@@ -247,7 +247,7 @@ fn every_circle_satisfies_the_three_stationary_equations() {
             for r in limit_cycles::residuals(&p, c) {
                 assert!(r.abs() < 1e-12, "{c:?} residual {r:e}");
             }
-            assert!((c.b - c.r0).abs() < 1e-12 * c.r0, "eq. (radius_limit): b = R0");
+            assert!((c.b - c.r0).abs() < 1e-12 * c.r0, "eq. (22): b = R0");
         }
     }
 }
@@ -269,7 +269,7 @@ fn branches_of_docs_physics_md() {
 
 #[test]
 fn the_papers_matrix_in_paper_units_is_ours() {
-    // eq. (linearized_eom) exactly as printed, valid for γv0 = l = ω = 1
+    // eq. (23) exactly as printed, valid for γv0 = l = ω = 1
     let p = Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, l: 1.0, omega: 1.0, ..Params::default() };
     for c in limit_cycles::circles(&p) {
         let (r0, w0, sd, cd, m, g, mu) = (c.r0, c.omega0, c.delta.sin(), c.delta.cos(), p.m, p.gamma, p.mu);

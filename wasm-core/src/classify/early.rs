@@ -2,7 +2,7 @@
 //! as soon as its fate at time T is certain, with the same outcome code as the full run.
 //!
 //! ## Certified escape
-//! From the polar equations (eom_i_polar), with g = γ/m and a = γv0/m (rest frame, w = θ̇):
+//! From the polar equations (18), with g = γ/m and a = γv0/m (rest frame, w = θ̇):
 //!   R̈ = R w² − g Ṙ + a cos α,        ẇ = −g (w − ω) − a sin α / R − 2 Ṙ w / R.
 //! Neither depends on φ except through |cos α|, |sin α| ≤ 1. Take the region
 //!   S = { R ≥ R1, Ṙ ≥ 0, w1 ≤ w ≤ w2, Ṙ ≤ κ R },   0 < w1 < ω < w2.

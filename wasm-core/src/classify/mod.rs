@@ -501,3 +501,59 @@ pub fn compute_tile(p: &Params, grid: &Grid, rect: &TileRect, settings: &Classif
     job.run(u64::MAX);
     Ok(job.tile)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_start_beyond_the_cutoff_has_escaped_before_any_step() {
+        let p = Params::default();
+        let s = ClassifySettings { t_end: 10.0, ..ClassifySettings::default() };
+        let at = |r0: f64| classify(&p, &Initial { r0, ..Initial::default() }, &s, 0).unwrap();
+        let beyond = at(60.0);
+        assert_eq!((beyond.outcome, beyond.value, beyond.steps), (Outcome::Escaped, 0.0, 0));
+        assert!((beyond.r_final - 60.0).abs() < 1e-12, "{beyond:?}");
+        // on the cut-off itself a start is not beyond it: it is integrated
+        assert!(at(s.cutoff).steps > 0);
+        assert!(at(49.0).steps > 0);
+    }
+
+    #[test]
+    fn steps_are_the_ceiling_of_t_over_dt_whatever_the_rounding() {
+        let steps = |t_end: f64, dt: f64| ClassifySettings { t_end, dt, ..ClassifySettings::default() }.steps();
+        // exact ratios: no extra step
+        assert_eq!(steps(1.0, 0.5), (2, 0.5));
+        assert_eq!(steps(200.0, 0.25), (800, 0.25));
+        // a ratio that rounds a hair above an integer is still that integer of steps
+        let mut above = 0;
+        for k in 1..2000 {
+            let (t, dt) = (k as f64 * 0.05, 0.05);
+            let ratio = t / dt;
+            let (n, h) = steps(t, dt);
+            assert_eq!(n, k as u64, "T = {t}, dt = {dt}, T/dt = {ratio:e}");
+            assert!(h <= dt * (1.0 + 1e-12) && (h * n as f64 - t).abs() < 1e-9 * t);
+            if ratio > k as f64 {
+                above += 1;
+            }
+        }
+        assert!(above > 0, "no ratio above its integer: the case is not exercised");
+        // a ratio between integers takes the next one, with a smaller step
+        let (n, h) = steps(1.0, 0.3);
+        assert_eq!(n, 4);
+        assert!((h - 0.25).abs() < 1e-15);
+    }
+
+    #[test]
+    fn at_most_1e9_steps_the_bound_itself_allowed() {
+        // dt = 2⁻¹³ and T = 1e9 dt are exact in binary: T/dt is exactly 1e9
+        let dt = 2f64.powi(-13);
+        let t = 1e9 * dt;
+        let s = |t_end: f64| ClassifySettings { t_end, dt, ..ClassifySettings::default() };
+        assert_eq!(t / dt, 1e9);
+        assert!(s(t).validate().is_ok());
+        let e = s(t * (1.0 + 1e-15)).validate().unwrap_err();
+        assert_eq!(e.field, "t");
+        assert!(e.to_string().contains("at most 1e9 steps of dt"), "{e}");
+    }
+}

@@ -147,7 +147,7 @@ export type Branch = "A" | "B-" | "B+" | "M";
 
 export type Circle = { branch: Branch, R0: number, omega0: number, delta: number, 
 /**
- * eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
+ * eq. (22): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
  */
 b: number, };
 
@@ -160,7 +160,7 @@ export type Stability = { lambda_star: Eigen | null, stable: boolean | null, eig
  */
 failure: string | null, branch: Branch, R0: number, omega0: number, delta: number, 
 /**
- * eq. (radius_limit): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
+ * eq. (22): b = γ v0 / √(m²ω0⁴ + γ²(ω − ω0)²)
  */
 b: number, };
 

@@ -46,7 +46,7 @@ export class TheoryPanel {
       dd.append(v, el('span', eq, 'eq'));
       dl.append(dt, dd);
     };
-    add('κ0 = (m/2)μ̃lω²/γ_R', fmt(od.kappa0), 'Sec. "Overdamped Dynamics"', 'kappa0');
+    add('κ0 = (m/2)μ̃lω²/γ_R', fmt(od.kappa0), 'Sec. II', 'kappa0');
     add('R* = √(v0/κ0)', fmt(od.r_star), 'fixed point (R*, ±π/2)', 'r_star');
     add('√(2κ0 v0)', fmt(od.linear_frequency), 'linear frequency about R*', 'linear_frequency');
     add('R sin α · e^(−κ0R²/2v0)', fmt(od.invariant), 'invariant, eq. (12)', 'invariant');

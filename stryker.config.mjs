@@ -1,0 +1,20 @@
+// Stryker over the page's state: the field table and its validation, the URL codec, the store,
+// the presets and the lecture sequence (`npm run mutants -- web`, see scripts/mutants.mjs). The
+// unit tests are the ones that must catch a mutant; the incremental file lets a run resume.
+export default {
+  testRunner: 'vitest',
+  vitest: { configFile: 'vitest.config.ts' },
+  plugins: ['@stryker-mutator/vitest-runner'],
+  mutate: ['web/src/state/**/*.ts'],
+  // only the mutated files lose their type checks (a test compares a generated file byte for byte)
+  disableTypeChecks: 'web/src/state/**/*.ts',
+  coverageAnalysis: 'perTest',
+  incremental: true,
+  incrementalFile: 'reports/mutants/stryker-incremental.json',
+  reporters: ['clear-text', 'progress', 'json'],
+  jsonReporter: { fileName: 'reports/mutants/stryker.json' },
+  thresholds: { high: 90, low: 85, break: null },
+  concurrency: 2,
+  tempDirName: '.stryker-tmp',
+  cleanTempDir: 'always',
+};

@@ -122,6 +122,16 @@ describe('seq= in a link', () => {
     expect(d.state.m).toBe(0.16);
   });
 
+  it('holds queries without their "?", and at most 30 scenes', () => {
+    const [one] = custom(1);
+    const back = decodeSequence(encodeSequence([{ ...one, query: '?m=0.1&g=0.5', tryQuery: '?m=0.2' }]));
+    expect(back).toEqual({ ok: true, scenes: [{ ...one, query: 'm=0.1&g=0.5', tryQuery: 'm=0.2' }] });
+    // a "?" inside a query is the query's own: only the leading one goes
+    expect((decodeSequence(encodeSequence([{ ...one, query: 'a=?' }])) as { scenes: Scene[] }).scenes[0].query).toBe('a=?');
+    expect(decodeSequence(encodeSequence(custom(MAX_SCENES))).ok).toBe(true);
+    expect(decodeSequence(encodeSequence(custom(MAX_SCENES + 1)))).toEqual({ ok: false, reason: `it must be a list of 1 to ${MAX_SCENES} scenes` });
+  });
+
   it.each([
     ['not json', 'it is neither JSON nor a compressed sequence'],
     ['zzzz', 'the compressed form does not decompress'],

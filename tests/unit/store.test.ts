@@ -1,10 +1,11 @@
 // Every value the UI writes is admitted as a link would be: whatever a drag, a slider or a key
 // sends, the state stays one that decodeUrl accepts, and a clamped or refused value is named.
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { DEFAULTS, FIELDS, type State } from '../../web/src/state/schema';
 import { Store } from '../../web/src/state/store';
 import { decodeUrl, encodeUrl } from '../../web/src/state/url';
+import { encodeSequence } from '../../web/src/state/sequence';
 
 function store() {
   const s = new Store({ ...DEFAULTS }, () => {});
@@ -57,5 +58,72 @@ describe('Store.set(patch)', () => {
       }),
       { numRuns: 2000 },
     );
+  });
+});
+
+describe('Store: who is told what, and when the link is written', () => {
+  afterEach(() => vi.useRealTimers());
+
+  it('tells its listeners the changed keys only, and nobody when nothing changed', () => {
+    const s = new Store({ ...DEFAULTS }, () => {});
+    const heard: string[][] = [];
+    const stop = s.subscribe((_st, changed) => heard.push([...changed].map(String).sort()));
+    s.set({ m: DEFAULTS.m, g: DEFAULTS.g });
+    expect(heard).toEqual([]);
+    s.set({ m: 0.2, g: DEFAULTS.g });
+    expect(heard).toEqual([['m']]);
+    // a refused value changes nothing, so tells nobody
+    s.set({ m: Number.NaN });
+    expect(heard).toEqual([['m']]);
+    stop();
+    s.set({ m: 0.3 });
+    expect(heard).toEqual([['m']]);
+  });
+
+  it('works with no one listening for adjustments: a clamp is silent, not an error', () => {
+    const s = new Store({ ...DEFAULTS }, () => {});
+    expect(() => s.set({ R0: 1e9, scene: 99 })).not.toThrow();
+    expect(s.get().R0).toBe(10000);
+    expect(s.get().scene).toBe(7);
+  });
+
+  it('names the lecture field it adjusted, and a refused sequence tells nobody', () => {
+    const s = new Store({ ...DEFAULTS }, () => {});
+    const said: string[] = [];
+    s.onAdjusted = (k) => said.push(String(k));
+    const heard: string[][] = [];
+    s.subscribe((_st, changed) => heard.push([...changed].map(String)));
+    s.set({ seq: 'not a sequence' });
+    expect(said).toEqual(['seq']);
+    expect(heard).toEqual([]);
+    s.set({ scene: 12 });
+    expect(said).toEqual(['seq', 'scene']);
+    expect(heard).toEqual([['scene']]);
+    s.set({ seq: encodeSequence([{ title: 'one', text: '', equation: '', tryThis: '', tryQuery: '', query: '', show: [] }]) });
+    expect(said).toEqual(['seq', 'scene', 'seq']);
+    expect(s.get().scene).toBe(1);
+  });
+
+  it('writes the link once, 120 ms after the last change, and says when a write is pending', () => {
+    vi.useFakeTimers();
+    const written: string[] = [];
+    const s = new Store({ ...DEFAULTS }, (q) => written.push(q));
+    const pending: boolean[] = [];
+    s.onUrlPending = (p) => pending.push(p);
+    s.set({ m: 0.2 });
+    s.set({ m: 0.25 });
+    expect(pending).toEqual([true, true]);
+    vi.advanceTimersByTime(119);
+    expect(written).toEqual([]);
+    vi.advanceTimersByTime(1);
+    expect(written).toEqual(['?v=1&m=0.25']);
+    expect(pending).toEqual([true, true, false]);
+    // flushUrl writes at once and cancels the pending write
+    s.set({ m: 0.3 });
+    s.flushUrl();
+    expect(written).toEqual(['?v=1&m=0.25', '?v=1&m=0.3']);
+    vi.advanceTimersByTime(500);
+    expect(written).toHaveLength(2);
+    expect(pending.at(-1)).toBe(false);
   });
 });

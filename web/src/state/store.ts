@@ -41,7 +41,9 @@ export class Store {
         (next as Record<keyof State, unknown>)[k] = a.value;
       }
     }
-    // the one rule across fields: a scene lies within its sequence
+    // the one rule across fields: a scene lies within its sequence (checking it on every write
+    // would give the same state: the condition only saves the work)
+    // Stryker disable next-line ConditionalExpression: equivalent, see above
     if (changed.has('scene') || changed.has('seq')) {
       const lecture = admitLecture(next, this.state.seq);
       if (lecture.message) this.onAdjusted?.(changed.has('seq') ? 'seq' : 'scene', lecture.message);
@@ -70,6 +72,9 @@ export class Store {
   }
 }
 
+// Stryker disable all: the browser's history, not reachable from the unit tests; the browser
+// tests read every link it writes
 function defaultWriteUrl(query: string): void {
   if (location.search !== query) history.replaceState(history.state, '', `${location.pathname}${query}${location.hash}`);
 }
+// Stryker restore all

@@ -1,6 +1,7 @@
 // `npm run bench`: printed figures, never assertions. The Fig. 4 grid: m = 0.2, γ = 0.5,
 // γ_R = 0.2, μ̃ = 1, 128×128, T = 200, single thread, native and both WASM builds in one run;
-// then the six Fig. 4 panels with the shortcuts; then the page in Chromium.
+// then the six Fig. 4 panels against brute force, each figure next to its target (issue #14);
+// then the page in Chromium.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 
@@ -9,7 +10,7 @@ const T = 200;
 const CLI = 'wasm-core/target/release/rototaxis';
 const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
-const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
+const nativeBench = ({ m = 0.2, dt = 0.08, cutoff, method = 'rk4', early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
   JSON.parse(
     execFileSync(
       CLI,
@@ -23,6 +24,8 @@ const nativeBench = ({ m = 0.2, dt, cutoff, early = 'off', refine = 1, tile = 16
         String(T),
         '--cutoff',
         String(cutoff),
+        '--method',
+        method,
         '--dt',
         String(dt),
         '--early',
@@ -79,8 +82,8 @@ function wasmRate(core, { dt, cutoff, early = 'off' }) {
 }
 
 for (const { dt, cutoff, note } of [
-  { dt: 0.1, cutoff: 100, note: "the issue's reference grid" },
-  { dt: 0.025, cutoff: 100, note: 'the step the maps use' },
+  { dt: 0.08, cutoff: 100, note: 'the step the maps use' },
+  { dt: 0.025, cutoff: 100, note: 'brute force' },
 ]) {
   console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, RK4 dt = ${dt} (${note}), one thread, brute force`);
   const native = nativeBench({ dt, cutoff });
@@ -124,30 +127,71 @@ for (const { dt, cutoff, note } of [
   }
 }
 
-// ---- the shortcuts on the six Fig. 4 panels (native, one thread, the maps' dt and cut-off) ----
-console.log(`\nSix Fig. 4 panels, ${N}×${N}, T = ${T}, cut-off 50, dt = 0.025, native, one thread (16-cell tiles for refinement, as the page at 128²)`);
+// ---- the maps against brute force on the six Fig. 4 panels (native, one thread, cut-off 50) ----
+// Brute force: RK4 at dt = 0.025, no shortcut (the maps' integration before the convergence study).
+// Each time is the best of three runs (this machine's timings scatter by ±10 %).
+const converged = (name) =>
+  readFileSync(`wasm-core/tests/fixtures/converged/${name}.txt`, 'utf8')
+    .split('\n')
+    .filter((l) => /^[012]+$/.test(l))
+    .join('')
+    .split('')
+    .map(Number);
+const mapCodes = (m, flags) =>
+  JSON.parse(
+    execFileSync(CLI, ['phase-diagram', '--m', String(m), '--gamma-r', '0.2', '--nx', String(N), '--ny', String(N), '--threads', '2', ...flags], {
+      encoding: 'utf8',
+      maxBuffer: 1 << 28,
+    }),
+  ).codes;
+const differ = (a, b) => a.reduce((n, c, i) => n + (c !== b[i] ? 1 : 0), 0);
+const best = (opts) => Math.min(...[0, 1, 2].map(() => nativeBench(opts).seconds));
+const BRUTE = { dt: 0.025, cutoff: 50, method: 'rk4', early: 'off' };
+const DEFAULT = { dt: 0.08, cutoff: 50, method: 'rk4', early: 'settle' };
+console.log(`\nSix Fig. 4 panels, ${N}×${N}, T = ${T}, cut-off 50, native, one thread: speed-up over brute force (RK4 dt = 0.025, no shortcut)`);
 const panels = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
 const modes = [
-  { label: 'exact: settled cells stop (default)', early: 'settle' },
-  { label: 'exact: settled cells and certified escapes', early: 'all' },
-  { label: 'APPROXIMATE: default + refinement 2', early: 'settle', refine: 2 },
-  { label: 'APPROXIMATE: default + refinement 4', early: 'settle', refine: 4 },
+  { label: 'exact default: RK4 dt = 0.08, settled cells stop', ...DEFAULT },
+  { label: 'RK4 dt = 0.08, no shortcut', ...DEFAULT, early: 'off' },
+  { label: 'exact: default + certified escapes', ...DEFAULT, early: 'all' },
+  { label: 'DP5 rtol 1e-4 per lane, settled cells stop', cutoff: 50, method: 'dopri5', early: 'settle' },
+  { label: 'APPROXIMATE: default + refinement 4', ...DEFAULT, refine: 4 },
 ];
-const sums = modes.map(() => 0);
+const logs = modes.map(() => 0);
+const changed = { brute: 0, converged: 0, cells: 0 };
 for (const m of panels) {
-  const brute = nativeBench({ m, dt: 0.025, cutoff: 50 });
+  const brute = best({ m, ...BRUTE });
   const row = modes.map((mode, i) => {
-    const r = nativeBench({ m, dt: 0.025, cutoff: 50, ...mode });
-    const speedup = brute.seconds / r.seconds;
-    sums[i] += speedup;
+    const speedup = brute / best({ m, ...mode });
+    logs[i] += Math.log(speedup);
     return `${speedup.toFixed(2)}×`;
   });
+  const codes = mapCodes(m, []);
+  const dBrute = differ(codes, mapCodes(m, ['--method', 'rk4', '--dt', '0.025', '--early', 'off']));
+  const dConv = differ(codes, converged(`fig4-m${m}-${N}`));
+  changed.brute += dBrute;
+  changed.converged += dConv;
+  changed.cells += codes.length;
   console.log(
-    `  m = ${m}: brute force ${fmt(brute.cells_per_second)} cells/s; speed-up ${modes.map((md, i) => `${md.refine ? `refine ${md.refine}` : md.early} ${row[i]}`).join(', ')}`,
+    `  m = ${m}: brute force ${brute.toFixed(3)} s; ${modes.map((md, i) => `${md.label.split(':')[0]} ${row[i]}`).join(', ')}; default vs brute force ${dBrute} cells, vs converged ${dConv}`,
   );
 }
-for (const [i, mode] of modes.entries()) console.log(`  average speed-up, ${mode.label}: ${(sums[i] / panels.length).toFixed(2)}×`);
-console.log('  cells changed: 0 for the exact modes (tests/early_stopping.rs); refinement: see tests/refinement.rs');
+for (const [i, mode] of modes.entries())
+  console.log(`  geometric mean, ${mode.label}: ${Math.exp(logs[i] / panels.length).toFixed(2)}×${i === 0 ? '   (target ≥ 5×)' : ''}`);
+const pct = (n) => ((100 * n) / changed.cells).toFixed(3);
+console.log(
+  `  cells the default changes: ${pct(changed.brute)} % against brute force, ${pct(changed.converged)} % against the converged maps   (target ≤ 0.05 %)`,
+);
+console.log('  the exact shortcuts change 0 cells (tests/early_stopping.rs); refinement: see tests/refinement.rs');
+// the cost of a certificate that cannot fire: m = 0.05 has no stable circle, Fig. 4 a and b have
+// circles that decay too slowly to be reached within T (early.rs): no check is made
+for (const m of [0.05, 0.08, 0.1]) {
+  const off = best({ m, ...DEFAULT, early: 'off' });
+  const on = best({ m, ...DEFAULT });
+  console.log(
+    `  m = ${m}: settle shortcut on ${on.toFixed(3)} s vs off ${off.toFixed(3)} s: ${((100 * (on - off)) / off).toFixed(1)} % overhead   (target < 3 %)`,
+  );
+}
 
 // ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
 const { launchChromium, startPreview } = await import('./chromium.mjs');

@@ -51,7 +51,7 @@ class FakeWorker implements WorkerLike {
 const inputs: MapInputs = {
   params: { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 },
   grid: { nx: 64, ny: 64, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' },
-  settings: { model: 'inertial', t_end: 200, cutoff: 50, dt: 0.025, early: { escape: false, settle: true }, refine: 1 },
+  settings: { model: 'inertial', t_end: 200, cutoff: 50, method: 'rk4', rtol: 1e-4, dt: 0.08, early: { escape: false, settle: true }, refine: 1 },
 };
 
 function jobs(owner: string, gen: number, n: number, cells = 1): TileJob[] {

@@ -75,19 +75,25 @@ export function testBuild(file: string, simd128: boolean): void {
   });
 
   describe('TileRun (WASM) and `rototaxis phase-diagram` (native)', () => {
-    it('give bit-identical codes and values on a Fig. 4 grid', () => {
+    // the maps' default (RK4 at the core's step, the settled-cell certificate firing at m = 0.2),
+    // brute force's step, and the per-lane adaptive kernel
+    it.each([
+      { label: 'the default integration', settings: {}, flags: [] as string[] },
+      { label: 'RK4 at dt = 0.025', settings: { dt: 0.025 }, flags: ['--dt', '0.025'] },
+      { label: 'DP5 per lane', settings: { method: 'dopri5' }, flags: ['--method', 'dopri5'] },
+    ])('give bit-identical codes and values on a Fig. 4 grid: $label', ({ settings, flags }) => {
       const params = { ...fig5, m: 0.2, gamma_r: 0.2 };
       const grid = { nx: 24, ny: 16, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
       const tile = new TileRun(
         JSON.stringify(params),
         JSON.stringify(grid),
         JSON.stringify({ col0: 0, row0: 0, cols: 24, rows: 16 }),
-        JSON.stringify({ model: 'inertial', t_end: 100, cutoff: 50, dt: 0.025 }),
+        JSON.stringify({ model: 'inertial', t_end: 100, cutoff: 50, ...settings }),
       );
       let chunks = 0;
-      while (!tile.run(20_000)) chunks++;
+      while (!tile.run(5_000)) chunks++;
       expect(chunks).toBeGreaterThan(2);
-      const native = cli(['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', '24', '--ny', '16', '--t', '100', '--cutoff', '50', '--dt', '0.025']);
+      const native = cli(['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', '24', '--ny', '16', '--t', '100', '--cutoff', '50', ...flags]);
       expect(Array.from(tile.codes())).toEqual(native.codes);
       const values = native.values as number[];
       for (const [k, v] of Array.from(tile.values()).entries()) expect(v, `cell ${k}`).toBe(values[k]);

@@ -88,7 +88,8 @@ pub mod classify {
     pub const T: Range = open_min("t", 0.0, T_MAX, "a finite number in (0, 1e7]");
     pub const CUTOFF: Range = open_min("cutoff", 0.0, 1e6, "a finite number in (0, 1e6]");
     pub const DT: Range = closed("dt", 1e-4, 1.0, "a finite number in [1e-4, 1]");
-    pub const ALL: [Range; 3] = [T, CUTOFF, DT];
+    pub const RTOL: Range = closed("rtol", 1e-12, 1e-2, "a finite number in [1e-12, 0.01]");
+    pub const ALL: [Range; 4] = [T, CUTOFF, DT, RTOL];
 }
 
 /// `Grid`: the box of initial conditions (besides phi_min < phi_max, r_min < r_max).
@@ -132,10 +133,19 @@ pub fn schema() -> Value {
         "trajectory": group(&trajectory::ALL),
         "enums": {
             "model": ["inertial", "overdamped"],
+            "method": ["rk4", "dopri5"],
             "init_velocity": ["rest", "fluid", "swim"],
             "refine": crate::classify::refine::STRIDES,
         },
         "grid_side_max": grid::SIDE_MAX,
+        // how the page's maps integrate (classify::ClassifySettings::default): the step and the
+        // method of the convergence study (docs/physics.md, "Accuracy of the maps")
+        "map_integration": {
+            "method": crate::classify::ClassifySettings::default().method,
+            "dt": crate::classify::DEFAULT_DT,
+            "rtol": crate::classify::DEFAULT_RTOL,
+            "brute_force_dt": crate::classify::BRUTE_FORCE_DT,
+        },
         "outcomes": crate::classify::Outcome::ALL
             .iter()
             .map(|o| json!({ "code": *o as u8, "name": o.name(), "rgb": o.colour() }))

@@ -1,18 +1,19 @@
-//! The exact shortcuts against brute force: on the six Fig. 4 panels and the Fig. 5 parameters at
-//! 128×128 the outcome codes must not differ in a single cell.
+//! The exact shortcuts against the same integration without them: on the six Fig. 4 panels and
+//! the Fig. 5 parameters at 128×128 the outcome codes must not differ in a single cell.
 
+use rototaxis_core::classify::early::Attractors;
 use rototaxis_core::classify::{compute_tile, ClassifySettings, EarlyStop, Grid, Outcome, TileRect};
 use rototaxis_core::params::Params;
 
 mod common;
-use common::{brute_force, panels};
+use common::{no_shortcuts, panels};
 
 #[test]
 fn early_stopping_changes_no_cell() {
     let g = Grid { nx: 128, ny: 128, ..Grid::default() };
     let (mut steps_brute, mut steps_early) = (0u64, 0u64);
     for (name, p) in panels() {
-        let brute = brute_force(&p, &g);
+        let brute = no_shortcuts(&p, &g);
         // the default (settled cycles) and every shortcut on
         let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
         let with_all = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
@@ -25,12 +26,18 @@ fn early_stopping_changes_no_cell() {
             brute.steps as f64 / early.steps as f64
         );
         assert_eq!(differing, 0, "{name} m = {}", p.m);
-        // confined cells stopped early sit on their circle: the value is R to within 1e-5
+        // a confined cell stopped in a basin has its circle's R0 as value, within the basin's
+        // radius of R(T) (the certificate's bound, checked against the full run)
+        let basins = Attractors::new(&p, 50.0, 200.0).basins;
+        let slack = basins.iter().map(|b| b.radius).fold(0.0, f64::max) + 1e-9;
+        let mut settled = 0;
         for (k, (&c, &v)) in early.codes.iter().zip(&early.values).enumerate() {
             if c == Outcome::Confined as u8 {
-                assert!((v - brute.values[k]).abs() < 1e-4 * v.max(1.0), "cell {k}: R {v} vs {}", brute.values[k]);
+                assert!((v - brute.values[k]).abs() <= slack, "cell {k}: R {v} vs {}", brute.values[k]);
+                settled += basins.iter().any(|b| b.circle.r0 == v) as usize;
             }
         }
+        eprintln!("  {settled} cells stopped in a basin of radius {slack:.1e}");
         steps_brute += brute.steps;
         steps_early += early.steps;
     }
@@ -42,7 +49,7 @@ fn certified_escape_times_bound_the_true_crossing() {
     // escaping cells of Fig. 4 (d): the early value is an upper bound on the brute-force crossing
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let g = Grid { nx: 32, ny: 32, ..Grid::default() };
-    let brute = brute_force(&p, &g);
+    let brute = no_shortcuts(&p, &g);
     let all = ClassifySettings { early: EarlyStop { escape: true, settle: true }, ..ClassifySettings::default() };
     let early = compute_tile(&p, &g, &TileRect::whole(&g), &all).unwrap();
     assert_eq!(early.codes, brute.codes);

@@ -2,7 +2,7 @@
 //! error naming the field, valid input gives finite numbers or a `failed` code.
 
 use proptest::prelude::*;
-use rototaxis_core::classify::{self, ClassifySettings, EarlyStop, Grid, TileRect};
+use rototaxis_core::classify::{self, ClassifySettings, EarlyStop, Grid, MapMethod, TileRect};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
@@ -92,9 +92,10 @@ proptest! {
     }
 
     #[test]
-    fn tiles_complete_with_valid_codes(p in params(), t in prop_oneof![9 => 1.0..30.0f64, 1 => any_f64()], cutoff in prop_oneof![9 => 1.0..100.0f64, 1 => any_f64()], od in any::<bool>(), refine in prop_oneof![6 => Just(1u32), 2 => Just(2u32), 2 => Just(4u32), 1 => 0..40u32]) {
+    fn tiles_complete_with_valid_codes(p in params(), t in prop_oneof![9 => 1.0..30.0f64, 1 => any_f64()], cutoff in prop_oneof![9 => 1.0..100.0f64, 1 => any_f64()], od in any::<bool>(), dp5 in any::<bool>(), refine in prop_oneof![6 => Just(1u32), 2 => Just(2u32), 2 => Just(4u32), 1 => 0..40u32]) {
         let model = if od { ModelKind::Overdamped } else { ModelKind::Inertial };
-        let s = ClassifySettings { model, t_end: t, cutoff, dt: 0.05, early: EarlyStop { escape: true, settle: true }, refine };
+        let method = if dp5 { MapMethod::Dopri5 } else { MapMethod::Rk4 };
+        let s = ClassifySettings { model, t_end: t, cutoff, method, rtol: 1e-4, dt: 0.05, early: EarlyStop { escape: true, settle: true }, refine };
         let g = Grid { nx: 5, ny: 4, ..Grid::default() };
         match classify::compute_tile(&p, &g, &TileRect::whole(&g), &s) {
             Err(e) => prop_assert!(field_named(&e), "{e}"),

@@ -3,7 +3,7 @@
 //! that committed file differs from what the types generate (`npm run gen` rewrites it).
 #![cfg(feature = "ts")]
 
-use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, TileRect};
+use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, TileRect};
 use rototaxis_core::limit_cycles::{Branch, Circle, Eigen, Stability, Transition};
 use rototaxis_core::overdamped::{LinearAccuracy, Summary};
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
@@ -23,6 +23,7 @@ fn generated() -> String {
         Initial::decl(&cfg),
         ClassifySettings::decl(&cfg),
         EarlyStop::decl(&cfg),
+        MapMethod::decl(&cfg),
         Grid::decl(&cfg),
         TileRect::decl(&cfg),
         Method::decl(&cfg),

@@ -4,8 +4,8 @@
 //! order and without fused multiply-adds, so each cell's result is bit-identical to the scalar
 //! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
 
-use super::early::{Certificates, CHECK_EVERY};
-use super::{decide, starts_beyond, CellResult, ClassifySettings, Outcome};
+use super::early::Certificates;
+use super::{decide, starts_beyond, CellResult, ClassifySettings, MapMethod};
 use crate::models::InertialCoeffs;
 use crate::params::Params;
 
@@ -17,20 +17,20 @@ pub const LANES: usize = 4;
 pub const LANES: usize = 2;
 
 // component indices of the batched state
-const X: usize = 0;
-const Y: usize = 1;
+pub(super) const X: usize = 0;
+pub(super) const Y: usize = 1;
 const VX: usize = 2;
 const VY: usize = 3;
 const W: usize = 4;
 const C: usize = 5;
-const S: usize = 6;
-const NC: usize = 7;
+pub(super) const S: usize = 6;
+pub(super) const NC: usize = 7;
 
-type Block = [[f64; LANES]; NC];
+pub(super) type Block = [[f64; LANES]; NC];
 
 /// eqs. (1)-(2) lane by lane, through the same `InertialCoeffs::accel` as `Inertial::rhs`.
 #[inline(always)]
-fn rhs(q: &InertialCoeffs, u: &Block, du: &mut Block) {
+pub(super) fn rhs(q: &InertialCoeffs, u: &Block, du: &mut Block) {
     for l in 0..LANES {
         let (x, y, vx, vy, w, c, s) = (u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l]);
         let (ax, ay, aw) = q.accel(x, y, vx, vy, w, c, s);
@@ -102,7 +102,24 @@ pub fn run_cells(
             return;
         }
     }
-    run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done)
+    run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
+}
+
+/// The kernel of the settings' method: adaptive DP5 (adaptive.rs) or fixed-step RK4.
+#[inline(always)]
+fn run_cells_any(
+    p: &Params,
+    settings: &ClassifySettings,
+    cert: &Certificates,
+    next_cell: impl FnMut() -> Option<usize>,
+    initial: impl Fn(usize) -> [f64; 8],
+    keep_going: impl FnMut(u64) -> bool,
+    done: impl FnMut(usize, CellResult),
+) {
+    match settings.method {
+        MapMethod::Dopri5 => super::adaptive::run_cells(p, settings, cert, next_cell, initial, keep_going, done),
+        MapMethod::Rk4 => run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done),
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -116,18 +133,18 @@ unsafe fn run_cells_avx2(
     keep_going: impl FnMut(u64) -> bool,
     done: impl FnMut(usize, CellResult),
 ) {
-    run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done)
+    run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
 /// LANES cells in flight: their batched state, which cell each lane holds, the global step it
-/// started at, R² after its previous step, and its countdown to the next certificate check.
+/// started at, R² after its previous step, and the global step of its next certificate check.
 struct Lanes {
     y: Block,
     cell: [usize; LANES],
     start: [u64; LANES],
     active: [bool; LANES],
     r2_prev: [f64; LANES],
-    countdown: [u64; LANES],
+    check_at: [u64; LANES],
 }
 
 impl Lanes {
@@ -138,7 +155,7 @@ impl Lanes {
             start: [0; LANES],
             active: [false; LANES],
             r2_prev: [0.0; LANES],
-            countdown: [CHECK_EVERY; LANES],
+            check_at: [u64::MAX; LANES],
         };
         for l in 0..LANES {
             lanes.clear(l);
@@ -154,18 +171,19 @@ impl Lanes {
             self.y[i][l] = v;
         }
         self.r2_prev[l] = 0.0;
+        self.check_at[l] = u64::MAX;
     }
 
     /// Start cell k, inertial state u (R² = r2, inside the cut-off), in lane l at global `step`.
     #[inline(always)]
-    fn load(&mut self, l: usize, k: usize, u: &[f64; 8], r2: f64, step: u64) {
+    fn load(&mut self, l: usize, k: usize, u: &[f64; 8], r2: f64, step: u64, first_check: u64) {
         // φ itself (u[4]) is not carried: cos φ and sin φ are
         for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
             self.y[i][l] = v;
         }
         self.cell[l] = k;
         self.start[l] = step;
-        self.countdown[l] = CHECK_EVERY;
+        self.check_at[l] = step + first_check;
         self.active[l] = true;
         self.r2_prev[l] = r2;
     }
@@ -183,18 +201,11 @@ impl Lanes {
         (r2, out)
     }
 
-    /// Count every lane's steps to its next certificate check; true when one is due. Each cell
-    /// is checked every CHECK_EVERY of its own steps, so where it stops depends neither on its
-    /// lane nor on the lane count (same bits natively and in WASM); countdowns, not
-    /// `k % CHECK_EVERY`: no division in the hot loop.
-    #[inline(always)]
-    fn tick(&mut self) -> bool {
-        let mut check = false;
-        for c in self.countdown.iter_mut() {
-            *c -= 1;
-            check |= *c == 0;
-        }
-        check
+    /// The first global step at which a lane is due for a certificate check. Each cell is
+    /// checked every CHECK_EVERY of its own steps, so where it stops depends neither on its lane
+    /// nor on the lane count (same bits natively and in WASM); one comparison per step.
+    fn next_check(&self) -> u64 {
+        self.check_at.iter().copied().min().unwrap_or(u64::MAX)
     }
 
     /// The first global step at which an active lane reaches T.
@@ -213,6 +224,7 @@ fn refill(
     step: u64,
     feeding: bool,
     settings: &ClassifySettings,
+    cert: &Certificates,
     next_cell: &mut impl FnMut() -> Option<usize>,
     initial: &impl Fn(usize) -> [f64; 8],
     done: &mut impl FnMut(usize, CellResult),
@@ -228,7 +240,7 @@ fn refill(
             done(k, r);
             continue;
         }
-        lanes.load(l, k, &u, r2, step);
+        lanes.load(l, k, &u, r2, step, cert.next_check_in(r2));
         break;
     }
 }
@@ -256,33 +268,36 @@ fn run_cells_generic(
     let mut feeding = true;
     let mut steps_total = 0u64;
     for l in 0..LANES {
-        refill(&mut lanes, l, step, feeding, settings, &mut next_cell, &initial, &mut done);
+        refill(&mut lanes, l, step, feeding, settings, cert, &mut next_cell, &initial, &mut done);
     }
     let mut due = lanes.next_due(n);
+    let mut next_check = if checking { lanes.next_check() } else { u64::MAX };
     while let Some(due_step) = due {
         let (r2, out) = lanes.step(&q, h, rc2);
         step += 1;
-        let check = checking && lanes.tick();
-        if !out && step < due_step && !check {
+        if !out && step < due_step && step < next_check {
             lanes.r2_prev = r2;
             continue;
         }
         // the slow path: some lane crossed the cut-off, failed, reached T, or is due for the
         // early-stopping certificates
         for l in 0..LANES {
-            let check_due = lanes.countdown[l] == 0;
-            if check_due {
-                lanes.countdown[l] = CHECK_EVERY;
-            }
             if !lanes.active[l] {
                 continue;
+            }
+            let check_due = checking && lanes.check_at[l] == step;
+            if check_due {
+                lanes.check_at[l] += cert.next_check_in(r2[l]);
             }
             let k = step - lanes.start[l];
             let y = &lanes.y;
             let finite = || (0..NC).all(|i| y[i][l].is_finite());
             let result = match decide(k, n, h, lanes.r2_prev[l], r2[l], settings, finite) {
                 Some(r) => Some(r),
-                None if check_due => certify(cert, &lanes.y, l, k, h, r2[l], settings),
+                None if check_due => {
+                    let u = [y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l]];
+                    cert.certify(u, k as f64 * h, r2[l], settings).map(|r| CellResult { steps: k, ..r })
+                }
                 None => None,
             };
             match result {
@@ -290,46 +305,16 @@ fn run_cells_generic(
                     done(lanes.cell[l], r);
                     steps_total += r.steps;
                     feeding = feeding && keep_going(steps_total);
-                    refill(&mut lanes, l, step, feeding, settings, &mut next_cell, &initial, &mut done);
+                    refill(&mut lanes, l, step, feeding, settings, cert, &mut next_cell, &initial, &mut done);
                 }
                 None => lanes.r2_prev[l] = r2[l],
             }
         }
         due = lanes.next_due(n);
-    }
-}
-
-/// The early-stopping certificates for lane l after k steps (see `early.rs`).
-#[inline(never)]
-fn certify(
-    cert: &Certificates,
-    y: &Block,
-    l: usize,
-    k: u64,
-    h: f64,
-    r2: f64,
-    s: &ClassifySettings,
-) -> Option<CellResult> {
-    let u = [y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l]];
-    if !u.iter().all(|v| v.is_finite()) || r2 == 0.0 {
-        return None;
-    }
-    let r = r2.sqrt();
-    if let Some(region) = &cert.escape {
-        let r_dot = (u[0] * u[2] + u[1] * u[3]) / r;
-        let theta_dot = (u[0] * u[3] - u[1] * u[2]) / r2;
-        if region.contains(r, r_dot, theta_dot) {
-            // R passes the cut-off no later than this: if that is before T, the fate is sealed
-            let t_cross = k as f64 * h + region.time_to(r, s.cutoff);
-            if t_cross <= s.t_end {
-                return Some(CellResult { outcome: Outcome::Escaped, value: t_cross, r_final: r, steps: k });
-            }
+        if checking {
+            next_check = lanes.next_check();
         }
     }
-    if cert.attractors.settled(u) {
-        return Some(CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: k });
-    }
-    None
 }
 
 #[cfg(test)]
@@ -355,7 +340,7 @@ mod tests {
             run_cells(
                 &p,
                 &s,
-                &Certificates::new(&p, s.cutoff, crate::classify::EarlyStop::OFF),
+                &Certificates::new(&p, s.cutoff, s.t_end, crate::classify::EarlyStop::OFF),
                 || {
                     next += 1;
                     (next <= 23 * 17).then_some(next - 1)

@@ -16,14 +16,13 @@
 //! and a cell whose bound passes the cut-off before T is escaped for sure (brute force agrees).
 //!
 //! ## Certified confinement
-//! A cell whose state lies within EPS of a circular limit cycle that is linearly stable
-//! (Re λ* < 0, the zero mode — a shift along the circle — excluded) stays on it: the circle is a
-//! hyperbolically stable periodic orbit and its basin contains a neighbourhood whose size is set
-//! by the curvature of the equations (order 1 in these units), far above EPS = 1e-6 even after the
-//! transient growth a non-normal linearisation allows (its eigenvector condition number is O(10-100) here). R then stays
-//! within O(EPS) of b < cut-off for all later times, so the cell is confined at T.
+//! A cell whose state enters the certified basin of a stable circular limit cycle (basin.rs: a
+//! Lyapunov sublevel set of the reduced co-rotating system, with the nonlinear remainder bounded
+//! on it) converges to the circle and stays inside R0 + ρe < cut-off: it is confined at T.
 
-use crate::limit_cycles::{self, Circle};
+use super::basin::Basin;
+use super::{CellResult, ClassifySettings, Outcome};
+use crate::limit_cycles;
 use crate::params::Params;
 use serde::{Deserialize, Serialize};
 
@@ -50,8 +49,12 @@ impl EarlyStop {
 
 /// Steps between two checks of the certificates (cheap next to the integration).
 pub const CHECK_EVERY: u64 = 40;
-/// Distance to a stable circle below which a cell is certified confined.
-pub const EPS: f64 = 1e-6;
+/// A cell farther than FAR basin radii (in R) from every stable circle is checked only every
+/// CHECK_FAR × CHECK_EVERY steps: it cannot reach a basin sooner (from 1000 radii it needs
+/// ln 1000 / |Re λ*| time units, hundreds of steps), so where no check can succeed, the checks cost
+/// a quarter (under 3 %, `npm run bench`). The schedule depends on the cell alone: same bits.
+pub const FAR: f64 = 1e3;
+pub const CHECK_FAR: u64 = 8;
 
 /// The invariant escape region S for the parameters, if one exists.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,7 +107,7 @@ impl EscapeRegion {
         }
         let c = self.w1 * self.w1 - self.a / r;
         let g = self.g;
-        let bound = |t: f64| r + (c * r / g) * (t - (1.0 - (-g * t).exp()) / g);
+        let bound = |t: f64| r + (c * r / g) * (t - (1.0 - libm::exp(-g * t)) / g);
         let mut hi = 1.0;
         while bound(hi) < cutoff && hi < 1e12 {
             hi *= 2.0;
@@ -122,44 +125,43 @@ impl EscapeRegion {
     }
 }
 
-/// The stable circles a confined cell may settle on, with their phase lag as (cos Δ, sin Δ).
+/// The stable circles a confined cell may settle on, each with its certified basin (basin.rs).
 #[derive(Debug, Clone)]
 pub struct Attractors {
-    pub circles: Vec<(Circle, f64, f64)>,
+    pub basins: Vec<Basin>,
 }
 
 impl Attractors {
-    pub fn new(p: &Params, cutoff: f64) -> Self {
-        let circles = limit_cycles::stability(p)
+    /// The basins of the stable circles inside the cut-off that a cell can reach within T. Near a
+    /// circle the distance decays like e^{Re λ* t}: from FAR basin radii a cell needs
+    /// ln FAR / |Re λ*| to enter, so a circle with |Re λ*| T < ln FAR (Fig. 4 a and b, m = 0.08 and
+    /// 0.1: 1.0 and 3.6 against 6.9) stops no cell in practice, and its checks would cost time.
+    /// Leaving a basin out never changes a cell: the cell is then integrated to its end.
+    pub fn new(p: &Params, cutoff: f64, t_end: f64) -> Self {
+        let basins = limit_cycles::stability(p)
             .unwrap_or_default()
             .into_iter()
-            .filter(|s| s.stable == Some(true) && s.circle.r0 < 0.5 * cutoff)
-            .map(|s| (s.circle, s.circle.delta.cos(), s.circle.delta.sin()))
+            .filter(|s| s.stable == Some(true))
+            .filter(|s| s.lambda_star.is_some_and(|l| -l.re * t_end >= libm::log(FAR)))
+            .filter_map(|s| Basin::new(p, &s.circle))
+            // the basin must lie inside the cut-off: R ≤ R0 + ρe there
+            .filter(|b| b.circle.r0 + b.radius < cutoff)
             .collect();
-        Attractors { circles }
+        Attractors { basins }
     }
 
-    /// Whether the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ) lies within EPS of a stable circle.
+    /// Whether radius r is farther than FAR basin radii from every stable circle.
     #[inline]
-    pub fn settled(&self, u: [f64; 7]) -> bool {
-        let [x, y, vx, vy, w, c, s] = u;
-        let r2 = x * x + y * y;
-        if r2 == 0.0 {
-            return false;
-        }
-        let r = r2.sqrt();
-        let r_dot = (x * vx + y * vy) / r;
-        let theta_dot = (x * vy - y * vx) / r2;
-        // α = θ − φ: cos α = (x c + y s)/R, sin α = (y c − x s)/R
-        let (ca, sa) = ((x * c + y * s) / r, (y * c - x * s) / r);
-        self.circles.iter().any(|(k, cd, sd)| {
-            (r - k.r0).abs() < EPS * k.r0.max(1.0)
-                && r_dot.abs() < EPS
-                && (theta_dot - k.omega0).abs() < EPS
-                && (w - k.omega0).abs() < EPS
-                && (ca - cd).abs() < EPS
-                && (sa - sd).abs() < EPS
-        })
+    pub fn far(&self, r: f64) -> bool {
+        self.basins.iter().all(|b| !((r - b.circle.r0).abs() <= FAR * b.radius))
+    }
+
+    /// Whether the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ), at radius r > 0, lies in a
+    /// certified basin. Only a state within ρe of the circle's radius is tested in full: the rest
+    /// cost one comparison.
+    #[inline]
+    pub fn settled(&self, u: [f64; 7], r: f64) -> Option<&Basin> {
+        self.basins.iter().find(|b| (r - b.circle.r0).abs() <= b.radius && b.contains(u))
     }
 }
 
@@ -170,15 +172,59 @@ pub struct Certificates {
 }
 
 impl Certificates {
-    pub fn new(p: &Params, cutoff: f64, early: EarlyStop) -> Self {
+    pub fn new(p: &Params, cutoff: f64, t_end: f64, early: EarlyStop) -> Self {
         Certificates {
             escape: if early.escape { EscapeRegion::new(p) } else { None },
-            attractors: if early.settle { Attractors::new(p, cutoff) } else { Attractors { circles: Vec::new() } },
+            attractors: if early.settle {
+                Attractors::new(p, cutoff, t_end)
+            } else {
+                Attractors { basins: Vec::new() }
+            },
         }
     }
 
     pub fn any(&self) -> bool {
-        self.escape.is_some() || !self.attractors.circles.is_empty()
+        self.escape.is_some() || !self.attractors.basins.is_empty()
+    }
+
+    /// Steps to the next check of a cell at radius² r2 that no certificate stopped.
+    #[inline]
+    pub fn next_check_in(&self, r2: f64) -> u64 {
+        if self.escape.is_none() && self.attractors.far(r2.sqrt()) {
+            CHECK_FAR * CHECK_EVERY
+        } else {
+            CHECK_EVERY
+        }
+    }
+
+    /// The certificates for a state u = (x, y, vx, vy, φ̇, cos φ, sin φ) at time t, R² = r2: a
+    /// certified escape (its time an upper bound on the crossing) or a settled cell; `steps` is
+    /// the caller's to fill.
+    #[inline(never)]
+    pub fn certify(&self, u: [f64; 7], t: f64, r2: f64, s: &ClassifySettings) -> Option<CellResult> {
+        if !u.iter().all(|v| v.is_finite()) || r2 == 0.0 {
+            return None;
+        }
+        let r = r2.sqrt();
+        if let Some(region) = &self.escape {
+            let r_dot = (u[0] * u[2] + u[1] * u[3]) / r;
+            let theta_dot = (u[0] * u[3] - u[1] * u[2]) / r2;
+            if region.contains(r, r_dot, theta_dot) {
+                // R passes the cut-off no later than this: if that is before T, the fate is sealed
+                let t_cross = t + region.time_to(r, s.cutoff);
+                if t_cross <= s.t_end {
+                    return Some(CellResult { outcome: Outcome::Escaped, value: t_cross, r_final: r, steps: 0 });
+                }
+            }
+        }
+        // R(T) of a settled cell is its circle's R0 to within the basin's radius (for every later
+        // time, rigorously): R0 is the value, a better estimate of R(T) than R now
+        self.attractors.settled(u, r).map(|b| CellResult {
+            outcome: Outcome::Confined,
+            value: b.circle.r0,
+            r_final: r,
+            steps: 0,
+        })
     }
 }
 

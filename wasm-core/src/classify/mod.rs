@@ -3,9 +3,12 @@
 //! A tile is a pure function of its inputs: fixed-step RK4 with cos φ and sin φ carried in the
 //! state, no libm inside the loop, so the same inputs give the same bits natively and in WASM.
 
+mod adaptive;
+pub mod basin;
 mod batch;
 pub mod early;
 pub mod mosaic;
+pub mod reference;
 pub mod refine;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -59,7 +62,8 @@ impl Outcome {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CellResult {
     pub outcome: Outcome,
-    /// escape time (escaped), final radius (confined) or the time of failure (failed)
+    /// escape time (escaped), R(T) (confined; for a cell stopped in a certified basin its
+    /// circle's R0, within the basin's radius of R(T)) or the time of failure (failed)
     pub value: f64,
     /// the radius when the run stopped (finite or 0 when failed)
     pub r_final: f64,
@@ -76,7 +80,11 @@ pub struct ClassifySettings {
     pub t_end: f64,
     /// radial cut-off (docs/physics.md: 50)
     pub cutoff: f64,
-    /// RK4 step (the stochastic scheme uses it too)
+    /// how noise-free inertial cells are integrated: adaptive DP5 (default) or RK4 at dt
+    pub method: MapMethod,
+    /// DP5's relative tolerance (absolute: 1e-2 of it)
+    pub rtol: f64,
+    /// RK4 step (method rk4, the overdamped model, and the stochastic scheme of noisy maps)
     pub dt: f64,
     /// exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
     pub early: EarlyStop,
@@ -90,6 +98,8 @@ impl Default for ClassifySettings {
             model: ModelKind::Inertial,
             t_end: 200.0,
             cutoff: 50.0,
+            method: MapMethod::Rk4,
+            rtol: DEFAULT_RTOL,
             dt: DEFAULT_DT,
             early: EarlyStop::default(),
             refine: 1,
@@ -97,15 +107,49 @@ impl Default for ClassifySettings {
     }
 }
 
-/// The RK4 step of the phase diagrams: halving it changes no cell of the 64×64 Fig. 4 maps
-/// (tests/dt_halving.rs; docs/physics.md).
-pub const DEFAULT_DT: f64 = 0.025;
+/// The maps' RK4 step: the largest of the convergence study (scripts/convergence.mjs) that keeps
+/// every test map within 0.05 % of the converged one — at most 4 of 16,384 cells differ, Fig. 4 b;
+/// dt = 0.1 changes 10 there (tests/convergence.rs; docs/physics.md).
+pub const DEFAULT_DT: f64 = 0.08;
+
+/// Brute force, the bench's baseline: RK4 at this step with every shortcut off (the maps' step
+/// until the convergence study; it differs from the converged maps in no cell).
+pub const BRUTE_FORCE_DT: f64 = 0.025;
+
+/// DP5's relative tolerance (method dopri5): within 0.05 % of the converged maps in the study.
+pub const DEFAULT_RTOL: f64 = 1e-4;
+
+/// How the noise-free inertial cells of a map are integrated. RK4 is the default: per step size
+/// the study's DP5 at rtol 1e-4 needs half the evaluations of RK4 at dt = 0.08, but one step of
+/// the per-lane adaptive kernel costs about seven RK4 steps (`npm run bench`).
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MapMethod {
+    /// fixed-step RK4 at dt (brute force at dt = 0.025 with the shortcuts off)
+    Rk4,
+    /// Dormand–Prince 5(4) at rtol, a step size per cell (classify/adaptive.rs)
+    Dopri5,
+}
+
+impl MapMethod {
+    pub const ALLOWED: &'static str = "one of rk4, dopri5";
+
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rk4" => Some(MapMethod::Rk4),
+            "dopri5" => Some(MapMethod::Dopri5),
+            _ => None,
+        }
+    }
+}
 
 impl ClassifySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
         schema::classify::T.check(self.t_end)?;
         schema::classify::CUTOFF.check(self.cutoff)?;
         schema::classify::DT.check(self.dt)?;
+        schema::classify::RTOL.check(self.rtol)?;
         refine::validate(self.refine)?;
         if self.t_end / self.dt > 1e9 {
             return Err(FieldError {
@@ -223,6 +267,22 @@ pub fn classify(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u
 
 fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
     let mut rng = p.has_noise().then(|| Rng::stream(p.seed, stream));
+    if settings.method == MapMethod::Dopri5 && settings.model == ModelKind::Inertial && rng.is_none() {
+        // the adaptive kernel on one cell: its result is the map cell's (no shortcut)
+        let sys = Inertial::new(*p);
+        let mut out = None;
+        let mut given = false;
+        batch::run_cells(
+            p,
+            settings,
+            &early::Certificates::new(p, settings.cutoff, settings.t_end, EarlyStop::OFF),
+            || (!std::mem::replace(&mut given, true)).then_some(0),
+            |_| sys.initial_state(ic),
+            |_| true,
+            |_, r| out = Some(r),
+        );
+        return out.expect("the kernel decides every cell it is given");
+    }
     match settings.model {
         ModelKind::Inertial => {
             let sys = Inertial::new(*p);
@@ -393,7 +453,7 @@ impl TileJob {
             grid: *grid,
             rect: *rect,
             settings: *settings,
-            certificates: early::Certificates::new(p, settings.cutoff, settings.early),
+            certificates: early::Certificates::new(p, settings.cutoff, settings.t_end, settings.early),
             order,
             next: 0,
             finished: 0,

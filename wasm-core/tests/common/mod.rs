@@ -13,9 +13,9 @@ pub fn panels() -> Vec<(&'static str, Params)> {
     v
 }
 
-/// The whole grid, every cell integrated to T or the cut-off, no shortcut.
+/// The whole grid at the maps' step, every cell integrated to T or the cut-off, no shortcut.
 #[allow(dead_code)] // not every test file uses it
-pub fn brute_force(p: &Params, g: &Grid) -> Tile {
+pub fn no_shortcuts(p: &Params, g: &Grid) -> Tile {
     let s = ClassifySettings { early: EarlyStop::OFF, ..ClassifySettings::default() };
     compute_tile(p, g, &TileRect::whole(g), &s).unwrap()
 }

@@ -14,14 +14,15 @@ import { TrajectoryPreview } from '../views/preview';
 import { addFigureExports, exportMenu } from './snapshot';
 import { createTileWorker } from './workers';
 import { button } from '../views/button';
+import { CORE_SCHEMA } from '../shared/core-schema.generated';
 
-/** The RK4 step of every map (the core's DEFAULT_DT; see the dt-halving test). */
-export const MAP_DT = 0.025;
+/** How every map integrates: the core's defaults (RK4 at the convergence study's step). */
+export const MAP_INTEGRATION = CORE_SCHEMA.map_integration;
 /** How a map was computed, as its caption says. */
 const MODE_LABELS: Record<State['early'], string> = {
   settle: 'exact shortcut: cells settled on a stable circle stop early',
   all: 'exact shortcuts: settled cells and certified escapes stop early (escape times are upper bounds)',
-  off: 'brute force: every cell integrated to T or the cut-off',
+  off: 'no shortcut: every cell integrated to T or the cut-off',
 };
 
 /** Tomography panels are computed at most at this resolution. */
@@ -35,7 +36,9 @@ export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
       model: s.model,
       t_end: s.mapT,
       cutoff: s.cut,
-      dt: MAP_DT,
+      method: MAP_INTEGRATION.method,
+      rtol: MAP_INTEGRATION.rtol,
+      dt: MAP_INTEGRATION.dt,
       early: { escape: s.early === 'all', settle: s.early !== 'off' },
       refine: s.refine === 'off' ? 1 : Number(s.refine),
     },

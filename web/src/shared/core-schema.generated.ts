@@ -15,6 +15,12 @@ export const CORE_SCHEMA = {
       "min": 0.0001,
       "open_min": false
     },
+    "rtol": {
+      "allowed": "a finite number in [1e-12, 0.01]",
+      "max": 0.01,
+      "min": 1e-12,
+      "open_min": false
+    },
     "t": {
       "allowed": "a finite number in (0, 1e7]",
       "max": 10000000,
@@ -27,6 +33,10 @@ export const CORE_SCHEMA = {
       "rest",
       "fluid",
       "swim"
+    ],
+    "method": [
+      "rk4",
+      "dopri5"
     ],
     "model": [
       "inertial",
@@ -92,6 +102,12 @@ export const CORE_SCHEMA = {
       "min": -10000,
       "open_min": false
     }
+  },
+  "map_integration": {
+    "brute_force_dt": 0.025,
+    "dt": 0.08,
+    "method": "rk4",
+    "rtol": 0.0001
   },
   "outcomes": [
     {

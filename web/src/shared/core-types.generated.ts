@@ -63,7 +63,15 @@ t_end: number,
  */
 cutoff: number, 
 /**
- * RK4 step (the stochastic scheme uses it too)
+ * how noise-free inertial cells are integrated: adaptive DP5 (default) or RK4 at dt
+ */
+method: MapMethod, 
+/**
+ * DP5's relative tolerance (absolute: 1e-2 of it)
+ */
+rtol: number, 
+/**
+ * RK4 step (method rk4, the overdamped model, and the stochastic scheme of noisy maps)
  */
 dt: number, 
 /**
@@ -76,6 +84,8 @@ early: EarlyStop,
 refine: number, };
 
 export type EarlyStop = { escape: boolean, settle: boolean, };
+
+export type MapMethod = "rk4" | "dopri5";
 
 export type Grid = { nx: number, ny: number, phi_min: number, phi_max: number, r_min: number, r_max: number, 
 /**

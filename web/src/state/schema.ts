@@ -725,7 +725,7 @@ export const FIELDS: readonly Field[] = [
     affects: ['map'],
     label: 'Map shortcuts (exact)',
     options: ['settle', 'all', 'off'],
-    help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: brute force',
+    help: 'settle: a cell on a stable circle stops; all: also certified escapes (their time is then an upper bound); off: none, every cell integrated to T or the cut-off',
   },
   {
     kind: 'enum',

@@ -52,7 +52,7 @@ export class PhaseMapView implements MapSink {
   private size = { w: 0, h: 0 };
   readonly paints: PaintRecord[] = [];
   onComplete: (() => void) | null = null;
-  /** how the map is computed (brute force or which exact shortcuts), shown in the caption */
+  /** how the map is computed (no shortcut, or which exact shortcuts), shown in the caption */
   mode = '';
   onBusy: ((busy: boolean) => void) | null = null;
 

@@ -1,7 +1,7 @@
 //! Command-line flags: `--name value` or `--name=value` (tokenised by lexopt), each parsed with
 //! an error that names the flag, the value and the allowed range.
 
-use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, DEFAULT_DT};
+use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, DEFAULT_DT, DEFAULT_RTOL};
 use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
 use std::collections::BTreeMap;
@@ -184,12 +184,23 @@ impl Flags {
             model: self.model()?,
             t_end: self.f64("t", d.t_end)?,
             cutoff: self.f64("cutoff", d.cutoff)?,
+            method: self.map_method()?,
+            rtol: self.f64("rtol", DEFAULT_RTOL)?,
             dt: self.f64("dt", DEFAULT_DT)?,
             early: self.early()?,
             refine: self.uint("refine", 1, 1, 16)? as u32,
         };
         s.validate()?;
         Ok(s)
+    }
+
+    /// `--method rk4|dopri5`: how a map integrates its noise-free inertial cells (default rk4).
+    pub fn map_method(&self) -> Result<MapMethod, UsageError> {
+        match self.string("method") {
+            None => Ok(ClassifySettings::default().method),
+            Some(v) => MapMethod::parse(&v)
+                .ok_or_else(|| UsageError(format!("--method: '{v}' is not allowed: {}", MapMethod::ALLOWED))),
+        }
     }
 
     /// `--early settle|all|escape|off`: the exact shortcuts of the phase diagrams (default settle).

@@ -18,8 +18,13 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "  --nx N --ny N      cells in phi and R (default 128)
   --phi-min A --phi-max B --r-min C --r-max D   the box (default (-pi, pi) x (0, 10))
   --t T --cutoff C   classification time and radial cut-off (default 200, 50)
-  --dt H             RK4 step (default 0.025)
-  --early E          settle (default), all, escape or off (brute force)
+  --method M         rk4 (default: fixed step dt), dopri5 (adaptive DP5, a step per cell, at
+                     --rtol, default 1e-4), or reference (the convergence study's converged
+                     map: scalar DP5 at --rtol, default 1e-10, steps at most --dt-max, 0.05;
+                     no shortcut; steps = rhs evaluations)
+  --dt H             RK4 step (default 0.08, within 0.05 % of the converged maps)
+  --early E          settle (default), all, escape or off (no shortcut)
+                     brute force, the bench's baseline: --method rk4 --dt 0.025 --early off
   --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)
   --threads K        threads (the result does not depend on them)
   --tile N           tile side with refinement (default 32)
@@ -28,7 +33,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     (
         "classify",
         "the fate of one initial condition: confined or escaped, R at the end, the escape time",
-        "  --t T --cutoff C --dt H --early E --refine S   as for phase-diagram",
+        "  --t T --cutoff C --method M --rtol R --dt H --early E --refine S   as for phase-diagram",
     ),
     ("limit-cycles", "the circular limit cycles (branches A, B-, B+) with their stability", ""),
     ("stability", "as limit-cycles, with every eigenvalue of the linearisation (eq. 23)", ""),
@@ -48,7 +53,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     (
         "bench",
         "cells per second of the tile kernel on the Fig. 4 grid, one thread",
-        "  --m M --n N --t T --cutoff C --dt H --early E --refine S --tile N
+        "  --m M --n N --t T --cutoff C --method M --rtol R --dt H --early E --refine S --tile N
   --isa I            auto, or baseline (no AVX2: the SIMD width of WASM's simd128)",
     ),
     ("schema", "the allowed range of every input field, as the core validates it (JSON)", ""),

@@ -96,14 +96,68 @@ pub fn phase_diagram(
     Ok(mosaic::mosaic(p, g, s, &mosaic::cli_tiles(g, s, tile), threads)?)
 }
 
+/// The convergence study's reference (classify::reference): adaptive DP5 in every cell, no
+/// shortcut; `steps` counts right-hand-side evaluations, `values` stay 0.
+fn reference_map(
+    p: &Params,
+    g: &Grid,
+    s: &ClassifySettings,
+    r: classify::reference::Reference,
+    threads: usize,
+) -> Result<Tile, UsageError> {
+    use rayon::prelude::*;
+    if !(r.rtol >= 1e-13 && r.rtol <= 1e-3) {
+        return Err(UsageError(format!("--rtol: {} is not allowed: a tolerance in [1e-13, 1e-3]", r.rtol)));
+    }
+    if !(r.h_max > 0.0 && r.h_max <= 10.0) {
+        return Err(UsageError(format!("--dt-max: {} is not allowed: a step in (0, 10]", r.h_max)));
+    }
+    if p.has_noise() {
+        return Err(UsageError("--method: dopri5 maps are noise-free: drop --noise-t and --noise-r".into()));
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|_| UsageError(format!("--threads: {threads} threads cannot be started here")))?;
+    let cells: Vec<(classify::Outcome, u64)> = pool.install(|| {
+        (0..g.nx * g.ny)
+            .into_par_iter()
+            .map(|k| classify::reference::cell(p, s.model, g, k % g.nx, k / g.nx, s.t_end, s.cutoff, r))
+            .collect()
+    });
+    Ok(Tile {
+        codes: cells.iter().map(|c| c.0 as u8).collect(),
+        values: vec![0.0; cells.len()],
+        steps: cells.iter().map(|c| c.1).sum(),
+    })
+}
+
 fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     let p = f.params()?;
     let g = f.grid()?;
-    let s = f.classify_settings()?;
     let threads = f.uint("threads", 1, 1, 256)? as usize;
     let tile_side = f.uint("tile", 32, 2, 4096)? as u32;
     let png = f.string("png");
-    let tile = phase_diagram(&p, &g, &s, threads, tile_side)?;
+    // `--method reference`: the convergence study's DP5 at a tight tolerance, no shortcut
+    let (tile, settings) = if f.string("method").as_deref() == Some("reference") {
+        let r = classify::reference::Reference {
+            rtol: f.f64("rtol", 1e-10)?,
+            h_max: f.f64("dt-max", classify::reference::H_MAX)?,
+        };
+        let d = ClassifySettings::default();
+        let s = ClassifySettings {
+            model: f.model()?,
+            t_end: f.f64("t", d.t_end)?,
+            cutoff: f.f64("cutoff", d.cutoff)?,
+            ..d
+        };
+        s.validate()?;
+        let tile = reference_map(&p, &g, &s, r, threads)?;
+        (tile, json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff}))
+    } else {
+        let s = f.classify_settings()?;
+        (phase_diagram(&p, &g, &s, threads, tile_side)?, json!(s))
+    };
     if let Some(path) = &png {
         png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
     }
@@ -117,7 +171,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
         "escaped_fraction": count(1) as f64 / n,
         "failed": count(2),
         "steps": tile.steps,
-        "grid": g, "settings": s, "params": params_json(&p),
+        "grid": g, "settings": settings, "params": params_json(&p),
         "engine": ENGINE_VERSION,
     }))
 }
@@ -210,6 +264,8 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     let s = ClassifySettings {
         t_end: f.f64("t", 200.0)?,
         cutoff: f.f64("cutoff", 100.0)?,
+        method: f.map_method()?,
+        rtol: f.f64("rtol", classify::DEFAULT_RTOL)?,
         dt: f.f64("dt", classify::DEFAULT_DT)?,
         early: f.early()?,
         refine: f.uint("refine", 1, 1, 16)? as u32,
@@ -228,8 +284,8 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
-        "bench: native RK4, {}-cell batches, isa={isa}, dt={} {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
-        classify::LANES, s.dt, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
+        "bench: native {:?} (rtol {}, dt {}), {}-cell batches, isa={isa}, {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
+        s.method, s.rtol, s.dt, classify::LANES, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
     Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
 }

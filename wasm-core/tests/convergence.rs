@@ -1,0 +1,111 @@
+//! The accuracy criterion of the maps (docs/physics.md, "Accuracy of the maps"): on the nine test
+//! maps, the maps as the page computes them (RK4 at DEFAULT_DT with the exact shortcuts), brute
+//! force (RK4 at dt = 0.025, no shortcut) and the adaptive DP5 kernel each differ from the
+//! converged map in at most 0.05 % of the cells. The converged maps — RK4 at dt = 0.00625 and DP5
+//! at rtol 1e-10, equal in every cell — are committed in tests/fixtures/converged/ by
+//! `npm run convergence`, which also prints the study behind DEFAULT_DT.
+
+use rototaxis_core::classify::{mosaic, ClassifySettings, EarlyStop, Grid, MapMethod, BRUTE_FORCE_DT, DEFAULT_DT};
+use rototaxis_core::params::Params;
+use serde::Deserialize;
+
+/// At most this share of the cells may differ from the converged map.
+const BOUND: f64 = 0.0005;
+
+#[derive(Deserialize)]
+struct Header {
+    name: String,
+    params: Params,
+    grid: Grid,
+}
+
+struct Converged {
+    name: String,
+    params: Params,
+    grid: Grid,
+    codes: Vec<u8>,
+}
+
+fn converged() -> Vec<Converged> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/converged");
+    let mut maps: Vec<Converged> = std::fs::read_dir(dir)
+        .expect("the converged maps (npm run convergence)")
+        .map(|e| {
+            let text = std::fs::read_to_string(e.unwrap().path()).unwrap();
+            let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+            let h: Header = serde_json::from_str(lines.next().unwrap()).unwrap();
+            let codes: Vec<u8> = lines.flat_map(|l| l.bytes().map(|b| b - b'0')).collect();
+            assert_eq!(codes.len(), (h.grid.nx * h.grid.ny) as usize, "{}", h.name);
+            Converged { name: h.name, params: h.params, grid: h.grid, codes }
+        })
+        .collect();
+    maps.sort_by(|a, b| a.name.cmp(&b.name));
+    assert_eq!(maps.len(), 9, "the nine test maps");
+    maps
+}
+
+/// The map of `s` on two threads (the result does not depend on them), as the CLI cuts it.
+fn map(c: &Converged, s: &ClassifySettings) -> Vec<u8> {
+    mosaic::mosaic(&c.params, &c.grid, s, &mosaic::cli_tiles(&c.grid, s, 32), 2).unwrap().codes
+}
+
+fn differing(c: &Converged, codes: &[u8]) -> usize {
+    c.codes.iter().zip(codes).filter(|(a, b)| a != b).count()
+}
+
+fn within_bound(label: &str, s: &ClassifySettings, maps: &[Converged]) {
+    let mut worst = 0.0f64;
+    for c in maps {
+        let d = differing(c, &map(c, s));
+        let share = d as f64 / c.codes.len() as f64;
+        eprintln!(
+            "{label}, {}: {d} of {} cells differ from the converged map ({:.3} %)",
+            c.name,
+            c.codes.len(),
+            100.0 * share
+        );
+        assert!(share <= BOUND, "{label}, {}: {d} cells differ, more than 0.05 %", c.name);
+        worst = worst.max(share);
+    }
+    eprintln!("{label}: worst {:.3} % (bound 0.05 %)", 100.0 * worst);
+}
+
+#[test]
+fn the_maps_as_the_page_computes_them_are_within_the_bound() {
+    let s = ClassifySettings::default();
+    assert_eq!((s.method, s.dt, s.early), (MapMethod::Rk4, DEFAULT_DT, EarlyStop::default()));
+    within_bound("default (RK4 dt = 0.08, settle)", &s, &converged());
+}
+
+#[test]
+fn brute_force_is_within_the_bound() {
+    let s = ClassifySettings { dt: BRUTE_FORCE_DT, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    within_bound("brute force (RK4 dt = 0.025, no shortcut)", &s, &converged());
+}
+
+#[test]
+fn the_adaptive_kernel_is_within_the_bound() {
+    let s = ClassifySettings { method: MapMethod::Dopri5, ..ClassifySettings::default() };
+    let maps: Vec<Converged> = converged().into_iter().filter(|c| c.grid.nx == 128).collect();
+    within_bound("DP5 rtol 1e-4 (per-lane steps)", &s, &maps);
+}
+
+#[test]
+fn the_next_step_of_the_halving_sequence_breaks_the_bound() {
+    // DEFAULT_DT is the largest step of the study that keeps the bound: dt = 0.1 does not (Fig. 4 b)
+    let maps = converged();
+    let fig4b = maps.iter().find(|c| c.name == "fig4-m0.1-128").unwrap();
+    let s = ClassifySettings { dt: 0.1, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    let d = differing(fig4b, &map(fig4b, &s));
+    eprintln!("RK4 dt = 0.1, Fig. 4 b: {d} cells differ");
+    assert!(d as f64 / fig4b.codes.len() as f64 > BOUND, "dt = 0.1 keeps the bound: revisit DEFAULT_DT");
+}
+
+#[test]
+fn the_maps_grid_is_the_one_of_the_fixtures() {
+    // the fixtures were written for the Fig. 4 box the page uses; a change of it needs new ones
+    for c in converged() {
+        let g = Grid { nx: c.grid.nx, ny: c.grid.ny, ..Grid::default() };
+        assert_eq!(c.grid, g, "{}", c.name);
+    }
+}

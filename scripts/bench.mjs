@@ -10,7 +10,7 @@ const T = 200;
 const CLI = 'wasm-core/target/release/rototaxis';
 const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
-const nativeBench = ({ m = 0.2, dt = 0.08, cutoff, method = 'rk4', early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
+const nativeBench = ({ m = 0.2, dt = 0.09, cutoff, method = 'rk4', early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
   JSON.parse(
     execFileSync(
       CLI,
@@ -82,10 +82,10 @@ function wasmRate(core, { dt, cutoff, early = 'off' }) {
 }
 
 for (const { dt, cutoff, note } of [
-  { dt: 0.08, cutoff: 100, note: 'the step the maps use' },
+  { dt: 0.09, cutoff: 100, note: 'the step the maps use' },
   { dt: 0.025, cutoff: 100, note: 'brute force' },
 ]) {
-  console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, RK4 dt = ${dt} (${note}), one thread, brute force`);
+  console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, RK4 dt = ${dt} (${note}), one thread, no shortcut`);
   const native = nativeBench({ dt, cutoff });
   const nativeCodes = JSON.parse(
     execFileSync(
@@ -129,7 +129,7 @@ for (const { dt, cutoff, note } of [
 
 // ---- the maps against brute force on the six Fig. 4 panels (native, one thread, cut-off 50) ----
 // Brute force: RK4 at dt = 0.025, no shortcut (the maps' integration before the convergence study).
-// Each time is the best of three runs (this machine's timings scatter by ±10 %).
+// Each time is the best of five runs (this machine's timings scatter by ±10 %).
 const converged = (name) =>
   readFileSync(`wasm-core/tests/fixtures/converged/${name}.txt`, 'utf8')
     .split('\n')
@@ -145,17 +145,17 @@ const mapCodes = (m, flags) =>
     }),
   ).codes;
 const differ = (a, b) => a.reduce((n, c, i) => n + (c !== b[i] ? 1 : 0), 0);
-const best = (opts) => Math.min(...[0, 1, 2].map(() => nativeBench(opts).seconds));
+const best = (opts) => Math.min(...[0, 1, 2, 3, 4].map(() => nativeBench(opts).seconds));
 const BRUTE = { dt: 0.025, cutoff: 50, method: 'rk4', early: 'off' };
-const DEFAULT = { dt: 0.08, cutoff: 50, method: 'rk4', early: 'settle' };
+const DEFAULT = { dt: 0.09, cutoff: 50, method: 'rk4', early: 'settle' };
 console.log(`\nSix Fig. 4 panels, ${N}×${N}, T = ${T}, cut-off 50, native, one thread: speed-up over brute force (RK4 dt = 0.025, no shortcut)`);
 const panels = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
 const modes = [
-  { label: 'exact default: RK4 dt = 0.08, settled cells stop', ...DEFAULT },
-  { label: 'RK4 dt = 0.08, no shortcut', ...DEFAULT, early: 'off' },
-  { label: 'exact: default + certified escapes', ...DEFAULT, early: 'all' },
-  { label: 'DP5 rtol 1e-4 per lane, settled cells stop', cutoff: 50, method: 'dopri5', early: 'settle' },
-  { label: 'APPROXIMATE: default + refinement 4', ...DEFAULT, refine: 4 },
+  { short: 'default', label: 'exact default: RK4 dt = 0.09, settled cells stop', ...DEFAULT },
+  { short: 'no shortcut', label: 'RK4 dt = 0.09, no shortcut', ...DEFAULT, early: 'off' },
+  { short: '+escapes', label: 'exact: default + certified escapes', ...DEFAULT, early: 'all' },
+  { short: 'DP5', label: 'DP5 rtol 1e-4 per lane, settled cells stop', cutoff: 50, method: 'dopri5', early: 'settle' },
+  { short: 'refine 4', label: 'APPROXIMATE: default + refinement 4', ...DEFAULT, refine: 4 },
 ];
 const logs = modes.map(() => 0);
 const changed = { brute: 0, converged: 0, cells: 0 };
@@ -173,7 +173,7 @@ for (const m of panels) {
   changed.converged += dConv;
   changed.cells += codes.length;
   console.log(
-    `  m = ${m}: brute force ${brute.toFixed(3)} s; ${modes.map((md, i) => `${md.label.split(':')[0]} ${row[i]}`).join(', ')}; default vs brute force ${dBrute} cells, vs converged ${dConv}`,
+    `  m = ${m}: brute force ${brute.toFixed(3)} s; ${modes.map((md, i) => `${md.short} ${row[i]}`).join(', ')}; the default changes ${dBrute} cells against brute force, ${dConv} against the converged map`,
   );
 }
 for (const [i, mode] of modes.entries())
@@ -185,9 +185,13 @@ console.log(
 console.log('  the exact shortcuts change 0 cells (tests/early_stopping.rs); refinement: see tests/refinement.rs');
 // the cost of a certificate that cannot fire: m = 0.05 has no stable circle, Fig. 4 a and b have
 // circles that decay too slowly to be reached within T (early.rs): no check is made
+// (on and off interleaved, the best of seven each: the difference is then this machine's noise)
 for (const m of [0.05, 0.08, 0.1]) {
-  const off = best({ m, ...DEFAULT, early: 'off' });
-  const on = best({ m, ...DEFAULT });
+  let [on, off] = [Infinity, Infinity];
+  for (let i = 0; i < 7; i++) {
+    on = Math.min(on, nativeBench({ m, ...DEFAULT }).seconds);
+    off = Math.min(off, nativeBench({ m, ...DEFAULT, early: 'off' }).seconds);
+  }
   console.log(
     `  m = ${m}: settle shortcut on ${on.toFixed(3)} s vs off ${off.toFixed(3)} s: ${((100 * (on - off)) / off).toFixed(1)} % overhead   (target < 3 %)`,
   );
@@ -203,7 +207,7 @@ async function browserRows(query) {
   await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&res=256&play=0${query}`);
   await idle();
   const rows = [];
-  for (const m of ['0.21', '0.19', '0.18']) {
+  for (const m of ['0.21', '0.19', '0.18', '0.22', '0.17', '0.23']) {
     await page.evaluate((m) => {
       const input = document.querySelector('#ctl-m');
       input.value = m;
@@ -225,7 +229,11 @@ for (const r of runs) results.push({ ...r, rows: await browserRows(r.query) });
 await browser.close();
 await server.close();
 console.log(`\nBrowser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
+const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 for (const r of results) {
-  for (const row of r.rows)
-    console.log(`  ${r.label}, m = ${row.m}: coarse 64×64 map ${Math.round(row.coarseMs)} ms, full 256×256 map ${Math.round(row.fullMs)} ms after the change`);
+  const each = r.rows.map((row) => `m = ${row.m}: ${Math.round(row.coarseMs)}/${Math.round(row.fullMs)}`).join(', ');
+  console.log(`  ${r.label}: coarse/full ms ${each}`);
+  console.log(
+    `  ${r.label}, median: coarse 64×64 map ${Math.round(median(r.rows.map((x) => x.coarseMs)))} ms (target ≤ 100), full 256×256 map ${Math.round(median(r.rows.map((x) => x.fullMs)))} ms (target ≤ 400) after the change`,
+  );
 }

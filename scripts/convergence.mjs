@@ -30,9 +30,10 @@ const COMMON = ['--t', '200', '--cutoff', '50', '--threads', threads];
 
 /** The candidates: fixed-step RK4 (the kernel the maps run, no shortcut) and adaptive DP5. */
 const CANDIDATES = [
-  ...[0.025, 0.05, 0.08, 0.1, 0.125, 0.15].map((dt) => ({ label: `RK4 dt=${dt}`, flags: ['--dt', String(dt), '--early', 'off'], evalsPerStep: 4 })),
-  { label: 'RK4 dt=0.1 + shortcuts (the default)', flags: [], evalsPerStep: 4 },
-  ...['1e-4', '1e-5', '1e-6'].map((r) => ({ label: `DP5 rtol=${r}`, flags: ['--method', 'dopri5', '--rtol', r, '--dt-max', '2'], evalsPerStep: 1 })),
+  ...[0.025, 0.05, 0.08, 0.09, 0.1, 0.125, 0.15].map((dt) => ({ label: `RK4 dt=${dt}`, flags: ['--dt', String(dt), '--early', 'off'], evalsPerStep: 4 })),
+  { label: 'RK4 dt=0.09 + shortcuts (the default)', flags: [], evalsPerStep: 4 },
+  // the per-lane adaptive kernel; `steps` counts its trial steps, six evaluations each (FSAL)
+  ...['1e-4', '1e-5', '1e-6'].map((r) => ({ label: `DP5 rtol=${r}`, flags: ['--method', 'dopri5', '--rtol', r, '--early', 'off'], evalsPerStep: 6 })),
 ];
 
 function map(m, extra) {
@@ -51,7 +52,7 @@ const worst = new Map(CANDIDATES.map((c) => [c.label, 0]));
 const evals = new Map(CANDIDATES.map((c) => [c.label, []]));
 for (const m of MAPS) {
   const rk4 = map(m, ['--dt', '0.00625', '--early', 'off']);
-  const dp5 = map(m, ['--method', 'dopri5', '--rtol', '1e-10']);
+  const dp5 = map(m, ['--method', 'reference', '--rtol', '1e-10']);
   const disagree = differ(rk4.codes, dp5.codes);
   const cells = rk4.codes.length;
   console.log(

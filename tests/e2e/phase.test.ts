@@ -64,7 +64,7 @@ describe('the map computed in the workers', () => {
     JSON.parse(
       execFileSync(
         'wasm-core/target/release/rototaxis',
-        ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--dt', '0.025', '--theta0', '0'],
+        ['phase-diagram', '--m', '0.15', '--gamma-r', '0.2', '--nx', '24', '--ny', '24', '--t', '120', '--cutoff', '50', '--theta0', '0'],
         { encoding: 'utf8', maxBuffer: 1 << 26 },
       ),
     );

@@ -73,9 +73,9 @@ function setup(size = 2) {
 describe('Scheduler', () => {
   it('hands out tiles in order, several per worker so none idles between tiles', () => {
     const { s, workers, got, owner } = setup(2);
-    s.submit('main', 1, jobs('main', 1, 9, 512), owner);
-    // tiles of 512 cells: four fill a worker's DEPTH_CELLS
-    expect([DEPTH_CELLS, DEPTH_MAX]).toEqual([2048, 8]);
+    s.submit('main', 1, jobs('main', 1, 9, 1024), owner);
+    // full-resolution tiles of 1024 cells: four fill a worker's DEPTH_CELLS
+    expect([DEPTH_CELLS, DEPTH_MAX]).toEqual([4096, 8]);
     // every worker's first place before any second one
     expect(workers.map((w) => w.jobs.map((j) => j.key))).toEqual([
       ['main-1-0', 'main-1-2', 'main-1-4', 'main-1-6'],
@@ -88,15 +88,15 @@ describe('Scheduler', () => {
     expect(s.pending('main')).toEqual({ queued: 0, running: 0, generations: [] });
   });
 
-  it('sends all 16 tiles of a coarse map at once, and full-resolution tiles two at a time', () => {
+  it('sends all 16 tiles of a coarse map at once, and full-resolution tiles four at a time', () => {
     const coarse = setup(2);
     coarse.s.submit('main', 1, jobs('main', 1, 16, 256), coarse.owner);
     expect(coarse.workers.map((w) => w.jobs.length)).toEqual([8, 8]);
     const full = setup(2);
     full.s.submit('main', 1, jobs('main', 1, 64, 1024), full.owner);
-    expect(full.workers.map((w) => w.jobs.length)).toEqual([2, 2]);
+    expect(full.workers.map((w) => w.jobs.length)).toEqual([4, 4]);
     full.workers[1].finish();
-    expect(full.workers.map((w) => w.jobs.length)).toEqual([2, 2]);
+    expect(full.workers.map((w) => w.jobs.length)).toEqual([4, 4]);
   });
 
   it('drops queued tiles of an old generation, cancels running ones and never delivers them', async () => {

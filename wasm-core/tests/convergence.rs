@@ -74,7 +74,7 @@ fn within_bound(label: &str, s: &ClassifySettings, maps: &[Converged]) {
 fn the_maps_as_the_page_computes_them_are_within_the_bound() {
     let s = ClassifySettings::default();
     assert_eq!((s.method, s.dt, s.early), (MapMethod::Rk4, DEFAULT_DT, EarlyStop::default()));
-    within_bound("default (RK4 dt = 0.08, settle)", &s, &converged());
+    within_bound("default (RK4 dt = 0.09, settle)", &s, &converged());
 }
 
 #[test]

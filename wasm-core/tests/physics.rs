@@ -346,14 +346,14 @@ fn cells_well_inside_the_fig4_domains() {
         }
     }
     // a confined cell of the m = 0.2 panel ends on the B+ circle, R0 = R* = 2, up to the RK4
-    // error of the maps' step, which falls as dt⁴ (3.6e-6 at dt = 0.08, 16 times less at half of it)
+    // error of the maps' step, which falls as dt⁴ (about 6e-6 at dt = 0.09, 16 times less at half of it)
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let ic = Initial { r0: 2.5, theta0: 0.0, phi0: -2.5, init_velocity: InitVelocity::Rest };
     let off = |dt: f64| {
         let s = ClassifySettings { dt, ..s };
         (classify::classify(&p, &ic, &s, 0).unwrap().r_final - 2.0).abs()
     };
-    let (coarse, fine) = (off(0.08), off(0.04));
+    let (coarse, fine) = (off(0.09), off(0.045));
     assert!(coarse < 1e-5, "{coarse}");
     assert!((coarse / fine - 16.0).abs() < 2.0, "fourth order: {}", coarse / fine);
 }

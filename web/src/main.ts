@@ -84,6 +84,7 @@ const phase = new PhaseSection($('phase'), store, {
   engine: () => ENGINE_VERSION,
 });
 trajectory.whenCoarseDrawn = (f) => phase.afterCoarse(f);
+trajectory.latestWhenCoarseDrawn = (key, f) => phase.afterCoarseLatest(key, f);
 trajectory.onComplete = (buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped);
 
 const analysis = new AnalysisSection(
@@ -94,6 +95,7 @@ const analysis = new AnalysisSection(
   phase.cache,
   () => ENGINE_VERSION,
   (view, busy) => status.set(view, busy),
+  (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
 addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);

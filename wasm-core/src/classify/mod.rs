@@ -107,10 +107,11 @@ impl Default for ClassifySettings {
     }
 }
 
-/// The maps' RK4 step: the largest of the convergence study (scripts/convergence.mjs) that keeps
-/// every test map within 0.05 % of the converged one — at most 4 of 16,384 cells differ, Fig. 4 b;
-/// dt = 0.1 changes 10 there (tests/convergence.rs; docs/physics.md).
-pub const DEFAULT_DT: f64 = 0.08;
+/// The maps' RK4 step, from the convergence study (scripts/convergence.mjs): every test map stays
+/// within 0.05 % of the converged one, the worst 5 of 16,384 cells off (Fig. 4 b, 0.031 %, with
+/// room to spare: 0.095 gives 6, dt = 0.1 breaks the bound with 10; tests/convergence.rs and
+/// docs/physics.md).
+pub const DEFAULT_DT: f64 = 0.09;
 
 /// Brute force, the bench's baseline: RK4 at this step with every shortcut off (the maps' step
 /// until the convergence study; it differs from the converged maps in no cell).
@@ -120,7 +121,7 @@ pub const BRUTE_FORCE_DT: f64 = 0.025;
 pub const DEFAULT_RTOL: f64 = 1e-4;
 
 /// How the noise-free inertial cells of a map are integrated. RK4 is the default: per step size
-/// the study's DP5 at rtol 1e-4 needs half the evaluations of RK4 at dt = 0.08, but one step of
+/// the study's DP5 at rtol 1e-4 needs 0.6 of the evaluations of RK4 at dt = 0.09, but one step of
 /// the per-lane adaptive kernel costs about seven RK4 steps (`npm run bench`).
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -37,6 +37,8 @@ export class AnalysisSection {
     cache: TileCache,
     engineVersion: () => string,
     private readonly busy: (view: string, busy: boolean) => void,
+    /** run the newest request under a key once the main map's coarse level is drawn */
+    private readonly afterCoarse: (key: string, f: () => void) => void = (_key, f) => f(),
   ) {
     const box = (id: string, title: string) => {
       const s = document.createElement('section');
@@ -104,16 +106,20 @@ export class AnalysisSection {
     }
     this.busy('portrait', true);
     this.portrait.busy();
-    this.engine.portrait(
-      s,
-      140,
-      180,
-      (data) => {
-        this.portrait.set(data);
-        this.busy('portrait', false);
-      },
-      () => this.busy('portrait', false),
-    );
+    // asked for once the main map's coarse level is drawn (the first map after a change first)
+    this.afterCoarse('portrait', () => {
+      if (!this.store.get().portrait) return;
+      this.engine.portrait(
+        this.store.get(),
+        140,
+        180,
+        (data) => {
+          this.portrait.set(data);
+          this.busy('portrait', false);
+        },
+        () => this.busy('portrait', false),
+      );
+    });
   }
 
   private updateStability(s: State): void {
@@ -124,6 +130,12 @@ export class AnalysisSection {
     }
     this.busy('stability', true);
     this.stability.begin();
+    this.afterCoarse('stability', () => {
+      if (this.store.get().stab) this.sweepStability(this.store.get());
+    });
+  }
+
+  private sweepStability(s: State): void {
     let last = 0;
     this.engine.stability(
       s,

@@ -144,6 +144,24 @@ export class PhaseSection {
     setTimeout(once, maxMs);
   }
 
+  private latest = new Map<string, () => void>();
+
+  /**
+   * As `afterCoarse`, keeping only the newest `f` given under `key`: the theory panel and the
+   * analysis views ask the engine worker for their numbers only once the coarse map is drawn, and
+   * a change made meanwhile replaces the request instead of adding a stale one.
+   */
+  afterCoarseLatest(key: string, f: () => void): void {
+    const queued = this.latest.has(key);
+    this.latest.set(key, f);
+    if (queued) return;
+    this.afterCoarse(() => {
+      const g = this.latest.get(key);
+      this.latest.delete(key);
+      g?.();
+    });
+  }
+
   private coarseDrawn(): void {
     this.coarsePending = false;
     const waiters = this.coarseWaiters;

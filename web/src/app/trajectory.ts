@@ -58,6 +58,8 @@ export class TrajectorySection {
   onAnalysed: (r: AnalysisResult) => void = () => {};
   /** heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists) */
   whenCoarseDrawn: (f: () => void) => void = (f) => f();
+  /** as whenCoarseDrawn, the newest request under a key only (the theory panel's) */
+  latestWhenCoarseDrawn: (key: string, f: () => void) => void = (_key, f) => f();
 
   constructor(
     private readonly store: Store,
@@ -279,18 +281,21 @@ export class TrajectorySection {
   analyse(): void {
     this.status.set('theory', true);
     this.theory.busy();
-    this.engine.analysis(
-      this.store.get(),
-      (r) => {
-        this.theory.render(r, this.store.get());
-        this.setOverlays(r);
-        this.onAnalysed(r);
-        this.status.set('theory', false);
-      },
-      (m) => {
-        this.theory.error(m);
-        this.status.set('theory', false);
-      },
+    // the first map after a change comes first: the engine is asked once its coarse level is drawn
+    this.latestWhenCoarseDrawn('theory', () =>
+      this.engine.analysis(
+        this.store.get(),
+        (r) => {
+          this.theory.render(r, this.store.get());
+          this.setOverlays(r);
+          this.onAnalysed(r);
+          this.status.set('theory', false);
+        },
+        (m) => {
+          this.theory.error(m);
+          this.status.set('theory', false);
+        },
+      ),
     );
   }
 

@@ -105,7 +105,7 @@ export const CORE_SCHEMA = {
   },
   "map_integration": {
     "brute_force_dt": 0.025,
-    "dt": 0.08,
+    "dt": 0.09,
     "method": "rk4",
     "rtol": 0.0001
   },

@@ -228,11 +228,22 @@ export class PhaseMapView implements MapSink {
   /** Say how the map is computed (the caption's last part). */
   setMode(mode: string): void {
     this.mode = mode;
-    this.progress(...this.lastProgress);
+    this.writeProgress();
   }
 
+  /** The progress line follows at most once per frame: a tile arrives every few milliseconds. */
   progress(done: number, total: number, cellsPerSecond: number): void {
     this.lastProgress = [done, total, cellsPerSecond];
+    if (this.progressFrame) return;
+    this.progressFrame = requestAnimationFrame(() => this.writeProgress());
+  }
+
+  private progressFrame = 0;
+
+  private writeProgress(): void {
+    if (this.progressFrame) cancelAnimationFrame(this.progressFrame);
+    this.progressFrame = 0;
+    const [done, total, cellsPerSecond] = this.lastProgress;
     const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
     this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
     this.root.dataset.mode = this.mode;
@@ -241,6 +252,7 @@ export class PhaseMapView implements MapSink {
   }
 
   complete(): void {
+    this.writeProgress();
     this.root.dataset.state = 'idle';
     const full = this.grids[this.grids.length - 1];
     let confined = 0;

@@ -13,7 +13,26 @@ declare const self: DedicatedWorkerGlobalScope;
 /** Integration steps per chunk: a few milliseconds of work. */
 const CHUNK_STEPS = 60_000;
 
-const ready = loadCore();
+/**
+ * A warm-up tile at start: V8 first runs WASM in its baseline compiler and compiles the hot
+ * kernel with its optimising one in the background once it has run a little, and a WASM call
+ * never switches tier midway. A few milliseconds of kernel at start-up (8 × 8 cells, T = 20)
+ * start that compile, so the first map after a change runs on optimised code (measured in
+ * Chromium: 18 M steps/s in the first 50 ms of a cold worker, 35–49 after a warm-up).
+ */
+function warmUp(): void {
+  const params = { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 };
+  const grid = { nx: 8, ny: 8, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
+  const rect = { col0: 0, row0: 0, cols: 8, rows: 8 };
+  const tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(rect), JSON.stringify({ model: 'inertial', t_end: 20, cutoff: 50 }));
+  while (!tile.run(2_000)) {}
+  tile.free();
+}
+
+const ready = loadCore().then((kernel) => {
+  warmUp();
+  return kernel;
+});
 /** a tile job with the id of the request that brought it */
 interface Queued {
   id: number;

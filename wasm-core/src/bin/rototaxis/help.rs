@@ -22,7 +22,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      --rtol, default 1e-4), or reference (the convergence study's converged
                      map: scalar DP5 at --rtol, default 1e-10, steps at most --dt-max, 0.05;
                      no shortcut; steps = rhs evaluations)
-  --dt H             RK4 step (default 0.08, within 0.05 % of the converged maps)
+  --dt H             RK4 step (default 0.09, within 0.05 % of the converged maps)
   --early E          settle (default), all, escape or off (no shortcut)
                      brute force, the bench's baseline: --method rk4 --dt 0.025 --early off
   --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)

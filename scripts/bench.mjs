@@ -197,6 +197,49 @@ for (const m of [0.05, 0.08, 0.1]) {
   );
 }
 
+// ---- noisy ensembles (issue #15): swimmer-steps per second, native (one thread) and WASM (Node) ----
+{
+  const n = 1000;
+  const flags = [
+    '--m',
+    '0.2',
+    '--gamma-r',
+    '0.2',
+    '--noise-t',
+    '0.001',
+    '--noise-r',
+    '0.01',
+    '--n',
+    String(n),
+    '--t',
+    '200',
+    '--samples',
+    '201',
+    '--dt',
+    '0.01',
+  ];
+  const t0 = performance.now();
+  const native = JSON.parse(execFileSync(CLI, ['ensemble', ...flags, '--threads', '1'], { encoding: 'utf8', maxBuffer: 1 << 26 }));
+  const nativeSecs = (performance.now() - t0) / 1000;
+  const steps = n * 20000;
+  const core = builds[0].core;
+  const p = { ...params, noise_t: 0.001, noise_r: 0.01 };
+  const run = new core.EnsembleRun(
+    JSON.stringify(p),
+    JSON.stringify({ r0: 2.5, theta0: 0, phi0: Math.PI / 4, init_velocity: 'rest' }),
+    JSON.stringify({ model: 'inertial', n, t_end: 200, samples: 201, dt: 0.01, cutoff: 50, spread_r: 0, spread_phi: 0, bins: 40 }),
+  );
+  const t1 = performance.now();
+  while (!run.run(200_000)) {}
+  const wasmSecs = (performance.now() - t1) / 1000;
+  const same = JSON.stringify(JSON.parse(run.stats()).msd) === JSON.stringify(native.msd);
+  run.free();
+  console.log(`\nEnsemble: ${n} inertial swimmers to T = 200 at dt = 0.01 (Fig. 4 d, D_t = 0.001, D_r = 0.01), one thread`);
+  console.log(
+    `  native ${fmt(steps / nativeSecs)} swimmer-steps/s (${nativeSecs.toFixed(2)} s); WASM simd128 (Node) ${fmt(steps / wasmSecs)} swimmer-steps/s (${wasmSecs.toFixed(2)} s); same MSD bits: ${same}   (target in the page: ≤ 2 s on two workers)`,
+  );
+}
+
 // ---- in the browser: slider release → coarse 64² map and full 256² map, two tile workers ----
 const { launchChromium, startPreview } = await import('./chromium.mjs');
 const server = await startPreview();

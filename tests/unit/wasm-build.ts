@@ -3,7 +3,7 @@
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { initSync, TileRun, TrajectoryRun, analysis } from '../../web/wasm/pkg/rototaxis_core.js';
+import { EnsembleRun, initSync, TileRun, TrajectoryRun, analysis } from '../../web/wasm/pkg/rototaxis_core.js';
 import { SERIES, ROW } from '../../web/src/shared/protocol';
 import { targetFeatures } from './wasm-sections';
 
@@ -97,6 +97,61 @@ export function testBuild(file: string, simd128: boolean): void {
       expect(Array.from(tile.codes())).toEqual(native.codes);
       const values = native.values as number[];
       for (const [k, v] of Array.from(tile.values()).entries()) expect(v, `cell ${k}`).toBe(values[k]);
+    });
+  });
+
+  describe('EnsembleRun (WASM) and `rototaxis ensemble` (native)', () => {
+    it('give the same bits for the same seed, in any chunks', () => {
+      const params = { ...fig5, m: 0.2, gamma_r: 0.2, noise_t: 0.01, noise_r: 0.05, seed: 4 };
+      const initial = { r0: 2.5, theta0: 0, phi0: 0.5, init_velocity: 'rest' };
+      const settings = { model: 'inertial', n: 40, t_end: 20, samples: 5, dt: 0.02, cutoff: 30, spread_r: 0.3, spread_phi: 0.2, bins: 8 };
+      const run = new EnsembleRun(JSON.stringify(params), JSON.stringify(initial), JSON.stringify(settings));
+      let chunks = 0;
+      while (!run.run(2_000)) chunks++;
+      expect(chunks).toBeGreaterThan(3);
+      const wasm = JSON.parse(run.stats());
+      run.free();
+      const native = cli([
+        'ensemble',
+        '--m',
+        '0.2',
+        '--gamma-r',
+        '0.2',
+        '--noise-t',
+        '0.01',
+        '--noise-r',
+        '0.05',
+        '--seed',
+        '4',
+        '--r0',
+        '2.5',
+        '--phi0',
+        '0.5',
+        '--n',
+        '40',
+        '--t',
+        '20',
+        '--samples',
+        '5',
+        '--dt',
+        '0.02',
+        '--cutoff',
+        '30',
+        '--ic-spread-r',
+        '0.3',
+        '--ic-spread-phi',
+        '0.2',
+        '--bins',
+        '8',
+        '--threads',
+        '2',
+      ]);
+      for (const key of ['times', 'msd', 'msd_se', 'orientation_correlation', 'confined_fraction', 'r_histogram', 'mfpt', 'n', 'failed'])
+        expect(wasm[key], key).toEqual(native[key]);
+    });
+
+    it('reject a bad setting with the field named', () => {
+      expect(() => new EnsembleRun(JSON.stringify(fig5), '{}', JSON.stringify({ n: 0 }))).toThrow('n = 0 is not allowed: an integer in [1, 1000000]');
     });
   });
 

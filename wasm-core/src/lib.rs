@@ -34,6 +34,7 @@ impl Analysis {
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
 pub mod classify;
+pub mod ensemble;
 pub mod limit_cycles;
 pub mod overdamped;
 

@@ -127,9 +127,12 @@ impl System<8> for Inertial {
         [0.0, 0.0, ft, ft, 0.0, fr, 0.0, 0.0]
     }
 
+    /// The noise acts on φ̇, not on φ: cos φ and sin φ are integrated with it and only brought
+    /// back to the unit circle (a square root, not two trigonometric calls per step).
     fn resync(&self, u: &mut [f64; 8]) {
-        u[ix::C] = libm::cos(u[ix::PHI]);
-        u[ix::S] = libm::sin(u[ix::PHI]);
+        let norm = (u[ix::C] * u[ix::C] + u[ix::S] * u[ix::S]).sqrt();
+        u[ix::C] /= norm;
+        u[ix::S] /= norm;
     }
 }
 

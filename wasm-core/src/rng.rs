@@ -1,5 +1,6 @@
 //! A small seeded generator (xoshiro256**, seeded by splitmix64) and normal deviates
-//! (Box–Muller with portable libm), so noisy runs repeat bit for bit on every target.
+//! (Marsaglia's polar method with portable libm), so noisy runs repeat bit for bit on every
+//! target.
 
 #[derive(Debug, Clone)]
 pub struct Rng {
@@ -46,15 +47,23 @@ impl Rng {
         ((self.next_u64() >> 11) as f64 + 0.5) * (1.0 / (1u64 << 53) as f64)
     }
 
-    /// Standard normal deviate.
+    /// Standard normal deviate: Marsaglia's polar method, a pair per accepted point of the unit
+    /// disc (one logarithm and one square root per pair, no trigonometry: twice as fast as
+    /// Box–Muller, which the ensembles feel).
     pub fn normal(&mut self) -> f64 {
         if let Some(z) = self.spare.take() {
             return z;
         }
-        let r = libm::sqrt(-2.0 * libm::log(self.uniform()));
-        let a = 2.0 * std::f64::consts::PI * self.uniform();
-        self.spare = Some(r * libm::sin(a));
-        r * libm::cos(a)
+        loop {
+            let u = 2.0 * self.uniform() - 1.0;
+            let v = 2.0 * self.uniform() - 1.0;
+            let s = u * u + v * v;
+            if s < 1.0 && s > 0.0 {
+                let f = libm::sqrt(-2.0 * libm::log(s) / s);
+                self.spare = Some(v * f);
+                return u * f;
+            }
+        }
     }
 }
 

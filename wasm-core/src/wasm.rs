@@ -277,3 +277,40 @@ pub fn accuracy_tile(
 pub fn trap_for_test() {
     panic!("trap requested by a test");
 }
+
+/// An ensemble of noisy swimmers (ensemble.rs) advanced by the caller in step budgets; its
+/// statistics so far as JSON (the keys of `rototaxis ensemble`).
+#[wasm_bindgen(js_name = EnsembleRun)]
+pub struct EnsembleRunJs {
+    run: crate::ensemble::EnsembleRun,
+}
+
+#[wasm_bindgen(js_class = EnsembleRun)]
+impl EnsembleRunJs {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: &str, initial: &str, settings: &str) -> Result<EnsembleRunJs, JsError> {
+        let p: Params = parse("params", params)?;
+        let ic: Initial = parse("initial", initial)?;
+        let s: crate::ensemble::EnsembleSettings = parse("settings", settings)?;
+        Ok(EnsembleRunJs { run: crate::ensemble::EnsembleRun::new(&p, &ic, &s).map_err(field)? })
+    }
+
+    /// Integrate whole swimmers until about `step_budget` steps are spent; true when all are done.
+    pub fn run(&mut self, step_budget: f64) -> bool {
+        self.run.run(step_budget.max(1.0) as u64)
+    }
+
+    #[wasm_bindgen(js_name = swimmersDone)]
+    pub fn swimmers_done(&self) -> u32 {
+        self.run.swimmers_done()
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.run.steps() as f64
+    }
+
+    /// The statistics of the swimmers done so far, as JSON.
+    pub fn stats(&self) -> String {
+        serde_json::to_string(&self.run.stats()).unwrap_or_default()
+    }
+}

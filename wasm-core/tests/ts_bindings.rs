@@ -4,6 +4,7 @@
 #![cfg(feature = "ts")]
 
 use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, TileRect};
+use rototaxis_core::ensemble::{EnsembleSettings, EnsembleStats, FirstPassage, Histogram};
 use rototaxis_core::limit_cycles::{Branch, Circle, Eigen, Stability, Transition};
 use rototaxis_core::overdamped::{LinearAccuracy, Summary};
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
@@ -36,6 +37,10 @@ fn generated() -> String {
         Stability::decl(&cfg),
         Transition::decl(&cfg),
         Analysis::decl(&cfg),
+        EnsembleSettings::decl(&cfg),
+        EnsembleStats::decl(&cfg),
+        Histogram::decl(&cfg),
+        FirstPassage::decl(&cfg),
     ];
     let mut out = String::from(
         "// Generated from the Rust types by ts-rs (wasm-core/tests/ts_bindings.rs; `npm run gen`): do not edit.\n\

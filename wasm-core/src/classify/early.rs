@@ -233,6 +233,42 @@ mod tests {
     use super::*;
 
     #[test]
+    fn no_checks_where_no_basin_can_be_reached_within_t() {
+        let fig4 = |m: f64| Params { m, gamma_r: 0.2, ..Params::default() };
+        let settle = EarlyStop::default();
+        // m = 0.05: no stable circle; m = 0.08 and 0.1: |Re λ*| T = 1.0 and 3.6 < ln 1000
+        for m in [0.05, 0.08, 0.1] {
+            assert!(!Certificates::new(&fig4(m), 50.0, 200.0, settle).any(), "m = {m}");
+        }
+        // from m = 0.15 on the circle is reached within T, and at m = 0.1 with a ten times longer T
+        for m in [0.15, 0.2, 0.25, 0.4] {
+            assert_eq!(Certificates::new(&fig4(m), 50.0, 200.0, settle).attractors.basins.len(), 1, "m = {m}");
+        }
+        assert!(Certificates::new(&fig4(0.1), 50.0, 2000.0, settle).any());
+        // a circle beyond the cut-off is not a basin of the map
+        assert!(!Certificates::new(&fig4(0.2), 2.0, 200.0, settle).any());
+    }
+
+    #[test]
+    fn far_cells_are_checked_less_often() {
+        let c =
+            Certificates::new(&Params { m: 0.2, gamma_r: 0.2, ..Params::default() }, 50.0, 200.0, EarlyStop::default());
+        let b = c.attractors.basins[0];
+        let near = b.circle.r0 + 10.0 * b.radius;
+        let far = b.circle.r0 + 2.0 * FAR * b.radius;
+        assert_eq!(c.next_check_in(near * near), CHECK_EVERY);
+        assert_eq!(c.next_check_in(far * far), CHECK_FAR * CHECK_EVERY);
+        // with the escape certificate on, every cell is checked at the short interval
+        let all = Certificates::new(
+            &Params { m: 0.2, gamma_r: 0.2, ..Params::default() },
+            50.0,
+            200.0,
+            EarlyStop { escape: true, settle: true },
+        );
+        assert_eq!(all.next_check_in(far * far), CHECK_EVERY);
+    }
+
+    #[test]
     fn an_escape_region_exists_for_the_fig4_parameters_and_satisfies_its_conditions() {
         for m in [0.08, 0.1, 0.15, 0.2, 0.25, 0.4] {
             let p = Params { m, gamma_r: 0.2, ..Params::default() };

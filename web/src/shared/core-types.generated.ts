@@ -181,3 +181,72 @@ export type Transition = { branch: Branch, m: number,
 direction: 'stabilizes' | 'destabilizes', };
 
 export type Analysis = { overdamped: Summary, circles: Array<Stability>, engine: string, };
+
+export type EnsembleSettings = { model: ModelKind, 
+/**
+ * swimmers
+ */
+n: number, t_end: number, 
+/**
+ * sample times, evenly spaced on [0, T], both ends included
+ */
+samples: number, 
+/**
+ * the Heun step (each sample interval is cut into equal steps no longer than this)
+ */
+dt: number, 
+/**
+ * the radius whose first passage counts as an escape; None: no cut-off
+ */
+cutoff: number | null, 
+/**
+ * the cloud of starts: R uniform in [R0 − spread_r, R0 + spread_r] (at least 0), φ in
+ * [φ0 − spread_phi, φ0 + spread_phi]
+ */
+spread_r: number, spread_phi: number, 
+/**
+ * the bins of P(R) at T
+ */
+bins: number, };
+
+export type EnsembleStats = { times: Array<number>, 
+/**
+ * mean over swimmers of |R(t) − R(0)|²
+ */
+msd: Array<number>, 
+/**
+ * its standard error (the sample's standard deviation over √n)
+ */
+msd_se: Array<number>, 
+/**
+ * mean of cos(φ(t) − φ(0))
+ */
+orientation_correlation: Array<number>, 
+/**
+ * its standard error
+ */
+orientation_se: Array<number>, 
+/**
+ * the fraction of swimmers that have not passed the cut-off by t
+ */
+confined_fraction: Array<number>, r_histogram: Histogram, mfpt: FirstPassage, 
+/**
+ * swimmers counted (those whose state stayed finite)
+ */
+n: number, 
+/**
+ * swimmers whose state became non-finite: left out of every statistic
+ */
+failed: number, };
+
+export type Histogram = { 
+/**
+ * bins + 1 edges from 0 to the cut-off (or to the largest R(T) without one)
+ */
+edges: Array<number>, counts: Array<number>, 
+/**
+ * swimmers beyond the last edge
+ */
+beyond: number, };
+
+export type FirstPassage = { mean: number | null, ci95: [number, number] | null, escaped: number, };

@@ -14,6 +14,26 @@ export class AccuracyTile {
 }
 
 /**
+ * An ensemble of noisy swimmers (ensemble.rs) advanced by the caller in step budgets; its
+ * statistics so far as JSON (the keys of `rototaxis ensemble`).
+ */
+export class EnsembleRun {
+    free(): void;
+    [Symbol.dispose](): void;
+    constructor(params: string, initial: string, settings: string);
+    /**
+     * Integrate whole swimmers until about `step_budget` steps are spent; true when all are done.
+     */
+    run(step_budget: number): boolean;
+    /**
+     * The statistics of the swimmers done so far, as JSON.
+     */
+    stats(): string;
+    steps(): number;
+    swimmersDone(): number;
+}
+
+/**
  * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
  */
 export class Portrait {
@@ -138,6 +158,7 @@ export type InitInput = RequestInfo | URL | Response | BufferSource | WebAssembl
 export interface InitOutput {
     readonly memory: WebAssembly.Memory;
     readonly __wbg_accuracytile_free: (a: number, b: number) => void;
+    readonly __wbg_ensemblerun_free: (a: number, b: number) => void;
     readonly __wbg_portrait_free: (a: number, b: number) => void;
     readonly __wbg_tilerun_free: (a: number, b: number) => void;
     readonly __wbg_trajectoryrun_free: (a: number, b: number) => void;
@@ -146,6 +167,11 @@ export interface InitOutput {
     readonly accuracytile_values: (a: number) => [number, number];
     readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly engineVersion: () => [number, number];
+    readonly ensemblerun_new: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
+    readonly ensemblerun_run: (a: number, b: number) => number;
+    readonly ensemblerun_stats: (a: number) => [number, number];
+    readonly ensemblerun_steps: (a: number) => number;
+    readonly ensemblerun_swimmersDone: (a: number) => number;
     readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
     readonly portrait: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
     readonly portrait_alphaCentres: (a: number) => [number, number];

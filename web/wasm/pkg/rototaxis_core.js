@@ -43,6 +43,91 @@ export class AccuracyTile {
 if (Symbol.dispose) AccuracyTile.prototype[Symbol.dispose] = AccuracyTile.prototype.free;
 
 /**
+ * An ensemble of noisy swimmers (ensemble.rs) advanced by the caller in step budgets; its
+ * statistics so far as JSON (the keys of `rototaxis ensemble`).
+ */
+export class EnsembleRun {
+    __destroy_into_raw() {
+        const ptr = this.__wbg_ptr;
+        this.__wbg_ptr = 0;
+        EnsembleRunFinalization.unregister(this);
+        return ptr;
+    }
+    free() {
+        const ptr = this.__destroy_into_raw();
+        wasm.__wbg_ensemblerun_free(ptr, 0);
+    }
+    /**
+     * @param {string} params
+     * @param {string} initial
+     * @param {string} settings
+     */
+    constructor(params, initial, settings) {
+        let ptr0, len0, ptr1, len1, ptr2, len2;
+        try {
+            ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len0 = WASM_VECTOR_LEN;
+            ptr1 = passStringToWasm0(initial, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len1 = WASM_VECTOR_LEN;
+            ptr2 = passStringToWasm0(settings, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len2 = WASM_VECTOR_LEN;
+        } catch (e) {
+            if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+            if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+            if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+            throw e;
+        }
+        const ret = wasm.ensemblerun_new(ptr0, len0, ptr1, len1, ptr2, len2);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        this.__wbg_ptr = ret[0];
+        EnsembleRunFinalization.register(this, this.__wbg_ptr, this);
+        return this;
+    }
+    /**
+     * Integrate whole swimmers until about `step_budget` steps are spent; true when all are done.
+     * @param {number} step_budget
+     * @returns {boolean}
+     */
+    run(step_budget) {
+        const ret = wasm.ensemblerun_run(this.__wbg_ptr, step_budget);
+        return ret !== 0;
+    }
+    /**
+     * The statistics of the swimmers done so far, as JSON.
+     * @returns {string}
+     */
+    stats() {
+        let deferred1_0;
+        let deferred1_1;
+        try {
+            const ret = wasm.ensemblerun_stats(this.__wbg_ptr);
+            deferred1_0 = ret[0];
+            deferred1_1 = ret[1];
+            return getStringFromWasm0(ret[0], ret[1]);
+        } finally {
+            wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
+        }
+    }
+    /**
+     * @returns {number}
+     */
+    steps() {
+        const ret = wasm.ensemblerun_steps(this.__wbg_ptr);
+        return ret;
+    }
+    /**
+     * @returns {number}
+     */
+    swimmersDone() {
+        const ret = wasm.ensemblerun_swimmersDone(this.__wbg_ptr);
+        return ret >>> 0;
+    }
+}
+if (Symbol.dispose) EnsembleRun.prototype[Symbol.dispose] = EnsembleRun.prototype.free;
+
+/**
  * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
  */
 export class Portrait {
@@ -611,6 +696,9 @@ function __wbg_get_imports() {
 const AccuracyTileFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_accuracytile_free(ptr, 1));
+const EnsembleRunFinalization = (typeof FinalizationRegistry === 'undefined')
+    ? { register: () => {}, unregister: () => {} }
+    : new FinalizationRegistry(ptr => wasm.__wbg_ensemblerun_free(ptr, 1));
 const PortraitFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_portrait_free(ptr, 1));

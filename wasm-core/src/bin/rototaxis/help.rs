@@ -35,6 +35,18 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "the fate of one initial condition: confined or escaped, R at the end, the escape time",
         "  --t T --cutoff C --method M --rtol R --dt H --early E --refine S   as for phase-diagram",
     ),
+    (
+        "ensemble",
+        "N noisy swimmers: MSD, orientation correlation, confined fraction, P(R) at T, mean first-passage time",
+        "  --n N              swimmers (default 512, at most 1e6)
+  --t T --samples S  time and sample times on [0, T], both ends included (default 200, 201)
+  --dt H             stochastic Heun step (default 0.01)
+  --cutoff C         radius whose first passage is an escape (default 50; none: no cut-off)
+  --ic-spread-r DR --ic-spread-phi DPHI   starts uniform within R0 ± DR, phi0 ± DPHI
+  --bins B           bins of P(R) at T (default 40)
+  --threads K        threads (the result does not depend on them)
+  noise: --noise-t D --noise-r D --seed K (f = gamma sqrt(2 D_t) xi, g = gamma_R sqrt(2 D_r) xi)",
+    ),
     ("limit-cycles", "the circular limit cycles (branches A, B-, B+) with their stability", ""),
     ("stability", "as limit-cycles, with every eigenvalue of the linearisation (eq. 23)", ""),
     (

@@ -7,6 +7,7 @@ mod png_map;
 
 use args::{Flags, UsageError};
 use rototaxis_core::classify::{self, mosaic, ClassifySettings, Grid, Tile};
+use rototaxis_core::ensemble;
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::Params;
@@ -52,6 +53,7 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
         "trajectory" => cmd_trajectory(&flags)?,
         "phase-diagram" => cmd_phase_diagram(&flags)?,
         "classify" => cmd_classify(&flags)?,
+        "ensemble" => cmd_ensemble(&flags)?,
         "limit-cycles" => cmd_limit_cycles(&flags, false)?,
         "stability" => cmd_limit_cycles(&flags, true)?,
         "transition" => cmd_transition(&flags)?,
@@ -174,6 +176,38 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
         "grid": g, "settings": settings, "params": params_json(&p),
         "engine": ENGINE_VERSION,
     }))
+}
+
+/// `rototaxis ensemble`: N noisy swimmers (ensemble.rs), their statistics as one JSON object.
+fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let d = ensemble::EnsembleSettings::default();
+    let cutoff = match f.string("cutoff").as_deref() {
+        Some("none") => None,
+        _ => Some(f.f64("cutoff", 50.0)?),
+    };
+    let s = ensemble::EnsembleSettings {
+        model: f.model()?,
+        n: f.uint("n", d.n as u64, 1, ensemble::N_MAX as u64)? as u32,
+        t_end: f.f64("t", d.t_end)?,
+        samples: f.uint("samples", d.samples as u64, 2, 100_000)? as u32,
+        dt: f.f64("dt", d.dt)?,
+        cutoff,
+        spread_r: f.f64("ic-spread-r", 0.0)?,
+        spread_phi: f.f64("ic-spread-phi", 0.0)?,
+        bins: f.uint("bins", d.bins as u64, 1, 10_000)? as u32,
+    };
+    let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let stats = ensemble::run_parallel(&p, &ic, &s, threads)?;
+    let mut v = serde_json::to_value(&stats).unwrap_or(Value::Null);
+    if let Value::Object(o) = &mut v {
+        o.insert("settings".into(), json!(s));
+        o.insert("params".into(), params_json(&p));
+        o.insert("initial".into(), json!(ic));
+        o.insert("engine".into(), json!(ENGINE_VERSION));
+    }
+    Ok(v)
 }
 
 fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {

@@ -1,0 +1,454 @@
+//! Ensembles of noisy swimmers (issue #15): N copies of the model with the thermal noise of the
+//! paper's equations of motion, f = γ√(2D_t) ξ on the translation and g = γ_R√(2D_r) ξ on the
+//! rotation (docs/physics.md, "Noise"), integrated with the stochastic Heun scheme, and the
+//! statistics the page and `rototaxis ensemble` show: the mean squared displacement, the
+//! orientation correlation, the confined fraction against time, P(R) at T and the mean
+//! first-passage time to the cut-off.
+//!
+//! Swimmer k draws its start (within the cloud) and every noise increment from its own stream,
+//! `Rng::stream(seed, k)`, a function of (seed, k) alone, and the sums run over swimmers in
+//! index order: the result does not depend on how the swimmers are cut into chunks or threads,
+//! and is the same bits natively and in WASM (libm, no fused multiply-add).
+
+use crate::integrate::heun_step;
+use crate::models::{Inertial, Overdamped, System};
+use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::rng::Rng;
+use serde::{Deserialize, Serialize};
+
+/// How an ensemble is run.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EnsembleSettings {
+    pub model: ModelKind,
+    /// swimmers
+    pub n: u32,
+    pub t_end: f64,
+    /// sample times, evenly spaced on [0, T], both ends included
+    pub samples: u32,
+    /// the Heun step (each sample interval is cut into equal steps no longer than this)
+    pub dt: f64,
+    /// the radius whose first passage counts as an escape; None: no cut-off
+    pub cutoff: Option<f64>,
+    /// the cloud of starts: R uniform in [R0 − spread_r, R0 + spread_r] (at least 0), φ in
+    /// [φ0 − spread_phi, φ0 + spread_phi]
+    pub spread_r: f64,
+    pub spread_phi: f64,
+    /// the bins of P(R) at T
+    pub bins: u32,
+}
+
+impl Default for EnsembleSettings {
+    fn default() -> Self {
+        EnsembleSettings {
+            model: ModelKind::Inertial,
+            n: 512,
+            t_end: 200.0,
+            samples: 201,
+            dt: 0.01,
+            cutoff: Some(50.0),
+            spread_r: 0.0,
+            spread_phi: 0.0,
+            bins: 40,
+        }
+    }
+}
+
+/// Most swimmers of one ensemble (the CLI; the page allows 10⁴).
+pub const N_MAX: u32 = 1_000_000;
+
+impl EnsembleSettings {
+    pub fn validate(&self) -> Result<(), FieldError> {
+        let int = |field, v: u32, lo: u32, hi: u32, allowed| {
+            if v < lo || v > hi {
+                Err(FieldError { field, value: v.to_string(), allowed })
+            } else {
+                Ok(())
+            }
+        };
+        int("n", self.n, 1, N_MAX, "an integer in [1, 1000000]")?;
+        int("samples", self.samples, 2, 100_000, "an integer in [2, 100000]")?;
+        int("bins", self.bins, 1, 10_000, "an integer in [1, 10000]")?;
+        check_range("t", self.t_end, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
+        check_range("dt", self.dt, 1e-5, 1.0, false, "a finite number in [1e-5, 1]")?;
+        if let Some(c) = self.cutoff {
+            check_range("cutoff", c, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
+        }
+        check_range("ic_spread_r", self.spread_r, 0.0, 1e4, false, "a finite number in [0, 10000]")?;
+        check_range("ic_spread_phi", self.spread_phi, 0.0, 1e4, false, "a finite number in [0, 10000]")?;
+        let steps = self.steps_per_sample() as f64 * (self.samples - 1) as f64 * self.n as f64;
+        if steps > 1e12 {
+            return Err(FieldError {
+                field: "n",
+                value: self.n.to_string(),
+                allowed: "at most 1e12 swimmer-steps in all: fewer swimmers, a shorter t or a larger dt",
+            });
+        }
+        Ok(())
+    }
+
+    /// Heun steps between two samples: the interval T/(S − 1) cut into steps of at most dt.
+    pub fn steps_per_sample(&self) -> u64 {
+        let interval = self.t_end / (self.samples - 1) as f64;
+        (interval / self.dt - 1e-9).ceil().max(1.0) as u64
+    }
+}
+
+/// The statistics of an ensemble (the JSON of `rototaxis ensemble`).
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EnsembleStats {
+    pub times: Vec<f64>,
+    /// mean over swimmers of |R(t) − R(0)|²
+    pub msd: Vec<f64>,
+    /// its standard error (the sample's standard deviation over √n)
+    pub msd_se: Vec<f64>,
+    /// mean of cos(φ(t) − φ(0))
+    pub orientation_correlation: Vec<f64>,
+    /// its standard error
+    pub orientation_se: Vec<f64>,
+    /// the fraction of swimmers that have not passed the cut-off by t
+    pub confined_fraction: Vec<f64>,
+    pub r_histogram: Histogram,
+    pub mfpt: FirstPassage,
+    /// swimmers counted (those whose state stayed finite)
+    pub n: u32,
+    /// swimmers whose state became non-finite: left out of every statistic
+    pub failed: u32,
+}
+
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Histogram {
+    /// bins + 1 edges from 0 to the cut-off (or to the largest R(T) without one)
+    pub edges: Vec<f64>,
+    pub counts: Vec<u32>,
+    /// swimmers beyond the last edge
+    pub beyond: u32,
+}
+
+/// The mean first-passage time to the cut-off over the swimmers that passed it by T (a mean
+/// conditioned on escaping within T), with the normal 95 % interval of that mean.
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FirstPassage {
+    pub mean: Option<f64>,
+    pub ci95: Option<[f64; 2]>,
+    pub escaped: u32,
+}
+
+/// An ensemble in progress: swimmers are integrated one after another (`run` takes a step
+/// budget), their contributions summed in index order.
+pub struct EnsembleRun {
+    p: Params,
+    ic: Initial,
+    s: EnsembleSettings,
+    next: u32,
+    /// per sample: the moments of |R − R(0)|² and of cos(φ − φ(0))
+    d2: Vec<Moments>,
+    cos: Vec<Moments>,
+    confined: Vec<u32>,
+    r_end: Vec<f64>,
+    passages: Vec<f64>,
+    failed: u32,
+    steps: u64,
+}
+
+impl EnsembleRun {
+    pub fn new(p: &Params, ic: &Initial, s: &EnsembleSettings) -> Result<Self, FieldError> {
+        p.validate()?;
+        ic.validate()?;
+        s.validate()?;
+        let k = s.samples as usize;
+        Ok(EnsembleRun {
+            p: *p,
+            ic: *ic,
+            s: *s,
+            next: 0,
+            d2: vec![Moments::default(); k],
+            cos: vec![Moments::default(); k],
+            confined: vec![0; k],
+            r_end: Vec::with_capacity(s.n as usize),
+            passages: Vec::new(),
+            failed: 0,
+            steps: 0,
+        })
+    }
+
+    pub fn swimmers_done(&self) -> u32 {
+        self.next
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.next >= self.s.n
+    }
+
+    /// Integrate whole swimmers until about `step_budget` steps are spent or all are done.
+    pub fn run(&mut self, step_budget: u64) -> bool {
+        let start = self.steps;
+        while !self.is_done() && self.steps - start < step_budget {
+            let swimmer = self.swimmer(self.next);
+            self.add(swimmer);
+            self.next += 1;
+        }
+        self.is_done()
+    }
+
+    fn add(&mut self, w: Swimmer) {
+        self.steps += w.steps;
+        if !w.finite {
+            self.failed += 1;
+            return;
+        }
+        for (k, (d2, c)) in w.d2.iter().zip(&w.cos).enumerate() {
+            self.d2[k].add(*d2);
+            self.cos[k].add(*c);
+        }
+        let passed_at = w.passage.map(|(sample, _)| sample).unwrap_or(usize::MAX);
+        for (k, c) in self.confined.iter_mut().enumerate() {
+            if k < passed_at {
+                *c += 1;
+            }
+        }
+        if let Some((_, t)) = w.passage {
+            self.passages.push(t);
+        }
+        self.r_end.push(w.r_end);
+    }
+
+    /// The statistics of the swimmers done so far.
+    pub fn stats(&self) -> EnsembleStats {
+        let n = self.r_end.len() as u32;
+        let nf = n.max(1) as f64;
+        let samples = self.s.samples as usize;
+        let times = (0..samples).map(|k| self.s.t_end * k as f64 / (samples - 1) as f64).collect();
+        let means = |m: &[Moments]| m.iter().map(|x| x.mean).collect::<Vec<f64>>();
+        let errors = |m: &[Moments]| m.iter().map(Moments::standard_error).collect::<Vec<f64>>();
+        EnsembleStats {
+            times,
+            msd: means(&self.d2),
+            msd_se: errors(&self.d2),
+            orientation_correlation: means(&self.cos),
+            orientation_se: errors(&self.cos),
+            confined_fraction: self.confined.iter().map(|&c| c as f64 / nf).collect(),
+            r_histogram: self.histogram(),
+            mfpt: first_passage(&self.passages),
+            n,
+            failed: self.failed,
+        }
+    }
+
+    fn histogram(&self) -> Histogram {
+        let bins = self.s.bins as usize;
+        let top =
+            self.s.cutoff.unwrap_or_else(|| self.r_end.iter().copied().fold(0.0, f64::max)).max(f64::MIN_POSITIVE);
+        let edges: Vec<f64> = (0..=bins).map(|i| top * i as f64 / bins as f64).collect();
+        let mut counts = vec![0u32; bins];
+        let mut beyond = 0;
+        for &r in &self.r_end {
+            if r > top {
+                beyond += 1;
+            } else {
+                counts[((r / top * bins as f64) as usize).min(bins - 1)] += 1;
+            }
+        }
+        Histogram { edges, counts, beyond }
+    }
+}
+
+/// A running mean and sum of squared deviations (Welford): exact for identical values, and the
+/// same bits for the same sequence of values.
+#[derive(Debug, Clone, Copy, Default)]
+struct Moments {
+    n: u64,
+    mean: f64,
+    m2: f64,
+}
+
+impl Moments {
+    fn add(&mut self, x: f64) {
+        self.n += 1;
+        let d = x - self.mean;
+        self.mean += d / self.n as f64;
+        self.m2 += d * (x - self.mean);
+    }
+
+    /// The standard error of the mean: the sample's standard deviation over √n.
+    fn standard_error(&self) -> f64 {
+        if self.n < 2 {
+            return 0.0;
+        }
+        let n = self.n as f64;
+        (self.m2 / (n - 1.0) / n).sqrt()
+    }
+}
+
+fn first_passage(times: &[f64]) -> FirstPassage {
+    let escaped = times.len() as u32;
+    if times.is_empty() {
+        return FirstPassage { mean: None, ci95: None, escaped };
+    }
+    let n = times.len() as f64;
+    let mean = times.iter().sum::<f64>() / n;
+    let ci95 = (times.len() > 1).then(|| {
+        let var = times.iter().map(|t| (t - mean) * (t - mean)).sum::<f64>() / (n - 1.0);
+        let half = 1.959964 * (var / n).sqrt();
+        [mean - half, mean + half]
+    });
+    FirstPassage { mean: Some(mean), ci95, escaped }
+}
+
+/// Swimmer k's start: the ensemble's initial condition moved within the cloud by two uniform
+/// draws, the first two numbers of its stream.
+fn start_of(ic: &Initial, s: &EnsembleSettings, rng: &mut Rng) -> Initial {
+    let (u, v) = (rng.uniform(), rng.uniform());
+    Initial {
+        r0: (ic.r0 + s.spread_r * (2.0 * u - 1.0)).max(0.0),
+        phi0: ic.phi0 + s.spread_phi * (2.0 * v - 1.0),
+        ..*ic
+    }
+}
+
+/// Where x, y and φ sit in a model's state.
+#[derive(Clone, Copy)]
+struct Layout {
+    x: usize,
+    y: usize,
+    phi: usize,
+}
+
+fn ix_inertial() -> Layout {
+    use crate::models::ix;
+    Layout { x: ix::X, y: ix::Y, phi: ix::PHI }
+}
+
+fn ix_overdamped() -> Layout {
+    use crate::models::od;
+    Layout { x: od::X, y: od::Y, phi: od::PHI }
+}
+
+/// One swimmer's contribution: |R − R(0)|² and cos(φ − φ(0)) at every sample, the sample
+/// interval and time of its first passage, R(T).
+struct Swimmer {
+    d2: Vec<f64>,
+    cos: Vec<f64>,
+    passage: Option<(usize, f64)>,
+    r_end: f64,
+    finite: bool,
+    steps: u64,
+}
+
+fn path<S: System<N>, const N: usize>(
+    sys: &S,
+    mut y: [f64; N],
+    at: Layout,
+    s: &EnsembleSettings,
+    rng: &mut Rng,
+) -> Swimmer {
+    let samples = s.samples as usize;
+    let per = s.steps_per_sample();
+    let h = s.t_end / ((samples - 1) as u64 * per) as f64;
+    let (x0, y0, phi0) = (y[at.x], y[at.y], y[at.phi]);
+    let rc2 = s.cutoff.map(|c| c * c);
+    let mut w = Swimmer {
+        d2: vec![0.0; samples],
+        cos: vec![0.0; samples],
+        passage: None,
+        r_end: (x0 * x0 + y0 * y0).sqrt(),
+        finite: true,
+        steps: 0,
+    };
+    w.cos[0] = 1.0;
+    let r2_start = x0 * x0 + y0 * y0;
+    if rc2.is_some_and(|c| r2_start > c) {
+        w.passage = Some((0, 0.0));
+    }
+    let mut r2_prev = r2_start;
+    for k in 1..samples {
+        for j in 0..per {
+            heun_step(sys, &mut y, h, rng);
+            w.steps += 1;
+            let r2 = y[at.x] * y[at.x] + y[at.y] * y[at.y];
+            if w.passage.is_none() {
+                if let Some(c2) = rc2 {
+                    if r2 > c2 {
+                        // the crossing, interpolated linearly in R within the step
+                        let (a, b, c) = (r2_prev.sqrt(), r2.sqrt(), c2.sqrt());
+                        let t = ((k - 1) as u64 * per + j) as f64 * h + h * (c - a) / (b - a);
+                        w.passage = Some((k, t));
+                    }
+                }
+            }
+            r2_prev = r2;
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            w.finite = false;
+            return w;
+        }
+        let (dx, dy) = (y[at.x] - x0, y[at.y] - y0);
+        w.d2[k] = dx * dx + dy * dy;
+        w.cos[k] = libm::cos(y[at.phi] - phi0);
+    }
+    w.r_end = r2_prev.sqrt();
+    w
+}
+
+/// A whole ensemble at once, its swimmers cut into blocks over `threads` threads (native only):
+/// the same bits for any thread count, since blocks are summed in order.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_parallel(
+    p: &Params,
+    ic: &Initial,
+    s: &EnsembleSettings,
+    threads: usize,
+) -> Result<EnsembleStats, FieldError> {
+    use rayon::prelude::*;
+    let whole = EnsembleRun::new(p, ic, s)?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
+        field: "threads",
+        value: threads.to_string(),
+        allowed: "a thread count this machine can start",
+    })?;
+    const BLOCK: u32 = 256;
+    let blocks: Vec<u32> = (0..s.n.div_ceil(BLOCK)).collect();
+    let parts: Vec<Vec<Swimmer>> = pool.install(|| {
+        blocks
+            .par_iter()
+            .map(|&b| {
+                let mut one = EnsembleRun::new(p, ic, s).expect("validated above");
+                (b * BLOCK..((b + 1) * BLOCK).min(s.n)).map(|k| one.swimmer(k)).collect()
+            })
+            .collect()
+    });
+    let mut whole = whole;
+    for part in parts {
+        for w in part {
+            whole.add(w);
+            whole.next += 1;
+        }
+    }
+    Ok(whole.stats())
+}
+
+impl EnsembleRun {
+    /// Swimmer k's path (the body of `run`, for the parallel runner).
+    fn swimmer(&mut self, k: u32) -> Swimmer {
+        let mut rng = Rng::stream(self.p.seed, k as u64);
+        let ic = start_of(&self.ic, &self.s, &mut rng);
+        match self.s.model {
+            ModelKind::Inertial => {
+                let sys = Inertial::new(self.p);
+                path(&sys, sys.initial_state(&ic), ix_inertial(), &self.s, &mut rng)
+            }
+            ModelKind::Overdamped => {
+                let sys = Overdamped::new(self.p);
+                path(&sys, sys.initial_state(&ic), ix_overdamped(), &self.s, &mut rng)
+            }
+        }
+    }
+}

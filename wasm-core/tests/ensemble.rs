@@ -1,0 +1,185 @@
+//! Ensembles against exact results (issue #15): the active Brownian particle, the free inertial
+//! Langevin particle, the weak order of the stochastic Heun scheme, the noise-free limit, and
+//! the independence of the result from chunks and threads. Every statistical tolerance comes
+//! from the ensemble itself: a mean is held to its exact value within 4.5 standard errors
+//! (a chance of about 1 in 150,000 per comparison of failing by accident).
+
+use rototaxis_core::ensemble::{run_parallel, EnsembleRun, EnsembleSettings, EnsembleStats};
+use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
+use rototaxis_core::trajectory::{Method, Series, Simulation, TrajectorySettings};
+
+const SIGMAS: f64 = 4.5;
+
+fn within(label: &str, got: f64, exact: f64, se: f64) {
+    assert!(se > 0.0, "{label}: no spread");
+    let z = (got - exact) / se;
+    eprintln!("{label}: {got:.5} against {exact:.5} ({z:+.2} standard errors)");
+    assert!(z.abs() <= SIGMAS, "{label}: {got} is {z:.1} standard errors from {exact}");
+}
+
+fn run(p: &Params, ic: &Initial, s: &EnsembleSettings) -> EnsembleStats {
+    run_parallel(p, ic, s, 2).unwrap()
+}
+
+#[test]
+fn the_active_brownian_particle() {
+    // overdamped, ω = 0: MSD = 4D_t t + (2v0²/D_r²)(D_r t − 1 + e^{−D_r t}), ⟨cos Δφ⟩ = e^{−D_r t}
+    let (dt_, dr, v0) = (0.1, 0.5, 1.0);
+    let p = Params { omega: 0.0, v0, gamma: 1.0, noise_t: dt_, noise_r: dr, seed: 3, ..Params::default() };
+    let s = EnsembleSettings {
+        model: ModelKind::Overdamped,
+        n: 20_000,
+        t_end: 8.0,
+        samples: 9,
+        dt: 0.01,
+        cutoff: None,
+        ..EnsembleSettings::default()
+    };
+    let st = run(&p, &Initial::default(), &s);
+    assert_eq!((st.n, st.failed), (20_000, 0));
+    for k in 1..st.times.len() {
+        let t = st.times[k];
+        let msd = 4.0 * dt_ * t + 2.0 * v0 * v0 / (dr * dr) * (dr * t - 1.0 + (-dr * t).exp());
+        within(&format!("ABP MSD at t = {t}"), st.msd[k], msd, st.msd_se[k]);
+        within(
+            &format!("ABP ⟨cos Δφ⟩ at t = {t}"),
+            st.orientation_correlation[k],
+            (-dr * t).exp(),
+            st.orientation_se[k],
+        );
+    }
+}
+
+/// The free inertial Langevin particle from rest (ω = 0, v0 = 0, τ = m/γ):
+/// MSD = 4D_t [t − 2τ(1 − e^{−t/τ}) + (τ/2)(1 − e^{−2t/τ})].
+fn langevin_msd(d: f64, tau: f64, t: f64) -> f64 {
+    4.0 * d * (t - 2.0 * tau * (1.0 - (-t / tau).exp()) + 0.5 * tau * (1.0 - (-2.0 * t / tau).exp()))
+}
+
+fn langevin() -> (Params, Initial) {
+    let p = Params { omega: 0.0, v0: 0.0, m: 0.2, gamma: 0.5, noise_t: 0.1, seed: 5, ..Params::default() };
+    (p, Initial { init_velocity: InitVelocity::Rest, ..Initial::default() })
+}
+
+#[test]
+fn the_free_inertial_langevin_particle() {
+    let (p, ic) = langevin();
+    let tau = p.m / p.gamma;
+    let s =
+        EnsembleSettings { n: 20_000, t_end: 4.0, samples: 11, dt: 0.005, cutoff: None, ..EnsembleSettings::default() };
+    let st = run(&p, &ic, &s);
+    for k in 1..st.times.len() {
+        let t = st.times[k];
+        within(&format!("Langevin MSD at t = {t}"), st.msd[k], langevin_msd(p.noise_t, tau, t), st.msd_se[k]);
+    }
+}
+
+#[test]
+fn the_stochastic_heun_scheme_has_weak_order_two() {
+    // the bias of the active Brownian particle's MSD at t = 4 (D_t = 0, D_r = 1, v0 = 1) at a
+    // coarse step h = 1 and at h/2: its ratio is 2² = 4 (both biases far above the statistical
+    // error with 10⁶ swimmers)
+    let p = Params { omega: 0.0, v0: 1.0, gamma: 1.0, noise_t: 0.0, noise_r: 1.0, seed: 8, ..Params::default() };
+    let t: f64 = 4.0;
+    let exact = 2.0 * (t - 1.0 + (-t).exp());
+    let bias = |h: f64| {
+        let s = EnsembleSettings {
+            model: ModelKind::Overdamped,
+            n: 1_000_000,
+            t_end: t,
+            samples: 2,
+            dt: h,
+            cutoff: None,
+            ..EnsembleSettings::default()
+        };
+        let st = run(&p, &Initial::default(), &s);
+        (st.msd[1] - exact, st.msd_se[1])
+    };
+    let (b1, e1) = bias(1.0);
+    let (b2, e2) = bias(0.5);
+    // the order from the two biases, and the range their standard errors allow
+    let order = |a: f64, b: f64| (a / b).abs().log2();
+    let lo = order(b1.abs() - SIGMAS * e1, b2.abs() + SIGMAS * e2);
+    let hi = order(b1.abs() + SIGMAS * e1, b2.abs() - SIGMAS * e2);
+    eprintln!("weak error of the MSD: {b1:.4} ± {e1:.4} at h = 1, {b2:.4} ± {e2:.4} at 1/2: order {:.2} (between {lo:.2} and {hi:.2})", order(b1, b2));
+    assert!(b2.abs() > 10.0 * e2, "the finer bias must stand out of the noise");
+    assert!(lo <= 2.0 && 2.0 <= hi && lo > 1.4, "weak order between {lo} and {hi}");
+}
+
+#[test]
+fn without_noise_every_swimmer_follows_the_deterministic_run() {
+    // Fig. 5 parameters, D = 0: the Heun path converges to the DP5 trajectory at second order
+    let p = Params { m: 0.15, gamma: 0.5, v0: 2.0, gamma_r: 0.25, ..Params::default() };
+    let ic = Initial::default();
+    let t_end = 20.0;
+    let ts = TrajectorySettings {
+        t_end,
+        samples: 11,
+        method: Method::Dopri5 { rtol: 1e-11, atol: 1e-13, dt_max: 0.05 },
+        ..TrajectorySettings::default()
+    };
+    let mut sim = Simulation::new(&p, &ic, &ts).unwrap();
+    let mut series = Series::default();
+    while sim.advance(t_end, 10_000_000, &mut series) != rototaxis_core::trajectory::Progress::Done {}
+    let (x, y) = (&series.x, &series.y);
+    let reference: Vec<f64> = (0..11).map(|k| (x[k] - x[0]).powi(2) + (y[k] - y[0]).powi(2)).collect();
+    let worst = |dt: f64| {
+        let s = EnsembleSettings { n: 3, t_end, samples: 11, dt, cutoff: None, ..EnsembleSettings::default() };
+        let st = run(&p, &ic, &s);
+        // without noise the three swimmers are one
+        assert!(st.msd_se.iter().zip(&st.msd).all(|(e, m)| *e <= 1e-9 * m.max(1.0)), "{:?}", st.msd_se);
+        st.msd.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
+    };
+    let scale = reference.iter().copied().fold(0.0, f64::max);
+    let (coarse, fine) = (worst(0.01) / scale, worst(0.005) / scale);
+    eprintln!(
+        "noise-free Heun against DP5, relative to the largest |ΔR|²: {coarse:.2e} at dt = 0.01, {fine:.2e} at 0.005"
+    );
+    assert!(coarse < 1e-2 && (coarse / fine - 4.0).abs() < 1.0, "second order: {}", coarse / fine);
+}
+
+#[test]
+fn the_result_is_the_same_for_any_chunks_and_threads() {
+    let p = Params { m: 0.2, gamma_r: 0.2, noise_t: 0.01, noise_r: 0.02, seed: 9, ..Params::default() };
+    let ic = Initial { r0: 2.0, ..Initial::default() };
+    let s = EnsembleSettings {
+        n: 600,
+        t_end: 30.0,
+        samples: 7,
+        dt: 0.02,
+        spread_r: 0.5,
+        spread_phi: 0.3,
+        ..EnsembleSettings::default()
+    };
+    let whole = run_parallel(&p, &ic, &s, 1).unwrap();
+    assert_eq!(run_parallel(&p, &ic, &s, 3).unwrap(), whole);
+    let mut chunked = EnsembleRun::new(&p, &ic, &s).unwrap();
+    let mut calls = 0;
+    while !chunked.run(5_000) {
+        calls += 1;
+    }
+    assert!(calls > 10);
+    assert_eq!(chunked.stats(), whole);
+    // another seed is another ensemble
+    let other = run_parallel(&Params { seed: 10, ..p }, &ic, &s, 1).unwrap();
+    assert_ne!(other.msd, whole.msd);
+}
+
+#[test]
+fn bad_settings_name_their_field() {
+    let p = Params::default();
+    let ic = Initial::default();
+    let cases: [(EnsembleSettings, &str); 6] = [
+        (EnsembleSettings { n: 0, ..EnsembleSettings::default() }, "n"),
+        (EnsembleSettings { samples: 1, ..EnsembleSettings::default() }, "samples"),
+        (EnsembleSettings { t_end: f64::NAN, ..EnsembleSettings::default() }, "t"),
+        (EnsembleSettings { dt: 0.0, ..EnsembleSettings::default() }, "dt"),
+        (EnsembleSettings { cutoff: Some(-1.0), ..EnsembleSettings::default() }, "cutoff"),
+        (EnsembleSettings { spread_r: -0.1, ..EnsembleSettings::default() }, "ic_spread_r"),
+    ];
+    for (s, field) in cases {
+        assert_eq!(EnsembleRun::new(&p, &ic, &s).err().map(|e| e.field), Some(field));
+    }
+    let e = EnsembleRun::new(&Params { noise_r: -1.0, ..p }, &ic, &EnsembleSettings::default()).err().unwrap();
+    assert_eq!(e.field, "noise_r");
+}

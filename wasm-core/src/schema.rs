@@ -143,6 +143,7 @@ pub fn schema() -> Value {
         "map_integration": {
             "method": crate::classify::ClassifySettings::default().method,
             "dt": crate::classify::DEFAULT_DT,
+            "noisy_dt": crate::classify::NOISY_DT,
             "rtol": crate::classify::DEFAULT_RTOL,
             "brute_force_dt": crate::classify::BRUTE_FORCE_DT,
         },

@@ -35,6 +35,13 @@ fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
         (&["trajectory", "--samples", "1"], "--samples: '1' is not allowed: an integer in [2, 10000000]"),
         (&["trajectory", "--t", "NaN"], "--t: 'NaN' is not allowed: a finite number"),
         (&["transition", "--m-min", "0.5", "--m-max", "0.1"], "--m-max: 0.1 is not allowed"),
+        (&["ensemble", "--n", "0"], "--n: '0' is not allowed: an integer in [1, 1000000]"),
+        (&["ensemble", "--samples", "1"], "--samples: '1' is not allowed: an integer in [2, 100000]"),
+        (&["ensemble", "--noise-r", "-1"], "--noise-r: -1 is not allowed"),
+        (&["ensemble", "--ic-spread-r", "-1"], "--ic-spread-r: -1 is not allowed"),
+        (&["ensemble", "--dt", "0"], "--dt: 0 is not allowed"),
+        (&["phase-diagram", "--realizations", "0"], "--realizations: '0' is not allowed: an integer in [1, 100000]"),
+        (&["phase-diagram", "--method", "euler"], "--method: 'euler' is not allowed: one of rk4, dopri5"),
         (&["fly"], "unknown subcommand 'fly'"),
     ];
     for (args, expected) in cases {
@@ -183,4 +190,46 @@ fn schema_prints_the_ranges_the_core_validates() {
     let (code, _, err) = rototaxis(&["classify", "--mu", "1.0000001"]);
     assert_eq!(code, 2);
     assert!(err.contains(v["params"]["mu"]["allowed"].as_str().unwrap()), "{err}");
+}
+
+#[test]
+fn ensemble_prints_the_contracted_keys() {
+    let v = json(&[
+        "ensemble",
+        "--m",
+        "0.2",
+        "--gamma-r",
+        "0.2",
+        "--noise-r",
+        "0.01",
+        "--n",
+        "50",
+        "--t",
+        "10",
+        "--samples",
+        "6",
+        "--seed",
+        "3",
+        "--cutoff",
+        "8",
+        "--ic-spread-r",
+        "0.5",
+        "--ic-spread-phi",
+        "0.5",
+    ]);
+    let times: Vec<f64> = serde_json::from_value(v["times"].clone()).unwrap();
+    assert_eq!(times, vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
+    for key in ["msd", "orientation_correlation", "confined_fraction"] {
+        assert_eq!(v[key].as_array().map(|a| a.len()), Some(6), "{key}");
+    }
+    assert_eq!(v["msd"][0], 0.0);
+    assert_eq!(v["orientation_correlation"][0], 1.0);
+    let counts: Vec<u32> = serde_json::from_value(v["r_histogram"]["counts"].clone()).unwrap();
+    let edges = v["r_histogram"]["edges"].as_array().unwrap();
+    assert_eq!(edges.len(), counts.len() + 1);
+    assert_eq!(counts.iter().sum::<u32>() + v["r_histogram"]["beyond"].as_u64().unwrap() as u32, 50);
+    let escaped = v["mfpt"]["escaped"].as_u64().unwrap();
+    let last = v["confined_fraction"][5].as_f64().unwrap();
+    assert!((last - (50 - escaped) as f64 / 50.0).abs() < 1e-12);
+    assert!(v["mfpt"].get("mean").is_some() && v["mfpt"].get("ci95").is_some());
 }

@@ -113,6 +113,10 @@ impl Default for ClassifySettings {
 /// docs/physics.md).
 pub const DEFAULT_DT: f64 = 0.09;
 
+/// The step of noisy maps (stochastic Heun, second order in the mean, not RK4): the maps' step
+/// before the convergence study, which covers only noise-free maps.
+pub const NOISY_DT: f64 = 0.025;
+
 /// Brute force, the bench's baseline: RK4 at this step with every shortcut off (the maps' step
 /// until the convergence study; it differs from the converged maps in no cell).
 pub const BRUTE_FORCE_DT: f64 = 0.025;
@@ -267,7 +271,18 @@ pub fn classify(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u
 }
 
 fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
-    let mut rng = p.has_noise().then(|| Rng::stream(p.seed, stream));
+    classify_realization(p, ic, settings, stream, 0)
+}
+
+/// The seed of realisation r of a noisy cell: realisation 0 is the map's single noisy run, and
+/// realisation r draws from `Rng::stream(seed + r·φ64, cell)`, so the first K of them are the
+/// same for any larger K (a probability map refines by adding realisations).
+fn realization_seed(seed: u64, r: u32) -> u64 {
+    seed.wrapping_add((r as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
+}
+
+fn classify_realization(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64, r: u32) -> CellResult {
+    let mut rng = p.has_noise().then(|| Rng::stream(realization_seed(p.seed, r), stream));
     if settings.method == MapMethod::Dopri5 && settings.model == ModelKind::Inertial && rng.is_none() {
         // the adaptive kernel on one cell: its result is the map cell's (no shortcut)
         let sys = Inertial::new(*p);
@@ -554,6 +569,51 @@ impl TileJob {
             }
         }
     }
+}
+
+/// The confinement probability of every cell of a noisy map over realisations
+/// `r_from..r_to` (issue #15, `rototaxis phase-diagram --realizations K`): per cell, the
+/// realisations confined at T and those that did not fail. Without noise every realisation is
+/// the same run.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn realizations(
+    p: &Params,
+    grid: &Grid,
+    settings: &ClassifySettings,
+    r_from: u32,
+    r_to: u32,
+    threads: usize,
+) -> Result<Vec<(u32, u32)>, FieldError> {
+    use rayon::prelude::*;
+    p.validate()?;
+    grid.validate()?;
+    settings.validate()?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
+        field: "threads",
+        value: threads.to_string(),
+        allowed: "a thread count this machine can start",
+    })?;
+    Ok(pool.install(|| {
+        (0..grid.nx * grid.ny)
+            .into_par_iter()
+            .map(|k| {
+                let (col, row) = (k % grid.nx, k / grid.nx);
+                let ic = grid.initial(col, row);
+                let (mut confined, mut counted) = (0, 0);
+                for r in r_from..r_to {
+                    match classify_realization(p, &ic, settings, k as u64, r).outcome {
+                        Outcome::Confined => {
+                            confined += 1;
+                            counted += 1;
+                        }
+                        Outcome::Escaped => counted += 1,
+                        Outcome::Failed => {}
+                    }
+                }
+                (confined, counted)
+            })
+            .collect()
+    }))
 }
 
 /// A whole tile at once.

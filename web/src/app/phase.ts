@@ -38,7 +38,8 @@ export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
       cutoff: s.cut,
       method: MAP_INTEGRATION.method,
       rtol: MAP_INTEGRATION.rtol,
-      dt: MAP_INTEGRATION.dt,
+      // a noisy map steps with stochastic Heun, whose step the convergence study does not cover
+      dt: s.Dt > 0 || s.Dr > 0 ? MAP_INTEGRATION.noisy_dt : MAP_INTEGRATION.dt,
       early: { escape: s.early === 'all', settle: s.early !== 'off' },
       refine: s.refine === 'off' ? 1 : Number(s.refine),
     },

@@ -107,6 +107,7 @@ export const CORE_SCHEMA = {
     "brute_force_dt": 0.025,
     "dt": 0.09,
     "method": "rk4",
+    "noisy_dt": 0.025,
     "rtol": 0.0001
   },
   "outcomes": [

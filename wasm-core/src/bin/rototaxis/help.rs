@@ -22,10 +22,13 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      --rtol, default 1e-4), or reference (the convergence study's converged
                      map: scalar DP5 at --rtol, default 1e-10, steps at most --dt-max, 0.05;
                      no shortcut; steps = rhs evaluations)
-  --dt H             RK4 step (default 0.09, within 0.05 % of the converged maps)
+  --dt H             RK4 step (default 0.09, within 0.05 % of the converged maps; with noise
+                     the stochastic Heun step, default 0.025)
   --early E          settle (default), all, escape or off (no shortcut)
                      brute force, the bench's baseline: --method rk4 --dt 0.025 --early off
   --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)
+  --realizations K   noisy maps: K realisations per cell; values = the confinement probability,
+                     codes = the majority (realisation r of cell c: seed + r * 0x9E3779B97F4A7C15)
   --threads K        threads (the result does not depend on them)
   --tile N           tile side with refinement (default 32)
   --png FILE         also write the map as a PNG",

@@ -156,6 +156,27 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
         s.validate()?;
         let tile = reference_map(&p, &g, &s, r, threads)?;
         (tile, json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff}))
+    } else if f.string("realizations").is_some() {
+        // K noisy realisations per cell: the confinement probability in `values`, the majority in `codes`
+        let k = f.uint("realizations", 1, 1, 100_000)? as u32;
+        let s = f.classify_settings()?;
+        let counts = classify::realizations(&p, &g, &s, 0, k, threads)?;
+        let values: Vec<f64> =
+            counts.iter().map(|&(c, n)| if n > 0 { c as f64 / n as f64 } else { f64::NAN }).collect();
+        let codes: Vec<u8> = counts
+            .iter()
+            .map(|&(c, n)| {
+                if n == 0 {
+                    classify::Outcome::Failed as u8
+                } else if 2 * c >= n {
+                    0
+                } else {
+                    1
+                }
+            })
+            .collect();
+        let steps = 0;
+        (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }))
     } else {
         let s = f.classify_settings()?;
         (phase_diagram(&p, &g, &s, threads, tile_side)?, json!(s))

@@ -98,6 +98,10 @@ const analysis = new AnalysisSection(
   (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
+trajectory.onAnalysed = (r) => {
+  sequence.setAnalysis(r);
+  analysis.setAnalysis(r);
+};
 addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
 addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));

@@ -4,15 +4,21 @@
 import type { EngineClient } from '../engine/client';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
+import type { AnalysisResult } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import { MapController } from '../phase/controller';
 import { AccuracyView, PERIODS } from '../views/accuracy';
 import { PortraitView } from '../views/portrait';
+import { EnsembleView } from '../views/ensemble';
 import { StabilityView } from '../views/stability';
 import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
+import { ENSEMBLE_DT } from '../engine/client';
+
+/** The page runs at most this many swimmer-steps in an ensemble (about a minute in one worker). */
+const MAX_ENSEMBLE_STEPS = 4e8;
 
 /** The masses of a Fig. 6 sweep: evenly spaced from smin to smax. */
 export function sweepMasses(s: State): number[] {
@@ -28,6 +34,8 @@ export class AnalysisSection {
   private portraitBox: HTMLElement;
   private stabilityBox: HTMLElement;
   private accuracyBox: HTMLElement;
+  readonly ensemble: EnsembleView;
+  private ensembleBox: HTMLElement;
 
   constructor(
     root: HTMLElement,
@@ -77,16 +85,61 @@ export class AnalysisSection {
     this.accuracy = new AccuracyView(this.accuracyBox);
     this.accuracy.onBusy = (b) => this.busy('accuracy', b);
     this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, 10);
+    this.ensembleBox = box('view-ensemble', 'Noise ensemble: N swimmers with D_t and D_r');
+    this.ensemble = new EnsembleView(this.ensembleBox);
     store.subscribe((s, changed) => {
       if (affects('portrait', changed)) this.updatePortrait(s);
       if (affects('stability', changed)) this.updateStability(s);
       else if (changed.has('m') && s.stab) void this.stability.draw(s.m);
       if (affects('accuracy', changed)) this.updateAccuracy(s);
+      if (affects('ensemble', changed)) this.updateEnsemble(s);
     });
     const s = store.get();
     this.updatePortrait(s);
     this.updateStability(s);
     this.updateAccuracy(s);
+    this.updateEnsemble(s);
+  }
+
+  /** R* and the stable circle's b from the theory panel's analysis, marked on P(R). */
+  setAnalysis(r: AnalysisResult): void {
+    const stable = r.circles.find((c) => c.stable === true);
+    this.ensemble.setMarks(r.overdamped.r_star ?? null, stable ? stable.b : null);
+  }
+
+  private updateEnsemble(s: State): void {
+    this.ensembleBox.hidden = !s.ens;
+    if (!s.ens) {
+      this.engine.cancelEnsemble();
+      this.busy('ensemble', false);
+      return;
+    }
+    const steps = s.ensN * (s.T / ENSEMBLE_DT);
+    if (steps > MAX_ENSEMBLE_STEPS) {
+      this.engine.cancelEnsemble();
+      this.ensemble.error(
+        `${s.ensN} swimmers to T = ${s.T} are ${steps.toExponential(1)} swimmer-steps, more than the page runs (${MAX_ENSEMBLE_STEPS.toExponential(0)}): lower N or T (the CLI's rototaxis ensemble runs any)`,
+      );
+      this.busy('ensemble', false);
+      return;
+    }
+    this.busy('ensemble', true);
+    this.ensemble.busy(s.ensN);
+    this.afterCoarse('ensemble', () => {
+      const now = this.store.get();
+      if (!now.ens) return;
+      this.engine.ensemble(
+        now,
+        (stats, done) => {
+          this.ensemble.update(stats, now.ensN, done);
+          if (done) this.busy('ensemble', false);
+        },
+        (message) => {
+          this.ensemble.error(message);
+          this.busy('ensemble', false);
+        },
+      );
+    });
   }
 
   /** The trajectory (any model) moves on the portrait. */

@@ -1,6 +1,16 @@
 // The page's side of the engine worker: requests with ids, stale answers dropped.
 
-import type { AnalysisResult, PortraitData, Request, Response, StabilityRow, Transition, TrajectorySettings } from '../shared/protocol';
+import type {
+  AnalysisResult,
+  EnsembleSettings,
+  EnsembleStats,
+  PortraitData,
+  Request,
+  Response,
+  StabilityRow,
+  Transition,
+  TrajectorySettings,
+} from '../shared/protocol';
 import { coreInitial, coreParams, type State } from '../state/schema';
 
 export interface TrajectoryHandlers {
@@ -21,6 +31,26 @@ export function trajectorySettings(s: State): TrajectorySettings {
     t_end: s.T,
     samples,
     r_stop: escapeRadius(s),
+  };
+}
+
+/** Samples of an ensemble's statistics over [0, T], both ends included. */
+const ENSEMBLE_SAMPLES = 201;
+/** The ensembles' stochastic Heun step. */
+export const ENSEMBLE_DT = 0.01;
+
+/** How the page runs an ensemble: the state's model, T and cut-off, N and the cloud (ensemble.rs). */
+export function ensembleSettings(s: State): EnsembleSettings {
+  return {
+    model: s.model,
+    n: s.ensN,
+    t_end: s.T,
+    samples: ENSEMBLE_SAMPLES,
+    dt: ENSEMBLE_DT,
+    cutoff: s.cut,
+    spread_r: s.ensdr,
+    spread_phi: s.ensdp,
+    bins: 40,
   };
 }
 
@@ -97,6 +127,25 @@ export class EngineClient {
     this.send({ type: 'stability', id, params: coreParams(state), initial: coreInitial(state), masses, t_end: state.T, model: state.model });
   }
 
+  private ensembleId = 0;
+  private onEnsemble: ((stats: EnsembleStats, done: boolean) => void) | null = null;
+
+  /** A noise ensemble for the state; any running one is cancelled. Its statistics stream in. */
+  ensemble(state: State, onStats: (stats: EnsembleStats, done: boolean) => void, onError: (m: string) => void): void {
+    if (this.ensembleId) this.send({ type: 'cancel', id: this.ensembleId });
+    const id = this.nextId++;
+    this.ensembleId = id;
+    this.onEnsemble = onStats;
+    this.onOtherError.set(id, onError);
+    this.send({ type: 'ensemble', id, params: coreParams(state), initial: coreInitial(state), settings: ensembleSettings(state) });
+  }
+
+  /** Stop the running ensemble (its view was switched off). */
+  cancelEnsemble(): void {
+    if (this.ensembleId) this.send({ type: 'cancel', id: this.ensembleId });
+    this.ensembleId = 0;
+  }
+
   private transitionsId = 0;
   private onTransitions: ((t: Transition[]) => void) | null = null;
 
@@ -129,6 +178,9 @@ export class EngineClient {
       case 'stability':
         if (msg.id === this.stabilityId) this.onStability?.(msg.rows, msg.done, msg.transitions);
         break;
+      case 'ensemble':
+        if (msg.id === this.ensembleId) this.onEnsemble?.(msg.stats, msg.done);
+        break;
       case 'transitions':
         if (msg.id === this.transitionsId) this.onTransitions?.(msg.transitions);
         this.onOtherError.delete(msg.id);
@@ -136,7 +188,10 @@ export class EngineClient {
       case 'error':
         if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
         else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
-        else if ((msg.id === this.portraitId || msg.id === this.stabilityId || msg.id === this.transitionsId) && this.onOtherError.has(msg.id)) {
+        else if (
+          (msg.id === this.portraitId || msg.id === this.stabilityId || msg.id === this.transitionsId || msg.id === this.ensembleId) &&
+          this.onOtherError.has(msg.id)
+        ) {
           this.onOtherError.get(msg.id)?.(msg.message);
         }
         break;

@@ -3,7 +3,18 @@
 // request carries an id and every answer the id of its request; a failure carries a code.
 // Neither side imports the other's internals: only these types cross the boundary.
 
-import type { Analysis, Eigen, Initial, ModelKind, Params, Stability, TrajectorySettings as CoreTrajectorySettings, Transition } from './core-types.generated';
+import type {
+  Analysis,
+  Eigen,
+  EnsembleSettings,
+  EnsembleStats,
+  Initial,
+  ModelKind,
+  Params,
+  Stability,
+  TrajectorySettings as CoreTrajectorySettings,
+  Transition,
+} from './core-types.generated';
 import type { Kernel } from './kernel';
 import type { TileJob, TileResult } from './tiles';
 
@@ -14,7 +25,7 @@ import type { TileJob, TileResult } from './tiles';
  */
 export type FailureCode = 'invalid-input' | 'trap' | 'internal';
 
-export type { Eigen, Transition };
+export type { Eigen, EnsembleSettings, EnsembleStats, Transition };
 /** The physics core's parameters and initial condition (wasm-core/src/params.rs). */
 export type CoreParams = Params;
 export type CoreInitial = Initial;
@@ -42,6 +53,8 @@ export interface Requests {
   stability: { id: number; params: CoreParams; initial: CoreInitial; masses: number[]; t_end: number; model: Model };
   /** the masses m* in [lo, hi] where Re λ* of a circle crosses zero (eq. 24), for a scene's card */
   transitions: { id: number; params: CoreParams; lo: number; hi: number };
+  /** a noise ensemble (ensemble.rs), its statistics streamed as swimmers finish; supersedes any earlier one */
+  ensemble: { id: number; params: CoreParams; initial: CoreInitial; settings: EnsembleSettings };
   /** stop request `id` */
   cancel: { id: number };
   /** a tile worker: compute one tile */
@@ -59,6 +72,8 @@ export interface Responses {
   /** rows computed so far (streamed); `transitions` comes with the last */
   stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
   transitions: { id: number; transitions: Transition[] };
+  /** the statistics of the swimmers done so far */
+  ensemble: { id: number; stats: EnsembleStats; done: boolean };
   /** a tile is done, or was dropped by a `cancelTiles` */
   tile: { id: number } & TileResult;
   tileCancelled: { id: number; owner: string; gen: number; key: string };

@@ -70,6 +70,12 @@ export interface State {
   /** Fig. 7: the half-width of the box in δR0/R* and δα0/π, and its resolution */
   accx: number;
   accn: number;
+  /** show a noise ensemble: N swimmers with the noise D_t, D_r from a cloud around the initial condition */
+  ens: boolean;
+  ensN: number;
+  /** the cloud: R_int ± ensdr, φ_int ± ensdp */
+  ensdr: number;
+  ensdp: number;
   /** presentation mode: only play/pause, large type, thick lines */
   pres: boolean;
   /** colour theme: the default, or light high contrast for projectors */
@@ -93,7 +99,7 @@ export interface State {
 export type Category = 'physics' | 'view' | 'display' | 'lecture';
 
 /** The views that recompute when a field changes. */
-export const VIEWS = ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'] as const;
+export const VIEWS = ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'] as const;
 export type View = (typeof VIEWS)[number];
 
 /** What every field declares about itself, whatever its kind. */
@@ -141,7 +147,7 @@ export interface EnumField<K extends keyof State = keyof State> extends FieldBas
 
 export interface BoolField extends FieldBase {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'pres' | 'embed';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'pres' | 'embed';
   label: string;
   help: string;
 }
@@ -225,6 +231,10 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   acc: false,
   accx: 0.1,
   accn: 24,
+  ens: false,
+  ensN: 512,
+  ensdr: 0,
+  ensdp: 0,
   pres: false,
   theme: 'default',
   ui: 'full',
@@ -243,7 +253,7 @@ export const FIELDS: readonly Field[] = [
     key: 'model',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'map', 'stability'],
+    affects: ['trajectory', 'theory', 'map', 'stability', 'ensemble'],
     label: 'Model',
     options: ['inertial', 'overdamped'],
     help: 'inertial: eqs. (1)–(2); overdamped: eqs. (5)–(6)',
@@ -252,7 +262,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'bool',
     key: 'pu',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     label: 'Paper units (v0 = 1/γ, l = ω = 1)',
     help: 'γv0, l and 1/ω are the units of force, length and time',
   },
@@ -261,7 +271,7 @@ export const FIELDS: readonly Field[] = [
     key: 'm',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'accuracy', 'ensemble'],
     unit: 'γv0/(lω²)',
     label: 'mass',
     symbol: 'm',
@@ -274,7 +284,7 @@ export const FIELDS: readonly Field[] = [
     key: 'g',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: 'γv0/(lω)',
     label: 'friction',
     symbol: 'γ',
@@ -287,7 +297,7 @@ export const FIELDS: readonly Field[] = [
     key: 'gr',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: 'γv0·l/ω',
     label: 'rotational friction',
     symbol: 'γ_R',
@@ -299,7 +309,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'v0',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: 'lω',
     label: 'swim speed',
     symbol: 'v0',
@@ -311,7 +321,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'mu',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: '',
     label: 'mass asymmetry',
     symbol: 'μ̃',
@@ -323,7 +333,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'w',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: 'ω',
     label: 'rotation rate',
     symbol: 'ω',
@@ -335,7 +345,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'l',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'accuracy', 'ensemble'],
     unit: 'l',
     label: 'rod length',
     symbol: 'l',
@@ -347,7 +357,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'M',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'ensemble'],
     unit: 'γv0·l',
     label: 'internal torque',
     symbol: 'M',
@@ -359,7 +369,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'Dt',
     category: 'physics',
-    affects: ['trajectory', 'map', 'stability'],
+    affects: ['trajectory', 'map', 'stability', 'ensemble'],
     unit: 'l²ω',
     label: 'translational noise',
     symbol: 'D_t',
@@ -371,7 +381,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'Dr',
     category: 'physics',
-    affects: ['trajectory', 'map', 'stability'],
+    affects: ['trajectory', 'map', 'stability', 'ensemble'],
     unit: 'ω',
     label: 'rotational noise',
     symbol: 'D_r',
@@ -383,7 +393,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'number',
     key: 'seed',
     category: 'physics',
-    affects: ['trajectory', 'map', 'stability'],
+    affects: ['trajectory', 'map', 'stability', 'ensemble'],
     unit: '',
     label: 'noise seed',
     symbol: 'seed',
@@ -397,7 +407,7 @@ export const FIELDS: readonly Field[] = [
     kind: 'enum',
     key: 'iv',
     category: 'physics',
-    affects: ['trajectory', 'theory', 'map', 'stability'],
+    affects: ['trajectory', 'theory', 'map', 'stability', 'ensemble'],
     label: 'Initial velocity',
     options: ['rest', 'fluid', 'swim'],
     help: 'rest: Ṙ = 0, φ̇ = 0; fluid: co-moving with the fluid; swim: the overdamped velocities',
@@ -407,7 +417,7 @@ export const FIELDS: readonly Field[] = [
     key: 'R0',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'portrait', 'stability'],
+    affects: ['trajectory', 'theory', 'portrait', 'stability', 'ensemble'],
     unit: 'l',
     label: 'initial radius',
     symbol: 'R_int',
@@ -420,7 +430,7 @@ export const FIELDS: readonly Field[] = [
     key: 'th0',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability'],
+    affects: ['trajectory', 'theory', 'map', 'portrait', 'stability', 'ensemble'],
     unit: 'rad',
     label: 'initial position angle',
     symbol: 'θ_int',
@@ -434,7 +444,7 @@ export const FIELDS: readonly Field[] = [
     key: 'ph0',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'theory', 'portrait', 'stability'],
+    affects: ['trajectory', 'theory', 'portrait', 'stability', 'ensemble'],
     unit: 'rad',
     label: 'initial swim direction',
     symbol: 'φ_int',
@@ -449,7 +459,7 @@ export const FIELDS: readonly Field[] = [
     core: 'trajectory.t',
     category: 'physics',
     basic: true,
-    affects: ['trajectory', 'stability'],
+    affects: ['trajectory', 'stability', 'ensemble'],
     unit: '1/ω',
     label: 'duration',
     symbol: 'T',
@@ -674,6 +684,53 @@ export const FIELDS: readonly Field[] = [
     integer: true,
     slider: { min: 8, max: 128, log: true },
     help: 'cells per side of the Fig. 7 map',
+  },
+  {
+    kind: 'bool',
+    key: 'ens',
+    category: 'view',
+    affects: ['ensemble'],
+    label: 'Noise ensemble',
+    help: 'N swimmers with the noise D_t, D_r: confined fraction, MSD, orientation correlation, P(R), mean first-passage time',
+  },
+  {
+    kind: 'number',
+    key: 'ensN',
+    category: 'view',
+    affects: ['ensemble'],
+    label: 'ensemble swimmers',
+    symbol: 'N',
+    min: 1,
+    max: 10000,
+    integer: true,
+    slider: { min: 16, max: 10000, log: true },
+    help: 'swimmers of the ensemble, each with its own noise stream of the seed',
+  },
+  {
+    kind: 'number',
+    key: 'ensdr',
+    category: 'view',
+    affects: ['ensemble'],
+    unit: 'l',
+    label: 'cloud in R',
+    symbol: 'ΔR',
+    min: 0,
+    max: 100,
+    slider: { min: 0, max: 5 },
+    help: 'the swimmers start with R_int uniform in R_int ± ΔR',
+  },
+  {
+    kind: 'number',
+    key: 'ensdp',
+    category: 'view',
+    affects: ['ensemble'],
+    unit: 'rad',
+    label: 'cloud in φ',
+    symbol: 'Δφ',
+    min: 0,
+    max: 100,
+    slider: { min: 0, max: PI },
+    help: 'the swimmers start with φ_int uniform in φ_int ± Δφ',
   },
   {
     kind: 'bool',

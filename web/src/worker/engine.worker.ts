@@ -1,7 +1,7 @@
 // The engine worker: owns one WASM instance, integrates trajectories in chunks (so a newer
 // request or a cancel is seen between chunks) and answers analysis requests.
 
-import { TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { EnsembleRun, TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { failureOf } from '../shared/failure';
 import { loadCore } from './core';
 import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
@@ -108,6 +108,27 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
   sweep = null;
 }
 
+/** The running ensemble: swimmers in chunks of about CHUNK_MS, its statistics posted after each. */
+let ensemble: { id: number; run: EnsembleRun } | null = null;
+/** Swimmer-steps per call between clock checks. */
+const ENSEMBLE_STEPS = 20_000;
+
+function stopEnsemble(): void {
+  ensemble?.run.free();
+  ensemble = null;
+}
+
+function pumpEnsemble(job: { id: number; run: EnsembleRun }): void {
+  if (ensemble !== job) return;
+  const start = performance.now();
+  let done = false;
+  do done = job.run.run(ENSEMBLE_STEPS);
+  while (!done && performance.now() - start < 4 * CHUNK_MS);
+  post({ type: 'ensemble', id: job.id, stats: JSON.parse(job.run.stats()), done });
+  if (done) stopEnsemble();
+  else setTimeout(() => pumpEnsemble(job), 0);
+}
+
 function handle(req: Request): void {
   switch (req.type) {
     case 'trajectory': {
@@ -121,7 +142,19 @@ function handle(req: Request): void {
       }
       break;
     }
+    case 'ensemble': {
+      stopEnsemble();
+      try {
+        const run = new EnsembleRun(JSON.stringify(req.params), JSON.stringify(req.initial), JSON.stringify(req.settings));
+        ensemble = { id: req.id, run };
+        pumpEnsemble(ensemble);
+      } catch (e) {
+        post({ type: 'error', id: req.id, ...failureOf(e) });
+      }
+      break;
+    }
     case 'cancel':
+      if (ensemble?.id === req.id) stopEnsemble();
       if (current?.id === req.id) stop();
       if (sweep?.id === req.id) sweep = null;
       break;

@@ -1,0 +1,114 @@
+// The noise ensemble in the page (issue #15): a link opens it, the statistics stream in from the
+// engine worker and equal the native CLI's bit for bit, the four plots and the summary line are on
+// screen, a slider move starts a new ensemble, and a run too long for the page says so.
+import { execFileSync } from 'node:child_process';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { type Watched, useEnvironment, waitIdle, watch } from './browser';
+
+const env = useEnvironment();
+
+async function open(query: string): Promise<{ page: Page; seen: Watched }> {
+  const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
+  const seen = watch(page);
+  await page.goto(`${env.url}${query}`);
+  await waitIdle(page, 90_000);
+  return { page, seen };
+}
+
+const QUERY = '?v=1&m=0.2&gr=0.2&Dt=0.001&Dr=0.02&seed=7&T=40&R0=2&ens=1&ensN=64&ensdr=0.5&ensdp=0.3&map=0&portrait=0&play=0';
+
+describe('the noise ensemble', () => {
+  it('shows the statistics of N swimmers, the same bits as rototaxis ensemble', async () => {
+    const { page, seen } = await open(QUERY);
+    const view = page.locator('#view-ensemble');
+    await view.scrollIntoViewIfNeeded();
+    expect(await view.isVisible()).toBe(true);
+    expect(await view.locator('figure.ensemble').getAttribute('data-state')).toBe('idle');
+    expect(await view.locator('figure.ensemble').getAttribute('data-swimmers')).toBe('64');
+    // four plots, each with a drawn line or bars, all within the view
+    const box = (await view.boundingBox())!;
+    const svgs = view.locator('.ensemble-grid svg');
+    expect(await svgs.count()).toBe(4);
+    for (let i = 0; i < 4; i++) {
+      const b = (await svgs.nth(i).boundingBox())!;
+      expect(b.width).toBeGreaterThan(200);
+      expect(b.x + b.width).toBeLessThanOrEqual(box.x + box.width + 1);
+    }
+    expect(await view.locator('.ensemble-line').count()).toBe(3);
+    expect(await view.locator('.ensemble-bar').count()).toBe(40);
+    const summary = await view.locator('.ensemble-summary').textContent();
+    expect(summary).toMatch(/^64 \/ 64 swimmers · confined at T: \d+\.\d %/);
+    // the page's numbers are the CLI's
+    const stats = await page.evaluate(() => {
+      const m = (window as unknown as { __rototaxis: { analysis: { ensemble: { last: unknown } } } }).__rototaxis;
+      return m.analysis.ensemble.last as Record<string, unknown>;
+    });
+    const cli = JSON.parse(
+      execFileSync(
+        'wasm-core/target/release/rototaxis',
+        [
+          'ensemble',
+          '--m',
+          '0.2',
+          '--gamma-r',
+          '0.2',
+          '--noise-t',
+          '0.001',
+          '--noise-r',
+          '0.02',
+          '--seed',
+          '7',
+          '--t',
+          '40',
+          '--r0',
+          '2',
+          '--n',
+          '64',
+          '--ic-spread-r',
+          '0.5',
+          '--ic-spread-phi',
+          '0.3',
+          '--samples',
+          '201',
+          '--dt',
+          '0.01',
+          '--cutoff',
+          '50',
+          '--bins',
+          '40',
+        ],
+        { encoding: 'utf8', maxBuffer: 1 << 26 },
+      ),
+    );
+    for (const key of ['times', 'msd', 'orientation_correlation', 'confined_fraction', 'r_histogram', 'mfpt']) expect(stats[key], key).toEqual(cli[key]);
+    await page.screenshot({ path: 'test-results/ensemble.png', fullPage: false, clip: box });
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('starts a new ensemble when a slider moves, and says when a run is too long for the page', async () => {
+    const { page, seen } = await open(QUERY);
+    const before = await page.locator('.ensemble-summary').textContent();
+    await page.locator('details[data-group="Noise"]').evaluate((d) => ((d as HTMLDetailsElement).open = true));
+    const set = (id: string, value: string) =>
+      page.evaluate(
+        ([id, value]) => {
+          const input = document.querySelector<HTMLInputElement>(`#${id}`)!;
+          input.value = value;
+          input.dispatchEvent(new Event('change'));
+        },
+        [id, value],
+      );
+    await set('ctl-ensN', '32');
+    await waitIdle(page, 60_000);
+    expect(await page.locator('figure.ensemble').getAttribute('data-swimmers')).toBe('32');
+    expect(await page.locator('.ensemble-summary').textContent()).not.toEqual(before);
+    await set('ctl-ensN', '10000');
+    await set('ctl-T', '100000');
+    await waitIdle(page, 60_000);
+    expect(await page.locator('.ensemble-summary').textContent()).toContain('lower N or T');
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});

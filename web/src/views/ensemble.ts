@@ -1,0 +1,188 @@
+// The noise ensemble (issue #15): four small plots of what N noisy swimmers do — the confined
+// fraction against time, the MSD (linear or log–log), the orientation correlation, and P(R) at T
+// with R* and the stable circle's b marked — and a line with the mean first-passage time. Drawn
+// with D3 as the statistics stream in from the engine worker.
+
+import * as d3 from 'd3';
+import type { EnsembleStats } from '../shared/protocol';
+
+interface Panel {
+  svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
+  title: string;
+  y: string;
+}
+
+const W = 320;
+const H = 200;
+const M = { top: 26, right: 12, bottom: 38, left: 52 };
+
+export class EnsembleView {
+  readonly root: HTMLElement;
+  private panels: Panel[];
+  private summary: HTMLElement;
+  private logButton: HTMLButtonElement;
+  private log = false;
+  /** the statistics on screen (the tests compare them with the CLI's) */
+  last: EnsembleStats | null = null;
+  private marks: { rStar: number | null; b: number | null } = { rStar: null, b: null };
+
+  constructor(container: HTMLElement) {
+    this.root = document.createElement('figure');
+    this.root.className = 'ensemble';
+    const grid = document.createElement('div');
+    grid.className = 'ensemble-grid';
+    const make = (title: string, y: string): Panel => {
+      const svg = d3.select(grid).append('svg').attr('viewBox', `0 0 ${W} ${H}`).attr('role', 'img').attr('aria-label', title);
+      return { svg, title, y };
+    };
+    this.panels = [
+      make('confined fraction', 'not yet past the cut-off'),
+      make('mean squared displacement', '⟨|R(t) − R(0)|²⟩'),
+      make('orientation correlation', '⟨cos(φ(t) − φ(0))⟩'),
+      make('P(R) at T', 'swimmers'),
+    ];
+    const caption = document.createElement('figcaption');
+    this.summary = document.createElement('span');
+    this.summary.className = 'ensemble-summary';
+    this.logButton = document.createElement('button');
+    this.logButton.type = 'button';
+    this.logButton.className = 'ensemble-log';
+    this.logButton.textContent = 'MSD log–log';
+    this.logButton.setAttribute('aria-pressed', 'false');
+    this.logButton.addEventListener('click', () => {
+      this.log = !this.log;
+      this.logButton.setAttribute('aria-pressed', String(this.log));
+      if (this.last) this.draw(this.last);
+    });
+    caption.append(this.summary, this.logButton);
+    this.root.append(grid, caption);
+    container.appendChild(this.root);
+  }
+
+  /** R* (overdamped fixed point) and b (the stable circle), marked on P(R); null: none. */
+  setMarks(rStar: number | null, b: number | null): void {
+    this.marks = { rStar, b };
+    if (this.last) this.draw(this.last);
+  }
+
+  busy(total: number): void {
+    this.root.dataset.state = 'busy';
+    this.summary.textContent = `0 / ${total} swimmers …`;
+  }
+
+  error(message: string): void {
+    this.root.dataset.state = 'idle';
+    this.summary.textContent = message;
+  }
+
+  update(stats: EnsembleStats, total: number, done: boolean): void {
+    this.last = stats;
+    this.root.dataset.state = done ? 'idle' : 'busy';
+    this.root.dataset.swimmers = String(stats.n + stats.failed);
+    this.draw(stats);
+    const f = stats.confined_fraction[stats.confined_fraction.length - 1];
+    const mfpt = stats.mfpt;
+    const passage =
+      mfpt.mean === null
+        ? 'none escaped by T'
+        : `mean first-passage time ${mfpt.mean.toFixed(2)}${mfpt.ci95 ? ` (95 %: ${mfpt.ci95[0].toFixed(2)}–${mfpt.ci95[1].toFixed(2)})` : ''} over ${mfpt.escaped} escaped`;
+    const failed = stats.failed > 0 ? ` · ${stats.failed} failed (left out)` : '';
+    this.summary.textContent = `${stats.n + stats.failed} / ${total} swimmers${done ? '' : ' …'} · confined at T: ${(100 * f).toFixed(1)} % · ${passage}${failed}`;
+  }
+
+  private draw(s: EnsembleStats): void {
+    const t = s.times;
+    const [conf, msd, corr, hist] = this.panels;
+    this.line(conf, t, s.confined_fraction, [0, 1], false);
+    const positive = s.msd.map((v, i) => ({ t: t[i], v })).filter((p) => !this.log || (p.t > 0 && p.v > 0));
+    this.line(
+      msd,
+      positive.map((p) => p.t),
+      positive.map((p) => p.v),
+      null,
+      this.log,
+    );
+    this.line(corr, t, s.orientation_correlation, [-1, 1], false);
+    this.histogram(hist, s);
+  }
+
+  private frame(p: Panel, x: d3.AxisScale<number>, y: d3.AxisScale<number>, xLabel: string): void {
+    p.svg.selectAll('*').remove();
+    p.svg.append('text').attr('class', 'ensemble-title').attr('x', M.left).attr('y', 16).text(p.title);
+    p.svg
+      .append('g')
+      .attr('class', 'axis')
+      .attr('transform', `translate(0,${H - M.bottom})`)
+      .call(d3.axisBottom(x).ticks(4));
+    p.svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4));
+    p.svg
+      .append('text')
+      .attr('class', 'axis-label')
+      .attr('x', (M.left + W - M.right) / 2)
+      .attr('y', H - 6)
+      .attr('text-anchor', 'middle')
+      .text(xLabel);
+  }
+
+  private line(p: Panel, xs: number[], ys: number[], yDomain: [number, number] | null, log: boolean): void {
+    if (xs.length === 0) return;
+    const x = (log ? d3.scaleLog() : d3.scaleLinear()).domain([xs[0] || 1e-3, xs[xs.length - 1]]).range([M.left, W - M.right]);
+    const hi = Math.max(...ys, 1e-12);
+    const lo = log ? Math.min(...ys.filter((v) => v > 0), hi) : 0;
+    const y = (log ? d3.scaleLog() : d3.scaleLinear()).domain(yDomain ?? [lo, hi]).range([H - M.bottom, M.top]);
+    if (!log) y.nice();
+    this.frame(p, x, y, log ? 't (log)' : 't');
+    const path = d3
+      .line<number>()
+      .x((_, i) => x(xs[i]))
+      .y((v) => y(v));
+    p.svg.append('path').attr('class', 'ensemble-line').attr('d', path(ys));
+  }
+
+  private histogram(p: Panel, s: EnsembleStats): void {
+    const { edges, counts } = s.r_histogram;
+    const x = d3
+      .scaleLinear()
+      .domain([edges[0], edges[edges.length - 1]])
+      .range([M.left, W - M.right]);
+    const y = d3
+      .scaleLinear()
+      .domain([0, Math.max(1, ...counts)])
+      .nice()
+      .range([H - M.bottom, M.top]);
+    this.frame(p, x, y, 'R at T');
+    p.svg
+      .append('g')
+      .selectAll('rect')
+      .data(counts)
+      .join('rect')
+      .attr('class', 'ensemble-bar')
+      .attr('x', (_, i) => x(edges[i]))
+      .attr('width', (_, i) => Math.max(0.5, x(edges[i + 1]) - x(edges[i]) - 0.5))
+      .attr('y', (c) => y(c))
+      .attr('height', (c) => y(0) - y(c));
+    const marks: [string, number | null][] = [
+      ['R*', this.marks.rStar],
+      ['b', this.marks.b],
+    ];
+    // the beyond count in the title: escaped swimmers lie past the cut-off, off this axis
+    p.svg.select('.ensemble-title').text(`${p.title}${s.r_histogram.beyond > 0 ? ` (${s.r_histogram.beyond} beyond the cut-off)` : ''}`);
+    let row = 0;
+    for (const [label, r] of marks) {
+      if (r === null || !(r >= edges[0] && r <= edges[edges.length - 1])) continue;
+      p.svg
+        .append('line')
+        .attr('class', 'ensemble-mark')
+        .attr('x1', x(r))
+        .attr('x2', x(r))
+        .attr('y1', M.top)
+        .attr('y2', H - M.bottom);
+      p.svg
+        .append('text')
+        .attr('class', 'ensemble-mark-label')
+        .attr('x', x(r) + 3)
+        .attr('y', M.top + 12 + 14 * row++)
+        .text(label);
+    }
+  }
+}

@@ -112,3 +112,25 @@ describe('the noise ensemble', () => {
     await page.close();
   });
 });
+
+describe("the paper's claims as gallery links", () => {
+  it('open the ensemble with the numbers their captions state', async () => {
+    const { page, seen } = await open('?v=1');
+    const links = page.locator('ul.claims a');
+    expect(await links.count()).toBe(2);
+    // claim 1: noise localizes the swimmer started on α = 0 (45 % of 512 within the cut-off at T)
+    await Promise.all([page.waitForURL(/ens=1/), links.nth(0).click()]);
+    await waitIdle(page, 120_000);
+    const summary = await page.locator('.ensemble-summary').textContent();
+    expect(summary).toContain('512 / 512 swimmers · confined at T: 44.9 %');
+    expect(await page.locator('#view-ensemble').isVisible()).toBe(true);
+    // claim 2: the escaping domain survives the noise
+    await page.goBack();
+    await waitIdle(page, 60_000);
+    await Promise.all([page.waitForURL(/ens=1/), page.locator('ul.claims a').nth(1).click()]);
+    await waitIdle(page, 120_000);
+    expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.39');
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});

@@ -1,7 +1,7 @@
 // Every "Paper figures" link opens, reaches idle with no console error and shows its plot.
 import { execFileSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
-import { PRESETS, presetLink } from '../../web/src/state/presets';
+import { CLAIMS, PRESETS, presetLink } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle, watch } from './browser';
 
@@ -21,11 +21,15 @@ describe('the paper-figures gallery', () => {
     const page = await env.browser.newPage();
     await page.goto(`${env.url}?v=1&map=0&play=0`);
     await waitIdle(page);
-    const links = await page.$$eval('#gallery a', (as) => as.map((a) => a.getAttribute('href')!));
+    const links = await page.$$eval('#gallery a[data-preset]', (as) => as.map((a) => a.getAttribute('href')!));
     // each opens its view with the preset's state (the display fields are the page's own)
     expect(links.map((l) => l.split('#')[1])).toEqual(PRESETS.map((p) => p.view));
     for (const [i, l] of links.entries()) expect(decodeUrl(l.split('#')[0]).state).toEqual(decodeUrl(PRESETS[i].query).state);
     expect(new Set(PRESETS.map((p) => p.figure))).toEqual(new Set([2, 3, 4, 5, 6, 7]));
+    // and the paper's claims under noise, after the figures
+    const claims = await page.$$eval('#gallery a[data-claim]', (as) => as.map((a) => a.getAttribute('href')!));
+    expect(claims.map((l) => l.split('#')[1])).toEqual(CLAIMS.map((c) => c.view));
+    for (const [i, l] of claims.entries()) expect(decodeUrl(l.split('#')[0]).state).toEqual(decodeUrl(CLAIMS[i].query).state);
     await page.close();
   });
 

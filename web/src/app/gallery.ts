@@ -2,7 +2,7 @@
 // links carry the current display fields, so a lecturer in presentation mode and the projector
 // theme stays in them: they are rewritten whenever one changes.
 
-import { PRESETS, presetHref } from '../state/presets';
+import { CLAIMS, PRESETS, presetHref } from '../state/presets';
 import { keysOf } from '../state/schema';
 import type { Store } from '../state/store';
 
@@ -13,7 +13,7 @@ export function keyName(hotkey: string): string {
 
 export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: Store): void {
   const list = gallery.querySelector('ul');
-  const links: { a: HTMLAnchorElement; preset: (typeof PRESETS)[number] }[] = [];
+  const links: { a: HTMLAnchorElement; preset: { query: string; view: string } }[] = [];
   for (const p of PRESETS) {
     const a = document.createElement('a');
     a.textContent = `Fig. ${p.figure}${p.id.endsWith('left') ? ' L' : p.id.endsWith('right') ? ' R' : ''}`;
@@ -31,6 +31,24 @@ export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: S
     list?.appendChild(item);
     links.push({ a, preset: p }, { a: link, preset: p });
   }
+  // beyond the paper: its claims put to the test by noise ensembles
+  const claims = document.createElement('ul');
+  claims.className = 'claims';
+  const heading = document.createElement('h3');
+  heading.textContent = 'Beyond the figures: the paper\'s claims under noise';
+  for (const c of CLAIMS) {
+    const item = document.createElement('li');
+    const link = document.createElement('a');
+    link.textContent = c.title;
+    link.dataset.claim = c.id;
+    const cap = document.createElement('span');
+    cap.className = 'caption';
+    cap.textContent = ` ${c.caption}`;
+    item.append(link, cap);
+    claims.appendChild(item);
+    links.push({ a: link, preset: c });
+  }
+  gallery.append(heading, claims);
   const display = keysOf('display');
   const update = () => {
     const s = store.get();

@@ -2,6 +2,7 @@
 // engine worker and equal the native CLI's bit for bit, the four plots and the summary line are on
 // screen, a slider move starts a new ensemble, and a run too long for the page says so.
 import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { type Watched, useEnvironment, waitIdle, watch } from './browser';
@@ -82,7 +83,23 @@ describe('the noise ensemble', () => {
       ),
     );
     for (const key of ['times', 'msd', 'orientation_correlation', 'confined_fraction', 'r_histogram', 'mfpt']) expect(stats[key], key).toEqual(cli[key]);
+    // ± 2 standard errors around the MSD and the orientation correlation
+    expect(await view.locator('.ensemble-band').count()).toBe(2);
     await page.screenshot({ path: 'test-results/ensemble.png', fullPage: false, clip: box });
+    // the exports carry their provenance and the same numbers
+    const [csv] = await Promise.all([page.waitForEvent('download'), view.getByRole('button', { name: 'CSV of the ensemble statistics' }).click()]);
+    const lines = readFileSync((await csv.path())!, 'utf8')
+      .trim()
+      .split('\n');
+    expect(lines[0]).toContain('Zheng and H. Löwen');
+    expect(lines.find((l) => l.startsWith('# link: '))).toContain('ens=1');
+    const header = lines.findIndex((l) => !l.startsWith('#'));
+    expect(lines[header]).toBe('t,msd,msd_se,orientation_correlation,orientation_se,confined_fraction');
+    expect(lines.length - header - 1).toBe(201);
+    const [json] = await Promise.all([page.waitForEvent('download'), view.getByRole('button', { name: 'JSON of the ensemble statistics' }).click()]);
+    const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
+    expect(data.msd).toEqual(cli.msd);
+    expect(data.settings.n).toBe(64);
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
   });

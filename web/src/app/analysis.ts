@@ -15,7 +15,7 @@ import { EnsembleView } from '../views/ensemble';
 import { StabilityView } from '../views/stability';
 import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
-import { ENSEMBLE_DT } from '../engine/client';
+import { ENSEMBLE_DT, ensembleSettings } from '../engine/client';
 
 /** The page runs at most this many swimmer-steps in an ensemble (about a minute in one worker). */
 const MAX_ENSEMBLE_STEPS = 4e8;
@@ -87,6 +87,31 @@ export class AnalysisSection {
     this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, 10);
     this.ensembleBox = box('view-ensemble', 'Noise ensemble: N swimmers with D_t and D_r');
     this.ensemble = new EnsembleView(this.ensembleBox);
+    this.ensemble.onExport = (format) => {
+      const stats = this.ensemble.last;
+      if (!stats) return;
+      this.store.flushUrl();
+      const s = this.store.get();
+      const p = {
+        citation: CITATION,
+        link: location.href,
+        engine: engineVersion(),
+        params: coreParams(s),
+        initial: coreInitial(s),
+        settings: ensembleSettings(s),
+      };
+      if (format === 'JSON') {
+        download(new Blob([JSON.stringify({ ...p, ...stats })], { type: 'application/json' }), 'ensemble.json');
+        return;
+      }
+      const rows = [['t', 'msd', 'msd_se', 'orientation_correlation', 'orientation_se', 'confined_fraction'].join(',')];
+      for (let i = 0; i < stats.times.length; i++)
+        rows.push(
+          [stats.times[i], stats.msd[i], stats.msd_se[i], stats.orientation_correlation[i], stats.orientation_se[i], stats.confined_fraction[i]].join(','),
+        );
+      const extra = { n: stats.n, failed: stats.failed, mfpt: stats.mfpt, r_histogram: stats.r_histogram };
+      download(new Blob([`${[...csvHeader({ ...p, ...extra }), ...rows].join('\n')}\n`], { type: 'text/csv' }), 'ensemble.csv');
+    };
     store.subscribe((s, changed) => {
       if (affects('portrait', changed)) this.updatePortrait(s);
       if (affects('stability', changed)) this.updateStability(s);

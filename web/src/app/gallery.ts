@@ -35,7 +35,7 @@ export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: S
   const claims = document.createElement('ul');
   claims.className = 'claims';
   const heading = document.createElement('h3');
-  heading.textContent = 'Beyond the figures: the paper\'s claims under noise';
+  heading.textContent = "Beyond the figures: the paper's claims under noise";
   for (const c of CLAIMS) {
     const item = document.createElement('li');
     const link = document.createElement('a');

@@ -140,4 +140,3 @@ export const CLAIMS: readonly Claim[] = [
     view: 'view-ensemble',
   },
 ];
-

@@ -5,6 +5,7 @@
 
 import * as d3 from 'd3';
 import type { EnsembleStats } from '../shared/protocol';
+import { button } from './button';
 
 interface Panel {
   svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
@@ -25,6 +26,8 @@ export class EnsembleView {
   /** the statistics on screen (the tests compare them with the CLI's) */
   last: EnsembleStats | null = null;
   private marks: { rStar: number | null; b: number | null } = { rStar: null, b: null };
+  /** CSV or JSON of the statistics, with provenance (the page's side writes them) */
+  onExport: ((format: 'CSV' | 'JSON') => void) | null = null;
 
   constructor(container: HTMLElement) {
     this.root = document.createElement('figure');
@@ -54,7 +57,11 @@ export class EnsembleView {
       this.logButton.setAttribute('aria-pressed', String(this.log));
       if (this.last) this.draw(this.last);
     });
-    caption.append(this.summary, this.logButton);
+    const exports = [
+      button('CSV', () => this.onExport?.('CSV'), { aria: 'CSV of the ensemble statistics' }),
+      button('JSON', () => this.onExport?.('JSON'), { aria: 'JSON of the ensemble statistics' }),
+    ];
+    caption.append(this.summary, this.logButton, ...exports);
     this.root.append(grid, caption);
     container.appendChild(this.root);
   }
@@ -95,14 +102,16 @@ export class EnsembleView {
     const [conf, msd, corr, hist] = this.panels;
     this.line(conf, t, s.confined_fraction, [0, 1], false);
     const positive = s.msd.map((v, i) => ({ t: t[i], v })).filter((p) => !this.log || (p.t > 0 && p.v > 0));
+    const kept = s.msd.map((_, i) => i).filter((i) => !this.log || (t[i] > 0 && s.msd[i] > 0));
     this.line(
       msd,
       positive.map((p) => p.t),
       positive.map((p) => p.v),
       null,
       this.log,
+      kept.map((i) => s.msd_se[i]),
     );
-    this.line(corr, t, s.orientation_correlation, [-1, 1], false);
+    this.line(corr, t, s.orientation_correlation, [-1, 1], false, s.orientation_se);
     this.histogram(hist, s);
   }
 
@@ -124,7 +133,8 @@ export class EnsembleView {
       .text(xLabel);
   }
 
-  private line(p: Panel, xs: number[], ys: number[], yDomain: [number, number] | null, log: boolean): void {
+  /** A curve, with a band of ± 2 standard errors when `se` is given. */
+  private line(p: Panel, xs: number[], ys: number[], yDomain: [number, number] | null, log: boolean, se?: number[]): void {
     if (xs.length === 0) return;
     const x = (log ? d3.scaleLog() : d3.scaleLinear()).domain([xs[0] || 1e-3, xs[xs.length - 1]]).range([M.left, W - M.right]);
     const hi = Math.max(...ys, 1e-12);
@@ -132,6 +142,16 @@ export class EnsembleView {
     const y = (log ? d3.scaleLog() : d3.scaleLinear()).domain(yDomain ?? [lo, hi]).range([H - M.bottom, M.top]);
     if (!log) y.nice();
     this.frame(p, x, y, log ? 't (log)' : 't');
+    if (se) {
+      const [y0, y1] = y.range();
+      const clamp = (v: number) => Math.max(Math.min(y0, y1), Math.min(Math.max(y0, y1), v));
+      const band = d3
+        .area<number>()
+        .x((_, i) => x(xs[i]))
+        .y0((v, i) => clamp(y(log ? Math.max(v - 2 * se[i], v / 10) : v - 2 * se[i])))
+        .y1((v, i) => clamp(y(v + 2 * se[i])));
+      p.svg.append('path').attr('class', 'ensemble-band').attr('d', band(ys));
+    }
     const path = d3
       .line<number>()
       .x((_, i) => x(xs[i]))

@@ -2,7 +2,7 @@
 //! Dormand–Prince 5(4) with dense output, and stochastic Heun for the noisy models.
 //! None allocates in its inner loop; the caller drives the loop step by step.
 
-mod dopri5;
+pub(crate) mod dopri5;
 mod heun;
 mod rk4;
 

@@ -29,7 +29,9 @@ describe('the noise ensemble', () => {
     expect(await view.locator('figure.ensemble').getAttribute('data-swimmers')).toBe('64');
     // four plots, each with a drawn line or bars, all within the view
     const box = (await view.boundingBox())!;
-    const svgs = view.locator('.ensemble-grid svg');
+    const svgs = view.locator('.ensemble-grid svg:not(.ensemble-sweep)');
+    // the D_r sweep only with enssw=1
+    expect(await view.locator('svg.ensemble-sweep').isVisible()).toBe(false);
     expect(await svgs.count()).toBe(4);
     for (let i = 0; i < 4; i++) {
       const b = (await svgs.nth(i).boundingBox())!;
@@ -141,6 +143,19 @@ describe("the paper's claims as gallery links", () => {
     const summary = await page.locator('.ensemble-summary').textContent();
     expect(summary).toContain('512 / 512 swimmers · confined at T: 44.9 %');
     expect(await page.locator('#view-ensemble').isVisible()).toBe(true);
+    // and the fraction against D_r: none localise without noise, more and more with it
+    const sweep = page.locator('svg.ensemble-sweep');
+    expect(await sweep.getAttribute('data-points')).toBe('8');
+    const points = await page.evaluate(
+      () =>
+        (window as unknown as { __rototaxis: { analysis: { ensemble: { sweepPoints: { noiseR: number; confined: number }[] } } } }).__rototaxis.analysis
+          .ensemble.sweepPoints,
+    );
+    expect(points[0]).toMatchObject({ noiseR: 0, confined: 0 });
+    expect(points[points.length - 1].confined).toBeGreaterThan(0.8);
+    expect(await sweep.locator('.ensemble-point').count()).toBe(7);
+    expect(await sweep.locator('.ensemble-title').textContent()).toContain('(D_r = 0: 0 %)');
+    await page.locator('#view-ensemble').screenshot({ path: 'test-results/ensemble-claim1.png' });
     // claim 2: the escaping domain survives the noise
     await page.goBack();
     await waitIdle(page, 60_000);

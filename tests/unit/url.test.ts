@@ -173,6 +173,7 @@ describe('the published keys', () => {
     ['ensN', 'number'],
     ['ensdr', 'number'],
     ['ensdp', 'number'],
+    ['enssw', 'bool'],
     ['pres', 'bool'],
     ['theme', 'enum'],
     ['ui', 'enum'],

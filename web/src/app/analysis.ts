@@ -17,6 +17,10 @@ import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
 import { ENSEMBLE_DT, ensembleSettings } from '../engine/client';
 
+/** The D_r of the sweep beside the ensemble, and its swimmers per value (at most). */
+const SWEEP_NOISE_R = [0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2];
+const SWEEP_SWIMMERS = 256;
+
 /** The page runs at most this many swimmer-steps in an ensemble (about a minute in one worker). */
 const MAX_ENSEMBLE_STEPS = 4e8;
 
@@ -136,12 +140,14 @@ export class AnalysisSection {
     this.ensembleBox.hidden = !s.ens;
     if (!s.ens) {
       this.engine.cancelEnsemble();
+      this.engine.cancelSweep();
       this.busy('ensemble', false);
       return;
     }
-    const steps = s.ensN * (s.T / ENSEMBLE_DT);
+    const steps = (s.ensN + (s.enssw ? SWEEP_NOISE_R.length * Math.min(s.ensN, SWEEP_SWIMMERS) : 0)) * (s.T / ENSEMBLE_DT);
     if (steps > MAX_ENSEMBLE_STEPS) {
       this.engine.cancelEnsemble();
+      this.engine.cancelSweep();
       this.ensemble.error(
         `${s.ensN} swimmers to T = ${s.T} are ${steps.toExponential(1)} swimmer-steps, more than the page runs (${MAX_ENSEMBLE_STEPS.toExponential(0)}): lower N or T (the CLI's rototaxis ensemble runs any)`,
       );
@@ -150,6 +156,12 @@ export class AnalysisSection {
     }
     this.busy('ensemble', true);
     this.ensemble.busy(s.ensN);
+    this.ensemble.showSweep(s.enssw);
+    if (!s.enssw) this.engine.cancelSweep();
+    let pending = s.enssw ? 2 : 1;
+    const finished = () => {
+      if (--pending === 0) this.busy('ensemble', false);
+    };
     this.afterCoarse('ensemble', () => {
       const now = this.store.get();
       if (!now.ens) return;
@@ -157,13 +169,28 @@ export class AnalysisSection {
         now,
         (stats, done) => {
           this.ensemble.update(stats, now.ensN, done);
-          if (done) this.busy('ensemble', false);
+          if (done) finished();
         },
         (message) => {
           this.ensemble.error(message);
-          this.busy('ensemble', false);
+          finished();
         },
       );
+      if (now.enssw) {
+        this.engine.ensembleSweep(
+          now,
+          Math.min(now.ensN, SWEEP_SWIMMERS),
+          SWEEP_NOISE_R,
+          (points, done) => {
+            this.ensemble.sweep(points, SWEEP_NOISE_R.length, done);
+            if (done) finished();
+          },
+          (message) => {
+            this.ensemble.error(message);
+            finished();
+          },
+        );
+      }
     });
   }
 

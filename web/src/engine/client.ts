@@ -8,6 +8,7 @@ import type {
   Request,
   Response,
   StabilityRow,
+  SweepPoint,
   Transition,
   TrajectorySettings,
 } from '../shared/protocol';
@@ -140,6 +141,31 @@ export class EngineClient {
     this.send({ type: 'ensemble', id, params: coreParams(state), initial: coreInitial(state), settings: ensembleSettings(state) });
   }
 
+  private sweepId = 0;
+  private onSweep: ((points: SweepPoint[], done: boolean) => void) | null = null;
+
+  /** The confined fraction at T against D_r (one ensemble of `n` swimmers per value); a newer sweep replaces it. */
+  ensembleSweep(state: State, n: number, noiseR: number[], onPoints: (points: SweepPoint[], done: boolean) => void, onError: (m: string) => void): void {
+    if (this.sweepId) this.send({ type: 'cancel', id: this.sweepId });
+    const id = this.nextId++;
+    this.sweepId = id;
+    this.onSweep = onPoints;
+    this.onOtherError.set(id, onError);
+    this.send({
+      type: 'ensembleSweep',
+      id,
+      params: coreParams(state),
+      initial: coreInitial(state),
+      settings: { ...ensembleSettings(state), n, samples: 2 },
+      noiseR,
+    });
+  }
+
+  cancelSweep(): void {
+    if (this.sweepId) this.send({ type: 'cancel', id: this.sweepId });
+    this.sweepId = 0;
+  }
+
   /** Stop the running ensemble (its view was switched off). */
   cancelEnsemble(): void {
     if (this.ensembleId) this.send({ type: 'cancel', id: this.ensembleId });
@@ -181,6 +207,9 @@ export class EngineClient {
       case 'ensemble':
         if (msg.id === this.ensembleId) this.onEnsemble?.(msg.stats, msg.done);
         break;
+      case 'ensembleSweep':
+        if (msg.id === this.sweepId) this.onSweep?.(msg.points, msg.done);
+        break;
       case 'transitions':
         if (msg.id === this.transitionsId) this.onTransitions?.(msg.transitions);
         this.onOtherError.delete(msg.id);
@@ -189,7 +218,11 @@ export class EngineClient {
         if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
         else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
         else if (
-          (msg.id === this.portraitId || msg.id === this.stabilityId || msg.id === this.transitionsId || msg.id === this.ensembleId) &&
+          (msg.id === this.portraitId ||
+            msg.id === this.stabilityId ||
+            msg.id === this.transitionsId ||
+            msg.id === this.ensembleId ||
+            msg.id === this.sweepId) &&
           this.onOtherError.has(msg.id)
         ) {
           this.onOtherError.get(msg.id)?.(msg.message);

@@ -55,6 +55,8 @@ export interface Requests {
   transitions: { id: number; params: CoreParams; lo: number; hi: number };
   /** a noise ensemble (ensemble.rs), its statistics streamed as swimmers finish; supersedes any earlier one */
   ensemble: { id: number; params: CoreParams; initial: CoreInitial; settings: EnsembleSettings };
+  /** the confined fraction at T against D_r: one ensemble per value, streamed */
+  ensembleSweep: { id: number; params: CoreParams; initial: CoreInitial; settings: EnsembleSettings; noiseR: number[] };
   /** stop request `id` */
   cancel: { id: number };
   /** a tile worker: compute one tile */
@@ -74,10 +76,19 @@ export interface Responses {
   transitions: { id: number; transitions: Transition[] };
   /** the statistics of the swimmers done so far */
   ensemble: { id: number; stats: EnsembleStats; done: boolean };
+  /** the sweep's points so far */
+  ensembleSweep: { id: number; points: SweepPoint[]; done: boolean };
   /** a tile is done, or was dropped by a `cancelTiles` */
   tile: { id: number } & TileResult;
   tileCancelled: { id: number; owner: string; gen: number; key: string };
   error: { id: number; code: FailureCode; message: string };
+}
+
+/** One ensemble of a D_r sweep: the fraction confined at T out of n counted swimmers. */
+export interface SweepPoint {
+  noiseR: number;
+  confined: number;
+  n: number;
 }
 
 /** The overdamped phase portrait (Fig. 2) as the core computes it (overdamped.rs `Portrait`). */

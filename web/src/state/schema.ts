@@ -76,6 +76,8 @@ export interface State {
   /** the cloud: R_int ± ensdr, φ_int ± ensdp */
   ensdr: number;
   ensdp: number;
+  /** beside the ensemble: the fraction confined at T against D_r */
+  enssw: boolean;
   /** presentation mode: only play/pause, large type, thick lines */
   pres: boolean;
   /** colour theme: the default, or light high contrast for projectors */
@@ -147,7 +149,7 @@ export interface EnumField<K extends keyof State = keyof State> extends FieldBas
 
 export interface BoolField extends FieldBase {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'pres' | 'embed';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'enssw' | 'pres' | 'embed';
   label: string;
   help: string;
 }
@@ -235,6 +237,7 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   ensN: 512,
   ensdr: 0,
   ensdp: 0,
+  enssw: false,
   pres: false,
   theme: 'default',
   ui: 'full',
@@ -731,6 +734,14 @@ export const FIELDS: readonly Field[] = [
     max: 100,
     slider: { min: 0, max: PI },
     help: 'the swimmers start with φ_int uniform in φ_int ± Δφ',
+  },
+  {
+    kind: 'bool',
+    key: 'enssw',
+    category: 'view',
+    affects: ['ensemble'],
+    label: 'Confined fraction against D_r',
+    help: 'beside the ensemble: one ensemble per D_r = 0, 10⁻¹⁴ … 10⁻², and the fraction still within the cut-off at T',
   },
   {
     kind: 'bool',

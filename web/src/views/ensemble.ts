@@ -4,7 +4,7 @@
 // with D3 as the statistics stream in from the engine worker.
 
 import * as d3 from 'd3';
-import type { EnsembleStats } from '../shared/protocol';
+import type { EnsembleStats, SweepPoint } from '../shared/protocol';
 import { button } from './button';
 
 interface Panel {
@@ -23,6 +23,9 @@ export class EnsembleView {
   private summary: HTMLElement;
   private logButton: HTMLButtonElement;
   private log = false;
+  private sweepSvg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
+  /** the D_r sweep on screen */
+  sweepPoints: SweepPoint[] = [];
   /** the statistics on screen (the tests compare them with the CLI's) */
   last: EnsembleStats | null = null;
   private marks: { rStar: number | null; b: number | null } = { rStar: null, b: null };
@@ -44,6 +47,9 @@ export class EnsembleView {
       make('orientation correlation', '⟨cos(φ(t) − φ(0))⟩'),
       make('P(R) at T', 'swimmers'),
     ];
+    this.sweepSvg = d3.select(grid).append('svg').attr('viewBox', `0 0 ${W} ${H}`).attr('class', 'ensemble-sweep').attr('role', 'img');
+    this.sweepSvg.attr('aria-label', 'confined at T against D_r');
+    this.showSweep(false);
     const caption = document.createElement('figcaption');
     this.summary = document.createElement('span');
     this.summary.className = 'ensemble-summary';
@@ -70,6 +76,69 @@ export class EnsembleView {
   setMarks(rStar: number | null, b: number | null): void {
     this.marks = { rStar, b };
     if (this.last) this.draw(this.last);
+  }
+
+  showSweep(on: boolean): void {
+    (this.sweepSvg.node() as SVGSVGElement).style.display = on ? '' : 'none';
+    if (!on) this.sweepPoints = [];
+  }
+
+  /** The confined fraction at T against D_r (log axis; D_r = 0 in the title), ± 2 binomial errors. */
+  sweep(points: SweepPoint[], total: number, done: boolean): void {
+    this.sweepPoints = points;
+    const svg = this.sweepSvg;
+    svg.attr('data-state', done ? 'idle' : 'busy').attr('data-points', String(points.length));
+    const positive = points.filter((p) => p.noiseR > 0);
+    const zero = points.find((p) => p.noiseR === 0);
+    const x = d3
+      .scaleLog()
+      .domain([1e-14, 1e-2])
+      .range([M.left, W - M.right]);
+    const y = d3
+      .scaleLinear()
+      .domain([0, 1])
+      .range([H - M.bottom, M.top]);
+    svg.selectAll('*').remove();
+    const title = `confined at T against D_r${zero ? ` (D_r = 0: ${(100 * zero.confined).toFixed(0)} %)` : ''}${done ? '' : ` · ${points.length}/${total}`}`;
+    svg.append('text').attr('class', 'ensemble-title').attr('x', M.left).attr('y', 16).text(title);
+    svg
+      .append('g')
+      .attr('class', 'axis')
+      .attr('transform', `translate(0,${H - M.bottom})`)
+      .call(d3.axisBottom(x).ticks(4, '.0e'));
+    svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4));
+    svg
+      .append('text')
+      .attr('class', 'axis-label')
+      .attr('x', (M.left + W - M.right) / 2)
+      .attr('y', H - 6)
+      .attr('text-anchor', 'middle')
+      .text('D_r (log)');
+    const se = (p: SweepPoint) => 2 * Math.sqrt((p.confined * (1 - p.confined)) / Math.max(1, p.n));
+    svg
+      .append('g')
+      .selectAll('line')
+      .data(positive)
+      .join('line')
+      .attr('class', 'ensemble-mark')
+      .attr('x1', (p) => x(p.noiseR))
+      .attr('x2', (p) => x(p.noiseR))
+      .attr('y1', (p) => y(Math.max(0, p.confined - se(p))))
+      .attr('y2', (p) => y(Math.min(1, p.confined + se(p))));
+    const path = d3
+      .line<SweepPoint>()
+      .x((p) => x(p.noiseR))
+      .y((p) => y(p.confined));
+    svg.append('path').attr('class', 'ensemble-line').attr('d', path(positive));
+    svg
+      .append('g')
+      .selectAll('circle')
+      .data(positive)
+      .join('circle')
+      .attr('class', 'ensemble-point')
+      .attr('r', 3.5)
+      .attr('cx', (p) => x(p.noiseR))
+      .attr('cy', (p) => y(p.confined));
   }
 
   busy(total: number): void {

@@ -4,7 +4,7 @@
 import { EnsembleRun, TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { failureOf } from '../shared/failure';
 import { loadCore } from './core';
-import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, Transition } from '../shared/protocol';
+import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -129,6 +129,31 @@ function pumpEnsemble(job: { id: number; run: EnsembleRun }): void {
   else setTimeout(() => pumpEnsemble(job), 0);
 }
 
+/** The running D_r sweep: one ensemble per value, a point posted after each. */
+let sweepJob: { id: number } | null = null;
+
+async function ensembleSweep(req: Requests['ensembleSweep']): Promise<void> {
+  const job = { id: req.id };
+  sweepJob = job;
+  const points: SweepPoint[] = [];
+  for (const noiseR of req.noiseR) {
+    const run = new EnsembleRun(JSON.stringify({ ...req.params, noise_r: noiseR }), JSON.stringify(req.initial), JSON.stringify(req.settings));
+    try {
+      while (!run.run(ENSEMBLE_STEPS * 4)) {
+        await new Promise((r) => setTimeout(r, 0));
+        if (sweepJob !== job) return;
+      }
+      const stats = JSON.parse(run.stats()) as { confined_fraction: number[]; n: number };
+      points.push({ noiseR, confined: stats.confined_fraction[stats.confined_fraction.length - 1], n: stats.n });
+    } finally {
+      run.free();
+    }
+    if (sweepJob !== job) return;
+    post({ type: 'ensembleSweep', id: req.id, points: [...points], done: points.length === req.noiseR.length });
+  }
+  sweepJob = null;
+}
+
 function handle(req: Request): void {
   switch (req.type) {
     case 'trajectory': {
@@ -153,7 +178,11 @@ function handle(req: Request): void {
       }
       break;
     }
+    case 'ensembleSweep':
+      ensembleSweep(req).catch((e: unknown) => post({ type: 'error', id: req.id, ...failureOf(e) }));
+      break;
     case 'cancel':
+      if (sweepJob?.id === req.id) sweepJob = null;
       if (ensemble?.id === req.id) stopEnsemble();
       if (current?.id === req.id) stop();
       if (sweep?.id === req.id) sweep = null;

@@ -63,7 +63,31 @@ describe('KEYS_OF_VIEW', () => {
     stability: ['stab', 'model', 'pu', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'R0', 'th0', 'ph0', 'T', 'smin', 'smax', 'sn'],
     accuracy: ['acc', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'accx', 'accn'],
     // the ensemble moves with everything the trajectory does, and its own N and cloud
-    ensemble: ['model', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'R0', 'th0', 'ph0', 'T', 'ens', 'ensN', 'ensdr', 'ensdp', 'enssw'],
+    ensemble: [
+      'model',
+      'pu',
+      'm',
+      'g',
+      'gr',
+      'v0',
+      'mu',
+      'w',
+      'l',
+      'M',
+      'Dt',
+      'Dr',
+      'seed',
+      'iv',
+      'R0',
+      'th0',
+      'ph0',
+      'T',
+      'ens',
+      'ensN',
+      'ensdr',
+      'ensdp',
+      'enssw',
+    ],
   };
   for (const v of VIEWS) {
     it(`derives the keys of the ${v} view`, () => expect(sorted(KEYS_OF_VIEW[v])).toEqual([...before[v]].sort()));

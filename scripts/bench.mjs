@@ -269,10 +269,25 @@ const runs = [
 ];
 const results = [];
 for (const r of runs) results.push({ ...r, rows: await browserRows(r.query) });
+// a noise ensemble in the page: 1,000 inertial swimmers to T = 200 (Fig. 4 d, D_t = 0.001, D_r = 0.01)
+await page.goto(`${server.url}?v=1&m=0.2&gr=0.2&Dt=0.001&Dr=0.01&T=200&ensN=1000&map=0&portrait=0&play=0`);
+await idle();
+const ensembleMs = await page.evaluate(async () => {
+  const t0 = performance.now();
+  const box = document.querySelector('#ctl-ens');
+  box.checked = true;
+  box.dispatchEvent(new Event('change'));
+  await new Promise((resolve) => {
+    const done = () => (document.querySelector('figure.ensemble')?.getAttribute('data-state') === 'idle' ? resolve() : requestAnimationFrame(done));
+    requestAnimationFrame(done);
+  });
+  return performance.now() - t0;
+});
 await browser.close();
 await server.close();
 console.log(`\nBrowser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
+console.log(`  noise ensemble, 1,000 inertial swimmers to T = 200 (engine worker): ${(ensembleMs / 1000).toFixed(1)} s   (target ≤ 2 s)`);
 for (const r of results) {
   const each = r.rows.map((row) => `m = ${row.m}: ${Math.round(row.coarseMs)}/${Math.round(row.fullMs)}`).join(', ');
   console.log(`  ${r.label}: coarse/full ms ${each}`);

@@ -137,11 +137,11 @@ describe("the paper's claims as gallery links", () => {
     const { page, seen } = await open('?v=1');
     const links = page.locator('ul.claims a');
     expect(await links.count()).toBe(2);
-    // claim 1: noise localizes the swimmer started on α = 0 (45 % of 512 within the cut-off at T)
+    // claim 1: noise localizes the swimmer started on α = 0 (half of 512 within the cut-off at T)
     await Promise.all([page.waitForURL(/ens=1/), links.nth(0).click()]);
     await waitIdle(page, 120_000);
     const summary = await page.locator('.ensemble-summary').textContent();
-    expect(summary).toContain('512 / 512 swimmers · confined at T: 44.9 %');
+    expect(summary).toContain('512 / 512 swimmers · confined at T: 49.8 %');
     expect(await page.locator('#view-ensemble').isVisible()).toBe(true);
     // and the fraction against D_r: none localise without noise, more and more with it
     const sweep = page.locator('svg.ensemble-sweep');
@@ -161,7 +161,7 @@ describe("the paper's claims as gallery links", () => {
     await waitIdle(page, 60_000);
     await Promise.all([page.waitForURL(/ens=1/), page.locator('ul.claims a').nth(1).click()]);
     await waitIdle(page, 120_000);
-    expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.39');
+    expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.38');
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
   });

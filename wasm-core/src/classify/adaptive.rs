@@ -9,9 +9,9 @@
 //! 2–7× fewer right-hand-side evaluations than RK4 at dt = 0.025, and fewer than any fixed RK4
 //! step that meets the same bound.
 
-use super::batch::{rhs, Block, LANES, NC, S, X, Y};
+use super::batch::{next_inside, rhs, Block, LANES, NC, S, X, Y};
 use super::early::{Certificates, CHECK_EVERY};
-use super::{starts_beyond, CellResult, ClassifySettings, Outcome};
+use super::{CellResult, ClassifySettings, Outcome};
 use crate::models::InertialCoeffs;
 use crate::params::Params;
 
@@ -339,15 +339,8 @@ fn refill(
     if !feeding {
         return;
     }
-    while let Some(k) = next_cell() {
-        let u = initial(k);
-        let r2 = u[0] * u[0] + u[1] * u[1];
-        if let Some(r) = starts_beyond(r2, settings) {
-            done(k, r);
-            continue;
-        }
+    if let Some((k, u, r2)) = next_inside(settings, next_cell, initial, done) {
         lanes.load(q, l, k, &u, r2);
-        break;
     }
 }
 

@@ -233,16 +233,29 @@ fn refill(
     if !feeding {
         return;
     }
+    if let Some((k, u, r2)) = next_inside(settings, next_cell, initial, done) {
+        lanes.load(l, k, &u, r2, step, cert.next_check_in(r2));
+    }
+}
+
+/// The next cell `next_cell()` hands out that starts inside the cut-off, with its state and R²;
+/// a cell that starts beyond it is decided at once (both kernels refill their lanes with this).
+#[inline(always)]
+pub(super) fn next_inside(
+    settings: &ClassifySettings,
+    next_cell: &mut impl FnMut() -> Option<usize>,
+    initial: &impl Fn(usize) -> [f64; 8],
+    done: &mut impl FnMut(usize, CellResult),
+) -> Option<(usize, [f64; 8], f64)> {
     while let Some(k) = next_cell() {
         let u = initial(k);
         let r2 = u[0] * u[0] + u[1] * u[1];
-        if let Some(r) = starts_beyond(r2, settings) {
-            done(k, r);
-            continue;
+        match starts_beyond(r2, settings) {
+            Some(r) => done(k, r),
+            None => return Some((k, u, r2)),
         }
-        lanes.load(l, k, &u, r2, step, cert.next_check_in(r2));
-        break;
     }
+    None
 }
 
 /// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its

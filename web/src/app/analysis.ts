@@ -66,18 +66,15 @@ export class AnalysisSection {
     this.portrait = new PortraitView(this.portraitBox, (r, a) => this.store.set({ model: 'overdamped', R0: round(r), th0: round(a), ph0: 0 }));
     this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
     this.stability = new StabilityView(this.stabilityBox);
-    this.stability.onExport = (format) => {
+    // what every export of these views carries: the citation, the link, the engine and the inputs
+    const provenance = () => {
       this.store.flushUrl();
       const s = this.store.get();
-      const p = {
-        citation: CITATION,
-        link: location.href,
-        engine: engineVersion(),
-        params: coreParams(s),
-        initial: coreInitial(s),
-        t_end: s.T,
-        model: s.model,
-      };
+      return { s, p: { citation: CITATION, link: location.href, engine: engineVersion(), params: coreParams(s), initial: coreInitial(s) } };
+    };
+    this.stability.onExport = (format) => {
+      const { s, p: base } = provenance();
+      const p = { ...base, t_end: s.T, model: s.model };
       if (format === 'JSON') download(new Blob([JSON.stringify({ ...p, ...this.stability.data() })], { type: 'application/json' }), 'stability.json');
       else
         download(
@@ -94,16 +91,8 @@ export class AnalysisSection {
     this.ensemble.onExport = (format) => {
       const stats = this.ensemble.last;
       if (!stats) return;
-      this.store.flushUrl();
-      const s = this.store.get();
-      const p = {
-        citation: CITATION,
-        link: location.href,
-        engine: engineVersion(),
-        params: coreParams(s),
-        initial: coreInitial(s),
-        settings: ensembleSettings(s),
-      };
+      const { s, p: base } = provenance();
+      const p = { ...base, settings: ensembleSettings(s) };
       if (format === 'JSON') {
         download(new Blob([JSON.stringify({ ...p, ...stats })], { type: 'application/json' }), 'ensemble.json');
         return;

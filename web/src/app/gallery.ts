@@ -11,6 +11,19 @@ export function keyName(hotkey: string): string {
   return hotkey === 'l' ? 'L' : hotkey;
 }
 
+/** A gallery entry: its link (returned, for the caller to mark and point) and its caption. */
+function item(list: Element | null, title: string, caption: string): HTMLAnchorElement {
+  const li = document.createElement('li');
+  const link = document.createElement('a');
+  link.textContent = title;
+  const cap = document.createElement('span');
+  cap.className = 'caption';
+  cap.textContent = caption;
+  li.append(link, cap);
+  list?.appendChild(li);
+  return link;
+}
+
 export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: Store): void {
   const list = gallery.querySelector('ul');
   const links: { a: HTMLAnchorElement; preset: { query: string; view: string } }[] = [];
@@ -20,15 +33,8 @@ export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: S
     a.title = `${p.title}: ${p.caption} (key ${keyName(p.hotkey)})`;
     a.dataset.preset = p.id;
     header.appendChild(a);
-    const item = document.createElement('li');
-    const link = document.createElement('a');
-    link.textContent = p.title;
+    const link = item(list, p.title, ` ${p.caption} Tests ${p.equation}. (key ${keyName(p.hotkey)})`);
     link.dataset.preset = p.id;
-    const cap = document.createElement('span');
-    cap.className = 'caption';
-    cap.textContent = ` ${p.caption} Tests ${p.equation}. (key ${keyName(p.hotkey)})`;
-    item.append(link, cap);
-    list?.appendChild(item);
     links.push({ a, preset: p }, { a: link, preset: p });
   }
   // beyond the paper: its claims put to the test by noise ensembles
@@ -37,15 +43,8 @@ export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: S
   const heading = document.createElement('h3');
   heading.textContent = "Beyond the figures: the paper's claims under noise";
   for (const c of CLAIMS) {
-    const item = document.createElement('li');
-    const link = document.createElement('a');
-    link.textContent = c.title;
+    const link = item(claims, c.title, ` ${c.caption}`);
     link.dataset.claim = c.id;
-    const cap = document.createElement('span');
-    cap.className = 'caption';
-    cap.textContent = ` ${c.caption}`;
-    item.append(link, cap);
-    claims.appendChild(item);
     links.push({ a: link, preset: c });
   }
   gallery.append(heading, claims);

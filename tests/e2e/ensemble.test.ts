@@ -154,7 +154,7 @@ describe("the paper's claims as gallery links", () => {
     expect(points[0]).toMatchObject({ noiseR: 0, confined: 0 });
     expect(points[points.length - 1].confined).toBeGreaterThan(0.8);
     expect(await sweep.locator('.ensemble-point').count()).toBe(7);
-    expect(await sweep.locator('.ensemble-title').textContent()).toContain('(D_r = 0: 0 %)');
+    expect(await sweep.locator('.ensemble-title').textContent()).toContain('vs D_r (0: 0 %)');
     await page.locator('#view-ensemble').screenshot({ path: 'test-results/ensemble-claim1.png' });
     // claim 2: the escaping domain survives the noise
     await page.goBack();

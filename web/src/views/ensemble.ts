@@ -99,7 +99,7 @@ export class EnsembleView {
       .domain([0, 1])
       .range([H - M.bottom, M.top]);
     svg.selectAll('*').remove();
-    const title = `confined at T against D_r${zero ? ` (D_r = 0: ${(100 * zero.confined).toFixed(0)} %)` : ''}${done ? '' : ` · ${points.length}/${total}`}`;
+    const title = `confined at T vs D_r${zero ? ` (0: ${(100 * zero.confined).toFixed(0)} %)` : ''}${done ? '' : ` · ${points.length}/${total}`}`;
     svg.append('text').attr('class', 'ensemble-title').attr('x', M.left).attr('y', 16).text(title);
     svg
       .append('g')
@@ -192,7 +192,8 @@ export class EnsembleView {
       .attr('class', 'axis')
       .attr('transform', `translate(0,${H - M.bottom})`)
       .call(d3.axisBottom(x).ticks(4));
-    p.svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4));
+    // short tick labels (20M, not 20,000,000): they fit the margin in large type too
+    p.svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4, '~s'));
     p.svg
       .append('text')
       .attr('class', 'axis-label')

@@ -8,5 +8,8 @@ export default defineConfig({
     testTimeout: 90_000,
     hookTimeout: 60_000,
     fileParallelism: false,
+    // a real browser on a loaded 2-core machine: a test gets one retry, and `npm test` names
+    // every test that needed it in its summary (scripts/test-all.mjs), to be mended
+    retry: 1,
   },
 });

@@ -283,8 +283,26 @@ const ensembleMs = await page.evaluate(async () => {
   });
   return performance.now() - t0;
 });
+// a noisy probability map (issue #15): Fig. 4 d with D_t = D_r = 10⁻⁴, 128², K = 16, after a
+// move of the D_r slider (the noise-free map beside it is cached)
+await page.goto(`${server.url}?v=1&m=0.2&g=0.5&gr=0.2&Dt=1e-4&Dr=1e-4&pmap=1&pK=16&res=128&play=0&portrait=0`);
+await idle();
+const probabilityRows = [];
+for (const dr of ['1.1e-4', '1.2e-4']) {
+  await page.evaluate((dr) => {
+    const input = document.querySelector('#ctl-Dr');
+    input.value = dr;
+    input.dispatchEvent(new Event('change'));
+  }, dr);
+  await idle();
+  probabilityRows.push(await page.evaluate(() => ({ ...window.__rototaxis.phase.probability.sink.timings })));
+}
 await browser.close();
 await server.close();
+const fastest = (key) => Math.min(...probabilityRows.map((r) => r[key]));
+console.log(
+  `\nNoisy probability map in the page, 128², K = 16 (Fig. 4 d, D_t = D_r ≈ 10⁻⁴), after a D_r change: first pass (32², K = 8) ${(fastest('firstPassMs') / 1000).toFixed(2)} s (target ≤ 2 s), 128² at K = 8 ${(fastest('fullFirstMs') / 1000).toFixed(1)} s, K = 16 ${(fastest('completeMs') / 1000).toFixed(1)} s`,
+);
 console.log(`\nBrowser (Chromium, ${workers} tile workers), Fig. 4 parameters, 256×256, T = 200, cut-off 50:`);
 const median = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
 console.log(`  noise ensemble, 1,000 inertial swimmers to T = 200 (engine worker): ${(ensembleMs / 1000).toFixed(1)} s   (target ≤ 2 s)`);

@@ -60,13 +60,53 @@ async function vitest(name, config) {
   const r = await run(name, 'npx', args);
   let passed = 0;
   let failed = 0;
+  const failures = [];
+  const retried = [];
   if (existsSync(json)) {
     const report = JSON.parse(readFileSync(json, 'utf8'));
     passed = report.numPassedTests;
     failed = report.numFailedTests + (report.numRuntimeErrorTestSuites ?? 0);
+    failures.push(...failedTests(report));
+    retried.push(...retriedTests(report));
   }
   if (r.code !== 0 && failed === 0) failed = 1;
-  results.push({ name, passed, failed });
+  results.push({ name, passed, failed, failures, retried });
+}
+
+/** Each failed test of a Vitest JSON report as `file › test: first line of the message`. */
+function failedTests(report) {
+  const lines = [];
+  for (const file of report.testResults ?? []) {
+    const where = file.name.replace(`${process.cwd()}/`, '');
+    if (file.status === 'failed' && !(file.assertionResults ?? []).some((a) => a.status === 'failed')) {
+      lines.push(`${where}: ${firstLine(file.message)}`);
+    }
+    for (const a of file.assertionResults ?? []) {
+      if (a.status === 'failed') lines.push(`${where} › ${a.fullName ?? a.title}: ${firstLine(a.failureMessages?.[0])}`);
+    }
+  }
+  return lines;
+}
+
+/** Tests that passed only on their retry (the browser tests retry once, vitest.e2e.config.ts):
+ *  said by name in the summary, so a flaky test is seen and mended, not hidden. */
+function retriedTests(report) {
+  const lines = [];
+  for (const file of report.testResults ?? []) {
+    const where = file.name.replace(`${process.cwd()}/`, '');
+    for (const a of file.assertionResults ?? []) {
+      if (a.status === 'passed' && a.failureMessages?.length) lines.push(`${where} › ${a.fullName ?? a.title}: ${firstLine(a.failureMessages[0])}`);
+    }
+  }
+  return lines;
+}
+
+function firstLine(text) {
+  return (
+    String(text ?? '')
+      .split('\n')
+      .find((l) => l.trim()) ?? ''
+  );
 }
 
 // the committed build (what `npm start` serves without Rust) must come from these sources; the
@@ -99,6 +139,9 @@ let passed = 0;
 let failed = 0;
 for (const r of results) {
   console.log(`${r.failed ? 'FAIL' : 'ok  '} ${r.name}: ${r.passed} passed, ${r.failed} failed`);
+  // the failed tests by name, so that the tail of a CI log says which and why
+  for (const f of r.failures ?? []) console.log(`       ✗ ${f.slice(0, 300)}`);
+  for (const f of r.retried ?? []) console.log(`       ⚠ passed on its retry: ${f.slice(0, 300)}`);
   passed += r.passed;
   failed += r.failed;
 }

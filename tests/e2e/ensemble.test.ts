@@ -162,6 +162,11 @@ describe("the paper's claims as gallery links", () => {
     await Promise.all([page.waitForURL(/ens=1/), page.locator('ul.claims a').nth(1).click()]);
     await waitIdle(page, 120_000);
     expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.38');
+    // and beside the noise-free map, the probability over 16 realisations: what the caption says
+    expect(await page.locator('#probabilitymap').isVisible()).toBe(true);
+    expect(await page.locator('.probability-summary').textContent()).toBe(
+      'K = 16: 2.8 % of the cells undecided (0 < P < 1), 100.0 % of those on a noise-free wall; 0.2 % change fate',
+    );
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
   });

@@ -58,6 +58,8 @@ describe('KEYS_OF_VIEW', () => {
       'rmin',
       'rmax',
       'tomo',
+      'pmap',
+      'pK',
     ],
     portrait: ['portrait', 'pu', 'm', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'R0', 'th0', 'ph0'],
     stability: ['stab', 'model', 'pu', 'g', 'gr', 'v0', 'mu', 'w', 'l', 'M', 'Dt', 'Dr', 'seed', 'iv', 'R0', 'th0', 'ph0', 'T', 'smin', 'smax', 'sn'],

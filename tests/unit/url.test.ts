@@ -174,6 +174,8 @@ describe('the published keys', () => {
     ['ensdr', 'number'],
     ['ensdp', 'number'],
     ['enssw', 'bool'],
+    ['pmap', 'bool'],
+    ['pK', 'number'],
     ['pres', 'bool'],
     ['theme', 'enum'],
     ['ui', 'enum'],

@@ -1,6 +1,7 @@
 //! The thin wasm-bindgen layer: JSON in for settings, typed arrays out for bulk data, and a
 //! thrown `Error` whose message names the field, the value and the allowed range.
 
+use crate::classify::realization::RealizationJob;
 use crate::classify::{ClassifySettings, Grid, TileJob, TileRect};
 use crate::params::{Initial, Params};
 use crate::trajectory::{Progress, Series, Simulation, TrajectorySettings};
@@ -131,6 +132,61 @@ impl TileRun {
     /// Escape time (escaped), final radius (confined) or failure time (failed).
     pub fn values(&self) -> Vec<f64> {
         self.job.tile.values.clone()
+    }
+}
+
+/// A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+/// run in chunks like `TileRun`.
+#[wasm_bindgen]
+pub struct RealizationTileRun {
+    job: RealizationJob,
+}
+
+#[wasm_bindgen]
+impl RealizationTileRun {
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        params: &str,
+        grid: &str,
+        rect: &str,
+        settings: &str,
+        r_from: u32,
+        r_to: u32,
+    ) -> Result<RealizationTileRun, JsError> {
+        let p: Params = parse("params", params)?;
+        let g: Grid = parse("grid", grid)?;
+        let r: TileRect = parse("rect", rect)?;
+        let s: ClassifySettings = parse("settings", settings)?;
+        Ok(RealizationTileRun { job: RealizationJob::new(&p, &g, &r, &s, r_from, r_to).map_err(field)? })
+    }
+
+    /// Spend about `step_budget` integration steps; true when the tile is complete.
+    pub fn run(&mut self, step_budget: f64) -> bool {
+        self.job.run(step_budget.max(1.0) as u64)
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.job.steps as f64
+    }
+
+    /// φ_int at the centre of each column of the tile (Grid::phi).
+    pub fn phis(&self) -> Vec<f64> {
+        self.job.centres().0
+    }
+
+    /// R_int at the centre of each row of the tile (Grid::r).
+    pub fn radii(&self) -> Vec<f64> {
+        self.job.centres().1
+    }
+
+    /// Per cell, row-major within the tile: the realisations that stayed confined to T.
+    pub fn confined(&self) -> Vec<u8> {
+        self.job.confined.iter().map(|&c| c as u8).collect()
+    }
+
+    /// Per cell: the realisations counted (those that did not fail).
+    pub fn counted(&self) -> Vec<u8> {
+        self.job.counted.iter().map(|&c| c as u8).collect()
     }
 }
 

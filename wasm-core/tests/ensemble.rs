@@ -190,16 +190,16 @@ fn probability_maps_refine_by_adding_realisations() {
     let g = Grid { nx: 6, ny: 5, ..Grid::default() };
     let s = ClassifySettings { t_end: 60.0, dt: 0.025, ..ClassifySettings::default() };
     let noisy = Params { m: 0.2, gamma_r: 0.2, noise_r: 0.02, seed: 2, ..Params::default() };
-    let k8 = realizations(&noisy, &g, &s, 0, 8, 2).unwrap();
-    let k16 = realizations(&noisy, &g, &s, 0, 16, 2).unwrap();
-    let more = realizations(&noisy, &g, &s, 8, 16, 1).unwrap();
+    let k8 = realizations(&noisy, &g, &s, 0, 8, 2).unwrap().0;
+    let k16 = realizations(&noisy, &g, &s, 0, 16, 2).unwrap().0;
+    let more = realizations(&noisy, &g, &s, 8, 16, 1).unwrap().0;
     for i in 0..k8.len() {
         // the first 8 realisations are those of any larger K
         assert_eq!(k16[i], (k8[i].0 + more[i].0, k8[i].1 + more[i].1), "cell {i}");
     }
     // realisation 0 is the map's own noisy run
     let single = compute_tile(&noisy, &g, &TileRect::whole(&g), &s).unwrap();
-    let first = realizations(&noisy, &g, &s, 0, 1, 1).unwrap();
+    let first = realizations(&noisy, &g, &s, 0, 1, 1).unwrap().0;
     for (i, &(c, n)) in first.iter().enumerate() {
         assert_eq!(n, 1);
         assert_eq!(c == 1, single.codes[i] == 0, "cell {i}");
@@ -209,7 +209,7 @@ fn probability_maps_refine_by_adding_realisations() {
     // without noise every realisation is the deterministic cell
     let quiet = Params { noise_r: 0.0, ..noisy };
     let det = compute_tile(&quiet, &g, &TileRect::whole(&g), &s).unwrap();
-    for (i, &(c, n)) in realizations(&quiet, &g, &s, 0, 4, 2).unwrap().iter().enumerate() {
+    for (i, &(c, n)) in realizations(&quiet, &g, &s, 0, 4, 2).unwrap().0.iter().enumerate() {
         assert_eq!((c, n), (if det.codes[i] == 0 { 4 } else { 0 }, 4), "cell {i}");
     }
 }

@@ -103,6 +103,7 @@ trajectory.onAnalysed = (r) => {
   analysis.setAnalysis(r);
 };
 addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
+addFigureExports(phase.probability.view.root, 'probability-map', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
 addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));
 

@@ -8,6 +8,7 @@ pub mod basin;
 mod batch;
 pub mod early;
 pub mod mosaic;
+pub mod realization;
 pub mod reference;
 pub mod refine;
 
@@ -412,6 +413,14 @@ impl TileRect {
         self.cols as usize * self.rows as usize
     }
 
+    /// The cell centres of the block in `grid`: φ_int of each column and R_int of each row.
+    pub fn centres(&self, grid: &Grid) -> (Vec<f64>, Vec<f64>) {
+        (
+            (self.col0..self.col0 + self.cols).map(|c| grid.phi(c)).collect(),
+            (self.row0..self.row0 + self.rows).map(|i| grid.r(i)).collect(),
+        )
+    }
+
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
@@ -446,11 +455,7 @@ pub struct TileJob {
 impl TileJob {
     /// The cell centres of the tile: φ_int of each column and R_int of each row.
     pub fn centres(&self) -> (Vec<f64>, Vec<f64>) {
-        let r = &self.rect;
-        (
-            (r.col0..r.col0 + r.cols).map(|c| self.grid.phi(c)).collect(),
-            (r.row0..r.row0 + r.rows).map(|i| self.grid.r(i)).collect(),
-        )
+        self.rect.centres(&self.grid)
     }
 
     pub fn new(p: &Params, grid: &Grid, rect: &TileRect, settings: &ClassifySettings) -> Result<Self, FieldError> {
@@ -574,7 +579,7 @@ impl TileJob {
 /// The confinement probability of every cell of a noisy map over realisations
 /// `r_from..r_to` (issue #15, `rototaxis phase-diagram --realizations K`): per cell, the
 /// realisations confined at T and those that did not fail. Without noise every realisation is
-/// the same run.
+/// the same run. Also the integration steps spent.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn realizations(
     p: &Params,
@@ -583,7 +588,7 @@ pub fn realizations(
     r_from: u32,
     r_to: u32,
     threads: usize,
-) -> Result<Vec<(u32, u32)>, FieldError> {
+) -> Result<(Vec<(u32, u32)>, u64), FieldError> {
     use rayon::prelude::*;
     p.validate()?;
     grid.validate()?;
@@ -593,27 +598,15 @@ pub fn realizations(
         value: threads.to_string(),
         allowed: "a thread count this machine can start",
     })?;
-    Ok(pool.install(|| {
+    let cells: Vec<(u32, u32, u64)> = pool.install(|| {
         (0..grid.nx * grid.ny)
             .into_par_iter()
             .map(|k| {
-                let (col, row) = (k % grid.nx, k / grid.nx);
-                let ic = grid.initial(col, row);
-                let (mut confined, mut counted) = (0, 0);
-                for r in r_from..r_to {
-                    match classify_realization(p, &ic, settings, k as u64, r).outcome {
-                        Outcome::Confined => {
-                            confined += 1;
-                            counted += 1;
-                        }
-                        Outcome::Escaped => counted += 1,
-                        Outcome::Failed => {}
-                    }
-                }
-                (confined, counted)
+                realization::count_cell(p, &grid.initial(k % grid.nx, k / grid.nx), settings, k as u64, r_from..r_to)
             })
             .collect()
-    }))
+    });
+    Ok((cells.iter().map(|&(c, n, _)| (c, n)).collect(), cells.iter().map(|c| c.2).sum()))
 }
 
 /// A whole tile at once.

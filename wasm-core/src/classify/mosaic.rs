@@ -2,8 +2,12 @@
 //! does not depend on the number of threads; with refinement it depends on the tiles (their edges
 //! are always integrated), so it is cut as the page cuts it.
 
-use super::{compute_tile, ClassifySettings, Grid, Tile, TileRect};
-use crate::params::{FieldError, Params};
+use super::{ClassifySettings, Grid, Tile, TileRect};
+#[cfg(not(target_arch = "wasm32"))]
+use {
+    super::compute_tile,
+    crate::params::{FieldError, Params},
+};
 
 /// The rectangles of `cols` × `rows` cells (the last ones smaller) that cover the grid, row-major.
 pub fn tiles(g: &Grid, cols: u32, rows: u32) -> Vec<TileRect> {

@@ -15,6 +15,7 @@ import { addFigureExports, exportMenu } from './snapshot';
 import { createTileWorker } from './workers';
 import { button } from '../views/button';
 import { CORE_SCHEMA } from '../shared/core-schema.generated';
+import { ProbabilityPanel } from '../views/probability';
 
 /** How every map integrates: the core's defaults (RK4 at the convergence study's step). */
 export const MAP_INTEGRATION = CORE_SCHEMA.map_integration;
@@ -28,9 +29,12 @@ const MODE_LABELS: Record<State['early'], string> = {
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
-export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
+/** A map's inputs; `noise` false: the noise-free map (beside a probability map). */
+export function mapInputs(s: State, m = s.m, res = s.res, noise = true): MapInputs {
+  const params = noise ? { ...coreParams(s), m } : { ...coreParams(s), m, noise_t: 0, noise_r: 0 };
+  const noisy = params.noise_t > 0 || params.noise_r > 0;
   return {
-    params: { ...coreParams(s), m },
+    params,
     grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
     settings: {
       model: s.model,
@@ -39,7 +43,7 @@ export function mapInputs(s: State, m = s.m, res = s.res): MapInputs {
       method: MAP_INTEGRATION.method,
       rtol: MAP_INTEGRATION.rtol,
       // a noisy map steps with stochastic Heun, whose step the convergence study does not cover
-      dt: s.Dt > 0 || s.Dr > 0 ? MAP_INTEGRATION.noisy_dt : MAP_INTEGRATION.dt,
+      dt: noisy ? MAP_INTEGRATION.noisy_dt : MAP_INTEGRATION.dt,
       early: { escape: s.early === 'all', settle: s.early !== 'off' },
       refine: s.refine === 'off' ? 1 : Number(s.refine),
     },
@@ -61,6 +65,10 @@ export class PhaseSection {
   /** the touch menu of the maps' PNG and SVG exports */
   readonly exportMenu: HTMLElement;
   private mainCtl: MapController;
+  /** the noisy map's probability of confinement, beside the noise-free map (pmap=1) */
+  readonly probability: ProbabilityPanel;
+  private probabilityCtl: MapController;
+  private lastProbability = '';
   private tomoViews: PhaseMapView[] = [];
   private tomoCtls: MapController[] = [];
   private tomoBox: HTMLElement;
@@ -103,11 +111,23 @@ export class PhaseSection {
         this.store.set({ ph0: round(phi), R0: round(r) });
       },
     });
+    this.probability = new ProbabilityPanel(mainBox, {
+      onPick: (phi, r) => {
+        this.preview.show();
+        this.store.set({ ph0: round(phi), R0: round(r) });
+      },
+      export: (format) => this.exportProbability(format),
+    });
+    this.probability.view.onBusy = (b) => this.hooks.busy('probability', b);
+    this.probabilityCtl = new MapController('probability', this.scheduler, this.cache, hooks.engine, this.probability.sink, 0.5);
     this.preview = new TrajectoryPreview(mainBox);
     this.main.root.id = 'phasemap';
     this.main.onBusy = (b) => this.hooks.busy('map', b);
     this.main.onComplete = () => {
       if (Number.isNaN(this.timings.fullMs)) this.timings.fullMs = performance.now() - this.timings.changedAt;
+      // the noise-free walls, dashed over the probability map
+      const d = this.main.data();
+      if (d && this.store.get().pmap) this.probability.setReference(d.res, d.codes);
     };
     this.mainCtl = new MapController('main', this.scheduler, this.cache, hooks.engine, this.sinkWithTimings(), 0);
     this.tomoBox = document.createElement('div');
@@ -211,21 +231,102 @@ export class PhaseSection {
     if (!s.map) {
       this.coarseDrawn();
       this.mainCtl.stop();
+      this.probabilityCtl.stop();
       for (const c of this.tomoCtls) c.stop();
       this.hooks.busy('map', false);
+      this.hooks.busy('probability', false);
       this.hooks.busy('tomography', false);
+      this.lastProbability = '';
       return;
     }
-    const inputs = mapInputs(s);
+    // beside a probability map the main map is the noise-free one
+    const inputs = mapInputs(s, s.m, s.res, !s.pmap);
+    this.main.setTitle(s.pmap ? 'without noise' : 'confined (blue) · escaping (yellow)');
     const key = `${inputsKey(this.hooks.engine(), inputs)}|${s.res}`;
     if (key !== this.lastMain) {
       this.lastMain = key;
       this.hooks.message('map', '');
       this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
       this.main.mode = this.modeLabel(s);
+      this.probability.setReference(0, null);
       this.mainCtl.update(inputs, s.res);
     }
+    this.updateProbability(s);
     this.updateTomography(s);
+  }
+
+  private updateProbability(s: State): void {
+    const noisy = s.Dt > 0 || s.Dr > 0;
+    this.root.querySelector('.phase-main')!.classList.toggle('compare', s.pmap);
+    this.probability.show(s.pmap, noisy);
+    if (!s.pmap || !noisy) {
+      this.probabilityCtl.stop();
+      this.hooks.busy('probability', false);
+      this.lastProbability = '';
+      return;
+    }
+    const inputs = mapInputs(s);
+    const key = JSON.stringify([inputsKey(this.hooks.engine(), inputs), s.res, s.pK]);
+    if (key === this.lastProbability) return;
+    this.lastProbability = key;
+    this.probability.begin(s.pK);
+    this.probabilityCtl.update(inputs, s.res, undefined, s.pK);
+    const d = this.main.data();
+    if (d && this.main.root.dataset.state === 'idle') this.probability.setReference(d.res, d.codes);
+  }
+
+  /** The probability map with its provenance: per cell the realisations confined and counted. */
+  private exportProbability(format: 'csv' | 'json'): void {
+    const d = this.probability.view.data();
+    const counts = this.probability.sink.finestCounts();
+    if (!d || !counts || counts.res !== d.res) return;
+    this.store.flushUrl();
+    const data = {
+      citation: CITATION,
+      link: location.href,
+      engine: this.hooks.engine(),
+      kernel: this.scheduler.kernel,
+      params: d.inputs.params,
+      grid: d.inputs.grid,
+      settings: d.inputs.settings,
+      realizations: this.probability.sink.realizations,
+      seeds: 'realisation r of cell k: Rng::stream(seed + r * 0x9E3779B97F4A7C15, k), k = row * nx + column',
+      layout: 'row-major, row 0 = smallest R_int, cell centres',
+      nx: d.res,
+      ny: d.res,
+      phi_int: Array.from(d.phis),
+      R_int: Array.from(d.radii),
+      confined: Array.from(counts.confined),
+      counted: Array.from(counts.counted),
+    };
+    if (format === 'json') {
+      download(new Blob([JSON.stringify(data)], { type: 'application/json' }), 'probability-map.json');
+      return;
+    }
+    const head = [
+      `# ${data.citation}`,
+      `# link: ${data.link}`,
+      `# engine: rototaxis-core ${data.engine} (WASM ${data.kernel})`,
+      `# params: ${JSON.stringify(data.params)}`,
+      `# grid: ${JSON.stringify(data.grid)}`,
+      `# settings: ${JSON.stringify(data.settings)}`,
+      `# realizations per cell: ${data.realizations}; ${data.seeds}`,
+      '# probability = confined / counted (a realisation that failed is not counted)',
+    ];
+    const rows: string[][] = [['phi_int', 'R_int', 'confined', 'counted', 'probability']];
+    for (let row = 0; row < d.res; row++) {
+      for (let col = 0; col < d.res; col++) {
+        const k = row * d.res + col;
+        rows.push([
+          String(data.phi_int[col]),
+          String(data.R_int[row]),
+          String(data.confined[k]),
+          String(data.counted[k]),
+          String(data.confined[k] / data.counted[k]),
+        ]);
+      }
+    }
+    download(new Blob([`${[...head, csvFormatRows(rows)].join('\n')}\n`], { type: 'text/csv' }), 'probability-map.csv');
   }
 
   private updateTomography(s: State): void {

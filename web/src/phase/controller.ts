@@ -11,9 +11,11 @@ export const COARSE = 64;
 
 export interface Level {
   res: number;
-  /** 0: coarse, 1: full */
+  /** 0: coarse, 1: full (a probability map: one per resolution, its passes share the finest) */
   index: number;
   tiles: Rect[];
+  /** a probability map's pass: the realisations it adds to every cell */
+  realizations?: { from: number; to: number };
 }
 
 export function tilesFor(res: number, tile: number): Rect[] {
@@ -32,6 +34,34 @@ export function levels(res: number): Level[] {
   const full: Level = { res, index: 1, tiles: tilesFor(res, tile) };
   if (res <= COARSE) return [{ ...full, index: 0 }];
   return [{ res: COARSE, index: 0, tiles: tilesFor(COARSE, 16) }, full];
+}
+
+/** Realisations of the first pass of a probability map, at every resolution. */
+export const FIRST_REALIZATIONS = 8;
+/** Sides of the coarse passes drawn before the full resolution. */
+const PROBABILITY_COARSE = [32, 64];
+
+/**
+ * The passes of a probability map of `res` cells per side and up to `k` realisations per cell:
+ * the first 8 realisations at 32², 64² and then `res`², and then the full resolution again with
+ * the realisations doubled each pass (8 to 16, 16 to 32, … to `k`, at most 128 more a pass), so the map is whole in about a
+ * second and sharpens after.
+ */
+export function probabilityLevels(res: number, k: number): Level[] {
+  // small tiles: a noisy cell costs its whole run (no shortcut), and the pool stays busy to the end
+  const side = (s: number) => (s <= 32 ? 8 : s >= 256 ? 32 : 16);
+  const first = Math.min(FIRST_REALIZATIONS, k);
+  const sides = [...PROBABILITY_COARSE.filter((s) => s < res), res];
+  const out: Level[] = sides.map((s, index) => ({ res: s, index, tiles: tilesFor(s, side(s)), realizations: { from: 0, to: first } }));
+  const full = sides.length - 1;
+  // every pass at the full side in the tiles of its first (the accumulator counts per tile); a
+  // pass adds at most 128 realisations, so a tile's counts fit a byte per cell
+  for (let from = first; from < k; ) {
+    const to = Math.min(from + Math.min(from, 128), k);
+    out.push({ res, index: full, tiles: out[full].tiles, realizations: { from, to } });
+    from = to;
+  }
+  return out;
 }
 
 /** A Fig. 7 map instead of a classification map (the tile job's `accuracy`). */
@@ -70,10 +100,13 @@ export class MapController {
     return this.gen;
   }
 
-  /** A new map of `res` cells per side; with `accuracy`, a Fig. 7 map in one level of 8² tiles. */
-  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec): void {
+  /**
+   * A new map of `res` cells per side; with `accuracy`, a Fig. 7 map in one level of 8² tiles;
+   * with `realizations`, a noisy map's probability of confinement over that many realisations.
+   */
+  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec, realizations?: number): void {
     const gen = ++this.gen;
-    this.levelsNow = accuracy ? [{ res, index: 0, tiles: tilesFor(res, 8) }] : levels(res);
+    this.levelsNow = accuracy ? [{ res, index: 0, tiles: tilesFor(res, 8) }] : realizations ? probabilityLevels(res, realizations) : levels(res);
     this.outstanding.clear();
     this.done = 0;
     this.cellsComputed = 0;
@@ -86,14 +119,15 @@ export class MapController {
       const levelInputs: MapInputs = { ...inputs, grid: { ...inputs.grid, nx: level.res, ny: level.res } };
       for (const rect of level.tiles) {
         const base = tileKey(this.engine(), levelInputs, rect);
-        const key = accuracy ? `acc|${JSON.stringify(accuracy)}|${base}` : base;
+        const r = level.realizations;
+        const key = accuracy ? `acc|${JSON.stringify(accuracy)}|${base}` : r ? `real|${r.from}|${r.to}|${base}` : base;
         const hit = this.cache.get(key);
         if (hit) {
           this.done++;
           this.sink.tile(level, rect, hit, true);
         } else {
           this.outstanding.set(key, { level, rect });
-          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect, ...(accuracy ? { accuracy } : {}) });
+          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect, ...(accuracy ? { accuracy } : {}), ...(r ? { realizations: r } : {}) });
         }
       }
     }

@@ -51,8 +51,9 @@ function cells(jobs: TileJob[]): number {
   return jobs.reduce((n, j) => n + j.rect.cols * j.rect.rows, 0);
 }
 
-/** A tile delivered as failed cells (code 2, red), so the map completes and says so. No centres:
- *  the map takes them from the tiles that share its columns and rows. */
+/** A tile delivered as failed cells (code 2, red; a probability tile: no realisation counted), so
+ *  the map completes and says so. No centres: the map takes them from the tiles that share its
+ *  columns and rows. */
 function failedTile(job: TileJob): TileResult {
   const n = job.rect.cols * job.rect.rows;
   const none = new Float64Array(0);
@@ -61,7 +62,7 @@ function failedTile(job: TileJob): TileResult {
     gen: job.gen,
     key: job.key,
     rect: job.rect,
-    codes: new Uint8Array(n).fill(FAILED),
+    codes: new Uint8Array(n).fill(job.realizations ? 0 : FAILED),
     values: new Float64Array(n),
     phis: none,
     radii: none,

@@ -28,9 +28,15 @@ export interface TileJob {
   attempt?: number;
   /** a Fig. 7 tile instead of a classification tile: |Δ_R − 1| per cell of the (δR0/R*, δα0/π) box */
   accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
+  /** a probability tile of a noisy map instead (issue #15): realisations `from` to `to` (at most 255) of every cell */
+  realizations?: { from: number; to: number };
 }
 
-/** A finished tile. `phis`, `radii`: the cell centres of its columns and rows (empty for a Fig. 7 tile). */
+/**
+ * A finished tile. `phis`, `radii`: the cell centres of its columns and rows (empty for a Fig. 7
+ * tile). For a probability tile (`realizations`), `codes` holds the realisations counted per
+ * cell (those that did not fail) and `values` the realisations confined at T.
+ */
 export interface TileResult {
   owner: string;
   gen: number;

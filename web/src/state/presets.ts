@@ -135,8 +135,8 @@ export const CLAIMS: readonly Claim[] = [
     id: 'claim-domains-robust',
     title: 'The domains of positive rototaxis survive noise',
     caption:
-      'Fig. 4 (d), m = 0.2, with D_t = D_r = 10⁻⁴: a cloud of 512 swimmers started inside the escaping domain (R_int = 8 ± 0.5, φ_int = ± 0.3) still escapes, every one (mean first-passage time 9.4); 16 noisy realisations per cell of a 64² map leave 2.8 % of the cells undecided, all of them on a noise-free domain wall (rototaxis phase-diagram --realizations 16).',
-    query: '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&R0=8&th0=0&ph0=0&T=200&Dt=1e-4&Dr=1e-4&ens=1&ensN=512&ensdr=0.5&ensdp=0.3',
-    view: 'view-ensemble',
+      'Fig. 4 (d), m = 0.2, with D_t = D_r = 10⁻⁴. Beside the noise-free 64² map, the probability of confinement over 16 noisy realisations per cell: 2.8 % of the cells are undecided, every one of them on a noise-free domain wall, and the majority changes the fate of 0.2 % (rototaxis phase-diagram --realizations 16 gives the same counts). Below, a cloud of 512 swimmers started inside the escaping domain (R_int = 8 ± 0.5, φ_int = ± 0.3) still escapes, every one (mean first-passage time 9.4).',
+    query: '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&R0=8&th0=0&ph0=0&T=200&Dt=1e-4&Dr=1e-4&res=64&pmap=1&pK=16&ens=1&ensN=512&ensdr=0.5&ensdp=0.3',
+    view: 'phase',
   },
 ];

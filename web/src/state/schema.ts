@@ -78,6 +78,10 @@ export interface State {
   ensdp: number;
   /** beside the ensemble: the fraction confined at T against D_r */
   enssw: boolean;
+  /** beside the noise-free phase diagram: the probability of confinement over noisy realisations */
+  pmap: boolean;
+  /** the realisations per cell the probability map refines to */
+  pK: number;
   /** presentation mode: only play/pause, large type, thick lines */
   pres: boolean;
   /** colour theme: the default, or light high contrast for projectors */
@@ -149,7 +153,7 @@ export interface EnumField<K extends keyof State = keyof State> extends FieldBas
 
 export interface BoolField extends FieldBase {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'enssw' | 'pres' | 'embed';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'enssw' | 'pmap' | 'pres' | 'embed';
   label: string;
   help: string;
 }
@@ -238,6 +242,8 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   ensdr: 0,
   ensdp: 0,
   enssw: false,
+  pmap: false,
+  pK: 32,
   pres: false,
   theme: 'default',
   ui: 'full',
@@ -742,6 +748,27 @@ export const FIELDS: readonly Field[] = [
     affects: ['ensemble'],
     label: 'Confined fraction against D_r',
     help: 'beside the ensemble: one ensemble per D_r = 0, 10⁻¹⁴ … 10⁻², and the fraction still within the cut-off at T',
+  },
+  {
+    kind: 'bool',
+    key: 'pmap',
+    category: 'view',
+    affects: ['map'],
+    label: 'Noisy probability map',
+    help: 'the phase diagram without noise, and beside it the probability of confinement of each cell over K realisations of the noise D_t, D_r, with the noise-free domain walls dashed',
+  },
+  {
+    kind: 'number',
+    key: 'pK',
+    category: 'view',
+    affects: ['map'],
+    label: 'realisations per cell',
+    symbol: 'K',
+    min: 1,
+    max: 1024,
+    integer: true,
+    slider: { min: 8, max: 1024, log: true },
+    help: 'the probability map refines to K realisations per cell: 8 first, then doubling',
   },
   {
     kind: 'bool',

@@ -18,6 +18,17 @@ export interface PhaseMapOptions {
   /** small multiple: fewer labels */
   compact?: boolean;
   onPick?: (phi: number, r: number) => void;
+  /** cells coloured by their value instead of their code (the noisy probability map) */
+  cell?: CellStyle;
+}
+
+/** How a map whose cells carry a number (a probability) paints and reads them. */
+export interface CellStyle {
+  rgb(code: number, value: number): readonly [number, number, number];
+  /** the hover readout of a cell */
+  text(code: number, value: number): string;
+  /** the complete map's summary (its mean value), for data-confined and the canvas label */
+  summary: 'mean value';
 }
 
 export interface PaintRecord {
@@ -32,6 +43,8 @@ const MARGIN = { top: 28, right: 12, bottom: 42, left: 50, labelX: 8, labelY: 14
 const COMPACT = { top: 22, right: 6, bottom: 22, left: 28, labelX: 4, labelY: 10 };
 const MARGIN_PRES = { top: 54, right: 18, bottom: 80, left: 92, labelX: 10, labelY: 26 };
 const COMPACT_PRES = { top: 52, right: 12, bottom: 44, left: 64, labelX: 4, labelY: 22 };
+
+let clipIds = 0;
 
 export class PhaseMapView implements MapSink {
   readonly root: HTMLElement;
@@ -55,11 +68,13 @@ export class PhaseMapView implements MapSink {
   /** how the map is computed (no shortcut, or which exact shortcuts), shown in the caption */
   mode = '';
   onBusy: ((busy: boolean) => void) | null = null;
+  private title: string;
 
   constructor(
     container: HTMLElement,
     private readonly opts: PhaseMapOptions,
   ) {
+    this.title = opts.title;
     this.root = document.createElement('figure');
     this.root.className = `phasemap${opts.compact ? ' compact' : ''}`;
     this.root.dataset.state = 'idle';
@@ -86,6 +101,11 @@ export class PhaseMapView implements MapSink {
       this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R_int / l');
     }
     this.svg.append('path').attr('class', 'walls');
+    // the reference walls inside the plot area less 2 px: d3's contour rings close along the
+    // map's edge, and dashed there they would frame the map
+    const clip = `walls-clip-${++clipIds}`;
+    this.svg.append('clipPath').attr('id', clip).append('rect').attr('class', 'walls-clip');
+    this.svg.append('path').attr('class', 'walls-reference').attr('clip-path', `url(#${clip})`);
     const mk = this.svg.append('g').attr('class', 'ic-marker').attr('visibility', 'hidden');
     mk.append('circle').attr('r', 7);
     mk.append('line').attr('x1', -11).attr('x2', 11);
@@ -115,6 +135,12 @@ export class PhaseMapView implements MapSink {
     this.size = { w, h };
     const m = this.margin;
     this.svg.attr('width', w).attr('height', h);
+    this.svg
+      .select('.walls-clip')
+      .attr('x', m.left + 2)
+      .attr('y', m.top + 2)
+      .attr('width', Math.max(0, w - m.left - m.right - 4))
+      .attr('height', Math.max(0, h - m.top - m.bottom - 4));
     Object.assign(this.canvas.style, {
       left: `${m.left}px`,
       top: `${m.top}px`,
@@ -145,6 +171,7 @@ export class PhaseMapView implements MapSink {
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(ticks));
     placeTitles(this.svg, m, w, h);
     this.drawWalls();
+    this.drawReference();
     this.drawMarker();
   }
 
@@ -155,7 +182,9 @@ export class PhaseMapView implements MapSink {
     this.gen = gen;
     const res = levels[levels.length - 1].res;
     this.res = res;
-    this.grids = levels.map((l) => ({
+    // one grid per level index (passes of a probability map add realisations to the same grid)
+    const distinct = levels.filter((l, i) => levels.findIndex((o) => o.index === l.index) === i);
+    this.grids = distinct.map((l) => ({
       res: l.res,
       codes: new Uint8Array(l.res * l.res).fill(UNKNOWN),
       values: new Float64Array(l.res * l.res),
@@ -191,13 +220,12 @@ export class PhaseMapView implements MapSink {
       const col = rect.col0 + (k % rect.cols);
       const row = rect.row0 + Math.floor(k / rect.cols);
       const i = row * grid.res + col;
-      if (grid.codes[i] === UNKNOWN) grid.known++;
+      if (grid.codes[i] === UNKNOWN && tile.codes[k] !== UNKNOWN) grid.known++;
       grid.codes[i] = tile.codes[k];
       grid.values[i] = tile.values[k];
     }
     // a coarse tile paints blocks only where the full level has nothing yet
     const scale = this.res / level.res;
-    const full = this.grids[this.grids.length - 1];
     const data = this.image.data;
     const x0 = Math.floor(rect.col0 * scale);
     const x1 = Math.ceil((rect.col0 + rect.cols) * scale);
@@ -205,11 +233,16 @@ export class PhaseMapView implements MapSink {
     const y1 = Math.ceil((rect.row0 + rect.rows) * scale);
     for (let fy = y0; fy < y1; fy++) {
       for (let fx = x0; fx < x1; fx++) {
-        const fi = fy * this.res + fx;
-        if (level.index === 0 && this.grids.length > 1 && full.codes[fi] !== UNKNOWN) continue;
+        if (level.index < this.grids.length - 1 && this.finerKnown(level.index, fx, fy)) continue;
         const cc = Math.min(grid.res - 1, Math.floor(fx / scale));
         const cr = Math.min(grid.res - 1, Math.floor(fy / scale));
-        const rgb = COLOURS[grid.codes[cr * grid.res + cc]] ?? UNKNOWN_RGB;
+        const c = cr * grid.res + cc;
+        const rgb =
+          grid.codes[c] === UNKNOWN
+            ? UNKNOWN_RGB
+            : this.opts.cell
+              ? this.opts.cell.rgb(grid.codes[c], grid.values[c])
+              : (COLOURS[grid.codes[c]] ?? UNKNOWN_RGB);
         // image row 0 is the top: the largest R_int
         const pi = ((this.res - 1 - fy) * this.res + fx) * 4;
         data[pi] = rgb[0];
@@ -221,6 +254,16 @@ export class PhaseMapView implements MapSink {
     ctx.putImageData(this.image, 0, 0, x0, this.res - y1, x1 - x0, y1 - y0);
     this.paints.push({ gen: this.gen, m: this.inputs?.params.m ?? NaN, level: level.index });
     if (grid.known === grid.res * grid.res) this.drawWalls();
+  }
+
+  /** Is pixel (fx, fy) of the full resolution known in a level finer than `index`? */
+  private finerKnown(index: number, fx: number, fy: number): boolean {
+    for (let k = index + 1; k < this.grids.length; k++) {
+      const g = this.grids[k];
+      const s = this.res / g.res;
+      if (g.codes[Math.floor(fy / s) * g.res + Math.floor(fx / s)] !== UNKNOWN) return true;
+    }
+    return false;
   }
 
   private lastProgress: [number, number, number] = [0, 0, 0];
@@ -256,10 +299,12 @@ export class PhaseMapView implements MapSink {
     this.root.dataset.state = 'idle';
     const full = this.grids[this.grids.length - 1];
     let confined = 0;
-    for (const c of full.codes) if (c === CONFINED) confined++;
+    if (this.opts.cell) for (const v of full.values) confined += v;
+    else for (const c of full.codes) if (c === CONFINED) confined++;
     const fraction = confined / full.codes.length;
     this.root.dataset.confined = String(fraction);
-    this.canvas.setAttribute('aria-label', `${this.opts.title}: confined fraction ${(fraction * 100).toFixed(0)} %`);
+    const what = this.opts.cell ? 'mean probability of confinement' : 'confined fraction';
+    this.canvas.setAttribute('aria-label', `${this.title}: ${what} ${(fraction * 100).toFixed(0)} %`);
     this.drawWalls();
     this.onBusy?.(false);
     this.onComplete?.();
@@ -310,6 +355,30 @@ export class PhaseMapView implements MapSink {
     mk.attr('visibility', inside ? 'visible' : 'hidden').attr('transform', `translate(${this.x(phi)},${this.y(r)})`);
   }
 
+  private reference: { res: number; escaped: number[] } | null = null;
+
+  /** Another map's domain walls drawn over this one, dashed (the noise-free walls over the
+   *  probability map); its codes row-major at `res` per side. */
+  setReferenceWalls(res: number, codes: Uint8Array | null): void {
+    this.reference = codes ? { res, escaped: Array.from(codes, (c) => (c === ESCAPED ? 1 : 0)) } : null;
+    if (!codes) this.svg.select('.walls-reference').attr('d', null);
+    this.drawReference();
+  }
+
+  /** The title over the map. */
+  setTitle(title: string): void {
+    this.title = title;
+    this.svg.select('.map-title').text(title);
+    this.canvas.setAttribute('aria-label', title);
+  }
+
+  private drawReference(): void {
+    if (!this.reference || this.size.w === 0) return;
+    const { res, escaped } = this.reference;
+    const [wall] = d3.contours().size([res, res]).thresholds([0.5])(escaped);
+    this.svg.select('.walls-reference').attr('d', gridPath(res, res, this.x.range(), this.y.range())(wall) ?? null);
+  }
+
   private drawWalls(): void {
     // the finest complete level: walls are the contour between escaped (1) and the rest (0)
     const grid = [...this.grids].reverse().find((gr) => gr.known === gr.res * gr.res);
@@ -332,6 +401,10 @@ export class PhaseMapView implements MapSink {
     const c = p && this.cellAt(p.phi, p.r);
     if (!c) {
       this.readout.textContent = '';
+      return;
+    }
+    if (this.opts.cell) {
+      this.readout.textContent = `φ_int = ${c.phi.toFixed(3)}, R_int = ${c.r.toFixed(3)}: ${this.opts.cell.text(c.code, c.value)}`;
       return;
     }
     const fate = Number.isNaN(c.value)

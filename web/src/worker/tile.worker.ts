@@ -1,7 +1,7 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import { TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
+import { RealizationTileRun, TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
 import { betweenChunks, testMessage } from './tile-hooks';
 import { failureOf } from '../shared/failure';
@@ -60,7 +60,7 @@ async function compute({ id, job }: Queued): Promise<void> {
   const current = { id, job, cancelled: false };
   running = current;
   const t0 = performance.now();
-  let tile: TileRun | null = null;
+  let tile: TileRun | RealizationTileRun | null = null;
   try {
     if (job.accuracy) {
       const a = job.accuracy;
@@ -90,8 +90,10 @@ async function compute({ id, job }: Queued): Promise<void> {
       return;
     }
     const { params, grid, settings } = job.inputs;
-    tile = new TileRun(JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings));
-    while (!tile.run(CHUNK_STEPS)) {
+    const json = [JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings)] as const;
+    const run = job.realizations ? new RealizationTileRun(...json, job.realizations.from, job.realizations.to) : new TileRun(...json);
+    tile = run;
+    while (!run.run(CHUNK_STEPS)) {
       await yieldToInbox();
       betweenChunks();
       if (current.cancelled) {
@@ -99,11 +101,11 @@ async function compute({ id, job }: Queued): Promise<void> {
         return;
       }
     }
-    const codes = tile.codes();
-    const values = tile.values();
-    const phis = tile.phis();
-    const radii = tile.radii();
-    const done = { owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, phis, radii, steps: tile.steps(), ms: performance.now() - t0 };
+    // a probability tile: the realisations counted and confined per cell (TileResult)
+    const [codes, values] = run instanceof RealizationTileRun ? [run.counted(), Float64Array.from(run.confined())] : [run.codes(), run.values()];
+    const phis = run.phis();
+    const radii = run.radii();
+    const done = { owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, phis, radii, steps: run.steps(), ms: performance.now() - t0 };
     post({ type: 'tile', id, ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
   } catch (e) {
     post({ type: 'error', id, ...failureOf(e) });

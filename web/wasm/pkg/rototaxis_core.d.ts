@@ -53,6 +53,37 @@ export class Portrait {
 }
 
 /**
+ * A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+ * run in chunks like `TileRun`.
+ */
+export class RealizationTileRun {
+    free(): void;
+    [Symbol.dispose](): void;
+    /**
+     * Per cell, row-major within the tile: the realisations that stayed confined to T.
+     */
+    confined(): Uint8Array;
+    /**
+     * Per cell: the realisations counted (those that did not fail).
+     */
+    counted(): Uint8Array;
+    constructor(params: string, grid: string, rect: string, settings: string, r_from: number, r_to: number);
+    /**
+     * φ_int at the centre of each column of the tile (Grid::phi).
+     */
+    phis(): Float64Array;
+    /**
+     * R_int at the centre of each row of the tile (Grid::r).
+     */
+    radii(): Float64Array;
+    /**
+     * Spend about `step_budget` integration steps; true when the tile is complete.
+     */
+    run(step_budget: number): boolean;
+    steps(): number;
+}
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -160,6 +191,7 @@ export interface InitOutput {
     readonly __wbg_accuracytile_free: (a: number, b: number) => void;
     readonly __wbg_ensemblerun_free: (a: number, b: number) => void;
     readonly __wbg_portrait_free: (a: number, b: number) => void;
+    readonly __wbg_realizationtilerun_free: (a: number, b: number) => void;
     readonly __wbg_tilerun_free: (a: number, b: number) => void;
     readonly __wbg_trajectoryrun_free: (a: number, b: number) => void;
     readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number];
@@ -181,6 +213,13 @@ export interface InitOutput {
     readonly portrait_rCentres: (a: number) => [number, number];
     readonly portrait_rMax: (a: number) => number;
     readonly portrait_rStar: (a: number) => [number, number];
+    readonly realizationtilerun_confined: (a: number) => [number, number];
+    readonly realizationtilerun_counted: (a: number) => [number, number];
+    readonly realizationtilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number) => [number, number, number];
+    readonly realizationtilerun_phis: (a: number) => [number, number];
+    readonly realizationtilerun_radii: (a: number) => [number, number];
+    readonly realizationtilerun_run: (a: number, b: number) => number;
+    readonly realizationtilerun_steps: (a: number) => number;
     readonly schema: () => [number, number];
     readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly tilerun_cellsDone: (a: number) => number;

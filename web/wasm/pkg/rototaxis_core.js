@@ -207,6 +207,116 @@ export class Portrait {
 if (Symbol.dispose) Portrait.prototype[Symbol.dispose] = Portrait.prototype.free;
 
 /**
+ * A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+ * run in chunks like `TileRun`.
+ */
+export class RealizationTileRun {
+    __destroy_into_raw() {
+        const ptr = this.__wbg_ptr;
+        this.__wbg_ptr = 0;
+        RealizationTileRunFinalization.unregister(this);
+        return ptr;
+    }
+    free() {
+        const ptr = this.__destroy_into_raw();
+        wasm.__wbg_realizationtilerun_free(ptr, 0);
+    }
+    /**
+     * Per cell, row-major within the tile: the realisations that stayed confined to T.
+     * @returns {Uint8Array}
+     */
+    confined() {
+        const ret = wasm.realizationtilerun_confined(this.__wbg_ptr);
+        var v1 = getArrayU8FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+        return v1;
+    }
+    /**
+     * Per cell: the realisations counted (those that did not fail).
+     * @returns {Uint8Array}
+     */
+    counted() {
+        const ret = wasm.realizationtilerun_counted(this.__wbg_ptr);
+        var v1 = getArrayU8FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+        return v1;
+    }
+    /**
+     * @param {string} params
+     * @param {string} grid
+     * @param {string} rect
+     * @param {string} settings
+     * @param {number} r_from
+     * @param {number} r_to
+     */
+    constructor(params, grid, rect, settings, r_from, r_to) {
+        const val5 = +r_from;
+        const val6 = +r_to;
+        let ptr0, len0, ptr1, len1, ptr2, len2, ptr3, len3;
+        try {
+            ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len0 = WASM_VECTOR_LEN;
+            ptr1 = passStringToWasm0(grid, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len1 = WASM_VECTOR_LEN;
+            ptr2 = passStringToWasm0(rect, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len2 = WASM_VECTOR_LEN;
+            ptr3 = passStringToWasm0(settings, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len3 = WASM_VECTOR_LEN;
+        } catch (e) {
+            if (ptr3) { wasm.__wbindgen_free(ptr3, len3 * 1, 1); }
+            if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+            if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+            if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+            throw e;
+        }
+        const ret = wasm.realizationtilerun_new(ptr0, len0, ptr1, len1, ptr2, len2, ptr3, len3, val5, val6);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        this.__wbg_ptr = ret[0];
+        RealizationTileRunFinalization.register(this, this.__wbg_ptr, this);
+        return this;
+    }
+    /**
+     * φ_int at the centre of each column of the tile (Grid::phi).
+     * @returns {Float64Array}
+     */
+    phis() {
+        const ret = wasm.realizationtilerun_phis(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * R_int at the centre of each row of the tile (Grid::r).
+     * @returns {Float64Array}
+     */
+    radii() {
+        const ret = wasm.realizationtilerun_radii(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * Spend about `step_budget` integration steps; true when the tile is complete.
+     * @param {number} step_budget
+     * @returns {boolean}
+     */
+    run(step_budget) {
+        const ret = wasm.realizationtilerun_run(this.__wbg_ptr, step_budget);
+        return ret !== 0;
+    }
+    /**
+     * @returns {number}
+     */
+    steps() {
+        const ret = wasm.realizationtilerun_steps(this.__wbg_ptr);
+        return ret;
+    }
+}
+if (Symbol.dispose) RealizationTileRun.prototype[Symbol.dispose] = RealizationTileRun.prototype.free;
+
+/**
  * A phase-diagram tile computed in chunks, so a worker can drop it between chunks.
  */
 export class TileRun {
@@ -702,6 +812,9 @@ const EnsembleRunFinalization = (typeof FinalizationRegistry === 'undefined')
 const PortraitFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_portrait_free(ptr, 1));
+const RealizationTileRunFinalization = (typeof FinalizationRegistry === 'undefined')
+    ? { register: () => {}, unregister: () => {} }
+    : new FinalizationRegistry(ptr => wasm.__wbg_realizationtilerun_free(ptr, 1));
 const TileRunFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_tilerun_free(ptr, 1));

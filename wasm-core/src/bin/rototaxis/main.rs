@@ -160,7 +160,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
         // K noisy realisations per cell: the confinement probability in `values`, the majority in `codes`
         let k = f.uint("realizations", 1, 1, 100_000)? as u32;
         let s = f.classify_settings()?;
-        let counts = classify::realizations(&p, &g, &s, 0, k, threads)?;
+        let (counts, steps) = classify::realizations(&p, &g, &s, 0, k, threads)?;
         let values: Vec<f64> =
             counts.iter().map(|&(c, n)| if n > 0 { c as f64 / n as f64 } else { f64::NAN }).collect();
         let codes: Vec<u8> = counts
@@ -175,7 +175,6 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
                 }
             })
             .collect();
-        let steps = 0;
         (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }))
     } else {
         let s = f.classify_settings()?;

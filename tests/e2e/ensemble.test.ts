@@ -17,6 +17,39 @@ async function open(query: string): Promise<{ page: Page; seen: Watched }> {
   return { page, seen };
 }
 
+/** `rototaxis ensemble` for QUERY's ensemble, as the page runs it (client.ts ensembleSettings). */
+const ENSEMBLE_FLAGS = [
+  'ensemble',
+  '--m',
+  '0.2',
+  '--gamma-r',
+  '0.2',
+  '--noise-t',
+  '0.001',
+  '--noise-r',
+  '0.02',
+  '--seed',
+  '7',
+  '--t',
+  '40',
+  '--r0',
+  '2',
+  '--n',
+  '64',
+  '--ic-spread-r',
+  '0.5',
+  '--ic-spread-phi',
+  '0.3',
+  '--samples',
+  '201',
+  '--dt',
+  '0.01',
+  '--cutoff',
+  '50',
+  '--bins',
+  '40',
+];
+
 const QUERY = '?v=1&m=0.2&gr=0.2&Dt=0.001&Dr=0.02&seed=7&T=40&R0=2&ens=1&ensN=64&ensdr=0.5&ensdp=0.3&map=0&portrait=0&play=0';
 
 describe('the noise ensemble', () => {
@@ -47,47 +80,45 @@ describe('the noise ensemble', () => {
       const m = (window as unknown as { __rototaxis: { analysis: { ensemble: { last: unknown } } } }).__rototaxis;
       return m.analysis.ensemble.last as Record<string, unknown>;
     });
-    const cli = JSON.parse(
-      execFileSync(
-        'wasm-core/target/release/rototaxis',
-        [
-          'ensemble',
-          '--m',
-          '0.2',
-          '--gamma-r',
-          '0.2',
-          '--noise-t',
-          '0.001',
-          '--noise-r',
-          '0.02',
-          '--seed',
-          '7',
-          '--t',
-          '40',
-          '--r0',
-          '2',
-          '--n',
-          '64',
-          '--ic-spread-r',
-          '0.5',
-          '--ic-spread-phi',
-          '0.3',
-          '--samples',
-          '201',
-          '--dt',
-          '0.01',
-          '--cutoff',
-          '50',
-          '--bins',
-          '40',
-        ],
-        { encoding: 'utf8', maxBuffer: 1 << 26 },
-      ),
-    );
+    const cli = JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ENSEMBLE_FLAGS, { encoding: 'utf8', maxBuffer: 1 << 26 }));
     for (const key of ['times', 'msd', 'orientation_correlation', 'confined_fraction', 'r_histogram', 'mfpt']) expect(stats[key], key).toEqual(cli[key]);
+    // the cloud the frames animate: the first 64 swimmers' positions, the CLI's bits
+    const cloud = await page.evaluate(() => {
+      const c = (window as unknown as { __rototaxis: { cloud: { xy: Float64Array; swimmers: number } | null } }).__rototaxis.cloud;
+      return c && { xy: Array.from(c.xy), swimmers: c.swimmers };
+    });
+    expect(cloud?.swimmers).toBe(64);
+    const withCloud = JSON.parse(
+      execFileSync('wasm-core/target/release/rototaxis', [...ENSEMBLE_FLAGS, '--cloud', '64'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
+    );
+    expect(cloud?.xy).toEqual(withCloud.cloud);
     // ± 2 standard errors around the MSD and the orientation correlation
     expect(await view.locator('.ensemble-band').count()).toBe(2);
     await page.screenshot({ path: 'test-results/ensemble.png', fullPage: false, clip: box });
+    // the cloud moves in both frames: red points on the canvas at t > 0, none with enscl=off
+    await page.locator('#frames').scrollIntoViewIfNeeded();
+    for (let i = 0; i < 40; i++) await page.click('#step');
+    const red = () =>
+      page.evaluate(() =>
+        [...document.querySelectorAll<HTMLCanvasElement>('#frames figure canvas')].map((c) => {
+          const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+          let n = 0;
+          for (let i = 0; i < d.length; i += 4) if (d[i] > 150 && d[i + 1] < 110 && d[i + 2] < 110 && d[i + 3] > 60) n++;
+          return n;
+        }),
+      );
+    const shown = await red();
+    expect(shown.length).toBe(2);
+    for (const n of shown) expect(n).toBeGreaterThan(64 * 4);
+    expect(await page.locator('#frames figure.frame-rest').getAttribute('data-cloud')).toBe('64');
+    await page.locator('#frames').screenshot({ path: 'test-results/ensemble-cloud.png' });
+    await page.evaluate(() => {
+      const select = document.querySelector<HTMLSelectElement>('#ctl-enscl')!;
+      select.value = 'off';
+      select.dispatchEvent(new Event('change'));
+    });
+    await waitIdle(page);
+    expect(await red()).toEqual([0, 0]);
     // the exports carry their provenance and the same numbers
     const [csv] = await Promise.all([page.waitForEvent('download'), view.getByRole('button', { name: 'CSV of the ensemble statistics' }).click()]);
     const lines = readFileSync((await csv.path())!, 'utf8')

@@ -173,6 +173,7 @@ describe('the published keys', () => {
     ['ensN', 'number'],
     ['ensdr', 'number'],
     ['ensdp', 'number'],
+    ['enscl', 'enum'],
     ['enssw', 'bool'],
     ['pmap', 'bool'],
     ['pK', 'number'],

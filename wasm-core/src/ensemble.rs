@@ -37,6 +37,9 @@ pub struct EnsembleSettings {
     pub spread_phi: f64,
     /// the bins of P(R) at T
     pub bins: u32,
+    /// the first `cloud` swimmers keep their positions at every sample (the page's animated
+    /// cloud); 0: none
+    pub cloud: u32,
 }
 
 impl Default for EnsembleSettings {
@@ -51,12 +54,15 @@ impl Default for EnsembleSettings {
             spread_r: 0.0,
             spread_phi: 0.0,
             bins: 40,
+            cloud: 0,
         }
     }
 }
 
 /// Most swimmers of one ensemble (the CLI; the page allows 10⁴).
 pub const N_MAX: u32 = 1_000_000;
+/// Most swimmers whose positions are kept.
+pub const CLOUD_MAX: u32 = 4096;
 
 impl EnsembleSettings {
     pub fn validate(&self) -> Result<(), FieldError> {
@@ -70,6 +76,14 @@ impl EnsembleSettings {
         int("n", self.n, 1, N_MAX, "an integer in [1, 1000000]")?;
         int("samples", self.samples, 2, 100_000, "an integer in [2, 100000]")?;
         int("bins", self.bins, 1, 10_000, "an integer in [1, 10000]")?;
+        int("cloud", self.cloud, 0, CLOUD_MAX, "an integer in [0, 4096]")?;
+        if self.cloud as u64 * self.samples as u64 > 4_000_000 {
+            return Err(FieldError {
+                field: "cloud",
+                value: self.cloud.to_string(),
+                allowed: "at most 4e6 kept positions (cloud × samples)",
+            });
+        }
         check_range("t", self.t_end, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
         check_range("dt", self.dt, 1e-5, 1.0, false, "a finite number in [1e-5, 1]")?;
         if let Some(c) = self.cutoff {
@@ -153,6 +167,9 @@ pub struct EnsembleRun {
     passages: Vec<f64>,
     failed: u32,
     steps: u64,
+    /// the kept positions: per cloud swimmer in index order, per sample, x and y (NaN after a
+    /// swimmer's state stopped being finite)
+    cloud: Vec<f64>,
 }
 
 impl EnsembleRun {
@@ -173,7 +190,14 @@ impl EnsembleRun {
             passages: Vec::new(),
             failed: 0,
             steps: 0,
+            cloud: Vec::with_capacity(2 * k * s.cloud.min(s.n) as usize),
         })
+    }
+
+    /// The kept positions of the swimmers done so far (`EnsembleSettings::cloud`): swimmer-major,
+    /// then sample, then x and y, in the rest frame.
+    pub fn cloud(&self) -> &[f64] {
+        &self.cloud
     }
 
     pub fn swimmers_done(&self) -> u32 {
@@ -201,6 +225,7 @@ impl EnsembleRun {
 
     fn add(&mut self, w: Swimmer) {
         self.steps += w.steps;
+        self.cloud.extend_from_slice(&w.xy);
         if !w.finite {
             self.failed += 1;
             return;
@@ -341,6 +366,8 @@ struct Swimmer {
     r_end: f64,
     finite: bool,
     steps: u64,
+    /// x and y at every sample when the swimmer is in the cloud, else empty
+    xy: Vec<f64>,
 }
 
 fn path<S: System<N>, const N: usize>(
@@ -349,6 +376,7 @@ fn path<S: System<N>, const N: usize>(
     at: Layout,
     s: &EnsembleSettings,
     rng: &mut Rng,
+    keep: bool,
 ) -> Swimmer {
     let samples = s.samples as usize;
     let per = s.steps_per_sample();
@@ -362,8 +390,12 @@ fn path<S: System<N>, const N: usize>(
         r_end: (x0 * x0 + y0 * y0).sqrt(),
         finite: true,
         steps: 0,
+        xy: if keep { vec![f64::NAN; 2 * samples] } else { Vec::new() },
     };
     w.cos[0] = 1.0;
+    if keep {
+        (w.xy[0], w.xy[1]) = (x0, y0);
+    }
     let r2_start = x0 * x0 + y0 * y0;
     if rc2.is_some_and(|c| r2_start > c) {
         w.passage = Some((0, 0.0));
@@ -390,6 +422,9 @@ fn path<S: System<N>, const N: usize>(
             w.finite = false;
             return w;
         }
+        if keep {
+            (w.xy[2 * k], w.xy[2 * k + 1]) = (y[at.x], y[at.y]);
+        }
         let (dx, dy) = (y[at.x] - x0, y[at.y] - y0);
         w.d2[k] = dx * dx + dy * dy;
         w.cos[k] = libm::cos(y[at.phi] - phi0);
@@ -407,6 +442,12 @@ pub fn run_parallel(
     s: &EnsembleSettings,
     threads: usize,
 ) -> Result<EnsembleStats, FieldError> {
+    Ok(run_blocks(p, ic, s, threads)?.stats())
+}
+
+/// `run_parallel`'s finished run, with its cloud.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_blocks(p: &Params, ic: &Initial, s: &EnsembleSettings, threads: usize) -> Result<EnsembleRun, FieldError> {
     use rayon::prelude::*;
     let whole = EnsembleRun::new(p, ic, s)?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
@@ -432,7 +473,7 @@ pub fn run_parallel(
             whole.next += 1;
         }
     }
-    Ok(whole.stats())
+    Ok(whole)
 }
 
 impl EnsembleRun {
@@ -440,14 +481,15 @@ impl EnsembleRun {
     fn swimmer(&mut self, k: u32) -> Swimmer {
         let mut rng = Rng::stream(self.p.seed, k as u64);
         let ic = start_of(&self.ic, &self.s, &mut rng);
+        let keep = k < self.s.cloud;
         match self.s.model {
             ModelKind::Inertial => {
                 let sys = Inertial::new(self.p);
-                path(&sys, sys.initial_state(&ic), ix_inertial(), &self.s, &mut rng)
+                path(&sys, sys.initial_state(&ic), ix_inertial(), &self.s, &mut rng, keep)
             }
             ModelKind::Overdamped => {
                 let sys = Overdamped::new(self.p);
-                path(&sys, sys.initial_state(&ic), ix_overdamped(), &self.s, &mut rng)
+                path(&sys, sys.initial_state(&ic), ix_overdamped(), &self.s, &mut rng, keep)
             }
         }
     }

@@ -369,4 +369,10 @@ impl EnsembleRunJs {
     pub fn stats(&self) -> String {
         serde_json::to_string(&self.run.stats()).unwrap_or_default()
     }
+
+    /// The kept positions of the cloud's swimmers done so far: swimmer-major, then sample, then
+    /// x and y (rest frame).
+    pub fn cloud(&self) -> Vec<f64> {
+        self.run.cloud().to_vec()
+    }
 }

@@ -213,3 +213,72 @@ fn probability_maps_refine_by_adding_realisations() {
         assert_eq!((c, n), (if det.codes[i] == 0 { 4 } else { 0 }, 4), "cell {i}");
     }
 }
+
+#[test]
+fn the_cloud_keeps_the_positions_of_its_swimmers() {
+    // ω = 0 without noise, overdamped: each swimmer swims straight on, R(t) = R(0) + v0 t n̂
+    // (eq. 5 with no torque), which the Heun scheme integrates exactly
+    let p = Params { omega: 0.0, v0: 1.5, ..Params::default() };
+    let ic = Initial { r0: 2.0, theta0: 0.3, phi0: 1.1, init_velocity: InitVelocity::Rest };
+    let s = EnsembleSettings {
+        model: ModelKind::Overdamped,
+        n: 4,
+        t_end: 10.0,
+        samples: 11,
+        dt: 0.05,
+        cutoff: None,
+        spread_phi: 0.5,
+        cloud: 3,
+        ..EnsembleSettings::default()
+    };
+    let mut run = EnsembleRun::new(&p, &ic, &s).unwrap();
+    run.run(u64::MAX);
+    let cloud = run.cloud();
+    assert_eq!(cloud.len(), 3 * 11 * 2);
+    let (x0, y0) = (2.0 * 0.3f64.cos(), 2.0 * 0.3f64.sin());
+    for w in 0..3 {
+        let at = |k: usize| (cloud[(w * 11 + k) * 2], cloud[(w * 11 + k) * 2 + 1]);
+        assert!((at(0).0 - x0).abs() < 1e-12 && (at(0).1 - y0).abs() < 1e-12);
+        // the swimmer's own direction, from its displacement at t = 1
+        let (dx, dy) = (at(1).0 - x0, at(1).1 - y0);
+        assert!((dx.hypot(dy) - 1.5).abs() < 1e-12, "speed {}", dx.hypot(dy));
+        let phi = dy.atan2(dx);
+        assert!((phi - 1.1).abs() <= 0.5 + 1e-12, "direction {phi} outside the cloud 1.1 ± 0.5");
+        for k in 0..11 {
+            let t = k as f64;
+            let (x, y) = at(k);
+            assert!(
+                (x - (x0 + 1.5 * t * phi.cos())).abs() < 1e-10 && (y - (y0 + 1.5 * t * phi.sin())).abs() < 1e-10,
+                "swimmer {w} at t = {t}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_cloud_is_the_swimmers_the_statistics_count_in_any_chunks() {
+    // one noisy swimmer: the MSD is its own |R(t) − R(0)|², from the kept positions, bit for bit
+    let p = Params { m: 0.2, gamma_r: 0.2, noise_t: 0.01, noise_r: 0.02, seed: 4, ..Params::default() };
+    let ic = Initial { r0: 2.0, ..Initial::default() };
+    let one = EnsembleSettings { n: 1, t_end: 20.0, samples: 21, dt: 0.02, cloud: 1, ..EnsembleSettings::default() };
+    let mut run = EnsembleRun::new(&p, &ic, &one).unwrap();
+    run.run(u64::MAX);
+    let (c, st) = (run.cloud().to_vec(), run.stats());
+    for k in 0..21 {
+        let (dx, dy) = (c[2 * k] - c[0], c[2 * k + 1] - c[1]);
+        assert_eq!(dx * dx + dy * dy, st.msd[k], "sample {k}");
+    }
+    // many swimmers in small chunks keep the same cloud as in one go; at most n are kept
+    let s = EnsembleSettings { n: 50, cloud: 80, ..one };
+    let mut whole = EnsembleRun::new(&p, &ic, &s).unwrap();
+    whole.run(u64::MAX);
+    let mut chunked = EnsembleRun::new(&p, &ic, &s).unwrap();
+    while !chunked.run(700) {}
+    assert_eq!(whole.cloud().len(), 50 * 21 * 2);
+    assert_eq!(
+        chunked.cloud().iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+        whole.cloud().iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+    );
+    let e = EnsembleRun::new(&p, &ic, &EnsembleSettings { cloud: 5000, ..s }).err().unwrap();
+    assert_eq!(e.field, "cloud");
+}

@@ -98,6 +98,7 @@ const analysis = new AnalysisSection(
   (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
+analysis.onCloud = (cloud) => trajectory.setCloud(cloud);
 trajectory.onAnalysed = (r) => {
   sequence.setAnalysis(r);
   analysis.setAnalysis(r);
@@ -112,6 +113,7 @@ Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
 Object.defineProperty(metrics, 'phase', { get: () => phase });
 Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 Object.defineProperty(metrics, 'analysis', { get: () => analysis });
+Object.defineProperty(metrics, 'cloud', { get: () => trajectory.cloudData });
 
 store.subscribe((_s, changed) => {
   if (changed.has('kernel')) {

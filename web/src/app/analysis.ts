@@ -12,6 +12,7 @@ import { MapController } from '../phase/controller';
 import { AccuracyView, PERIODS } from '../views/accuracy';
 import { PortraitView } from '../views/portrait';
 import { EnsembleView } from '../views/ensemble';
+import type { Cloud } from '../views/frames';
 import { StabilityView } from '../views/stability';
 import { CITATION, csvHeader, download } from './export';
 import { mapInputs } from './phase';
@@ -39,6 +40,8 @@ export class AnalysisSection {
   private stabilityBox: HTMLElement;
   private accuracyBox: HTMLElement;
   readonly ensemble: EnsembleView;
+  /** told the ensemble's cloud for the frames (null: a new ensemble started, or none) */
+  onCloud: (cloud: Omit<Cloud, 'tails'> | null) => void = () => {};
   private ensembleBox: HTMLElement;
 
   constructor(
@@ -145,6 +148,7 @@ export class AnalysisSection {
     }
     this.busy('ensemble', true);
     this.ensemble.busy(s.ensN);
+    this.onCloud(null);
     this.ensemble.showSweep(s.enssw);
     if (!s.enssw) this.engine.cancelSweep();
     let pending = s.enssw ? 2 : 1;
@@ -156,8 +160,12 @@ export class AnalysisSection {
       if (!now.ens) return;
       this.engine.ensemble(
         now,
-        (stats, done) => {
+        (stats, done, cloud) => {
           this.ensemble.update(stats, now.ensN, done);
+          if (cloud) {
+            const samples = stats.times.length;
+            this.onCloud({ xy: cloud, swimmers: cloud.length / (2 * samples), samples, tEnd: now.T, omega: coreParams(now).omega });
+          }
           if (done) finished();
         },
         (message) => {

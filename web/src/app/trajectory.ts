@@ -8,7 +8,7 @@ import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import { formatNumber } from '../state/url';
 import type { Store } from '../state/store';
 import { TrajectoryBuffer } from '../trajectory/buffer';
-import { FrameView, type Overlay } from '../views/frames';
+import { type Cloud, FrameView, type Overlay } from '../views/frames';
 import type { Messages } from '../views/messages';
 import { TheoryPanel } from '../views/theory';
 import { TimeSeriesView } from '../views/timeseries';
@@ -93,6 +93,7 @@ export class TrajectorySection {
       if (affects('trajectory', changed)) this.compute();
       if (affects('theory', changed)) this.analyse();
       if (changed.has('circ')) this.setOverlays(this.lastAnalysis);
+      if (changed.has('enscl') || changed.has('ens')) this.showCloud();
       // type sizes and colours come from the style sheet: redraw with the new ones
       if (changed.has('pres') || changed.has('theme') || changed.has('ui')) this.relayout();
     });
@@ -116,6 +117,26 @@ export class TrajectorySection {
     const model = s.model === 'overdamped' ? 'overdamped · ' : '';
     $('param-strip').textContent =
       `${model}m = ${n(s.m)}   γ = ${n(s.g)}   γ_R = ${n(s.gr)}   ·   R_int = ${n(s.R0)}   θ_int = ${n(s.th0, true)}   φ_int = ${n(s.ph0, true)}`;
+  }
+
+  private cloud: Omit<Cloud, 'tails'> | null = null;
+
+  /** The cloud the frames were given (for tests: the positions are the core's). */
+  get cloudData(): Omit<Cloud, 'tails'> | null {
+    return this.cloud;
+  }
+
+  /** The noise ensemble's cloud over both frames (null: none yet, or a new ensemble started). */
+  setCloud(cloud: Omit<Cloud, 'tails'> | null): void {
+    this.cloud = cloud;
+    this.showCloud();
+  }
+
+  private showCloud(): void {
+    const s = this.store.get();
+    const c = this.cloud && s.ens && s.enscl !== 'off' ? { ...this.cloud, tails: s.enscl === 'tails' } : null;
+    this.rest.setCloud(c);
+    this.rotating.setCloud(c);
   }
 
   /** The analysis views follow the trajectory once they exist. */
@@ -148,8 +169,8 @@ export class TrajectorySection {
 
   private showTime(t: number): void {
     const i = this.buffer.indexAt(t);
-    this.rest.show(i);
-    this.rotating.show(i);
+    this.rest.show(i, t);
+    this.rotating.show(i, t);
     this.follower?.show(i);
     $('clock').textContent = `t = ${t.toFixed(1)} / ${this.store.get().T}`;
     this.series.setCursor(t);

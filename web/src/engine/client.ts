@@ -39,6 +39,8 @@ export function trajectorySettings(s: State): TrajectorySettings {
 const ENSEMBLE_SAMPLES = 201;
 /** The ensembles' stochastic Heun step. */
 export const ENSEMBLE_DT = 0.01;
+/** Swimmers of an ensemble whose positions the frames animate (the first ones). */
+export const CLOUD_SWIMMERS = 256;
 
 /** How the page runs an ensemble: the state's model, T and cut-off, N and the cloud (ensemble.rs). */
 export function ensembleSettings(s: State): EnsembleSettings {
@@ -52,6 +54,7 @@ export function ensembleSettings(s: State): EnsembleSettings {
     spread_r: s.ensdr,
     spread_phi: s.ensdp,
     bins: 40,
+    cloud: Math.min(s.ensN, CLOUD_SWIMMERS),
   };
 }
 
@@ -129,10 +132,10 @@ export class EngineClient {
   }
 
   private ensembleId = 0;
-  private onEnsemble: ((stats: EnsembleStats, done: boolean) => void) | null = null;
+  private onEnsemble: ((stats: EnsembleStats, done: boolean, cloud?: Float64Array) => void) | null = null;
 
   /** A noise ensemble for the state; any running one is cancelled. Its statistics stream in. */
-  ensemble(state: State, onStats: (stats: EnsembleStats, done: boolean) => void, onError: (m: string) => void): void {
+  ensemble(state: State, onStats: (stats: EnsembleStats, done: boolean, cloud?: Float64Array) => void, onError: (m: string) => void): void {
     if (this.ensembleId) this.send({ type: 'cancel', id: this.ensembleId });
     const id = this.nextId++;
     this.ensembleId = id;
@@ -156,7 +159,7 @@ export class EngineClient {
       id,
       params: coreParams(state),
       initial: coreInitial(state),
-      settings: { ...ensembleSettings(state), n, samples: 2 },
+      settings: { ...ensembleSettings(state), n, samples: 2, cloud: 0 },
       noiseR,
     });
   }
@@ -205,7 +208,7 @@ export class EngineClient {
         if (msg.id === this.stabilityId) this.onStability?.(msg.rows, msg.done, msg.transitions);
         break;
       case 'ensemble':
-        if (msg.id === this.ensembleId) this.onEnsemble?.(msg.stats, msg.done);
+        if (msg.id === this.ensembleId) this.onEnsemble?.(msg.stats, msg.done, msg.cloud);
         break;
       case 'ensembleSweep':
         if (msg.id === this.sweepId) this.onSweep?.(msg.points, msg.done);

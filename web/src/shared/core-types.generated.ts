@@ -207,7 +207,12 @@ spread_r: number, spread_phi: number,
 /**
  * the bins of P(R) at T
  */
-bins: number, };
+bins: number, 
+/**
+ * the first `cloud` swimmers keep their positions at every sample (the page's animated
+ * cloud); 0: none
+ */
+cloud: number, };
 
 export type EnsembleStats = { times: Array<number>, 
 /**

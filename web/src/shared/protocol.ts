@@ -75,7 +75,9 @@ export interface Responses {
   stability: { id: number; rows: StabilityRow[]; done: boolean; transitions: Transition[] | null };
   transitions: { id: number; transitions: Transition[] };
   /** the statistics of the swimmers done so far */
-  ensemble: { id: number; stats: EnsembleStats; done: boolean };
+  /** `cloud`: once, as soon as the cloud's swimmers are done: their x, y at every sample
+   *  (swimmer-major, EnsembleRun::cloud) */
+  ensemble: { id: number; stats: EnsembleStats; done: boolean; cloud?: Float64Array };
   /** the sweep's points so far */
   ensembleSweep: { id: number; points: SweepPoint[]; done: boolean };
   /** a tile is done, or was dropped by a `cancelTiles` */

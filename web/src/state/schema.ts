@@ -76,6 +76,8 @@ export interface State {
   /** the cloud: R_int ± ensdr, φ_int ± ensdp */
   ensdr: number;
   ensdp: number;
+  /** the ensemble's first swimmers as a moving cloud in both frames: points, points with tails, or none */
+  enscl: 'points' | 'tails' | 'off';
   /** beside the ensemble: the fraction confined at T against D_r */
   enssw: boolean;
   /** beside the noise-free phase diagram: the probability of confinement over noisy realisations */
@@ -241,6 +243,7 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   ensN: 512,
   ensdr: 0,
   ensdp: 0,
+  enscl: 'points',
   enssw: false,
   pmap: false,
   pK: 32,
@@ -740,6 +743,16 @@ export const FIELDS: readonly Field[] = [
     max: 100,
     slider: { min: 0, max: PI },
     help: 'the swimmers start with φ_int uniform in φ_int ± Δφ',
+  },
+  {
+    kind: 'enum',
+    key: 'enscl',
+    category: 'view',
+    affects: [],
+    label: 'Cloud in the frames',
+    options: ['points', 'tails', 'off'],
+    optionLabels: { points: 'points', tails: 'points with short tails', off: 'off' },
+    help: 'the first 256 swimmers of the ensemble move with the clock in the rest and the rotating frame',
   },
   {
     kind: 'bool',

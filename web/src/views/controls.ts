@@ -20,7 +20,7 @@ export const GROUPS: readonly Group[] = [
   // the interface level in an open group: ui=basic can always be left from the page
   { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play', 'ui'], open: true },
   { title: 'More parameters', keys: ['v0', 'mu', 'w', 'l', 'M'] },
-  { title: 'Noise', keys: ['Dt', 'Dr', 'seed', 'ens', 'ensN', 'ensdr', 'ensdp', 'enssw', 'pmap', 'pK'] },
+  { title: 'Noise', keys: ['Dt', 'Dr', 'seed', 'ens', 'ensN', 'ensdr', 'ensdp', 'enscl', 'enssw', 'pmap', 'pK'] },
   { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'refine', 'kernel', 'tomo'] },
   { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
   { title: 'Display', keys: ['pres', 'theme', 'embed'] },

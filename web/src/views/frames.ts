@@ -27,6 +27,20 @@ export interface Initial {
   phi: number;
 }
 
+/** An ensemble's swimmers, moving with the clock (issue #15): their rest-frame positions at
+ *  `samples` times evenly spaced on [0, tEnd], swimmer-major, x then y. */
+export interface Cloud {
+  xy: Float64Array;
+  swimmers: number;
+  samples: number;
+  tEnd: number;
+  omega: number;
+  tails: boolean;
+}
+
+/** Samples behind each point of a cloud with tails. */
+const TAIL_SAMPLES = 4;
+
 export interface FrameOptions {
   kind: FrameKind;
   title: string;
@@ -63,6 +77,9 @@ export class FrameView {
   private geometry: Geometry = { l: 1, mu: 1, omega: 1 };
   private initial: Initial = { x: 0, y: 0, phi: 0 };
   private index = -1;
+  /** the clock (the cloud follows it between samples) */
+  private time = 0;
+  private cloud: Cloud | null = null;
   /** the whole path, drawn once per data change; each frame adds the trail on top */
   private pathCache = document.createElement('canvas');
   private pathDirty = true;
@@ -274,10 +291,81 @@ export class FrameView {
       });
   }
 
-  /** Show the state at sample `index` (−1: the initial condition only). */
-  show(index: number): void {
+  /** Show the state at sample `index` (−1: the initial condition only) and clock `t`. */
+  show(index: number, t = 0): void {
     this.index = index;
+    this.time = t;
     this.draw();
+  }
+
+  /** An ensemble's cloud of swimmers over the path (null: none). */
+  setCloud(cloud: Cloud | null): void {
+    this.cloud = cloud;
+    this.root.dataset.cloud = String(cloud?.swimmers ?? 0);
+    this.draw();
+  }
+
+  /**
+   * Swimmer w at time t, in this frame: between two samples interpolated in polar coordinates
+   * (a swimmer circling the centre stays on its circle between samples a radian apart), then
+   * turned by −ωt in the rotating frame (x′ + iy′ = e^{−iωt}(x + iy)).
+   */
+  private cloudPoint(c: Cloud, w: number, t: number): [number, number] | null {
+    const u = Math.max(0, Math.min(c.samples - 1, (t / c.tEnd) * (c.samples - 1)));
+    const k = Math.min(c.samples - 2, Math.floor(u));
+    const f = u - k;
+    const at = (w * c.samples + k) * 2;
+    const [xa, ya, xb, yb] = [c.xy[at], c.xy[at + 1], c.xy[at + 2], c.xy[at + 3]];
+    if (!Number.isFinite(xa + ya + xb + yb)) return null;
+    const ra = Math.hypot(xa, ya);
+    const rb = Math.hypot(xb, yb);
+    const aa = Math.atan2(ya, xa);
+    let d = Math.atan2(yb, xb) - aa;
+    d -= 2 * Math.PI * Math.round(d / (2 * Math.PI));
+    const r = ra + f * (rb - ra);
+    const a = aa + f * d - (this.opts.kind === 'rotating' ? c.omega * t : 0);
+    return [r * Math.cos(a), r * Math.sin(a)];
+  }
+
+  private drawCloud(ctx: CanvasRenderingContext2D, dpr: number): void {
+    const c = this.cloud;
+    if (!c || c.swimmers === 0) return;
+    const style = getComputedStyle(this.root);
+    const colour = style.getPropertyValue('--cloud').trim() || 'rgba(208, 49, 45, 0.55)';
+    const [x0, x1] = this.x.range();
+    const [y1, y0] = this.y.range();
+    ctx.save();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.beginPath();
+    ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    ctx.clip();
+    const t = this.time;
+    const step = c.tEnd / (c.samples - 1);
+    const dot = Math.max(1.8, (parseFloat(style.getPropertyValue('--path-width')) || 1.6) * 1.3);
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = dot * 0.6;
+    for (let w = 0; w < c.swimmers; w++) {
+      const p = this.cloudPoint(c, w, t);
+      if (!p) continue;
+      const [px, py] = [this.x(p[0]), this.y(p[1])];
+      if (c.tails && t > 0) {
+        ctx.beginPath();
+        ctx.moveTo(px, py);
+        for (let j = 1; j <= TAIL_SAMPLES * 4; j++) {
+          const q = this.cloudPoint(c, w, Math.max(0, t - (j * step) / 4));
+          if (!q) break;
+          ctx.lineTo(this.x(q[0]), this.y(q[1]));
+        }
+        ctx.globalAlpha = 0.45;
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+      }
+      ctx.beginPath();
+      ctx.arc(px, py, dot, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+    ctx.restore();
   }
 
   private point(i: number): [number, number, number] {
@@ -406,7 +494,10 @@ export class FrameView {
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
-    if (n < 2) return;
+    if (n < 2) {
+      this.drawCloud(ctx, dpr);
+      return;
+    }
     ctx.drawImage(this.pathCache, 0, 0);
     // the first use of a new path rasterises it: that is the cost to space out
     if (rebuilt) this.nextPathAt = performance.now() + 4 * (performance.now() - now);
@@ -426,6 +517,7 @@ export class FrameView {
       }
       ctx.drawImage(this.pastCache, 0, 0);
     }
+    this.drawCloud(ctx, dpr);
   }
 
   /**

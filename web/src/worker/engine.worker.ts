@@ -109,7 +109,7 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
 }
 
 /** The running ensemble: swimmers in chunks of about CHUNK_MS, its statistics posted after each. */
-let ensemble: { id: number; run: EnsembleRun } | null = null;
+let ensemble: { id: number; run: EnsembleRun; cloud: number; cloudSent: boolean } | null = null;
 /** Swimmer-steps per call between clock checks. */
 const ENSEMBLE_STEPS = 20_000;
 
@@ -118,13 +118,19 @@ function stopEnsemble(): void {
   ensemble = null;
 }
 
-function pumpEnsemble(job: { id: number; run: EnsembleRun }): void {
+function pumpEnsemble(job: NonNullable<typeof ensemble>): void {
   if (ensemble !== job) return;
   const start = performance.now();
   let done = false;
   do done = job.run.run(ENSEMBLE_STEPS);
   while (!done && performance.now() - start < 4 * CHUNK_MS);
-  post({ type: 'ensemble', id: job.id, stats: JSON.parse(job.run.stats()), done });
+  // the cloud's swimmers come first: their positions go to the frames once, while the rest run
+  const stats = JSON.parse(job.run.stats());
+  if (!job.cloudSent && job.cloud > 0 && job.run.swimmersDone() >= job.cloud) {
+    job.cloudSent = true;
+    const cloud = job.run.cloud();
+    post({ type: 'ensemble', id: job.id, stats, done, cloud }, [cloud.buffer]);
+  } else post({ type: 'ensemble', id: job.id, stats, done });
   if (done) stopEnsemble();
   else setTimeout(() => pumpEnsemble(job), 0);
 }
@@ -171,7 +177,7 @@ function handle(req: Request): void {
       stopEnsemble();
       try {
         const run = new EnsembleRun(JSON.stringify(req.params), JSON.stringify(req.initial), JSON.stringify(req.settings));
-        ensemble = { id: req.id, run };
+        ensemble = { id: req.id, run, cloud: req.settings.cloud, cloudSent: false };
         pumpEnsemble(ensemble);
       } catch (e) {
         post({ type: 'error', id: req.id, ...failureOf(e) });

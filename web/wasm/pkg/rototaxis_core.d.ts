@@ -20,6 +20,11 @@ export class AccuracyTile {
 export class EnsembleRun {
     free(): void;
     [Symbol.dispose](): void;
+    /**
+     * The kept positions of the cloud's swimmers done so far: swimmer-major, then sample, then
+     * x and y (rest frame).
+     */
+    cloud(): Float64Array;
     constructor(params: string, initial: string, settings: string);
     /**
      * Integrate whole swimmers until about `step_budget` steps are spent; true when all are done.
@@ -199,6 +204,7 @@ export interface InitOutput {
     readonly accuracytile_values: (a: number) => [number, number];
     readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly engineVersion: () => [number, number];
+    readonly ensemblerun_cloud: (a: number) => [number, number];
     readonly ensemblerun_new: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
     readonly ensemblerun_run: (a: number, b: number) => number;
     readonly ensemblerun_stats: (a: number) => [number, number];

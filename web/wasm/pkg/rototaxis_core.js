@@ -58,6 +58,17 @@ export class EnsembleRun {
         wasm.__wbg_ensemblerun_free(ptr, 0);
     }
     /**
+     * The kept positions of the cloud's swimmers done so far: swimmer-major, then sample, then
+     * x and y (rest frame).
+     * @returns {Float64Array}
+     */
+    cloud() {
+        const ret = wasm.ensemblerun_cloud(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
      * @param {string} params
      * @param {string} initial
      * @param {string} settings

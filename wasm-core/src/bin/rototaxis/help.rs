@@ -47,6 +47,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
   --cutoff C         radius whose first passage is an escape (default 50; none: no cut-off)
   --ic-spread-r DR --ic-spread-phi DPHI   starts uniform within R0 ± DR, phi0 ± DPHI
   --bins B           bins of P(R) at T (default 40)
+  --cloud C          also \"cloud\": x, y of the first C swimmers at every sample (swimmer-major;
+                     null after a swimmer's state stopped being finite; at most 4096)
   --threads K        threads (the result does not depend on them)
   noise: --noise-t D --noise-r D --seed K (f = gamma sqrt(2 D_t) xi, g = gamma_R sqrt(2 D_r) xi)",
     ),

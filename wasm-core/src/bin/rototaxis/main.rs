@@ -217,11 +217,15 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
         spread_r: f.f64("ic-spread-r", 0.0)?,
         spread_phi: f.f64("ic-spread-phi", 0.0)?,
         bins: f.uint("bins", d.bins as u64, 1, 10_000)? as u32,
+        cloud: f.uint("cloud", 0, 0, ensemble::CLOUD_MAX as u64)? as u32,
     };
     let threads = f.uint("threads", 1, 1, 256)? as usize;
-    let stats = ensemble::run_parallel(&p, &ic, &s, threads)?;
-    let mut v = serde_json::to_value(&stats).unwrap_or(Value::Null);
+    let run = ensemble::run_blocks(&p, &ic, &s, threads)?;
+    let mut v = serde_json::to_value(run.stats()).unwrap_or(Value::Null);
     if let Value::Object(o) = &mut v {
+        if s.cloud > 0 {
+            o.insert("cloud".into(), json!(run.cloud()));
+        }
         o.insert("settings".into(), json!(s));
         o.insert("params".into(), params_json(&p));
         o.insert("initial".into(), json!(ic));

@@ -17,8 +17,8 @@ export interface Legibility {
 export function legibility(page: Page, scope = '.views'): Promise<Legibility> {
   return page.evaluate((root) => {
     // labels (ticks, Plotly's annotations such as the m* lines) and titles
-    const TICK = '.tick text, .xtick text, .ytick text, .y2tick text, .y3tick text, .annotation-text';
-    const TITLE = '.map-title, .axis-label, .frame-title, .gtitle, .xtitle, .ytitle, .y2title, .y3title';
+    const TICK = '.tick text, .xtick text, .ytick text, .y2tick text, .y3tick text, .annotation-text, .ensemble-mark-label';
+    const TITLE = '.map-title, .axis-label, .frame-title, .ensemble-title, .gtitle, .xtitle, .ytitle, .y2title, .y3title';
     const visible = (e: Element) => {
       const r = e.getBoundingClientRect();
       return r.width > 0 && r.height > 0 && (e as HTMLElement).closest('[hidden]') === null && getComputedStyle(e).visibility !== 'hidden';
@@ -26,7 +26,12 @@ export function legibility(page: Page, scope = '.views'): Promise<Legibility> {
     const name = (e: Element) => `${e.closest('[id]')?.id ?? '?'}:"${(e.textContent ?? '').trim().slice(0, 30)}"`;
     const scopeEl = document.querySelector(root)!;
     const texts = [...scopeEl.querySelectorAll('svg text')].filter(visible).filter((e) => (e.textContent ?? '').trim() !== '');
-    const sizes = (sel: string) => texts.filter((e) => e.matches(sel)).map((e) => parseFloat(getComputedStyle(e).fontSize));
+    // the size on screen: the CSS size times the scale of the text's SVG user units (a viewBox)
+    const onScreen = (e: Element) => {
+      const ctm = (e as SVGGraphicsElement).getScreenCTM?.();
+      return parseFloat(getComputedStyle(e).fontSize) * (ctm ? Math.hypot(ctm.a, ctm.b) : 1);
+    };
+    const sizes = (sel: string) => texts.filter((e) => e.matches(sel)).map(onScreen);
     const clipped: string[] = [];
     const overprinted: string[] = [];
     const bySvg = new Map<Element, DOMRect[]>();

@@ -3,7 +3,7 @@
 // and the theme; the theme can be changed from the keyboard.
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { PRESETS } from '../../web/src/state/presets';
+import { CLAIMS, PRESETS } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle, watch } from './browser';
 import { legibility } from './legibility';
@@ -53,7 +53,7 @@ function expectSameBoxes(got: Record<string, Box[]>, want: Record<string, Box[]>
 async function open(query: string, viewport: { width: number; height: number }): Promise<Page> {
   const page = await env.browser.newPage({ viewport });
   await page.goto(`${env.url}${query}`);
-  await waitIdle(page);
+  await waitIdle(page, 120_000);
   return page;
 }
 
@@ -218,6 +218,20 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
       expect(read.smallestTitle).toBeGreaterThanOrEqual(26);
       expect(read.clipped).toEqual([]);
       expect(read.overprinted).toEqual([]);
+      await page.close();
+    });
+  }
+
+  // the paper's claims put to the test: the noise ensemble, its D_r sweep, the probability map
+  for (const claim of CLAIMS) {
+    it(`${claim.id}: every label ≥ 22 px and title ≥ 26 px, none clipped or overprinted`, async () => {
+      const page = await open(`${claim.query}&pres=1&theme=projector#${claim.view}`, { width: 1920, height: 1080 });
+      const read = await legibility(page);
+      expect(read.smallestTick).toBeGreaterThanOrEqual(22);
+      expect(read.smallestTitle).toBeGreaterThanOrEqual(26);
+      expect(read.clipped).toEqual([]);
+      expect(read.overprinted).toEqual([]);
+      await page.screenshot({ path: `test-results/presentation-${claim.id}.png` });
       await page.close();
     });
   }

@@ -15,7 +15,15 @@ interface Panel {
 
 const W = 320;
 const H = 200;
-const M = { top: 26, right: 12, bottom: 38, left: 52 };
+const M = { top: 26, right: 12, bottom: 42, left: 52 };
+/** The x axis title's baseline: clear of the tick labels in presentation mode's larger type. */
+const LABEL_Y = H - 3;
+
+/** Short tick labels: SI prefixes (20M, not 20,000,000), and exponents past the prefixes (the MSD
+ *  of escaping swimmers grows like e^{2t}: 2e+44, not 200000000000000000000Y). */
+function tickSpec(max: number): string {
+  return Math.abs(max) >= 1e15 ? '.0e' : '~s';
+}
 
 export class EnsembleView {
   readonly root: HTMLElement;
@@ -105,13 +113,18 @@ export class EnsembleView {
       .append('g')
       .attr('class', 'axis')
       .attr('transform', `translate(0,${H - M.bottom})`)
-      .call(d3.axisBottom(x).ticks(4, '.0e'));
-    svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4));
+      .call(d3.axisBottom(x).tickValues([1e-14, 1e-10, 1e-6, 1e-2]).tickFormat(d3.format('.0e')));
+    // no label at 0: it would meet the first D_r label in the corner
+    svg
+      .append('g')
+      .attr('class', 'axis')
+      .attr('transform', `translate(${M.left},0)`)
+      .call(d3.axisLeft(y).tickValues([0.25, 0.5, 0.75, 1]));
     svg
       .append('text')
       .attr('class', 'axis-label')
       .attr('x', (M.left + W - M.right) / 2)
-      .attr('y', H - 6)
+      .attr('y', LABEL_Y)
       .attr('text-anchor', 'middle')
       .text('D_r (log)');
     const se = (p: SweepPoint) => 2 * Math.sqrt((p.confined * (1 - p.confined)) / Math.max(1, p.n));
@@ -192,13 +205,18 @@ export class EnsembleView {
       .attr('class', 'axis')
       .attr('transform', `translate(0,${H - M.bottom})`)
       .call(d3.axisBottom(x).ticks(4));
-    // short tick labels (20M, not 20,000,000): they fit the margin in large type too
-    p.svg.append('g').attr('class', 'axis').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(4, '~s'));
+    // short tick labels: they fit the margin in large type too
+    const top = Math.max(...y.domain().map(Math.abs));
+    p.svg
+      .append('g')
+      .attr('class', 'axis')
+      .attr('transform', `translate(${M.left},0)`)
+      .call(d3.axisLeft(y).ticks(4, tickSpec(top)));
     p.svg
       .append('text')
       .attr('class', 'axis-label')
       .attr('x', (M.left + W - M.right) / 2)
-      .attr('y', H - 6)
+      .attr('y', LABEL_Y)
       .attr('text-anchor', 'middle')
       .text(xLabel);
   }
@@ -256,7 +274,7 @@ export class EnsembleView {
       ['b', this.marks.b],
     ];
     // the beyond count in the title: escaped swimmers lie past the cut-off, off this axis
-    p.svg.select('.ensemble-title').text(`${p.title}${s.r_histogram.beyond > 0 ? ` (${s.r_histogram.beyond} beyond the cut-off)` : ''}`);
+    p.svg.select('.ensemble-title').text(`${p.title}${s.r_histogram.beyond > 0 ? ` · ${s.r_histogram.beyond} beyond` : ''}`);
     let row = 0;
     for (const [label, r] of marks) {
       if (r === null || !(r >= edges[0] && r <= edges[edges.length - 1])) continue;

@@ -37,6 +37,7 @@ pub mod classify;
 pub mod ensemble;
 pub mod limit_cycles;
 pub mod overdamped;
+pub mod planes;
 
 #[cfg(target_arch = "wasm32")]
 mod wasm;

@@ -190,6 +190,49 @@ impl RealizationTileRun {
     }
 }
 
+/// A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+#[wasm_bindgen(js_name = stabilityTile)]
+pub fn stability_tile(params: &str, axes: &str, rect: &str) -> Result<Vec<u8>, JsError> {
+    let p: Params = parse("params", params)?;
+    let a: crate::planes::PlaneAxes = parse("axes", axes)?;
+    let r: TileRect = parse("rect", rect)?;
+    crate::planes::stability_tile(&p, &a, &r).map_err(field)
+}
+
+/// A block of the confinement plane in progress: per point the confined fraction of a map of
+/// initial conditions, run in chunks like `TileRun`.
+#[wasm_bindgen]
+pub struct FractionTileRun {
+    job: crate::planes::FractionJob,
+}
+
+#[wasm_bindgen]
+impl FractionTileRun {
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: &str, axes: &str, rect: &str, grid: &str, settings: &str) -> Result<FractionTileRun, JsError> {
+        let p: Params = parse("params", params)?;
+        let a: crate::planes::PlaneAxes = parse("axes", axes)?;
+        let r: TileRect = parse("rect", rect)?;
+        let g: Grid = parse("grid", grid)?;
+        let s: ClassifySettings = parse("settings", settings)?;
+        Ok(FractionTileRun { job: crate::planes::FractionJob::new(&p, &a, &r, &g, &s).map_err(field)? })
+    }
+
+    /// Spend about `step_budget` integration steps; true when the block is complete.
+    pub fn run(&mut self, step_budget: f64) -> bool {
+        self.job.run(step_budget.max(1.0) as u64)
+    }
+
+    pub fn steps(&self) -> f64 {
+        self.job.steps as f64
+    }
+
+    /// The confined fraction per point, row-major within the block.
+    pub fn fractions(&self) -> Vec<f64> {
+        self.job.fractions.clone()
+    }
+}
+
 /// The theory panel: κ0, R*, the linear frequency, the invariant and every circle with its
 /// stability, as JSON.
 #[wasm_bindgen(js_name = analysis)]

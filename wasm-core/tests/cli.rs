@@ -233,3 +233,128 @@ fn ensemble_prints_the_contracted_keys() {
     assert!((last - (50 - escaped) as f64 / 50.0).abs() < 1e-12);
     assert!(v["mfpt"].get("mean").is_some() && v["mfpt"].get("ci95").is_some());
 }
+
+#[test]
+fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
+    let s = json(&[
+        "stability-map",
+        "--gamma",
+        "0.5",
+        "--mu",
+        "1",
+        "--m-min",
+        "0.05",
+        "--m-max",
+        "0.45",
+        "--gr-min",
+        "0.2",
+        "--gr-max",
+        "0.3",
+        "--nx",
+        "5",
+        "--ny",
+        "3",
+    ]);
+    assert_eq!(s["m"].as_array().unwrap().len(), 5);
+    assert_eq!(s["m"][0], 0.05);
+    assert_eq!(s["m"][4], 0.45);
+    assert_eq!(
+        s["gamma_r"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect::<Vec<_>>(),
+        vec![0.2, 0.25, 0.3]
+    );
+    let codes = s["codes"].as_array().unwrap();
+    assert_eq!(codes.len(), 15);
+    assert!(codes.iter().all(|c| c.as_u64().unwrap() < 16));
+    // fraction-map's point (m = 0.2, γ_R = 0.25) is phase-diagram's confined_fraction, bit for bit
+    let f = json(&[
+        "fraction-map",
+        "--gamma",
+        "0.5",
+        "--m-list",
+        "0.1,0.2",
+        "--gr-list",
+        "0.25",
+        "--ic-n",
+        "10",
+        "--t",
+        "60",
+        "--threads",
+        "2",
+    ]);
+    let pd = json(&[
+        "phase-diagram",
+        "--gamma",
+        "0.5",
+        "--m",
+        "0.2",
+        "--gamma-r",
+        "0.25",
+        "--nx",
+        "10",
+        "--ny",
+        "10",
+        "--t",
+        "60",
+    ]);
+    assert_eq!(f["confined_fraction"][1], pd["confined_fraction"]);
+    assert_eq!(f["gamma_r"][0], 0.25);
+    for (args, expected) in [
+        (&["stability-map", "--m-min", "-1"][..], "--m-min: -1 is not allowed"),
+        (&["stability-map", "--gr-min", "0.5", "--gr-max", "0.1"][..], "--gr-max: 0.1 is not allowed"),
+        (&["fraction-map", "--ic-n", "0"][..], "--ic-n: '0' is not allowed"),
+        (&["fraction-map", "--m-list", "0.1,x"][..], "--m-list: '0.1,x' is not allowed"),
+        (&["fraction-map", "--shard", "4/3"][..], "--shard: '4/3' is not allowed"),
+    ] {
+        let (code, out, err) = rototaxis(args);
+        assert_eq!((code, out.is_empty(), err.lines().count()), (2, true, 1), "{args:?}: {err}");
+        assert!(err.contains(expected), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn shards_merge_into_the_bits_of_one_run() {
+    let dir = std::env::temp_dir().join(format!("rototaxis-shards-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let runs: [&[&str]; 2] = [
+        &["phase-diagram", "--nx", "14", "--ny", "11", "--m", "0.15", "--t", "80"],
+        &[
+            "fraction-map",
+            "--m-min",
+            "0.1",
+            "--m-max",
+            "0.3",
+            "--nx",
+            "3",
+            "--gr-list",
+            "0.2,0.25",
+            "--ic-n",
+            "8",
+            "--t",
+            "60",
+        ],
+    ];
+    for (r, args) in runs.iter().enumerate() {
+        let (code, whole, err) = rototaxis(args);
+        assert_eq!(code, 0, "{err}");
+        let mut files = Vec::new();
+        // three shards, given to merge out of order
+        for k in [3, 1, 2] {
+            let shard = format!("{k}/3");
+            let (code, out, err) = rototaxis(&[args, &["--shard", &shard][..]].concat());
+            assert_eq!(code, 0, "{err}");
+            let path = dir.join(format!("run{r}-{k}.json"));
+            std::fs::write(&path, out).unwrap();
+            files.push(path.to_string_lossy().into_owned());
+        }
+        let mut merge = vec!["merge"];
+        merge.extend(files.iter().map(String::as_str));
+        let (code, merged, err) = rototaxis(&merge);
+        assert_eq!(code, 0, "{err}");
+        assert_eq!(merged, whole, "{}: the merged JSON is the one run's, byte for byte", args[0]);
+        // a missing shard is named
+        let (code, _, err) = rototaxis(&merge[..3]);
+        assert_eq!(code, 2);
+        assert!(err.contains("2 shards given, the run has 3"), "{err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -8,6 +8,7 @@ use rototaxis_core::ensemble::{EnsembleSettings, EnsembleStats, FirstPassage, Hi
 use rototaxis_core::limit_cycles::{Branch, Circle, Eigen, Stability, Transition};
 use rototaxis_core::overdamped::{LinearAccuracy, Summary};
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
+use rototaxis_core::planes::{PlaneAxes, PlaneY};
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
 use rototaxis_core::Analysis;
 use ts_rs::{Config, TS};
@@ -41,6 +42,8 @@ fn generated() -> String {
         EnsembleStats::decl(&cfg),
         Histogram::decl(&cfg),
         FirstPassage::decl(&cfg),
+        PlaneAxes::decl(&cfg),
+        PlaneY::decl(&cfg),
     ];
     let mut out = String::from(
         "// Generated from the Rust types by ts-rs (wasm-core/tests/ts_bindings.rs; `npm run gen`): do not edit.\n\

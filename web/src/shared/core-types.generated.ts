@@ -255,3 +255,7 @@ edges: Array<number>, counts: Array<number>,
 beyond: number, };
 
 export type FirstPassage = { mean: number | null, ci95: [number, number] | null, escaped: number, };
+
+export type PlaneAxes = { m_min: number, m_max: number, nx: number, y: PlaneY, y_min: number, y_max: number, ny: number, v0_follows_gamma: boolean, };
+
+export type PlaneY = "gamma_r" | "gamma";

@@ -39,6 +39,25 @@ export class EnsembleRun {
 }
 
 /**
+ * A block of the confinement plane in progress: per point the confined fraction of a map of
+ * initial conditions, run in chunks like `TileRun`.
+ */
+export class FractionTileRun {
+    free(): void;
+    [Symbol.dispose](): void;
+    /**
+     * The confined fraction per point, row-major within the block.
+     */
+    fractions(): Float64Array;
+    constructor(params: string, axes: string, rect: string, grid: string, settings: string);
+    /**
+     * Spend about `step_budget` integration steps; true when the block is complete.
+     */
+    run(step_budget: number): boolean;
+    steps(): number;
+}
+
+/**
  * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
  */
 export class Portrait {
@@ -180,6 +199,11 @@ export function schema(): string;
 export function stabilityCurve(params: string, masses: Float64Array | number[]): string;
 
 /**
+ * A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+ */
+export function stabilityTile(params: string, axes: string, rect: string): Uint8Array;
+
+/**
  * Every m in [m_min, m_max] where Re λ* of a branch crosses zero, as JSON.
  */
 export function transitions(params: string, m_min: number, m_max: number, n: number): string;
@@ -195,6 +219,7 @@ export interface InitOutput {
     readonly memory: WebAssembly.Memory;
     readonly __wbg_accuracytile_free: (a: number, b: number) => void;
     readonly __wbg_ensemblerun_free: (a: number, b: number) => void;
+    readonly __wbg_fractiontilerun_free: (a: number, b: number) => void;
     readonly __wbg_portrait_free: (a: number, b: number) => void;
     readonly __wbg_realizationtilerun_free: (a: number, b: number) => void;
     readonly __wbg_tilerun_free: (a: number, b: number) => void;
@@ -210,6 +235,10 @@ export interface InitOutput {
     readonly ensemblerun_stats: (a: number) => [number, number];
     readonly ensemblerun_steps: (a: number) => number;
     readonly ensemblerun_swimmersDone: (a: number) => number;
+    readonly fractiontilerun_fractions: (a: number) => [number, number];
+    readonly fractiontilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number) => [number, number, number];
+    readonly fractiontilerun_run: (a: number, b: number) => number;
+    readonly fractiontilerun_steps: (a: number) => number;
     readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
     readonly portrait: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
     readonly portrait_alphaCentres: (a: number) => [number, number];
@@ -228,6 +257,7 @@ export interface InitOutput {
     readonly realizationtilerun_steps: (a: number) => number;
     readonly schema: () => [number, number];
     readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
+    readonly stabilityTile: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number, number];
     readonly tilerun_cellsDone: (a: number) => number;
     readonly tilerun_codes: (a: number) => [number, number];
     readonly tilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number) => [number, number, number];

@@ -139,6 +139,86 @@ export class EnsembleRun {
 if (Symbol.dispose) EnsembleRun.prototype[Symbol.dispose] = EnsembleRun.prototype.free;
 
 /**
+ * A block of the confinement plane in progress: per point the confined fraction of a map of
+ * initial conditions, run in chunks like `TileRun`.
+ */
+export class FractionTileRun {
+    __destroy_into_raw() {
+        const ptr = this.__wbg_ptr;
+        this.__wbg_ptr = 0;
+        FractionTileRunFinalization.unregister(this);
+        return ptr;
+    }
+    free() {
+        const ptr = this.__destroy_into_raw();
+        wasm.__wbg_fractiontilerun_free(ptr, 0);
+    }
+    /**
+     * The confined fraction per point, row-major within the block.
+     * @returns {Float64Array}
+     */
+    fractions() {
+        const ret = wasm.fractiontilerun_fractions(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * @param {string} params
+     * @param {string} axes
+     * @param {string} rect
+     * @param {string} grid
+     * @param {string} settings
+     */
+    constructor(params, axes, rect, grid, settings) {
+        let ptr0, len0, ptr1, len1, ptr2, len2, ptr3, len3, ptr4, len4;
+        try {
+            ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len0 = WASM_VECTOR_LEN;
+            ptr1 = passStringToWasm0(axes, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len1 = WASM_VECTOR_LEN;
+            ptr2 = passStringToWasm0(rect, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len2 = WASM_VECTOR_LEN;
+            ptr3 = passStringToWasm0(grid, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len3 = WASM_VECTOR_LEN;
+            ptr4 = passStringToWasm0(settings, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len4 = WASM_VECTOR_LEN;
+        } catch (e) {
+            if (ptr4) { wasm.__wbindgen_free(ptr4, len4 * 1, 1); }
+            if (ptr3) { wasm.__wbindgen_free(ptr3, len3 * 1, 1); }
+            if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+            if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+            if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+            throw e;
+        }
+        const ret = wasm.fractiontilerun_new(ptr0, len0, ptr1, len1, ptr2, len2, ptr3, len3, ptr4, len4);
+        if (ret[2]) {
+            throw takeFromExternrefTable0(ret[1]);
+        }
+        this.__wbg_ptr = ret[0];
+        FractionTileRunFinalization.register(this, this.__wbg_ptr, this);
+        return this;
+    }
+    /**
+     * Spend about `step_budget` integration steps; true when the block is complete.
+     * @param {number} step_budget
+     * @returns {boolean}
+     */
+    run(step_budget) {
+        const ret = wasm.fractiontilerun_run(this.__wbg_ptr, step_budget);
+        return ret !== 0;
+    }
+    /**
+     * @returns {number}
+     */
+    steps() {
+        const ret = wasm.fractiontilerun_steps(this.__wbg_ptr);
+        return ret;
+    }
+}
+if (Symbol.dispose) FractionTileRun.prototype[Symbol.dispose] = FractionTileRun.prototype.free;
+
+/**
  * The overdamped phase portrait of Fig. 2 (overdamped::Portrait).
  */
 export class Portrait {
@@ -746,6 +826,37 @@ export function stabilityCurve(params, masses) {
 }
 
 /**
+ * A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+ * @param {string} params
+ * @param {string} axes
+ * @param {string} rect
+ * @returns {Uint8Array}
+ */
+export function stabilityTile(params, axes, rect) {
+    let ptr0, len0, ptr1, len1, ptr2, len2;
+    try {
+        ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len0 = WASM_VECTOR_LEN;
+        ptr1 = passStringToWasm0(axes, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len1 = WASM_VECTOR_LEN;
+        ptr2 = passStringToWasm0(rect, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len2 = WASM_VECTOR_LEN;
+    } catch (e) {
+        if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+        if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+        if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+        throw e;
+    }
+    const ret = wasm.stabilityTile(ptr0, len0, ptr1, len1, ptr2, len2);
+    if (ret[3]) {
+        throw takeFromExternrefTable0(ret[2]);
+    }
+    var v4 = getArrayU8FromWasm0(ret[0], ret[1]).slice();
+    wasm.__wbindgen_free(ret[0], ret[1] * 1, 1);
+    return v4;
+}
+
+/**
  * Every m in [m_min, m_max] where Re λ* of a branch crosses zero, as JSON.
  * @param {string} params
  * @param {number} m_min
@@ -820,6 +931,9 @@ const AccuracyTileFinalization = (typeof FinalizationRegistry === 'undefined')
 const EnsembleRunFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_ensemblerun_free(ptr, 1));
+const FractionTileRunFinalization = (typeof FinalizationRegistry === 'undefined')
+    ? { register: () => {}, unregister: () => {} }
+    : new FinalizationRegistry(ptr => wasm.__wbg_fractiontilerun_free(ptr, 1));
 const PortraitFinalization = (typeof FinalizationRegistry === 'undefined')
     ? { register: () => {}, unregister: () => {} }
     : new FinalizationRegistry(ptr => wasm.__wbg_portrait_free(ptr, 1));

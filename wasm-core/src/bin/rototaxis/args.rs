@@ -86,6 +86,11 @@ impl Flags {
         }
     }
 
+    /// Was `--name` given? (Does not count as reading it.)
+    pub fn has(&self, name: &str) -> bool {
+        self.values.contains_key(name)
+    }
+
     pub fn string(&self, name: &str) -> Option<String> {
         self.raw(name).cloned()
     }

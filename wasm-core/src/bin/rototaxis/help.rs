@@ -31,6 +31,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      codes = the majority (realisation r of cell c: seed + r * 0x9E3779B97F4A7C15)
   --threads K        threads (the result does not depend on them)
   --tile N           tile side with refinement (default 32)
+  --shard K/N        compute only part K of N of the rows (not with --refine; merge joins them)
   --png FILE         also write the map as a PNG",
     ),
     (
@@ -59,6 +60,30 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "the masses m* where Re lambda* of a branch crosses zero",
         "  --m-min A --m-max B   the mass range (default 0.01, 1)
   --n N                 masses scanned before bisection (default 400)",
+    ),
+    (
+        "stability-map",
+        "the stability plane: per (m, gamma_R) a bit mask, 1 A stable, 2 B- stable, 4 B+ stable, 8 B+- exist",
+        "  --m-min A --m-max B --nx NX   NX masses, both ends included (default 0.02, 1, 32)
+  --gr-min C --gr-max D --ny NY  NY values of gamma_R likewise (default 0.05, 1, 32); row 0 the
+                     smallest; or --g-min --g-max: the (m, gamma) plane (v0 = 1/gamma unless --v0)
+  --m-list a,b,... --gr-list ... --g-list ...   explicit values instead",
+    ),
+    (
+        "fraction-map",
+        "the confinement plane: per (m, gamma_R) the confined fraction of an N x N map of initial conditions",
+        "  the axes of stability-map (--m-min/--m-max/--nx or --m-list; --gr-... or --g-...)
+  --ic-n N           initial conditions per side of each point's map (default 32): the Fig. 4
+                     box, or --phi-min --phi-max --r-min --r-max --theta0 --init-velocity
+  --t T --cutoff C --dt H --early E   as phase-diagram; each fraction is phase-diagram's
+                     confined_fraction at --nx N --ny N, bit for bit
+  --threads K        threads (the result does not depend on them)
+  --shard K/N        compute only part K of N of the points (merge joins the parts)",
+    ),
+    (
+        "merge",
+        "the shards of one fraction-map or phase-diagram run (--shard K/N), as files, joined into the JSON of one run",
+        "  rototaxis merge shard-1.json shard-2.json ...   (any order; each part once)",
     ),
     ("overdamped", "the overdamped quantities: kappa0, R*, the linear frequency, the invariant (eq. 12)", ""),
     (

@@ -3,6 +3,7 @@
 
 mod args;
 mod help;
+mod planes_cmd;
 mod png_map;
 
 use args::{Flags, UsageError};
@@ -43,6 +44,10 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
     if matches!(cmd.as_str(), "-h" | "--help" | "help") {
         return Ok(Output::Text(help::overview()));
     }
+    // files, not flags: the shards of one run
+    if cmd == "merge" && !argv[1..].iter().any(|a| a == "--help" || a == "-h") {
+        return planes_cmd::merge(&argv[1..]).map(Output::Json);
+    }
     let flags = Flags::parse(&argv[1..])?;
     if flags.help {
         return help::subcommand(cmd)
@@ -57,6 +62,8 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
         "limit-cycles" => cmd_limit_cycles(&flags, false)?,
         "stability" => cmd_limit_cycles(&flags, true)?,
         "transition" => cmd_transition(&flags)?,
+        "stability-map" => planes_cmd::cmd_stability_map(&flags)?,
+        "fraction-map" => planes_cmd::cmd_fraction_map(&flags)?,
         "overdamped" => cmd_overdamped(&flags)?,
         "linear-accuracy" => cmd_linear_accuracy(&flags)?,
         "bench" => cmd_bench(&flags)?,
@@ -140,6 +147,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     let threads = f.uint("threads", 1, 1, 256)? as usize;
     let tile_side = f.uint("tile", 32, 2, 4096)? as u32;
     let png = f.string("png");
+    let mut shard_of = None;
     // `--method reference`: the convergence study's DP5 at a tight tolerance, no shortcut
     let (tile, settings) = if f.string("method").as_deref() == Some("reference") {
         let r = classify::reference::Reference {
@@ -176,6 +184,30 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
             })
             .collect();
         (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }))
+    } else if let Some(shard) = planes_cmd::Shard::parse(f)? {
+        // rows (r0..r1) of the map: every cell of them, in the tiles of the whole run
+        let s = f.classify_settings()?;
+        if s.refine > 1 || png.is_some() {
+            return Err(UsageError("--shard: not with --refine (its cells depend on the tiles) or --png".into()));
+        }
+        let (r0, r1) = shard.range(g.ny as usize);
+        let rects: Vec<_> = mosaic::cli_tiles(&g, &s, tile_side)
+            .into_iter()
+            .filter_map(|t| {
+                let lo = t.row0.max(r0 as u32);
+                let hi = (t.row0 + t.rows).min(r1 as u32);
+                (lo < hi).then_some(classify::TileRect { row0: lo, rows: hi - lo, ..t })
+            })
+            .collect();
+        let whole = mosaic::mosaic(&p, &g, &s, &rects, threads)?;
+        let cells = (r0 * g.nx as usize, r1 * g.nx as usize);
+        let part = Tile {
+            codes: whole.codes[cells.0..cells.1].to_vec(),
+            values: whole.values[cells.0..cells.1].to_vec(),
+            steps: whole.steps,
+        };
+        shard_of = Some(shard.json(cells.0, cells.1, (g.nx * g.ny) as usize));
+        (part, json!(s))
     } else {
         let s = f.classify_settings()?;
         (phase_diagram(&p, &g, &s, threads, tile_side)?, json!(s))
@@ -185,7 +217,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     }
     let n = tile.codes.len() as f64;
     let count = |c: u8| tile.codes.iter().filter(|&&x| x == c).count();
-    Ok(json!({
+    let mut out = json!({
         "nx": g.nx, "ny": g.ny,
         "codes": tile.codes,
         "values": tile.values,
@@ -195,7 +227,11 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
         "steps": tile.steps,
         "grid": g, "settings": settings, "params": params_json(&p),
         "engine": ENGINE_VERSION,
-    }))
+    });
+    if let Some(s) = shard_of {
+        out["shard"] = s;
+    }
+    Ok(out)
 }
 
 /// `rototaxis ensemble`: N noisy swimmers (ensemble.rs), their statistics as one JSON object.

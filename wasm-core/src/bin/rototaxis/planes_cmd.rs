@@ -1,0 +1,254 @@
+//! `rototaxis stability-map`, `fraction-map` and `merge` (issue #16): the parameter planes, and
+//! the shards of a sweep run as array jobs joined into the JSON of one run, bit for bit.
+
+use crate::args::{Flags, UsageError};
+use rototaxis_core::classify::{ClassifySettings, Grid};
+use rototaxis_core::params::Params;
+use rototaxis_core::planes::{self, PlaneAxes, PlaneY};
+use rototaxis_core::ENGINE_VERSION;
+use serde_json::{json, Value};
+
+/// `--shard K/N`: this run computes part K (from 1) of N; None: the whole.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shard {
+    pub index: u64,
+    pub count: u64,
+}
+
+impl Shard {
+    pub fn parse(f: &Flags) -> Result<Option<Shard>, UsageError> {
+        let Some(v) = f.string("shard") else { return Ok(None) };
+        let bad = || UsageError(format!("--shard: '{v}' is not allowed: K/N with 1 ≤ K ≤ N ≤ 100000"));
+        let (k, n) = v.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (k.trim().parse::<u64>().map_err(|_| bad())?, n.trim().parse::<u64>().map_err(|_| bad())?);
+        if index == 0 || index > count || count > 100_000 {
+            return Err(bad());
+        }
+        Ok(Some(Shard { index, count }))
+    }
+
+    /// The items [from, to) of `total` this shard computes: contiguous, in order, every item in
+    /// exactly one shard.
+    pub fn range(self, total: usize) -> (usize, usize) {
+        let part = |k: u64| (total as u128 * k as u128 / self.count as u128) as usize;
+        (part(self.index - 1), part(self.index))
+    }
+
+    pub fn json(self, from: usize, to: usize, total: usize) -> Value {
+        json!({ "index": self.index, "count": self.count, "from": from, "to": to, "total": total })
+    }
+}
+
+/// The values of one axis: `--NAME-list a,b,…`, or `--NAME-min A --NAME-max B` with `count`
+/// values evenly spaced, both ends included (as the page's plane: PlaneAxes).
+fn axis(f: &Flags, name: &str, count_flag: &str, default: (f64, f64)) -> Result<Vec<f64>, UsageError> {
+    if let Some(list) = f.string(&format!("{name}-list")) {
+        let values: Result<Vec<f64>, _> = list.split(',').map(|v| v.trim().parse::<f64>()).collect();
+        return match values {
+            Ok(v) if !v.is_empty() && v.len() <= 4096 && v.iter().all(|x| x.is_finite() && *x > 0.0) => Ok(v),
+            _ => Err(UsageError(format!(
+                "--{name}-list: '{list}' is not allowed: 1 to 4096 positive numbers, comma-separated"
+            ))),
+        };
+    }
+    let lo = f.f64(&format!("{name}-min"), default.0)?;
+    let hi = f.f64(&format!("{name}-max"), default.1)?;
+    let n = f.uint(count_flag, 32, 1, 4096)? as u32;
+    let a = PlaneAxes {
+        m_min: lo,
+        m_max: hi,
+        nx: n,
+        y: PlaneY::GammaR,
+        y_min: 1.0,
+        y_max: 1.0,
+        ny: 1,
+        v0_follows_gamma: false,
+    };
+    a.validate().map_err(|e| {
+        UsageError(format!(
+            "--{name}-{}: {} is not allowed: {}",
+            if e.field == "m_min" { "min" } else { "max" },
+            e.value,
+            e.allowed
+        ))
+    })?;
+    Ok((0..n).map(|i| a.m(i)).collect())
+}
+
+/// The plane's vertical parameter: γ_R (`--gr-…`) unless `--g-min`, `--g-max` or `--g-list` is
+/// given, then γ (with v0 = 1/γ in paper units, unless --v0 is given).
+fn vertical(f: &Flags) -> Result<(PlaneY, Vec<f64>), UsageError> {
+    let gamma = ["g-min", "g-max", "g-list"].iter().any(|k| f.has(k));
+    if gamma {
+        Ok((PlaneY::Gamma, axis(f, "g", "ny", (0.1, 1.0))?))
+    } else {
+        Ok((PlaneY::GammaR, axis(f, "gr", "ny", (0.05, 1.0))?))
+    }
+}
+
+fn point(base: &Params, y: PlaneY, v0_follows: bool, m: f64, v: f64) -> Params {
+    match y {
+        PlaneY::GammaR => Params { m, gamma_r: v, ..*base },
+        PlaneY::Gamma => Params { m, gamma: v, v0: if v0_follows { 1.0 / v } else { base.v0 }, ..*base },
+    }
+}
+
+fn y_key(y: PlaneY) -> &'static str {
+    match y {
+        PlaneY::GammaR => "gamma_r",
+        PlaneY::Gamma => "gamma",
+    }
+}
+
+pub fn cmd_stability_map(f: &Flags) -> Result<Value, UsageError> {
+    let base = f.params()?;
+    let v0_follows = !f.has("v0");
+    let ms = axis(f, "m", "nx", (0.02, 1.0))?;
+    let (y, ys) = vertical(f)?;
+    let mut codes = Vec::with_capacity(ms.len() * ys.len());
+    for &v in &ys {
+        for &m in &ms {
+            let p = point(&base, y, v0_follows, m, v);
+            p.validate()?;
+            codes.push(planes::stability_code(&p));
+        }
+    }
+    Ok(json!({
+        "m": ms, y_key(y): ys, "codes": codes,
+        "bits": {"A_stable": planes::A_STABLE, "B_minus_stable": planes::B_MINUS_STABLE, "B_plus_stable": planes::B_PLUS_STABLE, "B_exist": planes::B_EXIST},
+        "layout": "row-major, row 0 = the smallest of the vertical axis",
+        "params": serde_json::to_value(base).unwrap_or(Value::Null),
+        "engine": ENGINE_VERSION,
+    }))
+}
+
+pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
+    use rayon::prelude::*;
+    let base = f.params()?;
+    let v0_follows = !f.has("v0");
+    let ms = axis(f, "m", "nx", (0.02, 1.0))?;
+    let (y, ys) = vertical(f)?;
+    let n = f.uint("ic-n", 32, 1, 4096)? as u32;
+    let d = Grid::default();
+    let grid = Grid {
+        nx: n,
+        ny: n,
+        phi_min: f.f64("phi-min", d.phi_min)?,
+        phi_max: f.f64("phi-max", d.phi_max)?,
+        r_min: f.f64("r-min", d.r_min)?,
+        r_max: f.f64("r-max", d.r_max)?,
+        theta0: f.f64("theta0", d.theta0)?,
+        init_velocity: f.init_velocity()?,
+    };
+    grid.validate()?;
+    let settings: ClassifySettings = f.classify_settings()?;
+    let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let shard = Shard::parse(f)?;
+    let total = ms.len() * ys.len();
+    let (from, to) = shard.map_or((0, total), |s| s.range(total));
+    let points: Vec<Params> =
+        (from..to).map(|k| point(&base, y, v0_follows, ms[k % ms.len()], ys[k / ms.len()])).collect();
+    for p in &points {
+        p.validate()?;
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| UsageError(format!("--threads: {e}")))?;
+    let results: Result<Vec<(f64, u64)>, _> =
+        pool.install(|| points.par_iter().map(|p| planes::confined_fraction(p, &grid, &settings)).collect());
+    let results = results?;
+    let mut out = json!({
+        "m": ms, y_key(y): ys,
+        "confined_fraction": results.iter().map(|r| r.0).collect::<Vec<f64>>(),
+        "steps": results.iter().map(|r| r.1).sum::<u64>(),
+        "layout": "row-major, row 0 = the smallest of the vertical axis",
+        "grid": grid, "settings": settings,
+        "params": serde_json::to_value(base).unwrap_or(Value::Null),
+        "engine": ENGINE_VERSION,
+    });
+    if let Some(s) = shard {
+        out["shard"] = s.json(from, to, total);
+    }
+    Ok(out)
+}
+
+/// `rototaxis merge FILE…`: the shards of one run (any order) joined into its JSON. Every shard
+/// must come from the same run (all other keys equal) and the shards must cover it once.
+pub fn merge(files: &[String]) -> Result<Value, UsageError> {
+    if files.is_empty() {
+        return Err(UsageError("merge: no files; usage: rototaxis merge shard-1.json shard-2.json …".into()));
+    }
+    let mut shards = Vec::new();
+    for path in files {
+        let text = std::fs::read_to_string(path).map_err(|e| UsageError(format!("merge: {path}: {e}")))?;
+        let v: Value = serde_json::from_str(&text).map_err(|e| UsageError(format!("merge: {path}: not JSON: {e}")))?;
+        let s = v
+            .get("shard")
+            .cloned()
+            .ok_or_else(|| UsageError(format!("merge: {path}: not a shard (no \"shard\" key)")))?;
+        let from = s["from"].as_u64().ok_or_else(|| UsageError(format!("merge: {path}: a bad \"shard\"")))?;
+        shards.push((from, s, v, path.clone()));
+    }
+    shards.sort_by_key(|s| s.0);
+    let total = shards[0].1["total"].as_u64().unwrap_or(0);
+    let count = shards[0].1["count"].as_u64().unwrap_or(0);
+    if shards.len() as u64 != count {
+        return Err(UsageError(format!("merge: {} shards given, the run has {count}", shards.len())));
+    }
+    let mut next = 0;
+    for (from, s, _, path) in &shards {
+        if *from != next || s["total"].as_u64() != Some(total) || s["count"].as_u64() != Some(count) {
+            return Err(UsageError(format!("merge: {path}: shard {} does not follow the ones before it", s["index"])));
+        }
+        next = s["to"].as_u64().unwrap_or(0);
+    }
+    if next != total {
+        return Err(UsageError(format!("merge: the shards end at {next} of {total}")));
+    }
+    // the keys that are split, per kind of run; everything else must agree
+    let first = &shards[0].2;
+    let split: &[&str] = if first.get("confined_fraction").is_some_and(Value::is_array) {
+        &["confined_fraction"]
+    } else if first.get("codes").is_some() {
+        &["codes", "values"]
+    } else {
+        return Err(UsageError("merge: shards of a fraction-map or a phase-diagram only".into()));
+    };
+    // summed, or worked out again from the joined codes
+    let derived: &[&str] = &["steps", "confined_fraction", "escaped_fraction", "failed"];
+    let mut out = first.clone();
+    let o = out.as_object_mut().expect("a JSON object");
+    o.remove("shard");
+    for key in split.iter().chain(derived) {
+        o.remove(*key);
+    }
+    for (_, _, v, path) in &shards {
+        let mut rest = v.clone();
+        let r = rest.as_object_mut().expect("a JSON object");
+        r.remove("shard");
+        for key in split.iter().chain(derived) {
+            r.remove(*key);
+        }
+        if r != o {
+            return Err(UsageError(format!("merge: {path}: not a shard of the same run (its other keys differ)")));
+        }
+    }
+    for key in split {
+        let joined: Vec<Value> =
+            shards.iter().flat_map(|s| s.2[*key].as_array().cloned().unwrap_or_default()).collect();
+        o.insert((*key).into(), Value::Array(joined));
+    }
+    o.insert("steps".into(), json!(shards.iter().map(|s| s.2["steps"].as_u64().unwrap_or(0)).sum::<u64>()));
+    if split[0] == "codes" {
+        // a phase diagram's fractions, from every code
+        let codes: Vec<u64> =
+            o["codes"].as_array().map(|a| a.iter().filter_map(Value::as_u64).collect()).unwrap_or_default();
+        let n = codes.len() as f64;
+        let count = |c: u64| codes.iter().filter(|&&x| x == c).count();
+        o.insert("confined_fraction".into(), json!(count(0) as f64 / n));
+        o.insert("escaped_fraction".into(), json!(count(1) as f64 / n));
+        o.insert("failed".into(), json!(count(2)));
+    }
+    Ok(out)
+}

@@ -68,7 +68,8 @@ describe('a slider storm', () => {
     expect(seen.consoleErrors).toEqual([]);
     console.log(`slider storm: longest main-thread task ${result.long.toFixed(0)} ms, worst timer lag ${Math.max(...storm.lags).toFixed(0)} ms`);
     await page.close();
-  });
+    // its own waits (the load, 200 moves, the last map) add up to more than the default timeout
+  }, 240_000);
 });
 
 describe('a long run (T = 5000, 100,001 samples)', () => {

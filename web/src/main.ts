@@ -10,6 +10,7 @@ import { SequenceSection } from './app/sequence';
 import { showWelcome } from './app/welcome';
 import { PhaseSection } from './app/phase';
 import { addFigureExports, exportMenu } from './app/snapshot';
+import { PlanesSection } from './app/planes';
 import { Status } from './app/status';
 import { exposeForTests } from './app/test-hooks';
 import { TrajectorySection } from './app/trajectory';
@@ -87,6 +88,11 @@ trajectory.whenCoarseDrawn = (f) => phase.afterCoarse(f);
 trajectory.latestWhenCoarseDrawn = (key, f) => phase.afterCoarseLatest(key, f);
 trajectory.onComplete = (buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped);
 
+const planes = new PlanesSection($('planes'), store, phase.scheduler, phase.cache, {
+  busy: (view, busy) => status.set(view, busy),
+  engine: () => ENGINE_VERSION,
+});
+
 const analysis = new AnalysisSection(
   $('analysis'),
   store,
@@ -114,6 +120,7 @@ Object.defineProperty(metrics, 'phase', { get: () => phase });
 Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 Object.defineProperty(metrics, 'analysis', { get: () => analysis });
 Object.defineProperty(metrics, 'cloud', { get: () => trajectory.cloudData });
+Object.defineProperty(metrics, 'planes', { get: () => planes });
 
 store.subscribe((_s, changed) => {
   if (changed.has('kernel')) {

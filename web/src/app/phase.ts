@@ -227,7 +227,7 @@ export class PhaseSection {
 
   update(): void {
     const s = this.store.get();
-    this.root.hidden = !s.map;
+    if (this.root.hidden === s.map) this.root.hidden = !s.map;
     if (!s.map) {
       this.coarseDrawn();
       this.mainCtl.stop();
@@ -257,7 +257,12 @@ export class PhaseSection {
 
   private updateProbability(s: State): void {
     const noisy = s.Dt > 0 || s.Dr > 0;
-    this.root.querySelector('.phase-main')!.classList.toggle('compare', s.pmap);
+    const box = this.root.querySelector('.phase-main')!;
+    if (box.classList.contains('compare') !== s.pmap) {
+      box.classList.toggle('compare', s.pmap);
+      // the page's layout gives two maps more width (style.css)
+      this.root.parentElement?.classList.toggle('map-compare', s.pmap);
+    }
     this.probability.show(s.pmap, noisy);
     if (!s.pmap || !noisy) {
       this.probabilityCtl.stop();

@@ -2,7 +2,7 @@
 // finished tiles from the cache at once, submits the rest to the scheduler and hands every tile
 // of the current generation to its view.
 
-import type { MapInputs, Rect, TileJob } from '../shared/tiles';
+import type { MapInputs, PlaneSpec, Rect, TileJob } from '../shared/tiles';
 import { tileKey, type CachedTile, type TileCache } from './cache';
 import type { Scheduler, TileDone } from './scheduler';
 
@@ -64,6 +64,14 @@ export function probabilityLevels(res: number, k: number): Level[] {
   return out;
 }
 
+/** A parameter plane of `res` points per side: a stability plane in one level of 16² blocks; a
+ *  confinement plane (a whole map per point) 8² first, in blocks of 4² points. */
+export function planeLevels(res: number, kind: PlaneSpec['kind']): Level[] {
+  if (kind === 'stability') return [{ res, index: 0, tiles: tilesFor(res, 16) }];
+  const full: Level = { res, index: 1, tiles: tilesFor(res, 4) };
+  return res <= 8 ? [{ ...full, index: 0 }] : [{ res: 8, index: 0, tiles: tilesFor(8, 4) }, full];
+}
+
 /** A Fig. 7 map instead of a classification map (the tile job's `accuracy`). */
 export type AccuracySpec = NonNullable<TileJob['accuracy']>;
 
@@ -86,6 +94,7 @@ export class MapController {
   /** the level and rectangle of every outstanding key */
   private outstanding = new Map<string, { level: Level; rect: Rect }>();
   complete = true;
+  private stopped = true;
 
   constructor(
     readonly name: string,
@@ -104,9 +113,16 @@ export class MapController {
    * A new map of `res` cells per side; with `accuracy`, a Fig. 7 map in one level of 8² tiles;
    * with `realizations`, a noisy map's probability of confinement over that many realisations.
    */
-  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec, realizations?: number): void {
+  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec, realizations?: number, plane?: PlaneSpec): void {
+    this.stopped = false;
     const gen = ++this.gen;
-    this.levelsNow = accuracy ? [{ res, index: 0, tiles: tilesFor(res, 8) }] : realizations ? probabilityLevels(res, realizations) : levels(res);
+    this.levelsNow = accuracy
+      ? [{ res, index: 0, tiles: tilesFor(res, 8) }]
+      : realizations
+        ? probabilityLevels(res, realizations)
+        : plane
+          ? planeLevels(res, plane.kind)
+          : levels(res);
     this.outstanding.clear();
     this.done = 0;
     this.cellsComputed = 0;
@@ -117,17 +133,33 @@ export class MapController {
     const jobs: TileJob[] = [];
     for (const level of this.levelsNow) {
       const levelInputs: MapInputs = { ...inputs, grid: { ...inputs.grid, nx: level.res, ny: level.res } };
+      const levelPlane = plane && { ...plane, axes: { ...plane.axes, nx: level.res, ny: level.res } };
       for (const rect of level.tiles) {
         const base = tileKey(this.engine(), levelInputs, rect);
         const r = level.realizations;
-        const key = accuracy ? `acc|${JSON.stringify(accuracy)}|${base}` : r ? `real|${r.from}|${r.to}|${base}` : base;
+        const key = accuracy
+          ? `acc|${JSON.stringify(accuracy)}|${base}`
+          : r
+            ? `real|${r.from}|${r.to}|${base}`
+            : levelPlane
+              ? `plane|${JSON.stringify(levelPlane)}|${base}`
+              : base;
         const hit = this.cache.get(key);
         if (hit) {
           this.done++;
           this.sink.tile(level, rect, hit, true);
         } else {
           this.outstanding.set(key, { level, rect });
-          jobs.push({ owner: this.name, gen, key, inputs: levelInputs, rect, ...(accuracy ? { accuracy } : {}), ...(r ? { realizations: r } : {}) });
+          jobs.push({
+            owner: this.name,
+            gen,
+            key,
+            inputs: levelInputs,
+            rect,
+            ...(accuracy ? { accuracy } : {}),
+            ...(r ? { realizations: r } : {}),
+            ...(levelPlane ? { plane: levelPlane } : {}),
+          });
         }
       }
     }
@@ -144,8 +176,11 @@ export class MapController {
     this.report();
   }
 
-  /** Stop computing (the view was hidden). */
+  /** Stop computing (the view was hidden). Once stopped, a stop costs nothing: a hidden view is
+   *  told to stop on every change of the state. */
   stop(): void {
+    if (this.stopped) return;
+    this.stopped = true;
     this.gen++;
     this.scheduler.submit(this.name, this.gen, [], { onTile: () => {}, onError: () => {} }, this.priority);
     this.outstanding.clear();

@@ -1,7 +1,7 @@
 // The tile workers' message map: the phase-diagram scheduler on the page and the tile workers
 // import these types and nothing else of each other.
 
-import type { ClassifySettings, Grid, Params, TileRect } from './core-types.generated';
+import type { ClassifySettings, Grid, Params, PlaneAxes, TileRect } from './core-types.generated';
 import { CORE_SCHEMA } from './core-schema.generated';
 
 export type { ClassifySettings };
@@ -30,12 +30,27 @@ export interface TileJob {
   accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
   /** a probability tile of a noisy map instead (issue #15): realisations `from` to `to` (at most 255) of every cell */
   realizations?: { from: number; to: number };
+  /** a block of a parameter plane instead (issue #16): its points are (m, γ_R) or (m, γ) of
+   *  `axes`, the other parameters `inputs.params`; a confinement plane classifies each point's
+   *  map `grid` of initial conditions with `inputs.settings` (`inputs.grid` is the plane's box) */
+  plane?: PlaneSpec;
+}
+
+/** A parameter plane: the stability codes (planes.rs bits) or the confined fraction per point. */
+export interface PlaneSpec {
+  kind: 'stability' | 'fraction';
+  axes: PlaneAxes;
+  /** a confinement plane: each point's map of initial conditions */
+  grid?: Grid;
 }
 
 /**
  * A finished tile. `phis`, `radii`: the cell centres of its columns and rows (empty for a Fig. 7
  * tile). For a probability tile (`realizations`), `codes` holds the realisations counted per
- * cell (those that did not fail) and `values` the realisations confined at T.
+ * cell (those that did not fail) and `values` the realisations confined at T. For a plane tile,
+ * `phis` and `radii` are the masses and γ_R (γ) of its columns and rows; a stability tile's
+ * `codes` are the bit masks, a confinement tile's `values` the fractions (its `codes` the
+ * majority: confined from one half).
  */
 export interface TileResult {
   owner: string;

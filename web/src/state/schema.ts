@@ -84,6 +84,19 @@ export interface State {
   pmap: boolean;
   /** the realisations per cell the probability map refines to */
   pK: number;
+  /** the parameter planes: stability and confinement over (m, γ_R) or (m, γ) */
+  plane: boolean;
+  ply: 'gr' | 'g';
+  /** the planes' box: m ∈ [plm0, plm1], γ_R (γ) ∈ [ply0, ply1], both ends included */
+  plm0: number;
+  plm1: number;
+  ply0: number;
+  ply1: number;
+  /** points per side of the stability plane and of the confinement plane */
+  plres: number;
+  plfres: number;
+  /** initial conditions per side of each confinement-plane point's map */
+  plic: number;
   /** presentation mode: only play/pause, large type, thick lines */
   pres: boolean;
   /** colour theme: the default, or light high contrast for projectors */
@@ -155,7 +168,7 @@ export interface EnumField<K extends keyof State = keyof State> extends FieldBas
 
 export interface BoolField extends FieldBase {
   kind: 'bool';
-  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'enssw' | 'pmap' | 'pres' | 'embed';
+  key: 'pu' | 'circ' | 'play' | 'map' | 'portrait' | 'stab' | 'acc' | 'ens' | 'enssw' | 'pmap' | 'plane' | 'pres' | 'embed';
   label: string;
   help: string;
 }
@@ -247,6 +260,15 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   enssw: false,
   pmap: false,
   pK: 32,
+  plane: false,
+  ply: 'gr',
+  plm0: 0.02,
+  plm1: 1,
+  ply0: 0.05,
+  ply1: 1,
+  plres: 64,
+  plfres: 16,
+  plic: 32,
   pres: false,
   theme: 'default',
   ui: 'full',
@@ -782,6 +804,111 @@ export const FIELDS: readonly Field[] = [
     integer: true,
     slider: { min: 8, max: 1024, log: true },
     help: 'the probability map refines to K realisations per cell: 8 first, then doubling',
+  },
+  {
+    kind: 'bool',
+    key: 'plane',
+    category: 'view',
+    affects: [],
+    label: 'Parameter planes',
+    help: 'over (m, γ_R) or (m, γ): which circles are stable (the m* curves as contours), and the confined fraction of the map of initial conditions; click a point to go there',
+  },
+  {
+    kind: 'enum',
+    key: 'ply',
+    category: 'view',
+    affects: [],
+    label: 'planes: vertical axis',
+    options: ['gr', 'g'],
+    optionLabels: { gr: 'γ_R', g: 'γ (v0 = 1/γ in paper units)' },
+    help: 'the parameter the planes vary upwards; m varies across',
+  },
+  {
+    kind: 'number',
+    key: 'plm0',
+    category: 'view',
+    affects: [],
+    label: 'planes: smallest m',
+    symbol: 'm₀',
+    min: 0.001,
+    max: 1000,
+    slider: { min: 0.01, max: 10, log: true },
+    help: 'the planes start at this mass',
+  },
+  {
+    kind: 'number',
+    key: 'plm1',
+    category: 'view',
+    affects: [],
+    label: 'planes: largest m',
+    symbol: 'm₁',
+    min: 0.001,
+    max: 1000,
+    slider: { min: 0.01, max: 10, log: true },
+    help: 'the planes end at this mass',
+  },
+  {
+    kind: 'number',
+    key: 'ply0',
+    category: 'view',
+    affects: [],
+    label: 'planes: smallest γ_R (γ)',
+    symbol: 'y₀',
+    min: 0.001,
+    max: 1000,
+    slider: { min: 0.01, max: 10, log: true },
+    help: 'the planes start at this γ_R (or γ)',
+  },
+  {
+    kind: 'number',
+    key: 'ply1',
+    category: 'view',
+    affects: [],
+    label: 'planes: largest γ_R (γ)',
+    symbol: 'y₁',
+    min: 0.001,
+    max: 1000,
+    slider: { min: 0.01, max: 10, log: true },
+    help: 'the planes end at this γ_R (or γ)',
+  },
+  {
+    kind: 'number',
+    key: 'plres',
+    category: 'view',
+    affects: [],
+    label: 'stability plane resolution',
+    symbol: 'points',
+    min: 4,
+    max: 256,
+    integer: true,
+    slider: { min: 8, max: 256, log: true },
+    help: 'points per side of the stability plane',
+  },
+  {
+    kind: 'number',
+    key: 'plfres',
+    category: 'view',
+    affects: [],
+    label: 'confinement plane resolution',
+    symbol: 'points',
+    min: 2,
+    max: 128,
+    integer: true,
+    slider: { min: 4, max: 128, log: true },
+    help: 'points per side of the confinement plane (each point is a whole map of initial conditions)',
+  },
+  {
+    kind: 'number',
+    key: 'plic',
+    category: 'view',
+    affects: [],
+    label: 'initial conditions per point',
+    symbol: 'N',
+    min: 2,
+    max: 256,
+    integer: true,
+    slider: { min: 4, max: 128, log: true },
+    help: 'each confinement-plane point classifies an N × N map over the phase diagram’s box',
   },
   {
     kind: 'bool',

@@ -22,6 +22,7 @@ export const GROUPS: readonly Group[] = [
   { title: 'More parameters', keys: ['v0', 'mu', 'w', 'l', 'M'] },
   { title: 'Noise', keys: ['Dt', 'Dr', 'seed', 'ens', 'ensN', 'ensdr', 'ensdp', 'enscl', 'enssw', 'pmap', 'pK'] },
   { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'refine', 'kernel', 'tomo'] },
+  { title: 'Parameter planes', keys: ['plane', 'ply', 'plm0', 'plm1', 'ply0', 'ply1', 'plres', 'plfres', 'plic'] },
   { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
   { title: 'Display', keys: ['pres', 'theme', 'embed'] },
 ];

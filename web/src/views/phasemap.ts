@@ -20,6 +20,8 @@ export interface PhaseMapOptions {
   onPick?: (phi: number, r: number) => void;
   /** cells coloured by their value instead of their code (the noisy probability map) */
   cell?: CellStyle;
+  /** a plane of other quantities than (φ_int, R_int): its axis titles, plain ticks */
+  axes?: { x: string; y: string };
 }
 
 /** How a map whose cells carry a number (a probability) paints and reads them. */
@@ -29,6 +31,8 @@ export interface CellStyle {
   text(code: number, value: number): string;
   /** the complete map's summary (its mean value), for data-confined and the canvas label */
   summary: 'mean value';
+  /** the cells inside the drawn walls (default: the escaped ones) */
+  inside?: (code: number, value: number) => boolean;
 }
 
 export interface PaintRecord {
@@ -97,14 +101,22 @@ export class PhaseMapView implements MapSink {
     this.svg.append('g').attr('class', 'axis axis-x');
     this.svg.append('g').attr('class', 'axis axis-y');
     if (!opts.compact) {
-      this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('φ_int');
-      this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R_int / l');
+      this.svg
+        .append('text')
+        .attr('class', 'axis-label axis-label-x')
+        .attr('text-anchor', 'middle')
+        .text(opts.axes?.x ?? 'φ_int');
+      this.svg
+        .append('text')
+        .attr('class', 'axis-label axis-label-y')
+        .attr('text-anchor', 'middle')
+        .text(opts.axes?.y ?? 'R_int / l');
     }
-    this.svg.append('path').attr('class', 'walls');
-    // the reference walls inside the plot area less 2 px: d3's contour rings close along the
-    // map's edge, and dashed there they would frame the map
+    // the walls inside the plot area less 2 px: d3's contour rings close along the map's edge,
+    // and drawn there they would frame the map
     const clip = `walls-clip-${++clipIds}`;
     this.svg.append('clipPath').attr('id', clip).append('rect').attr('class', 'walls-clip');
+    this.svg.append('path').attr('class', 'walls').attr('clip-path', `url(#${clip})`);
     this.svg.append('path').attr('class', 'walls-reference').attr('clip-path', `url(#${clip})`);
     const mk = this.svg.append('g').attr('class', 'ic-marker').attr('visibility', 'hidden');
     mk.append('circle').attr('r', 7);
@@ -163,7 +175,7 @@ export class PhaseMapView implements MapSink {
     const values: number[] = [];
     for (let v = Math.ceil(g.phi_min / step - 1e-9) * step; v <= g.phi_max + 1e-9; v += step) values.push(v);
     const axisX = d3.axisBottom(this.x).tickPadding(xTickPadding());
-    const piTicks = span >= Math.PI / 2 ? axisX.tickValues(values).tickFormat((v) => piLabel(Number(v))) : axisX.ticks(ticks);
+    const piTicks = span >= Math.PI / 2 && !this.opts.axes ? axisX.tickValues(values).tickFormat((v) => piLabel(Number(v))) : axisX.ticks(ticks);
     this.svg
       .select<SVGGElement>('.axis-x')
       .attr('transform', `translate(0,${h - m.bottom})`)
@@ -365,8 +377,21 @@ export class PhaseMapView implements MapSink {
     this.drawReference();
   }
 
+  /** the hover readout's names of the two axes */
+  private names: [string, string] = ['φ_int', 'R_int'];
+
+  /** Another plane's axis titles (and the readout's names). */
+  setAxes(x: string, y: string): void {
+    if (this.names[0] === x && this.names[1] === y) return;
+    this.names = [x, y];
+    this.svg.select('.axis-label-x').text(x);
+    this.svg.select('.axis-label-y').text(y);
+  }
+
   /** The title over the map. */
   setTitle(title: string): void {
+    // a change of the DOM costs the next forced layout of the page: only when it changes
+    if (title === this.title) return;
     this.title = title;
     this.svg.select('.map-title').text(title);
     this.canvas.setAttribute('aria-label', title);
@@ -384,7 +409,8 @@ export class PhaseMapView implements MapSink {
     const grid = [...this.grids].reverse().find((gr) => gr.known === gr.res * gr.res);
     const g = this.inputs?.grid;
     if (!grid || !g || this.size.w === 0) return;
-    const escaped = Array.from(grid.codes, (c) => (c === ESCAPED ? 1 : 0));
+    const inside = this.opts.cell?.inside;
+    const escaped = Array.from(grid.codes, (c, i) => ((inside ? inside(c, grid.values[i]) : c === ESCAPED) ? 1 : 0));
     const [wall] = d3.contours().size([grid.res, grid.res]).thresholds([0.5])(escaped);
     this.svg.select('.walls').attr('d', gridPath(grid.res, grid.res, this.x.range(), this.y.range())(wall) ?? null);
   }
@@ -404,7 +430,8 @@ export class PhaseMapView implements MapSink {
       return;
     }
     if (this.opts.cell) {
-      this.readout.textContent = `φ_int = ${c.phi.toFixed(3)}, R_int = ${c.r.toFixed(3)}: ${this.opts.cell.text(c.code, c.value)}`;
+      const [x, y] = this.names;
+      this.readout.textContent = `${x} = ${c.phi.toFixed(3)}, ${y} = ${c.r.toFixed(3)}: ${this.opts.cell.text(c.code, c.value)}`;
       return;
     }
     const fate = Number.isNaN(c.value)

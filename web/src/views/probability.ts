@@ -10,7 +10,7 @@ import { button } from './button';
 import { COLOURS, type CellStyle, PhaseMapView } from './phasemap';
 
 /** 0 … 1 in 256 steps, interpolated in CIELAB between the escaping and the confined colour. */
-const RAMP: readonly (readonly [number, number, number])[] = (() => {
+export const RAMP: readonly (readonly [number, number, number])[] = (() => {
   const [e, c] = [COLOURS[ESCAPED], COLOURS[CONFINED]];
   const lab = d3.interpolateLab(d3.rgb(...e), d3.rgb(...c));
   return Array.from({ length: 256 }, (_, i) => {
@@ -85,9 +85,10 @@ export class ProbabilityPanel {
 
   /** Shown with pmap=1; the map itself only with noise. */
   show(visible: boolean, noisy: boolean): void {
-    this.root.hidden = !visible;
-    this.view.root.hidden = !noisy;
-    this.note.hidden = noisy;
+    // only what changes: this runs on every change of the map's inputs
+    if (this.root.hidden === visible) this.root.hidden = !visible;
+    if (this.view.root.hidden === noisy) this.view.root.hidden = !noisy;
+    if (this.note.hidden !== noisy) this.note.hidden = noisy;
   }
 
   /** A new map refining to `k` realisations per cell. */

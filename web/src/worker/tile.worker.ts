@@ -1,7 +1,7 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import { RealizationTileRun, TileRun, accuracyTile, engineVersion } from '../../wasm/pkg/rototaxis_core.js';
+import { FractionTileRun, RealizationTileRun, TileRun, accuracyTile, engineVersion, stabilityTile } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
 import { betweenChunks, testMessage } from './tile-hooks';
 import { failureOf } from '../shared/failure';
@@ -60,7 +60,7 @@ async function compute({ id, job }: Queued): Promise<void> {
   const current = { id, job, cancelled: false };
   running = current;
   const t0 = performance.now();
-  let tile: TileRun | RealizationTileRun | null = null;
+  let tile: TileRun | RealizationTileRun | FractionTileRun | null = null;
   try {
     if (job.accuracy) {
       const a = job.accuracy;
@@ -87,6 +87,43 @@ async function compute({ id, job }: Queued): Promise<void> {
         },
         [codes.buffer, values.buffer],
       );
+      return;
+    }
+    if (job.plane) {
+      // a block of a parameter plane: its columns' masses and its rows' γ_R (γ), as the core spaces them
+      const { axes, kind } = job.plane;
+      const r = job.rect;
+      const spaced = (lo: number, hi: number, n: number, i: number) => (n === 1 ? lo : lo + ((hi - lo) * i) / (n - 1));
+      const phis = Float64Array.from({ length: r.cols }, (_, i) => spaced(axes.m_min, axes.m_max, axes.nx, r.col0 + i));
+      const radii = Float64Array.from({ length: r.rows }, (_, j) => spaced(axes.y_min, axes.y_max, axes.ny, r.row0 + j));
+      let codes: Uint8Array;
+      let values: Float64Array;
+      let steps = 0;
+      const p = JSON.stringify(job.inputs.params);
+      if (kind === 'stability') {
+        codes = stabilityTile(p, JSON.stringify(axes), JSON.stringify(r));
+        values = new Float64Array(codes.length);
+      } else {
+        const run = new FractionTileRun(p, JSON.stringify(axes), JSON.stringify(r), JSON.stringify(job.plane.grid), JSON.stringify(job.inputs.settings));
+        tile = run;
+        while (!run.run(CHUNK_STEPS)) {
+          await yieldToInbox();
+          betweenChunks();
+          if (current.cancelled) {
+            post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
+            return;
+          }
+        }
+        values = run.fractions();
+        codes = Uint8Array.from(values, (f) => (f >= 0.5 ? 0 : 1));
+        steps = run.steps();
+      }
+      post({ type: 'tile', id, owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, phis, radii, steps, ms: performance.now() - t0 }, [
+        codes.buffer,
+        values.buffer,
+        phis.buffer,
+        radii.buffer,
+      ]);
       return;
     }
     const { params, grid, settings } = job.inputs;

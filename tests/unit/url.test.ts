@@ -41,6 +41,12 @@ describe('decodeUrl(search)', () => {
     expect(messages[0].message).toBe('m = "-1" is not allowed (a number in (0, 1000]): the default 0.15 is used');
   });
 
+  it('names an empty default instead of leaving a gap: tomography without masses', () => {
+    const { state, messages } = decodeUrl('?v=1&tomo=0.1,abc');
+    expect(state.tomo).toEqual([]);
+    expect(messages[0].message).toMatch(/^tomo = "0\.1,abc" is not allowed \(.+\): the default, an empty list, is used$/);
+  });
+
   it('names a non-number, an overflow and an unknown key', () => {
     const { state, messages } = decodeUrl('?g=abc&m=1e999&foo=3');
     expect(state.g).toBe(DEFAULTS.g);

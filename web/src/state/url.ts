@@ -175,11 +175,11 @@ function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[]
       (state as unknown as Record<string, unknown>)[key] = r.value;
       given.add(key);
     } else {
-      messages.push({
-        key,
-        value: raw,
-        message: `${key} = ${shown(raw)} is not allowed (${r.allowed}): the ${base === DEFAULTS || sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's"} ${formatValue(f, base[f.key])} is used`,
-      });
+      const whose = base === DEFAULTS || sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's";
+      // an empty default (no tomography masses) is named, not left as a gap in the sentence
+      const kept = formatValue(f, base[f.key]);
+      const value = kept === '' ? `, ${f.kind === 'list' ? 'an empty list' : 'an empty value'},` : ` ${kept}`;
+      messages.push({ key, value: raw, message: `${key} = ${shown(raw)} is not allowed (${r.allowed}): the ${whose}${value} is used` });
     }
   }
   // a link that sets v0, l or ω itself means explicit units, unless it says pu=1

@@ -62,6 +62,8 @@ describe('the Fig. 5 (m = 0.15) link', () => {
       .split('\n');
     expect(lines[0]).toContain('Zheng and H. Löwen');
     expect(lines.find((l) => l.startsWith('# link: '))).toContain('play=0');
+    // served from 127.0.0.1: the provenance says the link is local
+    expect(lines.find((l) => l.startsWith('# link: '))).toContain('(local: opens only on this computer)');
     const header = lines.find((l) => !l.startsWith('#'))!;
     expect(header).toBe('t,x,y,x_rot,y_rot,phi,theta,phi_dot,theta_dot,r,r_dot,torque,v2');
     const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
@@ -211,6 +213,23 @@ describe('the Content Security Policy', () => {
     expect(Number(await page.getAttribute('.frame-rest', 'data-points'))).toBeGreaterThan(100);
     expect(await page.getAttribute('#phasemap', 'data-state')).toBe('idle');
     expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});
+
+describe("Plotly's toolbar", () => {
+  it('shows only the buttons that work: no "Share chart...", no selections', async () => {
+    const { page } = await open('?v=1&play=0&stab=1');
+    const titles = await page.evaluate(() =>
+      [...document.querySelectorAll('.js-plotly-plot')].map((p) => [...p.querySelectorAll('.modebar-btn')].map((b) => b.getAttribute('data-title'))),
+    );
+    expect(titles.length).toBeGreaterThanOrEqual(2);
+    for (const list of titles) {
+      expect(list).toContain('Download plot as a PNG');
+      expect(list).not.toContain('Share chart...');
+      expect(list).not.toContain('Lasso Select');
+      expect(list).not.toContain('Box Select');
+    }
     await page.close();
   });
 });

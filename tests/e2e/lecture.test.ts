@@ -91,11 +91,14 @@ describe('?ui= levels and embeds', () => {
 });
 
 describe('the share sheet', () => {
-  it('gives the link of the current state and an iframe snippet for the chosen ui level', async () => {
-    const page = await open('?v=1&m=0.05&map=0&play=0');
+  it('gives the link of the current state and view, says it is local, and an iframe snippet for the chosen ui level', async () => {
+    const page = await open('?v=1&m=0.05&map=0&play=0&stab=1#view-stability');
     await page.click('#share-button');
     const link = await page.inputValue('#share-link');
-    expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/\?v=1&m=0\.05/);
+    expect(link).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/\?v=1&m=0\.05.*#view-stability$/);
+    // served from this computer: the sheet says the link opens only here
+    expect(await page.locator('#share .share-local').isVisible()).toBe(true);
+    expect(await page.locator('#share .share-local').textContent()).toContain('opens only here');
     const snippet = await page.inputValue('#share-snippet');
     expect(snippet).toContain('<iframe src="');
     expect(snippet).toContain('ui=basic');
@@ -132,6 +135,15 @@ describe('exports of the views', () => {
     expect(json.rows).toHaveLength(8);
     expect(json.transitions.length).toBeGreaterThan(0);
     expect(json.link).toContain('stab=1');
+    await page.close();
+  });
+
+  it("says the video's limit before recording a run longer than it", async () => {
+    const page = await open('?v=1&T=1000&speed=2&map=0&portrait=0&play=0');
+    await page.click('#export-video');
+    const said = page.locator('#messages li', { hasText: 'the video records its first 120 s' });
+    expect(await said.textContent()).toContain('The run plays for 500 s at speed 2');
+    expect(await page.locator('#export-video').textContent()).toBe('Recording…');
     await page.close();
   });
 

@@ -115,7 +115,15 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     const early = await snapshot();
     // still running, still answering
     expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
+    // a run this long says how far it is and how long it has left, and the bar goes at the end
+    const progress = page.locator('#run-progress');
+    expect(await progress.isVisible()).toBe(true);
+    expect(await progress.locator('.run-progress-text').textContent()).toMatch(/^computing t = [\d.e+]+ of [\d.e+]+ · \d+ (s|min) left$/);
+    const value = await progress.locator('progress').evaluate((p) => (p as HTMLProgressElement).value);
+    expect(value).toBeGreaterThan(0);
+    expect(value).toBeLessThan(1);
     await waitIdle(page, 170_000);
+    expect(await progress.isVisible()).toBe(false);
     const end = await snapshot();
     expect(end.t).toBe(1e6);
     expect(end.points).toBeLessThanOrEqual(40_000);

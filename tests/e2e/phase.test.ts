@@ -215,6 +215,37 @@ describe('clicking a cell', () => {
       .split('\n');
     expect(lines[0]).toContain('Zheng and H. Löwen');
     expect(lines.filter((l) => !l.startsWith('#'))).toHaveLength(1 + 32 * 32);
+    // the section's PNG: the map with its axes and a caption of its parameters, at twice the
+    // figure's size, not a bare raster of 32 × 32 cells
+    const [png] = await Promise.all([page.waitForEvent('download'), page.click('#phase .exports button:text("PNG")')]);
+    const bytes = readFileSync((await png.path())!);
+    const width = bytes.readUInt32BE(16);
+    const height = bytes.readUInt32BE(20);
+    const figure = (await page.locator('#phasemap').boundingBox())!;
+    expect(width).toBeGreaterThanOrEqual(2 * Math.floor(figure.width) - 4);
+    expect(height).toBeGreaterThan(width * 0.9);
+    await page.close();
+  });
+});
+
+describe('the tomography panels (the six of Fig. 4)', () => {
+  it("each export CSV and JSON of their map, with the panel's mass", async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
+    await page.goto(`${env.url}?v=1&tomo=0.1,0.2&res=32&play=0&portrait=0`);
+    await waitIdle(page, 60_000);
+    const panel = page.locator('.tomography .phasemap[data-panel="b"]');
+    await panel.hover();
+    const [json] = await Promise.all([page.waitForEvent('download'), panel.getByRole('button', { name: 'JSON of phase-diagram-b' }).click()]);
+    expect(json.suggestedFilename()).toBe('phase-diagram-b.json');
+    const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
+    expect(data.params.m).toBe(0.2);
+    expect(data.codes).toHaveLength(data.nx * data.ny);
+    const [csv] = await Promise.all([page.waitForEvent('download'), panel.getByRole('button', { name: 'CSV of phase-diagram-b' }).click()]);
+    const lines = readFileSync((await csv.path())!, 'utf8')
+      .trim()
+      .split('\n');
+    expect(lines.find((l) => l.startsWith('# params: '))).toContain('"m":0.2');
+    expect(lines.filter((l) => !l.startsWith('#'))).toHaveLength(1 + data.nx * data.ny);
     await page.close();
   });
 });

@@ -222,6 +222,22 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
     });
   }
 
+  it('the parameter planes: every label ≥ 22 px and title ≥ 26 px, none clipped or overprinted', async () => {
+    const page = await open('?v=1&plane=1&map=0&play=0&plres=32&plfres=4&plic=8&mapT=60&pres=1&theme=projector#planes', { width: 1920, height: 1080 });
+    const read = await legibility(page);
+    expect(read.smallestTick).toBeGreaterThanOrEqual(22);
+    expect(read.smallestTitle).toBeGreaterThanOrEqual(26);
+    expect(read.clipped).toEqual([]);
+    expect(read.overprinted).toEqual([]);
+    // both planes side by side on the screen
+    const a = (await page.locator('#stability-plane').boundingBox())!;
+    const b = (await page.locator('#fraction-plane').boundingBox())!;
+    expect(b.x).toBeGreaterThanOrEqual(a.x + a.width);
+    expect(a.width).toBeGreaterThan(600);
+    await page.screenshot({ path: 'test-results/presentation-planes.png' });
+    await page.close();
+  });
+
   // the paper's claims put to the test: the noise ensemble, its D_r sweep, the probability map
   for (const claim of CLAIMS) {
     it(`${claim.id}: every label ≥ 22 px and title ≥ 26 px, none clipped or overprinted`, async () => {

@@ -1,6 +1,7 @@
 // The paper's analysis, live (Figs. 2, 6, 7): each view follows the current parameters, is
 // computed in the workers and shows its own busy/idle state.
 
+import { provenanceLink } from './links';
 import type { EngineClient } from '../engine/client';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
@@ -73,7 +74,7 @@ export class AnalysisSection {
     const provenance = () => {
       this.store.flushUrl();
       const s = this.store.get();
-      return { s, p: { citation: CITATION, link: location.href, engine: engineVersion(), params: coreParams(s), initial: coreInitial(s) } };
+      return { s, p: { citation: CITATION, link: provenanceLink(), engine: engineVersion(), params: coreParams(s), initial: coreInitial(s) } };
     };
     this.stability.onExport = (format) => {
       const { s, p: base } = provenance();

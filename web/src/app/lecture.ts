@@ -10,6 +10,7 @@ import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
 import { button } from '../views/button';
 import { symbolLegend } from './welcome';
+import { LOCAL_NOTE, isLocal, linkFor } from './links';
 
 export const KEYS: readonly [string, string][] = [
   ['space', 'play / pause'],
@@ -58,6 +59,7 @@ export class Lecture {
   private help: HTMLDialogElement;
   private share: HTMLDialogElement;
   private shareLink!: HTMLInputElement;
+  private shareLocal!: HTMLElement;
   private shareSnippet!: HTMLTextAreaElement;
   private shareUi!: HTMLSelectElement;
 
@@ -117,6 +119,11 @@ export class Lecture {
     this.shareLink.readOnly = true;
     this.shareLink.id = 'share-link';
     label('Link', this.shareLink);
+    this.shareLocal = document.createElement('p');
+    this.shareLocal.className = 'share-local';
+    this.shareLocal.setAttribute('role', 'note');
+    this.shareLocal.textContent = LOCAL_NOTE;
+    body.appendChild(this.shareLocal);
     this.shareUi = document.createElement('select');
     for (const o of ['basic', 'full', 'none']) {
       const opt = document.createElement('option');
@@ -148,16 +155,13 @@ export class Lecture {
     return root;
   }
 
-  /** The page's address without its query: links work from any host and sub-path. */
-  private base(): string {
-    return `${location.origin === 'null' ? location.href.split('?')[0].split('#')[0] : `${location.origin}${location.pathname}`}`;
-  }
-
   private fillShare(): void {
     const s = this.store.get();
-    this.shareLink.value = `${this.base()}${encodeUrl(s)}`;
+    // the view in the hash is kept: the link opens where the person is looking
+    this.shareLink.value = linkFor(encodeUrl(s));
     const embed = encodeUrl({ ...s, embed: true, ui: this.shareUi.value as State['ui'], pres: false });
-    this.shareSnippet.value = `<iframe src="${this.base()}${embed}" width="960" height="720" style="border:0" title="Rototaxis Explorer" loading="lazy"></iframe>`;
+    this.shareSnippet.value = `<iframe src="${linkFor(embed)}" width="960" height="720" style="border:0" title="Rototaxis Explorer" loading="lazy"></iframe>`;
+    this.shareLocal.hidden = !isLocal();
   }
 
   openShare(): void {

@@ -1,6 +1,7 @@
 // The phase-diagram section: the main map (Fig. 4) and its tomography over masses, fed by one
 // worker pool and one tile cache; exports with provenance.
 
+import { provenanceLink } from './links';
 import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
@@ -11,7 +12,7 @@ import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
 import { CITATION, download } from './export';
 import { TrajectoryPreview } from '../views/preview';
-import { addFigureExports, exportMenu } from './snapshot';
+import { addFigureExports, exportMenu, figurePng } from './snapshot';
 import { createTileWorker } from './workers';
 import { button } from '../views/button';
 import { CORE_SCHEMA } from '../shared/core-schema.generated';
@@ -288,7 +289,7 @@ export class PhaseSection {
     this.store.flushUrl();
     const data = {
       citation: CITATION,
-      link: location.href,
+      link: provenanceLink(),
       engine: this.hooks.engine(),
       kernel: this.scheduler.kernel,
       params: d.inputs.params,
@@ -359,7 +360,16 @@ export class PhaseSection {
         });
         v.root.dataset.panel = letters[i];
         const before = this.exportMenu.children.length;
-        addFigureExports(v.root, `phase-diagram-${letters[i]}`, download, this.exportMenu);
+        addFigureExports(v.root, `phase-diagram-${letters[i]}`, download, this.exportMenu, {
+          csv: () => {
+            const d = this.exportData(v);
+            return d && new Blob([toCsv(d)], { type: 'text/csv' });
+          },
+          json: () => {
+            const d = this.exportData(v);
+            return d && new Blob([JSON.stringify(d)], { type: 'application/json' });
+          },
+        });
         for (const b of [...this.exportMenu.children].slice(before)) (b as HTMLElement).dataset.panel = letters[i];
         v.onBusy = () =>
           this.hooks.busy(
@@ -384,7 +394,8 @@ export class PhaseSection {
     const box = document.createElement('div');
     box.className = 'exports';
     box.append(
-      button('PNG', () => void this.main.toPng().then((blob) => blob && download(blob, 'phase-diagram.png'))),
+      // the map with its axes and a caption of its parameters, not the bare raster of its cells
+      button('PNG', () => void figurePng(this.main.root, 2, this.caption(this.main)).then((blob) => blob && download(blob, 'phase-diagram.png'))),
       button('CSV', () => {
         const d = this.exportData();
         if (d) download(new Blob([toCsv(d)], { type: 'text/csv' }), 'phase-diagram.csv');
@@ -406,14 +417,26 @@ export class PhaseSection {
     return `${MODE_LABELS[s.early]}${refine} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
   }
 
-  /** The map with its provenance: parameters, the link that reproduces it, the engine version. */
-  exportData(): PhaseExport | null {
-    const d = this.main.data();
+  /** A map's caption in a PNG: its parameters and resolution, the engine, the paper. */
+  private caption(view: PhaseMapView): string[] {
+    const d = view.data();
+    if (!d) return [];
+    const p = d.inputs.params;
+    const sig = (v: number) => String(Number(v.toPrecision(4)));
+    return [
+      `m = ${sig(p.m)}, γ = ${sig(p.gamma)}, γ_R = ${sig(p.gamma_r)}, v0 = ${sig(p.v0)}, μ̃ = ${sig(p.mu)}, l = ${sig(p.l)}, ω = ${sig(p.omega)}${p.noise_t || p.noise_r ? `, D_t = ${p.noise_t}, D_r = ${p.noise_r}` : ''} · T = ${d.inputs.settings.t_end}, cut-off ${d.inputs.settings.cutoff}, ${d.res}² cells`,
+      `rototaxis-core ${this.hooks.engine()} · ${CITATION}`,
+    ];
+  }
+
+  /** The main map with its provenance: parameters, the link that reproduces it, the engine. */
+  exportData(view: PhaseMapView = this.main): PhaseExport | null {
+    const d = view.data();
     if (!d) return null;
     this.store.flushUrl();
     return {
       citation: CITATION,
-      link: location.href,
+      link: provenanceLink(),
       engine: this.hooks.engine(),
       kernel: this.scheduler.kernel,
       params: d.inputs.params,

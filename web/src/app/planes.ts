@@ -9,7 +9,7 @@ import { MapController } from '../phase/controller';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
 import type { PlaneAxes } from '../shared/core-types.generated';
-import type { MapInputs, PlaneSpec } from '../shared/tiles';
+import { CONFINED, ESCAPED, type MapInputs, type PlaneSpec } from '../shared/tiles';
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { type CellStyle, PhaseMapView } from '../views/phasemap';
@@ -46,7 +46,8 @@ const FRACTION_STYLE: CellStyle = {
   rgb: PROBABILITY_STYLE.rgb,
   text: (_code, f) => `confined fraction ${f.toFixed(3)}`,
   summary: 'mean value',
-  inside: (_code, f) => f < 0.5,
+  // no contour: the few points of a confinement plane would draw it as a jagged diagonal
+  inside: () => false,
 };
 
 export interface PlanesHooks {
@@ -87,6 +88,15 @@ export class PlanesSection {
     this.fraction.root.id = 'fraction-plane';
     this.legend(box);
     this.stability.onBusy = () => this.busy();
+    // the other m* curve: A's stability edge, dashed (the B+ edge is the solid contour)
+    this.stability.onComplete = () => {
+      const d = this.stability.data();
+      if (d)
+        this.stability.setReferenceWalls(
+          d.res,
+          Uint8Array.from(d.codes, (c) => ((c & A) !== 0 ? ESCAPED : CONFINED)),
+        );
+    };
     this.fraction.onBusy = () => this.busy();
     this.stabilityCtl = new MapController('plane-stability', scheduler, cache, hooks.engine, this.stability, 3);
     this.fractionCtl = new MapController('plane-fraction', scheduler, cache, hooks.engine, this.fraction, 4);
@@ -112,6 +122,9 @@ export class PlanesSection {
       li.append(swatch, k.text);
       legend.appendChild(li);
     }
+    const edges = document.createElement('li');
+    edges.textContent = 'lines: the m* curves, solid where B+ turns stable or unstable, dashed for A';
+    legend.appendChild(edges);
     const ramp = document.createElement('li');
     const bar = document.createElement('span');
     bar.className = 'probability-bar';
@@ -140,6 +153,7 @@ export class PlanesSection {
     const [stability, fraction] = this.inputs(s);
     const keys = [JSON.stringify([this.hooks.engine(), stability]), JSON.stringify([this.hooks.engine(), fraction])];
     if (keys[0] !== this.last[0]) {
+      this.stability.setReferenceWalls(0, null);
       this.stabilityCtl.update(stability.inputs, s.plres, undefined, undefined, stability.plane);
     }
     if (keys[1] !== this.last[1]) {

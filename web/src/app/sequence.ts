@@ -4,6 +4,7 @@
 // PageDown / PageUp (what clickers send) and `s` come through app/lecture.ts.
 
 import type { EngineClient } from '../engine/client';
+import { pageAddress } from './links';
 import type { AnalysisResult, Transition } from '../shared/protocol';
 import { SCENE_BLOCKS, type Scene, type SceneBlock } from '../state/scenes';
 import { affects, DEFAULTS, FIELDS, keysOf, type State } from '../state/schema';
@@ -375,7 +376,7 @@ export class SequenceSection {
     const s = this.store.get();
     const first: Record<string, unknown> = { ...sceneBase(s.seq, 1), scene: 1, seq: s.seq };
     for (const k of keysOf('display')) first[k] = s[k];
-    const page = location.origin === 'null' ? location.href.split(/[?#]/)[0] : `${location.origin}${location.pathname}`;
+    const page = pageAddress();
     (root.querySelector('#sequence-link') as HTMLInputElement).value = `${page}${encodeUrl(first as unknown as State)}`;
   }
 

@@ -25,12 +25,17 @@ function inlineStyles(source: Element, target: Element): void {
   for (let i = 0; i < source.children.length; i++) inlineStyles(source.children[i], target.children[i]);
 }
 
-/** A standalone SVG document of a figure (its first <svg> plus every <canvas> in it). */
-export function figureSvg(figure: HTMLElement): string {
+/** Height of a caption line under a figure, in px. */
+const CAPTION_LINE = 16;
+
+/** A standalone SVG document of a figure (its first <svg> plus every <canvas> in it), with a
+ *  caption under it when given (its parameters, the engine, the paper). */
+export function figureSvg(figure: HTMLElement, caption: string[] = []): string {
   const svg = figure.querySelector('svg');
   const box = figure.getBoundingClientRect();
   const w = Math.round(svg?.clientWidth || box.width);
-  const h = Math.round(svg?.clientHeight || box.height);
+  const plotH = Math.round(svg?.clientHeight || box.height);
+  const h = plotH + (caption.length > 0 ? caption.length * CAPTION_LINE + 8 : 0);
   const ns = 'http://www.w3.org/2000/svg';
   const out = document.createElementNS(ns, 'svg');
   out.setAttribute('xmlns', ns);
@@ -64,12 +69,20 @@ export function figureSvg(figure: HTMLElement): string {
     while (copy.firstChild) g.appendChild(copy.firstChild);
     out.appendChild(g);
   }
+  caption.forEach((line, i) => {
+    const t = document.createElementNS(ns, 'text');
+    t.setAttribute('x', '8');
+    t.setAttribute('y', String(plotH + 4 + (i + 1) * CAPTION_LINE - 4));
+    t.setAttribute('style', `font-size:12px;font-family:${getComputedStyle(figure).fontFamily};fill:${getComputedStyle(figure).color}`);
+    t.textContent = line;
+    out.appendChild(t);
+  });
   return new XMLSerializer().serializeToString(out);
 }
 
 /** The same picture as a PNG at twice the screen size. */
-export function figurePng(figure: HTMLElement, scale = 2): Promise<Blob | null> {
-  const svg = figureSvg(figure);
+export function figurePng(figure: HTMLElement, scale = 2, caption: string[] = []): Promise<Blob | null> {
+  const svg = figureSvg(figure, caption);
   const w = Number(/width="(\d+)"/.exec(svg)?.[1] ?? 800);
   const h = Number(/height="(\d+)"/.exec(svg)?.[1] ?? 600);
   return new Promise((resolve) => {
@@ -93,7 +106,13 @@ export function figurePng(figure: HTMLElement, scale = 2): Promise<Blob | null> 
  * figure's title and legend: the same two exports go into `menu` (see `exportMenu`) instead, and
  * the style sheet shows one or the other by the kind of pointer.
  */
-export function addFigureExports(figure: HTMLElement, name: string, download: (blob: Blob, file: string) => void, menu?: HTMLElement): void {
+export function addFigureExports(
+  figure: HTMLElement,
+  name: string,
+  download: (blob: Blob, file: string) => void,
+  menu?: HTMLElement,
+  data?: { csv: () => Blob | null; json: () => Blob | null },
+): void {
   const bar = document.createElement('div');
   bar.className = 'figure-exports';
   bar.setAttribute('role', 'group');
@@ -101,9 +120,18 @@ export function addFigureExports(figure: HTMLElement, name: string, download: (b
   const png = () => void figurePng(figure).then((blob) => blob && download(blob, `${name}.png`));
   const svg = () => download(new Blob([figureSvg(figure)], { type: 'image/svg+xml' }), `${name}.svg`);
   bar.append(button('PNG', png, { aria: `PNG of ${name}` }), button('SVG', svg, { aria: `SVG of ${name}` }));
-  figure.appendChild(bar);
   const words = name.replace(/-/g, ' ');
   menu?.append(button(`${words} PNG`, png), button(`${words} SVG`, svg));
+  // a map's numbers too (a tomography panel): CSV and JSON with their provenance
+  if (data) {
+    const save = (make: () => Blob | null, ext: string) => () => {
+      const blob = make();
+      if (blob) download(blob, `${name}.${ext}`);
+    };
+    bar.append(button('CSV', save(data.csv, 'csv'), { aria: `CSV of ${name}` }), button('JSON', save(data.json, 'json'), { aria: `JSON of ${name}` }));
+    menu?.append(button(`${words} CSV`, save(data.csv, 'csv')), button(`${words} JSON`, save(data.json, 'json')));
+  }
+  figure.appendChild(bar);
 }
 
 /** An "Export" menu for touch, right after `anchor` (a view's heading); returns the box its

@@ -2,6 +2,7 @@
 // trajectory from the engine worker and played back by the player; its exports (CSV, JSON,
 // video, PNG/SVG of the frames).
 
+import { provenanceLink } from './links';
 import { type EngineClient, escapeRadius } from '../engine/client';
 import type { AnalysisResult } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
@@ -19,6 +20,12 @@ import type { Status } from './status';
 import { recordVideo, videoSupported } from './video';
 
 declare const ENGINE_VERSION: string;
+
+/** A run expected to take longer than this (s) shows its progress. */
+const PROGRESS_AFTER_S = 3;
+
+/** The longest video the page records, in seconds of playback. */
+const VIDEO_MAX_SECONDS = 120;
 
 /** Views elsewhere on the page that follow the trajectory (the phase portrait draws it too). */
 export interface TrajectoryFollower {
@@ -180,7 +187,7 @@ export class TrajectorySection {
   private provenance() {
     this.store.flushUrl();
     const s = this.store.get();
-    return { citation: CITATION, link: location.href, engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
+    return { citation: CITATION, link: provenanceLink(), engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
   }
 
   private wireExports(): void {
@@ -196,11 +203,20 @@ export class TrajectorySection {
       video.title = 'video export needs MediaRecorder with WebM, which this browser lacks';
     }
     video.addEventListener('click', () => {
+      // the whole run, or its limit said before it starts
+      const end = this.escapedAt ?? this.store.get().T;
+      const seconds = end / this.player.speed;
+      this.messages.set(
+        'video',
+        seconds > VIDEO_MAX_SECONDS
+          ? `The run plays for ${Math.round(seconds)} s at speed ${this.player.speed}: the video records its first ${VIDEO_MAX_SECONDS} s, to t = ${Math.round(VIDEO_MAX_SECONDS * this.player.speed)}. A higher speed records all of it.`
+          : '',
+      );
       video.disabled = true;
       video.textContent = 'Recording…';
       this.player.reset();
       this.player.play();
-      void recordVideo([this.rest.root, this.rotating.root], () => !this.player.playing)
+      void recordVideo([this.rest.root, this.rotating.root], () => !this.player.playing, VIDEO_MAX_SECONDS)
         .then((blob) => download(blob, 'rototaxis.webm'))
         .catch((e: unknown) => this.messages.set('video', `Video export failed: ${e instanceof Error ? e.message : String(e)}`, 'error'))
         .finally(() => {
@@ -250,13 +266,36 @@ export class TrajectorySection {
     requestAnimationFrame(() => {
       this.framePending = false;
       this.redrawFrames();
+      if (this.computing) this.showProgress(false);
     });
+  }
+
+  private computeStarted = 0;
+
+  /**
+   * A run expected to take longer than PROGRESS_AFTER_S shows a bar and the time left, from
+   * the rate so far (T = 10⁶ takes about 40 s); hidden again when it ends.
+   */
+  private showProgress(done: boolean): void {
+    const box = $('run-progress');
+    const T = this.store.get().T;
+    const fraction = Math.min(1, this.buffer.lastTime / T);
+    const elapsed = (performance.now() - this.computeStarted) / 1000;
+    const total = fraction > 0 ? elapsed / fraction : Infinity;
+    const show = !done && elapsed > 0.5 && total > PROGRESS_AFTER_S;
+    if (box.hidden === show) box.hidden = !show;
+    if (!show) return;
+    box.querySelector('progress')!.value = fraction;
+    const left = Math.max(0, total - elapsed);
+    box.querySelector('.run-progress-text')!.textContent =
+      `computing t = ${formatNumber(Math.round(this.buffer.lastTime))} of ${formatNumber(T)} · ${left < 60 ? `${Math.ceil(left)} s` : `${Math.ceil(left / 60)} min`} left`;
   }
 
   /** A new trajectory for the current state; the running one is dropped. */
   compute(): void {
     const s = this.store.get();
     this.buffer.clear();
+    this.computeStarted = performance.now();
     this.computing = true;
     this.escapedAt = null;
     this.status.set('trajectory', true);
@@ -275,6 +314,7 @@ export class TrajectorySection {
       },
       onDone: (failure, escaped) => {
         this.computing = false;
+        this.showProgress(true);
         if (failure) this.messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');
         this.escapedAt = escaped;
         // the note is about the frames: a scene that hides them does not show it
@@ -291,6 +331,7 @@ export class TrajectorySection {
       },
       onError: (message) => {
         this.computing = false;
+        this.showProgress(true);
         this.messages.set('engine', message, 'error');
         this.redrawFrames();
         this.status.set('trajectory', false);

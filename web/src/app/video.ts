@@ -8,7 +8,7 @@ export function videoSupported(): boolean {
 }
 
 /** Record `figures` side by side until `finished()` says so (or `maxSeconds` pass). */
-export async function recordVideo(figures: HTMLElement[], finished: () => boolean, maxSeconds = 20): Promise<Blob> {
+export async function recordVideo(figures: HTMLElement[], finished: () => boolean, maxSeconds: number): Promise<Blob> {
   const sizes = figures.map((f) => f.getBoundingClientRect());
   const canvas = document.createElement('canvas');
   canvas.width = Math.round(sizes.reduce((w, r) => w + r.width, 0));

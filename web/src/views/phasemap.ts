@@ -449,11 +449,6 @@ export class PhaseMapView implements MapSink {
     const c = p && this.cellAt(p.phi, p.r);
     if (c && this.opts.onPick) this.opts.onPick(c.phi, c.r);
   }
-
-  /** The map as a PNG, one pixel per cell. */
-  toPng(): Promise<Blob | null> {
-    return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));
-  }
 }
 
 function piLabel(v: number): string {

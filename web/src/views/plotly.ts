@@ -11,12 +11,18 @@ export function loadPlotly(): Promise<PlotlyLib> {
   return plotly;
 }
 
-/** How every plot is configured: no logo. On touch a static plot: no toolbar over the title and
- *  legend (the data go out through the page's own exports), and no drag handlers that would hold
- *  a swipe meant to scroll the page. */
+/** Toolbar buttons that do nothing here: "Share chart..." uploads to Plotly's cloud, which this
+ *  static page has no account on; selections have no use in these plots. */
+export const REMOVED_BUTTONS = ['sendChartToCloud', 'select2d', 'lasso2d'] as const;
+
+/** How every plot is configured: no logo, only the toolbar buttons that work. On touch a static
+ *  plot: no toolbar over the title and legend (the data go out through the page's own exports),
+ *  and no drag handlers that would hold a swipe meant to scroll the page. */
 export function plotConfig(): Partial<PlotlyType.Config> {
   // the touch keys only on touch: naming Plotly's defaults with a mouse too held about 7 MB more
   // at the end of a T = 10⁶ run (measured by tests/e2e/load.test.ts)
   const touch = matchMedia('(pointer: coarse)').matches;
-  return touch ? { displaylogo: false, responsive: true, displayModeBar: false, staticPlot: true } : { displaylogo: false, responsive: true };
+  return touch
+    ? { displaylogo: false, responsive: true, displayModeBar: false, staticPlot: true }
+    : { displaylogo: false, responsive: true, modeBarButtonsToRemove: [...REMOVED_BUTTONS] };
 }

@@ -83,8 +83,44 @@ describe('the parameter planes', () => {
     expect(await page.locator('#ctl-m').inputValue()).toBe(String(m));
     const mark = (await stability.locator('.ic-marker').boundingBox())!;
     expect(Math.abs(mark.x + mark.width / 2 - (canvas.x + 0.8 * canvas.width))).toBeLessThan(canvas.width / 32 + 2);
-    // the planes did not change with the point: no tile was computed for the move
     expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('over (m, γ) in paper units (v0 = 1/γ): the codes of stability-map --g-min --g-max', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
+    await page.goto(`${env.url}?v=1&plane=1&ply=g&map=0&portrait=0&play=0&gr=0.25&plm0=0.05&plm1=0.6&ply0=0.2&ply1=1.2&plres=16&plfres=2&plic=4&mapT=20`);
+    await waitIdle(page, 120_000);
+    expect(await page.locator('#stability-plane .axis-label-y').textContent()).toBe('γ');
+    const s = cli([
+      'stability-map',
+      '--gamma-r',
+      '0.25',
+      '--mu',
+      '1',
+      '--m-min',
+      '0.05',
+      '--m-max',
+      '0.6',
+      '--g-min',
+      '0.2',
+      '--g-max',
+      '1.2',
+      '--nx',
+      '16',
+      '--ny',
+      '16',
+    ]);
+    expect(s.gamma).toHaveLength(16);
+    expect((await data(page, 'stability')).codes).toEqual(s.codes);
+    // a click sets γ, and v0 follows it in paper units
+    await page.locator('#stability-plane').scrollIntoViewIfNeeded();
+    const canvas = (await page.locator('#stability-plane canvas').boundingBox())!;
+    await page.mouse.click(canvas.x + 0.5 * canvas.width, canvas.y + 0.5 * canvas.height);
+    await waitIdle(page, 60_000);
+    const g = Number(new URL(page.url()).searchParams.get('g'));
+    expect(g).toBeGreaterThan(0.6);
+    expect(g).toBeLessThan(0.8);
     await page.close();
   });
 });

@@ -65,8 +65,9 @@ describe('the parameter planes', () => {
       ...['--ic-n', '8', '--t', '60', '--threads', '2'],
     ]);
     expect((await data(page, 'fraction')).values).toEqual(f.confined_fraction);
-    // the current point, marked in both planes
+    // the current point, marked in both planes; the comparison B's too once there is one
     for (const plane of [stability, fraction]) expect(await plane.locator('.ic-marker').getAttribute('visibility')).toBe('visible');
+    for (const plane of [stability, fraction]) expect(await plane.locator('.ic-marker-b').getAttribute('visibility')).toBe('hidden');
     // the values under the pointer
     const canvas = (await stability.locator('canvas').boundingBox())!;
     await page.mouse.move(canvas.x + 0.5 * canvas.width, canvas.y + 0.5 * canvas.height);
@@ -84,6 +85,15 @@ describe('the parameter planes', () => {
     const mark = (await stability.locator('.ic-marker').boundingBox())!;
     expect(Math.abs(mark.x + mark.width / 2 - (canvas.x + 0.8 * canvas.width))).toBeLessThan(canvas.width / 32 + 2);
     expect(seen.consoleErrors).toEqual([]);
+    // with a comparison B, its point is marked in both planes too (a diamond)
+    await page.goto(`${env.url}${QUERY}&cmp=m:0.5,gr:0.6`);
+    await waitIdle(page, 120_000);
+    await stability.scrollIntoViewIfNeeded();
+    for (const plane of [stability, fraction]) expect(await plane.locator('.ic-marker-b').getAttribute('visibility')).toBe('visible');
+    const bMark = (await stability.locator('.ic-marker-b').boundingBox())!;
+    const cross = (await stability.locator('.ic-marker').boundingBox())!;
+    expect(bMark.x).toBeGreaterThan(cross.x + 20);
+    expect(bMark.y).toBeLessThan(cross.y - 20);
     await page.close();
   });
 

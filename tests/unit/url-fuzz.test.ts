@@ -2,7 +2,8 @@
 // field messages; nothing throws, and encoding the decoded state and decoding again is stable.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FIELDS, inRange, type State } from '../../web/src/state/schema';
+import { DEFAULTS, FIELDS, inRange, type State } from '../../web/src/state/schema';
+import { decodeComparison } from '../../web/src/state/compare';
 import { decodeUrl, encodeUrl } from '../../web/src/state/url';
 import { decodeSequence } from '../../web/src/state/sequence';
 
@@ -57,6 +58,7 @@ function valid(s: State): boolean {
     if (f.kind === 'number') return inRange(f, v as number);
     if (f.kind === 'enum') return f.options.includes(v as string);
     if (f.kind === 'bool') return typeof v === 'boolean';
+    if (f.kind === 'text' && f.key === 'cmp') return typeof v === 'string' && v.length <= f.maxLength && decodeComparison(v, DEFAULTS).messages.length === 0;
     if (f.kind === 'text') return typeof v === 'string' && v.length <= f.maxLength && decodeSequence(v).ok;
     return Array.isArray(v) && v.length <= f.maxItems && v.every((x) => inRange(f, x));
   });

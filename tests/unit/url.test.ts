@@ -192,6 +192,7 @@ describe('the published keys', () => {
     ['plres', 'number'],
     ['plfres', 'number'],
     ['plic', 'number'],
+    ['cmp', 'text'],
     ['pres', 'bool'],
     ['theme', 'enum'],
     ['ui', 'enum'],

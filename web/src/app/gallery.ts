@@ -2,7 +2,7 @@
 // links carry the current display fields, so a lecturer in presentation mode and the projector
 // theme stays in them: they are rewritten whenever one changes.
 
-import { CLAIMS, PRESETS, presetHref } from '../state/presets';
+import { CLAIMS, COMPARISONS, PRESETS, presetHref } from '../state/presets';
 import { keysOf } from '../state/schema';
 import type { Store } from '../state/store';
 
@@ -48,6 +48,17 @@ export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: S
     links.push({ a: link, preset: c });
   }
   gallery.append(heading, claims);
+  // two parameter sets side by side
+  const pairs = document.createElement('ul');
+  pairs.className = 'comparisons';
+  const pairsHeading = document.createElement('h3');
+  pairsHeading.textContent = 'Side by side';
+  for (const c of COMPARISONS) {
+    const link = item(pairs, c.title, ` ${c.caption}`);
+    link.dataset.comparison = c.id;
+    links.push({ a: link, preset: c });
+  }
+  gallery.append(pairsHeading, pairs);
   const display = keysOf('display');
   const update = () => {
     const s = store.get();

@@ -15,6 +15,7 @@ import type { Store } from '../state/store';
 import { type CellStyle, PhaseMapView } from '../views/phasemap';
 import { PROBABILITY_STYLE, RAMP } from '../views/probability';
 import { mapInputs } from './phase';
+import { decodeComparison } from '../state/compare';
 
 /** The stability code's bits (planes.rs). */
 const A = 1;
@@ -146,9 +147,11 @@ export class PlanesSection {
       return;
     }
     const yName = s.ply === 'g' ? 'γ' : 'γ_R';
+    const b = decodeComparison(s.cmp, s).state;
     for (const v of [this.stability, this.fraction]) {
       v.setAxes('m', yName);
       v.setMarker(s.m, s.ply === 'g' ? s.g : s.gr);
+      v.setMarkerB(b && { phi: b.m, r: s.ply === 'g' ? b.g : b.gr });
     }
     const [stability, fraction] = this.inputs(s);
     const keys = [JSON.stringify([this.hooks.engine(), stability]), JSON.stringify([this.hooks.engine(), fraction])];

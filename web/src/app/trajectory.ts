@@ -18,6 +18,8 @@ import { Player } from './player';
 import { addFigureExports, exportMenu } from './snapshot';
 import type { Status } from './status';
 import { recordVideo, videoSupported } from './video';
+import { button } from '../views/button';
+import { decodeComparison, describeComparison, encodeComparison } from '../state/compare';
 
 declare const ENGINE_VERSION: string;
 
@@ -46,6 +48,10 @@ function round(v: number): number {
 
 export class TrajectorySection {
   readonly buffer = new TrajectoryBuffer();
+  /** the comparison's trajectory (B, `cmp=`), empty when there is none */
+  readonly comparison = new TrajectoryBuffer();
+  private comparisonKey = '';
+  private compareText!: HTMLElement;
   readonly rest: FrameView;
   readonly rotating: FrameView;
   readonly player: Player;
@@ -94,6 +100,7 @@ export class TrajectorySection {
     addFigureExports(this.rest.root, 'rest-frame', download, menu);
     addFigureExports(this.rotating.root, 'rotating-frame', download, menu);
     this.showParameters(store.get());
+    this.buildCompareBar();
     store.subscribe((s, changed) => {
       this.player.speed = s.speed;
       if (affects('trajectory', changed)) this.showParameters(s);
@@ -101,6 +108,7 @@ export class TrajectorySection {
       if (affects('theory', changed)) this.analyse();
       if (changed.has('circ')) this.setOverlays(this.lastAnalysis);
       if (changed.has('enscl') || changed.has('ens')) this.showCloud();
+      if (changed.has('cmp') || changed.has('T') || affects('trajectory', changed)) this.computeComparison();
       // type sizes and colours come from the style sheet: redraw with the new ones
       if (changed.has('pres') || changed.has('theme') || changed.has('ui')) this.relayout();
     });
@@ -127,6 +135,67 @@ export class TrajectorySection {
   }
 
   private cloud: Omit<Cloud, 'tails'> | null = null;
+
+  /** Under the frames: what B is, and the buttons that keep this state as B or drop it. */
+  private buildCompareBar(): void {
+    const bar = document.createElement('div');
+    bar.className = 'compare-bar';
+    bar.id = 'compare-bar';
+    this.compareText = document.createElement('span');
+    this.compareText.className = 'compare-text';
+    bar.append(
+      this.compareText,
+      button('Compare: keep this as B', () => this.store.set({ cmp: encodeComparison(this.store.get()) || 'm:' + String(this.store.get().m) }), {
+        aria: 'keep these parameters as the comparison B',
+        className: 'compare-keep',
+      }),
+      button('Clear B', () => this.store.set({ cmp: '' }), { aria: 'clear the comparison', className: 'compare-clear' }),
+    );
+    // in the frames' grid, across both frames (the page's layout places only known blocks)
+    $('frames').appendChild(bar);
+    this.computeComparison();
+  }
+
+  /** B's trajectory (`cmp=`), beside the first one; its words and any bad field visible. */
+  private computeComparison(): void {
+    const s = this.store.get();
+    const { state: b, messages } = decodeComparison(s.cmp, s);
+    this.messages.set('cmp', messages.join(' · '));
+    const key = b ? JSON.stringify([coreParams(b), coreInitial(b), b.model, b.T]) : '';
+    const bar = $('compare-bar');
+    bar.dataset.active = String(b !== null);
+    this.compareText.textContent = b ? `${describeComparison(b, s)} (purple, dashed)` : 'Comparison: none';
+    (bar.querySelector('.compare-clear') as HTMLButtonElement).disabled = b === null;
+    if (key === this.comparisonKey) return;
+    this.comparisonKey = key;
+    this.comparison.clear();
+    if (!b) {
+      this.engine.cancelComparison();
+      this.status.set('comparison', false);
+      this.rest.setComparison(null);
+      this.rotating.setComparison(null);
+      this.replot();
+      return;
+    }
+    this.status.set('comparison', true);
+    this.rest.setComparison(this.comparison);
+    this.rotating.setComparison(this.comparison);
+    this.engine.comparison(b, {
+      onRows: (rows) => {
+        this.comparison.append(rows);
+        this.scheduleFrames();
+      },
+      onDone: () => {
+        this.redrawFrames();
+        this.replot();
+        this.status.set('comparison', false);
+      },
+      onError: (message) => {
+        this.messages.set('cmp', `Comparison B: ${message}`, 'error');
+        this.status.set('comparison', false);
+      },
+    });
+  }
 
   /** The cloud the frames were given (for tests: the positions are the core's). */
   get cloudData(): Omit<Cloud, 'tails'> | null {
@@ -232,6 +301,8 @@ export class TrajectorySection {
     const geometry = { l: p.l, mu: p.mu, omega: p.omega };
     const start = { x: s.R0 * Math.cos(s.th0), y: s.R0 * Math.sin(s.th0), phi: s.ph0 };
     const minExtent = Math.max(3, ...this.overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
+    this.rest.setComparison(this.comparison.length > 0 ? this.comparison : null);
+    this.rotating.setComparison(this.comparison.length > 0 ? this.comparison : null);
     this.rest.setData(this.buffer, geometry, start, minExtent, this.computing);
     this.rotating.setData(this.buffer, geometry, start, minExtent, this.computing);
     this.follower?.setTrajectory(this.buffer);
@@ -246,7 +317,7 @@ export class TrajectorySection {
     this.plotting++;
     this.status.set('series', true);
     this.whenCoarseDrawn(() => {
-      const drawn = this.series.update(this.buffer, this.store.get().T);
+      const drawn = this.series.update(this.buffer, this.store.get().T, this.comparison.length > 0 ? this.comparison : null);
       void (fit ? drawn.then(() => this.series.fit()) : drawn).finally(() => {
         this.plotting--;
         if (this.plotting === 0) this.status.set('series', false);

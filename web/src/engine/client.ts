@@ -93,6 +93,23 @@ export class EngineClient {
     this.send({ type: 'trajectory', id, params: coreParams(state), initial: coreInitial(state), settings: trajectorySettings(state) });
   }
 
+  private comparisonId = 0;
+  private comparisonHandlers: TrajectoryHandlers | null = null;
+
+  /** The comparison's trajectory (B), beside the first one; a newer one replaces it. */
+  comparison(state: State, handlers: TrajectoryHandlers): void {
+    this.cancelComparison();
+    const id = this.nextId++;
+    this.comparisonId = id;
+    this.comparisonHandlers = handlers;
+    this.send({ type: 'trajectory', id, params: coreParams(state), initial: coreInitial(state), settings: trajectorySettings(state), slot: 'cmp' });
+  }
+
+  cancelComparison(): void {
+    if (this.comparisonId) this.send({ type: 'cancel', id: this.comparisonId });
+    this.comparisonId = 0;
+  }
+
   analysis(state: State, onResult: (r: AnalysisResult) => void, onError: (m: string) => void): void {
     const id = this.nextId++;
     this.analysisId = id;
@@ -193,11 +210,13 @@ export class EngineClient {
       case 'ready':
         this.engine = msg.engine;
         break;
-      case 'samples':
-        if (msg.id !== this.trajectoryId || !this.handlers) return;
-        this.handlers.onRows(msg.rows, msg.time);
-        if (msg.done) this.handlers.onDone(msg.failure, msg.escaped);
+      case 'samples': {
+        const h = msg.id === this.trajectoryId ? this.handlers : msg.id === this.comparisonId ? this.comparisonHandlers : null;
+        if (!h) return;
+        h.onRows(msg.rows, msg.time);
+        if (msg.done) h.onDone(msg.failure, msg.escaped);
         break;
+      }
       case 'analysis':
         if (msg.id === this.analysisId) this.onAnalysis?.(msg.result);
         break;
@@ -219,6 +238,7 @@ export class EngineClient {
         break;
       case 'error':
         if (msg.id === this.trajectoryId) this.handlers?.onError(msg.message);
+        else if (msg.id === this.comparisonId) this.comparisonHandlers?.onError(msg.message);
         else if (msg.id === this.analysisId) this.onAnalysisError?.(msg.message);
         else if (
           (msg.id === this.portraitId ||

@@ -44,7 +44,9 @@ export const ROW = SERIES.length;
 
 export interface Requests {
   /** compute a trajectory; supersedes any earlier one */
-  trajectory: { id: number; params: CoreParams; initial: CoreInitial; settings: TrajectorySettings };
+  /** `slot`: 'cmp' for the comparison's trajectory, which runs beside the first one (a new
+   *  request replaces only the one of its slot) */
+  trajectory: { id: number; params: CoreParams; initial: CoreInitial; settings: TrajectorySettings; slot?: 'main' | 'cmp' };
   /** the theory panel */
   analysis: { id: number; params: CoreParams; initial: CoreInitial };
   /** the overdamped phase portrait (Fig. 2): [I, Ṙ, α̇] on an nr × na grid of R ∈ (0, rMax), α ∈ (−π, π) */

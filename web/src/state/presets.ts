@@ -140,3 +140,15 @@ export const CLAIMS: readonly Claim[] = [
     view: 'phase',
   },
 ];
+
+/** Two parameter sets side by side (issue #16): the first in the frames, B (`cmp=`) over it. */
+export const COMPARISONS: readonly Claim[] = [
+  {
+    id: 'fig5-left-right',
+    title: 'Fig. 5 left against right — m = 0.05 against m = 0.15',
+    caption:
+      'The same start (R_int = 2.5, φ_int = π/4), γ = 0.5 and γ_R = 0.25: the heavier swimmer (m = 0.15) locks onto the circle b ≈ 2.582, the light one (B, m = 0.05, purple and dashed) stays on its epicycles; in the time series, B over the first, its torque still oscillating where the first is constant.',
+    query: '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&cmp=m:0.05',
+    view: 'frames',
+  },
+];

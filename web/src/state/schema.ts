@@ -109,6 +109,8 @@ export interface State {
   scene: number;
   /** a lecturer's own sequence (state/sequence.ts); '': the built-in one */
   seq: string;
+  /** a second parameter set B drawn over the first (state/compare.ts); '': none */
+  cmp: string;
 }
 
 /**
@@ -189,7 +191,7 @@ export interface ListField extends FieldBase {
 /** Free text (a lecture sequence); what it holds is checked where it is read. */
 export interface TextField extends FieldBase {
   kind: 'text';
-  key: 'seq';
+  key: 'seq' | 'cmp';
   label: string;
   maxLength: number;
   help: string;
@@ -275,6 +277,7 @@ export const DEFAULTS: Readonly<State> = Object.freeze({
   embed: false,
   scene: 0,
   seq: '',
+  cmp: '',
 });
 
 /** The masses of Fig. 4 (a)–(f). */
@@ -954,6 +957,15 @@ export const FIELDS: readonly Field[] = [
     help: "a lecturer's own sequence of scenes; empty: the built-in one",
   },
   {
+    kind: 'text',
+    key: 'cmp',
+    category: 'view',
+    affects: [],
+    label: 'Comparison',
+    maxLength: 400,
+    help: 'a second parameter set B over the first: its parameters that differ from the defaults, as key:value pairs (m:0.05,gr:0.25)',
+  },
+  {
     kind: 'enum',
     key: 'early',
     category: 'view',
@@ -1008,6 +1020,10 @@ export function affects(view: View, changed: Iterable<keyof State>): boolean {
   for (const k of changed) if (keys.has(k)) return true;
   return false;
 }
+
+/** The comparison B's own fields (`cmp=`, state/compare.ts): the physics but T, which the two
+ *  share with the clock. */
+export const COMPARISON_KEYS: ReadonlySet<keyof State> = new Set(FIELDS.filter((f) => f.category === 'physics' && f.key !== 'T').map((f) => f.key));
 
 /** The keys the basic interface shows. */
 export const BASIC_KEYS: ReadonlySet<keyof State> = new Set(FIELDS.filter((f) => f.basic).map((f) => f.key));

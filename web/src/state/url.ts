@@ -2,7 +2,7 @@
 // its default and yields a message naming the key, the value and the allowed range.
 
 import { SCENES } from './scenes';
-import { DEFAULTS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
+import { COMPARISON_KEYS, DEFAULTS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
 import { decodeSequence } from './sequence';
 
 export interface UrlMessage {
@@ -60,6 +60,15 @@ export function formatNumber(v: number, angle = false): string {
   return String(v);
 }
 
+/** Is every `key:value` of a comparison a parameter of B with a value its field allows? */
+function comparisonPairsValid(raw: string): boolean {
+  return raw.split(',').every((part) => {
+    const at = part.indexOf(':');
+    const f = FIELD_BY_KEY.get(part.slice(0, at));
+    return at > 0 && f !== undefined && COMPARISON_KEYS.has(f.key) && decodeValue(f, part.slice(at + 1)).ok;
+  });
+}
+
 function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok: false; allowed: string } {
   switch (f.kind) {
     case 'number': {
@@ -72,8 +81,14 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
       if (raw === '1' || raw === 'true') return { ok: true, value: true };
       if (raw === '0' || raw === 'false') return { ok: true, value: false };
       return { ok: false, allowed: '1 or 0' };
-    case 'text':
-      return raw.length <= f.maxLength ? { ok: true, value: raw } : { ok: false, allowed: `text of at most ${f.maxLength} characters` };
+    case 'text': {
+      if (raw.length > f.maxLength) return { ok: false, allowed: `text of at most ${f.maxLength} characters` };
+      // the comparison: key:value pairs of B's parameters, each value as its field allows
+      if (f.key === 'cmp' && raw !== '' && !comparisonPairsValid(raw)) {
+        return { ok: false, allowed: 'comma-separated key:value pairs of the parameters (m:0.05,gr:0.2), each in its range' };
+      }
+      return { ok: true, value: raw };
+    }
     case 'list': {
       const allowed = `up to ${f.maxItems} comma-separated numbers, each ${describeRange(f)}`;
       if (raw.trim() === '') return { ok: true, value: [] };
@@ -192,7 +207,7 @@ function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[]
   return state;
 }
 
-function formatValue(f: Field, v: unknown): string {
+export function formatValue(f: Field, v: unknown): string {
   if (f.kind === 'number') return formatNumber(v as number, f.angle);
   if (f.kind === 'bool') return v ? '1' : '0';
   if (f.kind === 'list') return (v as number[]).map((x) => formatNumber(x)).join(',');
@@ -219,8 +234,9 @@ export function encodeUrl(state: State): string {
     const explicit = !state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w' || f.key === 'pu');
     if (sameValue(v, d) && !explicit) continue;
     const text = formatValue(f, v);
-    // "/" may stand in a query: keep "pi/4" readable
-    parts.push(`${f.key}=${encodeURIComponent(text).replace(/%2F/g, '/').replace(/%2C/g, ',')}`);
+    // "/" may stand in a query: keep "pi/4" readable; the comparison's "m:0.05" too
+    const encoded = encodeURIComponent(text).replace(/%2F/g, '/').replace(/%2C/g, ',');
+    parts.push(`${f.key}=${f.key === 'cmp' ? encoded.replace(/%3A/g, ':') : encoded}`);
   }
   return `?${parts.join('&')}`;
 }

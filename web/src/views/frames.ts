@@ -80,6 +80,10 @@ export class FrameView {
   /** the clock (the cloud follows it between samples) */
   private time = 0;
   private cloud: Cloud | null = null;
+  /** the comparison's trajectory (B), drawn over the path; its whole path cached like the path */
+  private comparison: TrajectoryBuffer | null = null;
+  private comparisonCache = document.createElement('canvas');
+  private comparisonDirty = true;
   /** the whole path, drawn once per data change; each frame adds the trail on top */
   private pathCache = document.createElement('canvas');
   private pathDirty = true;
@@ -195,6 +199,7 @@ export class FrameView {
       .attr('y', M.top - 12);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
     this.pathDirty = true;
+    this.comparisonDirty = true;
     this.draw();
   }
 
@@ -210,7 +215,8 @@ export class FrameView {
     if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) this.pastUpto = -1;
     this.lastLength = buffer.length;
     this.pastDecimation = buffer.decimation;
-    const rmax = Math.max(buffer.maxRadius, Math.hypot(initial.x, initial.y));
+    // B's path fits the view too
+    const rmax = Math.max(buffer.maxRadius, Math.hypot(initial.x, initial.y), this.comparison?.maxRadius ?? 0);
     this.pathDirty = true;
     const want = niceExtent(Math.max(rmax * 1.08, minExtent, geometry.l * 1.5));
     if (want !== this.extent) {
@@ -296,6 +302,50 @@ export class FrameView {
     this.index = index;
     this.time = t;
     this.draw();
+  }
+
+  /** The comparison's trajectory B over the path (null: none); more of it as it streams in. */
+  setComparison(buffer: TrajectoryBuffer | null): void {
+    this.comparison = buffer;
+    this.comparisonDirty = true;
+    this.root.dataset.comparison = String(buffer?.length ?? 0);
+    this.draw();
+  }
+
+  /** B's whole path, dashed in the comparison colour, and a dot where B is at the clock. */
+  private drawComparison(ctx: CanvasRenderingContext2D, dpr: number): void {
+    const b = this.comparison;
+    if (!b || b.length < 2) return;
+    const style = getComputedStyle(this.root);
+    const colour = style.getPropertyValue('--comparison').trim() || '#9b2d9b';
+    const [xs, ys] = this.opts.kind === 'rest' ? [b.column('x'), b.column('y')] : [b.column('x_rot'), b.column('y_rot')];
+    if (this.comparisonDirty) {
+      this.comparisonDirty = false;
+      const cache = this.comparisonCache;
+      cache.width = this.canvas.width;
+      cache.height = this.canvas.height;
+      const c = cache.getContext('2d');
+      if (!c) return;
+      c.setTransform(dpr, 0, 0, dpr, 0, 0);
+      c.strokeStyle = colour;
+      c.lineWidth = (parseFloat(style.getPropertyValue('--path-width')) || 1.6) * 0.9;
+      c.setLineDash([6, 4]);
+      // at most 20,000 segments: the line is for the eye, the numbers are in B's own exports
+      const stride = Math.max(1, Math.ceil(b.length / 20_000));
+      c.beginPath();
+      c.moveTo(this.x(xs[0]), this.y(ys[0]));
+      for (let i = stride; i < b.length; i += stride) c.lineTo(this.x(xs[i]), this.y(ys[i]));
+      c.lineTo(this.x(xs[b.length - 1]), this.y(ys[b.length - 1]));
+      c.stroke();
+    }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.drawImage(this.comparisonCache, 0, 0);
+    const i = Math.min(b.indexAt(this.time), b.length - 1);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    ctx.arc(this.x(xs[Math.max(0, i)]), this.y(ys[Math.max(0, i)]), 6, 0, 2 * Math.PI);
+    ctx.fill();
   }
 
   /** An ensemble's cloud of swimmers over the path (null: none). */
@@ -517,6 +567,7 @@ export class FrameView {
       }
       ctx.drawImage(this.pastCache, 0, 0);
     }
+    this.drawComparison(ctx, dpr);
     this.drawCloud(ctx, dpr);
   }
 

@@ -118,6 +118,9 @@ export class PhaseMapView implements MapSink {
     this.svg.append('clipPath').attr('id', clip).append('rect').attr('class', 'walls-clip');
     this.svg.append('path').attr('class', 'walls').attr('clip-path', `url(#${clip})`);
     this.svg.append('path').attr('class', 'walls-reference').attr('clip-path', `url(#${clip})`);
+    // the comparison B's point (the parameter planes)
+    const mb = this.svg.append('g').attr('class', 'ic-marker-b').attr('visibility', 'hidden');
+    mb.append('rect').attr('x', -6).attr('y', -6).attr('width', 12).attr('height', 12).attr('transform', 'rotate(45)');
     const mk = this.svg.append('g').attr('class', 'ic-marker').attr('visibility', 'hidden');
     mk.append('circle').attr('r', 7);
     mk.append('line').attr('x1', -11).attr('x2', 11);
@@ -358,13 +361,24 @@ export class PhaseMapView implements MapSink {
     this.drawMarker();
   }
 
+  private markerB: { phi: number; r: number } | null = null;
+
+  /** A second point, the comparison B's (null: none). */
+  setMarkerB(point: { phi: number; r: number } | null): void {
+    this.markerB = point;
+    this.drawMarker();
+  }
+
   private drawMarker(): void {
-    const mk = this.svg.select('.ic-marker');
     const g = this.inputs?.grid;
-    if (!this.marker || !g) return;
-    const { phi, r } = this.marker;
-    const inside = phi >= g.phi_min && phi <= g.phi_max && r >= g.r_min && r <= g.r_max;
-    mk.attr('visibility', inside ? 'visible' : 'hidden').attr('transform', `translate(${this.x(phi)},${this.y(r)})`);
+    if (!g) return;
+    const place = (sel: string, p: { phi: number; r: number } | null) => {
+      const inside = p !== null && p.phi >= g.phi_min && p.phi <= g.phi_max && p.r >= g.r_min && p.r <= g.r_max;
+      const mk = this.svg.select(sel).attr('visibility', inside ? 'visible' : 'hidden');
+      if (p) mk.attr('transform', `translate(${this.x(p.phi)},${this.y(p.r)})`);
+    };
+    place('.ic-marker', this.marker);
+    place('.ic-marker-b', this.markerB);
   }
 
   private reference: { res: number; escaped: number[] } | null = null;

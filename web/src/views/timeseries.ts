@@ -23,6 +23,8 @@ interface Panel {
 const BLUE = '#1f5fbf';
 const RED = '#c8321e';
 const BLACK = '#222';
+/** The comparison B's colour, in the frames (--comparison) and here. */
+const COMPARISON_COLOUR = '#9b2d9b';
 
 export const PANELS: readonly Panel[] = [
   {
@@ -127,20 +129,25 @@ export class TimeSeriesView {
   }
 
   /** Redraw every panel from the buffer; resolves when Plotly has drawn. */
-  update(buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
-    this.pending = loadPlotly().then((Plotly) => this.draw(Plotly, buffer, tMax));
+  update(buffer: TrajectoryBuffer, tMax: number, comparison: TrajectoryBuffer | null = null): Promise<unknown> {
+    this.pending = loadPlotly().then((Plotly) => this.draw(Plotly, buffer, tMax, comparison));
     return this.pending;
   }
 
-  private draw(Plotly: PlotlyLib, buffer: TrajectoryBuffer, tMax: number): Promise<unknown> {
+  private draw(Plotly: PlotlyLib, buffer: TrajectoryBuffer, tMax: number, comparison: TrajectoryBuffer | null): Promise<unknown> {
     const n = buffer.length;
-    const stride = Math.max(1, Math.ceil(n / MAX_POINTS));
-    const pick = (col: Float64Array) => {
-      const out = new Float64Array(Math.ceil(n / stride));
-      for (let i = 0, j = 0; i < n; i += stride, j++) out[j] = col[i];
-      return out;
+    const thin = (b: TrajectoryBuffer) => {
+      const stride = Math.max(1, Math.ceil(b.length / MAX_POINTS));
+      return (col: Float64Array) => {
+        const out = new Float64Array(Math.ceil(b.length / stride));
+        for (let i = 0, j = 0; i < b.length; i += stride, j++) out[j] = col[i];
+        return out;
+      };
     };
+    const pick = thin(buffer);
     const t = pick(buffer.column('t'));
+    const pickB = comparison && thin(comparison);
+    const tB = comparison && pickB ? pickB(comparison.column('t')) : null;
     const jobs = PANELS.map((p, k) => {
       const data: Partial<PlotlyType.PlotData>[] = p.traces.map(
         (tr) =>
@@ -154,6 +161,20 @@ export class TimeSeriesView {
             hoverinfo: 'x+y+name',
           }) as Partial<PlotlyType.PlotData>,
       );
+      // the comparison B over it: the same series, dashed in B's colour
+      if (comparison && pickB && tB) {
+        for (const tr of p.traces) {
+          data.push({
+            x: tB,
+            y: pickB(comparison.column(tr.series)),
+            type: 'scatter',
+            mode: 'lines',
+            name: `${tr.name} (B)`,
+            line: { color: COMPARISON_COLOUR, width: 1.4, dash: 'dash' },
+            hoverinfo: 'x+y+name',
+          } as Partial<PlotlyType.PlotData>);
+        }
+      }
       this.divs[k].dataset.points = String(n);
       const fig = this.divs[k].parentElement!;
       fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);

@@ -13,20 +13,22 @@ const CHUNK_MS = 12;
 const STEPS_PER_CALL = 400;
 
 const ready = loadCore();
-let current: { id: number; run: TrajectoryRun } | null = null;
+type Slot = 'main' | 'cmp';
+/** The running trajectory of each slot: the first parameter set's and the comparison's. */
+const currents: Record<Slot, { id: number; run: TrajectoryRun; slot: Slot } | null> = { main: null, cmp: null };
 
 function post(msg: Response, transfer: Transferable[] = []): void {
   self.postMessage(msg, transfer);
 }
 
-function stop(): void {
-  current?.run.free();
-  current = null;
+function stop(slot: Slot): void {
+  currents[slot]?.run.free();
+  currents[slot] = null;
 }
 
 /** Integrate one chunk of `job`; a chunk loop whose job was replaced or cancelled just ends. */
-function pump(job: { id: number; run: TrajectoryRun }): void {
-  if (current !== job) return;
+function pump(job: { id: number; run: TrajectoryRun; slot: Slot }): void {
+  if (currents[job.slot] !== job) return;
   const parts: Float64Array[] = [];
   let length = 0;
   const start = performance.now();
@@ -48,7 +50,7 @@ function pump(job: { id: number; run: TrajectoryRun }): void {
   const failure = job.run.failure() ?? null;
   const escaped = job.run.escaped() ?? null;
   post({ type: 'samples', id: job.id, rows, time: job.run.time(), done, failure, escaped }, [rows.buffer]);
-  if (done) stop();
+  if (done) stop(job.slot);
   else setTimeout(() => pump(job), 0);
 }
 
@@ -163,11 +165,13 @@ async function ensembleSweep(req: Requests['ensembleSweep']): Promise<void> {
 function handle(req: Request): void {
   switch (req.type) {
     case 'trajectory': {
-      stop();
+      const slot = req.slot ?? 'main';
+      stop(slot);
       try {
         const run = new TrajectoryRun(JSON.stringify(req.params), JSON.stringify(req.initial), JSON.stringify(req.settings));
-        current = { id: req.id, run };
-        pump(current);
+        const job = { id: req.id, run, slot };
+        currents[slot] = job;
+        pump(job);
       } catch (e) {
         post({ type: 'error', id: req.id, ...failureOf(e) });
       }
@@ -190,7 +194,7 @@ function handle(req: Request): void {
     case 'cancel':
       if (sweepJob?.id === req.id) sweepJob = null;
       if (ensemble?.id === req.id) stopEnsemble();
-      if (current?.id === req.id) stop();
+      for (const slot of ['main', 'cmp'] as const) if (currents[slot]?.id === req.id) stop(slot);
       if (sweep?.id === req.id) sweep = null;
       break;
     case 'portrait':

@@ -1,0 +1,79 @@
+// The comparison (issue #16): a second parameter set B over the first, as a person uses it —
+// from the gallery's Fig. 5 left-against-right link, or by keeping the current state as B and
+// moving on; B's path in both frames, its time series over the first's, its words under the
+// frames, and all of it in the link.
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { COMPARISONS } from '../../web/src/state/presets';
+import { useEnvironment, waitIdle, watch } from './browser';
+
+const env = useEnvironment();
+
+async function open(query: string): Promise<Page> {
+  const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
+  await page.goto(`${env.url}${query}`);
+  await waitIdle(page, 60_000);
+  return page;
+}
+
+/** Pixels in B's purple on a frame's canvas. */
+const purple = (page: Page, frame: 'rest' | 'rotating') =>
+  page.evaluate((f) => {
+    const c = document.querySelector<HTMLCanvasElement>(`.frame-${f} canvas`)!;
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] > 120 && d[i] < 190 && d[i + 1] < 80 && d[i + 2] > 120 && d[i + 2] < 190 && d[i + 3] > 100) n++;
+    return n;
+  }, frame);
+
+describe('the comparison B', () => {
+  it('Fig. 5 left against right: B on its epicycles over the locked circle, in both frames and the time series', async () => {
+    const page = await open('?v=1&map=0&portrait=0&play=0');
+    const seen = watch(page);
+    const link = page.locator(`a[data-comparison="${COMPARISONS[0].id}"]`);
+    await Promise.all([page.waitForURL(/cmp=m:0\.05/), link.click()]);
+    await waitIdle(page, 60_000);
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('B: m = 0.05 (purple, dashed)');
+    for (const f of ['rest', 'rotating'] as const) {
+      expect(Number(await page.getAttribute(`.frame-${f}`, 'data-comparison'))).toBeGreaterThan(1000);
+      expect(await purple(page, f)).toBeGreaterThan(200);
+    }
+    // every time-series panel has B's traces over the first's
+    const names = await page.evaluate(() =>
+      [...document.querySelectorAll('#series .js-plotly-plot')].map((d) => ((d as unknown as { data: { name: string }[] }).data ?? []).map((t) => t.name)),
+    );
+    expect(names.length).toBeGreaterThanOrEqual(4);
+    for (const panel of names) expect(panel.some((n) => n.endsWith('(B)'))).toBe(true);
+    await page.locator('#frames').screenshot({ path: 'test-results/comparison-fig5.png' });
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('keeps this state as B while the first set moves on, and clears it; the link holds it', async () => {
+    const page = await open('?v=1&m=0.15&map=0&portrait=0&play=0');
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('Comparison: none');
+    await page.getByRole('button', { name: 'keep these parameters as the comparison B' }).click();
+    await waitIdle(page, 60_000);
+    expect(new URL(page.url()).searchParams.get('cmp')).toBe('m:0.15');
+    // the first set moves: B stays
+    await page.fill('#ctl-m', '0.3');
+    await page.press('#ctl-m', 'Enter');
+    await waitIdle(page, 60_000);
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('B: m = 0.15 (purple, dashed)');
+    expect(new URL(page.url()).searchParams.get('cmp')).toBe('m:0.15');
+    // a reload of the link shows the same
+    await page.reload();
+    await waitIdle(page, 60_000);
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('B: m = 0.15 (purple, dashed)');
+    expect(await purple(page, 'rest')).toBeGreaterThan(200);
+    await page.getByRole('button', { name: 'clear the comparison' }).click();
+    await waitIdle(page, 60_000);
+    expect(new URL(page.url()).searchParams.get('cmp')).toBeNull();
+    expect(await purple(page, 'rest')).toBe(0);
+    // a bad B is named, the page works on
+    await page.goto(`${env.url}?v=1&map=0&portrait=0&play=0&cmp=m:-2`);
+    await waitIdle(page, 60_000);
+    expect(await page.locator('#messages').textContent()).toContain('cmp = "m:-2" is not allowed (comma-separated key:value pairs of the parameters');
+    await page.close();
+  });
+});

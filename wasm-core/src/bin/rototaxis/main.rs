@@ -196,7 +196,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
             .filter_map(|t| {
                 let lo = t.row0.max(r0 as u32);
                 let hi = (t.row0 + t.rows).min(r1 as u32);
-                (lo < hi).then_some(classify::TileRect { row0: lo, rows: hi - lo, ..t })
+                (lo < hi).then(|| classify::TileRect { row0: lo, rows: hi - lo, ..t })
             })
             .collect();
         let whole = mosaic::mosaic(&p, &g, &s, &rects, threads)?;

@@ -52,7 +52,7 @@ describe('the comparison B', () => {
   it('keeps this state as B while the first set moves on, and clears it; the link holds it', async () => {
     const page = await open('?v=1&m=0.15&map=0&portrait=0&play=0');
     expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('Comparison: none');
-    await page.getByRole('button', { name: 'keep these parameters as the comparison B' }).click();
+    await page.getByRole('button', { name: 'Compare: keep this as B' }).click();
     await waitIdle(page, 60_000);
     expect(new URL(page.url()).searchParams.get('cmp')).toBe('m:0.15');
     // the first set moves: B stays
@@ -66,7 +66,7 @@ describe('the comparison B', () => {
     await waitIdle(page, 60_000);
     expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('B: m = 0.15 (purple, dashed)');
     expect(await purple(page, 'rest')).toBeGreaterThan(200);
-    await page.getByRole('button', { name: 'clear the comparison' }).click();
+    await page.getByRole('button', { name: 'Clear B' }).click();
     await waitIdle(page, 60_000);
     expect(new URL(page.url()).searchParams.get('cmp')).toBeNull();
     expect(await purple(page, 'rest')).toBe(0);

@@ -301,6 +301,7 @@ describe('a first visit', () => {
       ['More parameters', false],
       ['Noise', false],
       ['Phase diagram', false],
+      ['Parameter planes', false],
       ['Theory views', false],
       ['Display', false],
     ]);

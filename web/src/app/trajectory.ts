@@ -145,11 +145,11 @@ export class TrajectorySection {
     this.compareText.className = 'compare-text';
     bar.append(
       this.compareText,
-      button('Compare: keep this as B', () => this.store.set({ cmp: encodeComparison(this.store.get()) || 'm:' + String(this.store.get().m) }), {
-        aria: 'keep these parameters as the comparison B',
+      // the visible words are the accessible names (WCAG 2.5.3)
+      button('Compare: keep this as B', () => this.store.set({ cmp: encodeComparison(this.store.get()) || `m:${this.store.get().m}` }), {
         className: 'compare-keep',
       }),
-      button('Clear B', () => this.store.set({ cmp: '' }), { aria: 'clear the comparison', className: 'compare-clear' }),
+      button('Clear B', () => this.store.set({ cmp: '' }), { className: 'compare-clear' }),
     );
     // in the frames' grid, across both frames (the page's layout places only known blocks)
     $('frames').appendChild(bar);

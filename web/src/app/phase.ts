@@ -286,15 +286,8 @@ export class PhaseSection {
     const d = this.probability.view.data();
     const counts = this.probability.sink.finestCounts();
     if (!d || !counts || counts.res !== d.res) return;
-    this.store.flushUrl();
     const data = {
-      citation: CITATION,
-      link: provenanceLink(),
-      engine: this.hooks.engine(),
-      kernel: this.scheduler.kernel,
-      params: d.inputs.params,
-      grid: d.inputs.grid,
-      settings: d.inputs.settings,
+      ...this.provenance(d.inputs),
       realizations: this.probability.sink.realizations,
       seeds: 'realisation r of cell k: Rng::stream(seed + r * 0x9E3779B97F4A7C15, k), k = row * nx + column',
       layout: 'row-major, row 0 = smallest R_int, cell centres',
@@ -429,19 +422,27 @@ export class PhaseSection {
     ];
   }
 
-  /** The main map with its provenance: parameters, the link that reproduces it, the engine. */
-  exportData(view: PhaseMapView = this.main): PhaseExport | null {
-    const d = view.data();
-    if (!d) return null;
+  /** What every map export carries: the paper, the link that reproduces it (the URL flushed
+   *  first), the engine and its WASM build, the map's inputs. */
+  private provenance(inputs: MapInputs) {
     this.store.flushUrl();
     return {
       citation: CITATION,
       link: provenanceLink(),
       engine: this.hooks.engine(),
       kernel: this.scheduler.kernel,
-      params: d.inputs.params,
-      grid: d.inputs.grid,
-      settings: d.inputs.settings,
+      params: inputs.params,
+      grid: inputs.grid,
+      settings: inputs.settings,
+    };
+  }
+
+  /** The main map with its provenance: parameters, the link that reproduces it, the engine. */
+  exportData(view: PhaseMapView = this.main): PhaseExport | null {
+    const d = view.data();
+    if (!d) return null;
+    return {
+      ...this.provenance(d.inputs),
       codes_legend: Object.fromEntries(OUTCOMES.map((o) => [o.code, o.name])),
       layout: 'row-major, row 0 = smallest R_int, cell centres',
       nx: d.res,

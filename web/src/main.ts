@@ -2,7 +2,9 @@
 
 import './style.css';
 import { AnalysisSection } from './app/analysis';
-import { download } from './app/export';
+import { CITATION, download } from './app/export';
+import { provenanceLink } from './app/links';
+import { FigureBundles } from './app/bundles';
 import { buildGallery } from './app/gallery';
 import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
@@ -48,6 +50,7 @@ const VIEW_NAMES: Record<string, string> = {
   stability: 'stability sweep',
   accuracy: 'linear-theory map',
   scene: 'lecture scene',
+  bundle: 'figure bundle',
 };
 status.describe = (view) => {
   if (view === 'map') {
@@ -113,6 +116,26 @@ addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
 addFigureExports(phase.probability.view.root, 'probability-map', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
 addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));
+
+// one zip per paper figure: its data, its drawing and the commands that regenerate it
+new FigureBundles(
+  $('gallery'),
+  store,
+  {
+    provenance: () => {
+      store.flushUrl();
+      return { citation: CITATION, link: provenanceLink(), engine: ENGINE_VERSION };
+    },
+    runs: () => trajectory.completeRuns(),
+    tomography: () => phase.tomographyExports(),
+    stability: () => analysis.stabilityData(),
+    accuracy: () => analysis.accuracyData(),
+    portrait: () => analysis.portraitData(),
+  },
+  () => ENGINE_VERSION,
+  (busy) => status.set('bundle', busy),
+  download,
+);
 
 Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
 Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });

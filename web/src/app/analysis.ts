@@ -5,7 +5,7 @@ import { provenanceLink } from './links';
 import type { EngineClient } from '../engine/client';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
-import type { AnalysisResult } from '../shared/protocol';
+import type { AnalysisResult, PortraitData } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
@@ -22,6 +22,9 @@ import { ENSEMBLE_DT, ensembleSettings } from '../engine/client';
 /** The D_r of the sweep beside the ensemble, and its swimmers per value (at most). */
 const SWEEP_NOISE_R = [0, 1e-14, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2];
 const SWEEP_SWIMMERS = 256;
+
+/** The portrait's grid: cells in R and α. */
+const PORTRAIT_CELLS = { nr: 140, na: 180 };
 
 /** The page runs at most this many swimmer-steps in an ensemble (about a minute in one worker). */
 const MAX_ENSEMBLE_STEPS = 4e8;
@@ -44,6 +47,11 @@ export class AnalysisSection {
   /** told the ensemble's cloud for the frames (null: a new ensemble started, or none) */
   onCloud: (cloud: Omit<Cloud, 'tails'> | null) => void = () => {};
   private ensembleBox: HTMLElement;
+  /** the state and masses of the Fig. 6 sweep shown, and whether it is complete */
+  private stabilityRun: { state: State; masses: number[]; done: boolean } | null = null;
+  /** the states the portrait and the Fig. 7 map shown were asked for */
+  private portraitRun: { state: State; done: boolean } | null = null;
+  private accuracyState: State | null = null;
 
   constructor(
     root: HTMLElement,
@@ -209,14 +217,17 @@ export class AnalysisSection {
     }
     this.busy('portrait', true);
     this.portrait.busy();
+    const run = { state: s, done: false };
+    this.portraitRun = run;
     // asked for once the main map's coarse level is drawn (the first map after a change first)
     this.afterCoarse('portrait', () => {
       if (!this.store.get().portrait) return;
       this.engine.portrait(
-        this.store.get(),
-        140,
-        180,
+        run.state,
+        PORTRAIT_CELLS.nr,
+        PORTRAIT_CELLS.na,
         (data) => {
+          if (this.portraitRun === run) run.done = true;
           this.portrait.set(data);
           this.busy('portrait', false);
         },
@@ -233,6 +244,7 @@ export class AnalysisSection {
     }
     this.busy('stability', true);
     this.stability.begin();
+    this.stabilityRun = null;
     this.afterCoarse('stability', () => {
       if (this.store.get().stab) this.sweepStability(this.store.get());
     });
@@ -240,12 +252,15 @@ export class AnalysisSection {
 
   private sweepStability(s: State): void {
     let last = 0;
+    const run = { state: s, masses: sweepMasses(s), done: false };
+    this.stabilityRun = run;
     this.engine.stability(
       s,
-      sweepMasses(s),
+      run.masses,
       (rows, done, transitions) => {
         this.stability.add(rows);
         if (done) {
+          run.done = true;
           this.stability.finish(transitions);
           void this.stability.draw(this.store.get().m).then(() => {
             this.stability.done();
@@ -263,6 +278,28 @@ export class AnalysisSection {
     );
   }
 
+  /** The Fig. 6 sweep shown, once complete, with the state and masses it was computed for. */
+  stabilityData(): { state: State; masses: number[]; csv: string; data: ReturnType<StabilityView['data']> } | null {
+    const run = this.stabilityRun;
+    if (!run?.done || this.stabilityBox.hidden) return null;
+    return { state: run.state, masses: run.masses, csv: `${this.stability.csv()}\n`, data: this.stability.data() };
+  }
+
+  /** The portrait shown, once computed, with the state it was computed for. */
+  portraitData(): { state: State; nr: number; na: number; data: PortraitData } | null {
+    const run = this.portraitRun;
+    const data = this.portrait.current();
+    if (!run?.done || !data || this.portraitBox.hidden) return null;
+    return { state: run.state, nr: data.nr, na: data.na, data };
+  }
+
+  /** The Fig. 7 map shown, once complete, with the state it was computed for. */
+  accuracyData(): { state: State; n: number; half: number; periods: number; codes: Uint8Array; values: Float64Array } | null {
+    const d = this.accuracy.data();
+    if (!d || !this.accuracyState || this.accuracyBox.hidden || this.accuracyBox.querySelector('[data-state="busy"]')) return null;
+    return { state: this.accuracyState, periods: PERIODS, ...d };
+  }
+
   private updateAccuracy(s: State): void {
     this.accuracyBox.hidden = !s.acc;
     if (!s.acc) {
@@ -271,6 +308,7 @@ export class AnalysisSection {
       return;
     }
     this.accuracy.setBox(s.accx);
+    this.accuracyState = s;
     this.accuracyMap.update(mapInputs(s), s.accn, { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS });
   }
 }

@@ -36,8 +36,14 @@ export function trajectoryJson(p: Provenance, b: TrajectoryBuffer): string {
 }
 
 export function trajectoryCsv(p: Provenance, b: TrajectoryBuffer): string {
+  return `${csvHeader({ ...p, decimation: b.decimation }).join('\n')}\n${trajectoryRows(b)}`;
+}
+
+/** The samples, a column per series: what `rototaxis trajectory --format csv` prints for the
+ *  same inputs, byte for byte (when no sample was dropped, decimation 1). */
+export function trajectoryRows(b: TrajectoryBuffer): string {
   const cols = SERIES.map((n) => b.column(n));
-  const rows: (string | number)[][] = [[...SERIES]];
-  for (let i = 0; i < b.length; i++) rows.push(cols.map((c) => c[i]));
-  return `${[...csvHeader({ ...p, decimation: b.decimation }), csvFormatRows(rows.map((r) => r.map(String)))].join('\n')}\n`;
+  const rows: string[][] = [[...SERIES]];
+  for (let i = 0; i < b.length; i++) rows.push(cols.map((c) => String(c[i])));
+  return `${csvFormatRows(rows)}\n`;
 }

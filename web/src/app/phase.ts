@@ -437,6 +437,14 @@ export class PhaseSection {
     };
   }
 
+  /** The tomography's panels with their provenance, once every one is complete (else null). */
+  tomographyExports(): PhaseExport[] | null {
+    if (this.tomoBox.hidden || this.tomoViews.length === 0) return null;
+    if (this.tomoViews.some((v) => v.root.dataset.state === 'busy')) return null;
+    const out = this.tomoViews.map((v) => this.exportData(v));
+    return out.every((d) => d !== null) ? (out as PhaseExport[]) : null;
+  }
+
   /** The main map with its provenance: parameters, the link that reproduces it, the engine. */
   exportData(view: PhaseMapView = this.main): PhaseExport | null {
     const d = view.data();
@@ -485,6 +493,12 @@ export function toCsv(d: PhaseExport): string {
     `# settings: ${JSON.stringify(d.settings)}`,
     '# value: R(T) when confined, the escape time when escaped; NaN: filled by the boundary refinement, not integrated',
   ];
+  return `${lines.join('\n')}\n${phaseRows(d)}`;
+}
+
+/** The cells of a map, a row each from the smallest R_int: what `rototaxis phase-diagram
+ *  --format csv` prints for the same inputs, byte for byte. */
+export function phaseRows(d: PhaseExport): string {
   const rows: string[][] = [['phi_int', 'R_int', 'code', 'fate', 'value']];
   for (let row = 0; row < d.ny; row++) {
     for (let col = 0; col < d.nx; col++) {
@@ -492,7 +506,7 @@ export function toCsv(d: PhaseExport): string {
       rows.push([String(d.phi_int[col]), String(d.R_int[row]), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
     }
   }
-  return `${[...lines, csvFormatRows(rows)].join('\n')}\n`;
+  return `${csvFormatRows(rows)}\n`;
 }
 
 function round(v: number): number {

@@ -51,6 +51,9 @@ export class TrajectorySection {
   /** the comparison's trajectory (B, `cmp=`), empty when there is none */
   readonly comparison = new TrajectoryBuffer();
   private comparisonKey = '';
+  /** the states the trajectory and B's were computed for, and whether each is complete */
+  private mainRun: { state: State; done: boolean } | null = null;
+  private comparisonRun: { state: State; done: boolean } | null = null;
   private compareText!: HTMLElement;
   readonly rest: FrameView;
   readonly rotating: FrameView;
@@ -169,6 +172,8 @@ export class TrajectorySection {
     if (key === this.comparisonKey) return;
     this.comparisonKey = key;
     this.comparison.clear();
+    this.comparisonRun = b ? { state: b, done: false } : null;
+    const run = this.comparisonRun;
     if (!b) {
       this.engine.cancelComparison();
       this.status.set('comparison', false);
@@ -186,6 +191,7 @@ export class TrajectorySection {
         this.scheduleFrames();
       },
       onDone: () => {
+        if (run) run.done = true;
         this.redrawFrames();
         this.replot();
         this.status.set('comparison', false);
@@ -195,6 +201,16 @@ export class TrajectorySection {
         this.status.set('comparison', false);
       },
     });
+  }
+
+  /** The trajectory and B's (`cmp=`) with the states they were computed for, once both are
+   *  complete (B null when there is none); null while either is computing. */
+  completeRuns(): { main: { buffer: TrajectoryBuffer; state: State }; comparison: { buffer: TrajectoryBuffer; state: State } | null } | null {
+    if (!this.mainRun?.done || (this.comparisonRun && !this.comparisonRun.done)) return null;
+    return {
+      main: { buffer: this.buffer, state: this.mainRun.state },
+      comparison: this.comparisonRun ? { buffer: this.comparison, state: this.comparisonRun.state } : null,
+    };
   }
 
   /** The cloud the frames were given (for tests: the positions are the core's). */
@@ -366,6 +382,8 @@ export class TrajectorySection {
   compute(): void {
     const s = this.store.get();
     this.buffer.clear();
+    const run = { state: s, done: false };
+    this.mainRun = run;
     this.computeStarted = performance.now();
     this.computing = true;
     this.escapedAt = null;
@@ -384,6 +402,7 @@ export class TrajectorySection {
         this.schedulePlot();
       },
       onDone: (failure, escaped) => {
+        run.done = true;
         this.computing = false;
         this.showProgress(true);
         if (failure) this.messages.set('engine', `The integration stopped early: ${failure}. The trajectory up to there is shown.`, 'error');

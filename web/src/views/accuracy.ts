@@ -14,11 +14,11 @@ const MARGIN = { top: 30, right: 70, bottom: 46, left: 60, labelX: 8, labelY: 16
 /** presentation mode: room for 24 px ticks and 28 px titles (tests/e2e/presentation.test.ts) */
 const MARGIN_PRES = { top: 54, right: 118, bottom: 86, left: 104, labelX: 12, labelY: 30 };
 /** The colour scale saturates at this deviation. */
-const SCALE_MAX = 0.1;
+export const SCALE_MAX = 0.1;
 export const CONTOUR = 0.05;
 export const PERIODS = 3;
 /** how a failed cell is drawn */
-const FAILED_COLOUR = [220, 0, 120] as const;
+export const FAILED_COLOUR = [220, 0, 120] as const;
 
 /** The largest deviation over the cells with a result (`known` 1), and the number that failed (`known` 2). */
 export function summarize(values: Float64Array, known: Uint8Array): { max: number; failed: number } {
@@ -132,6 +132,14 @@ export class AccuracyView implements MapSink {
     ctx.putImageData(img, rect.col0, this.n - rect.row0 - rect.rows);
     this.done++;
     this.caption();
+  }
+
+  /** The map as computed: n × n cells over ±half, row-major from the smallest δα0; per cell
+   *  the core's code (0 a deviation, 2 failed) and value. Null until every tile is in. */
+  data(): { n: number; half: number; codes: Uint8Array; values: Float64Array } | null {
+    if (this.n === 0 || this.total === 0 || this.done < this.total) return null;
+    const codes = Uint8Array.from(this.known, (k) => (k === 2 ? FAILED : 0));
+    return { n: this.n, half: this.half, codes, values: this.values.slice() };
   }
 
   /** The largest deviation over the cells with a result: the paper says within 5 % inside ±10 %. */

@@ -15,7 +15,7 @@ const MARGINS = {
 };
 const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
 /** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
-const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
+export const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
 
 export function wrapAngle(a: number): number {
   return Math.atan2(Math.sin(a), Math.cos(a));
@@ -69,6 +69,11 @@ export class PortraitView {
     this.size = { w: plot.clientWidth, h: plot.clientHeight };
     this.svg.attr('width', this.size.w).attr('height', this.size.h);
     this.draw();
+  }
+
+  /** The grid drawn now (null before the first). */
+  current(): PortraitData | null {
+    return this.data;
   }
 
   set(data: PortraitData): void {

@@ -10,7 +10,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
   --method M         dopri5 (default) or rk4
   --rtol R --atol A --dt-max H   dopri5 tolerances and largest step
   --dt H             rk4 step (default 0.01)
-  --r-stop R         stop once R passes this radius (escaped)",
+  --r-stop R         stop once R passes this radius (escaped)
+  --format csv       the page's trajectory.csv rows instead of JSON (a column per series)",
     ),
     (
         "phase-diagram",
@@ -32,7 +33,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
   --threads K        threads (the result does not depend on them)
   --tile N           tile side with refinement (default 32)
   --shard K/N        compute only part K of N of the rows (not with --refine; merge joins them)
-  --png FILE         also write the map as a PNG",
+  --png FILE         also write the map as a PNG
+  --format csv       the page's phase-diagram.csv rows instead of JSON (a row per cell)",
     ),
     (
         "classify",
@@ -60,6 +62,13 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "the masses m* where Re lambda* of a branch crosses zero",
         "  --m-min A --m-max B   the mass range (default 0.01, 1)
   --n N                 masses scanned before bisection (default 400)",
+    ),
+    (
+        "stability-curve",
+        "Fig. 6: per mass every circular branch with lambda* and R(T) from the initial condition",
+        "  --m-list a,b,...   the masses (or --m-min A --m-max B --n N, both ends included)
+  --t T              time of R(T) (default 200; DP5 at rtol 1e-8, stopped past R = 1000)
+  --format csv       the page's stability.csv rows instead of JSON",
     ),
     (
         "stability-map",
@@ -91,6 +100,20 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "Fig. 7 at one initial deviation: the linear theory's amplitude against the numerical one",
         "  --dr0 D --dalpha0 A   the deviation from (R*, pi/2) (default 0.1, 0.1)
   --periods P           linear periods integrated (default 3)",
+    ),
+    (
+        "accuracy-map",
+        "Fig. 7: |Delta_R - 1| on a grid of (dR0/R*, dalpha0/pi) within +-box, row 0 the smallest dalpha0",
+        "  --nx N --ny N      cells per side (default 64; ny defaults to nx)
+  --box X            half width of both axes (default 0.1, i.e. +-10 %)
+  --periods P        linear periods integrated (default 3)
+  --format csv       a row per cell: dR0_over_Rstar, dalpha0_over_pi, code (0 ok, 2 failed), value",
+    ),
+    (
+        "portrait",
+        "Fig. 2: the overdamped R-alpha plane, per cell the invariant I (eq. 12) and the flow (eqs. 10-11)",
+        "  --nr N --na N      cells in R and alpha (default 140, 180); R in (0, max(2.6 R*, 1.25 R_int, 1))
+  --format csv       a row per cell: R, alpha, invariant, R_dot, alpha_dot",
     ),
     (
         "bench",

@@ -2,6 +2,8 @@
 //! A bad flag or value exits with code 2 and one line naming it.
 
 mod args;
+mod csv_out;
+mod figures_cmd;
 mod help;
 mod planes_cmd;
 mod png_map;
@@ -54,32 +56,44 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
             .map(Output::Text)
             .ok_or_else(|| UsageError(format!("unknown subcommand '{cmd}'; {}", help::usage())));
     }
-    let out = match cmd.as_str() {
+    let json = |v: Value| (v, None);
+    let (out, csv) = match cmd.as_str() {
         "trajectory" => cmd_trajectory(&flags)?,
         "phase-diagram" => cmd_phase_diagram(&flags)?,
-        "classify" => cmd_classify(&flags)?,
-        "ensemble" => cmd_ensemble(&flags)?,
-        "limit-cycles" => cmd_limit_cycles(&flags, false)?,
-        "stability" => cmd_limit_cycles(&flags, true)?,
-        "transition" => cmd_transition(&flags)?,
-        "stability-map" => planes_cmd::cmd_stability_map(&flags)?,
-        "fraction-map" => planes_cmd::cmd_fraction_map(&flags)?,
-        "overdamped" => cmd_overdamped(&flags)?,
-        "linear-accuracy" => cmd_linear_accuracy(&flags)?,
-        "bench" => cmd_bench(&flags)?,
-        "schema" => rototaxis_core::schema::schema(),
+        "classify" => json(cmd_classify(&flags)?),
+        "ensemble" => json(cmd_ensemble(&flags)?),
+        "limit-cycles" => json(cmd_limit_cycles(&flags, false)?),
+        "stability" => json(cmd_limit_cycles(&flags, true)?),
+        "stability-curve" => figures_cmd::cmd_stability_curve(&flags)?,
+        "transition" => json(cmd_transition(&flags)?),
+        "stability-map" => json(planes_cmd::cmd_stability_map(&flags)?),
+        "fraction-map" => json(planes_cmd::cmd_fraction_map(&flags)?),
+        "overdamped" => json(cmd_overdamped(&flags)?),
+        "linear-accuracy" => json(cmd_linear_accuracy(&flags)?),
+        "accuracy-map" => figures_cmd::cmd_accuracy_map(&flags)?,
+        "portrait" => figures_cmd::cmd_portrait(&flags)?,
+        "bench" => json(cmd_bench(&flags)?),
+        "schema" => json(rototaxis_core::schema::schema()),
         other => return Err(UsageError(format!("unknown subcommand '{other}'; {}", help::usage()))),
     };
+    // `--format csv`: the rows of the page's CSV file of the same data (figure bundles)
+    let want_csv = figures_cmd::csv_wanted(&flags)?;
     flags.common()?;
     flags.finish()?;
-    Ok(Output::Json(out))
+    match (want_csv, csv) {
+        (false, _) => Ok(Output::Json(out)),
+        (true, Some(text)) => Ok(Output::Text(text)),
+        (true, None) => Err(UsageError(format!(
+            "--format: csv is not available for {cmd}: trajectory, phase-diagram, stability-curve, accuracy-map and portrait print it"
+        ))),
+    }
 }
 
 fn params_json(p: &Params) -> Value {
     serde_json::to_value(p).unwrap_or(Value::Null)
 }
 
-fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
+fn cmd_trajectory(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let ic = f.initial()?;
     let s = f.trajectory_settings()?;
@@ -91,7 +105,8 @@ fn cmd_trajectory(f: &Flags) -> Result<Value, UsageError> {
     obj.insert("failure".into(), failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null));
     obj.insert("params".into(), params_json(&p));
     obj.insert("engine".into(), json!(ENGINE_VERSION));
-    Ok(Value::Object(obj))
+    let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::trajectory_csv(&series));
+    Ok((Value::Object(obj), csv))
 }
 
 /// The whole grid on `threads` threads, cut as `classify::mosaic::cli_tiles` cuts it.
@@ -141,13 +156,14 @@ fn reference_map(
     })
 }
 
-fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
+fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let g = f.grid()?;
     let threads = f.uint("threads", 1, 1, 256)? as usize;
     let tile_side = f.uint("tile", 32, 2, 4096)? as u32;
     let png = f.string("png");
     let mut shard_of = None;
+    let mut first_cell = 0;
     // `--method reference`: the convergence study's DP5 at a tight tolerance, no shortcut
     let (tile, settings) = if f.string("method").as_deref() == Some("reference") {
         let r = classify::reference::Reference {
@@ -207,6 +223,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
             steps: whole.steps,
         };
         shard_of = Some(shard.json(cells.0, cells.1, (g.nx * g.ny) as usize));
+        first_cell = cells.0;
         (part, json!(s))
     } else {
         let s = f.classify_settings()?;
@@ -231,7 +248,8 @@ fn cmd_phase_diagram(f: &Flags) -> Result<Value, UsageError> {
     if let Some(s) = shard_of {
         out["shard"] = s;
     }
-    Ok(out)
+    let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::phase_diagram_csv(&g, &tile, first_cell));
+    Ok((out, csv))
 }
 
 /// `rototaxis ensemble`: N noisy swimmers (ensemble.rs), their statistics as one JSON object.

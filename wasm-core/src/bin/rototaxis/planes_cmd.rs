@@ -41,7 +41,7 @@ impl Shard {
 
 /// The values of one axis: `--NAME-list a,b,…`, or `--NAME-min A --NAME-max B` with `count`
 /// values evenly spaced, both ends included (as the page's plane: PlaneAxes).
-fn axis(f: &Flags, name: &str, count_flag: &str, default: (f64, f64)) -> Result<Vec<f64>, UsageError> {
+pub fn axis(f: &Flags, name: &str, count_flag: &str, default: (f64, f64)) -> Result<Vec<f64>, UsageError> {
     if let Some(list) = f.string(&format!("{name}-list")) {
         let values: Result<Vec<f64>, _> = list.split(',').map(|v| v.trim().parse::<f64>()).collect();
         return match values {

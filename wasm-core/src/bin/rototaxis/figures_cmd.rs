@@ -1,0 +1,211 @@
+//! The data of the paper's figures that no other subcommand prints whole, and `--format csv`
+//! for them all: `stability-curve` (Fig. 6), `accuracy-map` (Fig. 7) and `portrait` (Fig. 2).
+//! Each computes what the page's view computes, with the same core functions and settings, so
+//! a figure bundle's README can name the command line that regenerates each of its CSV files
+//! byte for byte (the bundle test runs them).
+
+use crate::args::{Flags, UsageError};
+use crate::csv_out::{js_number, table};
+use rototaxis_core::classify::{Grid, Outcome, Tile};
+use rototaxis_core::limit_cycles;
+use rototaxis_core::overdamped;
+use rototaxis_core::params::{Initial, ModelKind, Params};
+use rototaxis_core::trajectory::{Method, Series, Simulation, TrajectorySettings, SERIES_NAMES};
+use rototaxis_core::ENGINE_VERSION;
+use serde_json::{json, Value};
+
+/// `--format json|csv` (default json).
+pub fn csv_wanted(f: &Flags) -> Result<bool, UsageError> {
+    match f.string("format").as_deref() {
+        None | Some("json") => Ok(false),
+        Some("csv") => Ok(true),
+        Some(v) => Err(UsageError(format!("--format: '{v}' is not allowed: json or csv"))),
+    }
+}
+
+/// A trajectory's samples as the page's trajectory.csv holds them: a column per series.
+pub fn trajectory_csv(series: &Series) -> String {
+    let cols = series.columns();
+    table(&SERIES_NAMES, (0..series.len()).map(|i| cols.iter().map(|c| js_number(c[i])).collect()))
+}
+
+/// A map of initial conditions as the page's phase-diagram.csv holds it: a row per cell,
+/// row-major from the smallest R_int.
+pub fn phase_diagram_csv(g: &Grid, tile: &Tile, first_cell: usize) -> String {
+    let rows = tile.codes.iter().zip(&tile.values).enumerate().map(|(i, (&code, &value))| {
+        let k = first_cell + i;
+        let (col, row) = ((k % g.nx as usize) as u32, (k / g.nx as usize) as u32);
+        let fate = Outcome::ALL.iter().find(|o| **o as u8 == code).map(|o| o.name()).unwrap_or("unknown");
+        vec![js_number(g.phi(col)), js_number(g.r(row)), code.to_string(), fate.to_string(), js_number(value)]
+    });
+    table(&["phi_int", "R_int", "code", "fate", "value"], rows)
+}
+
+/// How the page's Fig. 6 sweep runs each mass's simulation for R(T) (engine.worker.ts
+/// `finalRadius`): DP5 at rtol 1e-8, the two samples 0 and T, stopped past R = 1000.
+fn final_radius_settings(model: ModelKind, t_end: f64) -> TrajectorySettings {
+    TrajectorySettings {
+        model,
+        method: Method::Dopri5 { rtol: 1e-8, atol: 1e-10, dt_max: 0.1 },
+        t_end,
+        samples: 2,
+        r_stop: Some(FINAL_RADIUS_STOP),
+        max_steps: 5_000_000,
+    }
+}
+
+/// R(T) of an escaped run: the stop radius.
+const FINAL_RADIUS_STOP: f64 = 1e3;
+
+/// R(T) from the initial condition (None and the reason when the integration failed), and
+/// whether the swimmer escaped.
+fn final_radius(
+    p: &Params,
+    ic: &Initial,
+    model: ModelKind,
+    t_end: f64,
+) -> Result<(Option<f64>, Option<String>, bool), UsageError> {
+    let s = final_radius_settings(model, t_end);
+    s.validate()?;
+    let mut sim = Simulation::new(p, ic, &s)?;
+    let mut out = Series::default();
+    while !sim.is_done() {
+        sim.advance(f64::INFINITY, u64::MAX, &mut out);
+    }
+    let escaped = sim.escaped().is_some();
+    if let Some(e) = sim.failure() {
+        return Ok((None, Some(e.to_string()), escaped));
+    }
+    let r = if escaped { FINAL_RADIUS_STOP } else { *out.columns()[9].last().unwrap_or(&f64::NAN) };
+    Ok((Some(r), None, escaped))
+}
+
+/// `rototaxis stability-curve`: Fig. 6 at the masses given, per mass every circular branch
+/// with λ* (eq. 23) and R(T) of the simulation from the initial condition.
+pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let model = f.model()?;
+    let t_end = f.f64("t", 200.0)?;
+    let masses = crate::planes_cmd::axis(f, "m", "n", (0.02, 1.0))?;
+    let mut json_rows = Vec::new();
+    let mut csv_rows: Vec<Vec<String>> = Vec::new();
+    for &m in &masses {
+        let pm = Params { m, ..p };
+        let (r_t, r_failure, escaped) = final_radius(&pm, &ic, model, t_end)?;
+        let (circles, error) = match limit_cycles::stability(&pm) {
+            Ok(list) => (list, None),
+            Err(e) => (Vec::new(), Some(e.to_string())),
+        };
+        let failure = [
+            error.as_ref().map(|e| format!("analysis failed: {e}")),
+            r_failure.as_ref().map(|e| format!("R(T) failed: {e}")),
+        ]
+        .into_iter()
+        .flatten()
+        .collect::<Vec<_>>()
+        .join("; ");
+        let base = vec![js_number(m), r_t.map(js_number).unwrap_or_default(), escaped.to_string()];
+        let opt = |x: Option<f64>| x.map(js_number).unwrap_or_default();
+        if circles.is_empty() {
+            let mut row = base.clone();
+            row.extend(std::iter::repeat_n(String::new(), 7));
+            row.push(failure.clone());
+            csv_rows.push(row);
+        }
+        for c in &circles {
+            let mut row = base.clone();
+            row.extend([
+                serde_json::to_value(c.circle.branch)
+                    .ok()
+                    .and_then(|v| v.as_str().map(String::from))
+                    .unwrap_or_default(),
+                js_number(c.circle.b),
+                js_number(c.circle.omega0),
+                js_number(c.circle.delta),
+                opt(c.lambda_star.map(|l| l.re)),
+                opt(c.lambda_star.map(|l| l.im)),
+                c.stable.map(|s| s.to_string()).unwrap_or_default(),
+                failure.clone(),
+            ]);
+            csv_rows.push(row);
+        }
+        json_rows.push(json!({ "m": m, "R_T": r_t, "escaped": escaped, "circles": circles, "error": error, "R_T_failure": r_failure }));
+    }
+    let csv = table(
+        &[
+            "m",
+            "R_T",
+            "escaped",
+            "branch",
+            "b",
+            "omega0",
+            "delta",
+            "re_lambda_star",
+            "im_lambda_star",
+            "stable",
+            "failure",
+        ],
+        csv_rows,
+    );
+    let out = json!({ "rows": json_rows, "t_end": t_end, "model": model, "params": p, "initial": ic, "engine": ENGINE_VERSION });
+    Ok((out, csv_wanted(f)?.then_some(csv)))
+}
+
+/// `rototaxis accuracy-map`: Fig. 7 on an nx × ny grid of (δR0/R*, δα0/π) within ±box: per
+/// cell Δ_R's deviation |Δ_R − 1| (code 0), or the time of a failure (code 2).
+pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
+    let p = f.params()?;
+    let half = f.f64("box", 0.1)?;
+    if !(half > 0.0 && half <= 0.99) {
+        return Err(UsageError(format!("--box: {half} is not allowed: a half width in (0, 0.99]")));
+    }
+    let nx = f.uint("nx", 64, 1, 1024)? as usize;
+    let ny = f.uint("ny", nx as u64, 1, 1024)? as usize;
+    let periods = f.f64("periods", 3.0)?;
+    let bounds = (-half, half, -half, half);
+    let tile = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, nx, ny), periods)?;
+    let x = |col: usize| bounds.0 + (bounds.1 - bounds.0) * (col as f64 + 0.5) / nx as f64;
+    let y = |row: usize| bounds.2 + (bounds.3 - bounds.2) * (row as f64 + 0.5) / ny as f64;
+    let rows = (0..nx * ny).map(|k| {
+        vec![js_number(x(k % nx)), js_number(y(k / nx)), tile.codes[k].to_string(), js_number(tile.values[k])]
+    });
+    let csv = table(&["dR0_over_Rstar", "dalpha0_over_pi", "code", "value"], rows);
+    let out = json!({
+        "nx": nx, "ny": ny, "box": half, "periods": periods,
+        "layout": "row-major, row 0 = smallest dalpha0, cell centres",
+        "codes": tile.codes, "values": tile.values,
+        "params": p, "engine": ENGINE_VERSION,
+    });
+    Ok((out, csv_wanted(f)?.then_some(csv)))
+}
+
+/// `rototaxis portrait`: Fig. 2, the overdamped R–α plane on an nr × na grid sized around the
+/// initial condition: per cell the invariant I (eq. 12) and the flow (Ṙ, α̇) of eqs. (10)–(11).
+pub fn cmd_portrait(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
+    let p = f.params()?;
+    let ic = f.initial()?;
+    let nr = f.uint("nr", 140, 1, 2048)? as usize;
+    let na = f.uint("na", 180, 1, 2048)? as usize;
+    let pt = overdamped::portrait(&p, &ic, nr, na)?;
+    let rows = (0..nr * na).map(|k| {
+        let (i, j) = (k / na, k % na);
+        let g = &pt.grid[3 * k..3 * k + 3];
+        vec![
+            js_number(pt.r_centres[i]),
+            js_number(pt.alpha_centres[j]),
+            js_number(g[0]),
+            js_number(g[1]),
+            js_number(g[2]),
+        ]
+    });
+    let csv = table(&["R", "alpha", "invariant", "R_dot", "alpha_dot"], rows);
+    let out = json!({
+        "nr": nr, "na": na, "r_max": pt.r_max, "r_star": pt.r_star,
+        "fixed_point_invariant": pt.fixed_point_invariant, "level": pt.level,
+        "R": pt.r_centres, "alpha": pt.alpha_centres, "grid": pt.grid,
+        "layout": "[invariant, R_dot, alpha_dot] per cell, row-major, row 0 = smallest R",
+        "params": p, "initial": ic, "engine": ENGINE_VERSION,
+    });
+    Ok((out, csv_wanted(f)?.then_some(csv)))
+}

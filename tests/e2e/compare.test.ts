@@ -76,4 +76,27 @@ describe('the comparison B', () => {
     expect(await page.locator('#messages').textContent()).toContain('cmp = "m:-2" is not allowed (comma-separated key:value pairs of the parameters');
     await page.close();
   });
+
+  it('B from a figure: choosing Fig. 5 left under the frames draws its epicycles over the first set', async () => {
+    const page = await open('?v=1&m=0.15&map=0&portrait=0&play=0');
+    const seen = watch(page);
+    const picker = page.getByLabel('B from a figure');
+    await picker.scrollIntoViewIfNeeded();
+    expect(await picker.isVisible()).toBe(true);
+    await picker.selectOption('fig5-left');
+    await page.waitForURL(/cmp=m:0\.05/);
+    await waitIdle(page, 60_000);
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toBe('B: m = 0.05 (purple, dashed)');
+    expect(await purple(page, 'rest')).toBeGreaterThan(200);
+    // the picker is back at its prompt, ready for another figure
+    expect(await picker.inputValue()).toBe('');
+    // an overdamped figure as B: its model is part of B
+    await picker.selectOption('fig3');
+    await waitIdle(page, 60_000);
+    expect(new URL(page.url()).searchParams.get('cmp')).toContain('model:overdamped');
+    expect(await page.locator('#compare-bar .compare-text').textContent()).toMatch(/^B: .*model = overdamped|^B: .*overdamped/);
+    expect(await purple(page, 'rest')).toBeGreaterThan(200);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
 });

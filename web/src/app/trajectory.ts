@@ -20,6 +20,8 @@ import type { Status } from './status';
 import { recordVideo, videoSupported } from './video';
 import { button } from '../views/button';
 import { decodeComparison, describeComparison, encodeComparison } from '../state/compare';
+import { PRESETS } from '../state/presets';
+import { decodeUrl } from '../state/url';
 
 declare const ENGINE_VERSION: string;
 
@@ -152,11 +154,33 @@ export class TrajectorySection {
       button('Compare: keep this as B', () => this.store.set({ cmp: encodeComparison(this.store.get()) || `m:${this.store.get().m}` }), {
         className: 'compare-keep',
       }),
+      this.presetPicker(),
       button('Clear B', () => this.store.set({ cmp: '' }), { className: 'compare-clear' }),
     );
     // in the frames' grid, across both frames (the page's layout places only known blocks)
     $('frames').appendChild(bar);
     this.computeComparison();
+  }
+
+  /** "B from a figure": B becomes the physics of one of the paper's figures. */
+  private presetPicker(): HTMLElement {
+    const label = document.createElement('label');
+    label.className = 'compare-preset';
+    label.append('B from a figure ');
+    const select = document.createElement('select');
+    select.id = 'compare-preset';
+    select.append(new Option('choose…', ''));
+    for (const p of PRESETS) select.append(new Option(p.title.split(' — ')[0], p.id));
+    select.addEventListener('change', () => {
+      const p = PRESETS.find((x) => x.id === select.value);
+      select.value = '';
+      if (!p) return;
+      const target = decodeUrl(p.query).state;
+      // B is written as the fields that differ from the defaults; the defaults themselves as m
+      this.store.set({ cmp: encodeComparison(target) || `m:${target.m}` });
+    });
+    label.append(select);
+    return label;
   }
 
   /** B's trajectory (`cmp=`), beside the first one; its words and any bad field visible. */

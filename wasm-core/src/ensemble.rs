@@ -152,13 +152,20 @@ pub struct FirstPassage {
     pub escaped: u32,
 }
 
-/// An ensemble in progress: swimmers are integrated one after another (`run` takes a step
-/// budget), their contributions summed in index order.
-pub struct EnsembleRun {
-    p: Params,
-    ic: Initial,
-    s: EnsembleSettings,
-    next: u32,
+/// Swimmers per block. A block's statistics are summed swimmer by swimmer in index order, and the
+/// blocks are merged in index order (Chan's update of mean and squared deviations): the same
+/// bits however the swimmers are cut into chunks, threads or the CLI's shards, whose unit is
+/// the block (`Block`).
+pub const BLOCK: u32 = 256;
+
+/// The blocks of an ensemble of `s.n` swimmers; the last may hold fewer than `BLOCK`.
+pub fn block_count(s: &EnsembleSettings) -> u32 {
+    s.n.div_ceil(BLOCK)
+}
+
+/// The sums of a run of swimmers: one block, or the merged blocks before it.
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Sums {
     /// per sample: the moments of |R − R(0)|² and of cos(φ − φ(0))
     d2: Vec<Moments>,
     cos: Vec<Moments>,
@@ -172,55 +179,18 @@ pub struct EnsembleRun {
     cloud: Vec<f64>,
 }
 
-impl EnsembleRun {
-    pub fn new(p: &Params, ic: &Initial, s: &EnsembleSettings) -> Result<Self, FieldError> {
-        p.validate()?;
-        ic.validate()?;
-        s.validate()?;
-        let k = s.samples as usize;
-        Ok(EnsembleRun {
-            p: *p,
-            ic: *ic,
-            s: *s,
-            next: 0,
-            d2: vec![Moments::default(); k],
-            cos: vec![Moments::default(); k],
-            confined: vec![0; k],
-            r_end: Vec::with_capacity(s.n as usize),
-            passages: Vec::new(),
-            failed: 0,
-            steps: 0,
-            cloud: Vec::with_capacity(2 * k * s.cloud.min(s.n) as usize),
-        })
-    }
-
-    /// The kept positions of the swimmers done so far (`EnsembleSettings::cloud`): swimmer-major,
-    /// then sample, then x and y, in the rest frame.
-    pub fn cloud(&self) -> &[f64] {
-        &self.cloud
-    }
-
-    pub fn swimmers_done(&self) -> u32 {
-        self.next
-    }
-
-    pub fn steps(&self) -> u64 {
-        self.steps
-    }
-
-    pub fn is_done(&self) -> bool {
-        self.next >= self.s.n
-    }
-
-    /// Integrate whole swimmers until about `step_budget` steps are spent or all are done.
-    pub fn run(&mut self, step_budget: u64) -> bool {
-        let start = self.steps;
-        while !self.is_done() && self.steps - start < step_budget {
-            let swimmer = self.swimmer(self.next);
-            self.add(swimmer);
-            self.next += 1;
+impl Sums {
+    fn new(samples: usize) -> Self {
+        Sums {
+            d2: vec![Moments::default(); samples],
+            cos: vec![Moments::default(); samples],
+            confined: vec![0; samples],
+            ..Sums::default()
         }
-        self.is_done()
+    }
+
+    fn is_empty(&self) -> bool {
+        self.r_end.is_empty() && self.failed == 0 && self.steps == 0
     }
 
     fn add(&mut self, w: Swimmer) {
@@ -246,9 +216,198 @@ impl EnsembleRun {
         self.r_end.push(w.r_end);
     }
 
+    /// The next block's sums after these (the swimmers in index order).
+    fn merge(&mut self, b: &Sums) {
+        for (a, b) in self.d2.iter_mut().zip(&b.d2) {
+            a.merge(b);
+        }
+        for (a, b) in self.cos.iter_mut().zip(&b.cos) {
+            a.merge(b);
+        }
+        for (a, b) in self.confined.iter_mut().zip(&b.confined) {
+            *a += b;
+        }
+        self.r_end.extend_from_slice(&b.r_end);
+        self.passages.extend_from_slice(&b.passages);
+        self.failed += b.failed;
+        self.steps += b.steps;
+        self.cloud.extend_from_slice(&b.cloud);
+    }
+}
+
+/// One block's sums as the CLI's shards carry them (`ensemble --shard`, `merge`): swimmers
+/// [index · BLOCK, (index + 1) · BLOCK) of the ensemble.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Block {
+    pub index: u32,
+    /// swimmers counted in the moments (the finite ones)
+    pub counted: u64,
+    pub msd_mean: Vec<f64>,
+    pub msd_m2: Vec<f64>,
+    pub cos_mean: Vec<f64>,
+    pub cos_m2: Vec<f64>,
+    pub confined: Vec<u32>,
+    pub r_end: Vec<f64>,
+    pub passages: Vec<f64>,
+    pub failed: u32,
+    pub steps: u64,
+    /// the cloud's positions, a non-finite one as null
+    #[serde(with = "nan_as_null")]
+    pub cloud: Vec<f64>,
+}
+
+impl Block {
+    #[cfg(not(target_arch = "wasm32"))]
+    fn of(index: u32, s: &Sums) -> Block {
+        let part = |m: &[Moments], f: fn(&Moments) -> f64| m.iter().map(f).collect::<Vec<f64>>();
+        Block {
+            index,
+            counted: s.r_end.len() as u64,
+            msd_mean: part(&s.d2, |m| m.mean),
+            msd_m2: part(&s.d2, |m| m.m2),
+            cos_mean: part(&s.cos, |m| m.mean),
+            cos_m2: part(&s.cos, |m| m.m2),
+            confined: s.confined.clone(),
+            r_end: s.r_end.clone(),
+            passages: s.passages.clone(),
+            failed: s.failed,
+            steps: s.steps,
+            cloud: s.cloud.clone(),
+        }
+    }
+
+    fn sums(&self, samples: usize) -> Result<Sums, FieldError> {
+        let bad =
+            |what: &'static str| FieldError { field: "blocks", value: format!("block {}", self.index), allowed: what };
+        let lens =
+            [self.msd_mean.len(), self.msd_m2.len(), self.cos_mean.len(), self.cos_m2.len(), self.confined.len()];
+        if lens.iter().any(|&l| l != samples) {
+            return Err(bad("a value per sample of the run's settings"));
+        }
+        if self.r_end.len() as u64 != self.counted {
+            return Err(bad("an R(T) per counted swimmer"));
+        }
+        let moments = |mean: &[f64], m2: &[f64]| {
+            mean.iter().zip(m2).map(|(&mean, &m2)| Moments { n: self.counted, mean, m2 }).collect()
+        };
+        Ok(Sums {
+            d2: moments(&self.msd_mean, &self.msd_m2),
+            cos: moments(&self.cos_mean, &self.cos_m2),
+            confined: self.confined.clone(),
+            r_end: self.r_end.clone(),
+            passages: self.passages.clone(),
+            failed: self.failed,
+            steps: self.steps,
+            cloud: self.cloud.clone(),
+        })
+    }
+}
+
+/// JSON has no NaN: a non-finite number is written as null and read back as NaN.
+mod nan_as_null {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(v.iter().map(|x| x.is_finite().then_some(*x)))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        Ok(Vec::<Option<f64>>::deserialize(d)?.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
+    }
+}
+
+/// An ensemble in progress: swimmers are integrated one after another (`run` takes a step
+/// budget), summed in blocks of `BLOCK` merged in order.
+pub struct EnsembleRun {
+    p: Params,
+    ic: Initial,
+    s: EnsembleSettings,
+    next: u32,
+    /// the blocks done, merged
+    done: Sums,
+    /// the block in progress
+    block: Sums,
+}
+
+impl EnsembleRun {
+    pub fn new(p: &Params, ic: &Initial, s: &EnsembleSettings) -> Result<Self, FieldError> {
+        p.validate()?;
+        ic.validate()?;
+        s.validate()?;
+        let k = s.samples as usize;
+        let mut done = Sums::new(k);
+        done.r_end.reserve(s.n as usize);
+        done.cloud.reserve(2 * k * s.cloud.min(s.n) as usize);
+        Ok(EnsembleRun { p: *p, ic: *ic, s: *s, next: 0, done, block: Sums::new(k) })
+    }
+
+    /// The run of `s.n` swimmers from its blocks' sums, merged in index order: every block
+    /// exactly once (`ensemble --shard` computes some, `merge` joins them).
+    pub fn from_blocks(p: &Params, ic: &Initial, s: &EnsembleSettings, blocks: &[Block]) -> Result<Self, FieldError> {
+        let mut run = EnsembleRun::new(p, ic, s)?;
+        let total = block_count(s);
+        if blocks.len() as u32 != total || blocks.iter().enumerate().any(|(i, b)| b.index != i as u32) {
+            return Err(FieldError {
+                field: "blocks",
+                value: format!("{} blocks", blocks.len()),
+                allowed: "every block of the run once, in order",
+            });
+        }
+        for b in blocks {
+            run.done.merge(&b.sums(s.samples as usize)?);
+        }
+        run.next = s.n;
+        Ok(run)
+    }
+
+    /// The kept positions of the swimmers done so far (`EnsembleSettings::cloud`): swimmer-major,
+    /// then sample, then x and y, in the rest frame.
+    pub fn cloud(&self) -> Vec<f64> {
+        let mut c = self.done.cloud.clone();
+        c.extend_from_slice(&self.block.cloud);
+        c
+    }
+
+    pub fn swimmers_done(&self) -> u32 {
+        self.next
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.done.steps + self.block.steps
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.next >= self.s.n
+    }
+
+    /// Integrate whole swimmers until about `step_budget` steps are spent or all are done.
+    pub fn run(&mut self, step_budget: u64) -> bool {
+        let start = self.steps();
+        while !self.is_done() && self.steps() - start < step_budget {
+            let swimmer = self.swimmer(self.next);
+            self.block.add(swimmer);
+            self.next += 1;
+            if self.next.is_multiple_of(BLOCK) || self.is_done() {
+                let block = std::mem::replace(&mut self.block, Sums::new(self.s.samples as usize));
+                self.done.merge(&block);
+            }
+        }
+        self.is_done()
+    }
+
     /// The statistics of the swimmers done so far.
     pub fn stats(&self) -> EnsembleStats {
-        let n = self.r_end.len() as u32;
+        if self.block.is_empty() {
+            return self.stats_of(&self.done);
+        }
+        let mut all = self.done.clone();
+        all.merge(&self.block);
+        self.stats_of(&all)
+    }
+
+    fn stats_of(&self, sums: &Sums) -> EnsembleStats {
+        let n = sums.r_end.len() as u32;
         let nf = n.max(1) as f64;
         let samples = self.s.samples as usize;
         let times = (0..samples).map(|k| self.s.t_end * k as f64 / (samples - 1) as f64).collect();
@@ -256,26 +415,25 @@ impl EnsembleRun {
         let errors = |m: &[Moments]| m.iter().map(Moments::standard_error).collect::<Vec<f64>>();
         EnsembleStats {
             times,
-            msd: means(&self.d2),
-            msd_se: errors(&self.d2),
-            orientation_correlation: means(&self.cos),
-            orientation_se: errors(&self.cos),
-            confined_fraction: self.confined.iter().map(|&c| c as f64 / nf).collect(),
-            r_histogram: self.histogram(),
-            mfpt: first_passage(&self.passages),
+            msd: means(&sums.d2),
+            msd_se: errors(&sums.d2),
+            orientation_correlation: means(&sums.cos),
+            orientation_se: errors(&sums.cos),
+            confined_fraction: sums.confined.iter().map(|&c| c as f64 / nf).collect(),
+            r_histogram: self.histogram(&sums.r_end),
+            mfpt: first_passage(&sums.passages),
             n,
-            failed: self.failed,
+            failed: sums.failed,
         }
     }
 
-    fn histogram(&self) -> Histogram {
+    fn histogram(&self, r_end: &[f64]) -> Histogram {
         let bins = self.s.bins as usize;
-        let top =
-            self.s.cutoff.unwrap_or_else(|| self.r_end.iter().copied().fold(0.0, f64::max)).max(f64::MIN_POSITIVE);
+        let top = self.s.cutoff.unwrap_or_else(|| r_end.iter().copied().fold(0.0, f64::max)).max(f64::MIN_POSITIVE);
         let edges: Vec<f64> = (0..=bins).map(|i| top * i as f64 / bins as f64).collect();
         let mut counts = vec![0u32; bins];
         let mut beyond = 0;
-        for &r in &self.r_end {
+        for &r in r_end {
             if r > top {
                 beyond += 1;
             } else {
@@ -287,8 +445,8 @@ impl EnsembleRun {
 }
 
 /// A running mean and sum of squared deviations (Welford): exact for identical values, and the
-/// same bits for the same sequence of values.
-#[derive(Debug, Clone, Copy, Default)]
+/// same bits for the same sequence of values; two runs merge by Chan's update.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Moments {
     n: u64,
     mean: f64,
@@ -301,6 +459,24 @@ impl Moments {
         let d = x - self.mean;
         self.mean += d / self.n as f64;
         self.m2 += d * (x - self.mean);
+    }
+
+    /// The moments of these values followed by `b`'s (Chan, Golub & LeVeque): an empty side
+    /// leaves the other's bits as they are.
+    fn merge(&mut self, b: &Moments) {
+        if b.n == 0 {
+            return;
+        }
+        if self.n == 0 {
+            *self = *b;
+            return;
+        }
+        let n = self.n + b.n;
+        let (na, nb, nn) = (self.n as f64, b.n as f64, n as f64);
+        let d = b.mean - self.mean;
+        self.mean += d * nb / nn;
+        self.m2 += b.m2 + d * d * na * nb / nn;
+        self.n = n;
     }
 
     /// The standard error of the mean: the sample's standard deviation over √n.
@@ -433,8 +609,8 @@ fn path<S: System<N>, const N: usize>(
     w
 }
 
-/// A whole ensemble at once, its swimmers cut into blocks over `threads` threads (native only):
-/// the same bits for any thread count, since blocks are summed in order.
+/// A whole ensemble at once, its blocks over `threads` threads (native only): the same bits for
+/// any thread count, since blocks are merged in order.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run_parallel(
     p: &Params,
@@ -448,32 +624,40 @@ pub fn run_parallel(
 /// `run_parallel`'s finished run, with its cloud.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn run_blocks(p: &Params, ic: &Initial, s: &EnsembleSettings, threads: usize) -> Result<EnsembleRun, FieldError> {
+    let blocks = block_range(p, ic, s, 0..block_count(s), threads)?;
+    EnsembleRun::from_blocks(p, ic, s, &blocks)
+}
+
+/// The sums of blocks `range` (a shard of the run), over `threads` threads (native only).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn block_range(
+    p: &Params,
+    ic: &Initial,
+    s: &EnsembleSettings,
+    range: std::ops::Range<u32>,
+    threads: usize,
+) -> Result<Vec<Block>, FieldError> {
     use rayon::prelude::*;
-    let whole = EnsembleRun::new(p, ic, s)?;
+    EnsembleRun::new(p, ic, s)?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
         field: "threads",
         value: threads.to_string(),
         allowed: "a thread count this machine can start",
     })?;
-    const BLOCK: u32 = 256;
-    let blocks: Vec<u32> = (0..s.n.div_ceil(BLOCK)).collect();
-    let parts: Vec<Vec<Swimmer>> = pool.install(|| {
+    let blocks: Vec<u32> = range.filter(|&b| b < block_count(s)).collect();
+    Ok(pool.install(|| {
         blocks
             .par_iter()
             .map(|&b| {
                 let mut one = EnsembleRun::new(p, ic, s).expect("validated above");
-                (b * BLOCK..((b + 1) * BLOCK).min(s.n)).map(|k| one.swimmer(k)).collect()
+                let mut sums = Sums::new(s.samples as usize);
+                for k in b * BLOCK..((b + 1) * BLOCK).min(s.n) {
+                    sums.add(one.swimmer(k));
+                }
+                Block::of(b, &sums)
             })
             .collect()
-    });
-    let mut whole = whole;
-    for part in parts {
-        for w in part {
-            whole.add(w);
-            whole.next += 1;
-        }
-    }
-    Ok(whole)
+    }))
 }
 
 impl EnsembleRun {
@@ -492,5 +676,44 @@ impl EnsembleRun {
                 path(&sys, sys.initial_state(&ic), ix_overdamped(), &self.s, &mut rng, keep)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Moments;
+
+    fn of(xs: &[f64]) -> Moments {
+        let mut m = Moments::default();
+        for &x in xs {
+            m.add(x);
+        }
+        m
+    }
+
+    /// Chan's merge of two runs is the one run's mean and squared deviations (to rounding), an
+    /// empty side changes nothing, and identical values stay exact.
+    #[test]
+    fn merged_moments_are_the_moments_of_all_the_values() {
+        let xs: Vec<f64> = (0..1000).map(|i| ((i * 7919) % 1013) as f64 / 17.0 + 3.0).collect();
+        let whole = of(&xs);
+        let mut a = of(&xs[..313]);
+        a.merge(&of(&xs[313..]));
+        assert_eq!(a.n, whole.n);
+        assert!((a.mean - whole.mean).abs() < 1e-13 * whole.mean.abs());
+        assert!((a.m2 - whole.m2).abs() < 1e-12 * whole.m2);
+        // the exact values: mean and sum of squared deviations computed directly
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        let m2: f64 = xs.iter().map(|x| (x - mean) * (x - mean)).sum();
+        assert!((a.mean - mean).abs() < 1e-12 * mean && (a.m2 - m2).abs() < 1e-10 * m2);
+        let mut e = Moments::default();
+        e.merge(&whole);
+        assert_eq!(e, whole);
+        let mut w = whole;
+        w.merge(&Moments::default());
+        assert_eq!(w, whole);
+        let mut same = of(&[2.5; 100]);
+        same.merge(&of(&[2.5; 37]));
+        assert_eq!((same.mean, same.m2), (2.5, 0.0));
     }
 }

@@ -416,6 +416,6 @@ impl EnsembleRunJs {
     /// The kept positions of the cloud's swimmers done so far: swimmer-major, then sample, then
     /// x and y (rest frame).
     pub fn cloud(&self) -> Vec<f64> {
-        self.run.cloud().to_vec()
+        self.run.cloud()
     }
 }

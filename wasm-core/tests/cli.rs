@@ -315,8 +315,28 @@ fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
 fn shards_merge_into_the_bits_of_one_run() {
     let dir = std::env::temp_dir().join(format!("rototaxis-shards-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let runs: [&[&str]; 2] = [
+    let runs: [&[&str]; 3] = [
         &["phase-diagram", "--nx", "14", "--ny", "11", "--m", "0.15", "--t", "80"],
+        // 600 noisy swimmers: three blocks of 256, the first 300 in the cloud
+        &[
+            "ensemble",
+            "--n",
+            "600",
+            "--t",
+            "4",
+            "--samples",
+            "9",
+            "--noise-t",
+            "0.001",
+            "--noise-r",
+            "0.01",
+            "--seed",
+            "3",
+            "--cloud",
+            "300",
+            "--threads",
+            "2",
+        ],
         &[
             "fraction-map",
             "--m-min",

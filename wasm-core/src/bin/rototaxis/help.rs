@@ -53,6 +53,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
   --cloud C          also \"cloud\": x, y of the first C swimmers at every sample (swimmer-major;
                      null after a swimmer's state stopped being finite; at most 4096)
   --threads K        threads (the result does not depend on them)
+  --shard K/N        only part K of N of the blocks of 256 swimmers, their sums (merge joins them)
   noise: --noise-t D --noise-r D --seed K (f = gamma sqrt(2 D_t) xi, g = gamma_R sqrt(2 D_r) xi)",
     ),
     ("limit-cycles", "the circular limit cycles (branches A, B-, B+) with their stability", ""),
@@ -91,7 +92,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     ),
     (
         "merge",
-        "the shards of one fraction-map or phase-diagram run (--shard K/N), as files, joined into the JSON of one run",
+        "the shards of one fraction-map, phase-diagram or ensemble run (--shard K/N), as files, joined into the JSON of one run",
         "  rototaxis merge shard-1.json shard-2.json ...   (any order; each part once)",
     ),
     ("overdamped", "the overdamped quantities: kappa0, R*, the linear frequency, the invariant (eq. 12)", ""),

@@ -274,18 +274,39 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
         cloud: f.uint("cloud", 0, 0, ensemble::CLOUD_MAX as u64)? as u32,
     };
     let threads = f.uint("threads", 1, 1, 256)? as usize;
+    // `--shard K/N`: only blocks of swimmers K of N, their sums for `merge`
+    if let Some(shard) = planes_cmd::Shard::parse(f)? {
+        let total = ensemble::block_count(&s) as usize;
+        let (b0, b1) = shard.range(total);
+        let blocks = ensemble::block_range(&p, &ic, &s, b0 as u32..b1 as u32, threads)?;
+        return Ok(json!({
+            "shard": shard.json(b0, b1, total),
+            "blocks": blocks,
+            "settings": s, "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
+        }));
+    }
     let run = ensemble::run_blocks(&p, &ic, &s, threads)?;
+    Ok(ensemble_json(&run, &s, &p, &ic))
+}
+
+/// What `rototaxis ensemble` prints for a finished run (and `merge` for its shards).
+pub fn ensemble_json(
+    run: &ensemble::EnsembleRun,
+    s: &ensemble::EnsembleSettings,
+    p: &Params,
+    ic: &rototaxis_core::params::Initial,
+) -> Value {
     let mut v = serde_json::to_value(run.stats()).unwrap_or(Value::Null);
     if let Value::Object(o) = &mut v {
         if s.cloud > 0 {
             o.insert("cloud".into(), json!(run.cloud()));
         }
         o.insert("settings".into(), json!(s));
-        o.insert("params".into(), params_json(&p));
+        o.insert("params".into(), params_json(p));
         o.insert("initial".into(), json!(ic));
         o.insert("engine".into(), json!(ENGINE_VERSION));
     }
-    Ok(v)
+    v
 }
 
 fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {

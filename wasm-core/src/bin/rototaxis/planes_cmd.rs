@@ -208,12 +208,14 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
     }
     // the keys that are split, per kind of run; everything else must agree
     let first = &shards[0].2;
-    let split: &[&str] = if first.get("confined_fraction").is_some_and(Value::is_array) {
+    let split: &[&str] = if first.get("blocks").is_some() {
+        &["blocks"]
+    } else if first.get("confined_fraction").is_some_and(Value::is_array) {
         &["confined_fraction"]
     } else if first.get("codes").is_some() {
         &["codes", "values"]
     } else {
-        return Err(UsageError("merge: shards of a fraction-map or a phase-diagram only".into()));
+        return Err(UsageError("merge: shards of a fraction-map, a phase-diagram or an ensemble only".into()));
     };
     // summed, or worked out again from the joined codes
     let derived: &[&str] = &["steps", "confined_fraction", "escaped_fraction", "failed"];
@@ -239,6 +241,9 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
             shards.iter().flat_map(|s| s.2[*key].as_array().cloned().unwrap_or_default()).collect();
         o.insert((*key).into(), Value::Array(joined));
     }
+    if split[0] == "blocks" {
+        return merge_ensemble(o);
+    }
     o.insert("steps".into(), json!(shards.iter().map(|s| s.2["steps"].as_u64().unwrap_or(0)).sum::<u64>()));
     if split[0] == "codes" {
         // a phase diagram's fractions, from every code
@@ -251,4 +256,18 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
         o.insert("failed".into(), json!(count(2)));
     }
     Ok(out)
+}
+
+/// An ensemble's blocks, joined: the statistics of one run, bit for bit (ensemble.rs merges the
+/// blocks in order however they were computed).
+fn merge_ensemble(o: &serde_json::Map<String, Value>) -> Result<Value, UsageError> {
+    use rototaxis_core::ensemble::{Block, EnsembleRun, EnsembleSettings};
+    use rototaxis_core::params::Initial;
+    let bad = |what: &str, e: serde_json::Error| UsageError(format!("merge: the shards' {what} do not parse: {e}"));
+    let s: EnsembleSettings = serde_json::from_value(o["settings"].clone()).map_err(|e| bad("settings", e))?;
+    let p: Params = serde_json::from_value(o["params"].clone()).map_err(|e| bad("params", e))?;
+    let ic: Initial = serde_json::from_value(o["initial"].clone()).map_err(|e| bad("initial", e))?;
+    let blocks: Vec<Block> = serde_json::from_value(o["blocks"].clone()).map_err(|e| bad("blocks", e))?;
+    let run = EnsembleRun::from_blocks(&p, &ic, &s, &blocks)?;
+    Ok(crate::ensemble_json(&run, &s, &p, &ic))
 }

@@ -286,10 +286,19 @@ describe('a tile worker that dies mid-tile', () => {
 describe('a WASM trap inside a tile worker', () => {
   it('is reported, the worker replaced, and the map completes', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
-    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
-    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
+    // the map off, the workers idle: worker 1 is told to trap at its next chunk, then the map is
+    // switched on, so that chunk is one of the map's first tiles (deterministic, not a race)
+    await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0&map=0`);
+    await waitIdle(page, 60_000);
     await page.evaluate(() =>
       (window as unknown as { __rototaxis: { crashTileWorker: (i: number, r: string) => void } }).__rototaxis.crashTileWorker(1, 'trap'),
+    );
+    await page.check('#ctl-map');
+    // the trap reaches the page as an event: wait for the restart it causes, then for the map
+    await page.waitForFunction(
+      () => (window as unknown as { __rototaxis: { phase: { scheduler: { restarts: number } } } }).__rototaxis.phase.scheduler.restarts >= 1,
+      undefined,
+      { timeout: 60_000 },
     );
     await waitIdle(page, 90_000);
     const map = await page.evaluate(() => {

@@ -14,6 +14,7 @@ import { PhaseSection } from './app/phase';
 import { addFigureExports, exportMenu } from './app/snapshot';
 import { PlanesSection } from './app/planes';
 import { Status } from './app/status';
+import { observeResponsiveness } from './app/responsiveness';
 import { exposeForTests } from './app/test-hooks';
 import { TrajectorySection } from './app/trajectory';
 import { createEngineWorker } from './app/workers';
@@ -27,7 +28,7 @@ import { Messages } from './views/messages';
 declare const ENGINE_VERSION: string;
 
 /** Load and frame-rate figures, for the benchmarks and the tests (test build only). */
-const metrics: Record<string, unknown> = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0 };
+const metrics: Record<string, unknown> = { start: performance.now(), firstTrajectoryMs: NaN, fps: 0, responsiveness: observeResponsiveness() };
 exposeForTests(metrics);
 
 function $(id: string): HTMLElement {

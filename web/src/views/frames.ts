@@ -250,8 +250,13 @@ export class FrameView {
     enter.append('line');
     enter.append('text');
     sel.exit().remove();
+    this.overlayVersion++;
     this.drawOverlays();
   }
+
+  /** what the overlays were last laid out for: they are laid out again only when it changes */
+  private overlayKey = '';
+  private overlayVersion = 0;
 
   private drawOverlays(): void {
     const cx = this.x(0);
@@ -259,6 +264,12 @@ export class FrameView {
     const k = this.x(1) - this.x(0);
     const extent = this.extent * 1.02;
     const M = this.margin;
+    // their labels are measured (a layout read): not in every frame of the animation, only when
+    // the scale, the size, the circles or the type size (presentation mode, theme) change
+    const html = document.documentElement.dataset;
+    const key = [cx, cy, k, extent, this.size, M.left, M.right, M.top, this.overlayVersion, html.pres, html.theme, html.ui].join(' ');
+    if (key === this.overlayKey) return;
+    this.overlayKey = key;
     // the circles' labels form a legend in the row above the plot, right-aligned, each after a
     // sample of its circle's line: a label never lies on the path, on a circle or on another
     // label. One that would reach the frame's title is left out, its circle kept.

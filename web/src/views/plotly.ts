@@ -1,13 +1,14 @@
-// Plotly is large (≈4.6 MB): it loads once, after the first frames are drawn, not before.
+// Plotly's basic bundle (scatter, bar, pie: the page draws scatter traces only; 1.2 MB, 0.37 MB
+// gzipped, against 4.6 MB for the full one): it loads once, after the first frames are drawn.
 
-import type PlotlyType from 'plotly.js-dist-min';
+import type PlotlyType from 'plotly.js-basic-dist-min';
 
 export type PlotlyLib = typeof PlotlyType;
 
 let plotly: Promise<PlotlyLib> | null = null;
 
 export function loadPlotly(): Promise<PlotlyLib> {
-  plotly ??= import('plotly.js-dist-min').then((m) => m.default);
+  plotly ??= import('plotly.js-basic-dist-min').then((m) => m.default);
   return plotly;
 }
 

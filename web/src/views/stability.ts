@@ -2,7 +2,7 @@
 // from the current initial condition, (b) Re λ* and (c) Im λ* from eq. (23) for every
 // circle branch, the transitions m* found by root finding, and the current m.
 
-import type PlotlyType from 'plotly.js-dist-min';
+import type PlotlyType from 'plotly.js-basic-dist-min';
 import { loadPlotly, plotConfig } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
 import { button } from './button';

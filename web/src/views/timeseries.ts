@@ -1,7 +1,7 @@
 // The time series of Figs. 3c–f and 5e–f (Plotly): φ and θ; φ̇ and θ̇; the torque τ; R, Ṙ and v².
 // A vertical cursor follows the animation.
 
-import type PlotlyType from 'plotly.js-dist-min';
+import type PlotlyType from 'plotly.js-basic-dist-min';
 import { loadPlotly, type PlotlyLib, plotConfig } from './plotly';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
@@ -74,6 +74,10 @@ export class TimeSeriesView {
   private cursor = 0;
   private tMax = 1;
   private margin = margins(13, 14);
+  /** each plot's size, measured when it is drawn or resized, never in the animation's frames */
+  private sizes: { w: number; h: number }[] = [];
+  /** the newest draw: an older one still yielding between its panels stops */
+  private generation = 0;
 
   constructor(container: HTMLElement) {
     for (const p of PANELS) {
@@ -91,7 +95,17 @@ export class TimeSeriesView {
       container.appendChild(fig);
       this.divs.push(div);
       this.cursors.push(cursor);
+      this.sizes.push({ w: 0, h: 0 });
     }
+    new ResizeObserver(() => this.measure()).observe(container);
+  }
+
+  /** Read each plot's size (a layout read), then place the cursors from it. */
+  private measure(): void {
+    this.divs.forEach((d, k) => {
+      this.sizes[k] = { w: d.clientWidth, h: d.clientHeight };
+    });
+    this.placeCursors();
   }
 
   private layout(p: Panel, tMax: number): Partial<PlotlyType.Layout> {
@@ -148,7 +162,10 @@ export class TimeSeriesView {
     const t = pick(buffer.column('t'));
     const pickB = comparison && thin(comparison);
     const tB = comparison && pickB ? pickB(comparison.column('t')) : null;
-    const jobs = PANELS.map((p, k) => {
+    const generation = ++this.generation;
+    this.tMax = tMax;
+    // one panel per task: four Plotly renders in one task would hold the page for their sum
+    const drawPanel = (p: Panel, k: number) => {
       const data: Partial<PlotlyType.PlotData>[] = p.traces.map(
         (tr) =>
           ({
@@ -179,9 +196,16 @@ export class TimeSeriesView {
       const fig = this.divs[k].parentElement!;
       fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);
       return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), plotConfig());
-    });
-    this.tMax = tMax;
-    return Promise.all(jobs).then(() => this.placeCursors());
+    };
+    const run = async () => {
+      for (let k = 0; k < PANELS.length; k++) {
+        if (k > 0) await new Promise((r) => setTimeout(r, 0));
+        if (generation !== this.generation) return;
+        await drawPanel(PANELS[k], k);
+      }
+      this.measure();
+    };
+    return run();
   }
 
   /** Move the cursor to time t. */
@@ -192,14 +216,14 @@ export class TimeSeriesView {
 
   private placeCursors(): void {
     for (let k = 0; k < this.divs.length; k++) {
-      const div = this.divs[k];
+      const size = this.sizes[k];
       const m = this.margin;
-      const width = div.clientWidth - m.l - m.r;
+      const width = size.w - m.l - m.r;
       const u = Math.min(1, Math.max(0, this.cursor / this.tMax));
       const c = this.cursors[k];
       c.style.left = `${m.l + u * width}px`;
       c.style.top = `${m.t}px`;
-      c.style.height = `${Math.max(0, div.clientHeight - m.t - m.b)}px`;
+      c.style.height = `${Math.max(0, size.h - m.t - m.b)}px`;
     }
   }
 
@@ -209,7 +233,7 @@ export class TimeSeriesView {
   fit(): Promise<unknown> {
     return loadPlotly()
       .then((Plotly) => Promise.all(this.divs.map((d) => Plotly.Plots.resize(d))))
-      .then(() => this.placeCursors());
+      .then(() => this.measure());
   }
 
   /** Re-read the theme (fonts, colours) and redraw. */

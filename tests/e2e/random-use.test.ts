@@ -1,0 +1,223 @@
+// Random use (issue #17): a seeded stream of clicks, drags, keys, slider moves, selects, text,
+// wheel turns and resizes over the whole page, at 1366×768 with a mouse and 390×844 with touch.
+// It must end with no page or console error, the page back to idle, and a link the codec takes
+// whole; the longest stall of the main thread (a probe every 50 ms, how late it runs) is printed.
+// A failing run prints its seed: RANDOM_USE_SEED=… RANDOM_USE_S=… replays it (npm run fuzz runs
+// longer ones).
+import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { decodeUrl } from '../../web/src/state/url';
+import { useEnvironment, waitIdle } from './browser';
+
+const env = useEnvironment();
+const SECONDS = Number(process.env.RANDOM_USE_S ?? 30);
+const SEED = Number(process.env.RANDOM_USE_SEED ?? 20261216);
+
+/** mulberry32: a small seeded generator, the same stream on every machine. */
+function generator(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const KEYS = [' ', 'r', '.', 'ArrowLeft', 'ArrowRight', 'h', 't', '2', '3', '4', '5', '6', '7', 'l', 's', 'PageDown', 'PageUp', '?', 'Escape', 'Tab'];
+const TEXT = ['0.1', '2', '-3', 'NaN', '1e9', 'abc', '', '0.05', 'pi/4', '1e-300'];
+const VIEWS = [
+  '.frame-rest',
+  '.frame-rotating',
+  '#phasemap',
+  '#series',
+  '#view-portrait',
+  '#view-stability',
+  '#view-accuracy',
+  '#planes',
+  '#gallery',
+  '.theory',
+];
+const SIZES = [
+  [1366, 768],
+  [1920, 1080],
+  [1024, 700],
+  [800, 900],
+];
+
+interface Run {
+  actions: number;
+  stall: number;
+  errors: string[];
+  log: string[];
+}
+
+/** A probe in every document of the page: every 50 ms it measures how late it runs and reports
+ *  each new worst to the test. */
+async function probe(context: BrowserContext, page: Page, run: Run): Promise<void> {
+  await page.exposeFunction('__reportStall', (ms: number) => {
+    run.stall = Math.max(run.stall, ms);
+  });
+  await context.addInitScript(() => {
+    let last = performance.now();
+    let worst = 0;
+    setInterval(() => {
+      const now = performance.now();
+      const late = now - last - 50;
+      last = now;
+      if (late > worst && document.visibilityState === 'visible') {
+        worst = late;
+        (window as unknown as { __reportStall?: (ms: number) => void }).__reportStall?.(late);
+      }
+    }, 50);
+  });
+}
+
+/** The elements of `selector` a person could reach now (shown, with a box), found in one call. */
+async function visible(page: Page, selector: string) {
+  const indices = await page
+    .evaluate(
+      (sel) =>
+        [...document.querySelectorAll(sel)]
+          .map((e, i) => ({ e, i }))
+          .filter(({ e }) => e.checkVisibility() && e.getBoundingClientRect().width > 0)
+          .map(({ i }) => i),
+      selector,
+    )
+    .catch(() => [] as number[]);
+  const all = page.locator(selector);
+  return indices.map((i) => all.nth(i));
+}
+
+async function act(page: Page, rnd: () => number, touch: boolean, run: Run): Promise<void> {
+  const pick = <T>(xs: readonly T[]): T => xs[Math.floor(rnd() * xs.length)];
+  const kind = pick(['click', 'click', 'point', 'drag', 'key', 'key', 'slider', 'select', 'text', 'wheel', touch ? 'wheel' : 'resize'] as const);
+  run.log.push(kind);
+  switch (kind) {
+    case 'click': {
+      // buttons, summaries, and links within the page (a gallery link opens another state)
+      const els = await visible(page, 'button, summary, a[href^="?"], a[href^="#"], input[type=checkbox]');
+      if (els.length === 0) return;
+      const el = pick(els);
+      if (touch) await el.tap({ timeout: 2000 }).catch(() => {});
+      else await el.click({ timeout: 2000 }).catch(() => {});
+      return;
+    }
+    case 'point':
+    case 'drag': {
+      const els = await visible(page, VIEWS.join(', '));
+      if (els.length === 0) return;
+      const el = pick(els);
+      await el.scrollIntoViewIfNeeded({ timeout: 2000 }).catch(() => {});
+      const b = await el.boundingBox();
+      if (!b) return;
+      const x = b.x + b.width * (0.05 + 0.9 * rnd());
+      const y = b.y + b.height * (0.05 + 0.9 * rnd());
+      if (kind === 'point') {
+        if (touch) await page.touchscreen.tap(x, y);
+        else await page.mouse.click(x, y);
+        return;
+      }
+      const [dx, dy] = [(rnd() - 0.5) * 300, (rnd() - 0.5) * 300];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      for (let i = 1; i <= 6; i++) await page.mouse.move(x + (dx * i) / 6, y + (dy * i) / 6);
+      await page.mouse.up();
+      return;
+    }
+    case 'key':
+      await page.keyboard.press(pick(KEYS));
+      return;
+    case 'slider': {
+      const els = await visible(page, 'input[type=range]');
+      if (els.length === 0) return;
+      const el = pick(els);
+      await el.focus().catch(() => {});
+      const key = rnd() < 0.5 ? 'ArrowLeft' : rnd() < 0.5 ? 'ArrowRight' : rnd() < 0.5 ? 'Home' : 'End';
+      for (let i = 0, n = 1 + Math.floor(rnd() * 8); i < n; i++) await page.keyboard.press(key);
+      return;
+    }
+    case 'select': {
+      const els = await visible(page, 'select');
+      if (els.length === 0) return;
+      const el = pick(els);
+      const values = await el.evaluate((s: HTMLSelectElement) => [...s.options].map((o) => o.value));
+      await el.selectOption(pick(values), { timeout: 2000 }).catch(() => {});
+      return;
+    }
+    case 'text': {
+      const els = await visible(page, 'input.number');
+      if (els.length === 0) return;
+      const el = pick(els);
+      await el.fill(pick(TEXT), { timeout: 2000 }).catch(() => {});
+      await el.press('Enter').catch(() => {});
+      return;
+    }
+    case 'wheel':
+      if (touch) await page.evaluate((d) => window.scrollBy(0, d), (rnd() - 0.5) * 1600);
+      else await page.mouse.wheel(0, (rnd() - 0.5) * 1600);
+      return;
+    case 'resize': {
+      const [w, h] = pick(SIZES);
+      await page.setViewportSize({ width: w, height: h });
+      return;
+    }
+  }
+}
+
+async function randomUse(options: { width: number; height: number; touch: boolean }, seed: number): Promise<Run> {
+  const context = await env.browser.newContext({
+    viewport: { width: options.width, height: options.height },
+    hasTouch: options.touch,
+    isMobile: options.touch,
+  });
+  const page = await context.newPage();
+  const run: Run = { actions: 0, stall: 0, errors: [], log: [] };
+  page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
+  page.on('console', (m) => {
+    if (m.type() === 'error') run.errors.push(`console: ${m.text()}`);
+  });
+  // a link that opens a new window (the paper's DOI) is closed at once
+  context.on('page', (p) => {
+    if (p !== page) void p.close();
+  });
+  await probe(context, page, run);
+  await page.goto(`${env.url}?v=1&res=64`);
+  await waitIdle(page, 120_000);
+  const rnd = generator(seed);
+  const end = Date.now() + SECONDS * 1000;
+  while (Date.now() < end) {
+    // a click on a figure's link (or a figure key) opens another page: an action cut short by it
+    // is the page's doing, not a failure
+    await act(page, rnd, options.touch, run).catch((e: Error) => {
+      if (!/context was destroyed|navigat|Target closed/i.test(e.message)) throw e;
+    });
+    run.actions++;
+  }
+  await page.keyboard.press('Escape');
+  await waitIdle(page, 180_000);
+  const decoded = decodeUrl(new URL(page.url()).search);
+  for (const m of decoded.messages) run.errors.push(`the link: ${m.message}`);
+  await context.close();
+  return run;
+}
+
+describe('random use', () => {
+  for (const [name, options] of [
+    ['1366×768, mouse and keys', { width: 1366, height: 768, touch: false }],
+    ['390×844, touch', { width: 390, height: 844, touch: true }],
+  ] as const) {
+    it(
+      `${name}: ${SECONDS} s of random actions end idle, without an error, with a link the codec takes`,
+      async () => {
+        const run = await randomUse(options, SEED);
+        console.log(`random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms`);
+        expect(run.errors, `seed ${SEED} (replay: RANDOM_USE_SEED=${SEED} RANDOM_USE_S=${SECONDS}); the last actions: ${run.log.slice(-12).join(' ')}`).toEqual(
+          [],
+        );
+      },
+      (SECONDS + 300) * 1000,
+    );
+  }
+});

@@ -2,6 +2,7 @@
 // layers embedded as images, so the file looks like the screen without the page's style sheet.
 
 import { button } from '../views/button';
+import { sheetPng } from '../views/figure-sheet';
 
 const STYLE_PROPS = [
   'fill',
@@ -80,25 +81,9 @@ export function figureSvg(figure: HTMLElement, caption: string[] = []): string {
   return new XMLSerializer().serializeToString(out);
 }
 
-/** The same picture as a PNG at twice the screen size. */
+/** The same picture as a PNG at twice the screen size (null if it cannot be drawn). */
 export function figurePng(figure: HTMLElement, scale = 2, caption: string[] = []): Promise<Blob | null> {
-  const svg = figureSvg(figure, caption);
-  const w = Number(/width="(\d+)"/.exec(svg)?.[1] ?? 800);
-  const h = Number(/height="(\d+)"/.exec(svg)?.[1] ?? 600);
-  return new Promise((resolve) => {
-    const img = new Image();
-    img.onload = () => {
-      const c = document.createElement('canvas');
-      c.width = w * scale;
-      c.height = h * scale;
-      const ctx = c.getContext('2d')!;
-      ctx.scale(scale, scale);
-      ctx.drawImage(img, 0, 0);
-      c.toBlob(resolve, 'image/png');
-    };
-    img.onerror = () => resolve(null);
-    img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(svg)}`;
-  });
+  return sheetPng(figureSvg(figure, caption), scale).catch(() => null);
 }
 
 /**

@@ -274,7 +274,7 @@ export function sheetSvg(title: string, panels: SheetPanel[], columns: number, c
   return new XMLSerializer().serializeToString(svg.node()!);
 }
 
-/** The sheet as a PNG at `scale` times its size. */
+/** An SVG document (a sheet, or a view's snapshot) as a PNG at `scale` times its size. */
 export function sheetPng(svg: string, scale = 2): Promise<Blob> {
   const w = Number(/width="(\d+)"/.exec(svg)?.[1] ?? 800);
   const h = Number(/height="(\d+)"/.exec(svg)?.[1] ?? 600);

@@ -45,6 +45,7 @@ store.onUrlPending = (pending) => status.set('url', pending);
 const VIEW_NAMES: Record<string, string> = {
   trajectory: 'trajectory',
   series: 'time series',
+  'series-fit': 'time series',
   theory: 'theory',
   tomography: 'tomography',
   portrait: 'phase portrait',

@@ -94,6 +94,7 @@ export class TrajectorySection {
     });
     this.rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
     this.series = new TimeSeriesView($('series'));
+    this.series.onBusy = (busy) => this.status.set('series-fit', busy);
     this.theory = new TheoryPanel($('theory'));
     this.player = this.makePlayer();
     this.wireExports();

@@ -16,14 +16,15 @@ export function loadPlotly(): Promise<PlotlyLib> {
  *  static page has no account on; selections have no use in these plots. */
 export const REMOVED_BUTTONS = ['sendChartToCloud', 'select2d', 'lasso2d'] as const;
 
-/** How every plot is configured: no logo, only the toolbar buttons that work. On touch a static
+/** How every plot is configured (`responsive`: Plotly resizes it with the window, at once; the
+ *  time series resize themselves one per frame instead): no logo, only the toolbar buttons that work. On touch a static
  *  plot: no toolbar over the title and legend (the data go out through the page's own exports),
  *  and no drag handlers that would hold a swipe meant to scroll the page. */
-export function plotConfig(): Partial<PlotlyType.Config> {
+export function plotConfig(responsive = true): Partial<PlotlyType.Config> {
   // the touch keys only on touch: naming Plotly's defaults with a mouse too held about 7 MB more
   // at the end of a T = 10⁶ run (measured by tests/e2e/load.test.ts)
   const touch = matchMedia('(pointer: coarse)').matches;
   return touch
-    ? { displaylogo: false, responsive: true, displayModeBar: false, staticPlot: true }
-    : { displaylogo: false, responsive: true, modeBarButtonsToRemove: [...REMOVED_BUTTONS] };
+    ? { displaylogo: false, responsive, displayModeBar: false, staticPlot: true }
+    : { displaylogo: false, responsive, modeBarButtonsToRemove: [...REMOVED_BUTTONS] };
 }

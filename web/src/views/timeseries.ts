@@ -97,8 +97,22 @@ export class TimeSeriesView {
       this.cursors.push(cursor);
       this.sizes.push({ w: 0, h: 0 });
     }
-    new ResizeObserver(() => this.measure()).observe(container);
+    // a new width (the window, presentation mode, a scene) refits the plots one per frame; Plotly's
+    // own handler would resize all four in the task of the key or drag that changed it
+    let width = -1;
+    new ResizeObserver(() => {
+      if (container.clientWidth === width || this.divs[0].childElementCount === 0) return this.measure();
+      width = container.clientWidth;
+      if (this.fitting++ === 0) this.onBusy(true);
+      void this.fit().finally(() => {
+        if (--this.fitting === 0) this.onBusy(false);
+      });
+    }).observe(container);
   }
+
+  private fitting = 0;
+  /** Told when a refit after a resize starts and ends (the page's busy state). */
+  onBusy: (busy: boolean) => void = () => {};
 
   /** Read each plot's size (a layout read), then place the cursors from it. */
   private measure(): void {
@@ -164,7 +178,7 @@ export class TimeSeriesView {
     const tB = comparison && pickB ? pickB(comparison.column('t')) : null;
     const generation = ++this.generation;
     this.tMax = tMax;
-    // one panel per task: four Plotly renders in one task would hold the page for their sum
+    // one panel per frame: four Plotly renders in one task would hold the page for their sum
     const drawPanel = (p: Panel, k: number) => {
       const data: Partial<PlotlyType.PlotData>[] = p.traces.map(
         (tr) =>
@@ -195,11 +209,12 @@ export class TimeSeriesView {
       this.divs[k].dataset.points = String(n);
       const fig = this.divs[k].parentElement!;
       fig.setAttribute('aria-label', `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from 0 to ${tMax}, ${n} samples`);
-      return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), plotConfig());
+      return Plotly.react(this.divs[k], data as PlotlyType.Data[], this.layout(p, tMax), plotConfig(false));
     };
     const run = async () => {
       for (let k = 0; k < PANELS.length; k++) {
-        if (k > 0) await new Promise((r) => setTimeout(r, 0));
+        // after the next paint: what the person changed shows first, then one plot per frame
+        await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
         if (generation !== this.generation) return;
         await drawPanel(PANELS[k], k);
       }
@@ -231,9 +246,13 @@ export class TimeSeriesView {
    *  interface level): Plotly's own resize follows the window on a timer, too late for a page
    *  that says it is idle. */
   fit(): Promise<unknown> {
-    return loadPlotly()
-      .then((Plotly) => Promise.all(this.divs.map((d) => Plotly.Plots.resize(d))))
-      .then(() => this.measure());
+    return loadPlotly().then(async (Plotly) => {
+      for (const d of this.divs) {
+        await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+        await Plotly.Plots.resize(d);
+      }
+      this.measure();
+    });
   }
 
   /** Re-read the theme (fonts, colours) and redraw. */

@@ -171,6 +171,8 @@ describe('the lecture sequence', () => {
     // s leaves the sequence: every view comes back, the state stays
     await again.keyboard.press('s');
     await again.waitForFunction(() => document.getElementById('scene')!.hidden);
+    // the link is written a moment later (the page is busy until then)
+    await waitIdle(again, 60_000);
     expect((await placed(again, '#theory')).displayed).toBe(true);
     expect(new URL(again.url()).searchParams.get('scene')).toBeNull();
     expect(await again.locator('#param-strip').textContent()).toContain('m = 0.05');

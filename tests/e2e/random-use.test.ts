@@ -172,6 +172,8 @@ async function randomUse(options: { width: number; height: number; touch: boolea
     hasTouch: options.touch,
     isMobile: options.touch,
   });
+  // no action of a person waits long for an element: a locator that does not resolve gives up
+  context.setDefaultTimeout(5_000);
   const page = await context.newPage();
   const run: Run = { actions: 0, stall: 0, errors: [], log: [] };
   page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
@@ -190,9 +192,19 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   while (Date.now() < end) {
     // a click on a figure's link (or a figure key) opens another page: an action cut short by it
     // is the page's doing, not a failure
-    await act(page, rnd, options.touch, run).catch((e: Error) => {
-      if (!/context was destroyed|navigat|Target closed/i.test(e.message)) throw e;
+    // an action that does not return within 30 s is a hang of the page (or of the harness): it is
+    // named with the actions before it, not left to the test's timeout
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const hung = new Promise<never>((_, reject) => {
+      timer = setTimeout(() => reject(new Error(`action ${run.actions} (${run.log.at(-1)}) did not return within 30 s`)), 30_000);
     });
+    await Promise.race([act(page, rnd, options.touch, run), hung])
+      .catch((e: Error) => {
+        if (e.message.includes('did not return')) run.errors.push(e.message);
+        else if (!/context was destroyed|navigat|Target closed|Timeout \d+ms exceeded/i.test(e.message)) throw e;
+      })
+      .finally(() => clearTimeout(timer));
+    if (run.errors.some((e) => e.includes('did not return'))) break;
     run.actions++;
   }
   await page.keyboard.press('Escape');

@@ -3,9 +3,9 @@
 // come from the same source with no fused multiply-add, so they give the same bits.
 
 import init from '../../wasm/pkg/rototaxis_core.js';
-import scalarWasm from '../../wasm/pkg/rototaxis_core_scalar_bg.wasm?url';
 import { simd } from 'wasm-feature-detect';
 import { kernelFromWorkerName, type Kernel } from '../shared/kernel';
+import { wasmSource } from './wasm-source';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -13,6 +13,6 @@ declare const self: DedicatedWorkerGlobalScope;
 export async function loadCore(): Promise<Kernel> {
   const wanted = kernelFromWorkerName(self.name);
   const kernel: Kernel = wanted !== 'scalar' && (await simd()) ? 'simd128' : 'scalar';
-  await init(kernel === 'scalar' ? { module_or_path: scalarWasm } : {});
+  await init({ module_or_path: await wasmSource(kernel) });
   return kernel;
 }

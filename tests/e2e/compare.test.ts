@@ -38,9 +38,9 @@ describe('the comparison B', () => {
       expect(Number(await page.getAttribute(`.frame-${f}`, 'data-comparison'))).toBeGreaterThan(1000);
       expect(await purple(page, f)).toBeGreaterThan(200);
     }
-    // every time-series panel has B's traces over the first's
+    // every time-series panel has B's traces over the first's, named in its legend
     const names = await page.evaluate(() =>
-      [...document.querySelectorAll('#series .js-plotly-plot')].map((d) => ((d as unknown as { data: { name: string }[] }).data ?? []).map((t) => t.name)),
+      [...document.querySelectorAll('#series .series-plot')].map((d) => [...d.querySelectorAll('.series-legend-name')].map((t) => t.textContent ?? '')),
     );
     expect(names.length).toBeGreaterThanOrEqual(4);
     for (const panel of names) expect(panel.some((n) => n.endsWith('(B)'))).toBe(true);

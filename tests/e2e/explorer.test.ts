@@ -223,7 +223,7 @@ describe("Plotly's toolbar", () => {
     const titles = await page.evaluate(() =>
       [...document.querySelectorAll('.js-plotly-plot')].map((p) => [...p.querySelectorAll('.modebar-btn')].map((b) => b.getAttribute('data-title'))),
     );
-    expect(titles.length).toBeGreaterThanOrEqual(2);
+    expect(titles.length).toBeGreaterThanOrEqual(1);
     for (const list of titles) {
       expect(list).toContain('Download plot as a PNG');
       expect(list).not.toContain('Share chart...');

@@ -18,7 +18,7 @@ export function legibility(page: Page, scope = '.views'): Promise<Legibility> {
   return page.evaluate((root) => {
     // labels (ticks, Plotly's annotations such as the m* lines) and titles
     const TICK = '.tick text, .xtick text, .ytick text, .y2tick text, .y3tick text, .annotation-text, .ensemble-mark-label';
-    const TITLE = '.map-title, .axis-label, .frame-title, .ensemble-title, .gtitle, .xtitle, .ytitle, .y2title, .y3title';
+    const TITLE = '.map-title, .axis-label, .frame-title, .ensemble-title, .series-title, .gtitle, .xtitle, .ytitle, .y2title, .y3title';
     const visible = (e: Element) => {
       const r = e.getBoundingClientRect();
       return r.width > 0 && r.height > 0 && (e as HTMLElement).closest('[hidden]') === null && getComputedStyle(e).visibility !== 'hidden';
@@ -40,7 +40,9 @@ export function legibility(page: Page, scope = '.views'): Promise<Legibility> {
       // the outermost svg of the figure: Plotly nests its layers
       let svg: Element = t.closest('svg')!;
       while (svg.parentElement?.closest('svg')) svg = svg.parentElement.closest('svg')!;
-      const figure = (svg.parentElement?.closest('.frame, .phasemap-plot, .portrait-plot, .accuracy-plot, .js-plotly-plot') ?? svg).getBoundingClientRect();
+      const figure = (
+        svg.parentElement?.closest('.frame, .phasemap-plot, .portrait-plot, .accuracy-plot, .series-plot, .js-plotly-plot') ?? svg
+      ).getBoundingClientRect();
       const r = t.getBoundingClientRect();
       if (r.left < figure.left - 1 || r.right > figure.right + 1 || r.top < figure.top - 1 || r.bottom > figure.bottom + 1) clipped.push(name(t));
       const list = bySvg.get(svg) ?? [];

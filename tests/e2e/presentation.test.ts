@@ -93,7 +93,6 @@ describe('presentation mode toggled live', () => {
     const page = await open(`${BASE}&pres=1`, { width: 1366, height: 768 });
     await page.setViewportSize({ width: 1920, height: 1080 });
     await page.waitForFunction(() => document.documentElement.dataset.state === 'idle');
-    // Plotly follows a resize on its own timer: wait until the plots have the new width
     await page.waitForFunction((w) => Math.abs(document.querySelector('.series-plot')!.getBoundingClientRect().width - w) <= 2, want['.series-plot'][0][2]);
     expectSameBoxes(await boxes(page), want, 'resized');
     await page.close();
@@ -167,8 +166,8 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
         frameTitles: size('.frame .frame-title, .frame .axis-label'),
         mapTicks: size('#phasemap .axis .tick text'),
         mapTitles: size('#phasemap .map-title, #phasemap .axis-label'),
-        plotTicks: size('#series .xtick text, #series .ytick text'),
-        plotTitles: size('#series .gtitle, #series .xtitle, #series .ytitle'),
+        plotTicks: size('#series .tick text'),
+        plotTitles: size('#series .series-title, #series .axis-label'),
         path: parseFloat(getComputedStyle(document.documentElement).getPropertyValue('--path-width')),
         labels: rects('.frame-rest .overlay text').map((r) => ({ top: r.top, bottom: r.bottom, left: r.left, right: r.right })),
         title: frame.querySelector('.frame-title')!.getBoundingClientRect().right,

@@ -12,7 +12,7 @@ import { TrajectoryBuffer } from '../trajectory/buffer';
 import { type Cloud, FrameView, type Overlay } from '../views/frames';
 import type { Messages } from '../views/messages';
 import { TheoryPanel } from '../views/theory';
-import { TimeSeriesView } from '../views/timeseries';
+import { PANELS, TimeSeriesView } from '../views/timeseries';
 import { CITATION, download, trajectoryCsv, trajectoryJson } from './export';
 import { Player } from './player';
 import { addFigureExports, exportMenu } from './snapshot';
@@ -105,6 +105,9 @@ export class TrajectorySection {
     if (matchMedia('(pointer: coarse)').matches) menu.append(...exports.children);
     addFigureExports(this.rest.root, 'rest-frame', download, menu);
     addFigureExports(this.rotating.root, 'rotating-frame', download, menu);
+    for (const [k, figure] of [...$('series').querySelectorAll<HTMLElement>('figure.series')].entries()) {
+      addFigureExports(figure, `time-series-${PANELS[k].id}`, download, menu);
+    }
     this.showParameters(store.get());
     this.buildCompareBar();
     store.subscribe((s, changed) => {
@@ -120,12 +123,12 @@ export class TrajectorySection {
     });
   }
 
-  /** Redraw the frames and refit the time series to their boxes (after a display change, or a
+  /** Redraw the frames and the time series at their boxes' sizes (after a display change, or a
    *  scene that shows or hides them). */
   relayout(): void {
     requestAnimationFrame(() => {
       this.redrawFrames();
-      this.replot(true);
+      this.replot();
     });
   }
 
@@ -351,22 +354,22 @@ export class TrajectorySection {
     this.showTime(this.player.time);
   }
 
-  /** Redraw the time series; `fit`: the layout changed, so fit the plots to their boxes too. */
-  private replot(fit = false): void {
+  /** Redraw the time series (at their boxes' current sizes). */
+  private replot(): void {
     clearTimeout(this.plotTimer);
     this.plotTimer = undefined;
     this.plotting++;
     this.status.set('series', true);
     this.whenCoarseDrawn(() => {
       const drawn = this.series.update(this.buffer, this.store.get().T, this.comparison.length > 0 ? this.comparison : null);
-      void (fit ? drawn.then(() => this.series.fit()) : drawn).finally(() => {
+      void drawn.finally(() => {
         this.plotting--;
         if (this.plotting === 0) this.status.set('series', false);
       });
     });
   }
 
-  /** While samples stream in, the plots follow once a second (Plotly redraws are not cheap). */
+  /** While samples stream in, the plots follow once a second (a redraw is four panels of up to 6 traces). */
   private schedulePlot(): void {
     if (this.plotTimer === undefined) this.plotTimer = setTimeout(() => this.replot(), 1000);
   }

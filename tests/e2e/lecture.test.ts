@@ -41,6 +41,7 @@ describe('the keyboard', () => {
     expect(await page.locator('#reset').isVisible()).toBe(false);
     expect(new URL(page.url()).searchParams.get('pres')).toBe('1');
     await page.keyboard.press('h');
+    await waitIdle(page);
     expect(await page.locator('#controls').isVisible()).toBe(true);
     expect(seen.consoleErrors).toEqual([]);
     await page.close();

@@ -135,8 +135,12 @@ describe('the figure keys in a lecture', () => {
     const page = await open(`${BASE}&pres=1&map=0`, { width: 1920, height: 1080 });
     await page.locator('body').click({ position: { x: 5, y: 5 } });
     await page.keyboard.press('t');
+    // the key's notice is painted at once, then the theme changes
+    expect(await page.locator('.toast').textContent()).toBe('Default theme');
+    await waitIdle(page);
     expect(await page.getAttribute('html', 'data-theme')).toBe('default');
     await page.keyboard.press('t');
+    await waitIdle(page);
     expect(await page.getAttribute('html', 'data-theme')).toBe('projector');
     await page.keyboard.press('?');
     const help = await page.textContent('#help');

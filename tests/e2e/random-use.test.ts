@@ -49,6 +49,8 @@ const SIZES = [
 interface Run {
   actions: number;
   stall: number;
+  /** the action during which the longest stall came */
+  stallAfter: string;
   errors: string[];
   log: string[];
 }
@@ -57,7 +59,10 @@ interface Run {
  *  each new worst to the test. */
 async function probe(context: BrowserContext, page: Page, run: Run): Promise<void> {
   await page.exposeFunction('__reportStall', (ms: number) => {
-    run.stall = Math.max(run.stall, ms);
+    if (ms > run.stall) {
+      run.stall = ms;
+      run.stallAfter = run.log.at(-1) ?? 'the load';
+    }
   });
   await context.addInitScript(() => {
     let last = performance.now();
@@ -175,7 +180,7 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   // no action of a person waits long for an element: a locator that does not resolve gives up
   context.setDefaultTimeout(5_000);
   const page = await context.newPage();
-  const run: Run = { actions: 0, stall: 0, errors: [], log: [] };
+  const run: Run = { actions: 0, stall: 0, stallAfter: '', errors: [], log: [] };
   page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
   page.on('console', (m) => {
     if (m.type() === 'error') run.errors.push(`console: ${m.text()}`);
@@ -224,7 +229,7 @@ describe('random use', () => {
       `${name}: ${SECONDS} s of random actions end idle, without an error, with a link the codec takes`,
       async () => {
         const run = await randomUse(options, SEED);
-        console.log(`random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms`);
+        console.log(`random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms (in: ${run.stallAfter})`);
         expect(run.errors, `seed ${SEED} (replay: RANDOM_USE_SEED=${SEED} RANDOM_USE_S=${SECONDS}); the last actions: ${run.log.slice(-12).join(' ')}`).toEqual(
           [],
         );

@@ -53,6 +53,8 @@ const VIEW_NAMES: Record<string, string> = {
   accuracy: 'linear-theory map',
   scene: 'lecture scene',
   bundle: 'figure bundle',
+  key: 'a key’s change',
+  start: 'the page',
 };
 status.describe = (view) => {
   if (view === 'map') {
@@ -61,6 +63,11 @@ status.describe = (view) => {
   }
   return VIEW_NAMES[view] ?? view;
 };
+// the page is built in three tasks, so that no one task holds the main thread for the sum
+// (issue #17): the controls and the trajectory first, then the maps and the analysis, then the
+// start. Busy until the last has run.
+status.set('start', true);
+const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 const messages = new Messages($('messages'));
 // a drag, a slider or a key that wrote a value out of range: clamped or refused, and said so
 store.onAdjusted = (key, message) => messages.set(`adjusted-${String(key)}`, message);
@@ -82,7 +89,8 @@ buildGallery($('presets'), $('gallery'), store);
 const sequence = new SequenceSection(store, engine, status);
 trajectory.onAnalysed = (r) => sequence.setAnalysis(r);
 sequence.onLayout = () => trajectory.relayout();
-new Lecture(store, trajectory.player, trajectory.stepSize, sequence);
+new Lecture(store, trajectory.player, trajectory.stepSize, sequence, (busy) => status.set('key', busy));
+await nextTask();
 
 const phase = new PhaseSection($('phase'), store, {
   busy: (view, busy) => status.set(view, busy),
@@ -155,6 +163,8 @@ store.subscribe((_s, changed) => {
   }
 });
 
+await nextTask();
+
 // a first visit says what the page shows and what its symbols mean (not on a projector or in an embed)
 {
   const s = store.get();
@@ -169,3 +179,4 @@ if (store.get().play) trajectory.player.play();
 if (location.hash) landOnView(decodeURIComponent(location.hash.slice(1)));
 // and a link within the page (Fig. 2 → Fig. 3 share their state and differ in the view)
 addEventListener('hashchange', () => landOnView(decodeURIComponent(location.hash.slice(1))));
+status.set('start', false);

@@ -9,6 +9,7 @@ import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
 import { button } from '../views/button';
+import { Toast } from '../views/toast';
 import { symbolLegend } from './welcome';
 import { LOCAL_NOTE, isLocal, linkFor } from './links';
 
@@ -68,6 +69,8 @@ export class Lecture {
     private readonly player: Player,
     private readonly stepSize: () => number,
     private readonly sequence: SequenceSection,
+    /** told while a key's change waits for the paint of its notice (the page's busy state) */
+    private readonly busy: (busy: boolean) => void = () => {},
   ) {
     this.help = this.buildHelp();
     this.share = this.buildShare();
@@ -170,6 +173,32 @@ export class Lecture {
     this.share.showModal();
   }
 
+  private readonly toast = new Toast();
+
+  /**
+   * A key that changes the whole page (presentation mode, the theme, a scene): its notice is
+   * painted first, and the change runs in the task after that paint. The page answers the key
+   * within a frame (the interaction's latency), however long the new layout then takes; the page
+   * is busy until the change has run. The change reads the state when it runs, so two quick
+   * presses toggle twice.
+   */
+  private afterPaint(notice: string, change: () => void): void {
+    this.toast.show(notice);
+    if (this.pending++ === 0) this.busy(true);
+    requestAnimationFrame(() =>
+      setTimeout(() => {
+        try {
+          change();
+        } finally {
+          if (--this.pending === 0) this.busy(false);
+        }
+      }, 0),
+    );
+  }
+
+  /** key changes waiting for their notice's paint */
+  private pending = 0;
+
   private key(e: KeyboardEvent): void {
     const target = e.target as HTMLElement;
     if (target.closest('input, select, textarea, dialog[open]') || e.ctrlKey || e.metaKey || e.altKey) return;
@@ -193,10 +222,12 @@ export class Lecture {
         this.player.seek(this.player.time - this.stepSize() * 4);
         return;
       case 'h':
-        this.store.set({ pres: !s.pres });
+        this.afterPaint(s.pres ? 'Presentation mode off' : 'Presentation mode on · h leaves it', () => this.store.set({ pres: !this.store.get().pres }));
         return;
       case 't':
-        this.store.set({ theme: s.theme === 'projector' ? 'default' : 'projector' });
+        this.afterPaint(s.theme === 'projector' ? 'Default theme' : 'Projector theme · t goes back', () =>
+          this.store.set({ theme: this.store.get().theme === 'projector' ? 'default' : 'projector' }),
+        );
         return;
       case 'f':
         if (document.fullscreenElement) void document.exitFullscreen();
@@ -206,17 +237,24 @@ export class Lecture {
         this.help.showModal();
         return;
       case 's':
-        if (this.sequence.active) this.sequence.leave();
-        else this.sequence.go(1);
+        this.afterPaint(this.sequence.active ? 'Leaving the lecture sequence' : 'Lecture sequence · PageDown: next scene', () => {
+          if (this.sequence.active) this.sequence.leave();
+          else this.sequence.go(1);
+        });
         return;
       case 'PageDown':
-      case 'PageUp':
+      case 'PageUp': {
         // outside a sequence the keys scroll the page, as everywhere
         if (!this.sequence.active) return;
-        if (e.key === 'PageDown') this.sequence.next();
-        else this.sequence.previous();
+        const next = e.key === 'PageDown';
+        this.afterPaint(next ? 'Next scene' : 'Previous scene', () => {
+          if (!this.sequence.active) return;
+          if (next) this.sequence.next();
+          else this.sequence.previous();
+        });
         e.preventDefault();
         return;
+      }
     }
     const p = PRESETS.find((x) => x.hotkey === e.key.toLowerCase());
     if (p) {

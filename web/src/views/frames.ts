@@ -156,8 +156,9 @@ export class FrameView {
     if (opts.onPlace) this.plot.append('circle').attr('class', 'hit hit-place').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
     if (opts.onAim) this.plot.append('circle').attr('class', 'hit hit-aim').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
     if (opts.onPlace || opts.onAim) this.enableDrag();
+    // the first size comes with the observer's first report, after the page's first layout: a
+    // measure here would lay out the page while it is still being built
     new ResizeObserver(() => this.resize()).observe(this.root);
-    this.resize();
   }
 
   private resize(): void {

@@ -1,5 +1,5 @@
-// Plotly's basic bundle (scatter, bar, pie: the page draws scatter traces only; 1.2 MB, 0.37 MB
-// gzipped, against 4.6 MB for the full one): it loads once, after the first frames are drawn.
+// Plotly's basic bundle (scatter, bar, pie; 1.2 MB, 0.37 MB gzipped, against 4.6 MB for the full
+// one), for Fig. 6's stability plot only: it loads once, when that view first sweeps.
 
 import type PlotlyType from 'plotly.js-basic-dist-min';
 
@@ -7,8 +7,10 @@ export type PlotlyLib = typeof PlotlyType;
 
 let plotly: Promise<PlotlyLib> | null = null;
 
+/** Plotly, once; its module's evaluation (about 100 ms) is a task of its own, apart from the
+ *  first plot's. */
 export function loadPlotly(): Promise<PlotlyLib> {
-  plotly ??= import('plotly.js-basic-dist-min').then((m) => m.default);
+  plotly ??= import('plotly.js-basic-dist-min').then((m) => new Promise<PlotlyLib>((resolve) => setTimeout(() => resolve(m.default), 0)));
   return plotly;
 }
 

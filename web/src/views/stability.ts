@@ -58,6 +58,8 @@ export class StabilityView {
     this.rows = [];
     this.transitions = [];
     this.root.dataset.state = 'busy';
+    // Plotly's module is evaluated while the worker sweeps, not in the task of the first draw
+    void loadPlotly();
   }
 
   add(rows: StabilityRow[]): void {

@@ -1,9 +1,11 @@
 // The main-thread budget (issue #17), measured, not asserted: what the default page sends
 // (JavaScript and WASM, gzipped) and the offline file's size; at load, the longest task and the
 // total blocking time until the page is idle; for each flow of the people the page is for, the
-// worst interaction latency (INP, Event Timing) with the longest task and the blocking time.
+// worst interaction latency (INP, Event Timing) with the longest task and the blocking time; the
+// longest stall of the seeded random-use test at three seeds.
 // Reads the page's own observer (web/src/app/responsiveness.ts) in the test build, and the
 // production build's files (dist/) for the sizes. Part of `npm run bench`.
+import { spawnSync } from 'node:child_process';
 import { readFileSync, statSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { launchChromium, startPreview } from './chromium.mjs';
@@ -182,3 +184,15 @@ inps.push(
 console.log(`  the worst over the flows: ${Math.max(...inps).toFixed(0)} ms (target ≤ 200 ms)`);
 await browser.close();
 await server.close();
+
+// ---- random use: the seeded test of npm test, at three seeds, its longest stalls ----
+console.log('\nRandom use (tests/e2e/random-use.test.ts, 30 s per viewport; target: longest stall ≤ 250 ms):');
+for (const seed of [20261216, 7, 99]) {
+  const r = spawnSync('npx', ['vitest', 'run', '-c', 'vitest.e2e.config.ts', 'tests/e2e/random-use.test.ts'], {
+    env: { ...process.env, RANDOM_USE_SEED: String(seed), RANDOM_USE_S: '30', NO_COLOR: '1' },
+    encoding: 'utf8',
+  });
+  const lines = `${r.stdout}`.split('\n').filter((l) => l.startsWith('random use,'));
+  for (const l of lines) console.log(`  ${l}`);
+  if (r.status !== 0) console.log(`  seed ${seed}: the test failed (exit ${r.status}); run it alone to see why`);
+}

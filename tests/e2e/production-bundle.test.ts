@@ -35,4 +35,11 @@ describe('the production bundle', () => {
     const found = Object.values(hooksIn('dist-test')).flat();
     for (const h of ['__rototaxis', 'crashTileWorker', 'trapForTest']) expect(found).toContain(h);
   });
+
+  it('the offline file holds each WASM build once, gzipped, not a data: URL in every worker', () => {
+    const html = readFileSync('dist/offline/index.html', 'latin1');
+    expect(html).not.toContain('data:application/wasm');
+    // the two builds as base64 strings of gzip streams (1f 8b 08: "H4sI" in base64), nothing else
+    expect(html.match(/[`'"]H4sI/g)?.length).toBe(2);
+  });
 });

@@ -152,4 +152,18 @@ describe('the time series', () => {
     expect(await page.locator('#series .series-trace').count()).toBe(8);
     await context.close();
   });
+
+  it('are drawn without Plotly: the default page never fetches it, Fig. 6 does', async () => {
+    const fetched = async (query: string) => {
+      const page = await env.browser.newPage();
+      const urls: string[] = [];
+      page.on('request', (r) => urls.push(r.url()));
+      await page.goto(`${env.url}${query}`);
+      await waitIdle(page, 60_000);
+      await page.close();
+      return urls.filter((u) => /plotly/i.test(u));
+    };
+    expect(await fetched(FIG5_RIGHT)).toEqual([]);
+    expect((await fetched('?v=1&stab=1&map=0&portrait=0&play=0')).length).toBe(1);
+  });
 });

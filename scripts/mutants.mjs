@@ -5,6 +5,8 @@
 //   npm run mutants                      both, every shard
 //   npm run mutants -- rust --shard 2/8  one shard of the core (cargo-mutants --shard)
 //   npm run mutants -- web               the state modules (Stryker, incremental)
+//   npm run mutants -- web --force --mutate web/src/state/url.ts
+//                                        one module, every mutant again (after new tests)
 //   npm run mutants -- report            only the scores of what has run so far
 //
 // Resuming: cargo-mutants keeps each shard's outcomes in reports/mutants/rust-<k>-of-<n>/ and is
@@ -55,8 +57,10 @@ function rust(shard) {
   }
 }
 
-function web() {
-  const status = run('npx', ['stryker', 'run', 'stryker.config.mjs']);
+/** Stryker; `--force` reruns every mutant (the incremental file reuses a survivor's result even
+ *  after a new test file covers it), `--mutate FILE` one module. */
+function web(extra) {
+  const status = run('npx', ['stryker', 'run', 'stryker.config.mjs', ...extra]);
   if (status !== 0) process.exit(status);
 }
 
@@ -135,5 +139,7 @@ const shardAt = args.indexOf('--shard');
 const shard = shardAt >= 0 ? args[shardAt + 1].split('/').map(Number) : null;
 if (shard) shard[0] -= 1; // the command line counts shards from 1, cargo-mutants from 0
 if (what === 'rust' || what === 'all') rust(shard ?? (what === 'all' ? [0, 1] : null));
-if (what === 'web' || what === 'all') web();
+const mutateAt = args.indexOf('--mutate');
+const strykerArgs = [...(args.includes('--force') ? ['--force'] : []), ...(mutateAt >= 0 ? ['--mutate', args[mutateAt + 1]] : [])];
+if (what === 'web' || what === 'all') web(strykerArgs);
 process.exit(report() ? 0 : 2);

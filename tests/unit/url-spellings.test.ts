@@ -196,3 +196,20 @@ describe('encodeUrl: explicit units', () => {
     for (const key of ['v0', 'l', 'w', 'pu']) expect(new URLSearchParams(on).has(key), key).toBe(false);
   });
 });
+
+describe('decodeUrl: the comparison B', () => {
+  it('takes key:value pairs of B’s parameters, each in its range, and an empty one', () => {
+    expect(decodeUrl('?cmp=m:0.05,gr:0.2')).toMatchObject({ state: { cmp: 'm:0.05,gr:0.2' }, messages: [] });
+    expect(decodeUrl('?cmp=')).toMatchObject({ state: { cmp: '' }, messages: [] });
+  });
+
+  it.each(['m:-1', 'm:0.05,foo:1', 'm:0.05,gr:-1', 'm5', ':0.05', 'm:', 'pres:1', 'm:0.05,'])('refuses %j, naming cmp and what it takes', (raw) => {
+    const { state, messages } = decodeUrl(`?cmp=${encodeURIComponent(raw)}`);
+    expect(state.cmp).toBe(DEFAULTS.cmp);
+    expect(messages).toHaveLength(1);
+    expect(messages[0].key).toBe('cmp');
+    expect(messages[0].message).toBe(
+      `cmp = ${JSON.stringify(raw)} is not allowed (comma-separated key:value pairs of the parameters (m:0.05,gr:0.2), each in its range): the default, an empty value, is used`,
+    );
+  });
+});

@@ -47,11 +47,13 @@ export function parseNumber(text: string): number {
 
 /** kπ/n for small k, n when v is exactly that number, else the shortest decimal. */
 export function formatNumber(v: number, angle = false): string {
-  if (angle && v !== 0) {
+  if (angle) {
     for (let n = 1; n <= 12; n++) {
       const k = Math.round((Math.abs(v) * n) / Math.PI);
+      // k = 0 is zero itself (or a tiny angle): written as a decimal
       if (k === 0 || k > 48) continue;
       if ((k * Math.PI) / n === Math.abs(v)) {
+        // Stryker disable next-line EqualityOperator: v = 0 never comes here (k = 0 above)
         const sign = v < 0 ? '-' : '';
         return `${sign}${k === 1 ? '' : k}pi${n === 1 ? '' : `/${n}`}`;
       }
@@ -64,8 +66,12 @@ export function formatNumber(v: number, angle = false): string {
 function comparisonPairsValid(raw: string): boolean {
   return raw.split(',').every((part) => {
     const at = part.indexOf(':');
+    // no key before a colon (at ≤ 0 can name no field with a value it takes: the key would be ""
+    // or all but the part's last character, the value the whole part)
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: equivalent, see above
+    if (at <= 0) return false;
     const f = FIELD_BY_KEY.get(part.slice(0, at));
-    return at > 0 && f !== undefined && COMPARISON_KEYS.has(f.key) && decodeValue(f, part.slice(at + 1)).ok;
+    return f !== undefined && COMPARISON_KEYS.has(f.key) && decodeValue(f, part.slice(at + 1)).ok;
   });
 }
 
@@ -101,12 +107,8 @@ function decodeValue(f: Field, raw: string): { ok: true; value: unknown } | { ok
 
 export function decodeUrl(search: string): Decoded {
   const messages: UrlMessage[] = [];
-  let params: URLSearchParams;
-  try {
-    params = new URLSearchParams(search);
-  } catch {
-    return { state: { ...DEFAULTS }, messages: [{ key: '', value: '', message: 'the link could not be read; defaults used' }] };
-  }
+  // URLSearchParams reads any string (a bad %-escape stays as it is): nothing here throws
+  const params = new URLSearchParams(search);
   // the lecture sequence first: a scene's state is the base the rest of the link is read against
   const lecture = decodeLecture(params, messages);
   const base = lecture.scene > 0 ? sceneBase(lecture.seq, lecture.scene, messages) : DEFAULTS;
@@ -142,9 +144,11 @@ const baseCache = new Map<string, { state: State; messages: UrlMessage[] }>();
 
 /** The state of scene `n` (from 1) of a sequence: its query over the defaults, with the display
  *  and lecture fields at their defaults. */
+// Stryker disable next-line ArrayDeclaration: the messages of a caller that passes none are not read
 export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): State {
   const key = `${n}|${seq}`;
   let hit = baseCache.get(key);
+  // Stryker disable next-line ConditionalExpression: the cache; computing again gives the same state
   if (!hit) {
     const decoded = decodeSequence(seq);
     const scenes = decoded.ok ? decoded.scenes : SCENES;
@@ -153,6 +157,7 @@ export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): 
     const state = decodeInto(new URLSearchParams(scene.query), { ...DEFAULTS }, own, new Set());
     for (const f of FIELDS) if (f.category === 'display' || f.category === 'lecture') (state as unknown as Record<string, unknown>)[f.key] = DEFAULTS[f.key];
     hit = { state, messages: own.map((m) => ({ ...m, message: `scene ${n}: ${m.message}` })) };
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: the cache's bound; clearing it sooner or later changes no result
     if (baseCache.size > 64) baseCache.clear();
     baseCache.set(key, hit);
   }
@@ -190,7 +195,7 @@ function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[]
       (state as unknown as Record<string, unknown>)[key] = r.value;
       given.add(key);
     } else {
-      const whose = base === DEFAULTS || sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's";
+      const whose = sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's";
       // an empty default (no tomography masses) is named, not left as a gap in the sentence
       const kept = formatValue(f, base[f.key]);
       const value = kept === '' ? `, ${f.kind === 'list' ? 'an empty list' : 'an empty value'},` : ` ${kept}`;
@@ -231,7 +236,8 @@ export function encodeUrl(state: State): string {
     // paper units: v0, l, ω are derived, so not written
     if (state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w')) continue;
     // explicit units: write v0, l, ω always, so the link reads the same if defaults ever change
-    const explicit = !state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w' || f.key === 'pu');
+    // (and pu=0 with them: it differs from its default, pu=1)
+    const explicit = !state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w');
     if (sameValue(v, d) && !explicit) continue;
     const text = formatValue(f, v);
     // "/" may stand in a query: keep "pi/4" readable; the comparison's "m:0.05" too

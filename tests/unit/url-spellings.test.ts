@@ -23,10 +23,12 @@ describe('parseNumber: the accepted spellings', () => {
     ['π', Math.PI],
     ['12pi', 12 * Math.PI],
     ['1.25pi', 1.25 * Math.PI],
+    ['12.5pi', 12.5 * Math.PI],
     ['.25pi', 0.25 * Math.PI],
     ['2*pi', 2 * Math.PI],
     ['pi/12', Math.PI / 12],
     ['pi/2.5', Math.PI / 2.5],
+    ['pi/12.5', Math.PI / 12.5],
     ['+pi/4', Math.PI / 4],
     ['-pi/4', -Math.PI / 4],
     [' 3pi/4 ', (3 * Math.PI) / 4],
@@ -87,8 +89,8 @@ describe('shown: a value in a message', () => {
 
 describe('decodeUrl: switches, text and lists', () => {
   it('reads a switch as 1/true or 0/false and refuses anything else, naming the key', () => {
-    for (const on of ['1', 'true']) expect(decodeUrl(`?circ=${on}`).state.circ).toBe(true);
-    for (const off of ['0', 'false']) expect(decodeUrl(`?circ=${off}`).state.circ).toBe(false);
+    for (const on of ['1', 'true']) expect(decodeUrl(`?circ=${on}`)).toMatchObject({ state: { circ: true }, messages: [] });
+    for (const off of ['0', 'false']) expect(decodeUrl(`?circ=${off}`)).toMatchObject({ state: { circ: false }, messages: [] });
     for (const bad of ['yes', 'TRUE', '2', '']) {
       const { state, messages } = decodeUrl(`?circ=${bad}`);
       expect(state.circ).toBe(DEFAULTS.circ);
@@ -113,8 +115,8 @@ describe('decodeUrl: switches, text and lists', () => {
   });
 
   it('reads an empty or blank list as no entries, and a list of exactly its most entries', () => {
-    expect(decodeUrl('?tomo=').state.tomo).toEqual([]);
-    expect(decodeUrl('?tomo=%20%20').state.tomo).toEqual([]);
+    expect(decodeUrl('?tomo=')).toMatchObject({ state: { tomo: [] }, messages: [] });
+    expect(decodeUrl('?tomo=%20%20')).toMatchObject({ state: { tomo: [] }, messages: [] });
     const max = (FIELD_BY_KEY.get('tomo') as { maxItems: number }).maxItems;
     const list = Array.from({ length: max }, (_, i) => 0.05 + 0.01 * i);
     const exact = decodeUrl(`?tomo=${list.join(',')}`);
@@ -165,12 +167,13 @@ describe('decodeUrl: the lecture sequence', () => {
       expect(s.seq).toBe(DEFAULTS.seq);
     }
     // a sequence whose scene sets pres=1 and theme=projector in its query
-    const own = decodeUrl(
-      `?seq=${encodeURIComponent(JSON.stringify([{ title: 'T', text: 'x', query: 'm=0.3&pres=1&theme=projector', show: ['frames'] }]))}&scene=1`,
-    );
+    const seq = JSON.stringify([{ title: 'T', text: 'x', query: 'm=0.3&pres=1&theme=projector&scene=1', show: ['frames'] }]);
+    const own = decodeUrl(`?seq=${encodeURIComponent(seq)}&scene=1`);
     expect(own.state.m).toBe(0.3);
     expect(own.state.pres).toBe(DEFAULTS.pres);
     expect(own.state.theme).toBe(DEFAULTS.theme);
+    // the scene's own state: display and lecture fields at their defaults, whatever its query says
+    expect(sceneBase(seq, 1)).toMatchObject({ m: 0.3, pres: DEFAULTS.pres, theme: DEFAULTS.theme, scene: DEFAULTS.scene, seq: DEFAULTS.seq });
   });
 
   it("names the scene's value, not the default, as the one kept", () => {

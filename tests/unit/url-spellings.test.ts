@@ -216,3 +216,29 @@ describe('decodeUrl: the comparison B', () => {
     );
   });
 });
+
+describe('a link within a scene', () => {
+  const n = SCENES.findIndex((s) => s.query.includes('tomo=')) + 1;
+
+  it('writes only the scene and what differs from the scene: its list kept as it is, a changed one written', () => {
+    expect(n).toBeGreaterThan(0);
+    const { state } = decodeUrl(`?scene=${n}`);
+    expect(state.tomo.length).toBeGreaterThan(0);
+    expect(encodeUrl(state)).toBe(`?v=1&scene=${n}`);
+    const changed = [...state.tomo.slice(0, -1), 0.5];
+    expect(encodeUrl({ ...state, tomo: changed })).toBe(`?v=1&scene=${n}&tomo=${changed.join(',')}`);
+  });
+
+  it("names the scene's list as the one kept when a link's list is refused", () => {
+    const base = sceneBase('', n);
+    const { state, messages } = decodeUrl(`?scene=${n}&tomo=abc`);
+    expect(state.tomo).toEqual(base.tomo);
+    expect(messages[0].message).toMatch(new RegExp(`the scene's ${base.tomo.join(',').replace(/\./g, '\\.')} is used$`));
+  });
+});
+
+describe('decodeUrl: explicit units', () => {
+  it.each(['v0=1.5', 'l=2', 'w=0.5'])('%s alone turns paper units off', (q) => {
+    expect(decodeUrl(`?${q}`)).toMatchObject({ state: { pu: false }, messages: [] });
+  });
+});

@@ -232,7 +232,8 @@ export function encodeUrl(state: State): string {
   const base = state.scene > 0 ? sceneBase(state.seq, state.scene) : DEFAULTS;
   for (const f of FIELDS) {
     const v = state[f.key];
-    const d = f.category === 'lecture' ? DEFAULTS[f.key] : base[f.key];
+    // a scene's base has its display and lecture fields at their defaults (sceneBase)
+    const d = base[f.key];
     // paper units: v0, l, ω are derived, so not written
     if (state.pu && (f.key === 'v0' || f.key === 'l' || f.key === 'w')) continue;
     // explicit units: write v0, l, ω always, so the link reads the same if defaults ever change

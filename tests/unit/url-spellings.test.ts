@@ -195,6 +195,8 @@ describe('encodeUrl: explicit units', () => {
     const off = encodeUrl({ ...DEFAULTS, pu: false });
     for (const key of ['v0', 'l', 'w', 'pu']) expect(new URLSearchParams(off).has(key), key).toBe(true);
     expect(new URLSearchParams(off).get('pu')).toBe('0');
+    // and nothing else that is at its default
+    expect([...new URLSearchParams(off).keys()].sort()).toEqual(['l', 'pu', 'v', 'v0', 'w']);
     const on = encodeUrl({ ...DEFAULTS, pu: true, v0: 3 });
     for (const key of ['v0', 'l', 'w', 'pu']) expect(new URLSearchParams(on).has(key), key).toBe(false);
   });
@@ -225,6 +227,8 @@ describe('a link within a scene', () => {
     const { state } = decodeUrl(`?scene=${n}`);
     expect(state.tomo.length).toBeGreaterThan(0);
     expect(encodeUrl(state)).toBe(`?v=1&scene=${n}`);
+    // an equal list that is another array is the same value
+    expect(encodeUrl({ ...state, tomo: [...state.tomo] })).toBe(`?v=1&scene=${n}`);
     const changed = [...state.tomo.slice(0, -1), 0.5];
     expect(encodeUrl({ ...state, tomo: changed })).toBe(`?v=1&scene=${n}&tomo=${changed.join(',')}`);
   });

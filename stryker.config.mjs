@@ -3,7 +3,7 @@
 // unit tests are the ones that must catch a mutant; the incremental file lets a run resume.
 export default {
   testRunner: 'vitest',
-  vitest: { configFile: 'vitest.config.ts' },
+  vitest: { configFile: 'vitest.stryker.config.ts' },
   plugins: ['@stryker-mutator/vitest-runner'],
   mutate: ['web/src/state/**/*.ts'],
   // only the mutated files lose their type checks (a test compares a generated file byte for byte)
@@ -16,5 +16,8 @@ export default {
   thresholds: { high: 90, low: 85, break: null },
   concurrency: 2,
   tempDirName: '.stryker-tmp',
+  // the sandbox is a copy of the project: the Rust build (gigabytes, and written to while
+  // cargo-mutants runs) is not needed by the unit tests
+  ignorePatterns: ['/wasm-core/target', '/.stryker-tmp'],
   cleanTempDir: 'always',
 };

@@ -1,27 +1,52 @@
 // `npm run mutants`: mutation testing of the physics core (cargo-mutants) and of the page's state,
-// URL codec and validation (Stryker with the Vitest runner). Too slow for CI: it runs in shards
-// and resumes, so it can be stopped and started again; at the end it prints the score per module.
+// URL codec and validation (Stryker with the Vitest runner). Too slow for CI: it runs one module
+// (or one shard of a module) at a time and resumes, and at the end prints the score per module.
 //
-//   npm run mutants                      both, every shard
-//   npm run mutants -- rust --shard 2/8  one shard of the core (cargo-mutants --shard)
-//   npm run mutants -- web               the state modules (Stryker, incremental)
+//   npm run mutants                          both, every module
+//   npm run mutants -- rust                  every module of the core, one run each
+//   npm run mutants -- rust overdamped       one module
+//   npm run mutants -- rust classify --shard 2/4
+//                                            one quarter of a module's mutants
+//   npm run mutants -- rust --jobs 2         two mutants at once (each in its own copy of the
+//                                            crate: about a quarter faster on two cores)
+//   npm run mutants -- web                   the state modules (Stryker, incremental)
 //   npm run mutants -- web --force --mutate web/src/state/url.ts
-//                                        one module, every mutant again (after new tests)
-//   npm run mutants -- report            only the scores of what has run so far
+//                                            one module, every mutant again (after new tests)
+//   npm run mutants -- report                only the scores of what has run so far
 //
-// Resuming: cargo-mutants keeps each shard's outcomes in reports/mutants/rust-<k>-of-<n>/ and is
-// run with --iterate, which skips the mutants an earlier run already caught; Stryker keeps
+// The core's settings (the test selection, the timeout, the equivalent mutants excluded with
+// their reasons) are in wasm-core/.cargo/mutants.toml, so a bare `cargo mutants` uses them too.
+// Each module's runs go to reports/mutants/rust-<module>[-<k>-of-<n>]/. A run is made with
+// --iterate, which skips what an earlier run there caught or found unviable and retests the
+// rest (a stopped run resumes where it stopped); the outcomes of each earlier run are kept beside
+// it as outcomes-<i>.json and the score takes each mutant's newest outcome. Stryker keeps
 // reports/mutants/stryker-incremental.json and retests only what changed. Delete reports/mutants/
-// to start over. Equivalent mutants are excluded with their reason in wasm-core/.cargo/mutants.toml
-// and in `// Stryker disable` comments beside the code.
+// to start over. Stryker's equivalent mutants are disabled by `// Stryker disable` comments beside
+// the code, each with its reason.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 
 const OUT = 'reports/mutants';
 /** The modules whose mutation score the project holds to a target (issue #19). */
 const RUST_MODULES = ['models', 'params', 'overdamped', 'limit_cycles', 'integrate', 'classify'];
 const RUST_TARGET = 0.9;
+/**
+ * The tests each module's mutants run (cargo runs them in this crate's order: the unit tests,
+ * then the files by name, stopping at the first that fails). The exact results of physics.rs
+ * and symmetry.rs, the parameter guard, the noise ensembles, the no-panic properties and the
+ * planes run in about 2 s; the maps' tests (convergence, early stopping, refinement: 10 s more)
+ * only for the classifier's mutants. Left out for all: figure_commands (19 s: the figure CLI on
+ * every figure, whose physics the files above hold at smaller sizes), cli (the CLI's arguments;
+ * it would link the binary for every mutant) and ts_bindings (the TypeScript declarations). A
+ * mutant only a left-out test would catch counts as missed: the scores are a lower bound.
+ */
+const CORE_TESTS = ['ensemble', 'no_panic', 'params_guard', 'physics', 'planes', 'symmetry'];
+const MAP_TESTS = ['convergence', 'early_stopping', 'refinement'];
+function testSelection(module) {
+  const files = module === 'classify' ? [...CORE_TESTS, ...MAP_TESTS] : CORE_TESTS;
+  return ['--cargo-arg=--lib', ...files.map((f) => `--cargo-arg=--test=${f}`)];
+}
 const WEB_TARGET = 0.85;
 
 function run(cmd, args, opts = {}) {
@@ -34,7 +59,20 @@ function hasCargoMutants() {
   return spawnSync('cargo', ['mutants', '--version'], { stdio: 'ignore' }).status === 0;
 }
 
-function rust(shard) {
+/** One module's runs, or one shard of them ([k, n], k from 0). */
+function runDir(module, shard) {
+  return join(OUT, shard ? `rust-${module}-${shard[0] + 1}-of-${shard[1]}` : `rust-${module}`);
+}
+
+/** Keeps the last run's outcomes before the next run replaces them. */
+function keepLastOutcomes(dir) {
+  const last = join(dir, 'mutants.out', 'outcomes.json');
+  if (!existsSync(last)) return;
+  const kept = readdirSync(dir).filter((f) => /^outcomes-\d+\.json$/.test(f)).length;
+  copyFileSync(last, join(dir, `outcomes-${kept + 1}.json`));
+}
+
+function rust(modules, shard, jobs) {
   if (!hasCargoMutants()) {
     console.log('cargo-mutants is missing: installing it (cargo install cargo-mutants --locked), a few minutes once');
     if (run('cargo', ['install', 'cargo-mutants', '--locked']) !== 0) {
@@ -42,16 +80,19 @@ function rust(shard) {
       process.exit(1);
     }
   }
-  const [k, n] = shard ?? [0, 1];
-  const shards = shard ? [k] : Array.from({ length: n }, (_, i) => i);
-  for (const i of shards) {
-    const dir = join(OUT, `rust-${i}-of-${n}`);
-    const files = RUST_MODULES.flatMap((m) => ['-f', `src/${m}.rs`, '-f', `src/${m}/*.rs`]);
+  for (const module of modules) {
+    const dir = runDir(module, shard);
+    mkdirSync(dir, { recursive: true });
+    keepLastOutcomes(dir);
+    const files = ['-f', `src/${module}.rs`, '-f', `src/${module}/*.rs`];
+    const sharding = shard ? ['--shard', `${shard[0]}/${shard[1]}`, '--sharding', 'round-robin'] : [];
     // exit codes: 0 all caught, 2 some missed, 3 some timed out; only others are failures
     const status = run(
       'cargo',
-      ['mutants', '--dir', 'wasm-core', '--iterate', '--shard', `${i}/${n}`, '--output', dir, '--timeout-multiplier', '3', ...files, '--', '--release'],
-      { env: { ...process.env, PROPTEST_CASES: '64' } },
+      ['mutants', '--dir', 'wasm-core', '--iterate', '--output', dir, '--jobs', String(jobs), ...sharding, ...files, ...testSelection(module)],
+      {
+        env: { ...process.env, PROPTEST_CASES: '64' },
+      },
     );
     if (![0, 2, 3].includes(status)) process.exit(status);
   }
@@ -64,28 +105,59 @@ function web(extra) {
   if (status !== 0) process.exit(status);
 }
 
-/** Caught / (caught + missed + timed out) per module, unviable mutants left out. */
+/** The mutants of the modules as the source stands now (names as cargo-mutants writes them). */
+function currentMutants() {
+  const files = RUST_MODULES.flatMap((m) => ['-f', `src/${m}.rs`, '-f', `src/${m}/*.rs`]);
+  const r = spawnSync('cargo', ['mutants', '--dir', 'wasm-core', '--list', ...files], { encoding: 'utf8' });
+  if (r.status !== 0) return null;
+  return r.stdout.split('\n').filter((line) => line.trim() !== '');
+}
+
+/** Every run's outcomes, oldest first: the earlier runs kept as outcomes-<i>.json and the last. */
+function outcomeFiles() {
+  const files = [];
+  for (const d of readdirSync(OUT).filter((x) => x.startsWith('rust-'))) {
+    const dir = join(OUT, d);
+    if (!statSync(dir).isDirectory()) continue;
+    for (const f of readdirSync(dir).filter((f) => /^outcomes-\d+\.json$/.test(f))) files.push(join(dir, f));
+    files.push(join(dir, 'mutants.out', 'outcomes.json'));
+  }
+  return files.filter(existsSync).sort((a, b) => statSync(a).mtimeMs - statSync(b).mtimeMs);
+}
+
+/**
+ * Caught / (caught + missed + timed out) per module, unviable mutants left out. Each mutant of
+ * the source as it stands takes its newest outcome; a mutant of an older source (its line has
+ * changed) no longer counts, and one no run has tested yet is counted as untested.
+ */
 function rustScores() {
   const byModule = new Map();
   if (!existsSync(OUT)) return byModule;
-  for (const d of readdirSync(OUT).filter((x) => x.startsWith('rust-'))) {
-    const file = join(OUT, d, 'mutants.out', 'outcomes.json');
-    if (!existsSync(file)) continue;
+  const newest = new Map();
+  const first = new Map();
+  for (const file of outcomeFiles()) {
     for (const o of JSON.parse(readFileSync(file, 'utf8')).outcomes ?? []) {
       const mutant = o.scenario?.Mutant;
       if (!mutant) continue;
-      const module = mutant.file.replace(/^src\//, '').split(/[/.]/)[0];
-      const s = byModule.get(module) ?? { caught: 0, missed: 0, timeout: 0, unviable: 0, survivors: [] };
-      if (o.summary === 'CaughtMutant') s.caught++;
-      else if (o.summary === 'MissedMutant') {
-        s.missed++;
-        s.survivors.push(
-          `${mutant.file}:${mutant.span?.start?.line ?? '?'} ${mutant.name ?? mutant.function?.function_name ?? ''} → ${mutant.replacement ?? ''}`,
-        );
-      } else if (o.summary === 'Timeout') s.timeout++;
-      else if (o.summary === 'Unviable') s.unviable++;
-      byModule.set(module, s);
+      newest.set(mutant.name, o.summary);
+      if (!first.has(mutant.name)) first.set(mutant.name, o.summary);
     }
+  }
+  if (newest.size === 0) return byModule;
+  const names = currentMutants() ?? [...newest.keys()];
+  for (const name of names) {
+    const module = name.replace(/^src\//, '').split(/[/.:]/)[0];
+    const s = byModule.get(module) ?? { caught: 0, missed: 0, timeout: 0, unviable: 0, untested: 0, missedFirst: 0, survivors: [] };
+    const summary = newest.get(name);
+    if (first.get(name) === 'MissedMutant') s.missedFirst++;
+    if (summary === 'CaughtMutant') s.caught++;
+    else if (summary === 'MissedMutant') {
+      s.missed++;
+      s.survivors.push(name);
+    } else if (summary === 'Timeout') s.timeout++;
+    else if (summary === 'Unviable') s.unviable++;
+    else s.untested++;
+    byModule.set(module, s);
   }
   return byModule;
 }
@@ -119,7 +191,7 @@ function report() {
       const tested = s.caught + s.missed + s.timeout;
       const score = tested ? (s.caught + s.timeout) / tested : 1;
       console.log(
-        `  ${name.padEnd(36)} ${(score * 100).toFixed(1).padStart(5)} %  caught ${s.caught}, missed ${s.missed}, timeout ${s.timeout}, unviable ${s.unviable}`,
+        `  ${name.padEnd(36)} ${tested ? `${(score * 100).toFixed(1).padStart(5)} %` : '   none'}  caught ${s.caught}, missed ${s.missed}, timeout ${s.timeout}, unviable ${s.unviable}${s.untested ? `, not yet tested ${s.untested}` : ''}${s.missedFirst !== undefined && s.missedFirst !== s.missed ? ` (first run: ${(((tested - s.missedFirst) / tested) * 100).toFixed(1)} %)` : ''}`,
       );
       for (const v of s.survivors.slice(0, 20)) console.log(`      survived: ${v}`);
     }
@@ -137,8 +209,27 @@ const args = process.argv.slice(2);
 const what = args.find((a) => ['rust', 'web', 'all', 'report'].includes(a)) ?? 'all';
 const shardAt = args.indexOf('--shard');
 const shard = shardAt >= 0 ? args[shardAt + 1].split('/').map(Number) : null;
-if (shard) shard[0] -= 1; // the command line counts shards from 1, cargo-mutants from 0
-if (what === 'rust' || what === 'all') rust(shard ?? (what === 'all' ? [0, 1] : null));
+if (shard) {
+  if (!(shard.length === 2 && Number.isInteger(shard[0]) && Number.isInteger(shard[1]) && shard[0] >= 1 && shard[0] <= shard[1])) {
+    console.error(`--shard ${args[shardAt + 1]}: give k/n with 1 ≤ k ≤ n, such as 2/4`);
+    process.exit(1);
+  }
+  shard[0] -= 1; // the command line counts shards from 1, cargo-mutants from 0
+}
+const jobsAt = args.indexOf('--jobs');
+const jobs = jobsAt >= 0 ? Number(args[jobsAt + 1]) : 1;
+if (!(Number.isInteger(jobs) && jobs >= 1 && jobs <= 16)) {
+  console.error(`--jobs ${args[jobsAt + 1]}: give a whole number of parallel mutants from 1 to 16`);
+  process.exit(1);
+}
+const named = args.filter((a) => RUST_MODULES.includes(a));
+const unknown =
+  what === 'rust' ? args.filter((a, i) => !a.startsWith('-') && a !== 'rust' && !['--shard', '--jobs'].includes(args[i - 1]) && !named.includes(a)) : [];
+if (unknown.length > 0) {
+  console.error(`${unknown.join(', ')}: not a module of the core; give one of ${RUST_MODULES.join(', ')}`);
+  process.exit(1);
+}
+if (what === 'rust' || what === 'all') rust(named.length > 0 ? named : RUST_MODULES, shard, jobs);
 const mutateAt = args.indexOf('--mutate');
 const strykerArgs = [...(args.includes('--force') ? ['--force'] : []), ...(mutateAt >= 0 ? ['--mutate', args[mutateAt + 1]] : [])];
 if (what === 'web' || what === 'all') web(strykerArgs);

@@ -150,6 +150,58 @@ describe('seq= in a link', () => {
     expect(d.messages[0].message).toContain(`(${reason}): the built-in sequence is used`);
   });
 
+  it('compresses only past the bound: a sequence of exactly that many characters stays plain', () => {
+    const [one] = custom(1);
+    const plainLength = (s: Scene[]) => encodeURIComponent(JSON.stringify(s)).length;
+    const pad = COMPRESS_ABOVE - plainLength([{ ...one, text: '' }]);
+    const at = [{ ...one, text: 'x'.repeat(pad) }];
+    expect(plainLength(at)).toBe(COMPRESS_ABOVE);
+    expect(encodeSequence(at).startsWith('[')).toBe(true);
+    const past = [{ ...one, text: 'x'.repeat(pad + 1) }];
+    expect(encodeSequence(past).startsWith('z')).toBe(true);
+  });
+
+  it('drops only the leading "?" of a try-this query too', () => {
+    const [one] = custom(1);
+    const back = decodeSequence(encodeSequence([{ ...one, tryQuery: 'm=0.2&note=?' }]));
+    expect((back as { scenes: Scene[] }).scenes[0].tryQuery).toBe('m=0.2&note=?');
+  });
+
+  it('fills what a scene leaves out: no text, equation or try-this is empty, no show is every block', () => {
+    expect(decodeSequence('[{"title":"Only a title","query":"m=0.1"}]')).toEqual({
+      ok: true,
+      scenes: [{ title: 'Only a title', text: '', equation: '', tryThis: '', tryQuery: '', query: 'm=0.1', show: [...SCENE_BLOCKS] }],
+    });
+    // a block listed twice is shown once
+    const twice = decodeSequence('[{"title":"a","query":"","show":["series","frames","series"]}]');
+    expect((twice as { scenes: Scene[] }).scenes[0].show).toEqual(['series', 'frames']);
+  });
+
+  it('takes each text up to its bound, and refuses one character more', () => {
+    const limits = { title: 120, text: 600, equation: 160, tryThis: 300, tryQuery: 400, query: 2000 };
+    for (const [key, max] of Object.entries(limits)) {
+      const at = decodeSequence(JSON.stringify([{ title: 'a', query: '', [key]: 'x'.repeat(max) }]));
+      expect(at.ok, `${key} of ${max}`).toBe(true);
+      const past = decodeSequence(JSON.stringify([{ title: 'a', query: '', [key]: 'x'.repeat(max + 1) }]));
+      expect(past, `${key} of ${max + 1}`).toEqual({ ok: false, reason: `scene 1: ${key} is longer than ${max} characters` });
+    }
+  });
+
+  it.each([
+    ['[null]', 'scene 1: not an object'],
+    ['[3]', 'scene 1: not an object'],
+    ['["a title"]', 'scene 1: not an object'],
+    ['[{"title":"a","query":""},false]', 'scene 2: not an object'],
+    ['[{"title":"a"}]', 'scene 1: query must be text'],
+    ['[{"title":"a","query":"","text":7}]', 'scene 1: text must be text'],
+    ['[{"title":"a","query":"","equation":["eq. (3)"]}]', 'scene 1: equation must be text'],
+    ['[{"title":"   ","query":""}]', 'scene 1: title is empty'],
+    ['[{"title":"a","query":"","show":"frames"}]', 'scene 1: show must list some of frames, series, theory'],
+    ['[{"title":"a","query":"","show":["frames","map"]}]', 'scene 1: show must list some of frames, series, theory'],
+  ])('refuses the scene in %j, saying %j', (seq, reason) => {
+    expect(decodeSequence(seq)).toEqual({ ok: false, reason });
+  });
+
   it('says which scene of a custom sequence holds a bad value', () => {
     const seq = JSON.stringify([{ title: 'a', query: 'm=-3' }]);
     const d = decodeUrl(`?scene=1&seq=${encodeURIComponent(seq)}`);

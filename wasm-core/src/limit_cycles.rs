@@ -18,10 +18,10 @@ pub enum Branch {
     /// ω0 = ω, Δ = π, R0 = γv0/(mω²): co-rotating with the fluid, no torque
     #[serde(rename = "A")]
     A,
-    /// R0 = R* = √(v0/κ0), the smaller root ω0
+    /// R0 = R* = √(v0/κ0), the root ω0 of smaller ω0/ω (the smaller ω0 when ω > 0)
     #[serde(rename = "B-")]
     BMinus,
-    /// R0 = R*, the larger root ω0 (the Fig. 5 circle)
+    /// R0 = R*, the root of larger ω0/ω (the Fig. 5 circle; the mirror ω ↦ −ω keeps the names)
     #[serde(rename = "B+")]
     BPlus,
     /// with an internal torque M ≠ 0 the families deform: the k-th circle by increasing R0
@@ -138,8 +138,8 @@ fn circles_without_torque(p: &Params) -> Vec<Circle> {
             while g(hi) < 0.0 {
                 hi += span;
             }
-            let w_minus = bisect(g, lo, w_min);
-            let w_plus = bisect(g, w_min, hi);
+            let (lower, upper) = (bisect(g, lo, w_min), bisect(g, w_min, hi));
+            let (w_minus, w_plus) = if p.omega > 0.0 { (lower, upper) } else { (upper, lower) };
             out.push(circle(p, Branch::BMinus, r0, w_minus));
             out.push(circle(p, Branch::BPlus, r0, w_plus));
         }

@@ -6,21 +6,17 @@ use crate::params::{check_range, FieldError, Initial, Params};
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// κ0 = (m/2) μ̃ l ω² / γ_R
-pub fn kappa0(p: &Params) -> f64 {
-    p.kappa0()
-}
-
-/// The fixed point radius R* = √(v0/κ0), where κ0 > 0 (μ̃ > 0) and v0 > 0.
+/// The fixed point radius R* = √(v0/κ0), where κ0 > 0 (μ̃ > 0) and v0 > 0 (κ0 ≤ 0 gives an
+/// infinite or NaN root: no fixed point), and None where it overflows.
 pub fn r_star(p: &Params) -> Option<f64> {
-    let k = p.kappa0();
-    Some((p.v0 / k).sqrt()).filter(|r| k > 0.0 && p.v0 > 0.0 && r.is_finite())
+    Some((p.v0 / p.kappa0()).sqrt()).filter(|r| p.v0 > 0.0 && r.is_finite())
 }
 
 /// Frequency of small oscillations about (R*, ±π/2): √(2κ0 v0) (the paper's √(2κ0) has v0 = 1).
+/// None without a fixed point (κ0 ≤ 0 or v0 = 0 give a root of zero or NaN) or where it
+/// overflows.
 pub fn linear_frequency(p: &Params) -> Option<f64> {
-    let k = p.kappa0();
-    Some((2.0 * k * p.v0).sqrt()).filter(|w| k > 0.0 && p.v0 > 0.0 && w.is_finite() && *w > 0.0)
+    Some((2.0 * p.kappa0() * p.v0).sqrt()).filter(|w| w.is_finite() && *w > 0.0)
 }
 
 /// The invariant of eq. (12): R sin α · exp(−κ0 R²/(2v0)) is constant along orbits

@@ -67,6 +67,52 @@ fn overdamped_fixed_point_stays_put() {
     }
 }
 
+#[test]
+fn no_fixed_point_without_a_rototactic_torque_or_a_swimming_speed() {
+    // R* = √(v0/κ0) and √(2κ0 v0) exist for κ0 > 0 and v0 > 0 alone, and only where finite
+    let none = |p: Params, what: &str| {
+        p.validate().unwrap();
+        assert_eq!(overdamped::r_star(&p), None, "R* {what}");
+        assert_eq!(overdamped::linear_frequency(&p), None, "frequency {what}");
+        let s = overdamped::summary(&p, &Initial::default()).unwrap();
+        assert_eq!((s.r_star, s.linear_frequency, s.epicycle_amplitude), (None, None, None), "summary {what}");
+    };
+    none(Params { v0: 0.0, ..fig7() }, "at v0 = 0");
+    // nor is there an invariant without swimming (eq. 12 divides by v0)
+    assert_eq!(overdamped::summary(&Params { v0: 0.0, ..fig7() }, &Initial::default()).unwrap().invariant, None);
+    none(Params { mu: 0.0, ..fig7() }, "at μ̃ = 0");
+    none(Params { mu: -0.5, ..fig7() }, "at μ̃ < 0");
+    none(Params { mu: -0.5, v0: 0.0, ..fig7() }, "at μ̃ < 0, v0 = 0");
+    // a denormal μ̃: κ0 ≈ 1e-310, so v0/κ0 overflows
+    let p = Params { mu: 1e-310, ..fig7() };
+    p.validate().unwrap();
+    assert_eq!(overdamped::r_star(&p), None);
+    // a tiny γ_R: κ0 = 5e305 is finite, R* tiny, 2κ0 v0 overflows
+    let p = Params { gamma_r: 1e-306, v0: 1e3, ..fig7() };
+    p.validate().unwrap();
+    assert!(overdamped::r_star(&p).unwrap() > 0.0);
+    assert_eq!(overdamped::linear_frequency(&p), None);
+}
+
+#[test]
+fn the_summary_measures_a_start_from_the_nearer_fixed_point() {
+    // α_int = θ − φ wrapped to (−π, π]; δR̃max = √(v0 δα²/(2κ0) + δR²) about (R*, +π/2) when
+    // sin α_int ≥ 0 and about (R*, −π/2) otherwise; I from eq. (12)
+    let p = Params { v0: 1.5, ..fig7() };
+    let rs = (p.v0 / p.kappa0()).sqrt();
+    for (r, th, ph, alpha) in [(2.0, 2.9, 0.4, 2.5), (3.1, -0.2, 1.1, -1.3), (1.2, 3.0, -3.0, 6.0 - 2.0 * PI)] {
+        let s = overdamped::summary(&p, &Initial { r0: r, theta0: th, phi0: ph, init_velocity: InitVelocity::Rest })
+            .unwrap();
+        assert!((s.alpha_int - alpha).abs() < 1e-14, "α_int {} against {alpha}", s.alpha_int);
+        let d_alpha = alpha - FRAC_PI_2.copysign(alpha);
+        let amplitude = (p.v0 * d_alpha * d_alpha / (2.0 * p.kappa0()) + (r - rs) * (r - rs)).sqrt();
+        assert!((s.epicycle_amplitude.unwrap() - amplitude).abs() < 1e-14, "δR̃max at α = {alpha}");
+        let invariant = r * alpha.sin() * (-p.kappa0() * r * r / (2.0 * p.v0)).exp();
+        assert!((s.invariant.unwrap() - invariant).abs() < 1e-14);
+        assert_eq!((s.r_star, s.kappa0), (Some(rs), p.kappa0()));
+    }
+}
+
 /// The period of R(t) − R* from its upward zero crossings (interpolated linearly; at a zero of
 /// a sinusoid the curvature vanishes, so this is accurate to the sampling's third order).
 fn measured_frequency(s: &Series, centre: f64) -> f64 {
@@ -109,6 +155,146 @@ fn linear_theory_is_exact_in_the_small_amplitude_limit() {
         assert!(a.deviation < 0.05, "{dr} {da}: {a:?}");
         assert_eq!(a.failure, None);
     }
+}
+
+/// The largest |R − R*| on the orbit through (R0, α0), from the invariant alone: the orbit is
+/// the level set I(R, α) = I(R0, α0) of eq. (12), and R is extremal where Ṙ = v0 cos α = 0, at
+/// α = π/2, where R e^(−κ0R²/(2v0)) = I(R0, α0). Its two roots, one each side of R*, by bisection.
+fn exact_excursion(p: &Params, r0: f64, alpha0: f64) -> f64 {
+    let rs = overdamped::r_star(p).unwrap();
+    let level = overdamped::invariant(p, r0, alpha0);
+    let g = |r: f64| r * (-p.kappa0() * r * r / (2.0 * p.v0)).exp() - level;
+    let root = |mut a: f64, mut b: f64| {
+        // g(R*) > 0 is the maximum; g < 0 at the far end
+        for _ in 0..200 {
+            let mid = 0.5 * (a + b);
+            if (g(mid) > 0.0) == (g(a) > 0.0) {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        0.5 * (a + b)
+    };
+    let (inner, outer) = (root(rs, 0.0), root(rs, 50.0 * rs));
+    (rs - inner).max(outer - rs)
+}
+
+#[test]
+fn the_numerical_excursion_is_the_invariants() {
+    // Fig. 7's numerator and denominator: δR̃max of the linear theory exactly, max |R − R*| of
+    // the full model against the level set of eq. (12), for small and large deviations
+    for p in [fig7(), Params { v0: 1.7, gamma_r: 0.7, ..fig7() }] {
+        let rs = overdamped::r_star(&p).unwrap();
+        for (dr, da) in [(0.05, 0.0), (-0.3, 0.0), (0.0, 0.2), (0.2, -0.35), (-0.25, 0.3)] {
+            let (d_r0, d_alpha0) = (dr * rs, da * PI);
+            let a = overdamped::linear_accuracy(&p, d_r0, d_alpha0, 3.0).unwrap();
+            let exact = exact_excursion(&p, rs + d_r0, FRAC_PI_2 + d_alpha0);
+            assert!((a.numerical - exact).abs() < 1e-7 * rs, "{dr}, {da}: {} against {exact}", a.numerical);
+            let linear = (p.v0 * d_alpha0 * d_alpha0 / (2.0 * p.kappa0()) + d_r0 * d_r0).sqrt();
+            assert!((a.linear - linear).abs() < 1e-15 * rs);
+            assert!(
+                (a.ratio - linear / a.numerical).abs() < 1e-15 && (a.deviation - (a.ratio - 1.0).abs()).abs() < 1e-15
+            );
+        }
+        // from α = π/2 the start is one extreme of R and the other is half an orbit away: three
+        // quarters of the linear period reach it
+        for dr in [0.08, -0.12] {
+            let a = overdamped::linear_accuracy(&p, dr * rs, 0.0, 0.75).unwrap();
+            let exact = exact_excursion(&p, rs + dr * rs, FRAC_PI_2);
+            assert!((a.numerical - exact).abs() < 1e-7 * rs, "{dr} in 0.75 periods: {} against {exact}", a.numerical);
+        }
+        // at the fixed point itself there is no excursion: the ratio is 1, the deviation 0
+        let a = overdamped::linear_accuracy(&p, 0.0, 0.0, 3.0).unwrap();
+        assert_eq!((a.linear, a.numerical, a.ratio, a.deviation), (0.0, 0.0, 1.0, 0.0));
+    }
+}
+
+#[test]
+fn the_portrait_shows_the_fixed_point_and_the_start() {
+    // R from 0 to max(2.6 R*, 1.25 R_int, 1); a grid of 1 to 2048 cells a side, else an error
+    // naming n
+    let at = |p: &Params, r0: f64| overdamped::portrait(p, &Initial { r0, ..Initial::default() }, 8, 8).unwrap().r_max;
+    let p = fig7(); // R* = 2
+    assert_eq!(at(&p, 1.0), 5.2);
+    assert_eq!(at(&p, 6.0), 7.5);
+    assert_eq!(at(&Params { mu: 0.0, ..p }, 0.4), 1.0);
+    assert_eq!(at(&Params { v0: 0.01, ..p }, 0.2), 1.0); // R* = 0.2
+    for (nr, na) in [(0, 8), (8, 0), (2049, 8), (8, 2049)] {
+        let e = overdamped::portrait_grid(&p, 5.0, -PI, PI, nr, na).unwrap_err();
+        assert_eq!((e.field, e.value), ("n", format!("{nr}x{na}")));
+    }
+    assert_eq!(overdamped::portrait_grid(&p, 5.0, -PI, PI, 2048, 1).unwrap().len(), 2048 * 3);
+    assert_eq!(overdamped::portrait_grid(&p, 5.0, -PI, PI, 1, 2048).unwrap().len(), 2048 * 3);
+    // each cell holds eq. (12)'s I and eqs. (10)-(11)'s flow at its centre, row 0 the smallest R
+    let p = Params { v0: 1.3, omega: 0.9, ..fig7() };
+    let (nr, na, r_max, a0, a1) = (5, 7, 4.0, -2.0, 2.5);
+    let grid = overdamped::portrait_grid(&p, r_max, a0, a1, nr, na).unwrap();
+    let k0 = p.kappa0();
+    for i in 0..nr {
+        for j in 0..na {
+            let r = r_max * (i as f64 + 0.5) / nr as f64;
+            let a = a0 + (a1 - a0) * (j as f64 + 0.5) / na as f64;
+            let cell = &grid[3 * (i * na + j)..3 * (i * na + j) + 3];
+            let want =
+                [r * a.sin() * (-k0 * r * r / (2.0 * p.v0)).exp(), p.v0 * a.cos(), (k0 * r - p.v0 / r) * a.sin()];
+            for (got, want) in cell.iter().zip(want) {
+                assert!((got - want).abs() < 1e-14, "cell ({i}, {j}): {got} against {want}");
+            }
+        }
+    }
+    let portrait = overdamped::portrait(&p, &Initial { r0: 1.0, ..Initial::default() }, 4, 6).unwrap();
+    let rm = portrait.r_max;
+    assert_eq!(portrait.r_centres, [0.125 * rm, 0.375 * rm, 0.625 * rm, 0.875 * rm]);
+    for (j, a) in portrait.alpha_centres.iter().enumerate() {
+        assert!((a - (-PI + PI * (2 * j + 1) as f64 / 6.0)).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn a_fig7_block_is_the_linear_accuracy_at_its_cell_centres() {
+    // cell (col, row) of an nx × ny grid over (δR0/R*, δα0/π) ∈ [x0, x1] × [y0, y1] holds
+    // |Δ_R − 1| at its centre, row 0 the smallest δα0; a block is that part of the whole grid
+    let p = fig7();
+    let rs = overdamped::r_star(&p).unwrap();
+    let (bounds, nx, ny, periods) = ((-0.2, 0.3, -0.1, 0.25), 3, 4, 2.0);
+    let whole = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, nx, ny), periods).unwrap();
+    assert_eq!(whole.codes, vec![overdamped::CELL_OK; nx * ny]);
+    for row in 0..ny {
+        for col in 0..nx {
+            let x = -0.2 + 0.5 * (col as f64 + 0.5) / nx as f64;
+            let y = -0.1 + 0.35 * (row as f64 + 0.5) / ny as f64;
+            let want = overdamped::linear_accuracy(&p, x * rs, y * PI, periods).unwrap().deviation;
+            let got = whole.values[row * nx + col];
+            assert!((got - want).abs() < 1e-15, "cell ({col}, {row}): {got} against {want}");
+        }
+    }
+    let block = overdamped::accuracy_tile(&p, bounds, nx, ny, (1, 2, 2, 2), periods).unwrap();
+    assert_eq!(block.values, [whole.values[7], whole.values[8], whole.values[10], whole.values[11]]);
+    // a block outside its grid, an empty one or a grid past 1024 a side names rect; a bound
+    // outside [-0.99, 10] names itself; no fixed point names μ̃
+    for (nx, ny, rect) in [
+        (0, 4, (0, 0, 1, 1)),
+        (3, 0, (0, 0, 1, 1)),
+        (1025, 4, (0, 0, 1, 1)),
+        (3, 1025, (0, 0, 1, 1)),
+        (3, 4, (0, 0, 0, 1)),
+        (3, 4, (0, 0, 1, 0)),
+        (3, 4, (2, 0, 2, 1)),
+        (3, 4, (0, 3, 1, 2)),
+    ] {
+        let e = overdamped::accuracy_tile(&p, bounds, nx, ny, rect, periods).unwrap_err();
+        assert_eq!(e.field, "rect", "{nx}x{ny}, {rect:?}");
+    }
+    assert!(overdamped::accuracy_tile(&p, bounds, 1024, 1024, (1023, 1023, 1, 1), 0.5).is_ok());
+    for (k, field) in ["x_min", "x_max", "y_min", "y_max"].into_iter().enumerate() {
+        let mut b = [-0.2, 0.3, -0.1, 0.25];
+        b[k] = -1.0;
+        let e = overdamped::accuracy_tile(&p, (b[0], b[1], b[2], b[3]), 3, 4, (0, 0, 1, 1), periods).unwrap_err();
+        assert_eq!(e.field, field);
+    }
+    let e = overdamped::accuracy_tile(&Params { mu: -0.5, ..p }, bounds, 3, 4, (0, 0, 1, 1), periods).unwrap_err();
+    assert_eq!(e.field, "mu");
 }
 
 #[test]
@@ -248,7 +434,106 @@ fn every_circle_satisfies_the_three_stationary_equations() {
                 assert!(r.abs() < 1e-12, "{c:?} residual {r:e}");
             }
             assert!((c.b - c.r0).abs() < 1e-12 * c.r0, "eq. (22): b = R0");
+            // off the circle the residuals are the equations' own: each is linear in R0, so a
+            // radius δ too large leaves δ(−m ω0², γ(ω0 − ω), (m/2)μ̃lω² sin Δ)
+            let d = 0.01 * c.r0;
+            let off = limit_cycles::residuals(&p, &limit_cycles::Circle { r0: c.r0 + d, ..*c });
+            let want = [
+                -p.m * c.omega0 * c.omega0 * d,
+                p.gamma * (c.omega0 - p.omega) * d,
+                p.torque_coefficient() * c.delta.sin() * d,
+            ];
+            for (got, want) in off.iter().zip(want) {
+                assert!((got - want).abs() < 1e-10 * (1.0 + want.abs()), "{c:?}: {got} against {want}");
+            }
         }
+    }
+}
+
+#[test]
+fn the_b_branches_are_born_together_where_g_first_touches_zero() {
+    // R0 = R* needs g(ω0) = m²ω0⁴ + γ²(ω0 − ω)² − γ²v0κ0 = 0: B− and B+ exist once γ²v0κ0
+    // passes min_w [m²w⁴ + γ²(w − ω)²] and are born together at its minimiser w*. The minimum
+    // here by a ternary search of that convex function, not by the code's root of g'.
+    let base = Params { m: 1.0, gamma: 1.0, omega: 1.0, v0: 1.0, l: 1.0, gamma_r: 1.0, ..Params::default() };
+    let h = |w: f64| base.m * base.m * w.powi(4) + base.gamma * base.gamma * (w - base.omega).powi(2);
+    let (mut a, mut b) = (0.0, 1.0);
+    for _ in 0..200 {
+        let (x1, x2) = (a + (b - a) / 3.0, b - (b - a) / 3.0);
+        if h(x1) < h(x2) {
+            b = x2;
+        } else {
+            a = x1;
+        }
+    }
+    let (w_star, h_star) = (0.5 * (a + b), h(0.5 * (a + b)));
+    // κ0 = (m/2)μ̃lω²/γ_R: the μ̃ that puts γ²v0κ0 at h* (1 ± 10⁻⁴)
+    let at = |factor: f64| Params { mu: 2.0 * h_star * factor * base.gamma_r / (base.m * base.l), ..base };
+    let branches = |p: &Params| limit_cycles::circles(p).iter().map(|c| c.branch).collect::<Vec<_>>();
+    assert_eq!(branches(&at(1.0 - 1e-4)), [Branch::A]);
+    let p = at(1.0 + 1e-4);
+    let cs = limit_cycles::circles(&p);
+    assert_eq!(cs.iter().map(|c| c.branch).collect::<Vec<_>>(), [Branch::A, Branch::BMinus, Branch::BPlus]);
+    let (minus, plus) = (cs[1].omega0, cs[2].omega0);
+    assert!(minus < w_star && w_star < plus && plus - minus < 0.01, "ω0± = {minus}, {plus} about w* = {w_star}");
+}
+
+#[test]
+fn the_circles_of_the_mirror_image_turn_the_other_way() {
+    // the reflection y ↦ −y (θ, φ ↦ −θ, −φ) maps eqs. (1)-(2) at (ω, M) onto themselves at
+    // (−ω, −M): each circle keeps R0 and b, and ω0 and Δ change sign
+    let mut sets = parameter_sets();
+    sets.push(Params { omega: 0.3, mu: 0.8, gamma_r: 2.0, ..Params::default() });
+    for p in sets {
+        let mirror = Params { omega: -p.omega, torque_m: -p.torque_m, ..p };
+        let (cs, ms) = (limit_cycles::circles(&p), limit_cycles::circles(&mirror));
+        assert_eq!(cs.len(), ms.len(), "{p:?}");
+        for (c, m) in cs.iter().zip(&ms) {
+            let near = |a: f64, b: f64| (a - b).abs() < 1e-9 * (1.0 + a.abs());
+            let wrap = |a: f64| libm::atan2(a.sin(), a.cos());
+            assert_eq!(c.branch, m.branch);
+            assert!(near(c.r0, m.r0) && near(c.b, m.b) && near(c.omega0, -m.omega0), "{c:?} against {m:?}");
+            assert!(
+                near(wrap(c.delta), wrap(-m.delta)) || near(c.delta.abs(), std::f64::consts::PI),
+                "{c:?} against {m:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn b_minus_is_the_slower_circle_and_b_plus_the_faster() {
+    // docs/physics.md: R0 = R*, ω0 the root of g with the smaller ω0/ω (B−) and the larger (B+),
+    // at fast and at slow rotation (where the first bracket of the roots is at its smallest),
+    // turning either way
+    let mut sets = parameter_sets();
+    sets.push(Params { omega: 0.3, mu: 0.8, gamma_r: 2.0, ..Params::default() });
+    for p in sets.into_iter().filter(|p| p.torque_m == 0.0).flat_map(|p| [p, Params { omega: -p.omega, ..p }]) {
+        let cs = limit_cycles::circles(&p);
+        let at = |b: Branch| cs.iter().find(|c| c.branch == b).map(|c| c.omega0 / p.omega);
+        let (minus, plus) = (at(Branch::BMinus).unwrap(), at(Branch::BPlus).unwrap());
+        assert!(minus < plus, "{p:?}: ω0/ω of B− {minus}, of B+ {plus}");
+    }
+}
+
+#[test]
+fn no_circles_without_rotation_or_swimming() {
+    // the circles of eq. (22) are those of the rotating fluid: none at ω = 0, even with an
+    // internal torque, and none at v0 = 0
+    for p in [
+        Params { omega: 0.0, ..fig5(0.15) },
+        Params { omega: 0.0, torque_m: 0.05, ..fig5(0.15) },
+        Params { v0: 0.0, torque_m: 0.05, ..fig5(0.15) },
+    ] {
+        assert_eq!(limit_cycles::circles(&p), [], "{p:?}");
+    }
+}
+
+#[test]
+fn the_branches_are_named_as_in_docs_physics_md() {
+    for (b, name) in [(Branch::A, "A"), (Branch::BMinus, "B-"), (Branch::BPlus, "B+"), (Branch::Torque, "M")] {
+        assert_eq!(b.name(), name);
+        assert_eq!(serde_json::to_value(b).unwrap(), name);
     }
 }
 
@@ -399,6 +684,55 @@ fn a_chunked_tile_equals_a_whole_one() {
     assert_eq!(job.tile, whole);
 }
 
+#[test]
+fn the_reduced_flow_with_an_internal_torque_is_the_cartesian_models() {
+    // eqs. (10)-(11) with M: α̇ = θ̇ − φ̇ = (κ0 R − v0/R) sin α − M/γ_R, read here from the
+    // Cartesian right-hand side that is integrated
+    let p = Params { mu: 0.7, l: 1.3, omega: 0.9, v0: 1.4, gamma_r: 0.6, torque_m: 0.08, ..Params::default() };
+    let od = Overdamped::new(p);
+    let reduced = rototaxis_core::models::Reduced::new(&p);
+    for (r, th, ph) in [(2.1_f64, 0.4_f64, -1.2_f64), (0.7, -2.5, 0.3)] {
+        let u = [r * th.cos(), r * th.sin(), ph, ph.cos(), ph.sin()];
+        let mut du = [0.0; 5];
+        od.rhs(&u, &mut du);
+        let rdot = (u[0] * du[0] + u[1] * du[1]) / r;
+        let thdot = (u[0] * du[1] - u[1] * du[0]) / (r * r);
+        let (r_dot, alpha_dot) = reduced.velocity(r, th - ph);
+        assert!((r_dot - rdot).abs() < 1e-13, "Ṙ {r_dot} against {rdot}");
+        assert!((alpha_dot - (thdot - du[2])).abs() < 1e-13, "α̇ {alpha_dot} against {}", thdot - du[2]);
+    }
+}
+
+#[test]
+fn the_three_initial_velocities_at_a_general_start() {
+    // docs/physics.md, "Initial velocity": at rest; with the fluid, Ṙ = ω × R and φ̇ = ω; as the
+    // overdamped swimmer, Ṙ = v0 n̂ + ω × R (eq. 5) and φ̇ from eq. (6), written here in polar
+    // form, φ̇ = ω + (M − (m/2)μ̃lω² R sin(θ − φ))/γ_R
+    let p = Params { m: 0.3, mu: 0.6, l: 1.7, omega: 0.8, v0: 1.3, gamma_r: 0.45, torque_m: 0.05, ..Params::default() };
+    let model = Inertial::new(p);
+    let (r, th, ph) = (2.5_f64, 2.2_f64, -0.9_f64);
+    let at = |v| model.initial_state(&Initial { r0: r, theta0: th, phi0: ph, init_velocity: v });
+    let close = |a: f64, b: f64, what: &str| assert!((a - b).abs() < 1e-14, "{what}: {a} against {b}");
+    let (x, y) = (r * th.cos(), r * th.sin());
+    for u in [at(InitVelocity::Rest), at(InitVelocity::Fluid), at(InitVelocity::Swim)] {
+        close(u[0], x, "x");
+        close(u[1], y, "y");
+        close(u[4], ph, "φ");
+        close(u[6], ph.cos(), "cos φ");
+        close(u[7], ph.sin(), "sin φ");
+    }
+    assert_eq!([at(InitVelocity::Rest)[2], at(InitVelocity::Rest)[3], at(InitVelocity::Rest)[5]], [0.0; 3]);
+    let fluid = at(InitVelocity::Fluid);
+    close(fluid[2], -p.omega * y, "fluid ẋ");
+    close(fluid[3], p.omega * x, "fluid ẏ");
+    close(fluid[5], p.omega, "fluid φ̇");
+    let swim = at(InitVelocity::Swim);
+    close(swim[2], p.v0 * ph.cos() - p.omega * y, "swimming ẋ");
+    close(swim[3], p.v0 * ph.sin() + p.omega * x, "swimming ẏ");
+    let torque = p.torque_m - 0.5 * p.m * p.mu * p.l * p.omega * p.omega * r * (th - ph).sin();
+    close(swim[5], p.omega + torque / p.gamma_r, "swimming φ̇");
+}
+
 // ---- noise ----
 
 #[test]
@@ -425,6 +759,58 @@ fn stochastic_scheme_reproduces_free_diffusion() {
     let mut du = [0.0; 5];
     sys.rhs(&[0.0, 0.0, 0.0, 1.0, 0.0], &mut du);
     assert_eq!(du, [0.0; 5]);
+}
+
+/// ẏ = −y: a system without noise (the trait's default amplitudes), solved by e^{−t}.
+struct Decay;
+
+impl System<1> for Decay {
+    fn rhs(&self, y: &[f64; 1], dy: &mut [f64; 1]) {
+        dy[0] = -y[0];
+    }
+}
+
+#[test]
+fn the_stochastic_step_of_a_system_without_noise_is_heuns_method() {
+    // with σ = 0 the predictor-corrector is the trapezoidal Heun method: one step multiplies
+    // by 1 − h + h²/2, the global error is O(h²), and no random number is drawn
+    let mut rng = rototaxis_core::rng::Rng::new(5);
+    let mut y = [1.0];
+    rototaxis_core::integrate::heun_step(&Decay, &mut y, 0.1, &mut rng);
+    assert!((y[0] - 0.905).abs() < 1e-15, "{}", y[0]);
+    assert_eq!(rng.next_u64(), rototaxis_core::rng::Rng::new(5).next_u64());
+    let mut error = |n: usize| {
+        let mut y = [1.0];
+        for _ in 0..n {
+            rototaxis_core::integrate::heun_step(&Decay, &mut y, 1.0 / n as f64, &mut rng);
+        }
+        (y[0] - (-1.0f64).exp()).abs()
+    };
+    let order = (error(40) / error(80)).log2();
+    assert!((order - 2.0).abs() < 0.05, "order {order}");
+}
+
+#[test]
+fn the_noisy_swimmers_heading_stays_a_unit_vector_at_angle_phi() {
+    // the noise kicks φ̇ (inertial) or φ (overdamped), never cos φ and sin φ: each stochastic
+    // step brings them back, to the unit circle (inertial: Heun's drift of |n̂| alone would be
+    // (hφ̇)⁴/8 a step) or to (cos φ, sin φ) themselves (overdamped)
+    let p = Params { noise_t: 0.02, noise_r: 0.5, ..fig5(0.15) };
+    let mut rng = rototaxis_core::rng::Rng::new(3);
+    let inertial = Inertial::new(p);
+    let mut y = inertial.initial_state(&Initial { r0: 1.0, theta0: 0.3, phi0: 0.2, init_velocity: InitVelocity::Rest });
+    y[5] = 3.0; // a fast turn: h φ̇ = 0.03
+    for _ in 0..2000 {
+        rototaxis_core::integrate::heun_step(&inertial, &mut y, 0.01, &mut rng);
+    }
+    assert!((y[6] * y[6] + y[7] * y[7] - 1.0).abs() < 1e-14, "|n̂|² = {}", y[6] * y[6] + y[7] * y[7]);
+    let overdamped = Overdamped::new(p);
+    let mut y =
+        overdamped.initial_state(&Initial { r0: 1.0, theta0: 0.3, phi0: 0.2, init_velocity: InitVelocity::Rest });
+    for _ in 0..2000 {
+        rototaxis_core::integrate::heun_step(&overdamped, &mut y, 0.01, &mut rng);
+    }
+    assert!((y[3] - y[2].cos()).abs() < 1e-15 && (y[4] - y[2].sin()).abs() < 1e-15, "{y:?}");
 }
 
 #[test]

@@ -62,19 +62,19 @@ export function decodeSequence(text: string): DecodedSequence {
 function sceneOf(item: unknown): Scene | string {
   if (typeof item !== 'object' || item === null) return 'not an object';
   const o = item as Record<string, unknown>;
-  const scene: Partial<Scene> = {};
+  const scene = {} as Record<keyof typeof LIMITS, string>;
   for (const [key, max] of Object.entries(LIMITS) as [keyof typeof LIMITS, number][]) {
     const v = o[key] ?? (key === 'title' || key === 'query' ? undefined : '');
     if (typeof v !== 'string') return `${key} must be text`;
     if (v.length > max) return `${key} is longer than ${max} characters`;
     scene[key] = v;
   }
-  if (scene.title?.trim() === '') return 'title is empty';
+  if (scene.title.trim() === '') return 'title is empty';
   const show = o.show ?? [...SCENE_BLOCKS];
   if (!Array.isArray(show) || !show.every((b): b is SceneBlock => (SCENE_BLOCKS as readonly unknown[]).includes(b))) {
     return `show must list some of ${SCENE_BLOCKS.join(', ')}`;
   }
-  return { ...(scene as Omit<Scene, 'show'>), show: [...new Set(show)] };
+  return { ...scene, show: [...new Set(show)] };
 }
 
 /** How many scenes a `seq=` value holds (a bad one: the built-in sequence's). */
@@ -91,6 +91,9 @@ export function sequenceLength(seq: string): number {
 export function admitLecture(next: { scene: number; seq: string }, previousSeq: string): { scene: number; seq: string; message?: string } {
   let { scene, seq } = next;
   let message: string | undefined;
+  // an unchanged sequence was admitted before: decoding it again gives the same (the test only
+  // saves the work)
+  // Stryker disable next-line ConditionalExpression: equivalent, see above
   if (seq !== previousSeq) {
     const d = decodeSequence(seq);
     if (!d.ok) {

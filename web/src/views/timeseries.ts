@@ -359,30 +359,15 @@ export class TimeSeriesView {
       .attr('width', Math.max(0, w - m.l - m.r))
       .attr('height', Math.max(0, h - m.t - m.b));
     // the grid, then the axes with their ticks
-    svg
-      .append('g')
-      .attr('class', 'series-gridlines')
-      .attr('transform', `translate(0,${h - m.b})`)
-      .call(
-        d3
-          .axisBottom(x)
-          .ticks(xTicks)
-          .tickSize(-Math.max(0, h - m.t - m.b))
-          .tickFormat(() => ''),
-      )
-      .call((g) => g.select('.domain').remove());
-    svg
-      .append('g')
-      .attr('class', 'series-gridlines')
-      .attr('transform', `translate(${m.l},0)`)
-      .call(
-        d3
-          .axisLeft(y)
-          .tickValues(yValues)
-          .tickSize(-Math.max(0, w - m.l - m.r))
-          .tickFormat(() => ''),
-      )
-      .call((g) => g.select('.domain').remove());
+    const grid = (axis: d3.Axis<d3.NumberValue>, at: string, across: number) =>
+      svg
+        .append('g')
+        .attr('class', 'series-gridlines')
+        .attr('transform', at)
+        .call(axis.tickSize(-Math.max(0, across)).tickFormat(() => ''))
+        .call((g) => g.select('.domain').remove());
+    grid(d3.axisBottom(x).ticks(xTicks), `translate(0,${h - m.b})`, h - m.t - m.b);
+    grid(d3.axisLeft(y).tickValues(yValues), `translate(${m.l},0)`, w - m.l - m.r);
     svg
       .append('g')
       .attr('class', 'axis axis-x')
@@ -561,10 +546,12 @@ export class TimeSeriesView {
   private redraw(): Promise<void> {
     const generation = ++this.generation;
     const run = async () => {
+      let type: Type | null = null;
       for (let k = 0; k < PANELS.length; k++) {
         await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
         if (generation !== this.generation) return;
-        this.drawPanel(k, readType());
+        type ??= readType(); // a change of theme or mode after this starts a newer draw
+        this.drawPanel(k, type);
       }
       this.placeCursors();
     };
@@ -599,11 +586,5 @@ export class TimeSeriesView {
       c.style.top = `${m.t}px`;
       c.style.height = `${Math.max(0, h - m.t - m.b)}px`;
     }
-  }
-
-  /** Fit every plot to its container's current width (after presentation mode, a theme, the
-   *  interface level, a resize). */
-  fit(): Promise<unknown> {
-    return this.redraw();
   }
 }

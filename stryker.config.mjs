@@ -16,8 +16,8 @@ export default {
   thresholds: { high: 90, low: 85, break: null },
   concurrency: 2,
   tempDirName: '.stryker-tmp',
-  // the sandbox is a copy of the project: the Rust build (gigabytes, and written to while
-  // cargo-mutants runs) is not needed by the unit tests
-  ignorePatterns: ['/wasm-core/target', '/.stryker-tmp'],
+  // the sandbox is a copy of the project: of the Rust build (gigabytes, and written to while
+  // cargo-mutants runs) the unit tests need only the CLI, which one of them compares with
+  ignorePatterns: ['/wasm-core/target/*', '!/wasm-core/target/release', '/wasm-core/target/release/*', '!/wasm-core/target/release/rototaxis', '/.stryker-tmp'],
   cleanTempDir: 'always',
 };

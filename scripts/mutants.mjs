@@ -91,7 +91,9 @@ function rust(modules, shard, jobs) {
       'cargo',
       ['mutants', '--dir', 'wasm-core', '--iterate', '--output', dir, '--jobs', String(jobs), ...sharding, ...files, ...testSelection(module)],
       {
-        env: { ...process.env, PROPTEST_CASES: '64' },
+        // a mutant that breaks the integrator often makes a test crawl: 10 s at least (3× the
+        // unmutated tests' time) before it counts as caught by timeout, not cargo-mutants' 20 s
+        env: { CARGO_MUTANTS_MINIMUM_TEST_TIMEOUT: '10', ...process.env, PROPTEST_CASES: '64' },
       },
     );
     if (![0, 2, 3].includes(status)) process.exit(status);

@@ -228,5 +228,10 @@ describe('the store keeps a scene inside its sequence', () => {
       'seq is not a lecture sequence (it is neither JSON nor a compressed sequence): the sequence is kept',
       "scene = 7 is past the sequence's 2 scenes (an integer in [1, 2]): set to 2",
     ]);
+    // a scene inside the sequence, or a readable sequence that holds it, is taken without a word
+    s.set({ scene: 1 });
+    s.set({ seq: encodeSequence(custom(3)) });
+    expect(s.get().scene).toBe(1);
+    expect(said).toHaveLength(3);
   });
 });

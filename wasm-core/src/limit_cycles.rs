@@ -156,7 +156,7 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
         let u = u_of(r);
         r * r * (p.m * p.m * (p.omega + u).powi(4) + p.gamma * p.gamma * u * u) - (p.gamma * p.v0).powi(2)
     };
-    // scan R0 on a logarithmic grid, skipping the pole of u at K R0² = γ_R v0
+    // scan R0 on a logarithmic grid for the sign changes of F
     let (lo, hi, n) = (1e-4_f64, 1e5_f64, 4000);
     let mut out = Vec::new();
     let mut prev: Option<(f64, f64)> = None;
@@ -164,12 +164,12 @@ fn circles_with_torque(p: &Params) -> Vec<Circle> {
         let r = lo * (hi / lo).powf(i as f64 / n as f64);
         let fr = f(r);
         if let Some((r_prev, f_prev)) = prev {
-            let pole_between = k != 0.0 && {
-                let s0 = p.gamma_r - k * r_prev * r_prev / p.v0;
-                let s1 = p.gamma_r - k * r * r / p.v0;
-                (s0 < 0.0) != (s1 < 0.0)
-            };
-            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) && !pole_between {
+            // The pole of u at K R0² = γ_R v0 needs no guard: u → ±∞ there, so F → +∞ on both
+            // sides and the pole is never a sign change of F. A sign change across a step that
+            // holds the pole brackets a true root beside it, and bisection finds it: the half
+            // beyond the pole keeps F's sign. (A guard that skipped such steps lost that circle,
+            // one within a step, 0.5 % of R0, of the pole.)
+            if fr.is_finite() && f_prev.is_finite() && (fr < 0.0) != (f_prev < 0.0) {
                 let r0 = bisect(f, r_prev, r);
                 out.push(circle(p, Branch::Torque, r0, p.omega + u_of(r0)));
             }

@@ -204,6 +204,16 @@ fn the_numerical_excursion_is_the_invariants() {
             let exact = exact_excursion(&p, rs + dr * rs, FRAC_PI_2);
             assert!((a.numerical - exact).abs() < 1e-7 * rs, "{dr} in 0.75 periods: {} against {exact}", a.numerical);
         }
+        // the run is as long as asked: from below R* the far extreme is the larger, reached
+        // after half an orbit; 0.6 linear periods reach it, 0.3 do not (R has not yet passed
+        // R* + |δR0|, so the start's own deviation is the largest)
+        let d_r0 = -0.05 * rs;
+        let far = exact_excursion(&p, rs + d_r0, FRAC_PI_2);
+        assert!(far > 1.01 * d_r0.abs());
+        let a = overdamped::linear_accuracy(&p, d_r0, 0.0, 0.6).unwrap();
+        assert!((a.numerical - far).abs() < 1e-7 * rs, "0.6 periods: {} against {far}", a.numerical);
+        let a = overdamped::linear_accuracy(&p, d_r0, 0.0, 0.3).unwrap();
+        assert!((a.numerical - d_r0.abs()).abs() < 1e-12 * rs, "0.3 periods: {} against {}", a.numerical, d_r0.abs());
         // at the fixed point itself there is no excursion: the ratio is 1, the deviation 0
         let a = overdamped::linear_accuracy(&p, 0.0, 0.0, 3.0).unwrap();
         assert_eq!((a.linear, a.numerical, a.ratio, a.deviation), (0.0, 0.0, 1.0, 0.0));
@@ -243,6 +253,12 @@ fn the_portrait_shows_the_fixed_point_and_the_start() {
             }
         }
     }
+    // κ0 < 0: far out the invariant overflows, and is drawn as ±f64::MAX by the sign of sin α
+    let repelled = Params { mu: -1.0, ..fig7() };
+    let grid = overdamped::portrait_grid(&repelled, 200.0, -PI, PI, 4, 4).unwrap();
+    let far_row = &grid[3 * 12..];
+    let signs: Vec<f64> = far_row.chunks(3).map(|cell| cell[0]).collect();
+    assert_eq!(signs, [-f64::MAX, -f64::MAX, f64::MAX, f64::MAX]);
     let portrait = overdamped::portrait(&p, &Initial { r0: 1.0, ..Initial::default() }, 4, 6).unwrap();
     let rm = portrait.r_max;
     assert_eq!(portrait.r_centres, [0.125 * rm, 0.375 * rm, 0.625 * rm, 0.875 * rm]);
@@ -282,11 +298,14 @@ fn a_fig7_block_is_the_linear_accuracy_at_its_cell_centres() {
         (3, 4, (0, 0, 1, 0)),
         (3, 4, (2, 0, 2, 1)),
         (3, 4, (0, 3, 1, 2)),
+        (3, 4, (1, 0, 3, 1)),
+        (3, 4, (0, 1, 1, 4)),
     ] {
         let e = overdamped::accuracy_tile(&p, bounds, nx, ny, rect, periods).unwrap_err();
         assert_eq!(e.field, "rect", "{nx}x{ny}, {rect:?}");
     }
     assert!(overdamped::accuracy_tile(&p, bounds, 1024, 1024, (1023, 1023, 1, 1), 0.5).is_ok());
+    assert!(overdamped::accuracy_tile(&p, bounds, 3, 4, (1, 1, 2, 3), 0.5).is_ok());
     for (k, field) in ["x_min", "x_max", "y_min", "y_max"].into_iter().enumerate() {
         let mut b = [-0.2, 0.3, -0.1, 0.25];
         b[k] = -1.0;
@@ -305,6 +324,24 @@ fn a_linear_accuracy_run_that_cannot_finish_says_so() {
     let rs = overdamped::r_star(&p).unwrap();
     let a = overdamped::linear_accuracy(&p, -rs * (1.0 - 1e-15), 1.5, 3.0).unwrap();
     assert!(a.failure.is_some(), "{a:?}");
+}
+
+#[test]
+fn an_integration_error_says_what_stopped_it_and_when() {
+    use rototaxis_core::integrate::{all_finite, IntegrationError};
+    for (e, text) in [
+        (IntegrationError::StepSizeUnderflow { t: 2.5 }, "step size underflow at t = 2.5"),
+        (IntegrationError::NonFinite { t: 7.25 }, "non-finite state at t = 7.25"),
+        (IntegrationError::StepBudget { t: 40.0 }, "step budget exhausted at t = 40"),
+    ] {
+        assert_eq!(e.to_string(), text);
+        assert_eq!(serde_json::to_value(e).unwrap(), text);
+        assert_eq!(e.time().to_string(), text.rsplit(' ').next().unwrap());
+    }
+    assert!(all_finite(&[1.0, -2.0, 0.0]));
+    for bad in [[1.0, f64::NAN, 0.0], [f64::INFINITY, 0.0, 0.0], [0.0, 0.0, f64::NEG_INFINITY]] {
+        assert!(!all_finite(&bad), "{bad:?}");
+    }
 }
 
 // ---- convergence order ----
@@ -455,9 +492,9 @@ fn the_b_branches_are_born_together_where_g_first_touches_zero() {
     // R0 = R* needs g(ω0) = m²ω0⁴ + γ²(ω0 − ω)² − γ²v0κ0 = 0: B− and B+ exist once γ²v0κ0
     // passes min_w [m²w⁴ + γ²(w − ω)²] and are born together at its minimiser w*. The minimum
     // here by a ternary search of that convex function, not by the code's root of g'.
-    let base = Params { m: 1.0, gamma: 1.0, omega: 1.0, v0: 1.0, l: 1.0, gamma_r: 1.0, ..Params::default() };
+    let base = Params { m: 1.3, gamma: 0.7, omega: 0.9, v0: 1.2, l: 1.1, gamma_r: 0.8, ..Params::default() };
     let h = |w: f64| base.m * base.m * w.powi(4) + base.gamma * base.gamma * (w - base.omega).powi(2);
-    let (mut a, mut b) = (0.0, 1.0);
+    let (mut a, mut b) = (0.0, base.omega);
     for _ in 0..200 {
         let (x1, x2) = (a + (b - a) / 3.0, b - (b - a) / 3.0);
         if h(x1) < h(x2) {
@@ -468,7 +505,11 @@ fn the_b_branches_are_born_together_where_g_first_touches_zero() {
     }
     let (w_star, h_star) = (0.5 * (a + b), h(0.5 * (a + b)));
     // κ0 = (m/2)μ̃lω²/γ_R: the μ̃ that puts γ²v0κ0 at h* (1 ± 10⁻⁴)
-    let at = |factor: f64| Params { mu: 2.0 * h_star * factor * base.gamma_r / (base.m * base.l), ..base };
+    let (g2, w2) = (base.gamma * base.gamma, base.omega * base.omega);
+    let at = |factor: f64| {
+        let kappa0 = h_star * factor / (g2 * base.v0);
+        Params { mu: 2.0 * kappa0 * base.gamma_r / (base.m * base.l * w2), ..base }
+    };
     let branches = |p: &Params| limit_cycles::circles(p).iter().map(|c| c.branch).collect::<Vec<_>>();
     assert_eq!(branches(&at(1.0 - 1e-4)), [Branch::A]);
     let p = at(1.0 + 1e-4);
@@ -513,6 +554,22 @@ fn b_minus_is_the_slower_circle_and_b_plus_the_faster() {
         let at = |b: Branch| cs.iter().find(|c| c.branch == b).map(|c| c.omega0 / p.omega);
         let (minus, plus) = (at(Branch::BMinus).unwrap(), at(Branch::BPlus).unwrap());
         assert!(minus < plus, "{p:?}: ω0/ω of B− {minus}, of B+ {plus}");
+    }
+}
+
+#[test]
+fn a_small_circle_with_an_internal_torque_is_found() {
+    // lengths ×λ (R, l, v0; γ_R and M ×λ²) scale every circle by λ: at λ = 0.05 the circles
+    // of Fig. 5 with M lie well inside R0 < 1, where the scan must reach too
+    let p = Params { torque_m: 0.05, ..fig5(0.15) };
+    let lam = 0.05;
+    let q =
+        Params { l: p.l * lam, v0: p.v0 * lam, gamma_r: p.gamma_r * lam * lam, torque_m: p.torque_m * lam * lam, ..p };
+    let (cs, qs) = (limit_cycles::circles(&p), limit_cycles::circles(&q));
+    assert!(!cs.is_empty());
+    assert_eq!(cs.len(), qs.len());
+    for (c, d) in cs.iter().zip(&qs) {
+        assert!((d.r0 - lam * c.r0).abs() < 1e-9 * c.r0 && (d.omega0 - c.omega0).abs() < 1e-9, "{c:?} against {d:?}");
     }
 }
 
@@ -578,7 +635,7 @@ fn the_papers_matrix_in_paper_units_is_ours() {
 fn matrix_and_numerical_jacobian_give_the_same_eigenvalues() {
     for p in parameter_sets() {
         for st in limit_cycles::stability(&p).unwrap() {
-            assert_eq!(st.eigenvalues.len(), 6);
+            assert_eq!((st.eigenvalues.len(), st.eigenvalues_numerical.len()), (6, 6));
             for (a, b) in st.eigenvalues.iter().zip(&st.eigenvalues_numerical) {
                 assert!((a.re - b.re).abs() < 1e-6 && (a.im - b.im).abs() < 1e-6, "{a:?} vs {b:?}");
             }

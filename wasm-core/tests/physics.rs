@@ -525,6 +525,8 @@ fn the_circles_of_the_mirror_image_turn_the_other_way() {
     // (−ω, −M): each circle keeps R0 and b, and ω0 and Δ change sign
     let mut sets = parameter_sets();
     sets.push(Params { omega: 0.3, mu: 0.8, gamma_r: 2.0, ..Params::default() });
+    // fast rotation, a light swimmer: |ω| beyond √(v0κ0) + 1
+    sets.push(Params { m: 0.05, mu: 1.0, l: 1.0, gamma: 1.0, v0: 1.0, omega: 3.0, gamma_r: 0.5, ..Params::default() });
     for p in sets {
         let mirror = Params { omega: -p.omega, torque_m: -p.torque_m, ..p };
         let (cs, ms) = (limit_cycles::circles(&p), limit_cycles::circles(&mirror));
@@ -549,6 +551,8 @@ fn b_minus_is_the_slower_circle_and_b_plus_the_faster() {
     // turning either way
     let mut sets = parameter_sets();
     sets.push(Params { omega: 0.3, mu: 0.8, gamma_r: 2.0, ..Params::default() });
+    // fast rotation, a light swimmer: |ω| beyond √(v0κ0) + 1
+    sets.push(Params { m: 0.05, mu: 1.0, l: 1.0, gamma: 1.0, v0: 1.0, omega: 3.0, gamma_r: 0.5, ..Params::default() });
     for p in sets.into_iter().filter(|p| p.torque_m == 0.0).flat_map(|p| [p, Params { omega: -p.omega, ..p }]) {
         let cs = limit_cycles::circles(&p);
         let at = |b: Branch| cs.iter().find(|c| c.branch == b).map(|c| c.omega0 / p.omega);
@@ -664,6 +668,18 @@ fn fig5_circle_is_stable_and_the_transitions_bracket_it() {
     }
     // m = 0.05 is below m*: the circle is unstable, as Fig. 5 (left) shows
     assert!(lower.m > 0.05);
+    // a scan reports the crossings inside its range alone, each once, however fine
+    let b_plus = |m_min: f64, m_max: f64, n: usize| {
+        let ts = limit_cycles::transitions(&p, m_min, m_max, n).unwrap();
+        ts.into_iter().filter(|t| t.branch == Branch::BPlus).map(|t| t.m).collect::<Vec<_>>()
+    };
+    assert!(b_plus(0.1, 0.8, 50).is_empty());
+    let only_lower = b_plus(0.06, 0.1, 8);
+    assert_eq!(only_lower.len(), 1);
+    assert!((only_lower[0] - lower.m).abs() < 1e-9);
+    let only_upper = b_plus(0.5, 0.9, 400);
+    assert_eq!(only_upper.len(), 1);
+    assert!((only_upper[0] - upper.m).abs() < 1e-9);
 }
 
 // ---- classification (Fig. 4) ----

@@ -12,6 +12,10 @@
 //   npm run mutants -- web                   the state modules (Stryker, incremental)
 //   npm run mutants -- web --force --mutate web/src/state/url.ts
 //                                            one module, every mutant again (after new tests)
+//   npm run mutants -- rust classify --retest
+//                                            only the module's survivors, every test of its
+//                                            selection (after new tests: minutes, not the hour of
+//                                            a whole run)
 //   npm run mutants -- report                only the scores of what has run so far
 //
 // The core's settings (the test selection, the timeout, the equivalent mutants excluded with
@@ -34,18 +38,26 @@ const RUST_TARGET = 0.9;
 /**
  * The tests each module's mutants run (cargo runs them in this crate's order: the unit tests,
  * then the files by name, stopping at the first that fails). The exact results of physics.rs
- * and symmetry.rs, the parameter guard, the noise ensembles, the no-panic properties and the
- * planes run in about 2 s; the maps' tests (convergence, early stopping, refinement: 10 s more)
- * only for the classifier's mutants. Left out for all: figure_commands (19 s: the figure CLI on
- * every figure, whose physics the files above hold at smaller sizes), cli (the CLI's arguments;
- * it would link the binary for every mutant) and ts_bindings (the TypeScript declarations). A
+ * and symmetry.rs, the parameter guard, the map's inputs, the noise ensembles, the no-panic
+ * properties and the planes run in about 2 s. Left out for all: figure_commands (19 s: the figure CLI on every
+ * figure, whose physics the files above hold at smaller sizes), cli (the CLI's arguments; it
+ * would link the binary for every mutant) and ts_bindings (the TypeScript declarations). A
  * mutant only a left-out test would catch counts as missed: the scores are a lower bound.
  */
-const CORE_TESTS = ['ensemble', 'no_panic', 'params_guard', 'physics', 'planes', 'symmetry'];
-const MAP_TESTS = ['convergence', 'early_stopping', 'refinement'];
-function testSelection(module) {
-  const files = module === 'classify' ? [...CORE_TESTS, ...MAP_TESTS] : CORE_TESTS;
+const CORE_TESTS = ['ensemble', 'map_inputs', 'no_panic', 'params_guard', 'physics', 'planes', 'symmetry'];
+/**
+ * The classifier's mutants that survive the core tests get a second pass with the maps' tests
+ * too (convergence, early stopping, refinement: 10 s more, and cargo would run convergence
+ * before physics.rs). Running them for every mutant made a classify mutant cost 8 s of tests
+ * instead of 2 and a timeout 38 s instead of 10; most mutants die in the core tests.
+ */
+const SECOND_PASS = { classify: ['convergence', 'early_stopping', 'refinement'] };
+function testSelection(files) {
   return ['--cargo-arg=--lib', ...files.map((f) => `--cargo-arg=--test=${f}`)];
+}
+/** A mutant's name as a regex that matches it alone (cargo-mutants' -F matches the names of --list). */
+function exactly(name) {
+  return `^${name.replace(/[^A-Za-z0-9_\s<>]/g, (c) => (c.charCodeAt(0) < 128 ? `\\${c}` : c))}$`;
 }
 const WEB_TARGET = 0.85;
 
@@ -80,21 +92,67 @@ function rust(modules, shard, jobs) {
       process.exit(1);
     }
   }
+  // exit codes: 0 all caught, 2 some missed, 3 some timed out; only others are failures
+  const mutants = (args, env) => {
+    const status = run('cargo', ['mutants', '--dir', 'wasm-core', '--jobs', String(jobs), ...args], {
+      env: { ...env, ...process.env, PROPTEST_CASES: '64' },
+    });
+    if (![0, 2, 3].includes(status)) process.exit(status);
+  };
   for (const module of modules) {
     const dir = runDir(module, shard);
     mkdirSync(dir, { recursive: true });
     keepLastOutcomes(dir);
     const files = ['-f', `src/${module}.rs`, '-f', `src/${module}/*.rs`];
     const sharding = shard ? ['--shard', `${shard[0]}/${shard[1]}`, '--sharding', 'round-robin'] : [];
-    // exit codes: 0 all caught, 2 some missed, 3 some timed out; only others are failures
+    // a mutant that breaks the integrator often makes a test crawl: 10 s at least (3× the
+    // unmutated tests' time) before it counts as caught by timeout, not cargo-mutants' 20 s
+    mutants(['--iterate', '--output', dir, ...sharding, ...files, ...testSelection(CORE_TESTS)], { CARGO_MUTANTS_MINIMUM_TEST_TIMEOUT: '10' });
+    const more = SECOND_PASS[module];
+    if (!more) continue;
+    // the survivors of this run, every one of them again with the longer tests (a fresh run in
+    // its own directory, newer than the first pass, so its outcome is the one the score takes)
+    const out = JSON.parse(readFileSync(join(dir, 'mutants.out', 'outcomes.json'), 'utf8'));
+    const survivors = out.outcomes.filter((o) => o.summary === 'MissedMutant').map((o) => o.scenario.Mutant.name);
+    console.log(`${survivors.length} survivors of the core tests: again with ${more.join(', ')}`);
+    if (survivors.length === 0) continue;
+    const second = `${dir}-maps`;
+    mkdirSync(second, { recursive: true });
+    keepLastOutcomes(second);
+    mutants(['--output', second, ...files, ...survivors.flatMap((n) => ['-F', exactly(n)]), ...testSelection([...CORE_TESTS, ...more])], {});
+  }
+}
+
+/** Each module's survivors (the newest outcome of each mutant of the source as it stands), run
+ *  again with the module's whole test selection into rust-<module>-retest/. */
+function retest(modules, jobs) {
+  const scores = rustScores();
+  for (const module of modules) {
+    const survivors = scores.get(module)?.survivors ?? [];
+    console.log(`${module}: ${survivors.length} survivors to test again`);
+    if (survivors.length === 0) continue;
+    const dir = join(OUT, `rust-${module}-retest`);
+    mkdirSync(dir, { recursive: true });
+    keepLastOutcomes(dir);
+    const tests = [...CORE_TESTS, ...(SECOND_PASS[module] ?? [])];
     const status = run(
       'cargo',
-      ['mutants', '--dir', 'wasm-core', '--iterate', '--output', dir, '--jobs', String(jobs), ...sharding, ...files, ...testSelection(module)],
-      {
-        // a mutant that breaks the integrator often makes a test crawl: 10 s at least (3× the
-        // unmutated tests' time) before it counts as caught by timeout, not cargo-mutants' 20 s
-        env: { CARGO_MUTANTS_MINIMUM_TEST_TIMEOUT: '10', ...process.env, PROPTEST_CASES: '64' },
-      },
+      [
+        'mutants',
+        '--dir',
+        'wasm-core',
+        '--jobs',
+        String(jobs),
+        '--output',
+        dir,
+        '-f',
+        `src/${module}.rs`,
+        '-f',
+        `src/${module}/*.rs`,
+        ...survivors.flatMap((n) => ['-F', exactly(n)]),
+        ...testSelection(tests),
+      ],
+      { env: { ...process.env, PROPTEST_CASES: '64' } },
     );
     if (![0, 2, 3].includes(status)) process.exit(status);
   }
@@ -231,7 +289,8 @@ if (unknown.length > 0) {
   console.error(`${unknown.join(', ')}: not a module of the core; give one of ${RUST_MODULES.join(', ')}`);
   process.exit(1);
 }
-if (what === 'rust' || what === 'all') rust(named.length > 0 ? named : RUST_MODULES, shard, jobs);
+if (what === 'rust' && args.includes('--retest')) retest(named.length > 0 ? named : RUST_MODULES, jobs);
+else if (what === 'rust' || what === 'all') rust(named.length > 0 ? named : RUST_MODULES, shard, jobs);
 const mutateAt = args.indexOf('--mutate');
 const strykerArgs = [...(args.includes('--force') ? ['--force'] : []), ...(mutateAt >= 0 ? ['--mutate', args[mutateAt + 1]] : [])];
 if (what === 'web' || what === 'all') web(strykerArgs);

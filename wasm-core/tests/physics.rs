@@ -400,6 +400,58 @@ fn dopri5_converges_at_order_5_and_meets_its_tolerance() {
     assert!(e9 < e6 / 100.0 && e9 < 1e-7, "e(1e-6) = {e6:e}, e(1e-9) = {e9:e}");
 }
 
+/// ẏ = −k ⊙ (y − target): a linear relaxation whose right-hand side is known at every start.
+struct Relax<const N: usize> {
+    k: [f64; N],
+    target: [f64; N],
+}
+
+impl<const N: usize> System<N> for Relax<N> {
+    fn rhs(&self, y: &[f64; N], dy: &mut [f64; N]) {
+        for i in 0..N {
+            dy[i] = -self.k[i] * (y[i] - self.target[i]);
+        }
+    }
+}
+
+#[test]
+fn dopri5s_first_step_is_hairers_first_guess() {
+    // Hairer, Nørsett & Wanner, II.4: with sc_i = atol + rtol |y0_i|, d0 = ‖y0/sc‖, d1 = ‖f0/sc‖,
+    // the first trial step is 0.01 d0/d1, or 1e-6 when either norm is below 1e-5, and never above
+    // h_max. A first step that small is accepted, so after one step t is that h.
+    let first = |sys: &Relax<2>, y0: [f64; 2], tol: Tolerances, h_max: f64| {
+        let mut d = Dopri5::new(0.0, y0, tol);
+        d.h_max = h_max;
+        d.step(sys, 10.0).unwrap();
+        assert_eq!(d.stats.rejected, 0);
+        d.t
+    };
+    let tol = Tolerances { rtol: 1e-6, atol: 1e-9 };
+    let decay = Relax { k: [1.0, 3.0], target: [0.0, 0.0] };
+    let y0: [f64; 2] = [2.0, 1e-3];
+    let sc = y0.map(|y| tol.atol + tol.rtol * y.abs());
+    let f0 = [-2.0, -3e-3];
+    let d0 = ((y0[0] / sc[0]).powi(2) + (y0[1] / sc[1]).powi(2)).sqrt();
+    let d1 = ((f0[0] / sc[0]).powi(2) + (f0[1] / sc[1]).powi(2)).sqrt();
+    let guess = 0.01 * d0 / d1;
+    // both components weigh in: the guess lies between their own, 0.01 and 0.01/3
+    assert!(guess > 0.01 / 3.0 + 1e-3 && guess < 0.01 - 1e-3, "{guess}");
+    let h = first(&decay, y0, tol, f64::INFINITY);
+    assert!((h / guess - 1.0).abs() < 1e-14, "first step {h}, the rule gives {guess}");
+    // another tolerance weighs the components otherwise
+    let loose = Tolerances { rtol: 1e-3, atol: 1e-3 };
+    let sc = y0.map(|y| loose.atol + loose.rtol * y.abs());
+    let d0 = ((y0[0] / sc[0]).powi(2) + (y0[1] / sc[1]).powi(2)).sqrt();
+    let d1 = ((f0[0] / sc[0]).powi(2) + (f0[1] / sc[1]).powi(2)).sqrt();
+    assert!((first(&decay, y0, loose, f64::INFINITY) / (0.01 * d0 / d1) - 1.0).abs() < 1e-14);
+    // capped by h_max
+    assert_eq!(first(&decay, y0, tol, 1e-3), 1e-3);
+    // at y0 = 0 (d0 = 0) and at rest (f0 = 0, d1 = 0): 1e-6
+    let towards_one = Relax { k: [1.0, 2.0], target: [1.0, 1.0] };
+    assert_eq!(first(&towards_one, [0.0, 0.0], tol, f64::INFINITY), 1e-6);
+    assert_eq!(first(&towards_one, [1.0, 1.0], tol, f64::INFINITY), 1e-6);
+}
+
 #[test]
 fn dense_output_matches_the_steps_to_fourth_order() {
     let sys = Overdamped::new(fig7());
@@ -755,6 +807,50 @@ fn a_chunked_tile_equals_a_whole_one() {
     }
     assert!(chunks > 3);
     assert_eq!(job.tile, whole);
+    // the adaptive kernel too: a chunk ends once its budget of steps is spent
+    let s = ClassifySettings { method: classify::MapMethod::Dopri5, ..s };
+    let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+    let mut job = classify::TileJob::new(&p, &g, &TileRect::whole(&g), &s).unwrap();
+    let mut chunks = 0;
+    while !job.run(3000) {
+        chunks += 1;
+    }
+    assert!(chunks > 3, "{chunks} chunks of {} steps", whole.steps);
+    assert_eq!(job.tile, whole);
+}
+
+#[test]
+fn a_chunk_of_the_cell_by_cell_path_stops_once_its_budget_is_spent() {
+    // overdamped and noisy maps go cell by cell: an overdamped cell never escapes, so each takes
+    // exactly n = ⌈T/dt⌉ steps, and a chunk of budget b finishes ⌈b/n⌉ cells (at least b steps,
+    // stopping as soon as they are spent); the chunks add up to the whole tile, steps included
+    let p = Params { m: 0.15, gamma_r: 0.2, ..Params::default() };
+    let g = Grid { nx: 4, ny: 3, ..Grid::default() };
+    let overdamped = ClassifySettings { model: ModelKind::Overdamped, t_end: 20.0, ..ClassifySettings::default() };
+    let (n, _) = overdamped.steps();
+    let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &overdamped).unwrap();
+    assert_eq!(whole.steps, 12 * n);
+    let mut job = classify::TileJob::new(&p, &g, &TileRect::whole(&g), &overdamped).unwrap();
+    assert!(!job.run(n));
+    assert_eq!(job.cells_done(), 1);
+    assert!(!job.run(2 * n + 1));
+    assert_eq!(job.cells_done(), 4);
+    assert!(!job.run(1));
+    assert_eq!((job.cells_done(), job.tile.steps), (5, 5 * n));
+    assert!(job.run(u64::MAX) && job.is_done());
+    assert_eq!(job.tile, whole);
+    // a noisy inertial map, in chunks of a few hundred steps
+    let noisy = Params { noise_t: 0.05, seed: 3, ..p };
+    let s = ClassifySettings { t_end: 20.0, ..ClassifySettings::default() };
+    let whole = classify::compute_tile(&noisy, &g, &TileRect::whole(&g), &s).unwrap();
+    let mut job = classify::TileJob::new(&noisy, &g, &TileRect::whole(&g), &s).unwrap();
+    let mut chunks = 1;
+    while !job.run(300) {
+        chunks += 1;
+    }
+    assert!(chunks > 3, "{chunks} chunks");
+    assert_eq!(job.tile, whole);
+    assert!(whole.steps > 0 && whole.steps <= 12 * s.steps().0);
 }
 
 #[test]
@@ -1015,4 +1111,291 @@ fn a_start_beyond_the_cut_off_has_escaped_at_once_in_both_paths() {
             }
         }
     }
+}
+
+#[test]
+fn the_outcomes_are_named_and_coded_as_the_cli_and_the_page_read_them() {
+    // the CLI's "class" field and the figure bundles' fate names; the page reads the codes
+    let named: Vec<(&str, u8)> = Outcome::ALL.iter().map(|o| (o.name(), *o as u8)).collect();
+    assert_eq!(named, [("confined", 0), ("escaped", 1), ("failed", 2)]);
+}
+
+/// Without rotation there is no torque and no fictitious force: a swimmer that starts with its
+/// swimming velocity, Ṙ = v0 n̂, keeps it in both models, so R(t) = |R_int + v0 t n̂| and the
+/// cut-off Rc is crossed at t* = (−R_int cos β + √(Rc² − R_int² sin² β))/v0, β = φ_int − θ_int.
+fn straight_line_crossing(r0: f64, beta: f64, v0: f64, rc: f64) -> f64 {
+    (-r0 * beta.cos() + (rc * rc - (r0 * beta.sin()).powi(2)).sqrt()) / v0
+}
+
+#[test]
+fn an_escape_time_is_the_crossing_time_of_the_straight_line() {
+    // radially outward, R(t) = R_int + v0 t is linear, so the crossing interpolated linearly in
+    // R within the last step is exact to rounding, in every path; at a general heading R(t) is
+    // convex and the interpolation errs by at most h² R''/8 (R'' ≤ v0² R_int²/Rc³)
+    let p = Params { omega: 0.0, v0: 1.3, m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let rc = 20.0;
+    let (radial, general) = (1e-11, 2e-3);
+    for (model, method) in [
+        (ModelKind::Inertial, classify::MapMethod::Rk4),
+        (ModelKind::Inertial, classify::MapMethod::Dopri5),
+        (ModelKind::Overdamped, classify::MapMethod::Rk4),
+    ] {
+        let s = ClassifySettings {
+            model,
+            method,
+            cutoff: rc,
+            t_end: 60.0,
+            early: classify::EarlyStop::OFF,
+            ..ClassifySettings::default()
+        };
+        let what = format!("{model:?} {method:?}");
+        // one cell, straight out from R = 3.7 at φ = θ = 0.4
+        let ic = Initial { r0: 3.7, theta0: 0.4, phi0: 0.4, init_velocity: InitVelocity::Swim };
+        let c = classify::classify(&p, &ic, &s, 0).unwrap();
+        let exact = (rc - 3.7) / p.v0;
+        assert_eq!(c.outcome, Outcome::Escaped, "{what}");
+        assert!((c.value - exact).abs() < radial, "{what}: {} against {exact}", c.value);
+        assert!((c.r_final - rc).abs() <= p.v0 * 1.0 + 1e-12 && c.r_final > rc, "{what}: R at the stop {}", c.r_final);
+        // stopped at T inside the cut-off: R(T) = R_int + v0 T, the last step ending at T exactly
+        let s_short = ClassifySettings { t_end: 7.3, ..s };
+        let c = classify::classify(&p, &ic, &s_short, 0).unwrap();
+        let exact = 3.7 + p.v0 * 7.3;
+        assert_eq!(c.outcome, Outcome::Confined, "{what}");
+        assert!((c.value - exact).abs() < radial && c.r_final == c.value, "{what}: R(T) {} against {exact}", c.value);
+        // a map of headings β from −π to π and starts from 0.5 to 9.5
+        let g = Grid {
+            nx: 9,
+            ny: 4,
+            r_min: 0.0,
+            r_max: 10.0,
+            theta0: 0.3,
+            init_velocity: InitVelocity::Swim,
+            ..Grid::default()
+        };
+        let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+        for row in 0..g.ny {
+            for col in 0..g.nx {
+                let k = (row * g.nx + col) as usize;
+                let exact = straight_line_crossing(g.r(row), g.phi(col) - g.theta0, p.v0, rc);
+                assert_eq!(t.codes[k], Outcome::Escaped as u8, "{what} row {row} col {col}");
+                assert!(
+                    (t.values[k] - exact).abs() < general,
+                    "{what} row {row} col {col}: {} against {exact}",
+                    t.values[k]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn one_cell_is_its_map_cell_whatever_the_model_method_and_noise() {
+    // `classify` is what the page's hover and the CLI's `classify` report for a cell of the map:
+    // the same bits; the overdamped model is integrated with RK4 at dt whatever the method says
+    let p = Params { m: 0.15, gamma_r: 0.2, ..Params::default() };
+    let noisy = Params { noise_t: 0.02, noise_r: 0.01, seed: 9, ..p };
+    let g = Grid { nx: 5, ny: 4, r_min: 1.0, r_max: 9.0, ..Grid::default() };
+    let base = ClassifySettings { t_end: 40.0, early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
+    let overdamped_rk4 = ClassifySettings { model: ModelKind::Overdamped, ..base };
+    for (params, s) in [
+        (p, base),
+        (p, ClassifySettings { method: classify::MapMethod::Dopri5, ..base }),
+        (p, overdamped_rk4),
+        (p, ClassifySettings { method: classify::MapMethod::Dopri5, ..overdamped_rk4 }),
+        (noisy, base),
+        (noisy, ClassifySettings { method: classify::MapMethod::Dopri5, ..base }),
+        (noisy, overdamped_rk4),
+    ] {
+        let t = classify::compute_tile(&params, &g, &TileRect::whole(&g), &s).unwrap();
+        for row in 0..g.ny {
+            for col in 0..g.nx {
+                let k = (row * g.nx + col) as usize;
+                let stream = (row * g.nx + col) as u64;
+                let c = classify::classify(&params, &g.initial(col, row), &s, stream).unwrap();
+                let what = format!("{:?} {:?} noise {} row {row} col {col}", s.model, s.method, params.noise_t);
+                assert_eq!((c.outcome as u8, c.value.to_bits()), (t.codes[k], t.values[k].to_bits()), "{what}");
+            }
+        }
+        // a fixed step of T/n ≤ dt: a cell confined at T took n steps
+        if s.method == classify::MapMethod::Rk4 || s.model == ModelKind::Overdamped || params.noise_t > 0.0 {
+            let (n, _) = s.steps();
+            let c = classify::classify(&params, &Initial { r0: 2.0, ..Initial::default() }, &s, 0).unwrap();
+            assert_eq!((c.outcome, c.steps), (Outcome::Confined, n), "{:?} {:?}", s.model, s.method);
+        }
+    }
+    // the overdamped model ignores the method (bit for bit)
+    let a = classify::compute_tile(&p, &g, &TileRect::whole(&g), &overdamped_rk4).unwrap();
+    let b = classify::compute_tile(
+        &p,
+        &g,
+        &TileRect::whole(&g),
+        &ClassifySettings { method: classify::MapMethod::Dopri5, ..overdamped_rk4 },
+    )
+    .unwrap();
+    assert_eq!(a, b);
+    // and noise makes the runs differ from the noise-free ones (the seed is used)
+    let quiet = classify::compute_tile(&p, &g, &TileRect::whole(&g), &base).unwrap();
+    let loud = classify::compute_tile(&noisy, &g, &TileRect::whole(&g), &base).unwrap();
+    assert!(quiet.values.iter().zip(&loud.values).all(|(a, b)| a != b));
+}
+
+#[test]
+fn a_confined_cell_of_the_adaptive_kernel_ends_on_the_circle_at_t() {
+    // DP5 at rtol 1e-4 on one cell and on a map: every cell that stays in is confined at T (none
+    // left failing when it is the last lane to finish), and the Fig. 4 c start ends on B+, R0 = 2
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let s = ClassifySettings {
+        method: classify::MapMethod::Dopri5,
+        early: classify::EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
+    let ic = Initial { r0: 2.5, theta0: 0.0, phi0: -2.5, init_velocity: InitVelocity::Rest };
+    let c = classify::classify(&p, &ic, &s, 0).unwrap();
+    assert_eq!(c.outcome, Outcome::Confined);
+    assert!((c.value - 2.0).abs() < 1e-3 && c.value == c.r_final, "R(T) = {}", c.value);
+    assert!(c.steps > 100 && c.steps < 20_000, "{} steps", c.steps);
+    for early in [classify::EarlyStop::OFF, classify::EarlyStop::default()] {
+        let s = ClassifySettings { early, ..s };
+        let g = Grid { nx: 6, ny: 6, r_min: 1.0, r_max: 4.0, ..Grid::default() };
+        let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+        assert!(!t.codes.contains(&(Outcome::Failed as u8)), "{early:?}: {:?}", t.codes);
+        assert!(t.codes.contains(&(Outcome::Confined as u8)));
+    }
+    // starts about the B+ circle: with the basin certificate every cell stops once it is in the
+    // basin, its value the circle's R0 = 2 exactly, in a fraction of the steps to T (each cell
+    // still counts the steps it took). rtol 1e-6: at the default 1e-4 the kernel's own error
+    // (9e-5 in R) leaves its numerical circle outside the certified level set, and no cell settles
+    let s = ClassifySettings { rtol: 1e-6, ..s };
+    let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
+    // on the circle α = θ − φ = Δ, so φ = −Δ at θ = 0 (the starts are at rest, not on it)
+    let g = Grid {
+        nx: 3,
+        ny: 3,
+        phi_min: -b.delta - 0.05,
+        phi_max: -b.delta + 0.05,
+        r_min: 1.95,
+        r_max: 2.05,
+        ..Grid::default()
+    };
+    let full = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+    let settled = classify::compute_tile(
+        &p,
+        &g,
+        &TileRect::whole(&g),
+        &ClassifySettings { early: classify::EarlyStop::default(), ..s },
+    )
+    .unwrap();
+    assert_eq!(full.codes, [Outcome::Confined as u8; 9]);
+    assert_eq!(settled.codes, full.codes);
+    assert!(settled.values.iter().all(|&v| v == b.r0), "{:?}", settled.values);
+    assert!(full.values.iter().all(|&v| (v - 2.0).abs() < 1e-5 && v != b.r0), "{:?}", full.values);
+    assert!(
+        settled.steps >= 9 * 40 && settled.steps < full.steps / 2,
+        "{} steps settled, {} to T",
+        settled.steps,
+        full.steps
+    );
+}
+
+#[test]
+fn the_adaptive_kernels_error_falls_with_its_tolerance() {
+    // the Fig. 4 c start settles on B+ (R0 = R* = 2), and by T = 400 its distance from the
+    // circle, e^(Re λ* T), is far below the integration's: |R(T) − 2| measures the kernel's
+    // global error. It stays below rtol and falls with it; a fifth-order method needs
+    // 100^(1/5) ≈ 2.5 times the steps for a tolerance 100 times smaller.
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let ic = Initial { r0: 2.5, theta0: 0.0, phi0: -2.5, init_velocity: InitVelocity::Rest };
+    let run = |p: &Params, ic: &Initial, rtol: f64, lambda: f64| {
+        let s = ClassifySettings {
+            method: classify::MapMethod::Dopri5,
+            rtol,
+            t_end: 400.0,
+            cutoff: 50.0 * lambda,
+            early: classify::EarlyStop::OFF,
+            ..ClassifySettings::default()
+        };
+        let c = classify::classify(p, ic, &s, 0).unwrap();
+        assert_eq!(c.outcome, Outcome::Confined, "rtol {rtol}, λ = {lambda}");
+        ((c.value / lambda - 2.0).abs(), c.steps)
+    };
+    let rtols = [1e-4, 1e-6, 1e-8, 1e-10];
+    let runs: Vec<(f64, u64)> = rtols.iter().map(|&rtol| run(&p, &ic, rtol, 1.0)).collect();
+    eprintln!("(|R(T) − R0|, steps) at rtol {rtols:?}: {runs:?}");
+    for (k, &(err, _)) in runs.iter().enumerate() {
+        assert!(err < 2.0 * rtols[k], "rtol {}: error {err}", rtols[k]);
+    }
+    for w in runs.windows(2) {
+        assert!(w[1].0 < w[0].0 / 30.0, "the error falls with rtol: {runs:?}");
+        let more = w[1].1 as f64 / w[0].1 as f64;
+        assert!((2.1..3.0).contains(&more), "fifth order: {more} times the steps for rtol / 100");
+    }
+    // the tolerance is relative: the length scaling (R, l, v0 × λ, γ_R × λ²) leaves the steps
+    // and the relative error as they are (the absolute part, 1e-2 rtol, only matters where a
+    // component passes through 0)
+    let (err1, steps1) = runs[1];
+    for lambda in [4.0, 20.0f64] {
+        let q = Params { l: lambda, v0: p.v0 * lambda, gamma_r: 0.2 * lambda * lambda, ..p };
+        let (err, steps) = run(&q, &Initial { r0: 2.5 * lambda, ..ic }, 1e-6, lambda);
+        assert!((steps as f64 / steps1 as f64 - 1.0).abs() < 0.01, "λ = {lambda}: {steps} steps, {steps1} at λ = 1");
+        assert!((err / err1 - 1.0).abs() < 0.05, "λ = {lambda}: relative error {err}, {err1} at λ = 1");
+    }
+}
+
+#[test]
+fn the_certificates_stop_cells_at_their_checks_and_change_no_code() {
+    // RK4 maps: the certificates are checked every CHECK_EVERY = 40 steps of a cell (or 8 times
+    // that far from every circle), so a cell stopped in a basin took a multiple of 40 steps
+    let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+    let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
+    let off = ClassifySettings { early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
+    let settle = ClassifySettings { early: classify::EarlyStop::default(), ..off };
+    let (n, _) = off.steps();
+    for (r, dphi) in [(1.97, 0.0), (2.03, 0.02), (2.0, -0.03), (1.9, 0.05)] {
+        let g = Grid {
+            nx: 1,
+            ny: 1,
+            phi_min: -b.delta + dphi - 0.01,
+            phi_max: -b.delta + dphi + 0.01,
+            r_min: r - 0.01,
+            r_max: r + 0.01,
+            ..Grid::default()
+        };
+        let one = classify::compute_tile(&p, &g, &TileRect::whole(&g), &settle).unwrap();
+        assert_eq!((one.codes[0], one.values[0]), (Outcome::Confined as u8, b.r0), "R = {r}");
+        assert!(one.steps % 40 == 0 && one.steps < n, "R = {r}: stopped after {} steps of {n}", one.steps);
+    }
+    // the escape certificate (opt-in): the same codes in fewer steps, an escaped cell's time
+    // never before the crossing of the full run, and some of them stopped before it
+    let g = Grid { nx: 12, ny: 12, ..Grid::default() };
+    let full = classify::compute_tile(&p, &g, &TileRect::whole(&g), &off).unwrap();
+    let escape = ClassifySettings { early: classify::EarlyStop { escape: true, settle: false }, ..off };
+    let early = classify::compute_tile(&p, &g, &TileRect::whole(&g), &escape).unwrap();
+    assert_eq!(early.codes, full.codes);
+    assert!(early.steps < full.steps, "{} steps against {}", early.steps, full.steps);
+    let mut certified = 0;
+    for k in 0..full.codes.len() {
+        if full.codes[k] == Outcome::Escaped as u8 {
+            assert!(early.values[k] >= full.values[k] - 1e-9 && early.values[k] <= off.t_end, "cell {k}");
+            certified += (early.values[k] > full.values[k] + 1e-6) as usize;
+        } else {
+            assert_eq!(early.values[k].to_bits(), full.values[k].to_bits());
+        }
+    }
+    assert!(certified > 5, "{certified} cells certified");
+}
+
+#[test]
+fn a_blocks_centres_are_its_cells_initial_conditions() {
+    // φ_j = φ_min + (j + ½)Δφ, R_i = R_min + (i + ½)ΔR: what the page draws each cell at
+    let g = Grid { nx: 8, ny: 5, phi_min: -1.0, phi_max: 3.0, r_min: 2.0, r_max: 7.0, ..Grid::default() };
+    let rect = TileRect { col0: 3, row0: 1, cols: 4, rows: 3 };
+    let (phi, r) = rect.centres(&g);
+    assert_eq!(phi, [0.75, 1.25, 1.75, 2.25]);
+    assert_eq!(r, [3.5, 4.5, 5.5]);
+    let s = ClassifySettings::default();
+    let job = classify::TileJob::new(&Params::default(), &g, &rect, &s).unwrap();
+    assert_eq!(job.centres(), (phi.clone(), r.clone()));
+    let noisy = Params { noise_t: 0.1, ..Params::default() };
+    let job = classify::realization::RealizationJob::new(&noisy, &g, &rect, &s, 0, 4).unwrap();
+    assert_eq!(job.centres(), (phi, r));
 }

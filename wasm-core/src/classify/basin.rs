@@ -185,7 +185,7 @@ impl Basin {
         })
     }
 
-    /// V(z − z*) for the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ), R > 0.
+    /// V(z − z*) for the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ); NaN at R = 0.
     #[inline]
     pub fn lyapunov_value(&self, u: [f64; 7]) -> f64 {
         let [x, y, vx, vy, w_phi, c, s] = u;
@@ -211,8 +211,8 @@ impl Basin {
     /// Whether the state lies in Ω.
     #[inline]
     pub fn contains(&self, u: [f64; 7]) -> bool {
-        let r2 = u[0] * u[0] + u[1] * u[1];
-        r2 > 0.0 && self.lyapunov_value(u) <= self.level
+        // at R = 0 the value is NaN, which lies below no level
+        self.lyapunov_value(u) <= self.level
     }
 }
 
@@ -222,6 +222,7 @@ mod tests {
     use crate::limit_cycles::{self, eigenvalues, linear_matrix, Branch};
     use crate::models::{Inertial, System};
     use crate::rng::Rng;
+    use std::f64::consts::{FRAC_PI_2, PI};
 
     fn fig4(m: f64) -> Params {
         Params { m, gamma_r: 0.2, ..Params::default() }
@@ -304,6 +305,23 @@ mod tests {
                 assert_eq!(b.is_some(), s.stable == Some(true), "m = {m} {:?}", s.circle.branch);
                 if let Some(b) = b {
                     assert_eq!(s.circle.branch, Branch::BPlus);
+                    // the circle's own states are inside, on the axes too; the centre is not
+                    let c = s.circle;
+                    for th in [0.0, FRAC_PI_2, PI, 2.0, -1.0] {
+                        let (sn, cs) = (libm::sin(th), libm::cos(th));
+                        let ph = th - c.delta;
+                        let on = [
+                            c.r0 * cs,
+                            c.r0 * sn,
+                            -c.r0 * c.omega0 * sn,
+                            c.r0 * c.omega0 * cs,
+                            c.omega0,
+                            libm::cos(ph),
+                            libm::sin(ph),
+                        ];
+                        assert!(b.lyapunov_value(on) < 1e-20 && b.contains(on), "m = {m} θ = {th}");
+                    }
+                    assert!(!b.contains([0.0, 0.0, 0.0, 0.0, c.omega0, 1.0, 0.0]));
                     assert!(b.level > 0.0 && b.radius > 0.0 && b.radius < 0.5 * s.circle.r0);
                     eprintln!("m = {m}: basin radius in R {:.2e}, level {:.2e}", b.radius, b.level);
                 }
@@ -355,6 +373,70 @@ mod tests {
                     tightest = tightest.max(ratio);
                 }
                 eprintln!("m = {m} ρ = {rho}: the remainder reaches {tightest:.2} of the bound");
+            }
+        }
+    }
+
+    #[test]
+    fn the_hessian_bound_is_the_largest_second_derivative_over_the_box() {
+        // M(ρ)² = Σ_i Σ_ab (W_i sup|∂a∂b f_i| / (W_a W_b))², the sup over the box of the module
+        // comment. Every entry is a product of |sin α| or |cos α|, a power of R, |Ṙ| and |w|, so
+        // its sup is at a corner of the box in (R, Ṙ, w) and at an end of its α range or a
+        // multiple of π/2 inside it; a box wider than π in α holds both |sin| = 1 and |cos| = 1.
+        // Here the Hessians are second differences of the Cartesian model's reduced flow, and a
+        // W away from 1 tells each W_a apart.
+        let w = [1.3, 0.7, 0.5, 0.8, 1.1];
+        for m in [0.15, 0.2, 0.4] {
+            let p = fig4(m);
+            let sys = Inertial::new(p);
+            let c = stable_circle(&p);
+            for rho in [1.0, 1.5] {
+                let (dr, drd, dal, dw) = (rho / w[0], rho / w[1], rho / w[2], rho / w[3]);
+                assert!(2.0 * dal > PI && dr < c.r0);
+                let mut alphas = vec![c.delta - dal, c.delta + dal];
+                let mut k = ((c.delta - dal) / FRAC_PI_2).ceil();
+                while k * FRAC_PI_2 < c.delta + dal {
+                    alphas.push(k * FRAC_PI_2);
+                    k += 1.0;
+                }
+                let mut sup = [[[0.0f64; 5]; 5]; 5];
+                for r in [c.r0 - dr, c.r0 + dr] {
+                    for rd in [-drd, drd] {
+                        for om in [c.omega0 - dw, c.omega0 + dw] {
+                            for &al in &alphas {
+                                let z = [r, rd, al, om, c.omega0];
+                                let h = 1e-4;
+                                for a in 0..5 {
+                                    for b in 0..5 {
+                                        let at = |sa: f64, sb: f64| {
+                                            let mut y = z;
+                                            y[a] += sa * h;
+                                            y[b] += sb * h;
+                                            reduced_rhs(&sys, y)
+                                        };
+                                        let (pp, pm, mp, mm) =
+                                            (at(1.0, 1.0), at(1.0, -1.0), at(-1.0, 1.0), at(-1.0, -1.0));
+                                        for i in 0..5 {
+                                            let d = (pp[i] - pm[i] - mp[i] + mm[i]) / (4.0 * h * h);
+                                            sup[i][a][b] = sup[i][a][b].max(d.abs());
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                let mut m2 = 0.0;
+                for (i, si) in sup.iter().enumerate() {
+                    for (a, sa) in si.iter().enumerate() {
+                        for (b, &v) in sa.iter().enumerate() {
+                            m2 += (w[i] * v / (w[a] * w[b])).powi(2);
+                        }
+                    }
+                }
+                let bound = hessian_bound(&p, &c, rho, &w);
+                let rel = bound / m2.sqrt() - 1.0;
+                assert!(rel.abs() < 1e-5, "m = {m} ρ = {rho}: bound {bound}, sup over the box {}", m2.sqrt());
             }
         }
     }

@@ -269,6 +269,88 @@ mod tests {
     }
 
     #[test]
+    fn far_means_more_than_far_basin_radii_on_either_side() {
+        let c =
+            Certificates::new(&Params { m: 0.2, gamma_r: 0.2, ..Params::default() }, 50.0, 200.0, EarlyStop::default());
+        let b = c.attractors.basins[0];
+        let reach = FAR * b.radius;
+        assert!(reach < b.circle.r0 + 10.0, "the inner side is reachable: {reach}");
+        for side in [-1.0, 1.0] {
+            assert!(!c.attractors.far(b.circle.r0 + side * reach * (1.0 - 1e-9)), "side {side}");
+            assert!(
+                c.attractors.far(b.circle.r0 + side * reach * (1.0 + 1e-9)) || b.circle.r0 - reach * (1.0 + 1e-9) < 0.0
+            );
+        }
+        // a state within the basin's radius in R is tested in full, one outside it is not settled
+        let on = |r: f64| {
+            let (w, ph) = (b.circle.omega0, -b.circle.delta);
+            [r, 0.0, 0.0, r * w, w, libm::cos(ph), libm::sin(ph)]
+        };
+        assert!(c.attractors.settled(on(b.circle.r0), b.circle.r0).is_some());
+        let out = b.circle.r0 + 1.01 * b.radius;
+        assert!(c.attractors.settled(on(out), out).is_none());
+    }
+
+    /// A state (x, y, vx, vy, φ̇, cos φ, sin φ) at radius r, angle θ, with Ṙ and θ̇ given.
+    fn polar_state(r: f64, th: f64, r_dot: f64, th_dot: f64) -> [f64; 7] {
+        let (s, c) = (libm::sin(th), libm::cos(th));
+        [r * c, r * s, r_dot * c - r * th_dot * s, r_dot * s + r * th_dot * c, 1.0, 1.0, 0.0]
+    }
+
+    #[test]
+    fn the_escape_region_is_bounded_by_its_four_faces() {
+        let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+        let s = EscapeRegion::new(&p).unwrap();
+        let r = 2.0 * s.r1;
+        let (w_mid, rd_mid) = (0.5 * (s.w1 + s.w2), 0.5 * s.kappa * r);
+        let (lo, hi) = (1.0 - 1e-9, 1.0 + 1e-9);
+        assert!(s.contains(r, rd_mid, w_mid));
+        // on each face (inside) and a hair beyond it
+        assert!(s.contains(s.r1, rd_mid, w_mid) && !s.contains(s.r1 * lo, rd_mid, w_mid));
+        assert!(s.contains(r, 0.0, w_mid) && !s.contains(r, -1e-12, w_mid));
+        assert!(s.contains(r, rd_mid, s.w1) && !s.contains(r, rd_mid, s.w1 * lo));
+        assert!(s.contains(r, rd_mid, s.w2) && !s.contains(r, rd_mid, s.w2 * hi));
+        assert!(s.contains(r, s.kappa * r, w_mid) && !s.contains(r, s.kappa * r * hi, w_mid));
+    }
+
+    #[test]
+    fn the_certified_escape_time_is_where_the_lower_bound_on_r_reaches_the_cut_off() {
+        // module comment: in S, R(t) ≥ R + (cR/g)(t − (1 − e^{−gt})/g) with c = w1² − a/R
+        let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
+        let s = EscapeRegion::new(&p).unwrap();
+        let (g, a) = (p.gamma / p.m, p.gamma * p.v0 / p.m);
+        for (r, cutoff) in [(s.r1, 50.0), (1.5 * s.r1, 50.0), (s.r1, 1e4), (30.0, 31.0)] {
+            let c = s.w1 * s.w1 - a / r;
+            let bound = |t: f64| r + (c * r / g) * (t - (1.0 - (-g * t).exp()) / g);
+            let t = s.time_to(r, cutoff);
+            assert!(bound(t) >= cutoff && bound(t * (1.0 - 1e-5)) < cutoff, "R = {r}, cut-off {cutoff}: t = {t}");
+        }
+        assert_eq!(s.time_to(50.0, 50.0), 0.0);
+        assert_eq!(s.time_to(60.0, 50.0), 0.0);
+        // the certificate: a state in S escapes by t + that time, if before T; one outside is not
+        // certified (it is far from the stable circle, so not settled either)
+        let certs = Certificates::new(&p, 50.0, 200.0, EarlyStop { escape: true, settle: true });
+        let settings = ClassifySettings::default();
+        let r = 1.2 * s.r1;
+        for th in [0.3, 2.0, -2.5] {
+            let u = polar_state(r, th, 0.5 * s.kappa * r, 0.5 * (s.w1 + s.w2));
+            let e = certs.certify(u, 7.5, r * r, &settings).expect("certified");
+            assert_eq!(e.outcome, Outcome::Escaped);
+            assert!((e.value - (7.5 + s.time_to(r, 50.0))).abs() < 1e-12, "θ = {th}: {}", e.value);
+            assert!((e.r_final - r).abs() < 1e-12);
+            let late = certs.certify(u, 199.0, r * r, &settings);
+            assert!(late.is_none(), "past T: not certain by T");
+            let slow = polar_state(r, th, 0.5 * s.kappa * r, 0.9 * s.w1);
+            assert!(certs.certify(slow, 7.5, r * r, &settings).is_none());
+        }
+        // a state that is not finite, or at the centre, is never certified
+        let mut nan = polar_state(r, 0.3, 0.5 * s.kappa * r, 0.5 * (s.w1 + s.w2));
+        nan[4] = f64::NAN;
+        assert!(certs.certify(nan, 7.5, r * r, &settings).is_none());
+        assert!(certs.certify([0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0], 7.5, 0.0, &settings).is_none());
+    }
+
+    #[test]
     fn an_escape_region_exists_for_the_fig4_parameters_and_satisfies_its_conditions() {
         for m in [0.08, 0.1, 0.15, 0.2, 0.25, 0.4] {
             let p = Params { m, gamma_r: 0.2, ..Params::default() };

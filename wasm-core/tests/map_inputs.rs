@@ -108,6 +108,15 @@ fn a_start_too_stiff_for_the_step_fails_in_its_first_step() {
     assert_eq!(tile.codes, [Outcome::Failed as u8; 6]);
     assert!(tile.values.iter().all(|&v| v == h), "{:?}", tile.values);
     assert_eq!(tile.steps, 6);
+    // the adaptive kernel rejects and shrinks its step from 0.05 until it falls below 1e-12 of
+    // max(1, t): failed at t = 0, after a few dozen trials, not its ten million
+    let dp5 = ClassifySettings { method: MapMethod::Dopri5, ..s };
+    let c = classify::classify(&p, &Initial { r0: 2.0, ..Initial::default() }, &dp5, 0).unwrap();
+    assert_eq!((c.outcome, c.value, c.r_final), (Outcome::Failed, 0.0, 0.0));
+    assert!(c.steps > 10 && c.steps < 100, "{} trials", c.steps);
+    let tile = classify::compute_tile(&p, &g, &TileRect::whole(&g), &dp5).unwrap();
+    assert_eq!(tile.codes, [Outcome::Failed as u8; 6]);
+    assert!(tile.steps < 600, "{} trials", tile.steps);
     // the overdamped model has no mass: the same start is confined
     let od = ClassifySettings { model: ModelKind::Overdamped, ..s };
     assert_eq!(

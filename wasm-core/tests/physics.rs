@@ -1162,6 +1162,21 @@ fn an_escape_time_is_the_crossing_time_of_the_straight_line() {
         let exact = 3.7 + p.v0 * 7.3;
         assert_eq!(c.outcome, Outcome::Confined, "{what}");
         assert!((c.value - exact).abs() < radial && c.r_final == c.value, "{what}: R(T) {} against {exact}", c.value);
+        // a map of cells a hair apart, heading β = 1 off the radius: every lane of the batch
+        // crosses in the same step (and R(t) is not linear: no extrapolation would hit the time)
+        let g = Grid {
+            nx: 2 * classify::LANES as u32,
+            ny: 1,
+            phi_min: 1.4 - 1e-12,
+            phi_max: 1.4 + 1e-12,
+            r_min: 3.7 - 1e-12,
+            r_max: 3.7 + 1e-12,
+            theta0: 0.4,
+            init_velocity: InitVelocity::Swim,
+        };
+        let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+        let exact = straight_line_crossing(3.7, 1.0, p.v0, rc);
+        assert!(t.values.iter().all(|v| (v - exact).abs() < general), "{what}: {:?} against {exact}", t.values);
         // a map of headings β from −π to π and starts from 0.5 to 9.5
         let g = Grid {
             nx: 9,

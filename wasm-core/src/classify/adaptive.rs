@@ -260,9 +260,9 @@ pub(super) fn run_cells(
             };
             lanes.h[l] = if !ok[l] {
                 h[l] * fac.min(1.0)
-            } else if last[l] {
-                lanes.h[l].max(h[l] * fac)
             } else {
+                // an accepted last step ends the cell at T (the lane's next cell starts from H0),
+                // so only a step that was not the last has a successor
                 h[l] * fac
             };
             lanes.attempts[l] += 1;

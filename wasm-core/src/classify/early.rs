@@ -269,17 +269,19 @@ mod tests {
     }
 
     #[test]
-    fn far_means_more_than_far_basin_radii_on_either_side() {
+    fn far_means_more_than_far_basin_radii_beyond_the_circle() {
         let c =
             Certificates::new(&Params { m: 0.2, gamma_r: 0.2, ..Params::default() }, 50.0, 200.0, EarlyStop::default());
         let b = c.attractors.basins[0];
+        // FAR radii reach past the centre (the radius is under 1 % of R0), so only the outer
+        // side has a far region
         let reach = FAR * b.radius;
-        assert!(reach < b.circle.r0 + 10.0, "the inner side is reachable: {reach}");
-        for side in [-1.0, 1.0] {
-            assert!(!c.attractors.far(b.circle.r0 + side * reach * (1.0 - 1e-9)), "side {side}");
-            assert!(
-                c.attractors.far(b.circle.r0 + side * reach * (1.0 + 1e-9)) || b.circle.r0 - reach * (1.0 + 1e-9) < 0.0
-            );
+        assert!(reach > b.circle.r0);
+        for r in [0.0, 0.5 * b.circle.r0, b.circle.r0, b.circle.r0 + reach * (1.0 - 1e-9)] {
+            assert!(!c.attractors.far(r), "R = {r}");
+        }
+        for r in [b.circle.r0 + reach * (1.0 + 1e-9), 3.0 * reach] {
+            assert!(c.attractors.far(r), "R = {r}");
         }
         // a state within the basin's radius in R is tested in full, one outside it is not settled
         let on = |r: f64| {

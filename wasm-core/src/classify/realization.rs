@@ -127,7 +127,8 @@ mod tests {
 
     fn noisy() -> (Params, Grid, ClassifySettings) {
         let p = Params { noise_t: 1e-3, noise_r: 1e-3, seed: 11, ..Params::default() };
-        let g = Grid { nx: 6, ny: 5, r_max: 8.0, ..Grid::default() };
+        // not a whole turn in φ: a cell taken from the wrong column is another start
+        let g = Grid { nx: 6, ny: 5, r_max: 8.0, phi_min: -2.0, phi_max: 2.5, ..Grid::default() };
         let s = ClassifySettings { t_end: 30.0, dt: 0.025, ..ClassifySettings::default() };
         (p, g, s)
     }

@@ -157,6 +157,59 @@ mod tests {
     }
 
     #[test]
+    fn a_level_integrates_exactly_the_cells_whose_neighbourhood_holds_two_codes() {
+        // two half-planes, split by a diagonal: a cell whose consulted lattice points (its block
+        // and the blocks around it) all lie on one side lies on that side too, so each level
+        // fills those and integrates the rest; every cell ends with its half-plane's code
+        let (cols, rows) = (32u32, 24u32);
+        let side = |r: u32, c: u32| (r + 2 * c >= 40) as u8;
+        let rect = TileRect { col0: 0, row0: 0, cols, rows };
+        let mut refinement = Refinement::new(&rect, 8);
+        let n = rect.len();
+        let (mut codes, mut values) = (vec![0u8; n], vec![0.0; n]);
+        let mut known = vec![false; n];
+        let mut level = refinement.first_level();
+        let mut h2 = 8;
+        let mut filled = 0;
+        loop {
+            for &k in &level {
+                let (r, c) = (k / cols, k % cols);
+                codes[k as usize] = side(r, c);
+                values[k as usize] = 1.0;
+                known[k as usize] = true;
+            }
+            let Some(next) = refinement.next_level(&mut codes, &mut values, &mut filled) else { break };
+            let h = h2 / 2;
+            let mut expected = Vec::new();
+            for r in (0..rows).filter(|&r| on_lattice(r, h, rows)) {
+                for c in (0..cols).filter(|&c| on_lattice(c, h, cols)) {
+                    let k = (r * cols + c) as usize;
+                    if known[k] {
+                        continue;
+                    }
+                    let first = side(consulted(r, h2, rows).next().unwrap(), consulted(c, h2, cols).next().unwrap());
+                    let two = consulted(r, h2, rows).any(|rr| consulted(c, h2, cols).any(|cc| side(rr, cc) != first));
+                    if two {
+                        expected.push(k as u32);
+                    } else {
+                        known[k] = true;
+                    }
+                }
+            }
+            assert_eq!(next, expected, "the level of spacing {h}");
+            level = next;
+            h2 = h;
+        }
+        assert!(known.iter().all(|&k| k));
+        for k in 0..n as u32 {
+            assert_eq!(codes[k as usize], side(k / cols, k % cols), "cell {k}");
+        }
+        let integrated = values.iter().filter(|v| **v == 1.0).count();
+        assert_eq!(integrated + filled, n);
+        assert!(filled > n / 2 && integrated > 100, "{integrated} integrated, {filled} filled");
+    }
+
+    #[test]
     fn a_uniform_tile_integrates_only_its_lattice() {
         let rect = TileRect { col0: 0, row0: 0, cols: 32, rows: 32 };
         let mut r = Refinement::new(&rect, 8);

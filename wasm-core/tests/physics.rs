@@ -452,6 +452,74 @@ fn dopri5s_first_step_is_hairers_first_guess() {
     assert_eq!(first(&towards_one, [1.0, 1.0], tol, f64::INFINITY), 1e-6);
 }
 
+/// ẏ = −y²: blows up nowhere forwards, but a first stage of a huge start overflows.
+struct Quadratic;
+
+impl System<1> for Quadratic {
+    fn rhs(&self, y: &[f64; 1], dy: &mut [f64; 1]) {
+        dy[0] = -y[0] * y[0];
+    }
+}
+
+#[test]
+fn dopri5_counts_its_work_and_its_tolerance_is_relative_and_per_component() {
+    // every trial step costs six evaluations after the first (FSAL), accepted or rejected
+    let decay = Relax { k: [1.0, 1.0], target: [0.0, 0.0] };
+    let tol = Tolerances { rtol: 1e-10, atol: 1e-20 };
+    let mut d = Dopri5::new(0.0, [1.0, 1.0], tol);
+    d.h = 1.0; // far too long a first trial for 1e-10
+    d.step(&decay, 10.0).unwrap();
+    assert!(d.stats.rejected >= 2, "{:?}", d.stats);
+    assert_eq!(d.stats.accepted, 1);
+    assert_eq!(d.stats.rhs_evals, 1 + 6 * (d.stats.rejected + 1));
+    // relative: the same problem at 1000 times the scale takes the same steps (atol negligible)
+    // and the RMS norm: two equal components take the steps of one
+    let times = |y0: f64, two: bool| {
+        let mut t = Vec::new();
+        if two {
+            let mut d = Dopri5::new(0.0, [y0, y0], tol);
+            while d.t < 5.0 {
+                d.step(&decay, 5.0).unwrap();
+                t.push(d.t);
+            }
+        } else {
+            let mut d = Dopri5::new(0.0, [y0], tol);
+            while d.t < 5.0 {
+                d.step(&Relax { k: [1.0], target: [0.0] }, 5.0).unwrap();
+                t.push(d.t);
+            }
+        }
+        t
+    };
+    let one = times(1.0, false);
+    assert!(one.len() > 20);
+    assert_eq!(times(1.0, true), one);
+    let scaled = times(1000.0, true);
+    assert_eq!(scaled.len(), one.len());
+    assert!(scaled.iter().zip(&one).all(|(a, b)| (a - b).abs() < 1e-6 * b), "{scaled:?} against {one:?}");
+}
+
+#[test]
+fn dopri5_shrinks_a_non_finite_trial_tenfold_until_it_gives_up() {
+    // from y = 1e100 a step of 1 overflows in its first stages (y² = 1e200, then 1e400); each
+    // non-finite trial is retried at a tenth, until the step falls below 1e-14 max(1, |t|): there
+    // the integration stops with NonFinite at the start time, and no step taken
+    for t0 in [0.0, 30.0] {
+        let mut d = Dopri5::new(t0, [1e100], Tolerances::default());
+        d.h = 1.0;
+        let e = d.step(&Quadratic, t0 + 1.0).unwrap_err();
+        assert_eq!(e, rototaxis_core::integrate::IntegrationError::NonFinite { t: t0 });
+        let floor = 1e-14 * f64::max(1.0, t0);
+        let (mut h, mut trials) = (1.0f64, 0);
+        while h >= floor {
+            h *= 0.1;
+            trials += 1;
+        }
+        assert_eq!((d.stats.rejected, d.stats.accepted, d.t), (trials, 0, t0), "t0 = {t0}");
+        assert!(d.h < floor && d.h >= 0.1 * floor, "t0 = {t0}: last trial {}", d.h);
+    }
+}
+
 #[test]
 fn dense_output_matches_the_steps_to_fourth_order() {
     let sys = Overdamped::new(fig7());
@@ -1344,6 +1412,13 @@ fn the_adaptive_kernels_error_falls_with_its_tolerance() {
         let more = w[1].1 as f64 / w[0].1 as f64;
         assert!((2.1..3.0).contains(&more), "fifth order: {more} times the steps for rtol / 100");
     }
+    // starts that already turn (φ̇ ≠ 0: with the fluid, or as the overdamped swimmer) meet it
+    // too, from their first step on: an error in the heading's (cos φ, sin φ) would stay, |n̂| is
+    // conserved by the flow, and would move the circle the swimmer settles on
+    for v in [InitVelocity::Fluid, InitVelocity::Swim] {
+        let (err, _) = run(&p, &Initial { init_velocity: v, ..ic }, 1e-10, 1.0);
+        assert!(err < 2e-10, "{v:?}: error {err} at rtol 1e-10");
+    }
     // the tolerance is relative: the length scaling (R, l, v0 × λ, γ_R × λ²) leaves the steps
     // and the relative error as they are (the absolute part, 1e-2 rtol, only matters where a
     // component passes through 0)
@@ -1377,7 +1452,11 @@ fn the_certificates_stop_cells_at_their_checks_and_change_no_code() {
         };
         let one = classify::compute_tile(&p, &g, &TileRect::whole(&g), &settle).unwrap();
         assert_eq!((one.codes[0], one.values[0]), (Outcome::Confined as u8, b.r0), "R = {r}");
-        assert!(one.steps % 40 == 0 && one.steps < n, "R = {r}: stopped after {} steps of {n}", one.steps);
+        assert!(
+            one.steps.is_multiple_of(40) && one.steps >= 40 && one.steps < n,
+            "R = {r}: stopped after {} steps of {n}",
+            one.steps
+        );
     }
     // the escape certificate (opt-in): the same codes in fewer steps, an escaped cell's time
     // never before the crossing of the full run, and some of them stopped before it

@@ -500,6 +500,23 @@ fn dopri5_counts_its_work_and_its_tolerance_is_relative_and_per_component() {
 }
 
 #[test]
+fn dopri5_keeps_the_step_it_wanted_after_a_step_clipped_to_the_stop() {
+    // a last step clipped to t_stop leaves the next step at the larger of the step wanted
+    // before and the clipped step times the controller's factor (at most 10; a smooth decay at
+    // rtol 1e-2 has an error far below 1.7e-6 of a step of 0.04, so the factor is 10)
+    let decay = Relax { k: [1.0], target: [0.0] };
+    let tol = Tolerances { rtol: 1e-2, atol: 1e-4 };
+    let mut d = Dopri5::new(0.0, [1.0], tol);
+    d.h = 0.05;
+    d.step(&decay, 0.04).unwrap();
+    assert_eq!((d.t, d.h), (0.04, 0.04 * 10.0));
+    // a tiny clipped step keeps the step wanted before it
+    let wanted = d.h;
+    d.step(&decay, 0.04 + 1e-3).unwrap();
+    assert_eq!(d.h, wanted);
+}
+
+#[test]
 fn dopri5_shrinks_a_non_finite_trial_tenfold_until_it_gives_up() {
     // from y = 1e100 a step of 1 overflows in its first stages (y² = 1e200, then 1e400); each
     // non-finite trial is retried at a tenth, until the step falls below 1e-14 max(1, |t|): there
@@ -875,6 +892,23 @@ fn a_chunked_tile_equals_a_whole_one() {
     }
     assert!(chunks > 3);
     assert_eq!(job.tile, whole);
+    // the batch stops taking cells once its budget is spent: cells that all stay in take n
+    // steps each and finish together, LANES at a time, so a budget of n is one batch
+    let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
+    let near = Grid {
+        nx: 4,
+        ny: 3,
+        phi_min: -b.delta - 0.02,
+        phi_max: -b.delta + 0.02,
+        r_min: b.r0 - 0.02,
+        r_max: b.r0 + 0.02,
+        ..Grid::default()
+    };
+    let full = ClassifySettings { early: classify::EarlyStop::OFF, ..s };
+    let (n, _) = full.steps();
+    let mut job = classify::TileJob::new(&p, &near, &TileRect::whole(&near), &full).unwrap();
+    assert!(!job.run(n));
+    assert_eq!((job.cells_done(), job.tile.steps), (classify::LANES, classify::LANES as u64 * n));
     // the adaptive kernel too: a chunk ends once its budget of steps is spent
     let s = ClassifySettings { method: classify::MapMethod::Dopri5, ..s };
     let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
@@ -1186,6 +1220,11 @@ fn the_outcomes_are_named_and_coded_as_the_cli_and_the_page_read_them() {
     // the CLI's "class" field and the figure bundles' fate names; the page reads the codes
     let named: Vec<(&str, u8)> = Outcome::ALL.iter().map(|o| (o.name(), *o as u8)).collect();
     assert_eq!(named, [("confined", 0), ("escaped", 1), ("failed", 2)]);
+    // the figures' colours: the paper's blue for confined, its yellow for escaped, red for failed
+    let [c, e, f] = Outcome::ALL.map(|o| o.colour());
+    assert!(c[2] > c[0] + 100 && c[2] > c[1], "confined is blue: {c:?}");
+    assert!(e[0] > e[2] + 150 && e[1] > e[2] + 150, "escaped is yellow: {e:?}");
+    assert!(f[0] > f[1] + 100 && f[0] > f[2] + 100, "failed is red: {f:?}");
 }
 
 /// Without rotation there is no torque and no fictitious force: a swimmer that starts with its

@@ -1264,9 +1264,11 @@ fn an_escape_time_is_the_crossing_time_of_the_straight_line() {
         assert!((c.value - exact).abs() < radial, "{what}: {} against {exact}", c.value);
         assert!((c.r_final - rc).abs() <= p.v0 * 1.0 + 1e-12 && c.r_final > rc, "{what}: R at the stop {}", c.r_final);
         // stopped at T inside the cut-off: R(T) = R_int + v0 T, the last step ending at T exactly
-        let s_short = ClassifySettings { t_end: 7.3, ..s };
+        // (T = 7.45: the adaptive kernel's steps on a straight line, 0.05, 0.25 and then 1,
+        // do not land on it unclipped)
+        let s_short = ClassifySettings { t_end: 7.45, ..s };
         let c = classify::classify(&p, &ic, &s_short, 0).unwrap();
-        let exact = 3.7 + p.v0 * 7.3;
+        let exact = 3.7 + p.v0 * 7.45;
         assert_eq!(c.outcome, Outcome::Confined, "{what}");
         assert!((c.value - exact).abs() < radial && c.r_final == c.value, "{what}: R(T) {} against {exact}", c.value);
         // a map of cells a hair apart, heading β = 1 off the radius: every lane of the batch

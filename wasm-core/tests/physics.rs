@@ -894,16 +894,7 @@ fn a_chunked_tile_equals_a_whole_one() {
     assert_eq!(job.tile, whole);
     // the batch stops taking cells once its budget is spent: cells that all stay in take n
     // steps each and finish together, LANES at a time, so a budget of n is one batch
-    let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
-    let near = Grid {
-        nx: 4,
-        ny: 3,
-        phi_min: -b.delta - 0.02,
-        phi_max: -b.delta + 0.02,
-        r_min: b.r0 - 0.02,
-        r_max: b.r0 + 0.02,
-        ..Grid::default()
-    };
+    let (_, near) = beside_b_plus(&p, 4, 3, 0.02);
     let full = ClassifySettings { early: classify::EarlyStop::OFF, ..s };
     let (n, _) = full.steps();
     let mut job = classify::TileJob::new(&p, &near, &TileRect::whole(&near), &full).unwrap();
@@ -1363,6 +1354,22 @@ fn one_cell_is_its_map_cell_whatever_the_model_method_and_noise() {
     assert!(quiet.values.iter().zip(&loud.values).all(|(a, b)| a != b));
 }
 
+/// The B+ circle and an nx × ny grid of starts at rest beside it: within `d` of its R0 and of
+/// φ = −Δ (on the circle α = θ − φ = Δ, so φ = −Δ at θ = 0).
+fn beside_b_plus(p: &Params, nx: u32, ny: u32, d: f64) -> (limit_cycles::Circle, Grid) {
+    let b = limit_cycles::circles(p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
+    let g = Grid {
+        nx,
+        ny,
+        phi_min: -b.delta - d,
+        phi_max: -b.delta + d,
+        r_min: b.r0 - d,
+        r_max: b.r0 + d,
+        ..Grid::default()
+    };
+    (b, g)
+}
+
 #[test]
 fn a_confined_cell_of_the_adaptive_kernel_ends_on_the_circle_at_t() {
     // DP5 at rtol 1e-4 on one cell and on a map: every cell that stays in is confined at T (none
@@ -1390,17 +1397,7 @@ fn a_confined_cell_of_the_adaptive_kernel_ends_on_the_circle_at_t() {
     // still counts the steps it took). rtol 1e-6: at the default 1e-4 the kernel's own error
     // (9e-5 in R) leaves its numerical circle outside the certified level set, and no cell settles
     let s = ClassifySettings { rtol: 1e-6, ..s };
-    let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
-    // on the circle α = θ − φ = Δ, so φ = −Δ at θ = 0 (the starts are at rest, not on it)
-    let g = Grid {
-        nx: 3,
-        ny: 3,
-        phi_min: -b.delta - 0.05,
-        phi_max: -b.delta + 0.05,
-        r_min: 1.95,
-        r_max: 2.05,
-        ..Grid::default()
-    };
+    let (b, g) = beside_b_plus(&p, 3, 3, 0.05);
     let full = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
     let settled = classify::compute_tile(
         &p,

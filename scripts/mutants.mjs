@@ -28,7 +28,7 @@
 // to start over. Stryker's equivalent mutants are disabled by `// Stryker disable` comments beside
 // the code, each with its reason.
 import { spawnSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, statSync, utimesSync } from 'node:fs';
 import { join } from 'node:path';
 
 const OUT = 'reports/mutants';
@@ -76,15 +76,23 @@ function runDir(module, shard) {
   return join(OUT, shard ? `rust-${module}-${shard[0] + 1}-of-${shard[1]}` : `rust-${module}`);
 }
 
-/** Keeps the last run's outcomes before the next run replaces them. */
+/**
+ * Keeps the last run's outcomes before the next run replaces them. The copy keeps the run's
+ * time: the score orders outcome files by modification time, and a copy stamped now would
+ * override the outcomes of any run (a --retest) made after that one.
+ */
 function keepLastOutcomes(dir) {
   const last = join(dir, 'mutants.out', 'outcomes.json');
   if (!existsSync(last)) return;
   const kept = readdirSync(dir).filter((f) => /^outcomes-\d+\.json$/.test(f)).length;
-  copyFileSync(last, join(dir, `outcomes-${kept + 1}.json`));
+  const copy = join(dir, `outcomes-${kept + 1}.json`);
+  copyFileSync(last, copy);
+  const { atime, mtime } = statSync(last);
+  utimesSync(copy, atime, mtime);
 }
 
-function rust(modules, shard, jobs) {
+/** One cargo-mutants run over the crate (installing cargo-mutants first if it is missing). */
+function cargoMutants(args, jobs, env = {}) {
   if (!hasCargoMutants()) {
     console.log('cargo-mutants is missing: installing it (cargo install cargo-mutants --locked), a few minutes once');
     if (run('cargo', ['install', 'cargo-mutants', '--locked']) !== 0) {
@@ -92,22 +100,30 @@ function rust(modules, shard, jobs) {
       process.exit(1);
     }
   }
+  const status = run('cargo', ['mutants', '--dir', 'wasm-core', '--jobs', String(jobs), ...args], {
+    env: { ...env, ...process.env, PROPTEST_CASES: '64' },
+  });
   // exit codes: 0 all caught, 2 some missed, 3 some timed out; only others are failures
-  const mutants = (args, env) => {
-    const status = run('cargo', ['mutants', '--dir', 'wasm-core', '--jobs', String(jobs), ...args], {
-      env: { ...env, ...process.env, PROPTEST_CASES: '64' },
-    });
-    if (![0, 2, 3].includes(status)) process.exit(status);
-  };
+  if (![0, 2, 3].includes(status)) process.exit(status);
+}
+
+/** The source files of one module, as cargo-mutants' -f arguments. */
+function moduleFiles(module) {
+  return ['-f', `src/${module}.rs`, '-f', `src/${module}/*.rs`];
+}
+
+function rust(modules, shard, jobs) {
   for (const module of modules) {
     const dir = runDir(module, shard);
     mkdirSync(dir, { recursive: true });
     keepLastOutcomes(dir);
-    const files = ['-f', `src/${module}.rs`, '-f', `src/${module}/*.rs`];
+    const files = moduleFiles(module);
     const sharding = shard ? ['--shard', `${shard[0]}/${shard[1]}`, '--sharding', 'round-robin'] : [];
     // a mutant that breaks the integrator often makes a test crawl: 10 s at least (3× the
     // unmutated tests' time) before it counts as caught by timeout, not cargo-mutants' 20 s
-    mutants(['--iterate', '--output', dir, ...sharding, ...files, ...testSelection(CORE_TESTS)], { CARGO_MUTANTS_MINIMUM_TEST_TIMEOUT: '10' });
+    cargoMutants(['--iterate', '--output', dir, ...sharding, ...files, ...testSelection(CORE_TESTS)], jobs, {
+      CARGO_MUTANTS_MINIMUM_TEST_TIMEOUT: '10',
+    });
     const more = SECOND_PASS[module];
     if (!more) continue;
     // the survivors of this run, every one of them again with the longer tests (a fresh run in
@@ -119,7 +135,7 @@ function rust(modules, shard, jobs) {
     const second = `${dir}-maps`;
     mkdirSync(second, { recursive: true });
     keepLastOutcomes(second);
-    mutants(['--output', second, ...files, ...survivors.flatMap((n) => ['-F', exactly(n)]), ...testSelection([...CORE_TESTS, ...more])], {});
+    cargoMutants(['--output', second, ...files, ...survivors.flatMap((n) => ['-F', exactly(n)]), ...testSelection([...CORE_TESTS, ...more])], jobs);
   }
 }
 
@@ -135,26 +151,7 @@ function retest(modules, jobs) {
     mkdirSync(dir, { recursive: true });
     keepLastOutcomes(dir);
     const tests = [...CORE_TESTS, ...(SECOND_PASS[module] ?? [])];
-    const status = run(
-      'cargo',
-      [
-        'mutants',
-        '--dir',
-        'wasm-core',
-        '--jobs',
-        String(jobs),
-        '--output',
-        dir,
-        '-f',
-        `src/${module}.rs`,
-        '-f',
-        `src/${module}/*.rs`,
-        ...survivors.flatMap((n) => ['-F', exactly(n)]),
-        ...testSelection(tests),
-      ],
-      { env: { ...process.env, PROPTEST_CASES: '64' } },
-    );
-    if (![0, 2, 3].includes(status)) process.exit(status);
+    cargoMutants(['--output', dir, ...moduleFiles(module), ...survivors.flatMap((n) => ['-F', exactly(n)]), ...testSelection(tests)], jobs);
   }
 }
 
@@ -167,7 +164,7 @@ function web(extra) {
 
 /** The mutants of the modules as the source stands now (names as cargo-mutants writes them). */
 function currentMutants() {
-  const files = RUST_MODULES.flatMap((m) => ['-f', `src/${m}.rs`, '-f', `src/${m}/*.rs`]);
+  const files = RUST_MODULES.flatMap(moduleFiles);
   const r = spawnSync('cargo', ['mutants', '--dir', 'wasm-core', '--list', ...files], { encoding: 'utf8' });
   if (r.status !== 0) return null;
   return r.stdout.split('\n').filter((line) => line.trim() !== '');

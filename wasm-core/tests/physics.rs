@@ -1186,10 +1186,15 @@ fn the_portrait_knows_its_fixed_point_and_the_orbit_of_the_start() {
 fn a_start_beyond_the_cut_off_has_escaped_at_once_in_both_paths() {
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let s = ClassifySettings { cutoff: 5.0, ..ClassifySettings::default() };
-    // scalar path
-    let c = classify::classify(&p, &Initial { r0: 5.5, ..Initial::default() }, &s, 0).unwrap();
-    assert_eq!((c.outcome, c.value, c.steps), (Outcome::Escaped, 0.0, 0));
-    assert_eq!(c.r_final, 5.5);
+    // scalar path, at every position angle (R² = X² + Y², not only along the X axis), both models
+    for model in [ModelKind::Inertial, ModelKind::Overdamped] {
+        for theta0 in [0.0, FRAC_PI_2, 2.0, PI, -FRAC_PI_2] {
+            let sm = ClassifySettings { model, ..s };
+            let c = classify::classify(&p, &Initial { r0: 5.5, theta0, ..Initial::default() }, &sm, 0).unwrap();
+            assert_eq!((c.outcome, c.value, c.steps), (Outcome::Escaped, 0.0, 0), "{model:?} θ0 = {theta0}");
+            assert!((c.r_final - 5.5).abs() < 1e-14, "{model:?} θ0 = {theta0}: {}", c.r_final);
+        }
+    }
     // batched path: a grid whose upper rows start outside R < 5, the lower ones inside
     let g = Grid { nx: 4, ny: 10, r_min: 0.0, r_max: 10.0, ..Grid::default() };
     let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();

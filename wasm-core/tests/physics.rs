@@ -1,6 +1,6 @@
 //! The core against the paper's exact results (never against its own earlier output).
 
-use rototaxis_core::classify::{self, ClassifySettings, Grid, Outcome, TileRect};
+use rototaxis_core::classify::{self, ClassifySettings, Grid, MapMethod, Outcome, TileRect};
 use rototaxis_core::integrate::{rk4_step, Dopri5, Tolerances};
 use rototaxis_core::limit_cycles::{self, Branch};
 use rototaxis_core::models::{Inertial, Overdamped, System};
@@ -1209,6 +1209,117 @@ fn a_start_beyond_the_cut_off_has_escaped_at_once_in_both_paths() {
             }
         }
     }
+}
+
+#[test]
+fn a_swimmer_that_neither_swims_nor_turns_stays_where_it_started_in_every_path() {
+    // v0 = ω = M = 0: no force and no torque, every derivative is exactly 0 and the state
+    // stays as it started: confined at R(T) = R0 exactly. R0 = 0.01 = ATOL_PER_RTOL puts
+    // x where the adaptive kernel's absolute and relative error scales are equal.
+    let p = Params { v0: 0.0, omega: 0.0, torque_m: 0.0, m: 0.2, gamma_r: 0.2, ..Params::default() };
+    for r0 in [0.01, 0.37, 2.0] {
+        let ic = Initial { r0, theta0: 0.0, phi0: 1.0, init_velocity: InitVelocity::Rest };
+        for (model, method) in [
+            (ModelKind::Inertial, classify::MapMethod::Rk4),
+            (ModelKind::Inertial, classify::MapMethod::Dopri5),
+            (ModelKind::Overdamped, classify::MapMethod::Rk4),
+        ] {
+            let s = ClassifySettings { model, method, t_end: 50.0, ..ClassifySettings::default() };
+            let c = classify::classify(&p, &ic, &s, 0).unwrap();
+            assert_eq!((c.outcome, c.value, c.r_final), (Outcome::Confined, r0, r0), "{model:?} {method:?} R0 = {r0}");
+        }
+    }
+}
+
+/// Without rotation an internal torque M turns the heading at the constant rate Ω = M/γ_R once
+/// φ̇ = Ω (eq. (2)), and eq. (1) is linear in the velocity: in complex form, z = x + iy,
+/// m v̇ = −γ v + γ v0 e^(i(φ0 + Ωt)), whose solution from v(0) = v0 e^(iφ0) is
+/// v(t) = A e^(iΩt) + (v(0) − A) e^(−γt/m), A = v0 e^(iφ0) / (1 + i mΩ/γ), so
+/// z(t) = z0 + A (e^(iΩt) − 1)/(iΩ) + (v(0) − A)(1 − e^(−γt/m)) m/γ: a circle of radius |A|/Ω
+/// after a transient. R(t) = |z(t)|.
+fn turning_swimmer_radius(p: &Params, ic: &Initial, t: f64) -> f64 {
+    let mul = |a: (f64, f64), b: (f64, f64)| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let div = |a: (f64, f64), b: (f64, f64)| {
+        let d = b.0 * b.0 + b.1 * b.1;
+        ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
+    };
+    let w = p.torque_m / p.gamma_r;
+    let k = p.gamma / p.m;
+    let v_start = (p.v0 * ic.phi0.cos(), p.v0 * ic.phi0.sin());
+    let a = div(v_start, (1.0, w / k));
+    let circle = div(mul(a, ((w * t).cos() - 1.0, (w * t).sin())), (0.0, w));
+    let transient = (1.0 - (-k * t).exp()) / k;
+    let x = ic.r0 * ic.theta0.cos() + circle.0 + (v_start.0 - a.0) * transient;
+    let y = ic.r0 * ic.theta0.sin() + circle.1 + (v_start.1 - a.1) * transient;
+    x.hypot(y)
+}
+
+#[test]
+fn a_swimmer_turned_by_its_internal_torque_without_rotation_circles_as_the_exact_solution() {
+    let p = Params { omega: 0.0, torque_m: 0.1, ..Params::default() };
+    // Swim starts with v = v0 n̂ and φ̇ = M/γ_R (eqs. (5)-(6) at ω = 0)
+    for ic in [
+        Initial { r0: 3.0, theta0: 0.0, phi0: 1.0, init_velocity: InitVelocity::Swim },
+        Initial { r0: 0.5, theta0: 2.0, phi0: -2.5, init_velocity: InitVelocity::Swim },
+    ] {
+        for t_end in [7.3, 40.0] {
+            let exact = turning_swimmer_radius(&p, &ic, t_end);
+            let s = ClassifySettings {
+                t_end,
+                cutoff: 50.0,
+                early: classify::EarlyStop::OFF,
+                ..ClassifySettings::default()
+            };
+            let error = |method, rtol, dt| {
+                let c = classify::classify(&p, &ic, &ClassifySettings { method, rtol, dt, ..s }, 0).unwrap();
+                assert_eq!(c.outcome, Outcome::Confined, "{method:?} T = {t_end}");
+                (c.value - exact).abs()
+            };
+            // the adaptive kernel, from its first step on (the heading turns at once): within
+            // 10 rtol of the exact R(T) (measured: 1.5 to 7 rtol, T = 7.3 and 40), falling with rtol
+            let (loose, tight) = (error(MapMethod::Dopri5, 1e-6, 0.1), error(MapMethod::Dopri5, 1e-10, 0.1));
+            assert!(loose < 1e-5 && tight < 1e-9, "{ic:?} T = {t_end}: DP5 errors {loose:e}, {tight:e}");
+            assert!(tight < loose / 1000.0, "{ic:?} T = {t_end}: DP5 errors {loose:e}, {tight:e}");
+            // RK4 is fourth order: halving dt divides its error by 2⁴ (measured 15.7 to 16.1)
+            let (coarse, fine) = (error(MapMethod::Rk4, 1e-6, 0.01), error(MapMethod::Rk4, 1e-6, 0.005));
+            assert!(
+                coarse < 1e-9 && (14.0..18.0).contains(&(coarse / fine)),
+                "{ic:?} T = {t_end}: RK4 errors {coarse:e}, {fine:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_state_that_overflows_as_it_crosses_the_cut_off_has_failed_not_escaped() {
+    // J = m l²/4 = 1e-104 makes the rotation stiffer than any step: γ_R/J = 1e104, and the
+    // internal torque M = 1e-104 gives φ̈ = 1 at rest. One RK4 step of h = 1 multiplies φ̇ by
+    // about (hγ_R/J)^k at its k-th stage, so φ̈ overflows in the last stage alone. The position
+    // is three stages away from it (φ̇ → n̂ → Ṙ → R) and stays finite: the swimmer, pushed out
+    // by v0 = 2 from R = 4.8 along its heading, is at R ≈ 5.23, past the cut-off, with φ̇ = −∞.
+    // It failed at t = h: a crossing of a state that is not finite is no escape.
+    let p = Params { m: 1.0, l: 2e-52, mu: 0.0, omega: 0.0, v0: 2.0, torque_m: 1e-104, ..Params::default() };
+    assert!(p.validate().is_ok());
+    let s = ClassifySettings {
+        t_end: 1.0,
+        dt: 1.0,
+        cutoff: 5.0,
+        early: classify::EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
+    assert_eq!(s.steps(), (1, 1.0));
+    let ic = Initial { r0: 4.8, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Rest };
+    let sys = Inertial::new(p);
+    let mut y = sys.initial_state(&ic);
+    rk4_step(&sys, &mut y, 1.0);
+    let r = y[0].hypot(y[1]);
+    assert!(r > 5.2 && r < 5.25 && y[5] == f64::NEG_INFINITY, "R = {r}, φ̇ = {}", y[5]);
+    let c = classify::classify(&p, &ic, &s, 0).unwrap();
+    assert_eq!((c.outcome, c.value, c.r_final, c.steps), (Outcome::Failed, 1.0, 0.0, 1));
+    // the batch: a one-cell grid at the same start
+    let g = Grid { nx: 1, ny: 1, r_min: 4.7, r_max: 4.9, phi_min: -0.1, phi_max: 0.1, ..Grid::default() };
+    let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
+    assert_eq!((t.codes[0], t.values[0]), (Outcome::Failed as u8, 1.0));
 }
 
 #[test]

@@ -1195,17 +1195,26 @@ fn a_start_beyond_the_cut_off_has_escaped_at_once_in_both_paths() {
             assert!((c.r_final - 5.5).abs() < 1e-14, "{model:?} θ0 = {theta0}: {}", c.r_final);
         }
     }
-    // batched path: a grid whose upper rows start outside R < 5, the lower ones inside
-    let g = Grid { nx: 4, ny: 10, r_min: 0.0, r_max: 10.0, ..Grid::default() };
-    let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
-    for row in 0..10 {
-        let r = g.r(row);
-        for col in 0..4 {
-            let k = (row * 4 + col) as usize;
-            if r > 5.0 {
-                assert_eq!((t.codes[k], t.values[k]), (Outcome::Escaped as u8, 0.0), "row {row}");
-            } else {
-                assert!(t.values[k] > 0.0, "row {row} col {col}: a start inside runs");
+    // batched path and adaptive kernel: grids whose upper rows start outside R < 5, the lower
+    // ones inside, at three position angles
+    for (theta0, method) in
+        [0.0, FRAC_PI_2, 2.0].into_iter().flat_map(|t| [(t, MapMethod::Rk4), (t, MapMethod::Dopri5)])
+    {
+        let g = Grid { nx: 4, ny: 10, r_min: 0.0, r_max: 10.0, theta0, ..Grid::default() };
+        let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &ClassifySettings { method, ..s }).unwrap();
+        for row in 0..10 {
+            let r = g.r(row);
+            for col in 0..4 {
+                let k = (row * 4 + col) as usize;
+                if r > 5.0 {
+                    assert_eq!(
+                        (t.codes[k], t.values[k]),
+                        (Outcome::Escaped as u8, 0.0),
+                        "{method:?} θ0 = {theta0} row {row}"
+                    );
+                } else {
+                    assert!(t.values[k] > 0.0, "{method:?} θ0 = {theta0} row {row} col {col}: a start inside runs");
+                }
             }
         }
     }

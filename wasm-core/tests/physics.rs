@@ -1300,6 +1300,54 @@ fn a_swimmer_turned_by_its_internal_torque_without_rotation_circles_as_the_exact
 }
 
 #[test]
+fn a_swimmer_that_circles_out_past_a_small_cut_off_and_back_has_escaped_at_its_crossing() {
+    // the exact circle of the turning swimmer (ω = 0, Ω = M/γ_R = 1, radius 0.28) from R = 0.05
+    // reaches R = 0.555 and comes back: with the cut-off at 0.5 (below 1, where R² and R differ
+    // in order) it escaped at its first crossing, though it is inside again at T
+    let p = Params { omega: 0.0, v0: 0.3, torque_m: 0.2, ..Params::default() };
+    let g = Grid {
+        nx: 1,
+        ny: 1,
+        r_min: 0.04,
+        r_max: 0.06,
+        phi_min: FRAC_PI_2 - 0.01,
+        phi_max: FRAC_PI_2 + 0.01,
+        init_velocity: InitVelocity::Swim,
+        ..Grid::default()
+    };
+    let ic = g.initial(0, 0);
+    let s = ClassifySettings {
+        t_end: 6.0,
+        cutoff: 0.5,
+        dt: 0.01,
+        early: classify::EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
+    let radius = |t: f64| turning_swimmer_radius(&p, &ic, t);
+    assert!(radius(s.t_end) < 0.4, "inside again at T: {}", radius(s.t_end));
+    // the first crossing, by bisection on the exact solution (R rises through 0.5 to 0.555 at t = 3)
+    let (mut lo, mut hi) = (0.0, 3.0);
+    assert!(radius(hi) > 0.5);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if radius(mid) > 0.5 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    // the crossing is interpolated linearly in R within the step: h²R''/8 off at most
+    for (method, off) in [(MapMethod::Rk4, 1e-4), (MapMethod::Dopri5, 2e-3)] {
+        let settings = ClassifySettings { method, rtol: 1e-8, ..s };
+        let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &settings).unwrap();
+        assert_eq!(t.codes[0], Outcome::Escaped as u8, "{method:?}");
+        assert!((t.values[0] - lo).abs() < off, "{method:?}: escaped at {}, crossing at {lo}", t.values[0]);
+        let c = classify::classify(&p, &ic, &settings, 0).unwrap();
+        assert_eq!((c.outcome, c.value), (Outcome::Escaped, t.values[0]), "{method:?}: one cell is its map cell");
+    }
+}
+
+#[test]
 fn a_state_that_overflows_as_it_crosses_the_cut_off_has_failed_not_escaped() {
     // J = m l²/4 = 1e-104 makes the rotation stiffer than any step: γ_R/J = 1e104, and the
     // internal torque M = 1e-104 gives φ̈ = 1 at rest. One RK4 step of h = 1 multiplies φ̇ by

@@ -90,7 +90,7 @@ describe('figure bundles', () => {
         expect(command.startsWith('rototaxis ')).toBe(true);
         const printed = execSync(command.replace(/^rototaxis /, `${CLI} `), { encoding: 'utf8', maxBuffer: 1 << 28, shell: '/bin/bash' });
         const want = rows(csv);
-        expect(printed.length).toBe(want.length);
+        expect(printed.length, `${panel}.csv: the length of the command's output`).toBe(want.length);
         expect(printed === want, `${panel}.csv: the command's output differs`).toBe(true);
       }
       // check.sh, as a person runs it, with the CLI on the PATH

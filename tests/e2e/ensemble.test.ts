@@ -91,7 +91,8 @@ describe('the noise ensemble', () => {
     const withCloud = JSON.parse(
       execFileSync('wasm-core/target/release/rototaxis', [...ENSEMBLE_FLAGS, '--cloud', '64'], { encoding: 'utf8', maxBuffer: 1 << 26 }),
     );
-    expect(cloud?.xy).toEqual(withCloud.cloud);
+    // a swimmer is followed no further once it has escaped: null in the CLI's JSON, NaN in the page's
+    expect(cloud?.xy).toEqual((withCloud.cloud as (number | null)[]).map((v) => v ?? Number.NaN));
     // ± 2 standard errors around the MSD and the orientation correlation
     expect(await view.locator('.ensemble-band').count()).toBe(2);
     await page.screenshot({ path: 'test-results/ensemble.png', fullPage: false, clip: box });
@@ -109,7 +110,9 @@ describe('the noise ensemble', () => {
       );
     const shown = await red();
     expect(shown.length).toBe(2);
-    for (const n of shown) expect(n).toBeGreaterThan(64 * 4);
+    // the swimmers still inside the cut-off (an escaped one is followed no further, and leaves
+    // the cloud where it crossed): some red in both frames, none once the cloud is off
+    for (const n of shown) expect(n).toBeGreaterThan(20);
     expect(await page.locator('#frames figure.frame-rest').getAttribute('data-cloud')).toBe('64');
     await page.locator('#frames').screenshot({ path: 'test-results/ensemble-cloud.png' });
     await page.evaluate(() => {
@@ -168,11 +171,11 @@ describe("the paper's claims as gallery links", () => {
     const { page, seen } = await open('?v=1');
     const links = page.locator('ul.claims a');
     expect(await links.count()).toBe(2);
-    // claim 1: noise localizes the swimmer started on α = 0 (half of 512 within the cut-off at T)
+    // claim 1: noise localizes the swimmer started on α = 0 (44 % of 512 within the cut-off at T)
     await Promise.all([page.waitForURL(/ens=1/), links.nth(0).click()]);
     await waitIdle(page, 120_000);
     const summary = await page.locator('.ensemble-summary').textContent();
-    expect(summary).toContain('512 / 512 swimmers · confined at T: 49.8 %');
+    expect(summary).toContain('512 / 512 swimmers · confined at T: 44.3 %');
     expect(await page.locator('#view-ensemble').isVisible()).toBe(true);
     // and the fraction against D_r: none localise without noise, more and more with it
     const sweep = page.locator('svg.ensemble-sweep');
@@ -192,11 +195,11 @@ describe("the paper's claims as gallery links", () => {
     await waitIdle(page, 60_000);
     await Promise.all([page.waitForURL(/ens=1/), page.locator('ul.claims a').nth(1).click()]);
     await waitIdle(page, 120_000);
-    expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.38');
+    expect(await page.locator('.ensemble-summary').textContent()).toContain('confined at T: 0.0 % · mean first-passage time 9.39');
     // and beside the noise-free map, the probability over 16 realisations: what the caption says
     expect(await page.locator('#probabilitymap').isVisible()).toBe(true);
     expect(await page.locator('.probability-summary').textContent()).toBe(
-      'K = 16: 2.8 % of the cells undecided (0 < P < 1), 100.0 % of those on a noise-free wall; 0.2 % change fate',
+      'K = 16: 2.7 % of the cells undecided (0 < P < 1), 100.0 % of those on a noise-free wall; 0.3 % change fate',
     );
     expect(seen.consoleErrors).toEqual([]);
     await page.close();

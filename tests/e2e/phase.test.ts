@@ -84,6 +84,49 @@ describe('the map computed in the workers', () => {
   }
 });
 
+describe('a light, stiff swimmer (issue #29)', () => {
+  const native = (flags: string[]) =>
+    JSON.parse(execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', ...flags], { encoding: 'utf8', maxBuffer: 1 << 26 }));
+
+  it('gets the converged map, not a blow-up counted as escapes, and the caption says the step', async () => {
+    // m = 0.02, γ_R = 0.557: γ_R/J = 111, where RK4 at the old dt = 0.09 painted every cell
+    // escaped by t = 0.1 while the swimmer stays at R ≈ 16
+    const page = await open('?v=1&m=0.02&gr=0.557&res=24&play=0');
+    const ref = native(['--m', '0.02', '--gamma-r', '0.557', '--nx', '24', '--ny', '24']);
+    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[] } } }).__rototaxis.mapData());
+    expect(data.codes).toEqual(ref.codes);
+    const confined = Number(await page.getAttribute('#phasemap', 'data-confined'));
+    expect(confined).toBeCloseTo(ref.confined_fraction, 12);
+    expect(confined).toBeGreaterThan(0.9);
+    // the caption, on screen under the map, states the step the core took
+    const caption = page.locator('#phasemap .map-integration');
+    expect(await caption.isVisible()).toBe(true);
+    const used = ref.settings.integration.used as number;
+    expect(await caption.textContent()).toBe(`ETDRK4, dt = ${Number(used.toPrecision(3))} (0.09 in units of the fastest turning rate)`);
+    const [mapBox, captionBox] = [await page.locator('#phasemap canvas').boundingBox(), await caption.boundingBox()];
+    expect(captionBox!.y).toBeGreaterThan(mapBox!.y + mapBox!.height - 1);
+    expect(await page.locator('#phasemap .map-failed').isVisible()).toBe(false);
+    await page.close();
+  });
+
+  it('says when the stability limit, not the accuracy step, set the step', async () => {
+    // a heavy swimmer with a weak rotational friction at ω = 3 and a cut-off of 500: the
+    // torque's frequency at the cut-off limits ETDRK4 below the accuracy step
+    const page = await open('?v=1&pu=0&m=2&g=0.5&v0=2&gr=0.01&l=3&w=3&cut=500&mapT=20&res=16&play=0');
+    const ref = native(['--m', '2', '--gamma', '0.5', '--v0', '2', '--gamma-r', '0.01', '--l', '3', '--omega', '3', '--cutoff', '500', '--t', '20', '--nx', '16', '--ny', '16']);
+    const { used, limit, accuracy } = ref.settings.integration;
+    expect(used).toBe(limit);
+    expect(limit).toBeLessThan(accuracy);
+    expect(await page.getAttribute('#phasemap', 'data-dt-limited')).toBe('true');
+    expect(Number(await page.getAttribute('#phasemap', 'data-dt'))).toBe(used);
+    expect(await page.textContent('#phasemap .map-integration')).toContain('the stability limit at these parameters');
+    const data = await page.evaluate(() => (window as unknown as { __rototaxis: { mapData: () => { codes: number[] } } }).__rototaxis.mapData());
+    expect(data.codes).toEqual(ref.codes);
+    await page.screenshot({ path: 'test-results/map-step-limited.png' });
+    await page.close();
+  });
+});
+
 describe('the WASM kernel control', () => {
   it('reloads the page with the new build, every other setting kept', async () => {
     const page = await open('?v=1&m=0.17&res=16&play=0');

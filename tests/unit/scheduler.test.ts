@@ -278,6 +278,20 @@ describe('TileCache', () => {
     expect(c.get('a')).toBeDefined();
     expect(c.size).toBe(3);
   });
+
+  it('counts every array of a tile, and gives all of it back when the tile is dropped', () => {
+    // a 16 × 16 tile as a worker sends it: codes, values, and its 16 centres in φ and in R
+    const tile = () => ({ codes: new Uint8Array(256), values: new Float64Array(256), phis: new Float64Array(16), radii: new Float64Array(16) });
+    const bytes = 256 + 8 * 256 + 8 * 16 + 8 * 16;
+    const c = new TileCache(2 * bytes);
+    c.set('a', tile());
+    c.set('b', tile());
+    expect(c.byteCount).toBe(2 * bytes);
+    // a third drops the first; what is held stays the two tiles' bytes, never drifts upwards
+    for (let k = 0; k < 50; k++) c.set(`t${k}`, tile());
+    expect(c.size).toBe(2);
+    expect(c.byteCount).toBe(2 * bytes);
+  });
 });
 
 describe('levels(res)', () => {

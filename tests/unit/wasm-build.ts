@@ -75,14 +75,19 @@ export function testBuild(file: string, simd128: boolean): void {
   });
 
   describe('TileRun (WASM) and `rototaxis phase-diagram` (native)', () => {
-    // the maps' default (RK4 at the core's step, the settled-cell certificate firing at m = 0.2),
-    // brute force's step, and the per-lane adaptive kernel
+    // the maps' default (ETDRK4 at the core's step, the settled-cell certificate firing at
+    // m = 0.2), brute force's step, classical RK4, the per-lane adaptive kernel, and ETDRK4 at the
+    // sliders' stiffest corner (γ_R/J = 2e5)
+    const corner = { m: 0.01, gamma: 5, gamma_r: 5, l: 0.1, omega: 3, v0: 10 };
+    const cornerFlags = ['--m', '0.01', '--gamma', '5', '--gamma-r', '5', '--l', '0.1', '--omega', '3', '--v0', '10'];
     it.each([
-      { label: 'the default integration', settings: {}, flags: [] as string[] },
-      { label: 'RK4 at dt = 0.025', settings: { dt: 0.025 }, flags: ['--dt', '0.025'] },
-      { label: 'DP5 per lane', settings: { method: 'dopri5' }, flags: ['--method', 'dopri5'] },
-    ])('give bit-identical codes and values on a Fig. 4 grid: $label', ({ settings, flags }) => {
-      const params = { ...fig5, m: 0.2, gamma_r: 0.2 };
+      { label: 'the default integration', settings: {}, flags: [] as string[], at: {} },
+      { label: 'ETDRK4 at dt = 0.025', settings: { dt: 0.025 }, flags: ['--dt', '0.025'], at: {} },
+      { label: 'classical RK4', settings: { method: 'rk4' }, flags: ['--method', 'rk4'], at: {} },
+      { label: 'DP5 per lane', settings: { method: 'dopri5' }, flags: ['--method', 'dopri5'], at: {} },
+      { label: 'ETDRK4 at the stiffest corner', settings: {}, flags: cornerFlags, at: corner },
+    ])('give bit-identical codes and values on a Fig. 4 grid: $label', ({ settings, flags, at }) => {
+      const params = { ...fig5, m: 0.2, gamma_r: 0.2, ...at };
       const grid = { nx: 24, ny: 16, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };
       const tile = new TileRun(
         JSON.stringify(params),
@@ -93,7 +98,9 @@ export function testBuild(file: string, simd128: boolean): void {
       let chunks = 0;
       while (!tile.run(5_000)) chunks++;
       expect(chunks).toBeGreaterThan(2);
-      const native = cli(['phase-diagram', '--m', '0.2', '--gamma-r', '0.2', '--nx', '24', '--ny', '16', '--t', '100', '--cutoff', '50', ...flags]);
+      const point = 'm' in at ? [] : ['--m', '0.2', '--gamma-r', '0.2'];
+      const native = cli(['phase-diagram', ...point, '--nx', '24', '--ny', '16', '--t', '100', '--cutoff', '50', ...flags]);
+      expect(native.codes).not.toContain(2);
       expect(Array.from(tile.codes())).toEqual(native.codes);
       const values = native.values as number[];
       for (const [k, v] of Array.from(tile.values()).entries()) expect(v, `cell ${k}`).toBe(values[k]);

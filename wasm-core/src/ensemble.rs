@@ -10,10 +10,14 @@
 //! index order: the result does not depend on how the swimmers are cut into chunks or threads,
 //! and is the same bits natively and in WASM (libm, no fused multiply-add).
 
-use crate::integrate::heun_step;
-use crate::models::{Inertial, Overdamped, System};
+use crate::classify::MapModel;
+use crate::integrate::etd::Layer;
+use crate::integrate::{exp_heun_step, ExpHeunCoeffs};
+use crate::models::{Inertial, Overdamped, Relative};
 use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::physical::{Bounds, Start};
 use crate::rng::Rng;
+use crate::step_limit::{Scheme, StepChoice};
 use serde::{Deserialize, Serialize};
 
 /// How an ensemble is run.
@@ -102,10 +106,36 @@ impl EnsembleSettings {
         Ok(())
     }
 
-    /// Heun steps between two samples: the interval T/(S − 1) cut into steps of at most dt.
+    /// Steps between two samples: the interval T/(S − 1) cut into steps of at most dt.
     pub fn steps_per_sample(&self) -> u64 {
+        self.steps_per_sample_at(self.dt)
+    }
+
+    fn steps_per_sample_at(&self, dt: f64) -> u64 {
         let interval = self.t_end / (self.samples - 1) as f64;
-        (interval / self.dt - 1e-9).ceil().max(1.0) as u64
+        (interval / dt - 1e-9).ceil().max(1.0) as u64
+    }
+
+    /// The radius up to which the step is kept stable: the cut-off, or without one the page's
+    /// escape radius max(100, 20 R_int) (a swimmer past it without a cut-off has failed).
+    pub fn limit_radius(&self, ic: &Initial) -> f64 {
+        self.cutoff.unwrap_or_else(|| crate::trajectory::default_limit_radius(ic) + self.spread_r)
+    }
+
+    /// The step the swimmers take: dt, or the stability limit of the stochastic scheme there
+    /// (the exponential Heun step; Heun's on the overdamped model), step_limit.rs.
+    pub fn step(&self, p: &Params, ic: &Initial) -> StepChoice {
+        self.step_at(p, ic, 0.0)
+    }
+
+    /// The step of a swimmer whose start spins faster than ω_M by `start_spin`.
+    pub fn step_at(&self, p: &Params, ic: &Initial, start_spin: f64) -> StepChoice {
+        StepChoice::new(p, self.model, self.limit_radius(ic), Scheme::ExpHeun, self.dt, start_spin)
+    }
+
+    /// Steps between two samples at the step the swimmers take.
+    pub fn steps_per_sample_for(&self, p: &Params, ic: &Initial) -> u64 {
+        self.steps_per_sample_at(self.step(p, ic).used)
     }
 }
 
@@ -114,14 +144,19 @@ impl EnsembleSettings {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EnsembleStats {
     pub times: Vec<f64>,
-    /// mean over swimmers of |R(t) − R(0)|²
-    pub msd: Vec<f64>,
+    /// mean of |R(t) − R(0)|² over the swimmers inside the cut-off at t (an escaped swimmer is
+    /// followed no further); null where none is
+    #[cfg_attr(feature = "ts", ts(type = "Array<number | null>"))]
+    pub msd: Series,
     /// its standard error (the sample's standard deviation over √n)
-    pub msd_se: Vec<f64>,
-    /// mean of cos(φ(t) − φ(0))
-    pub orientation_correlation: Vec<f64>,
+    #[cfg_attr(feature = "ts", ts(type = "Array<number | null>"))]
+    pub msd_se: Series,
+    /// mean of cos(φ(t) − φ(0)) over the same swimmers
+    #[cfg_attr(feature = "ts", ts(type = "Array<number | null>"))]
+    pub orientation_correlation: Series,
     /// its standard error
-    pub orientation_se: Vec<f64>,
+    #[cfg_attr(feature = "ts", ts(type = "Array<number | null>"))]
+    pub orientation_se: Series,
     /// the fraction of swimmers that have not passed the cut-off by t
     pub confined_fraction: Vec<f64>,
     pub r_histogram: Histogram,
@@ -200,11 +235,13 @@ impl Sums {
             self.failed += 1;
             return;
         }
-        for (k, (d2, c)) in w.d2.iter().zip(&w.cos).enumerate() {
+        // an escaped swimmer counts in the moments up to its passage: at each sample the moments
+        // are over the swimmers still inside, as many as `confined` counts
+        let passed_at = w.passage.map(|(sample, _)| sample).unwrap_or(usize::MAX);
+        for (k, (d2, c)) in w.d2.iter().zip(&w.cos).enumerate().take(passed_at) {
             self.d2[k].add(*d2);
             self.cos[k].add(*c);
         }
-        let passed_at = w.passage.map(|(sample, _)| sample).unwrap_or(usize::MAX);
         for (k, c) in self.confined.iter_mut().enumerate() {
             if k < passed_at {
                 *c += 1;
@@ -288,8 +325,16 @@ impl Block {
         if self.r_end.len() as u64 != self.counted {
             return Err(bad("an R(T) per counted swimmer"));
         }
+        if self.confined.iter().any(|&c| c as u64 > self.counted) {
+            return Err(bad("at most the counted swimmers inside the cut-off at each sample"));
+        }
+        // the moments at sample k are over the swimmers still inside then (`Sums::add`)
         let moments = |mean: &[f64], m2: &[f64]| {
-            mean.iter().zip(m2).map(|(&mean, &m2)| Moments { n: self.counted, mean, m2 }).collect()
+            mean.iter()
+                .zip(m2)
+                .zip(&self.confined)
+                .map(|((&mean, &m2), &n)| Moments { n: n as u64, mean, m2 })
+                .collect()
         };
         Ok(Sums {
             d2: moments(&self.msd_mean, &self.msd_m2),
@@ -305,6 +350,32 @@ impl Block {
 }
 
 /// JSON has no NaN: a non-finite number is written as null and read back as NaN.
+/// A statistic per sample, NaN where it has no value (no swimmer inside the cut-off), written as
+/// null in JSON. It reads as the Vec of its values.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Series(pub Vec<f64>);
+
+impl std::ops::Deref for Series {
+    type Target = Vec<f64>;
+    fn deref(&self) -> &Vec<f64> {
+        &self.0
+    }
+}
+
+impl<'a> IntoIterator for &'a Series {
+    type Item = &'a f64;
+    type IntoIter = std::slice::Iter<'a, f64>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.iter()
+    }
+}
+
+impl Serialize for Series {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        nan_as_null::serialize(&self.0, s)
+    }
+}
+
 mod nan_as_null {
     use serde::{Deserialize, Deserializer, Serializer};
 
@@ -335,6 +406,14 @@ impl EnsembleRun {
         p.validate()?;
         ic.validate()?;
         s.validate()?;
+        let steps = s.steps_per_sample_for(p, ic) as f64 * (s.samples - 1) as f64 * s.n as f64;
+        if steps > 1e12 {
+            return Err(FieldError {
+                field: "n",
+                value: s.n.to_string(),
+                allowed: "at most 1e12 swimmer-steps at the step these parameters allow: fewer swimmers, a shorter t or a smaller cut-off",
+            });
+        }
         let k = s.samples as usize;
         let mut done = Sums::new(k);
         done.r_end.reserve(s.n as usize);
@@ -411,8 +490,10 @@ impl EnsembleRun {
         let nf = n.max(1) as f64;
         let samples = self.s.samples as usize;
         let times = (0..samples).map(|k| self.s.t_end * k as f64 / (samples - 1) as f64).collect();
-        let means = |m: &[Moments]| m.iter().map(|x| x.mean).collect::<Vec<f64>>();
-        let errors = |m: &[Moments]| m.iter().map(Moments::standard_error).collect::<Vec<f64>>();
+        // a sample with no swimmer inside has no moments: NaN, null in JSON
+        let known = |m: &Moments, x: f64| if m.n > 0 { x } else { f64::NAN };
+        let means = |m: &[Moments]| Series(m.iter().map(|x| known(x, x.mean)).collect());
+        let errors = |m: &[Moments]| Series(m.iter().map(|x| known(x, x.standard_error())).collect());
         EnsembleStats {
             times,
             msd: means(&sums.d2),
@@ -546,19 +627,30 @@ struct Swimmer {
     xy: Vec<f64>,
 }
 
-fn path<S: System<N>, const N: usize>(
+/// One swimmer's run: state y (in the variables of `sys`), `origin` its start for the bounds.
+#[allow(clippy::too_many_arguments)] // the run's parts, as `swimmer` hands them over
+fn path<S: MapModel<N>, const N: usize>(
     sys: &S,
     mut y: [f64; N],
+    origin: Start,
     at: Layout,
     s: &EnsembleSettings,
+    step: &StepChoice,
+    bounds: &Bounds,
+    limit_radius: f64,
     rng: &mut Rng,
     keep: bool,
 ) -> Swimmer {
     let samples = s.samples as usize;
-    let per = s.steps_per_sample();
+    let per = s.steps_per_sample_at(step.used);
     let h = s.t_end / ((samples - 1) as u64 * per) as f64;
+    let rates = sys.rates();
+    let co: [ExpHeunCoeffs; N] = std::array::from_fn(|i| ExpHeunCoeffs::new(rates[i], h));
+    // an exponential scheme takes its first interval in graded sub-steps (etd::Layer)
+    let layer = rates.iter().any(|&r| r > 0.0).then(|| Layer::new(sys, h));
     let (x0, y0, phi0) = (y[at.x], y[at.y], y[at.phi]);
     let rc2 = s.cutoff.map(|c| c * c);
+    let lim2 = limit_radius * limit_radius;
     let mut w = Swimmer {
         d2: vec![0.0; samples],
         cos: vec![0.0; samples],
@@ -574,23 +666,46 @@ fn path<S: System<N>, const N: usize>(
     }
     let r2_start = x0 * x0 + y0 * y0;
     if rc2.is_some_and(|c| r2_start > c) {
+        // escaped at t = 0: in no statistic but the passages and R(T)
         w.passage = Some((0, 0.0));
+        return w;
     }
     let mut r2_prev = r2_start;
     for k in 1..samples {
         for j in 0..per {
-            heun_step(sys, &mut y, h, rng);
+            match &layer {
+                Some(l) if k == 1 && j == 0 => l.exp_heun(sys, &mut y, rng),
+                _ => exp_heun_step(sys, &co, &mut y, h, rng),
+            }
             w.steps += 1;
             let r2 = y[at.x] * y[at.x] + y[at.y] * y[at.y];
             if w.passage.is_none() {
                 if let Some(c2) = rc2 {
                     if r2 > c2 {
+                        // a passage counts only from a state the equations can reach (physical.rs)
+                        if !sys.physical(bounds, &origin, &y, r2.sqrt(), r2_prev.sqrt(), h) {
+                            w.finite = false;
+                            return w;
+                        }
                         // the crossing, interpolated linearly in R within the step
                         let (a, b, c) = (r2_prev.sqrt(), r2.sqrt(), c2.sqrt());
                         let t = ((k - 1) as u64 * per + j) as f64 * h + h * (c - a) / (b - a);
                         w.passage = Some((k, t));
+                        // an escaped swimmer is followed no further: past the cut-off its step is
+                        // not stable (step_limit.rs holds it to R ≤ R_c), and the statistics at t
+                        // are those of the swimmers still inside (docs/physics.md, "Noise")
+                        w.r_end = b;
+                        if keep {
+                            (w.xy[2 * k], w.xy[2 * k + 1]) = (y[at.x], y[at.y]);
+                        }
+                        return w;
                     }
                 }
+            }
+            // without a cut-off, a swimmer past the radius its step is stable to has failed
+            if rc2.is_none() && r2 > lim2 {
+                w.finite = false;
+                return w;
             }
             r2_prev = r2;
         }
@@ -666,14 +781,22 @@ impl EnsembleRun {
         let mut rng = Rng::stream(self.p.seed, k as u64);
         let ic = start_of(&self.ic, &self.s, &mut rng);
         let keep = k < self.s.cloud;
+        let limit = self.s.limit_radius(&self.ic);
+        let bounds = Bounds::new(&self.p, self.s.model, limit);
+        let step = self.s.step(&self.p, &self.ic);
         match self.s.model {
             ModelKind::Inertial => {
-                let sys = Inertial::new(self.p);
-                path(&sys, sys.initial_state(&ic), ix_inertial(), &self.s, &mut rng, keep)
+                let u0 = Inertial::new(self.p).initial_state(&ic);
+                let origin = bounds.start(&u0);
+                let step = self.s.step_at(&self.p, &self.ic, origin.spin);
+                let sys = Relative::new(&self.p, step.used);
+                let y0 = sys.from_rest(&u0);
+                path(&sys, y0, origin, ix_inertial(), &self.s, &step, &bounds, limit, &mut rng, keep)
             }
             ModelKind::Overdamped => {
                 let sys = Overdamped::new(self.p);
-                path(&sys, sys.initial_state(&ic), ix_overdamped(), &self.s, &mut rng, keep)
+                let y0 = sys.initial_state(&ic);
+                path(&sys, y0, Start::default(), ix_overdamped(), &self.s, &step, &bounds, limit, &mut rng, keep)
             }
         }
     }

@@ -5,8 +5,10 @@
 pub mod integrate;
 pub mod models;
 pub mod params;
+pub mod physical;
 pub mod rng;
 pub mod schema;
+pub mod step_limit;
 pub mod trajectory;
 
 pub use params::{FieldError, InitVelocity, Initial, ModelKind, Params};

@@ -323,41 +323,182 @@ pub fn re_lambda_star(p: &Params, branch: Branch, m: f64) -> Option<f64> {
     lambda_star(&eigenvalues(&linear_matrix(&q, &c))?).map(|l| l.re)
 }
 
-/// A mass where Re λ* of a branch crosses zero.
+/// A mass where a branch changes stability as m increases: Re λ* of eq. (23) crosses zero, or a
+/// stable branch is born or dies (B± are born and die together where g of eq. 22 first touches
+/// zero, `b_pair_edges`).
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Transition {
     pub branch: Branch,
     pub m: f64,
-    /// as m increases: "stabilizes" (Re λ* goes from + to −) or "destabilizes"
+    /// as m increases: "stabilizes" (the branch is stable above m: Re λ* goes from + to −, or a
+    /// branch is born stable) or "destabilizes" (stable below m only)
     #[cfg_attr(feature = "ts", ts(type = "'stabilizes' | 'destabilizes'"))]
     pub direction: &'static str,
+    /// "crossing": Re λ* = 0 at m; "birth" or "death": the branch appears or vanishes at m, stable
+    #[cfg_attr(feature = "ts", ts(type = "'crossing' | 'birth' | 'death'"))]
+    pub kind: &'static str,
 }
 
-/// Every m in [m_min, m_max] where Re λ* of a branch crosses zero: a scan of `n` masses,
-/// then bisection of each sign change to full precision.
+/// Where B± exist as m varies (the other parameters fixed): for m in (0, M1) ∪ (M2, ∞), and
+/// nowhere else; `Some((M1, M2))` when the two intervals leave a gap (M1 < M2: the pair dies at
+/// M1 and is born again at M2 as m increases), `None` when they exist for every m > 0 or never
+/// (κ0 ≤ 0, v0 = 0 or ω = 0; `exist_anywhere`).
+///
+/// Why: with κ0 = c m (c = μ̃ l ω²/(2γ_R)) and A = γ² v0 c, B± exist at m exactly where some w has
+/// φ(w, m) = m² w⁴ − A m + γ²(w − ω)² < 0 (eq. 22 with R0² = v0/κ0). For a given w that is an
+/// interval of m, (m₋(w), m₊(w)), nonempty where 2 w² |w − ω| < γ v0 c =: 2a. The set W of such w
+/// is one interval around [0, ω] when a ≥ 4|ω|³/27 (the largest w²|w − ω| between 0 and ω), and
+/// otherwise two: W₀ around 0 and W_ω around ω. The union of the intervals over a connected set of
+/// w is one interval: over W_ω it starts at m → 0 (m₋ → 0 as w → ω), over W₀ it runs to m → ∞
+/// (m₊ → ∞ as w → 0). So B± exist on (0, M1) ∪ (M2, ∞) with M1 = sup over W_ω of m₊ and
+/// M2 = inf over W₀ of m₋. Each is found by bisection in m of a predicate that is monotone by the
+/// argument — "some w in W_ω (W₀) has φ < 0" — and φ is convex in w (∂²φ/∂w² = 12m²w² + 2γ² > 0),
+/// so its minimum over a w-interval is found by bisection of ∂φ/∂w. No scan: no window is missed.
+pub fn b_pair_edges(p: &Params) -> Option<(f64, f64)> {
+    let w = p.omega.abs();
+    let c = p.mu * p.l * p.omega * p.omega / (2.0 * p.gamma_r);
+    if !(c > 0.0) || !(p.v0 > 0.0) || !(w > 0.0) {
+        return None;
+    }
+    let a = 0.5 * p.gamma * p.v0 * c;
+    if !(a < 4.0 * w * w * w / 27.0) {
+        return None;
+    }
+    // the edges of W: where w²|w − ω| = a, on each side of 0, 2ω/3 and ω (with ω > 0: the mirror
+    // image w ↦ −w, ω ↦ −ω changes nothing here)
+    let cubic = |x: f64| x * x * (x - w).abs() - a;
+    let w0 = (bisect(cubic, -w.max(1.0) * 1e3, 0.0), bisect(cubic, 0.0, 2.0 * w / 3.0));
+    let ww = (bisect(cubic, 2.0 * w / 3.0, w), bisect(cubic, w, w + w.max(1.0) * 1e3));
+    let (g2, big_a) = (p.gamma * p.gamma, p.gamma * p.gamma * p.v0 * c);
+    let phi = |x: f64, m: f64| m * m * x.powi(4) - big_a * m + g2 * (x - w) * (x - w);
+    // the smallest φ over [lo, hi] at m: φ is convex in w
+    let min_phi = |lo: f64, hi: f64, m: f64| {
+        let d = |x: f64| 4.0 * m * m * x.powi(3) + 2.0 * g2 * (x - w);
+        let x = if d(lo) >= 0.0 {
+            lo
+        } else if d(hi) <= 0.0 {
+            hi
+        } else {
+            bisect(d, lo, hi)
+        };
+        phi(x, m)
+    };
+    // M1: the largest m with some w in W_ω giving φ < 0; M2: the smallest with some w in W₀
+    let exists_near_omega = |m: f64| min_phi(ww.0, ww.1, m) < 0.0;
+    let exists_near_zero = |m: f64| min_phi(w0.0, w0.1, m) < 0.0;
+    let m1 = edge_of(exists_near_omega, true)?;
+    let m2 = edge_of(exists_near_zero, false)?;
+    (m1 < m2).then_some((m1, m2))
+}
+
+/// The edge of a set of masses that is (0, M) (`below` true) or (M, ∞): M by bisection in log m
+/// over [1e-12, 1e12], or None when the predicate holds at neither end of its own side.
+fn edge_of(holds: impl Fn(f64) -> bool, below: bool) -> Option<f64> {
+    let (mut lo, mut hi) = (1e-12_f64, 1e12_f64);
+    if holds(lo) != below || holds(hi) == below {
+        return None;
+    }
+    for _ in 0..200 {
+        let mid = (lo * hi).sqrt();
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if holds(mid) == below {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some((lo * hi).sqrt())
+}
+
+/// Re λ* at a scan point, or None where the branch does not exist there.
+type Sample = (f64, Option<f64>);
+
+/// The sign changes of Re λ* of one branch on [a, b], where it exists throughout: a scan of
+/// `n` masses, each gap between neighbours split again (to depth 12) where Re λ* could reach zero
+/// inside it — where its smaller end is within twice the neighbouring slopes times the gap — then
+/// bisection of every sign change to full precision.
+fn crossings(p: &Params, branch: Branch, a: f64, b: f64, n: usize) -> Vec<(f64, bool)> {
+    let re = |m: f64| re_lambda_star(p, branch, m);
+    let samples: Vec<Sample> = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).map(|m| (m, re(m))).collect();
+    let mut out = Vec::new();
+    for (i, w) in samples.windows(2).enumerate() {
+        let slope = |j: usize| match (samples.get(j), samples.get(j + 1)) {
+            (Some(&(m0, Some(r0))), Some(&(m1, Some(r1)))) => ((r1 - r0) / (m1 - m0)).abs(),
+            _ => 0.0,
+        };
+        let s = slope(i.saturating_sub(1)).max(slope(i)).max(slope(i + 1));
+        split(&re, w[0], w[1], s, 12, &mut out);
+    }
+    out
+}
+
+/// One gap of the scan: a sign change is bisected; a gap where Re λ* could reach zero unseen is
+/// split in two.
+fn split(re: &impl Fn(f64) -> Option<f64>, x: Sample, y: Sample, slope: f64, depth: u32, out: &mut Vec<(f64, bool)>) {
+    let ((m0, Some(r0)), (m1, Some(r1))) = (x, y) else { return };
+    if (r0 < 0.0) != (r1 < 0.0) {
+        let ms = bisect(|m| re(m).unwrap_or(f64::NAN), m0, m1);
+        out.push((ms, r0 > 0.0));
+        return;
+    }
+    if depth > 0 && r0.abs().min(r1.abs()) < 2.0 * slope * (m1 - m0) {
+        let mid = 0.5 * (m0 + m1);
+        let z = (mid, re(mid));
+        split(re, x, z, slope, depth - 1, out);
+        split(re, z, y, slope, depth - 1, out);
+    }
+}
+
+/// Every m in [m_min, m_max] where a branch changes stability: Re λ* crossing zero (a scan of `n`
+/// masses refined where Re λ* nears zero, then bisection to full precision), and the births and
+/// deaths of B± (found exactly, `b_pair_edges`) where the branch appears or vanishes stable.
+/// Sorted by m.
 pub fn transitions(p: &Params, m_min: f64, m_max: f64, n: usize) -> Result<Vec<Transition>, FieldError> {
     p.validate()?;
     check_range("m_min", m_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
     check_range("m_max", m_max, m_min, 1e3, true, "a finite number in (m_min, 1000]")?;
     let n = n.clamp(8, 100_000);
     let mut out = Vec::new();
-    let branches: &[Branch] = if p.torque_m == 0.0 { &[Branch::A, Branch::BMinus, Branch::BPlus] } else { &[] };
-    for &branch in branches {
-        let mut prev: Option<(f64, f64)> = None;
-        for i in 0..=n {
-            let m = m_min + (m_max - m_min) * i as f64 / n as f64;
-            let cur = re_lambda_star(p, branch, m).map(|re| (m, re));
-            if let (Some((m0, r0)), Some((m1, r1))) = (prev, cur) {
-                if (r0 < 0.0) != (r1 < 0.0) {
-                    let f = |m: f64| re_lambda_star(p, branch, m).unwrap_or(f64::NAN);
-                    let ms = bisect(f, m0, m1);
-                    let direction = if r0 > 0.0 { "stabilizes" } else { "destabilizes" };
-                    out.push(Transition { branch, m: ms, direction });
-                }
+    if p.torque_m != 0.0 {
+        return Ok(out);
+    }
+    let cross = |branch: Branch, a: f64, b: f64, out: &mut Vec<Transition>| {
+        for (m, stabilizes) in crossings(p, branch, a, b, n) {
+            let direction = if stabilizes { "stabilizes" } else { "destabilizes" };
+            out.push(Transition { branch, m, direction, kind: "crossing" });
+        }
+    };
+    cross(Branch::A, m_min, m_max, &mut out);
+    // B±: where they exist within [m_min, m_max], and each edge of that where they appear or vanish
+    let edges = b_pair_edges(p);
+    let spans: Vec<(f64, f64)> = match edges {
+        Some((m1, m2)) => [(m_min, m1.min(m_max)), (m2.max(m_min), m_max)].into_iter().filter(|(a, b)| a < b).collect(),
+        None if exist_anywhere(p) => vec![(m_min, m_max)],
+        None => Vec::new(),
+    };
+    for branch in [Branch::BMinus, Branch::BPlus] {
+        for &(a, b) in &spans {
+            cross(branch, a, b, &mut out);
+        }
+        if let Some((m1, m2)) = edges {
+            // just inside each edge, relative 1e-9: at the edge itself B± meet (a double root)
+            let stable_at = |m: f64| re_lambda_star(p, branch, m).is_some_and(|r| r < 0.0);
+            if m1 > m_min && m1 < m_max && stable_at(m1 * (1.0 - 1e-9)) {
+                out.push(Transition { branch, m: m1, direction: "destabilizes", kind: "death" });
             }
-            prev = cur;
+            if m2 > m_min && m2 < m_max && stable_at(m2 * (1.0 + 1e-9)) {
+                out.push(Transition { branch, m: m2, direction: "stabilizes", kind: "birth" });
+            }
         }
     }
+    out.sort_by(|a, b| a.m.total_cmp(&b.m));
     Ok(out)
+}
+
+/// Whether B± exist for any m: κ0 > 0 (μ̃ > 0), v0 > 0 and ω ≠ 0 (then for all m near 0).
+pub fn exist_anywhere(p: &Params) -> bool {
+    p.mu > 0.0 && p.v0 > 0.0 && p.omega != 0.0
 }

@@ -66,6 +66,12 @@ impl InertialCoeffs {
         }
     }
 
+    /// The decay rates of the friction terms, the linear part that the exponential schemes solve
+    /// exactly (integrate/etd.rs): γ/m on the velocity, γ_R/J on φ̇.
+    pub fn rates(&self) -> (f64, f64) {
+        (self.gm, self.b)
+    }
+
     /// The accelerations (v̇x, v̇y, φ̈); the batched tile kernel uses exactly this arithmetic.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)] // the state's scalars, kept apart so the batched kernel can share it
@@ -136,6 +142,177 @@ impl System<8> for Inertial {
     }
 }
 
+/// eqs. (1)–(2) as they are, without a linear part: the exponential schemes are then classical
+/// RK4 and Heun (the maps' `rk4` method), with the heading projected after a deterministic step.
+impl crate::integrate::Split<8> for Inertial {
+    fn rates(&self) -> [f64; 8] {
+        [0.0; 8]
+    }
+
+    #[inline(always)]
+    fn nonlinear(&self, u: &[f64; 8], du: &mut [f64; 8]) {
+        self.rhs(u, du)
+    }
+
+    #[inline(always)]
+    fn project(&self, u: &mut [f64; 8]) {
+        self.resync(u)
+    }
+}
+
+/// eqs. (1)–(2) in the variables of the exponential schemes (integrate/etd.rs): the state
+/// [x, y, ux, uy, φ, φ̇, cos φ, sin φ] carries, in place of the velocity v, its difference from the
+/// overdamped velocity of eq. (5), u = v − v0 n̂ − ω × R. Eq. (1) then reads
+///   u̇ = −(γ/m) u − v0 ṅ − ω × v,   ṅ = φ̇ (−sin φ, cos φ),   v = u + v0 n̂ + ω × R,
+/// whose only large coefficient, γ/m, multiplies u: the friction is the linear part, and what is
+/// left moves on the time scales of ω, φ̇ and the torque whatever the mass. (Split on v instead,
+/// the forcing (γ/m)(v0 n̂ + ω × R) grows like 1/m, and ETDRK4's stages lag it: in the stiff limit
+/// the slow motion is then integrated to first order only, a spurious outward drift of ω²h/6.)
+/// Eq. (2) likewise: in place of φ̇ the state carries ψ = φ̇ − ω_M + c p, with ω_M = ω + M/γ_R,
+/// p = R sin(θ − φ) = y cos φ − x sin φ and c = kj/(b + 1/h) (kj = (m/2)μ̃lω²/J, b = γ_R/J). For
+/// any constant c, eq. (2) reads ψ̇ = −b ψ + (b c − kj) p + c ṗ. Where the rotation is stiff
+/// (b h ≫ 1) c → κ0 = kj/b and ψ is φ̇'s departure from the overdamped spin of eq. (6), which its
+/// forcing then hardly moves; where it is not (b h ≪ 1) c → 0 and ψ ≈ φ̇ − ω_M, eq. (2) as it is.
+/// (With φ̇ itself the stages lag the slaved spin ω_M − κ0 p: second order in the stiff limit, an
+/// escape time 0.5 early at the domain study's d132.) h is the run's step: any c is exact.
+#[derive(Debug, Clone, Copy)]
+pub struct Relative {
+    pub p: Params,
+    pub c: InertialCoeffs,
+    pub v0: f64,
+    /// ω_M = ω + M/γ_R and the c of ψ = φ̇ − ω_M + c p
+    omega_m: f64,
+    spin_c: f64,
+    /// the noise of eqs. (1)–(2), as `Inertial` has it: u gains v's noise, ψ φ̇'s
+    noise: [f64; 8],
+}
+
+impl Relative {
+    /// The variables of a run with step h (the map's own for a map: the same for every cell).
+    pub fn new(p: &Params, h: f64) -> Self {
+        let c = InertialCoeffs::new(p);
+        let spin_c = c.kj / (c.b + 1.0 / h);
+        let omega_m = p.omega + p.torque_m / p.gamma_r;
+        Relative { p: *p, c, v0: p.v0, omega_m, spin_c, noise: Inertial::new(*p).noise_amplitudes() }
+    }
+
+    /// The state in relative variables from the rest-frame state of `Inertial`.
+    #[inline(always)]
+    pub fn from_rest(&self, u: &[f64; 8]) -> [f64; 8] {
+        let [x, y, vx, vy, phi, w, c, s] = *u;
+        let om = self.c.omega;
+        let psi = w - self.omega_m + self.spin_c * (y * c - x * s);
+        [x, y, vx - self.v0 * c + om * y, vy - self.v0 * s - om * x, phi, psi, c, s]
+    }
+
+    /// The rest-frame state of `Inertial` from the relative one.
+    #[inline(always)]
+    pub fn to_rest(&self, r: &[f64; 8]) -> [f64; 8] {
+        let [x, y, ux, uy, phi, psi, c, s] = *r;
+        let (vx, vy) = self.velocity(x, y, ux, uy, c, s);
+        [x, y, vx, vy, phi, self.spin(x, y, psi, c, s), c, s]
+    }
+
+    /// φ̇ = ψ + ω_M − c p.
+    #[inline(always)]
+    pub fn spin(&self, x: f64, y: f64, psi: f64, c: f64, s: f64) -> f64 {
+        psi + self.omega_m - self.spin_c * (y * c - x * s)
+    }
+
+    /// v = u + v0 n̂ + ω × R.
+    #[inline(always)]
+    pub fn velocity(&self, x: f64, y: f64, ux: f64, uy: f64, c: f64, s: f64) -> (f64, f64) {
+        let om = self.c.omega;
+        (ux + self.v0 * c - om * y, uy + self.v0 * s + om * x)
+    }
+
+    /// The nonlinear part N of one state (the right-hand side less L u: without −(γ/m) u and
+    /// −(γ_R/J) ψ, and without u in Ṙ and ψ in φ's own equation, which the block of
+    /// integrate/etd.rs integrates exactly), given as scalars so that the batched kernel runs
+    /// exactly this arithmetic lane by lane: [N_x, N_y, N_ux, N_uy, N_ψ, ċ, ṡ]; N_φ = ω_M − c p.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the state's scalars, kept apart for the batched kernel
+    pub fn forcing(&self, x: f64, y: f64, ux: f64, uy: f64, psi: f64, c: f64, s: f64) -> [f64; 7] {
+        let q = &self.c;
+        let (vx, vy) = self.velocity(x, y, ux, uy, c, s);
+        let p = y * c - x * s;
+        let w = psi + self.omega_m - self.spin_c * p;
+        // ṗ = v_y cos φ − v_x sin φ − φ̇ (y sin φ + x cos φ)
+        let p_dot = vy * c - vx * s - w * (y * s + x * c);
+        // Ṙ − u = v0 n̂ + ω × R; u̇ + (γ/m)u = −v0 φ̇ (−s, c) − ω (−v_y, v_x);
+        // ψ̇ + (γ_R/J) ψ = (b c − kj) p + c ṗ, from J φ̈ + γ_R φ̇ = M + γ_R ω + τ (eqs. 2, 4)
+        [
+            self.v0 * c - q.omega * y,
+            self.v0 * s + q.omega * x,
+            self.v0 * w * s + q.omega * vy,
+            -self.v0 * w * c - q.omega * vx,
+            (q.b * self.spin_c - q.kj) * p + self.spin_c * p_dot,
+            -s * w,
+            c * w,
+        ]
+    }
+}
+
+impl System<8> for Relative {
+    fn rhs(&self, u: &[f64; 8], du: &mut [f64; 8]) {
+        use crate::integrate::Split;
+        // N plus L u: the decays and the block's couplings Ṙ ∋ u, φ̇ ∋ w
+        self.nonlinear(u, du);
+        let (g, b) = self.c.rates();
+        du[ix::X] += u[ix::VX];
+        du[ix::Y] += u[ix::VY];
+        du[ix::PHI] += u[ix::W];
+        du[ix::VX] -= g * u[ix::VX];
+        du[ix::VY] -= g * u[ix::VY];
+        du[ix::W] -= b * u[ix::W];
+    }
+
+    fn noise_amplitudes(&self) -> [f64; 8] {
+        self.noise
+    }
+
+    /// After a noisy step: cos φ, sin φ from φ, which the block integrates exactly (with its noise),
+    /// with u moved so that the velocity v = u + v0 n̂ + ω × R is unchanged.
+    fn resync(&self, u: &mut [f64; 8]) {
+        let (c, s) = (u[ix::C], u[ix::S]);
+        u[ix::C] = libm::cos(u[ix::PHI]);
+        u[ix::S] = libm::sin(u[ix::PHI]);
+        u[ix::VX] += self.v0 * (c - u[ix::C]);
+        u[ix::VY] += self.v0 * (s - u[ix::S]);
+    }
+}
+
+impl crate::integrate::Split<8> for Relative {
+    fn rates(&self) -> [f64; 8] {
+        let (g, b) = self.c.rates();
+        [0.0, 0.0, g, g, 0.0, b, 0.0, 0.0]
+    }
+
+    /// Ṙ integrates u, φ integrates φ̇: the block of integrate/etd.rs.
+    fn pairs(&self) -> &'static [(usize, usize)] {
+        &[(ix::X, ix::VX), (ix::Y, ix::VY), (ix::PHI, ix::W)]
+    }
+
+    #[inline(always)]
+    fn nonlinear(&self, u: &[f64; 8], du: &mut [f64; 8]) {
+        let [x, y, ux, uy, _phi, psi, c, s] = *u;
+        let [fx, fy, fux, fuy, fw, fc, fs] = self.forcing(x, y, ux, uy, psi, c, s);
+        *du = [fx, fy, fux, fuy, self.omega_m - self.spin_c * (y * c - x * s), fw, fc, fs];
+    }
+
+    /// After a deterministic step: cos φ, sin φ back on the unit circle with v unchanged (a square
+    /// root, not the trigonometry of `resync`).
+    #[inline(always)]
+    fn project(&self, u: &mut [f64; 8]) {
+        let (c, s) = (u[ix::C], u[ix::S]);
+        let norm = (c * c + s * s).sqrt();
+        u[ix::C] = c / norm;
+        u[ix::S] = s / norm;
+        u[ix::VX] += self.v0 * (c - u[ix::C]);
+        u[ix::VY] += self.v0 * (s - u[ix::S]);
+    }
+}
+
 /// Indices of the overdamped state [x, y, φ, cos φ, sin φ].
 pub mod od {
     pub const X: usize = 0;
@@ -192,6 +369,26 @@ impl System<5> for Overdamped {
     fn resync(&self, u: &mut [f64; 5]) {
         u[od::C] = libm::cos(u[od::PHI]);
         u[od::S] = libm::sin(u[od::PHI]);
+    }
+}
+
+/// eqs. (5)–(6) have no linear part: the exponential schemes are RK4 and Heun on them.
+impl crate::integrate::Split<5> for Overdamped {
+    fn rates(&self) -> [f64; 5] {
+        [0.0; 5]
+    }
+
+    #[inline(always)]
+    fn nonlinear(&self, u: &[f64; 5], du: &mut [f64; 5]) {
+        self.rhs(u, du)
+    }
+
+    /// cos φ, sin φ back on the unit circle (a square root, not the trigonometric `resync`).
+    #[inline(always)]
+    fn project(&self, u: &mut [f64; 5]) {
+        let norm = (u[od::C] * u[od::C] + u[od::S] * u[od::S]).sqrt();
+        u[od::C] /= norm;
+        u[od::S] /= norm;
     }
 }
 

@@ -4,7 +4,7 @@
 //! Mandelbrot set beside its Julia sets.
 
 use crate::classify::{compute_tile, ClassifySettings, Grid, Outcome, TileRect};
-use crate::limit_cycles::{circles, eigenvalues, lambda_star, linear_matrix, Branch};
+use crate::limit_cycles::{self, circles, eigenvalues, lambda_star, linear_matrix, Branch};
 use crate::params::{check_range, FieldError, Params};
 use serde::{Deserialize, Serialize};
 
@@ -14,6 +14,10 @@ pub const A_STABLE: u8 = 1;
 pub const B_MINUS_STABLE: u8 = 2;
 pub const B_PLUS_STABLE: u8 = 4;
 pub const B_EXIST: u8 = 8;
+/// A stable B− or B+ is born (or dies) within the point's interval of m, half the spacing either
+/// side: a window of stability narrower than the plane's spacing is marked, not lost between two
+/// points (its edges from `limit_cycles::b_pair_edges`, exact).
+pub const STABLE_BIRTH: u8 = 16;
 
 /// The parameter on the plane's vertical axis.
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
@@ -99,12 +103,35 @@ pub fn stability_code(p: &Params) -> u8 {
     code
 }
 
-/// The stability codes of a block of the plane, row-major within it.
+/// `STABLE_BIRTH` when a stable B± member is born or dies within (m − Δ/2, m + Δ/2] at the
+/// parameters of `p` (m = p.m, Δ the spacing of the masses), else 0.
+pub fn stable_birth_bit(p: &Params, spacing: f64) -> u8 {
+    let Some((dies, born)) = limit_cycles::b_pair_edges(p) else { return 0 };
+    let within = |x: f64| x > p.m - 0.5 * spacing && x <= p.m + 0.5 * spacing;
+    let stable = |m: f64| {
+        [Branch::BMinus, Branch::BPlus].iter().any(|&b| limit_cycles::re_lambda_star(p, b, m).is_some_and(|r| r < 0.0))
+    };
+    let marked = (within(born) && stable(born * (1.0 + 1e-9))) || (within(dies) && stable(dies * (1.0 - 1e-9)));
+    if marked {
+        STABLE_BIRTH
+    } else {
+        0
+    }
+}
+
+/// The stability codes of a block of the plane, row-major within it, with `STABLE_BIRTH` where a
+/// stable window is born within a point's interval of m.
 pub fn stability_tile(base: &Params, axes: &PlaneAxes, rect: &TileRect) -> Result<Vec<u8>, FieldError> {
     base.validate()?;
     axes.validate()?;
     check_rect(axes, rect)?;
-    Ok(points(rect).map(|(i, j)| stability_code(&axes.params(base, i, j))).collect())
+    let spacing = if axes.nx > 1 { (axes.m_max - axes.m_min) / (axes.nx - 1) as f64 } else { 0.0 };
+    Ok(points(rect)
+        .map(|(i, j)| {
+            let p = axes.params(base, i, j);
+            stability_code(&p) | stable_birth_bit(&p, spacing)
+        })
+        .collect())
 }
 
 /// The confined fraction of one parameter set: the fraction of the cells of `grid` (its

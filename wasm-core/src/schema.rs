@@ -87,7 +87,7 @@ pub mod classify {
     use super::*;
     pub const T: Range = open_min("t", 0.0, T_MAX, "a finite number in (0, 1e7]");
     pub const CUTOFF: Range = open_min("cutoff", 0.0, 1e6, "a finite number in (0, 1e6]");
-    pub const DT: Range = closed("dt", 1e-4, 1.0, "a finite number in [1e-4, 1]");
+    pub const DT: Range = closed("dt", 1e-7, 1.0, "a finite number in [1e-7, 1]");
     pub const RTOL: Range = closed("rtol", 1e-12, 1e-2, "a finite number in [1e-12, 0.01]");
     pub const ALL: [Range; 4] = [T, CUTOFF, DT, RTOL];
 }

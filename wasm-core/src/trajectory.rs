@@ -2,20 +2,27 @@
 //! A [`Simulation`] is driven by its caller (advance to a time, at most k steps), so an
 //! animation can spend a fixed budget per frame.
 
-use crate::integrate::{all_finite, heun_step, rk4_step, Dopri5, IntegrationError, Tolerances};
-use crate::models::{Inertial, Overdamped, System};
+use crate::integrate::{
+    all_finite, etd, etdrk4_step, exp_heun_step, Dopri5, ExpHeunCoeffs, IntegrationError, Split, Tolerances,
+};
+use crate::models::{Inertial, Overdamped, Relative, System};
 use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
 use crate::rng::Rng;
 use crate::schema;
+use crate::step_limit::{Scheme, StepChoice};
 use serde::{Deserialize, Serialize};
 
-/// How to integrate. With noise on, the fixed-step stochastic Heun scheme with `dt` is used.
+/// How to integrate. With noise on, a fixed-step stochastic scheme is used: the exponential
+/// Heun step (dopri5, etdrk4) or Heun's (rk4), at `dt` (dopri5: the smaller of dt_max and 0.01);
+/// every fixed step is the smaller of the one asked for and the stability limit of step_limit.rs.
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Method {
-    /// classical RK4 with a fixed step
+    /// classical RK4 with a fixed step (its stability limit holds γ/m and γ_R/J too)
     Rk4 { dt: f64 },
+    /// ETDRK4 with a fixed step, the friction solved exactly (integrate/etd.rs)
+    Etdrk4 { dt: f64 },
     /// Dormand–Prince 5(4), adaptive
     Dopri5 { rtol: f64, atol: f64, dt_max: f64 },
 }
@@ -29,7 +36,9 @@ impl Default for Method {
 impl Method {
     pub fn validate(&self) -> Result<(), FieldError> {
         match *self {
-            Method::Rk4 { dt } => check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]"),
+            Method::Rk4 { dt } | Method::Etdrk4 { dt } => {
+                check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]")
+            }
             Method::Dopri5 { rtol, atol, dt_max } => {
                 check_range("rtol", rtol, 1e-14, 1e-2, false, "a finite number in [1e-14, 1e-2]")?;
                 check_range("atol", atol, 1e-16, 1e-2, false, "a finite number in [1e-16, 1e-2]")?;
@@ -38,13 +47,30 @@ impl Method {
         }
     }
 
-    /// The fixed step used by the stochastic scheme.
-    fn noise_dt(&self) -> f64 {
+    /// The fixed step asked for: the method's, and with noise the stochastic scheme's.
+    fn fixed_dt(&self) -> f64 {
         match *self {
-            Method::Rk4 { dt } => dt,
+            Method::Rk4 { dt } | Method::Etdrk4 { dt } => dt,
             Method::Dopri5 { dt_max, .. } => dt_max.min(0.01),
         }
     }
+
+    /// The fixed-step scheme of the method, with or without noise (None: adaptive).
+    fn scheme(&self, noisy: bool) -> Option<Scheme> {
+        match (*self, noisy) {
+            (Method::Rk4 { .. }, false) => Some(Scheme::Rk4),
+            (Method::Rk4 { .. }, true) => Some(Scheme::Heun),
+            (Method::Etdrk4 { .. }, false) => Some(Scheme::Etdrk4),
+            (Method::Etdrk4 { .. } | Method::Dopri5 { .. }, true) => Some(Scheme::ExpHeun),
+            (Method::Dopri5 { .. }, false) => None,
+        }
+    }
+}
+
+/// The radius a fixed-step trajectory is kept stable to when it has no `r_stop`: the page's escape
+/// radius, max(100, 20 R_int).
+pub fn default_limit_radius(ic: &Initial) -> f64 {
+    (20.0 * ic.r0).max(100.0)
 }
 
 /// Dense-output points per adaptive step at which θ is unwrapped.
@@ -192,6 +218,15 @@ impl Observe<8> for Inertial {
     }
 }
 
+impl Observe<8> for Relative {
+    fn kinematics(&self, u: &[f64; 8]) -> [f64; 8] {
+        self.to_rest(u)
+    }
+    fn params(&self) -> &Params {
+        &self.p
+    }
+}
+
 impl Observe<5> for Overdamped {
     fn kinematics(&self, u: &[f64; 5]) -> [f64; 8] {
         let mut du = [0.0; 5];
@@ -204,9 +239,22 @@ impl Observe<5> for Overdamped {
 }
 
 enum Engine<const N: usize> {
-    Fixed { y: [f64; N], t: f64, dt: f64 },
+    /// ETDRK4 (RK4 where the system has no linear part) at a fixed step, the heading projected
+    Fixed {
+        y: [f64; N],
+        t: f64,
+        dt: f64,
+        co: [etd::EtdCoeffs; N],
+    },
     Adaptive(Dopri5<N>),
-    Stochastic { y: [f64; N], t: f64, dt: f64, rng: Rng },
+    /// the exponential Heun step (Heun's without a linear part)
+    Stochastic {
+        y: [f64; N],
+        t: f64,
+        dt: f64,
+        co: [ExpHeunCoeffs; N],
+        rng: Rng,
+    },
 }
 
 /// A model, its integrator and the sampling clock.
@@ -216,19 +264,22 @@ struct Runner<S, const N: usize> {
     steps: u64,
 }
 
-impl<S: Observe<N>, const N: usize> Runner<S, N> {
-    fn new(sys: S, y0: [f64; N], method: Method) -> Self {
-        let engine = if sys.params().has_noise() {
-            Engine::Stochastic { y: y0, t: 0.0, dt: method.noise_dt(), rng: Rng::new(sys.params().seed) }
-        } else {
-            match method {
-                Method::Rk4 { dt } => Engine::Fixed { y: y0, t: 0.0, dt },
-                Method::Dopri5 { rtol, atol, dt_max } => {
-                    let mut d = Dopri5::new(0.0, y0, Tolerances { rtol, atol });
-                    d.h_max = dt_max;
-                    Engine::Adaptive(d)
-                }
+impl<S: Observe<N> + Split<N>, const N: usize> Runner<S, N> {
+    /// A runner at the fixed step `dt` (None: the adaptive method).
+    fn new(sys: S, y0: [f64; N], method: Method, dt: Option<f64>) -> Self {
+        let engine = match (dt, method) {
+            (Some(dt), _) if sys.params().has_noise() => {
+                let rates = sys.rates();
+                let co = std::array::from_fn(|i| ExpHeunCoeffs::new(rates[i], dt));
+                Engine::Stochastic { y: y0, t: 0.0, dt, co, rng: Rng::new(sys.params().seed) }
             }
+            (Some(dt), _) => Engine::Fixed { y: y0, t: 0.0, dt, co: etd::coefficients(&sys, dt) },
+            (None, Method::Dopri5 { rtol, atol, dt_max }) => {
+                let mut d = Dopri5::new(0.0, y0, Tolerances { rtol, atol });
+                d.h_max = dt_max;
+                Engine::Adaptive(d)
+            }
+            (None, _) => unreachable!("a fixed-step method has a step"),
         };
         Runner { sys, engine, steps: 0 }
     }
@@ -259,17 +310,38 @@ impl<S: Observe<N>, const N: usize> Runner<S, N> {
     fn step(&mut self, t_stop: f64) -> Result<(), IntegrationError> {
         self.steps += 1;
         match &mut self.engine {
-            Engine::Fixed { y, t, dt } => {
+            Engine::Fixed { y, t, dt, co } => {
                 let h = dt.min(t_stop - *t);
-                rk4_step(&self.sys, y, h);
+                let exponential = self.sys.rates().iter().any(|&r| r > 0.0);
+                if *t == 0.0 && exponential {
+                    // the first interval graded, as the maps take it (etd::Layer)
+                    etd::Layer::new(&self.sys, h).etdrk4(&self.sys, y);
+                } else if h == *dt {
+                    etdrk4_step(&self.sys, co, y, h);
+                } else {
+                    // a last step shortened to land on a sample: its own coefficients
+                    etdrk4_step(&self.sys, &etd::coefficients(&self.sys, h), y, h);
+                }
+                if !(*t == 0.0 && exponential) {
+                    self.sys.project(y);
+                }
                 *t = if h == *dt { *t + h } else { t_stop };
                 if !all_finite(y) {
                     return Err(IntegrationError::NonFinite { t: *t });
                 }
             }
-            Engine::Stochastic { y, t, dt, rng } => {
+            Engine::Stochastic { y, t, dt, co, rng } => {
                 let h = dt.min(t_stop - *t);
-                heun_step(&self.sys, y, h, rng);
+                let exponential = self.sys.rates().iter().any(|&r| r > 0.0);
+                if *t == 0.0 && exponential {
+                    etd::Layer::new(&self.sys, h).exp_heun(&self.sys, y, rng);
+                } else if h == *dt {
+                    exp_heun_step(&self.sys, co, y, h, rng);
+                } else {
+                    let rates = self.sys.rates();
+                    let short: [ExpHeunCoeffs; N] = std::array::from_fn(|i| ExpHeunCoeffs::new(rates[i], h));
+                    exp_heun_step(&self.sys, &short, y, h, rng);
+                }
                 *t = if h == *dt { *t + h } else { t_stop };
                 if !all_finite(y) {
                     return Err(IntegrationError::NonFinite { t: *t });
@@ -300,7 +372,7 @@ trait Run {
     fn sample_at(&self, t: f64, theta: f64, omega: f64) -> Sample;
 }
 
-impl<S: Observe<N>, const N: usize> Run for Runner<S, N> {
+impl<S: Observe<N> + Split<N>, const N: usize> Run for Runner<S, N> {
     fn time(&self) -> f64 {
         Runner::time(self)
     }
@@ -398,6 +470,10 @@ pub enum Progress {
 pub struct Simulation {
     runner: Box<dyn Run>,
     settings: TrajectorySettings,
+    /// the fixed step and its stability limit (None: the adaptive method)
+    step: Option<StepChoice>,
+    /// a fixed-step run without r_stop fails past this radius (its step's stability limit)
+    limit_radius: f64,
     omega: f64,
     next_sample: usize,
     theta_unwrapped: f64,
@@ -446,22 +522,53 @@ impl Simulation {
         p.validate()?;
         ic.validate()?;
         settings.validate()?;
-        let runner: Box<dyn Run> = match settings.model {
+        let method = settings.method;
+        // a fixed step is stable up to r_stop, or up to the default radius (then the run stops there)
+        let limit_radius = settings.r_stop.unwrap_or_else(|| default_limit_radius(ic));
+        let spin = match settings.model {
             ModelKind::Inertial => {
+                crate::physical::Bounds::new(p, settings.model, limit_radius)
+                    .start(&Inertial::new(*p).initial_state(ic))
+                    .spin
+            }
+            ModelKind::Overdamped => 0.0,
+        };
+        let step = method
+            .scheme(p.has_noise())
+            .map(|scheme| StepChoice::absolute(p, settings.model, limit_radius, scheme, method.fixed_dt(), spin));
+        if let Some(c) = step {
+            if settings.t_end / c.used > settings.max_steps as f64 {
+                return Err(FieldError {
+                    field: "t",
+                    value: format!("{}", settings.t_end),
+                    allowed: "a run within the step budget at the step these parameters allow: a shorter t, or dopri5",
+                });
+            }
+        }
+        let dt = step.map(|c| c.used);
+        let runner: Box<dyn Run> = match (settings.model, step.map(|c| c.scheme)) {
+            (ModelKind::Inertial, Some(Scheme::Etdrk4 | Scheme::ExpHeun)) => {
+                let sys = Relative::new(p, dt.expect("an exponential scheme has a fixed step"));
+                let y0 = sys.from_rest(&Inertial::new(*p).initial_state(ic));
+                Box::new(Runner::new(sys, y0, method, dt))
+            }
+            (ModelKind::Inertial, _) => {
                 let sys = Inertial::new(*p);
                 let y0 = sys.initial_state(ic);
-                Box::new(Runner::new(sys, y0, settings.method))
+                Box::new(Runner::new(sys, y0, method, dt))
             }
-            ModelKind::Overdamped => {
+            (ModelKind::Overdamped, _) => {
                 let sys = Overdamped::new(*p);
                 let y0 = sys.initial_state(ic);
-                Box::new(Runner::new(sys, y0, settings.method))
+                Box::new(Runner::new(sys, y0, method, dt))
             }
         };
         let theta0 = libm::atan2(libm::sin(ic.theta0), libm::cos(ic.theta0));
         Ok(Simulation {
             runner,
             settings: *settings,
+            step,
+            limit_radius,
             omega: p.omega,
             next_sample: 0,
             // θ starts at θ_int itself (unwrapped from there on)
@@ -486,6 +593,11 @@ impl Simulation {
 
     pub fn failure(&self) -> Option<IntegrationError> {
         self.failure
+    }
+
+    /// The fixed step the run takes and its stability limit (None: the adaptive method).
+    pub fn step(&self) -> Option<StepChoice> {
+        self.step
     }
 
     pub fn samples_emitted(&self) -> usize {
@@ -579,6 +691,9 @@ impl Simulation {
                     self.escaped = Some(self.time());
                     return Progress::Done;
                 }
+            } else if self.step.is_some() && x * x + y * y > self.limit_radius * self.limit_radius {
+                self.failure = Some(IntegrationError::BeyondStepLimit { t: self.time(), r: x.hypot(y) });
+                return Progress::Done;
             }
         }
     }

@@ -87,6 +87,7 @@ impl TrajectoryRun {
 #[wasm_bindgen]
 pub struct TileRun {
     job: TileJob,
+    step: Option<crate::step_limit::StepChoice>,
 }
 
 #[wasm_bindgen]
@@ -97,7 +98,12 @@ impl TileRun {
         let g: Grid = parse("grid", grid)?;
         let r: TileRect = parse("rect", rect)?;
         let s: ClassifySettings = parse("settings", settings)?;
-        Ok(TileRun { job: TileJob::new(&p, &g, &r, &s).map_err(field)? })
+        Ok(TileRun { job: TileJob::new(&p, &g, &r, &s).map_err(field)?, step: s.step(&p) })
+    }
+
+    /// The map's fixed step and its stability limit (step_limit.rs), as JSON; null for dopri5.
+    pub fn step(&self) -> String {
+        serde_json::to_string(&self.step).unwrap_or_else(|_| "null".into())
     }
 
     /// Spend about `step_budget` integration steps; true when the tile is complete.
@@ -140,6 +146,7 @@ impl TileRun {
 #[wasm_bindgen]
 pub struct RealizationTileRun {
     job: RealizationJob,
+    step: Option<crate::step_limit::StepChoice>,
 }
 
 #[wasm_bindgen]
@@ -157,7 +164,15 @@ impl RealizationTileRun {
         let g: Grid = parse("grid", grid)?;
         let r: TileRect = parse("rect", rect)?;
         let s: ClassifySettings = parse("settings", settings)?;
-        Ok(RealizationTileRun { job: RealizationJob::new(&p, &g, &r, &s, r_from, r_to).map_err(field)? })
+        Ok(RealizationTileRun {
+            job: RealizationJob::new(&p, &g, &r, &s, r_from, r_to).map_err(field)?,
+            step: s.step(&p),
+        })
+    }
+
+    /// The stochastic scheme's step and its stability limit (step_limit.rs), as JSON.
+    pub fn step(&self) -> String {
+        serde_json::to_string(&self.step).unwrap_or_else(|_| "null".into())
     }
 
     /// Spend about `step_budget` integration steps; true when the tile is complete.

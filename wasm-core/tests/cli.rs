@@ -41,7 +41,7 @@ fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
         (&["ensemble", "--ic-spread-r", "-1"], "--ic-spread-r: -1 is not allowed"),
         (&["ensemble", "--dt", "0"], "--dt: 0 is not allowed"),
         (&["phase-diagram", "--realizations", "0"], "--realizations: '0' is not allowed: an integer in [1, 100000]"),
-        (&["phase-diagram", "--method", "euler"], "--method: 'euler' is not allowed: one of rk4, dopri5"),
+        (&["phase-diagram", "--method", "euler"], "--method: 'euler' is not allowed: one of etdrk4, rk4, dopri5"),
         (&["fly"], "unknown subcommand 'fly'"),
     ];
     for (args, expected) in cases {
@@ -377,4 +377,95 @@ fn shards_merge_into_the_bits_of_one_run() {
         assert!(err.contains("2 shards given, the run has 3"), "{err}");
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// What a run computed: a map's values, a cell's final radius (R(T) or at the escape).
+fn result(v: &serde_json::Value) -> String {
+    if v["values"].is_array() {
+        v["values"].to_string()
+    } else {
+        v["r_final"].to_string()
+    }
+}
+
+#[test]
+fn every_method_flag_is_honoured_or_refused() {
+    // each subcommand that takes --method, with each method it allows, in both models: the output
+    // names the method it used, and two methods never give the same numbers (they are different
+    // integrations); a method a path does not have is refused with exit 2 naming the flag
+    let maps = ["--nx", "4", "--ny", "3", "--t", "30"];
+    for model in ["inertial", "overdamped"] {
+        for cmd in ["phase-diagram", "classify"] {
+            let mut seen: Vec<(String, String)> = Vec::new();
+            for method in ["etdrk4", "rk4", "dopri5"] {
+                let mut args = vec![cmd, "--model", model, "--method", method, "--early", "off", "--t", "30"];
+                if cmd == "phase-diagram" {
+                    args.extend(&maps[..4]);
+                }
+                let (code, out, err) = rototaxis(&args);
+                assert!(code == 0 || code == 1, "{args:?}: {err}");
+                let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+                let settings = &v["settings"];
+                assert_eq!(settings["method"], method, "{args:?}");
+                // the fixed-step methods state their scheme and step, dopri5 none
+                let integration = if cmd == "phase-diagram" { &settings["integration"] } else { &v["integration"] };
+                assert_eq!(integration.is_null(), method == "dopri5", "{args:?}: {integration}");
+                seen.push((method.to_string(), result(&v)));
+            }
+            // on the overdamped model etdrk4 and rk4 are one scheme (it has no linear part): the
+            // same bits; every other pair differs
+            for (i, a) in seen.iter().enumerate() {
+                for b in &seen[i + 1..] {
+                    let same_scheme = model == "overdamped" && a.0 != "dopri5" && b.0 != "dopri5";
+                    assert_eq!(a.1 == b.1, same_scheme, "{cmd} {model}: {a:?} against {b:?}");
+                }
+            }
+        }
+        // a trajectory's three methods (r_stop none: every run goes to T)
+        let mut steps = Vec::new();
+        for method in ["dopri5", "etdrk4", "rk4"] {
+            let v = json(&["trajectory", "--model", model, "--method", method, "--t", "20", "--samples", "5"]);
+            assert_eq!(v["settings"]["method"]["kind"], method);
+            assert_eq!(v["integration"].is_null(), method == "dopri5");
+            steps.push(v["integration"]["used"].as_f64());
+        }
+    }
+    // refused: noisy maps have no dopri5; the reference is a map's alone; ensembles take no method
+    let refused: &[(&[&str], &str)] = &[
+        (
+            &["phase-diagram", "--noise-r", "0.01", "--method", "dopri5", "--nx", "2", "--ny", "2"],
+            "--method: dopri5 is not allowed",
+        ),
+        (&["classify", "--noise-t", "0.01", "--method", "dopri5"], "--method: dopri5 is not allowed"),
+        (&["classify", "--method", "reference"], "--method: 'reference' is not allowed"),
+        (&["trajectory", "--method", "reference"], "--method: 'reference' is not allowed"),
+        (&["ensemble", "--method", "rk4"], "--method: unknown flag"),
+        (&["fraction-map", "--method", "euler"], "--method: 'euler' is not allowed"),
+    ];
+    for (args, expected) in refused {
+        let (code, out, err) = rototaxis(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty() && err.contains(expected), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_failed_run_exits_1_with_its_json_and_says_why() {
+    // an escaping swimmer with a fixed step and no r_stop passes the radius its step is stable
+    // to: a failure, exit 1, with the JSON up to there; with the default r_stop: an escape, exit 0
+    let args = ["trajectory", "--m", "0.2", "--t", "200", "--r-stop", "none", "--method", "etdrk4", "--samples", "3"];
+    let (code, out, err) = rototaxis(&args);
+    assert_eq!(code, 1, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["failure"].as_str().unwrap().contains("beyond which its fixed step is not stable"), "{v}");
+    assert!(err.contains("the run failed"), "{err}");
+    let v = json(&["trajectory", "--m", "0.2", "--t", "200", "--samples", "3"]);
+    assert!(v["failure"].is_null());
+    let t_esc = v["escaped"].as_f64().expect("the escape is stated");
+    assert!(t_esc > 0.0 && t_esc < 200.0, "{t_esc}");
+    assert_eq!(v["settings"]["r_stop"], 100.0, "the page's escape radius, max(100, 20 R_int)");
+    // the page's reported point, a light swimmer: confined, not a blow-up counted as an escape
+    let v = json(&["classify", "--m", "0.02", "--gamma-r", "0.3033", "--r0", "5", "--phi0", "0"]);
+    assert_eq!(v["class"], "confined", "{v}");
+    assert!(v["r_final"].as_f64().unwrap() < 50.0);
 }

@@ -1,6 +1,7 @@
 //! The accuracy criterion of the maps (docs/physics.md, "Accuracy of the maps"): on the nine test
-//! maps, the maps as the page computes them (RK4 at DEFAULT_DT with the exact shortcuts), brute
-//! force (RK4 at dt = 0.025, no shortcut) and the adaptive DP5 kernel each differ from the
+//! maps, the maps as the page computes them (ETDRK4 at DEFAULT_DT in the parameters' time unit,
+//! capped at its stability limit, with the exact shortcuts), brute force (classical RK4 at
+//! dt = 0.025, no shortcut) and the adaptive DP5 kernel each differ from the
 //! converged map in at most 0.05 % of the cells. The converged maps — RK4 at dt = 0.00625 and DP5
 //! at rtol 1e-10, equal in every cell — are committed in tests/fixtures/converged/ by
 //! `npm run convergence`, which also prints the study behind DEFAULT_DT.
@@ -73,13 +74,18 @@ fn within_bound(label: &str, s: &ClassifySettings, maps: &[Converged]) {
 #[test]
 fn the_maps_as_the_page_computes_them_are_within_the_bound() {
     let s = ClassifySettings::default();
-    assert_eq!((s.method, s.dt, s.early), (MapMethod::Rk4, DEFAULT_DT, EarlyStop::default()));
-    within_bound("default (RK4 dt = 0.09, settle)", &s, &converged());
+    assert_eq!((s.method, s.dt, s.early), (MapMethod::Etdrk4, DEFAULT_DT, EarlyStop::default()));
+    within_bound("default (ETDRK4 dt = 0.09, settle)", &s, &converged());
 }
 
 #[test]
 fn brute_force_is_within_the_bound() {
-    let s = ClassifySettings { dt: BRUTE_FORCE_DT, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    let s = ClassifySettings {
+        method: MapMethod::Rk4,
+        dt: BRUTE_FORCE_DT,
+        early: EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
     within_bound("brute force (RK4 dt = 0.025, no shortcut)", &s, &converged());
 }
 
@@ -91,14 +97,16 @@ fn the_adaptive_kernel_is_within_the_bound() {
 }
 
 #[test]
-fn the_next_step_of_the_halving_sequence_breaks_the_bound() {
-    // DEFAULT_DT is the largest step of the study that keeps the bound: dt = 0.1 does not (Fig. 4 b)
+fn the_largest_step_a_user_can_ask_for_is_capped_at_the_stability_limit_and_keeps_the_bound() {
+    // dt = 1, the schema's end, is ten times the default: at Fig. 4 the step taken is the
+    // limit ETDRK4_C/ρ (ρ = ω + 2√(k R_c) ≈ 21, limit ≈ 0.095), and the maps keep the bound
     let maps = converged();
-    let fig4b = maps.iter().find(|c| c.name == "fig4-m0.1-128").unwrap();
-    let s = ClassifySettings { dt: 0.1, early: EarlyStop::OFF, ..ClassifySettings::default() };
-    let d = differing(fig4b, &map(fig4b, &s));
-    eprintln!("RK4 dt = 0.1, Fig. 4 b: {d} cells differ");
-    assert!(d as f64 / fig4b.codes.len() as f64 > BOUND, "dt = 0.1 keeps the bound: revisit DEFAULT_DT");
+    let s = ClassifySettings { dt: 1.0, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    for c in &maps {
+        let step = s.step(&c.params).unwrap();
+        assert!(step.used == step.limit && step.limit < 0.1, "{}: {step:?}", c.name);
+    }
+    within_bound("ETDRK4 asked for dt = 1 (the stability limit)", &s, &maps);
 }
 
 #[test]

@@ -59,13 +59,18 @@ fn a_block_lies_inside_its_grid_and_holds_a_cell() {
 }
 
 #[test]
-fn the_method_is_spelled_rk4_or_dopri5() {
+fn the_method_is_spelled_etdrk4_rk4_or_dopri5() {
+    for m in [MapMethod::Etdrk4, MapMethod::Rk4, MapMethod::Dopri5] {
+        assert_eq!(MapMethod::parse(m.name()), Some(m));
+    }
+    assert_eq!(MapMethod::parse("etdrk4"), Some(MapMethod::Etdrk4));
     assert_eq!(MapMethod::parse("rk4"), Some(MapMethod::Rk4));
     assert_eq!(MapMethod::parse("dopri5"), Some(MapMethod::Dopri5));
-    for s in ["", "RK4", "Dopri5", "dp5", "rk45", " rk4", "rk4 "] {
+    for s in ["", "RK4", "Dopri5", "dp5", "rk45", " rk4", "rk4 ", "etd", "ETDRK4"] {
         assert_eq!(MapMethod::parse(s), None, "{s:?}");
     }
-    assert_eq!(MapMethod::ALLOWED, "one of rk4, dopri5");
+    assert_eq!(MapMethod::ALLOWED, "one of etdrk4, rk4, dopri5");
+    assert_eq!(ClassifySettings::default().method, MapMethod::Etdrk4);
 }
 
 #[test]
@@ -92,37 +97,44 @@ fn the_settings_refuse_each_field_out_of_its_range() {
 }
 
 #[test]
-fn a_start_too_stiff_for_the_step_fails_in_its_first_step() {
-    // m = 1e-200 with γ = 1000: γ/m = 1e203, so one RK4 step of h = T/n multiplies the state by
-    // about (γh/m)⁴/24 and R² overflows in the first step: failed at t = h, no radius, one step
-    // (in the scalar path that `classify` and noisy or overdamped maps take, and in the batch)
+fn the_stiffest_start_is_the_overdamped_limit_for_etdrk4_refused_for_rk4_and_failed_by_dopri5() {
+    // m = 1e-200 with γ = 1000: γ/m = 1e203 and γ_R/J = 4γ_R/(ml²) = 8e199. ETDRK4 solves the
+    // friction exactly, so its step is not limited by them: it takes dt, and the swimmer is the
+    // massless one of eqs. (5)–(6) to rounding (the singular limit m → 0, where κ0 → 0 too)
     let p = Params { m: 1e-200, gamma: 1000.0, ..Params::default() };
     assert!(p.validate().is_ok(), "every ratio of the equations is finite");
-    let s = ClassifySettings { t_end: 10.0, ..ClassifySettings::default() };
-    let (n, h) = s.steps();
-    assert_eq!(n, 112);
-    let c = classify::classify(&p, &Initial { r0: 2.0, ..Initial::default() }, &s, 0).unwrap();
-    assert_eq!((c.outcome, c.value, c.r_final, c.steps), (Outcome::Failed, h, 0.0, 1));
+    let s = ClassifySettings { t_end: 10.0, early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
+    let step = s.step(&p).unwrap();
+    // the requested step in time units of these parameters (step_limit::time_unit), not the limit
+    assert!(step.used == step.accuracy && step.used < step.limit && step.used <= s.dt, "{step:?}");
+    let ic = Initial { r0: 2.0, ..Initial::default() };
+    let c = classify::classify(&p, &ic, &s, 0).unwrap();
+    let od = classify::classify(&p, &ic, &ClassifySettings { model: ModelKind::Overdamped, ..s }, 0).unwrap();
+    assert_eq!((c.outcome, od.outcome), (Outcome::Confined, Outcome::Confined));
+    // κ0 ≈ 0: in the rotating frame the swimmer runs straight from R_int along β = φ_int − θ_int,
+    // R(T)² = R_int² + 2 R_int v0 T cos β + v0² T²; both runs meet it to RK4's accuracy at dt, and
+    // each other to the first interval's graded layer (without it the inertial run is 0.03 off)
+    let exact = (4.0 + 2.0 * 2.0 * p.v0 * 10.0 * std::f64::consts::FRAC_PI_4.cos() + (p.v0 * 10.0).powi(2)).sqrt();
+    assert!((od.value - exact).abs() < 1e-4 * exact, "overdamped R(T) {} against {exact}", od.value);
+    assert!((c.value - od.value).abs() < 1e-6 * exact, "R(T) {} against the overdamped {}", c.value, od.value);
     let g = Grid { nx: 3, ny: 2, r_min: 1.0, r_max: 5.0, ..Grid::default() };
     let tile = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
-    assert_eq!(tile.codes, [Outcome::Failed as u8; 6]);
-    assert!(tile.values.iter().all(|&v| v == h), "{:?}", tile.values);
-    assert_eq!(tile.steps, 6);
+    assert_eq!(tile.codes, [Outcome::Confined as u8; 6]);
+    // classical RK4 would need dt < 2/(γ/m): 5e203 steps, refused with the field and why
+    let rk4 = ClassifySettings { method: MapMethod::Rk4, ..s };
+    assert!(rk4.step(&p).unwrap().used < 1e-200);
+    let e = classify::classify(&p, &ic, &rk4, 0).unwrap_err();
+    assert_eq!(e.field, "t");
+    assert!(e.allowed.contains("at most 1e9 steps"), "{e}");
     // the adaptive kernel rejects and shrinks its step from 0.05 until it falls below 1e-12 of
     // max(1, t): failed at t = 0, after a few dozen trials, not its ten million
     let dp5 = ClassifySettings { method: MapMethod::Dopri5, ..s };
-    let c = classify::classify(&p, &Initial { r0: 2.0, ..Initial::default() }, &dp5, 0).unwrap();
+    let c = classify::classify(&p, &ic, &dp5, 0).unwrap();
     assert_eq!((c.outcome, c.value, c.r_final), (Outcome::Failed, 0.0, 0.0));
     assert!(c.steps > 10 && c.steps < 100, "{} trials", c.steps);
     let tile = classify::compute_tile(&p, &g, &TileRect::whole(&g), &dp5).unwrap();
     assert_eq!(tile.codes, [Outcome::Failed as u8; 6]);
     assert!(tile.steps < 600, "{} trials", tile.steps);
-    // the overdamped model has no mass: the same start is confined
-    let od = ClassifySettings { model: ModelKind::Overdamped, ..s };
-    assert_eq!(
-        classify::classify(&p, &Initial { r0: 2.0, ..Initial::default() }, &od, 0).unwrap().outcome,
-        Outcome::Confined
-    );
 }
 
 #[test]

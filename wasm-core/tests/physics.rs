@@ -840,8 +840,9 @@ fn cells_well_inside_the_fig4_domains() {
             assert!(c.value > 0.0 && c.value < s.t_end && c.steps < 8000, "stops at the cut-off");
         }
     }
-    // a confined cell of the m = 0.2 panel ends on the B+ circle, R0 = R* = 2, up to the RK4
-    // error of the maps' step, which falls as dt⁴ (about 6e-6 at dt = 0.09, 16 times less at half of it)
+    // a confined cell of the m = 0.2 panel ends on the B+ circle, R0 = R* = 2, up to the ETDRK4
+    // error of the maps' step, which falls as dt⁴ (about 1.2e-5 at dt = 0.09, 16 times less at half
+    // of it; classical RK4's is 5.4e-6: away from stiffness ETDRK4's error constant is larger)
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let ic = Initial { r0: 2.5, theta0: 0.0, phi0: -2.5, init_velocity: InitVelocity::Rest };
     let off = |dt: f64| {
@@ -849,7 +850,7 @@ fn cells_well_inside_the_fig4_domains() {
         (classify::classify(&p, &ic, &s, 0).unwrap().r_final - 2.0).abs()
     };
     let (coarse, fine) = (off(0.09), off(0.045));
-    assert!(coarse < 1e-5, "{coarse}");
+    assert!(coarse < 2e-5, "{coarse}");
     assert!((coarse / fine - 16.0).abs() < 2.0, "fourth order: {}", coarse / fine);
 }
 
@@ -896,7 +897,7 @@ fn a_chunked_tile_equals_a_whole_one() {
     // steps each and finish together, LANES at a time, so a budget of n is one batch
     let (_, near) = beside_b_plus(&p, 4, 3, 0.02);
     let full = ClassifySettings { early: classify::EarlyStop::OFF, ..s };
-    let (n, _) = full.steps();
+    let (n, _) = full.steps(&p);
     let mut job = classify::TileJob::new(&p, &near, &TileRect::whole(&near), &full).unwrap();
     assert!(!job.run(n));
     assert_eq!((job.cells_done(), job.tile.steps), (classify::LANES, classify::LANES as u64 * n));
@@ -914,13 +915,19 @@ fn a_chunked_tile_equals_a_whole_one() {
 
 #[test]
 fn a_chunk_of_the_cell_by_cell_path_stops_once_its_budget_is_spent() {
-    // overdamped and noisy maps go cell by cell: an overdamped cell never escapes, so each takes
-    // exactly n = ⌈T/dt⌉ steps, and a chunk of budget b finishes ⌈b/n⌉ cells (at least b steps,
-    // stopping as soon as they are spent); the chunks add up to the whole tile, steps included
+    // overdamped and noisy maps go cell by cell: an overdamped cell integrated (no shortcut) never
+    // escapes here, so each takes exactly n = ⌈T/dt⌉ steps, and a chunk of budget b finishes
+    // ⌈b/n⌉ cells (at least b steps, stopping as soon as they are spent); the chunks add up to the
+    // whole tile, steps included
     let p = Params { m: 0.15, gamma_r: 0.2, ..Params::default() };
     let g = Grid { nx: 4, ny: 3, ..Grid::default() };
-    let overdamped = ClassifySettings { model: ModelKind::Overdamped, t_end: 20.0, ..ClassifySettings::default() };
-    let (n, _) = overdamped.steps();
+    let overdamped = ClassifySettings {
+        model: ModelKind::Overdamped,
+        t_end: 20.0,
+        early: classify::EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
+    let (n, _) = overdamped.steps(&p);
     let whole = classify::compute_tile(&p, &g, &TileRect::whole(&g), &overdamped).unwrap();
     assert_eq!(whole.steps, 12 * n);
     let mut job = classify::TileJob::new(&p, &g, &TileRect::whole(&g), &overdamped).unwrap();
@@ -943,7 +950,7 @@ fn a_chunk_of_the_cell_by_cell_path_stops_once_its_budget_is_spent() {
     }
     assert!(chunks > 3, "{chunks} chunks");
     assert_eq!(job.tile, whole);
-    assert!(whole.steps > 0 && whole.steps <= 12 * s.steps().0);
+    assert!(whole.steps > 0 && whole.steps <= 12 * s.steps(&noisy).0);
 }
 
 #[test]
@@ -1348,35 +1355,60 @@ fn a_swimmer_that_circles_out_past_a_small_cut_off_and_back_has_escaped_at_its_c
 }
 
 #[test]
-fn a_state_that_overflows_as_it_crosses_the_cut_off_has_failed_not_escaped() {
-    // J = m l²/4 = 1e-104 makes the rotation stiffer than any step: γ_R/J = 1e104, and the
-    // internal torque M = 1e-104 gives φ̈ = 1 at rest. One RK4 step of h = 1 multiplies φ̇ by
-    // about (hγ_R/J)^k at its k-th stage, so φ̈ overflows in the last stage alone. The position
-    // is three stages away from it (φ̇ → n̂ → Ṙ → R) and stays finite: the swimmer, pushed out
-    // by v0 = 2 from R = 4.8 along its heading, is at R ≈ 5.23, past the cut-off, with φ̇ = −∞.
-    // It failed at t = h: a crossing of a state that is not finite is no escape.
+fn a_rotation_stiffer_than_any_step_is_solved_by_etdrk4_and_refused_for_rk4() {
+    // J = m l²/4 = 1e-104: γ_R/J = 2e103, and the internal torque M = 1e-104 gives φ̈ = 1 at rest.
+    // One classical RK4 step of h = 1 multiplies φ̇ by about (hγ_R/J)^k at its k-th stage: φ̈
+    // overflows, while the position, three stages from it, crosses the cut-off finite. Such a
+    // step is no longer taken: RK4's limit holds γ_R/J (2/2e103, which T = 1 cannot afford, so the
+    // run is refused naming t), and ETDRK4 solves the friction exactly: with μ̃ = ω = 0 and
+    // M/γ_R = 5e-104 the swimmer runs straight out along its heading, accelerating from rest.
     let p = Params { m: 1.0, l: 2e-52, mu: 0.0, omega: 0.0, v0: 2.0, torque_m: 1e-104, ..Params::default() };
     assert!(p.validate().is_ok());
     let s = ClassifySettings {
         t_end: 1.0,
-        dt: 1.0,
+        dt: 0.05,
         cutoff: 5.0,
         early: classify::EarlyStop::OFF,
         ..ClassifySettings::default()
     };
-    assert_eq!(s.steps(), (1, 1.0));
-    let ic = Initial { r0: 4.8, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Rest };
-    let sys = Inertial::new(p);
-    let mut y = sys.initial_state(&ic);
-    rk4_step(&sys, &mut y, 1.0);
-    let r = y[0].hypot(y[1]);
-    assert!(r > 5.2 && r < 5.25 && y[5] == f64::NEG_INFINITY, "R = {r}, φ̇ = {}", y[5]);
+    let ic = Initial { r0: 4.8, theta0: 0.0, phi0: 0.0, init_velocity: InitVelocity::Fluid };
+    let rk4 = ClassifySettings { method: classify::MapMethod::Rk4, ..s };
+    assert_eq!(classify::classify(&p, &ic, &rk4, 0).unwrap_err().field, "t");
     let c = classify::classify(&p, &ic, &s, 0).unwrap();
-    assert_eq!((c.outcome, c.value, c.r_final, c.steps), (Outcome::Failed, 1.0, 0.0, 1));
-    // the batch: a one-cell grid at the same start
-    let g = Grid { nx: 1, ny: 1, r_min: 4.7, r_max: 4.9, phi_min: -0.1, phi_max: 0.1, ..Grid::default() };
+    assert_eq!(c.outcome, Outcome::Escaped);
+    // A start co-moving with the fluid, which is at rest (ω = 0): v(0) = 0, so the swimmer
+    // accelerates towards v0 at the rate γ/m = 0.5; the exact crossing of
+    // R(t) = 4.8 + v0 (t − (1 − e^{−γt/m}) m/γ) = 5:
+    let exact = {
+        let (g, v0) = (p.gamma / p.m, p.v0);
+        let r = |t: f64| 4.8 + v0 * (t - (1.0 - (-g * t).exp()) / g);
+        let (mut a, mut b) = (0.0, 1.0);
+        for _ in 0..100 {
+            let mid = 0.5 * (a + b);
+            if r(mid) < 5.0 {
+                a = mid
+            } else {
+                b = mid
+            }
+        }
+        a
+    };
+    // the crossing is interpolated linearly in R within its step of h = 0.05
+    assert!((c.value - exact).abs() < 1e-3, "crossing at {} against {exact}", c.value);
+    // the batch: a one-cell grid at (almost) the same start, and its cell alone
+    let g = Grid {
+        nx: 1,
+        ny: 1,
+        r_min: 4.7,
+        r_max: 4.9,
+        phi_min: -0.1,
+        phi_max: 0.1,
+        init_velocity: InitVelocity::Fluid,
+        ..Grid::default()
+    };
     let t = classify::compute_tile(&p, &g, &TileRect::whole(&g), &s).unwrap();
-    assert_eq!((t.codes[0], t.values[0]), (Outcome::Failed as u8, 1.0));
+    let one = classify::classify(&p, &g.initial(0, 0), &s, 0).unwrap();
+    assert_eq!((t.codes[0], t.values[0].to_bits()), (Outcome::Escaped as u8, one.value.to_bits()));
 }
 
 #[test]
@@ -1479,19 +1511,23 @@ fn an_escape_time_is_the_crossing_time_of_the_straight_line() {
 #[test]
 fn one_cell_is_its_map_cell_whatever_the_model_method_and_noise() {
     // `classify` is what the page's hover and the CLI's `classify` report for a cell of the map:
-    // the same bits; the overdamped model is integrated with RK4 at dt whatever the method says
+    // the same bits, for every model, method and noise
     let p = Params { m: 0.15, gamma_r: 0.2, ..Params::default() };
     let noisy = Params { noise_t: 0.02, noise_r: 0.01, seed: 9, ..p };
     let g = Grid { nx: 5, ny: 4, r_min: 1.0, r_max: 9.0, ..Grid::default() };
     let base = ClassifySettings { t_end: 40.0, early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
     let overdamped_rk4 = ClassifySettings { model: ModelKind::Overdamped, ..base };
+    let rk4 = ClassifySettings { method: classify::MapMethod::Rk4, ..base };
+    let dp5 = ClassifySettings { method: classify::MapMethod::Dopri5, ..base };
     for (params, s) in [
         (p, base),
-        (p, ClassifySettings { method: classify::MapMethod::Dopri5, ..base }),
+        (p, rk4),
+        (p, dp5),
         (p, overdamped_rk4),
         (p, ClassifySettings { method: classify::MapMethod::Dopri5, ..overdamped_rk4 }),
+        (p, ClassifySettings { early: classify::EarlyStop::default(), ..overdamped_rk4 }),
         (noisy, base),
-        (noisy, ClassifySettings { method: classify::MapMethod::Dopri5, ..base }),
+        (noisy, rk4),
         (noisy, overdamped_rk4),
     ] {
         let t = classify::compute_tile(&params, &g, &TileRect::whole(&g), &s).unwrap();
@@ -1505,13 +1541,15 @@ fn one_cell_is_its_map_cell_whatever_the_model_method_and_noise() {
             }
         }
         // a fixed step of T/n ≤ dt: a cell confined at T took n steps
-        if s.method == classify::MapMethod::Rk4 || s.model == ModelKind::Overdamped || params.noise_t > 0.0 {
-            let (n, _) = s.steps();
+        let fixed = s.method != classify::MapMethod::Dopri5 && !(s.model == ModelKind::Overdamped && s.early.settle);
+        if fixed {
+            let (n, _) = s.steps(&params);
             let c = classify::classify(&params, &Initial { r0: 2.0, ..Initial::default() }, &s, 0).unwrap();
             assert_eq!((c.outcome, c.steps), (Outcome::Confined, n), "{:?} {:?}", s.model, s.method);
         }
     }
-    // the overdamped model ignores the method (bit for bit)
+    // every method is the one asked for: the overdamped model's RK4 and DP5 differ in their work
+    // and their values, and agree in every fate; a noisy map with dopri5 is refused
     let a = classify::compute_tile(&p, &g, &TileRect::whole(&g), &overdamped_rk4).unwrap();
     let b = classify::compute_tile(
         &p,
@@ -1520,7 +1558,9 @@ fn one_cell_is_its_map_cell_whatever_the_model_method_and_noise() {
         &ClassifySettings { method: classify::MapMethod::Dopri5, ..overdamped_rk4 },
     )
     .unwrap();
-    assert_eq!(a, b);
+    assert_eq!(a.codes, b.codes);
+    assert!(a.steps != b.steps && a.values != b.values, "{} against {} steps", a.steps, b.steps);
+    assert_eq!(classify::compute_tile(&noisy, &g, &TileRect::whole(&g), &dp5).unwrap_err().field, "method");
     // and noise makes the runs differ from the noise-free ones (the seed is used)
     let quiet = classify::compute_tile(&p, &g, &TileRect::whole(&g), &base).unwrap();
     let loud = classify::compute_tile(&noisy, &g, &TileRect::whole(&g), &base).unwrap();
@@ -1650,7 +1690,7 @@ fn the_certificates_stop_cells_at_their_checks_and_change_no_code() {
     let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
     let off = ClassifySettings { early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
     let settle = ClassifySettings { early: classify::EarlyStop::default(), ..off };
-    let (n, _) = off.steps();
+    let (n, _) = off.steps(&p);
     for (r, dphi) in [(1.97, 0.0), (2.03, 0.02), (2.0, -0.03), (1.9, 0.05)] {
         let g = Grid {
             nx: 1,

@@ -242,8 +242,13 @@ fn phase_diagram_tiles_scale_bit_for_bit_by_powers_of_two() {
             assert_eq!(y.to_bits(), want.to_bits(), "λ = {lam}, cell {k}");
         }
     }
-    for sc in [0.5, 2.0] {
-        let t = ClassifySettings { t_end: s.t_end / sc, dt: s.dt / sc, ..s };
+    // time ÷ s: the maps' accuracy step is in units of 1/max(1, |ω| + v0/R_c, |ω + M/γ_R|)
+    // (step_limit::time_unit), so at s = 2 the same dt is already half the step; at s = 0.5 the
+    // unit is clamped at 1 and the step (twice the base map's) must be asked for
+    let base = s.step(&p).unwrap().used;
+    for sc in [0.5, 2.0, 4.0] {
+        let dt = if sc > 1.0 { s.dt } else { base / sc };
+        let t = ClassifySettings { t_end: s.t_end / sc, dt, ..s };
         let b = classify::compute_tile(&time(&p, sc), &g, &TileRect::whole(&g), &t).unwrap();
         assert_eq!(b.codes, a.codes, "s = {sc}");
         for (k, (x, y)) in a.values.iter().zip(&b.values).enumerate() {

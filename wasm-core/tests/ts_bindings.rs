@@ -9,6 +9,7 @@ use rototaxis_core::limit_cycles::{Branch, Circle, Eigen, Stability, Transition}
 use rototaxis_core::overdamped::{LinearAccuracy, Summary};
 use rototaxis_core::params::{InitVelocity, Initial, ModelKind, Params};
 use rototaxis_core::planes::{PlaneAxes, PlaneY};
+use rototaxis_core::step_limit::StepChoice;
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
 use rototaxis_core::Analysis;
 use ts_rs::{Config, TS};
@@ -44,6 +45,7 @@ fn generated() -> String {
         FirstPassage::decl(&cfg),
         PlaneAxes::decl(&cfg),
         PlaneY::decl(&cfg),
+        StepChoice::decl(&cfg),
     ];
     let mut out = String::from(
         "// Generated from the Rust types by ts-rs (wasm-core/tests/ts_bindings.rs; `npm run gen`): do not edit.\n\

@@ -1,81 +1,115 @@
 //! The phase-diagram kernel: LANES cells of the noise-free inertial model integrated side by
-//! side in structure-of-arrays form, so the compiler can use SIMD (SSE2/AVX natively, simd128 in
-//! WASM). Every lane does exactly the arithmetic of `rk4_step` on `Inertial::rhs`, in the same
-//! order and without fused multiply-adds, so each cell's result is bit-identical to the scalar
-//! path (tested below). φ itself is not integrated: nothing depends on it but cos φ and sin φ.
+//! side (lanes.rs), so the compiler can use SIMD (SSE2/AVX natively, simd128 in WASM). Every lane
+//! steps with ETDRK4 in the relative variables of `models::Relative`, exactly the arithmetic of
+//! `integrate::etdrk4_step`, in the same order and without fused multiply-adds, so each cell's
+//! result is bit-identical to the scalar path (tested below), natively and in WASM.
 
 use super::early::Certificates;
+use super::lanes::{self, carried, lane, Block, Etd, StepLanes, EMPTY, NC, X, Y};
 use super::{decide, starts_beyond, CellResult, ClassifySettings, MapMethod};
-use crate::models::InertialCoeffs;
+use crate::integrate::etd::Layer;
+use crate::models::{InertialCoeffs, Relative};
 use crate::params::Params;
+use crate::physical::{Bounds, Start};
 
-/// Cells per batch: four fill AVX2's 256-bit registers natively; in WASM, whose simd128 holds two
-/// f64, two lanes measured fastest (npm run bench). The lane count changes no bit.
-#[cfg(not(target_arch = "wasm32"))]
-pub const LANES: usize = 4;
-#[cfg(target_arch = "wasm32")]
-pub const LANES: usize = 2;
+pub use super::lanes::LANES;
 
-// component indices of the batched state
-pub(super) const X: usize = 0;
-pub(super) const Y: usize = 1;
-const VX: usize = 2;
-const VY: usize = 3;
-const W: usize = 4;
-const C: usize = 5;
-pub(super) const S: usize = 6;
-pub(super) const NC: usize = 7;
+/// How the lanes are stepped, and in which variables they carry the velocity. Each lane has its
+/// own step: the run's, or a faster-spinning start's own (step_limit::start_rate).
+trait Scheme {
+    fn state_of_rest(&self, u: &[f64; 8]) -> [f64; 8];
+    fn to_rest(&self, u: &[f64; 8]) -> [f64; 8];
+    /// Lane l steps h from now on.
+    fn set_lane(&mut self, l: usize, h: f64);
+    /// The first step, of size h, of one cell in the scheme's variables (a lane starts after it).
+    fn first(&self, h: f64, u: &mut [f64; 8]);
+    fn step(&self, y: &mut Block);
+}
 
-pub(super) type Block = [[f64; LANES]; NC];
+/// ETDRK4 in the relative variables of `models::Relative` (the default, `etdrk4`); its first
+/// interval graded (integrate::etd::Layer), as the scalar path takes it. The run's own step's
+/// constants are kept; a lane with another step has them worked out when it is loaded.
+struct Exponential {
+    q: Relative,
+    h: f64,
+    etd: Etd,
+    layer: Layer<8>,
+    lanes: StepLanes,
+}
 
-/// eqs. (1)-(2) lane by lane, through the same `InertialCoeffs::accel` as `Inertial::rhs`.
-#[inline(always)]
-pub(super) fn rhs(q: &InertialCoeffs, u: &Block, du: &mut Block) {
-    for l in 0..LANES {
-        let (x, y, vx, vy, w, c, s) = (u[X][l], u[Y][l], u[VX][l], u[VY][l], u[W][l], u[C][l], u[S][l]);
-        let (ax, ay, aw) = q.accel(x, y, vx, vy, w, c, s);
-        du[X][l] = vx;
-        du[Y][l] = vy;
-        du[VX][l] = ax;
-        du[VY][l] = ay;
-        du[W][l] = aw;
-        du[C][l] = -s * w;
-        du[S][l] = c * w;
+impl Exponential {
+    fn new(p: &Params, h: f64) -> Self {
+        let q = Relative::new(p, h);
+        let etd = Etd::new(&q, h);
+        let mut lanes = StepLanes::default();
+        for l in 0..LANES {
+            lanes.set_etd(l, &etd);
+        }
+        Exponential { q, h, etd, layer: Layer::new(&q, h), lanes }
     }
 }
 
-#[inline(always)]
-fn rk4(q: &InertialCoeffs, y: &mut Block, h: f64) {
-    let (h2, h3, h6) = (0.5 * h, h / 3.0, h / 6.0);
-    let mut k = [[0.0; LANES]; NC];
-    let mut tmp = [[0.0; LANES]; NC];
-    let mut acc = [[0.0; LANES]; NC];
-    rhs(q, y, &mut k);
-    for i in 0..NC {
-        for l in 0..LANES {
-            acc[i][l] = y[i][l] + h6 * k[i][l];
-            tmp[i][l] = y[i][l] + h2 * k[i][l];
+impl Scheme for Exponential {
+    #[inline(always)]
+    fn state_of_rest(&self, u: &[f64; 8]) -> [f64; 8] {
+        self.q.from_rest(u)
+    }
+    #[inline(always)]
+    fn to_rest(&self, u: &[f64; 8]) -> [f64; 8] {
+        self.q.to_rest(u)
+    }
+    fn set_lane(&mut self, l: usize, h: f64) {
+        if h == self.h {
+            self.lanes.set_etd(l, &self.etd);
+        } else {
+            self.lanes.set_etd(l, &Etd::new(&self.q, h));
         }
     }
-    rhs(q, &tmp, &mut k);
-    for i in 0..NC {
-        for l in 0..LANES {
-            acc[i][l] += h3 * k[i][l];
-            tmp[i][l] = y[i][l] + h2 * k[i][l];
+    fn first(&self, h: f64, u: &mut [f64; 8]) {
+        if h == self.h {
+            self.layer.etdrk4(&self.q, u)
+        } else {
+            Layer::new(&self.q, h).etdrk4(&self.q, u)
         }
     }
-    rhs(q, &tmp, &mut k);
-    for i in 0..NC {
-        for l in 0..LANES {
-            acc[i][l] += h3 * k[i][l];
-            tmp[i][l] = y[i][l] + h * k[i][l];
-        }
+    #[inline(always)]
+    fn step(&self, y: &mut Block) {
+        lanes::etdrk4(&self.q, &self.lanes, y)
     }
-    rhs(q, &tmp, &mut k);
-    for i in 0..NC {
-        for l in 0..LANES {
-            y[i][l] = acc[i][l] + h6 * k[i][l];
+}
+
+/// Classical RK4 in rest-frame variables (`rk4`): its step is also limited by γ/m and γ_R/J.
+struct Classical {
+    q: InertialCoeffs,
+    lanes: StepLanes,
+}
+
+impl Scheme for Classical {
+    #[inline(always)]
+    fn state_of_rest(&self, u: &[f64; 8]) -> [f64; 8] {
+        *u
+    }
+    #[inline(always)]
+    fn to_rest(&self, u: &[f64; 8]) -> [f64; 8] {
+        *u
+    }
+    fn set_lane(&mut self, l: usize, h: f64) {
+        self.lanes.set(l, h);
+    }
+    fn first(&self, h: f64, u: &mut [f64; 8]) {
+        // classical RK4 has no layer: its first step is an ordinary one, taken here
+        let mut y = [[0.0; LANES]; NC];
+        for (i, v) in carried(u).into_iter().enumerate() {
+            y[i][0] = v;
         }
+        let mut one = StepLanes::default();
+        one.set(0, h);
+        lanes::rk4(&self.q, &one, &mut y);
+        *u = lane(&y, 0);
+    }
+    #[inline(always)]
+    fn step(&self, y: &mut Block) {
+        lanes::rk4(&self.q, &self.lanes, y)
     }
 }
 
@@ -105,7 +139,7 @@ pub fn run_cells(
     run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
-/// The kernel of the settings' method: adaptive DP5 (adaptive.rs) or fixed-step RK4.
+/// The kernel of the settings' method: adaptive DP5 (adaptive.rs), ETDRK4 or RK4.
 #[inline(always)]
 fn run_cells_any(
     p: &Params,
@@ -118,7 +152,14 @@ fn run_cells_any(
 ) {
     match settings.method {
         MapMethod::Dopri5 => super::adaptive::run_cells(p, settings, cert, next_cell, initial, keep_going, done),
-        MapMethod::Rk4 => run_cells_generic(p, settings, cert, next_cell, initial, keep_going, done),
+        MapMethod::Etdrk4 => {
+            let mut scheme = Exponential::new(p, settings.steps(p).1);
+            run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
+        }
+        MapMethod::Rk4 => {
+            let mut scheme = Classical { q: InertialCoeffs::new(p), lanes: StepLanes::default() };
+            run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
+        }
     }
 }
 
@@ -136,15 +177,20 @@ unsafe fn run_cells_avx2(
     run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
 }
 
-/// LANES cells in flight: their batched state, which cell each lane holds, the global step it
-/// started at, R² after its previous step, and the global step of its next certificate check.
+/// LANES cells in flight: their batched state (relative variables), which cell each lane holds,
+/// the global step it started at, R² after its previous step, the global step of its next
+/// certificate check, and what the physical bounds need of its start.
 struct Lanes {
     y: Block,
     cell: [usize; LANES],
     start: [u64; LANES],
+    /// the cell's steps to T and its step size
+    n: [u64; LANES],
+    h: [f64; LANES],
     active: [bool; LANES],
     r2_prev: [f64; LANES],
     check_at: [u64; LANES],
+    origin: [Start; LANES],
 }
 
 impl Lanes {
@@ -153,9 +199,12 @@ impl Lanes {
             y: [[0.0; LANES]; NC],
             cell: [0; LANES],
             start: [0; LANES],
+            n: [1; LANES],
+            h: [0.0; LANES],
             active: [false; LANES],
             r2_prev: [0.0; LANES],
             check_at: [u64::MAX; LANES],
+            origin: [Start::default(); LANES],
         };
         for l in 0..LANES {
             lanes.clear(l);
@@ -167,31 +216,45 @@ impl Lanes {
     #[inline(always)]
     fn clear(&mut self, l: usize) {
         self.active[l] = false;
-        for (i, v) in [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0].into_iter().enumerate() {
+        for (i, v) in EMPTY.into_iter().enumerate() {
             self.y[i][l] = v;
         }
         self.r2_prev[l] = 0.0;
         self.check_at[l] = u64::MAX;
     }
 
-    /// Start cell k, inertial state u (R² = r2, inside the cut-off), in lane l at global `step`.
+    /// Start cell k in lane l at global `step`, its first step already taken: state u in the
+    /// scheme's variables, R² = r2 after that step (and inside the cut-off).
     #[inline(always)]
-    fn load(&mut self, l: usize, k: usize, u: &[f64; 8], r2: f64, step: u64, first_check: u64) {
-        // φ itself (u[4]) is not carried: cos φ and sin φ are
-        for (i, v) in [u[0], u[1], u[2], u[3], u[5], u[6], u[7]].into_iter().enumerate() {
+    #[allow(clippy::too_many_arguments)] // the lane's start, as the kernel hands it over
+    fn load(
+        &mut self,
+        l: usize,
+        k: usize,
+        u: &[f64; 8],
+        r2: f64,
+        step: u64,
+        first_check: u64,
+        origin: Start,
+        (n, h): (u64, f64),
+    ) {
+        for (i, v) in carried(u).into_iter().enumerate() {
             self.y[i][l] = v;
         }
         self.cell[l] = k;
         self.start[l] = step;
-        self.check_at[l] = step + first_check;
+        (self.n[l], self.h[l]) = (n, h);
+        // the cell's step first_check (it took its first step before this global step)
+        self.check_at[l] = step + first_check - 1;
         self.active[l] = true;
         self.r2_prev[l] = r2;
+        self.origin[l] = origin;
     }
 
-    /// One RK4 step of every lane: R² per lane, and whether any lane is past the cut-off (or NaN).
+    /// One step of every lane: R² per lane, and whether any lane is past the cut-off (or NaN).
     #[inline(always)]
-    fn step(&mut self, q: &InertialCoeffs, h: f64, rc2: f64) -> ([f64; LANES], bool) {
-        rk4(q, &mut self.y, h);
+    fn step(&mut self, scheme: &impl Scheme, rc2: f64) -> ([f64; LANES], bool) {
+        scheme.step(&mut self.y);
         let mut r2 = [0.0f64; LANES];
         let mut out = false;
         for (l, r) in r2.iter_mut().enumerate() {
@@ -208,23 +271,33 @@ impl Lanes {
         self.check_at.iter().copied().min().unwrap_or(u64::MAX)
     }
 
-    /// The first global step at which an active lane reaches T.
-    fn next_due(&self, n: u64) -> Option<u64> {
-        (0..LANES).filter(|&l| self.active[l]).map(|l| self.start[l] + n).min()
+    /// The first global step at which an active lane reaches T (its cell's step n; it took its
+    /// first step when it was loaded).
+    fn next_due(&self) -> Option<u64> {
+        (0..LANES).filter(|&l| self.active[l]).map(|l| self.start[l] + self.n[l] - 1).min()
     }
 }
 
-/// Fill lane l with the next cell `next_cell()` hands out while `feeding`; a cell that starts
-/// beyond the cut-off is decided at once, and with no cell left the lane stays empty.
+/// What a kernel needs to start its cells: the parameters, the bounds and the settings.
+struct Feed<'a> {
+    p: &'a Params,
+    bounds: &'a Bounds,
+    settings: &'a ClassifySettings,
+    cert: &'a Certificates,
+}
+
+/// Fill lane l with the next cell `next_cell()` hands out while `feeding`, its first step taken
+/// (`Scheme::first`): a cell that starts beyond the cut-off, or is decided by its first step, is
+/// done at once, and with no cell left the lane stays empty.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)] // the kernel's closures, kept generic so they inline
 fn refill(
     lanes: &mut Lanes,
+    q: &mut impl Scheme,
     l: usize,
     step: u64,
     feeding: bool,
-    settings: &ClassifySettings,
-    cert: &Certificates,
+    f: &Feed,
     next_cell: &mut impl FnMut() -> Option<usize>,
     initial: &impl Fn(usize) -> [f64; 8],
     done: &mut impl FnMut(usize, CellResult),
@@ -233,8 +306,24 @@ fn refill(
     if !feeding {
         return;
     }
-    if let Some((k, u, r2)) = next_inside(settings, next_cell, initial, done) {
-        lanes.load(l, k, &u, r2, step, cert.next_check_in(r2));
+    while let Some((k, u, r2)) = next_inside(f.settings, next_cell, initial, done) {
+        let origin = f.bounds.start(&u);
+        // the cell's own step (the run's unless its start spins faster), as the scalar path's
+        let (n, h) = f.settings.steps_at(f.p, origin.spin);
+        let mut y = q.state_of_rest(&u);
+        q.first(h, &mut y);
+        let r2_1 = y[0] * y[0] + y[1] * y[1];
+        let rest = carried(&q.to_rest(&y));
+        let valid =
+            || rest.iter().all(|v| v.is_finite()) && f.bounds.inertial(&origin, &rest, r2_1.sqrt(), r2.sqrt(), h);
+        match decide(1, n, h, r2, r2_1, f.settings, valid) {
+            Some(r) => done(k, r),
+            None => {
+                q.set_lane(l, h);
+                lanes.load(l, k, &y, r2_1, step, f.cert.next_check_in(r2_1), origin, (n, h));
+                return;
+            }
+        }
     }
 }
 
@@ -261,9 +350,12 @@ pub(super) fn next_inside(
 /// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its
 /// cell is decided (by `decide`, the rules the scalar path uses too, or by a certificate).
 /// Stops handing out new cells once `keep_going(steps)` says no and returns when every started
-/// cell is finished. `initial(cell)` gives the 8-component inertial state.
+/// cell is finished. `initial(cell)` gives the 8-component rest-frame inertial state.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)] // the kernel's closures, kept generic so they inline
+#[allow(clippy::needless_range_loop)] // a lane's index reaches all of the batch's per-lane arrays
 fn run_cells_generic(
+    q: &mut impl Scheme,
     p: &Params,
     settings: &ClassifySettings,
     cert: &Certificates,
@@ -272,8 +364,8 @@ fn run_cells_generic(
     mut keep_going: impl FnMut(u64) -> bool,
     mut done: impl FnMut(usize, CellResult),
 ) {
-    let q = InertialCoeffs::new(p);
-    let (n, h) = settings.steps();
+    let bounds = Bounds::new(p, settings.model, settings.cutoff);
+    let feed = Feed { p, bounds: &bounds, settings, cert };
     let rc2 = settings.cutoff * settings.cutoff;
     let checking = cert.any();
     let mut lanes = Lanes::new();
@@ -281,12 +373,12 @@ fn run_cells_generic(
     let mut feeding = true;
     let mut steps_total = 0u64;
     for l in 0..LANES {
-        refill(&mut lanes, l, step, feeding, settings, cert, &mut next_cell, &initial, &mut done);
+        refill(&mut lanes, q, l, step, feeding, &feed, &mut next_cell, &initial, &mut done);
     }
-    let mut due = lanes.next_due(n);
+    let mut due = lanes.next_due();
     let mut next_check = if checking { lanes.next_check() } else { u64::MAX };
     while let Some(due_step) = due {
-        let (r2, out) = lanes.step(&q, h, rc2);
+        let (r2, out) = lanes.step(&*q, rc2);
         step += 1;
         if !out && step < due_step && step < next_check {
             lanes.r2_prev = r2;
@@ -302,13 +394,17 @@ fn run_cells_generic(
             if check_due {
                 lanes.check_at[l] += cert.next_check_in(r2[l]);
             }
-            let k = step - lanes.start[l];
-            let y = &lanes.y;
-            let finite = || (0..NC).all(|i| y[i][l].is_finite());
-            let result = match decide(k, n, h, lanes.r2_prev[l], r2[l], settings, finite) {
+            // the cell's own step: it took its first when it was loaded
+            let k = step - lanes.start[l] + 1;
+            let (n, h) = (lanes.n[l], lanes.h[l]);
+            let rest = q.to_rest(&lane(&lanes.y, l));
+            let u = carried(&rest);
+            let (origin, r2_prev) = (lanes.origin[l], lanes.r2_prev[l]);
+            let valid =
+                || u.iter().all(|v| v.is_finite()) && bounds.inertial(&origin, &u, r2[l].sqrt(), r2_prev.sqrt(), h);
+            let result = match decide(k, n, h, r2_prev, r2[l], settings, valid) {
                 Some(r) => Some(r),
                 None if check_due => {
-                    let u = [y[X][l], y[Y][l], y[VX][l], y[VY][l], y[W][l], y[C][l], y[S][l]];
                     cert.certify(u, k as f64 * h, r2[l], settings).map(|r| CellResult { steps: k, ..r })
                 }
                 None => None,
@@ -318,12 +414,12 @@ fn run_cells_generic(
                     done(lanes.cell[l], r);
                     steps_total += r.steps;
                     feeding = feeding && keep_going(steps_total);
-                    refill(&mut lanes, l, step, feeding, settings, cert, &mut next_cell, &initial, &mut done);
+                    refill(&mut lanes, q, l, step, feeding, &feed, &mut next_cell, &initial, &mut done);
                 }
                 None => lanes.r2_prev[l] = r2[l],
             }
         }
-        due = lanes.next_due(n);
+        due = lanes.next_due();
         if checking {
             next_check = lanes.next_check();
         }
@@ -337,7 +433,7 @@ mod tests {
     use crate::models::Inertial;
 
     fn scalar_cell(p: &Params, u0: [f64; 8], settings: &ClassifySettings) -> CellResult {
-        crate::classify::classify_state(&Inertial::new(*p), u0, settings, None)
+        crate::classify::classify_inertial(p, &u0, settings, None)
     }
 
     #[test]

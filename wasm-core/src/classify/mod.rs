@@ -7,7 +7,9 @@ mod adaptive;
 pub mod basin;
 mod batch;
 pub mod early;
+mod lanes;
 pub mod mosaic;
+pub mod orbit;
 pub mod realization;
 pub mod reference;
 pub mod refine;
@@ -17,11 +19,14 @@ pub use batch::BASELINE_ONLY;
 pub use batch::LANES;
 pub use early::EarlyStop;
 
-use crate::integrate::{all_finite, heun_step, rk4_step};
-use crate::models::{Inertial, Overdamped, System};
+use crate::integrate::{all_finite, etd, etdrk4_step, exp_heun_step, ExpHeunCoeffs, Split};
+use crate::models::{od, Inertial, Overdamped, Relative};
 use crate::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+use crate::physical::{Bounds, Start};
 use crate::rng::Rng;
 use crate::schema;
+pub use crate::step_limit::Scheme as StepScheme;
+use crate::step_limit::{Scheme, StepChoice};
 use refine::Refinement;
 use serde::{Deserialize, Serialize};
 
@@ -81,13 +86,15 @@ pub struct ClassifySettings {
     pub t_end: f64,
     /// radial cut-off (docs/physics.md: 50)
     pub cutoff: f64,
-    /// how noise-free inertial cells are integrated: adaptive DP5 (default) or RK4 at dt
+    /// how cells are integrated: ETDRK4 at dt (default; the overdamped model: RK4, or its exact
+    /// orbit with `early.settle`), classical RK4 at dt, or adaptive DP5 (noise-free only)
     pub method: MapMethod,
     /// DP5's relative tolerance (absolute: 1e-2 of it)
     pub rtol: f64,
-    /// RK4 step (method rk4, the overdamped model, and the stochastic scheme of noisy maps)
+    /// the accuracy step in the parameters' time unit (step_limit::time_unit), capped at the
+    /// scheme's stability limit (`step`); the noisy maps' too
     pub dt: f64,
-    /// exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
+    /// exact shortcuts: stop a cell once its fate is certain (noise-free maps)
     pub early: EarlyStop,
     /// boundary-only refinement (approximate, opt-in): the coarse lattice spacing; 1 = off
     pub refine: u32,
@@ -99,7 +106,7 @@ impl Default for ClassifySettings {
             model: ModelKind::Inertial,
             t_end: 200.0,
             cutoff: 50.0,
-            method: MapMethod::Rk4,
+            method: MapMethod::Etdrk4,
             rtol: DEFAULT_RTOL,
             dt: DEFAULT_DT,
             early: EarlyStop::default(),
@@ -108,10 +115,11 @@ impl Default for ClassifySettings {
     }
 }
 
-/// The maps' RK4 step, from the convergence study (scripts/convergence.mjs): every test map stays
-/// within 0.05 % of the converged one, the worst 5 of 16,384 cells off (Fig. 4 b, 0.031 %, with
-/// room to spare: 0.095 gives 6, dt = 0.1 breaks the bound with 10; tests/convergence.rs and
-/// docs/physics.md).
+/// The maps' accuracy step in the parameters' time unit, from the convergence study
+/// (scripts/convergence.mjs, docs/physics.md "Accuracy of the maps"): ETDRK4 at it keeps every
+/// paper map within a cell of the converged one and the domain study within its bound; on the
+/// paper's panels the stability limit (≈ 0.095) is close to it, and a larger request is capped
+/// there (tests/convergence.rs, tests/domain.rs).
 pub const DEFAULT_DT: f64 = 0.09;
 
 /// The step of noisy maps (stochastic Heun, second order in the mean, not RK4): the maps' step
@@ -125,32 +133,66 @@ pub const BRUTE_FORCE_DT: f64 = 0.025;
 /// DP5's relative tolerance (method dopri5): within 0.05 % of the converged maps in the study.
 pub const DEFAULT_RTOL: f64 = 1e-4;
 
-/// How the noise-free inertial cells of a map are integrated. RK4 is the default: per step size
-/// the study's DP5 at rtol 1e-4 needs 0.6 of the evaluations of RK4 at dt = 0.09, but one step of
-/// the per-lane adaptive kernel costs about seven RK4 steps (`npm run bench`).
+/// How the cells of a map are integrated.
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MapMethod {
-    /// fixed-step RK4 at dt (brute force at dt = 0.025 with the shortcuts off)
+    /// fixed-step ETDRK4 (integrate/etd.rs), the friction terms solved exactly; with noise its
+    /// exponential Heun step. On the overdamped model, which has no linear part, RK4 and Heun.
+    Etdrk4,
+    /// fixed-step classical RK4 (with noise Heun), in rest-frame variables: its stability limit
+    /// also holds γ/m and γ_R/J (brute force: dt = 0.025 with the shortcuts off)
     Rk4,
-    /// Dormand–Prince 5(4) at rtol, a step size per cell (classify/adaptive.rs)
+    /// Dormand–Prince 5(4) at rtol, a step size per cell (classify/adaptive.rs); noise-free only
     Dopri5,
 }
 
 impl MapMethod {
-    pub const ALLOWED: &'static str = "one of rk4, dopri5";
+    pub const ALLOWED: &'static str = "one of etdrk4, rk4, dopri5";
 
     pub fn parse(s: &str) -> Option<Self> {
         match s {
+            "etdrk4" => Some(MapMethod::Etdrk4),
             "rk4" => Some(MapMethod::Rk4),
             "dopri5" => Some(MapMethod::Dopri5),
             _ => None,
         }
     }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MapMethod::Etdrk4 => "etdrk4",
+            MapMethod::Rk4 => "rk4",
+            MapMethod::Dopri5 => "dopri5",
+        }
+    }
 }
 
 impl ClassifySettings {
+    /// `validate`, and what holds only for the settings together with the parameters: a noisy
+    /// map has a fixed-step scheme, and the run fits in 1e9 steps of the step it takes there.
+    pub fn validate_for(&self, p: &Params) -> Result<(), FieldError> {
+        self.validate()?;
+        if p.has_noise() && self.method == MapMethod::Dopri5 {
+            return Err(FieldError {
+                field: "method",
+                value: "dopri5".into(),
+                allowed: "etdrk4 or rk4 with noise: noisy maps step with the stochastic Heun schemes",
+            });
+        }
+        if let Some(c) = self.step(p) {
+            if self.t_end / c.used > 1e9 {
+                return Err(FieldError {
+                    field: "t",
+                    value: format!("{}", self.t_end),
+                    allowed: "at most 1e9 steps of the step these parameters allow (docs/physics.md, \"The step\"): a shorter t, a smaller cut-off or less stiff parameters",
+                });
+            }
+        }
+        Ok(())
+    }
+
     pub fn validate(&self) -> Result<(), FieldError> {
         schema::classify::T.check(self.t_end)?;
         schema::classify::CUTOFF.check(self.cutoff)?;
@@ -167,42 +209,122 @@ impl ClassifySettings {
         Ok(())
     }
 
-    /// The number of steps and their size: n = ⌈T/dt⌉ steps of T/n ≤ dt.
-    pub fn steps(&self) -> (u64, f64) {
-        let n = (self.t_end / self.dt - 1e-9).ceil().max(1.0) as u64;
-        (n, self.t_end / n as f64)
+    /// The fixed step a run of these settings takes at parameters p: dt, or the stability limit
+    /// of its scheme there when that is smaller (step_limit.rs); noisy runs step with the
+    /// stochastic scheme of the method. None for dopri5, whose step adapts.
+    /// This is the map's step, every start's at rest or with the fluid; a start that spins faster
+    /// takes its own (`step_at`).
+    pub fn step(&self, p: &Params) -> Option<StepChoice> {
+        self.step_at(p, 0.0)
+    }
+
+    /// The fixed step of a start whose spin exceeds ω_M by `start_spin` (step_limit::start_rate).
+    pub fn step_at(&self, p: &Params, start_spin: f64) -> Option<StepChoice> {
+        Scheme::of(self.method, p.has_noise())
+            .map(|s| StepChoice::new(p, self.model, self.cutoff, s, self.dt, start_spin))
+    }
+
+    /// The number of fixed steps and their size at parameters p: n = ⌈T/dt⌉ steps of T/n ≤ dt,
+    /// dt the step of `step(p)` (dopri5: its largest step, as if fixed).
+    pub fn steps(&self, p: &Params) -> (u64, f64) {
+        self.steps_at(p, 0.0)
+    }
+
+    /// `steps` for a start whose spin exceeds ω_M by `start_spin`.
+    pub fn steps_at(&self, p: &Params, start_spin: f64) -> (u64, f64) {
+        steps_of(self.t_end, self.step_at(p, start_spin).map_or(self.dt, |c| c.used))
     }
 }
 
-/// Integrate one initial state with fixed steps and stop at the cut-off.
+/// n = ⌈T/dt⌉ steps of T/n ≤ dt.
+pub fn steps_of(t_end: f64, dt: f64) -> (u64, f64) {
+    let n = (t_end / dt - 1e-9).ceil().max(1.0) as u64;
+    (n, t_end / n as f64)
+}
+
+/// How a model's fixed-step run is stepped and checked against the bounds of physical.rs.
+pub trait MapModel<const N: usize>: Split<N> {
+    /// Whether state y at radius r, reached by a step of h from radius r_prev, is one that a
+    /// solution started as `origin` can reach.
+    fn physical(&self, b: &Bounds, origin: &Start, y: &[f64; N], r: f64, r_prev: f64, h: f64) -> bool;
+}
+
+impl MapModel<8> for Relative {
+    fn physical(&self, b: &Bounds, origin: &Start, y: &[f64; 8], r: f64, r_prev: f64, h: f64) -> bool {
+        b.inertial(origin, &lanes::carried(&self.to_rest(y)), r, r_prev, h)
+    }
+}
+
+impl MapModel<8> for Inertial {
+    fn physical(&self, b: &Bounds, origin: &Start, y: &[f64; 8], r: f64, r_prev: f64, h: f64) -> bool {
+        b.inertial(origin, &lanes::carried(y), r, r_prev, h)
+    }
+}
+
+impl MapModel<5> for Overdamped {
+    fn physical(&self, b: &Bounds, _origin: &Start, y: &[f64; 5], r: f64, r_prev: f64, h: f64) -> bool {
+        b.overdamped(y[od::C], y[od::S], r, r_prev, h)
+    }
+}
+
+/// Integrate one initial state with fixed steps and stop at the cut-off: ETDRK4 (RK4 on the
+/// overdamped model) without noise, the exponential Heun step (Heun) with `rng`, at the step of
+/// `settings.steps(p)`.
 #[inline]
-pub fn classify_state<S: System<N>, const N: usize>(
+pub(crate) fn classify_state<S: MapModel<N>, const N: usize>(
     sys: &S,
+    p: &Params,
     mut y: [f64; N],
+    origin: Start,
     settings: &ClassifySettings,
     rng: Option<&mut Rng>,
 ) -> CellResult {
-    let (n, h) = settings.steps();
+    let (n, h) = settings.steps_at(p, origin.spin);
     let r2_0 = y[0] * y[0] + y[1] * y[1];
     if let Some(r) = starts_beyond(r2_0, settings) {
         return r;
     }
+    let bounds = Bounds::new(p, settings.model, settings.cutoff);
+    let etd4 = etd::coefficients(sys, h);
+    let rates = sys.rates();
+    let heun: [ExpHeunCoeffs; N] = std::array::from_fn(|i| ExpHeunCoeffs::new(rates[i], h));
+    // an exponential scheme takes its first interval in graded sub-steps (etd::Layer)
+    let layer = rates.iter().any(|&r| r > 0.0).then(|| etd::Layer::new(sys, h));
     let mut r2_prev = r2_0;
     let mut rng = rng;
     // `decide` ends the run at step n at the latest (n ≥ 1)
     let mut k = 0;
     loop {
         k += 1;
-        match rng.as_deref_mut() {
-            Some(g) => heun_step(sys, &mut y, h, g),
-            None => rk4_step(sys, &mut y, h),
+        match (rng.as_deref_mut(), &layer) {
+            (Some(g), Some(l)) if k == 1 => l.exp_heun(sys, &mut y, g),
+            (Some(g), _) => exp_heun_step(sys, &heun, &mut y, h, g),
+            (None, Some(l)) if k == 1 => l.etdrk4(sys, &mut y),
+            (None, _) => {
+                etdrk4_step(sys, &etd4, &mut y, h);
+                sys.project(&mut y);
+            }
         }
         let r2 = y[0] * y[0] + y[1] * y[1];
-        if let Some(r) = decide(k, n, h, r2_prev, r2, settings, || all_finite(&y)) {
+        let valid = || all_finite(&y) && sys.physical(&bounds, &origin, &y, r2.sqrt(), r2_prev.sqrt(), h);
+        if let Some(r) = decide(k, n, h, r2_prev, r2, settings, valid) {
             return r;
         }
         r2_prev = r2;
     }
+}
+
+/// One inertial cell from its rest-frame state, in the relative variables of the maps.
+pub(crate) fn classify_inertial(
+    p: &Params,
+    u0: &[f64; 8],
+    settings: &ClassifySettings,
+    rng: Option<&mut Rng>,
+) -> CellResult {
+    let bounds = Bounds::new(p, ModelKind::Inertial, settings.cutoff);
+    // the map's common step fixes the variables, as the batched kernel has them
+    let rel = Relative::new(p, settings.steps(p).1);
+    classify_state(&rel, p, rel.from_rest(u0), bounds.start(u0), settings, rng)
 }
 
 /// A cell that starts beyond the cut-off has escaped at t = 0.
@@ -219,8 +341,8 @@ pub(crate) fn starts_beyond(r2: f64, settings: &ClassifySettings) -> Option<Cell
 /// The decision rules of a cell after its step k of n, R² = `r2` (and `r2_prev` a step before),
 /// written once for the scalar and the batched path:
 /// - R past the cut-off (or not a number): escaped at the interpolated crossing time, or failed
-///   at t = k h if the state is not finite;
-/// - k = n: confined with R(T), or failed at T if the state is not finite;
+///   at t = k h if the state is not finite or breaks the bounds of physical.rs (`valid`);
+/// - k = n: confined with R(T), or failed at T if the state is not valid;
 /// - else `None`: keep integrating.
 #[inline(always)]
 pub(crate) fn decide(
@@ -230,17 +352,17 @@ pub(crate) fn decide(
     r2_prev: f64,
     r2: f64,
     settings: &ClassifySettings,
-    finite: impl Fn() -> bool,
+    valid: impl Fn() -> bool,
 ) -> Option<CellResult> {
     if !(r2 <= settings.cutoff * settings.cutoff) {
-        return Some(if r2.is_finite() && finite() {
+        return Some(if r2.is_finite() && valid() {
             escaped(k, h, r2_prev, r2, settings.cutoff)
         } else {
             CellResult { outcome: Outcome::Failed, value: k as f64 * h, r_final: 0.0, steps: k }
         });
     }
     if k == n {
-        return Some(if finite() {
+        return Some(if valid() {
             confined(n, r2)
         } else {
             CellResult { outcome: Outcome::Failed, value: settings.t_end, r_final: 0.0, steps: n }
@@ -263,16 +385,29 @@ fn confined(n: u64, r2: f64) -> CellResult {
     CellResult { outcome: Outcome::Confined, value: r, r_final: r, steps: n }
 }
 
+/// The fixed step one cell takes (None for dopri5): the map's, or its own where its start spins
+/// faster (step_limit::start_rate).
+pub fn cell_step(p: &Params, ic: &Initial, settings: &ClassifySettings) -> Option<StepChoice> {
+    let spin = match settings.model {
+        ModelKind::Inertial => {
+            Bounds::new(p, settings.model, settings.cutoff).start(&Inertial::new(*p).initial_state(ic)).spin
+        }
+        ModelKind::Overdamped => 0.0,
+    };
+    settings.step_at(p, spin)
+}
+
 /// Classify one initial condition; `stream` picks the noise stream (the cell index in a map).
 pub fn classify(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> Result<CellResult, FieldError> {
     p.validate()?;
     ic.validate()?;
-    settings.validate()?;
+    settings.validate_for(p)?;
     Ok(classify_unchecked(p, ic, settings, stream))
 }
 
 fn classify_unchecked(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64) -> CellResult {
-    classify_realization(p, ic, settings, stream, 0)
+    let orbits = (settings.model == ModelKind::Overdamped).then(|| orbit::Orbits::new(p));
+    classify_realization(p, ic, settings, stream, 0, orbits.as_ref())
 }
 
 /// The seed of realisation r of a noisy cell: realisation 0 is the map's single noisy run, and
@@ -282,33 +417,108 @@ fn realization_seed(seed: u64, r: u32) -> u64 {
     seed.wrapping_add((r as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15))
 }
 
-fn classify_realization(p: &Params, ic: &Initial, settings: &ClassifySettings, stream: u64, r: u32) -> CellResult {
+fn classify_realization(
+    p: &Params,
+    ic: &Initial,
+    settings: &ClassifySettings,
+    stream: u64,
+    r: u32,
+    orbit: Option<&orbit::Orbits>,
+) -> CellResult {
     let mut rng = p.has_noise().then(|| Rng::stream(realization_seed(p.seed, r), stream));
-    if settings.method == MapMethod::Dopri5 && settings.model == ModelKind::Inertial && rng.is_none() {
-        // the adaptive kernel on one cell: its result is the map cell's (no shortcut)
-        let sys = Inertial::new(*p);
-        let mut out = None;
-        let mut given = false;
-        batch::run_cells(
-            p,
-            settings,
-            &early::Certificates::new(p, settings.cutoff, settings.t_end, EarlyStop::OFF),
-            || (!std::mem::replace(&mut given, true)).then_some(0),
-            |_| sys.initial_state(ic),
-            |_| true,
-            |_, r| out = Some(r),
-        );
-        return out.expect("the kernel decides every cell it is given");
-    }
-    match settings.model {
-        ModelKind::Inertial => {
+    match (settings.model, settings.method) {
+        (ModelKind::Inertial, MapMethod::Dopri5) => {
+            // the adaptive kernel on one cell: its result is the map cell's (no shortcut)
             let sys = Inertial::new(*p);
-            classify_state(&sys, sys.initial_state(ic), settings, rng.as_mut())
+            let mut out = None;
+            let mut given = false;
+            batch::run_cells(
+                p,
+                settings,
+                &early::Certificates::new(p, settings.cutoff, settings.t_end, EarlyStop::OFF),
+                || (!std::mem::replace(&mut given, true)).then_some(0),
+                |_| sys.initial_state(ic),
+                |_| true,
+                |_, r| out = Some(r),
+            );
+            out.expect("the kernel decides every cell it is given")
         }
-        ModelKind::Overdamped => {
+        (ModelKind::Inertial, MapMethod::Etdrk4) => {
+            classify_inertial(p, &Inertial::new(*p).initial_state(ic), settings, rng.as_mut())
+        }
+        (ModelKind::Inertial, MapMethod::Rk4) => {
+            let sys = Inertial::new(*p);
+            let u0 = sys.initial_state(ic);
+            let origin = Bounds::new(p, ModelKind::Inertial, settings.cutoff).start(&u0);
+            classify_state(&sys, p, u0, origin, settings, rng.as_mut())
+        }
+        // the exact shortcut: the orbit of the invariant decides a noise-free cell (orbit.rs)
+        (ModelKind::Overdamped, _) if rng.is_none() && settings.early.settle && orbit.is_some() => {
+            match orbit.and_then(|o| o.decide(ic, settings)) {
+                Some(c) => c,
+                None => classify_realization(
+                    p,
+                    ic,
+                    &ClassifySettings { early: EarlyStop::OFF, ..*settings },
+                    stream,
+                    r,
+                    None,
+                ),
+            }
+        }
+        (ModelKind::Overdamped, MapMethod::Dopri5) => adaptive_overdamped(p, ic, settings),
+        (ModelKind::Overdamped, MapMethod::Etdrk4 | MapMethod::Rk4) => {
             let sys = Overdamped::new(*p);
-            classify_state(&sys, sys.initial_state(ic), settings, rng.as_mut())
+            classify_state(&sys, p, sys.initial_state(ic), Start::default(), settings, rng.as_mut())
         }
+    }
+}
+
+/// One overdamped cell with adaptive DP5 at the settings' rtol (absolute: `adaptive::ATOL_PER_RTOL`
+/// of it) and steps of at most `adaptive::H_MAX`, checked against the bounds at every step; the
+/// escape time interpolated linearly in R within the step, as the fixed-step paths do.
+fn adaptive_overdamped(p: &Params, ic: &Initial, settings: &ClassifySettings) -> CellResult {
+    use crate::integrate::{Dopri5, Tolerances};
+    let sys = Overdamped::new(*p);
+    let y0 = sys.initial_state(ic);
+    let r2_0 = y0[0] * y0[0] + y0[1] * y0[1];
+    if let Some(r) = starts_beyond(r2_0, settings) {
+        return r;
+    }
+    let bounds = Bounds::new(p, ModelKind::Overdamped, settings.cutoff);
+    let tol = Tolerances { rtol: settings.rtol, atol: settings.rtol * adaptive::ATOL_PER_RTOL };
+    let mut d = Dopri5::new(0.0, y0, tol);
+    d.h_max = adaptive::H_MAX;
+    let rc = settings.cutoff;
+    let mut r_prev = r2_0.sqrt();
+    let fail = |t: f64, steps: u64| CellResult { outcome: Outcome::Failed, value: t, r_final: 0.0, steps };
+    while d.t < settings.t_end {
+        let steps = d.stats.accepted + d.stats.rejected;
+        if d.step(&sys, settings.t_end).is_err() || steps >= adaptive::MAX_ATTEMPTS {
+            return fail(d.t, steps);
+        }
+        let y = d.y;
+        let r = y[0].hypot(y[1]);
+        let h = d.t - d.t_prev();
+        if !(all_finite(&y) && bounds.overdamped(y[od::C], y[od::S], r, r_prev, h)) {
+            return fail(d.t, d.stats.accepted + d.stats.rejected);
+        }
+        if r > rc {
+            let t_esc = d.t_prev() + h * (rc - r_prev) / (r - r_prev);
+            return CellResult {
+                outcome: Outcome::Escaped,
+                value: t_esc,
+                r_final: r,
+                steps: d.stats.accepted + d.stats.rejected,
+            };
+        }
+        r_prev = r;
+    }
+    CellResult {
+        outcome: Outcome::Confined,
+        value: r_prev,
+        r_final: r_prev,
+        steps: d.stats.accepted + d.stats.rejected,
     }
 }
 
@@ -462,7 +672,7 @@ impl TileJob {
         p.validate()?;
         grid.validate()?;
         rect.validate(grid)?;
-        settings.validate()?;
+        settings.validate_for(p)?;
         let n = rect.len();
         let order = (settings.refine > 1).then(|| {
             let mut r = Refinement::new(rect, settings.refine);
@@ -592,7 +802,7 @@ pub fn realizations(
     use rayon::prelude::*;
     p.validate()?;
     grid.validate()?;
-    settings.validate()?;
+    settings.validate_for(p)?;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
         field: "threads",
         value: threads.to_string(),
@@ -635,7 +845,7 @@ mod tests {
 
     #[test]
     fn steps_are_the_ceiling_of_t_over_dt_whatever_the_rounding() {
-        let steps = |t_end: f64, dt: f64| ClassifySettings { t_end, dt, ..ClassifySettings::default() }.steps();
+        let steps = |t_end: f64, dt: f64| steps_of(t_end, dt);
         // exact ratios: no extra step
         assert_eq!(steps(1.0, 0.5), (2, 0.5));
         assert_eq!(steps(200.0, 0.25), (800, 0.25));

@@ -20,7 +20,7 @@ pub fn count_cell(
 ) -> (u32, u32, u64) {
     let (mut confined, mut counted, mut steps) = (0, 0, 0);
     for k in r {
-        let c = classify_realization(p, ic, settings, cell, k);
+        let c = classify_realization(p, ic, settings, cell, k, None);
         steps += c.steps;
         match c.outcome {
             Outcome::Confined => {

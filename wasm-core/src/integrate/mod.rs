@@ -3,10 +3,12 @@
 //! None allocates in its inner loop; the caller drives the loop step by step.
 
 pub(crate) mod dopri5;
+pub mod etd;
 mod heun;
 mod rk4;
 
 pub use dopri5::{Dopri5, Tolerances};
+pub use etd::{etdrk4_step, exp_heun_step, EtdCoeffs, ExpHeunCoeffs, Split};
 pub use heun::heun_step;
 pub use rk4::rk4_step;
 
@@ -21,6 +23,8 @@ pub enum IntegrationError {
     NonFinite { t: f64 },
     /// More steps than the budget allows.
     StepBudget { t: f64 },
+    /// A fixed-step run passed the radius its step is stable to (it has no r_stop there).
+    BeyondStepLimit { t: f64, r: f64 },
 }
 
 impl IntegrationError {
@@ -28,7 +32,8 @@ impl IntegrationError {
         match *self {
             IntegrationError::StepSizeUnderflow { t }
             | IntegrationError::NonFinite { t }
-            | IntegrationError::StepBudget { t } => t,
+            | IntegrationError::StepBudget { t }
+            | IntegrationError::BeyondStepLimit { t, .. } => t,
         }
     }
 }
@@ -48,6 +53,10 @@ impl fmt::Display for IntegrationError {
             }
             IntegrationError::NonFinite { t } => write!(f, "non-finite state at t = {t}"),
             IntegrationError::StepBudget { t } => write!(f, "step budget exhausted at t = {t}"),
+            IntegrationError::BeyondStepLimit { t, r } => write!(
+                f,
+                "passed R = {r}, beyond which its fixed step is not stable, at t = {t}: give an r_stop or integrate with dopri5"
+            ),
         }
     }
 }

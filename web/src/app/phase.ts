@@ -26,6 +26,12 @@ const MODE_LABELS: Record<State['early'], string> = {
   all: 'exact shortcuts: settled cells and certified escapes stop early (escape times are upper bounds)',
   off: 'no shortcut: every cell integrated to T or the cut-off',
 };
+/** The overdamped model's shortcut: the orbit of its invariant (wasm-core/src/classify/orbit.rs). */
+const OVERDAMPED_MODE_LABELS: Record<State['early'], string> = {
+  settle: 'exact: each cell decided by its orbit of the invariant (eq. 12), without integrating',
+  all: 'exact: each cell decided by its orbit of the invariant (eq. 12), without integrating',
+  off: 'no shortcut: every cell integrated to T or the cut-off',
+};
 
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
@@ -89,7 +95,7 @@ export class PhaseSection {
     this.scheduler.onKernel = () => this.main.setMode(this.modeLabel(this.store.get()));
     this.scheduler.onRestart = (reason) => this.hooks.message('worker', `A tile worker ${reason} and was replaced; its tiles are computed again.`);
     this.scheduler.onResult = (r) => {
-      this.cache.set(r.key, { codes: r.codes, values: r.values, phis: r.phis, radii: r.radii });
+      this.cache.set(r.key, { codes: r.codes, values: r.values, phis: r.phis, radii: r.radii, step: r.step });
       this.workerStats.steps += r.steps;
       this.workerStats.ms += r.ms;
       this.workerStats.cells += r.codes.length;
@@ -407,7 +413,9 @@ export class PhaseSection {
       s.refine === 'off'
         ? ''
         : ` · APPROXIMATE: boundary refinement, every ${s.refine === '2' ? '2nd' : '4th'} cell first, uniform regions filled from neighbours`;
-    return `${MODE_LABELS[s.early]}${refine} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
+    const noisy = s.Dt > 0 || s.Dr > 0;
+    const labels = s.model === 'overdamped' && !(noisy && !s.pmap) ? OVERDAMPED_MODE_LABELS : MODE_LABELS;
+    return `${labels[s.early]}${refine} · WASM ${this.scheduler.kernel || (s.kernel === 'auto' ? 'loading' : s.kernel)}`;
   }
 
   /** A map's caption in a PNG: its parameters and resolution, the engine, the paper. */

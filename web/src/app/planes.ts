@@ -22,9 +22,12 @@ const A = 1;
 const BM = 2;
 const BP = 4;
 const EXIST = 8;
+/** a stable B± member is born or dies within the point's interval of m (a window narrower than a point) */
+const BIRTH = 16;
 
 /** What a stability code means, its colour and its words (the legend lists these). */
 export const STABILITY_CLASSES: readonly { test: (c: number) => boolean; rgb: readonly [number, number, number]; text: string }[] = [
+  { test: (c) => (c & BIRTH) !== 0, rgb: [152, 0, 67], text: 'a stable B± is born or dies within this point (a window narrower than the spacing)' },
   { test: (c) => (c & BP) !== 0 && (c & A) !== 0, rgb: [94, 60, 153], text: 'A and B+ stable' },
   { test: (c) => (c & BP) !== 0, rgb: [33, 102, 172], text: 'B+ stable (the Fig. 5 circle)' },
   { test: (c) => (c & BM) !== 0, rgb: [27, 158, 119], text: 'B− stable' },

@@ -1,7 +1,7 @@
 // Finished tiles by key (every input, the rectangle and the engine version), least recently used
 // dropped first, so moving a slider back shows the earlier map at once.
 
-import type { MapInputs, Rect } from '../shared/tiles';
+import type { MapInputs, Rect, StepChoice } from '../shared/tiles';
 
 export interface CachedTile {
   codes: Uint8Array;
@@ -9,6 +9,8 @@ export interface CachedTile {
   /** the core's cell centres: φ_int of each column, R_int of each row (Grid::phi, Grid::r) */
   phis: Float64Array;
   radii: Float64Array;
+  /** the fixed step the map's cells take (a map or probability tile) */
+  step?: StepChoice | null;
 }
 
 export class TileCache {
@@ -30,17 +32,27 @@ export class TileCache {
   set(key: string, tile: CachedTile): void {
     if (this.map.has(key)) return;
     this.map.set(key, tile);
-    this.bytes += tile.codes.byteLength + tile.values.byteLength + tile.phis.byteLength + tile.radii.byteLength;
+    this.bytes += tileBytes(tile);
     for (const [k, t] of this.map) {
       if (this.bytes <= this.maxBytes) break;
       this.map.delete(k);
-      this.bytes -= t.codes.byteLength + t.values.byteLength;
+      this.bytes -= tileBytes(t);
     }
+  }
+
+  /** The bytes the cache holds: the four arrays of every tile in it. */
+  get byteCount(): number {
+    return this.bytes;
   }
 
   get size(): number {
     return this.map.size;
   }
+}
+
+/** A tile's arrays, in bytes: what it adds to the cache and what its eviction gives back. */
+function tileBytes(t: CachedTile): number {
+  return t.codes.byteLength + t.values.byteLength + t.phis.byteLength + t.radii.byteLength;
 }
 
 /** Serialise with sorted keys, so equal inputs give equal keys whatever the property order. */

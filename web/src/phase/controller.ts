@@ -193,7 +193,7 @@ export class MapController {
     this.outstanding.delete(r.key);
     this.done++;
     this.cellsComputed += r.codes.length;
-    this.sink.tile(where.level, where.rect, { codes: r.codes, values: r.values, phis: r.phis, radii: r.radii }, false);
+    this.sink.tile(where.level, where.rect, { codes: r.codes, values: r.values, phis: r.phis, radii: r.radii, step: r.step }, false);
     this.report();
   }
 

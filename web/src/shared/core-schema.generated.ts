@@ -10,9 +10,9 @@ export const CORE_SCHEMA = {
       "open_min": true
     },
     "dt": {
-      "allowed": "a finite number in [1e-4, 1]",
+      "allowed": "a finite number in [1e-7, 1]",
       "max": 1,
-      "min": 0.0001,
+      "min": 1e-7,
       "open_min": false
     },
     "rtol": {
@@ -106,7 +106,7 @@ export const CORE_SCHEMA = {
   "map_integration": {
     "brute_force_dt": 0.025,
     "dt": 0.09,
-    "method": "rk4",
+    "method": "etdrk4",
     "noisy_dt": 0.025,
     "rtol": 0.0001
   },

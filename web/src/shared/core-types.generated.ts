@@ -63,7 +63,8 @@ t_end: number,
  */
 cutoff: number, 
 /**
- * how noise-free inertial cells are integrated: adaptive DP5 (default) or RK4 at dt
+ * how cells are integrated: ETDRK4 at dt (default; the overdamped model: RK4, or its exact
+ * orbit with `early.settle`), classical RK4 at dt, or adaptive DP5 (noise-free only)
  */
 method: MapMethod, 
 /**
@@ -71,11 +72,12 @@ method: MapMethod,
  */
 rtol: number, 
 /**
- * RK4 step (method rk4, the overdamped model, and the stochastic scheme of noisy maps)
+ * the accuracy step in the parameters' time unit (step_limit::time_unit), capped at the
+ * scheme's stability limit (`step`); the noisy maps' too
  */
 dt: number, 
 /**
- * exact shortcuts: stop a cell once its fate is certain (noise-free inertial maps)
+ * exact shortcuts: stop a cell once its fate is certain (noise-free maps)
  */
 early: EarlyStop, 
 /**
@@ -85,7 +87,7 @@ refine: number, };
 
 export type EarlyStop = { escape: boolean, settle: boolean, };
 
-export type MapMethod = "rk4" | "dopri5";
+export type MapMethod = "etdrk4" | "rk4" | "dopri5";
 
 export type Grid = { nx: number, ny: number, phi_min: number, phi_max: number, r_min: number, r_max: number, 
 /**
@@ -95,7 +97,7 @@ theta0: number, init_velocity: InitVelocity, };
 
 export type TileRect = { col0: number, row0: number, cols: number, rows: number, };
 
-export type Method = { "kind": "rk4", dt: number, } | { "kind": "dopri5", rtol: number, atol: number, dt_max: number, };
+export type Method = { "kind": "rk4", dt: number, } | { "kind": "etdrk4", dt: number, } | { "kind": "dopri5", rtol: number, atol: number, dt_max: number, };
 
 export type TrajectorySettings = { model: ModelKind, method: Method, 
 /**
@@ -176,9 +178,14 @@ b: number, };
 
 export type Transition = { branch: Branch, m: number, 
 /**
- * as m increases: "stabilizes" (Re λ* goes from + to −) or "destabilizes"
+ * as m increases: "stabilizes" (the branch is stable above m: Re λ* goes from + to −, or a
+ * branch is born stable) or "destabilizes" (stable below m only)
  */
-direction: 'stabilizes' | 'destabilizes', };
+direction: 'stabilizes' | 'destabilizes', 
+/**
+ * "crossing": Re λ* = 0 at m; "birth" or "death": the branch appears or vanishes at m, stable
+ */
+kind: 'crossing' | 'birth' | 'death', };
 
 export type Analysis = { overdamped: Summary, circles: Array<Stability>, engine: string, };
 
@@ -216,21 +223,22 @@ cloud: number, };
 
 export type EnsembleStats = { times: Array<number>, 
 /**
- * mean over swimmers of |R(t) − R(0)|²
+ * mean of |R(t) − R(0)|² over the swimmers inside the cut-off at t (an escaped swimmer is
+ * followed no further); null where none is
  */
-msd: Array<number>, 
+msd: Array<number | null>, 
 /**
  * its standard error (the sample's standard deviation over √n)
  */
-msd_se: Array<number>, 
+msd_se: Array<number | null>, 
 /**
- * mean of cos(φ(t) − φ(0))
+ * mean of cos(φ(t) − φ(0)) over the same swimmers
  */
-orientation_correlation: Array<number>, 
+orientation_correlation: Array<number | null>, 
 /**
  * its standard error
  */
-orientation_se: Array<number>, 
+orientation_se: Array<number | null>, 
 /**
  * the fraction of swimmers that have not passed the cut-off by t
  */
@@ -259,3 +267,27 @@ export type FirstPassage = { mean: number | null, ci95: [number, number] | null,
 export type PlaneAxes = { m_min: number, m_max: number, nx: number, y: PlaneY, y_min: number, y_max: number, ny: number, v0_follows_gamma: boolean, };
 
 export type PlaneY = "gamma_r" | "gamma";
+
+export type StepChoice = { 
+/**
+ * the scheme
+ */
+scheme: 'etdrk4' | 'exp_heun' | 'rk4' | 'heun', 
+/**
+ * the step asked for (a map's accuracy step of the convergence study in units of
+ * `time_unit`, or a trajectory's own dt)
+ */
+requested: number, 
+/**
+ * the accuracy step at these parameters: `requested` in units of `time_unit` for maps and
+ * ensembles, `requested` itself for a trajectory
+ */
+accuracy: number, 
+/**
+ * the stability limit of the scheme at these parameters
+ */
+limit: number, 
+/**
+ * the step taken: the smaller of `accuracy` and `limit`
+ */
+used: number, };

@@ -1,10 +1,10 @@
 // The tile workers' message map: the phase-diagram scheduler on the page and the tile workers
 // import these types and nothing else of each other.
 
-import type { ClassifySettings, Grid, Params, PlaneAxes, TileRect } from './core-types.generated';
+import type { ClassifySettings, Grid, Params, PlaneAxes, StepChoice, TileRect } from './core-types.generated';
 import { CORE_SCHEMA } from './core-schema.generated';
 
-export type { ClassifySettings };
+export type { ClassifySettings, StepChoice };
 /** The box of initial conditions of a map (classify/mod.rs `Grid`). */
 export type GridSpec = Grid;
 export type Rect = TileRect;
@@ -63,6 +63,9 @@ export interface TileResult {
   radii: Float64Array;
   steps: number;
   ms: number;
+  /** a map or probability tile: the fixed step its cells take and its stability limit (null for
+   *  dopri5, whose step adapts; absent for other tiles) */
+  step?: StepChoice | null;
 }
 
 /** The fate of a cell: its code, name and map colour, as the core defines them (classify::Outcome). */

@@ -127,7 +127,7 @@ export const CLAIMS: readonly Claim[] = [
     id: 'claim-noise-localizes',
     title: 'Noise makes the overdamped swimmer localize',
     caption:
-      'Started on the line α = 0 (R_int = 2.5, θ_int = φ_int = 0) the overdamped swimmer swims straight out, past the cut-off 10 at t = 3.8 without noise. The line is unstable (α̇ ∝ (κ0R − v0/R) sin α): with D_r = 10⁻⁸, half of 512 swimmers turn back and stay within the cut-off to T = 100, and with a cut-off of 20 even rounding errors turn every one. Beside it, the fraction against D_r from 0 to 10⁻²: the paper\'s "always negative rototaxis where noise is present".',
+      'Started on the line α = 0 (R_int = 2.5, θ_int = φ_int = 0) the overdamped swimmer swims straight out, past the cut-off 10 at t = 3.8 without noise. The line is unstable (α̇ ∝ (κ0R − v0/R) sin α): with D_r = 10⁻⁸, 44 % of 512 swimmers turn back and stay within the cut-off to T = 100, and with a cut-off of 20 even rounding errors turn every one. Beside it, the fraction against D_r from 0 to 10⁻²: the paper\'s "always negative rototaxis where noise is present".',
     query: '?v=1&model=overdamped&m=0.2&g=0.5&gr=0.2&mu=1&R0=2.5&th0=0&ph0=0&T=100&Dr=1e-8&cut=10&ens=1&ensN=512&enssw=1&map=0&portrait=0',
     view: 'view-ensemble',
   },
@@ -135,7 +135,7 @@ export const CLAIMS: readonly Claim[] = [
     id: 'claim-domains-robust',
     title: 'The domains of positive rototaxis survive noise',
     caption:
-      'Fig. 4 (d), m = 0.2, with D_t = D_r = 10⁻⁴. Beside the noise-free 64² map, the probability of confinement over 16 noisy realisations per cell: 2.8 % of the cells are undecided, every one of them on a noise-free domain wall, and the majority changes the fate of 0.2 % (rototaxis phase-diagram --realizations 16 gives the same counts). Below, a cloud of 512 swimmers started inside the escaping domain (R_int = 8 ± 0.5, φ_int = ± 0.3) still escapes, every one (mean first-passage time 9.4).',
+      'Fig. 4 (d), m = 0.2, with D_t = D_r = 10⁻⁴. Beside the noise-free 64² map, the probability of confinement over 16 noisy realisations per cell: 2.7 % of the cells are undecided, every one of them on a noise-free domain wall, and the majority changes the fate of 0.3 % (rototaxis phase-diagram --realizations 16 gives the same counts). Below, a cloud of 512 swimmers started inside the escaping domain (R_int = 8 ± 0.5, φ_int = ± 0.3) still escapes, every one (mean first-passage time 9.4).',
     query: '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&R0=8&th0=0&ph0=0&T=200&Dt=1e-4&Dr=1e-4&res=64&pmap=1&pK=16&ens=1&ensN=512&ensdr=0.5&ensdp=0.3',
     view: 'phase',
   },

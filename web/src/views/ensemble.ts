@@ -183,17 +183,26 @@ export class EnsembleView {
     const t = s.times;
     const [conf, msd, corr, hist] = this.panels;
     this.line(conf, t, s.confined_fraction, [0, 1], false);
-    const positive = s.msd.map((v, i) => ({ t: t[i], v })).filter((p) => !this.log || (p.t > 0 && p.v > 0));
-    const kept = s.msd.map((_, i) => i).filter((i) => !this.log || (t[i] > 0 && s.msd[i] > 0));
+    // the moments are over the swimmers still inside the cut-off: none at a sample once all
+    // have escaped (null there), and nothing is drawn for it
+    const kept = s.msd.map((_, i) => i).filter((i) => s.msd[i] !== null && (!this.log || (t[i] > 0 && (s.msd[i] as number) > 0)));
     this.line(
       msd,
-      positive.map((p) => p.t),
-      positive.map((p) => p.v),
+      kept.map((i) => t[i]),
+      kept.map((i) => s.msd[i] as number),
       null,
       this.log,
-      kept.map((i) => s.msd_se[i]),
+      kept.map((i) => s.msd_se[i] as number),
     );
-    this.line(corr, t, s.orientation_correlation, [-1, 1], false, s.orientation_se);
+    const inside = t.map((_, i) => i).filter((i) => s.orientation_correlation[i] !== null);
+    this.line(
+      corr,
+      inside.map((i) => t[i]),
+      inside.map((i) => s.orientation_correlation[i] as number),
+      [-1, 1],
+      false,
+      inside.map((i) => s.orientation_se[i] as number),
+    );
     this.histogram(hist, s);
   }
 

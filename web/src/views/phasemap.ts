@@ -7,7 +7,7 @@ import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
 import { type Margins, marginsFor, placeTitles, xTickPadding } from './plot-margins';
 import type { CachedTile } from '../phase/cache';
-import { CONFINED, ESCAPED, OUTCOMES, UNKNOWN, type MapInputs, type Rect } from '../shared/tiles';
+import { CONFINED, ESCAPED, FAILED, OUTCOMES, UNKNOWN, type MapInputs, type Rect, type StepChoice } from '../shared/tiles';
 
 /** The paper's two colours and a third for failed cells (RGB), as the core defines them. */
 export const COLOURS: Record<number, readonly [number, number, number]> = Object.fromEntries(OUTCOMES.map((o) => [o.code, o.rgb]));
@@ -71,6 +71,10 @@ export class PhaseMapView implements MapSink {
   onComplete: (() => void) | null = null;
   /** how the map is computed (no shortcut, or which exact shortcuts), shown in the caption */
   mode = '';
+  /** how the cells are stepped (the core's step and its stability limit), and the failed cells */
+  private integration: HTMLElement;
+  private failedNote: HTMLElement;
+  private step: StepChoice | null | undefined;
   onBusy: ((busy: boolean) => void) | null = null;
   private title: string;
 
@@ -128,9 +132,15 @@ export class PhaseMapView implements MapSink {
     const caption = document.createElement('figcaption');
     this.progressText = document.createElement('span');
     this.progressText.className = 'map-progress';
+    this.integration = document.createElement('span');
+    this.integration.className = 'map-integration';
+    this.failedNote = document.createElement('span');
+    this.failedNote.className = 'map-failed';
+    this.failedNote.setAttribute('role', 'status');
+    this.failedNote.hidden = true;
     this.readout = document.createElement('span');
     this.readout.className = 'map-readout';
-    caption.append(this.progressText, this.readout);
+    caption.append(this.progressText, this.integration, this.failedNote, this.readout);
     this.root.appendChild(caption);
     plot.addEventListener('pointermove', (e) => this.hover(e));
     plot.addEventListener('pointerleave', () => (this.readout.textContent = ''));
@@ -215,6 +225,9 @@ export class PhaseMapView implements MapSink {
     new Uint32Array(this.image.data.buffer).fill((255 << 24) | (UNKNOWN_RGB[2] << 16) | (UNKNOWN_RGB[1] << 8) | UNKNOWN_RGB[0]);
     ctx.putImageData(this.image, 0, 0);
     this.svg.select('.walls').attr('d', null);
+    this.step = undefined;
+    this.integration.textContent = '';
+    this.failedNote.hidden = true;
     this.root.dataset.state = 'busy';
     this.root.dataset.res = String(res);
     this.onBusy?.(true);
@@ -224,6 +237,7 @@ export class PhaseMapView implements MapSink {
   tile(level: Level, rect: Rect, tile: CachedTile, _fromCache: boolean): void {
     const grid = this.grids[level.index];
     if (!grid || !this.image) return;
+    if (tile.step !== undefined && this.step === undefined) this.showStep(tile.step);
     // the core's centres (a tile that failed in its worker brings none: its neighbours have them)
     tile.phis.forEach((v, j) => {
       grid.phis[rect.col0 + j] = v;
@@ -309,14 +323,51 @@ export class PhaseMapView implements MapSink {
     this.root.dataset.tilesTotal = String(total);
   }
 
+  /** The caption's account of the step the cells take: the one asked for, or the scheme's
+   *  stability limit where that is smaller (wasm-core/src/step_limit.rs). */
+  private showStep(step: StepChoice | null): void {
+    this.step = step;
+    if (!step) {
+      this.integration.textContent = 'adaptive DP5, a step per cell';
+      this.root.dataset.dt = '';
+      return;
+    }
+    const names: Record<StepChoice['scheme'], string> = { etdrk4: 'ETDRK4', exp_heun: 'exponential Heun', rk4: 'RK4', heun: 'Heun' };
+    const dt = (v: number) => String(Number(v.toPrecision(3)));
+    const settings = this.inputs?.settings;
+    const overdamped = settings?.model === 'overdamped';
+    // eqs. (5)–(6) have no friction to solve exactly: the exponential schemes are RK4 and Heun there
+    const scheme = overdamped && step.scheme === 'etdrk4' ? 'RK4' : overdamped && step.scheme === 'exp_heun' ? 'Heun' : names[step.scheme];
+    // the accuracy step is dt in the parameters' time unit, 1/max(1, |ω| + v0/R_c, |ω + M/γ_R|)
+    // (step_limit.rs); the stability limit can be smaller still
+    const limited = step.used < step.accuracy;
+    const scaled = step.accuracy < step.requested ? ` (${dt(step.requested)} in units of the fastest turning rate)` : '';
+    const stepped = limited
+      ? `${scheme}, dt = ${dt(step.used)}: the stability limit at these parameters, below the accuracy step ${dt(step.accuracy)}`
+      : `${scheme}, dt = ${dt(step.used)}${scaled}`;
+    // a noise-free overdamped cell is decided by its orbit of the invariant (classify/orbit.rs)
+    const orbit = overdamped && step.scheme === 'etdrk4' && settings?.early.settle;
+    this.integration.textContent = orbit ? `exact orbits of the invariant (eq. 12); ${stepped} where an orbit is degenerate` : stepped;
+    this.root.dataset.dt = String(step.used);
+    this.root.dataset.dtLimited = String(limited);
+  }
+
   complete(): void {
     this.writeProgress();
     this.root.dataset.state = 'idle';
     const full = this.grids[this.grids.length - 1];
     let confined = 0;
+    let failed = 0;
     if (this.opts.cell) for (const v of full.values) confined += v;
     else for (const c of full.codes) if (c === CONFINED) confined++;
-    const fraction = confined / full.codes.length;
+    if (!this.opts.cell) for (const c of full.codes) if (c === FAILED) failed++;
+    // a failed cell is no result: left out of the fraction, and said
+    const fraction = confined / Math.max(1, full.codes.length - failed);
+    this.root.dataset.failed = String(failed);
+    this.failedNote.hidden = failed === 0;
+    this.failedNote.textContent = failed
+      ? `${failed} ${failed === 1 ? 'cell' : 'cells'} failed (red): the integration left the bounds of the equations there; left out of the confined fraction`
+      : '';
     this.root.dataset.confined = String(fraction);
     const what = this.opts.cell ? 'mean probability of confinement' : 'confined fraction';
     this.canvas.setAttribute('aria-label', `${this.title}: ${what} ${(fraction * 100).toFixed(0)} %`);

@@ -118,8 +118,28 @@ export class StabilityView {
       y1: 1,
       line: { color: colour, width: 1.5, dash },
     });
+    // each branch's intervals of stability from its transitions (exact, births included), as a
+    // band under the Re λ* panel at least 0.6 % of the axis wide: a window narrower than the
+    // sampling of the curves is marked, not lost between two masses
+    const span = ms.length > 1 ? ms[ms.length - 1] - ms[0] : 1;
+    const bands = stableWindows(this.transitions, ms[0] ?? 0, ms[ms.length - 1] ?? 1).map((w) => {
+      const mid = 0.5 * (w.from + w.to);
+      const half = Math.max(0.5 * (w.to - w.from), 0.003 * span);
+      return {
+        type: 'rect' as const,
+        xref: 'x' as const,
+        yref: 'paper' as const,
+        x0: mid - half,
+        x1: mid + half,
+        y0: 0.34,
+        y1: 0.355,
+        fillcolor: BRANCH_COLOURS[w.branch] ?? '#444',
+        line: { width: 0 },
+      };
+    });
     const shapes = [
       ...this.transitions.map((t) => vline(t.m, BRANCH_COLOURS[t.branch] ?? '#444', 'dash')),
+      ...bands,
       ...(Number.isFinite(this.currentM) ? [vline(this.currentM, '#e08a00', 'solid')] : []),
     ];
     const lower = this.transitions.find((t) => t.branch === 'B+' && t.direction === 'stabilizes') ?? this.transitions[0];
@@ -129,7 +149,10 @@ export class StabilityView {
       y: 1,
       xref: 'x' as const,
       yref: 'paper' as const,
-      text: `m* = ${Number(t.m.toPrecision(4))} (${t.branch})`,
+      text:
+        t.kind === 'crossing'
+          ? `m* = ${Number(t.m.toPrecision(4))} (${t.branch})`
+          : `${t.branch} ${t.kind === 'birth' ? 'born' : 'dies'} stable, m = ${Number(t.m.toPrecision(5))}`,
       showarrow: false,
       yanchor: 'bottom' as const,
       font: { size: font },
@@ -195,4 +218,26 @@ export class StabilityView {
   done(): void {
     this.root.dataset.state = 'idle';
   }
+}
+
+/** The intervals of m where a branch is stable, from its transitions in [lo, hi] (sorted by m):
+ *  each "stabilizes" opens one and each "destabilizes" closes one; a branch whose first
+ *  transition destabilizes was stable from lo, one whose last stabilizes stays so to hi. */
+export function stableWindows(transitions: readonly Transition[], lo: number, hi: number): { branch: string; from: number; to: number }[] {
+  const out: { branch: string; from: number; to: number }[] = [];
+  for (const branch of new Set(transitions.map((t) => t.branch))) {
+    let open: number | null = null;
+    let first = true;
+    for (const t of transitions.filter((t) => t.branch === branch)) {
+      if (t.direction === 'stabilizes') open = t.m;
+      else {
+        const from = open ?? (first ? lo : null);
+        if (from !== null) out.push({ branch, from, to: t.m });
+        open = null;
+      }
+      first = false;
+    }
+    if (open !== null) out.push({ branch, from: open, to: hi });
+  }
+  return out;
 }

@@ -6,7 +6,7 @@ import { loadCore } from './core';
 import { betweenChunks, testMessage } from './tile-hooks';
 import { failureOf } from '../shared/failure';
 import type { Request, Response } from '../shared/protocol';
-import type { TileJob } from '../shared/tiles';
+import type { StepChoice, TileJob } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -142,7 +142,20 @@ async function compute({ id, job }: Queued): Promise<void> {
     const [codes, values] = run instanceof RealizationTileRun ? [run.counted(), Float64Array.from(run.confined())] : [run.codes(), run.values()];
     const phis = run.phis();
     const radii = run.radii();
-    const done = { owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, codes, values, phis, radii, steps: run.steps(), ms: performance.now() - t0 };
+    const step = JSON.parse(run.step()) as StepChoice | null;
+    const done = {
+      owner: job.owner,
+      gen: job.gen,
+      key: job.key,
+      rect: job.rect,
+      codes,
+      values,
+      phis,
+      radii,
+      steps: run.steps(),
+      ms: performance.now() - t0,
+      step,
+    };
     post({ type: 'tile', id, ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
   } catch (e) {
     post({ type: 'error', id, ...failureOf(e) });

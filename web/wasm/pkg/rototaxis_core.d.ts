@@ -104,6 +104,10 @@ export class RealizationTileRun {
      * Spend about `step_budget` integration steps; true when the tile is complete.
      */
     run(step_budget: number): boolean;
+    /**
+     * The stochastic scheme's step and its stability limit (step_limit.rs), as JSON.
+     */
+    step(): string;
     steps(): number;
 }
 
@@ -131,6 +135,10 @@ export class TileRun {
      * Spend about `step_budget` integration steps; true when the tile is complete.
      */
     run(step_budget: number): boolean;
+    /**
+     * The map's fixed step and its stability limit (step_limit.rs), as JSON; null for dopri5.
+     */
+    step(): string;
     steps(): number;
     /**
      * Escape time (escaped), final radius (confined) or failure time (failed).
@@ -254,6 +262,7 @@ export interface InitOutput {
     readonly realizationtilerun_phis: (a: number) => [number, number];
     readonly realizationtilerun_radii: (a: number) => [number, number];
     readonly realizationtilerun_run: (a: number, b: number) => number;
+    readonly realizationtilerun_step: (a: number) => [number, number];
     readonly realizationtilerun_steps: (a: number) => number;
     readonly schema: () => [number, number];
     readonly stabilityCurve: (a: number, b: number, c: number, d: number) => [number, number, number, number];
@@ -264,6 +273,7 @@ export interface InitOutput {
     readonly tilerun_phis: (a: number) => [number, number];
     readonly tilerun_radii: (a: number) => [number, number];
     readonly tilerun_run: (a: number, b: number) => number;
+    readonly tilerun_step: (a: number) => [number, number];
     readonly tilerun_steps: (a: number) => number;
     readonly tilerun_values: (a: number) => [number, number];
     readonly trajectoryrun_advance: (a: number, b: number, c: number) => [number, number];

@@ -398,6 +398,22 @@ export class RealizationTileRun {
         return ret !== 0;
     }
     /**
+     * The stochastic scheme's step and its stability limit (step_limit.rs), as JSON.
+     * @returns {string}
+     */
+    step() {
+        let deferred1_0;
+        let deferred1_1;
+        try {
+            const ret = wasm.realizationtilerun_step(this.__wbg_ptr);
+            deferred1_0 = ret[0];
+            deferred1_1 = ret[1];
+            return getStringFromWasm0(ret[0], ret[1]);
+        } finally {
+            wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
+        }
+    }
+    /**
      * @returns {number}
      */
     steps() {
@@ -498,6 +514,22 @@ export class TileRun {
     run(step_budget) {
         const ret = wasm.tilerun_run(this.__wbg_ptr, step_budget);
         return ret !== 0;
+    }
+    /**
+     * The map's fixed step and its stability limit (step_limit.rs), as JSON; null for dopri5.
+     * @returns {string}
+     */
+    step() {
+        let deferred1_0;
+        let deferred1_1;
+        try {
+            const ret = wasm.tilerun_step(this.__wbg_ptr);
+            deferred1_0 = ret[0];
+            deferred1_1 = ret[1];
+            return getStringFromWasm0(ret[0], ret[1]);
+        } finally {
+            wasm.__wbindgen_free(deferred1_0, deferred1_1, 1);
+        }
     }
     /**
      * @returns {number}

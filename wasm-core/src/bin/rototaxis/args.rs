@@ -163,7 +163,8 @@ impl Flags {
                 dt_max: self.f64("dt-max", 0.1)?,
             },
             Some("rk4") => Method::Rk4 { dt: self.f64("dt", 0.01)? },
-            Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, rk4"))),
+            Some("etdrk4") => Method::Etdrk4 { dt: self.f64("dt", 0.01)? },
+            Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, etdrk4, rk4"))),
         };
         method.validate()?;
         Ok(method)
@@ -176,13 +177,20 @@ impl Flags {
             method: self.method()?,
             t_end: self.f64("t", d.t_end)?,
             samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
-            r_stop: if self.string("r-stop").is_some() { Some(self.f64("r-stop", 0.0)?) } else { None },
+            // an escaping swimmer ends as an escape at max(100, 20 R_int), as on the page; `none`: never
+            r_stop: match self.string("r-stop").as_deref() {
+                Some("none") => None,
+                Some(_) => Some(self.f64("r-stop", 0.0)?),
+                None => Some(rototaxis_core::trajectory::default_limit_radius(&self.initial()?)),
+            },
             max_steps: d.max_steps,
         };
         s.validate()?;
         Ok(s)
     }
 
+    /// The map settings; validated with the parameters (a noisy map's method, the step count at
+    /// the step the parameters allow).
     pub fn classify_settings(&self) -> Result<ClassifySettings, UsageError> {
         let d = ClassifySettings::default();
         let s = ClassifySettings {
@@ -196,11 +204,11 @@ impl Flags {
             early: self.early()?,
             refine: self.uint("refine", 1, 1, 16)? as u32,
         };
-        s.validate()?;
+        s.validate_for(&self.params()?)?;
         Ok(s)
     }
 
-    /// `--method rk4|dopri5`: how a map integrates its noise-free inertial cells (default rk4).
+    /// `--method etdrk4|rk4|dopri5`: how a map integrates its noise-free inertial cells (default rk4).
     pub fn map_method(&self) -> Result<MapMethod, UsageError> {
         match self.string("method") {
             None => Ok(ClassifySettings::default().method),

@@ -7,10 +7,14 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "one trajectory: every sample series (t, x, y, x_rot, y_rot, phi, theta, …) as JSON arrays",
         "  --t T              simulated time (default 200)
   --samples N        samples evenly spaced on [0, T] (default 2001)
-  --method M         dopri5 (default) or rk4
+  --method M         dopri5 (default), etdrk4 (exponential RK4, friction solved exactly) or
+                     rk4 (classical); with noise etdrk4 and dopri5 take the exponential Heun
+                     step, rk4 Heun's
   --rtol R --atol A --dt-max H   dopri5 tolerances and largest step
-  --dt H             rk4 step (default 0.01)
-  --r-stop R         stop once R passes this radius (escaped)
+  --dt H             the fixed step (default 0.01), capped at the scheme's stability limit
+                     there; the JSON's \"integration\" says the step taken
+  --r-stop R         stop once R passes this radius: escaped (default max(100, 20 R0), the
+                     page's; none: run to T, and a run that passes the default radius fails)
   --format csv       the page's trajectory.csv rows instead of JSON (a column per series)",
     ),
     (
@@ -19,12 +23,17 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "  --nx N --ny N      cells in phi and R (default 128)
   --phi-min A --phi-max B --r-min C --r-max D   the box (default (-pi, pi) x (0, 10))
   --t T --cutoff C   classification time and radial cut-off (default 200, 50)
-  --method M         rk4 (default: fixed step dt), dopri5 (adaptive DP5, a step per cell, at
-                     --rtol, default 1e-4), or reference (the convergence study's converged
-                     map: scalar DP5 at --rtol, default 1e-10, steps at most --dt-max, 0.05;
-                     no shortcut; steps = rhs evaluations)
-  --dt H             RK4 step (default 0.09, within 0.05 % of the converged maps; with noise
-                     the stochastic Heun step, default 0.025)
+  --method M         etdrk4 (default: exponential RK4 at a fixed step, friction solved
+                     exactly; overdamped: RK4, and with --early settle the exact orbit of the
+                     invariant), rk4 (classical RK4 in the rest frame), dopri5 (adaptive DP5,
+                     a step per cell, at --rtol, default 1e-4; noise-free only), or reference
+                     (the convergence study's converged map: scalar DP5 at --rtol, default
+                     1e-10, steps at most --dt-max, 0.05; no shortcut; steps = rhs evaluations)
+  --dt H             the accuracy step in units of 1/max(1, |omega| + v0/cutoff,
+                     |omega + M/gamma_R|) (default 0.09: the maps stay within 0.05 % of the
+                     converged ones, docs/physics.md); with noise the exponential Heun step,
+                     default 0.025. Every fixed step is capped at the scheme's stability limit
+                     at these parameters: the JSON's settings.integration says the step taken
   --early E          settle (default), all, escape or off (no shortcut)
                      brute force, the bench's baseline: --method rk4 --dt 0.025 --early off
   --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)
@@ -46,8 +55,10 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "N noisy swimmers: MSD, orientation correlation, confined fraction, P(R) at T, mean first-passage time",
         "  --n N              swimmers (default 512, at most 1e6)
   --t T --samples S  time and sample times on [0, T], both ends included (default 200, 201)
-  --dt H             stochastic Heun step (default 0.01)
-  --cutoff C         radius whose first passage is an escape (default 50; none: no cut-off)
+  --dt H             the exponential Heun step in time units as for phase-diagram (default
+                     0.01), capped at its stability limit; \"integration\" says the step taken
+  --cutoff C         radius whose first passage is an escape (default 50; none: no cut-off,
+                     and a swimmer past max(100, 20 R0) has failed)
   --ic-spread-r DR --ic-spread-phi DPHI   starts uniform within R0 ± DR, phi0 ± DPHI
   --bins B           bins of P(R) at T (default 40)
   --cloud C          also \"cloud\": x, y of the first C swimmers at every sample (swimmer-major;
@@ -60,9 +71,10 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     ("stability", "as limit-cycles, with every eigenvalue of the linearisation (eq. 23)", ""),
     (
         "transition",
-        "the masses m* where Re lambda* of a branch crosses zero",
+        "the masses m* where a branch gains or loses stability: Re lambda* crosses zero (crossing), or the pair B+- is born or dies stable (birth, death)",
         "  --m-min A --m-max B   the mass range (default 0.01, 1)
-  --n N                 masses scanned before bisection (default 400)",
+  --n N                 masses scanned before bisection (default 400; the scan is refined
+                        where lambda* or the branches' existence changes between two masses)",
     ),
     (
         "stability-curve",
@@ -145,6 +157,7 @@ pub fn overview() -> String {
         out += &format!("  {name:<16} {what}\n");
     }
     out += &format!("\nFlags of every subcommand:\n{COMMON}\n");
+    out += "\nExit codes: 0 done; 1 the run finished but part of it failed (a trajectory that stopped,\nfailed cells or swimmers: the JSON, printed all the same, says which); 2 a bad flag or value,\nwith one line naming it and its allowed range.\n";
     out
 }
 

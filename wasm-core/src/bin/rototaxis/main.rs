@@ -1,5 +1,7 @@
 //! `rototaxis`: the physics core on the command line, printing JSON on stdout.
-//! A bad flag or value exits with code 2 and one line naming it.
+//! Exit codes: 0 done; 1 the run finished but part of it failed (a trajectory that stopped, failed
+//! cells or swimmers; the JSON says which, and is printed all the same); 2 a bad flag or value,
+//! with one line naming it.
 
 mod args;
 mod csv_out;
@@ -25,11 +27,18 @@ enum Output {
     Text(String),
 }
 
+/// The exit code of a run whose part failed (README, "The command line").
+const EXIT_FAILED: i32 = 1;
+
 fn main() {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     match run(&argv) {
         Ok(Output::Json(v)) => {
-            println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}")))
+            println!("{}", serde_json::to_string(&v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}")));
+            if let Some(why) = failure_of(&v) {
+                eprintln!("rototaxis: the run failed: {why}");
+                std::process::exit(EXIT_FAILED);
+            }
         }
         Ok(Output::Text(t)) => print!("{t}"),
         Err(UsageError(msg)) => {
@@ -37,6 +46,23 @@ fn main() {
             std::process::exit(2);
         }
     }
+}
+
+/// Why a run's output is not wholly a result, read from its JSON: a trajectory's or a circle's
+/// `failure`, a cell's `class` "failed", or a positive count of failed cells, swimmers or points.
+fn failure_of(v: &Value) -> Option<String> {
+    if let Some(f) = v.get("failure").and_then(Value::as_str) {
+        return Some(f.to_string());
+    }
+    if v.get("class").and_then(Value::as_str) == Some("failed") {
+        return Some("the cell's state became non-finite or unphysical (physical.rs)".into());
+    }
+    let failed = match v.get("failed") {
+        Some(Value::Number(n)) => n.as_u64().unwrap_or(0),
+        Some(Value::Array(a)) => a.iter().filter_map(Value::as_u64).sum(),
+        _ => 0,
+    };
+    (failed > 0).then(|| format!("{failed} failed (cells, swimmers or points; see \"failed\")"))
 }
 
 fn run(argv: &[String]) -> Result<Output, UsageError> {
@@ -97,12 +123,18 @@ fn cmd_trajectory(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let ic = f.initial()?;
     let s = f.trajectory_settings()?;
-    let (series, failure) = trajectory::trajectory(&p, &ic, &s)?;
+    let mut sim = trajectory::Simulation::new(&p, &ic, &s)?;
+    let mut series = trajectory::Series::default();
+    while sim.advance(s.t_end, u64::MAX, &mut series) != trajectory::Progress::Done {}
     let mut obj = Map::new();
     for (name, col) in SERIES_NAMES.iter().zip(series.columns()) {
         obj.insert(name.to_string(), json!(col));
     }
-    obj.insert("failure".into(), failure.map(|e| json!(e.to_string())).unwrap_or(Value::Null));
+    obj.insert("failure".into(), sim.failure().map(|e| json!(e.to_string())).unwrap_or(Value::Null));
+    // an escape is a result: the time R passed r_stop
+    obj.insert("escaped".into(), json!(sim.escaped()));
+    obj.insert("settings".into(), json!(s));
+    obj.insert("integration".into(), json!(sim.step()));
     obj.insert("params".into(), params_json(&p));
     obj.insert("engine".into(), json!(ENGINE_VERSION));
     let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::trajectory_csv(&series));
@@ -199,7 +231,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
                 }
             })
             .collect();
-        (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }))
+        (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s, "integration": s.step(&p) }))
     } else if let Some(shard) = planes_cmd::Shard::parse(f)? {
         // rows (r0..r1) of the map: every cell of them, in the tiles of the whole run
         let s = f.classify_settings()?;
@@ -224,10 +256,10 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         };
         shard_of = Some(shard.json(cells.0, cells.1, (g.nx * g.ny) as usize));
         first_cell = cells.0;
-        (part, json!(s))
+        (part, settings_json(&s, &p))
     } else {
         let s = f.classify_settings()?;
-        (phase_diagram(&p, &g, &s, threads, tile_side)?, json!(s))
+        (phase_diagram(&p, &g, &s, threads, tile_side)?, settings_json(&s, &p))
     };
     if let Some(path) = &png {
         png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
@@ -250,6 +282,14 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     }
     let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::phase_diagram_csv(&g, &tile, first_cell));
     Ok((out, csv))
+}
+
+/// A map's settings as run: the settings, and the step they take at these parameters (None for
+/// dopri5, whose step adapts).
+fn settings_json(s: &ClassifySettings, p: &Params) -> Value {
+    let mut v = json!(s);
+    v["integration"] = json!(s.step(p));
+    v
 }
 
 /// `rototaxis ensemble`: N noisy swimmers (ensemble.rs), their statistics as one JSON object.
@@ -282,7 +322,7 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
         return Ok(json!({
             "shard": shard.json(b0, b1, total),
             "blocks": blocks,
-            "settings": s, "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
+            "settings": s, "integration": s.step(&p, &ic), "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
         }));
     }
     let run = ensemble::run_blocks(&p, &ic, &s, threads)?;
@@ -302,6 +342,7 @@ pub fn ensemble_json(
             o.insert("cloud".into(), json!(run.cloud()));
         }
         o.insert("settings".into(), json!(s));
+        o.insert("integration".into(), json!(s.step(p, ic)));
         o.insert("params".into(), params_json(p));
         o.insert("initial".into(), json!(ic));
         o.insert("engine".into(), json!(ENGINE_VERSION));
@@ -318,7 +359,10 @@ fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {
         "class": c.outcome.name(),
         "r_final": c.r_final,
         "t_escape": if c.outcome == classify::Outcome::Escaped { json!(c.value) } else { Value::Null },
+        "t_failed": if c.outcome == classify::Outcome::Failed { json!(c.value) } else { Value::Null },
         "steps": c.steps,
+        "settings": s, "integration": classify::cell_step(&p, &ic, &s),
+        "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
     }))
 }
 
@@ -353,9 +397,16 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
     let n = f.uint("n", 400, 8, 100_000)? as usize;
     let t = limit_cycles::transitions(&p, m_min, m_max, n)
         .map_err(|e| UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")])))?;
-    let list: Vec<Value> =
-        t.iter().map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction})).collect();
-    Ok(json!({ "m_star": list, "params": params_json(&p) }))
+    let list: Vec<Value> = t
+        .iter()
+        .map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction, "kind": t.kind}))
+        .collect();
+    Ok(json!({
+        "m_star": list,
+        "b_pair_edges": limit_cycles::b_pair_edges(&p).map(|(a, b)| json!({"dies": a, "born": b})),
+        "masses": {"m_min": m_min, "m_max": m_max, "scan": n},
+        "params": params_json(&p), "engine": ENGINE_VERSION,
+    }))
 }
 
 fn rename_field(

@@ -107,15 +107,18 @@ pub fn cmd_stability_map(f: &Flags) -> Result<Value, UsageError> {
     let (y, ys) = vertical(f)?;
     let mut codes = Vec::with_capacity(ms.len() * ys.len());
     for &v in &ys {
-        for &m in &ms {
+        for (i, &m) in ms.iter().enumerate() {
             let p = point(&base, y, v0_follows, m, v);
             p.validate()?;
-            codes.push(planes::stability_code(&p));
+            // the point's interval of m: half the gaps to its neighbours (the list may be uneven)
+            let gap = |j: Option<&f64>| j.map_or(0.0, |&n| (n - m).abs());
+            let spacing = gap(ms.get(i + 1)).max(gap(i.checked_sub(1).and_then(|k| ms.get(k))));
+            codes.push(planes::stability_code(&p) | planes::stable_birth_bit(&p, spacing));
         }
     }
     Ok(json!({
         "m": ms, y_key(y): ys, "codes": codes,
-        "bits": {"A_stable": planes::A_STABLE, "B_minus_stable": planes::B_MINUS_STABLE, "B_plus_stable": planes::B_PLUS_STABLE, "B_exist": planes::B_EXIST},
+        "bits": {"A_stable": planes::A_STABLE, "B_minus_stable": planes::B_MINUS_STABLE, "B_plus_stable": planes::B_PLUS_STABLE, "B_exist": planes::B_EXIST, "stable_birth": planes::STABLE_BIRTH},
         "layout": "row-major, row 0 = the smallest of the vertical axis",
         "params": serde_json::to_value(base).unwrap_or(Value::Null),
         "engine": ENGINE_VERSION,

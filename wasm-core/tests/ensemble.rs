@@ -264,9 +264,17 @@ fn the_cloud_is_the_swimmers_the_statistics_count_in_any_chunks() {
     let mut run = EnsembleRun::new(&p, &ic, &one).unwrap();
     run.run(u64::MAX);
     let (c, st) = (run.cloud().to_vec(), run.stats());
-    for k in 0..21 {
+    // until it escapes: then the MSD has no swimmer (null), and the cloud holds the state at the
+    // crossing, then nothing (an escaped swimmer is followed no further)
+    let escaped = st.msd.iter().position(|m| m.is_nan()).unwrap_or(21);
+    for k in 0..escaped {
         let (dx, dy) = (c[2 * k] - c[0], c[2 * k + 1] - c[1]);
         assert_eq!(dx * dx + dy * dy, st.msd[k], "sample {k}");
+    }
+    for k in escaped..21 {
+        assert!(st.msd[k].is_nan(), "sample {k}");
+        let r = c[2 * k].hypot(c[2 * k + 1]);
+        assert!(if k == escaped { r > one.cutoff.unwrap() } else { r.is_nan() }, "sample {k}: R = {r}");
     }
     // many swimmers in small chunks keep the same cloud as in one go; at most n are kept
     let s = EnsembleSettings { n: 50, cloud: 80, ..one };

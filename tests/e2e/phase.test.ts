@@ -113,7 +113,7 @@ describe('a light, stiff swimmer (issue #29)', () => {
     // a heavy swimmer with a weak rotational friction at ω = 3 and a cut-off of 500: the
     // torque's frequency at the cut-off limits ETDRK4 below the accuracy step
     const page = await open('?v=1&pu=0&m=2&g=0.5&v0=2&gr=0.01&l=3&w=3&cut=500&mapT=20&res=16&play=0');
-    const ref = native(['--m', '2', '--gamma', '0.5', '--v0', '2', '--gamma-r', '0.01', '--l', '3', '--omega', '3', '--cutoff', '500', '--t', '20', '--nx', '16', '--ny', '16']);
+    const ref = native('--m 2 --gamma 0.5 --v0 2 --gamma-r 0.01 --l 3 --omega 3 --cutoff 500 --t 20 --nx 16 --ny 16'.split(' '));
     const { used, limit, accuracy } = ref.settings.integration;
     expect(used).toBe(limit);
     expect(limit).toBeLessThan(accuracy);

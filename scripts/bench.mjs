@@ -10,7 +10,7 @@ const T = 200;
 const CLI = 'wasm-core/target/release/rototaxis';
 const fmt = (v) => Math.round(v).toLocaleString('en-US');
 
-const nativeBench = ({ m = 0.2, dt = 0.09, cutoff, method = 'etdrk4', early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
+const nativeBench = ({ m = 0.2, dt = 0.09, cutoff, method = 'auto', early = 'off', refine = 1, tile = 16, isa = 'auto' }) =>
   JSON.parse(
     execFileSync(
       CLI,
@@ -85,7 +85,7 @@ for (const { dt, cutoff, note } of [
   { dt: 0.09, cutoff: 100, note: 'the step the maps ask for' },
   { dt: 0.025, cutoff: 100, note: "brute force's step" },
 ]) {
-  console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, ETDRK4 dt = ${dt} (${note}), one thread, no shortcut`);
+  console.log(`Fig. 4 grid ${N}×${N}, m = 0.2, T = ${T}, cut-off ${cutoff}, the default method (auto) at dt = ${dt} (${note}), one thread, no shortcut`);
   const native = nativeBench({ dt, cutoff });
   const nativeCodes = JSON.parse(
     execFileSync(
@@ -147,13 +147,13 @@ const mapCodes = (m, flags) =>
 const differ = (a, b) => a.reduce((n, c, i) => n + (c !== b[i] ? 1 : 0), 0);
 const best = (opts) => Math.min(...[0, 1, 2, 3, 4].map(() => nativeBench(opts).seconds));
 const BRUTE = { dt: 0.025, cutoff: 50, method: 'rk4', early: 'off' };
-const DEFAULT = { dt: 0.09, cutoff: 50, method: 'etdrk4', early: 'settle' };
+const DEFAULT = { dt: 0.09, cutoff: 50, method: 'auto', early: 'settle' };
 console.log(`\nSix Fig. 4 panels, ${N}×${N}, T = ${T}, cut-off 50, native, one thread: speed-up over brute force (RK4 dt = 0.025, no shortcut)`);
 const panels = [0.08, 0.1, 0.15, 0.2, 0.25, 0.4];
 const modes = [
-  { short: 'default', label: 'exact default: ETDRK4 dt = 0.09 (capped at its limit), settled cells stop', ...DEFAULT },
-  { short: 'no shortcut', label: 'ETDRK4 dt = 0.09, no shortcut', ...DEFAULT, early: 'off' },
-  { short: 'RK4', label: 'classical RK4 dt = 0.09 (capped at its limit), settled cells stop', ...DEFAULT, method: 'rk4' },
+  { short: 'default', label: 'exact default: auto (RK4 here) dt = 0.09, settled cells stop', ...DEFAULT },
+  { short: 'no shortcut', label: 'auto dt = 0.09, no shortcut', ...DEFAULT, early: 'off' },
+  { short: 'ETDRK4', label: 'ETDRK4 dt = 0.09, settled cells stop', ...DEFAULT, method: 'etdrk4' },
   { short: '+escapes', label: 'exact: default + certified escapes', ...DEFAULT, early: 'all' },
   { short: 'DP5', label: 'DP5 rtol 1e-4 per lane, settled cells stop', cutoff: 50, method: 'dopri5', early: 'settle' },
   { short: 'refine 4', label: 'APPROXIMATE: default + refinement 4', ...DEFAULT, refine: 4 },

@@ -79,7 +79,8 @@ const PAPER_COMMON = ['--t', '200', '--cutoff', '50', '--threads', threads];
 const PAPER_CANDIDATES = [
   ...[0.025, 0.05, 0.09].map((dt) => ({ label: `RK4 dt=${dt}`, flags: ['--method', 'rk4', '--dt', String(dt), '--early', 'off'] })),
   ...[0.05, 0.09].map((dt) => ({ label: `ETDRK4 dt=${dt}`, flags: ['--dt', String(dt), '--early', 'off'] })),
-  { label: 'ETDRK4 dt=0.09 + settle (the default)', flags: [] },
+  { label: 'auto dt=0.09 + settle (the default)', flags: [] },
+  { label: 'ETDRK4 dt=0.09 + settle', flags: ['--method', 'etdrk4'] },
   { label: 'DP5 rtol=1e-4', flags: ['--method', 'dopri5', '--early', 'off'] },
 ];
 
@@ -393,8 +394,8 @@ function domainStudy() {
     `\nThe domain study: ${points.length} points (${CORNERS.length} corners, ${points.length - CORNERS.length} of the seeded sample ${SEED}); per map ≤ ${pct(MAP_BOUND)}, overall ≤ ${pct(OVERALL_BOUND)} of the decided cells; ${threads} threads`,
   );
   const candidates = [
-    { label: 'the default (ETDRK4 dt 0.09; overdamped: the orbit)', flags: [] },
-    { label: 'ETDRK4 without shortcut', flags: ['--early', 'off'] },
+    { label: 'the default (auto dt 0.09; overdamped: the orbit)', flags: [] },
+    { label: 'ETDRK4 without shortcut', flags: ['--method', 'etdrk4', '--early', 'off'] },
     { label: 'RK4 dt 0.09 (stability-limited)', flags: ['--method', 'rk4', '--early', 'off'] },
     { label: 'DP5 rtol 1e-4', flags: ['--method', 'dopri5', '--early', 'off'] },
   ];

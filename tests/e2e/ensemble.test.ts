@@ -203,5 +203,6 @@ describe("the paper's claims as gallery links", () => {
     );
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
-  });
+    // two ensembles of 512 and a 64² map of 16 noisy realisations: longer than the default guard
+  }, 240_000);
 });

@@ -75,17 +75,18 @@ export function testBuild(file: string, simd128: boolean): void {
   });
 
   describe('TileRun (WASM) and `rototaxis phase-diagram` (native)', () => {
-    // the maps' default (ETDRK4 at the core's step, the settled-cell certificate firing at
-    // m = 0.2), brute force's step, classical RK4, the per-lane adaptive kernel, and ETDRK4 at the
-    // sliders' stiffest corner (γ_R/J = 2e5)
+    // the maps' default (auto: classical RK4 here, the settled-cell certificate firing at
+    // m = 0.2), brute force's step, ETDRK4, classical RK4, the per-lane adaptive kernel, and the
+    // default at the sliders' stiffest corner (γ_R/J = 2e5), where auto runs ETDRK4
     const corner = { m: 0.01, gamma: 5, gamma_r: 5, l: 0.1, omega: 3, v0: 10 };
     const cornerFlags = ['--m', '0.01', '--gamma', '5', '--gamma-r', '5', '--l', '0.1', '--omega', '3', '--v0', '10'];
     it.each([
       { label: 'the default integration', settings: {}, flags: [] as string[], at: {} },
-      { label: 'ETDRK4 at dt = 0.025', settings: { dt: 0.025 }, flags: ['--dt', '0.025'], at: {} },
+      { label: 'the default at dt = 0.025', settings: { dt: 0.025 }, flags: ['--dt', '0.025'], at: {} },
+      { label: 'ETDRK4', settings: { method: 'etdrk4' }, flags: ['--method', 'etdrk4'], at: {} },
       { label: 'classical RK4', settings: { method: 'rk4' }, flags: ['--method', 'rk4'], at: {} },
       { label: 'DP5 per lane', settings: { method: 'dopri5' }, flags: ['--method', 'dopri5'], at: {} },
-      { label: 'ETDRK4 at the stiffest corner', settings: {}, flags: cornerFlags, at: corner },
+      { label: 'the default (ETDRK4) at the stiffest corner', settings: {}, flags: cornerFlags, at: corner },
     ])('give bit-identical codes and values on a Fig. 4 grid: $label', ({ settings, flags, at }) => {
       const params = { ...fig5, m: 0.2, gamma_r: 0.2, ...at };
       const grid = { nx: 24, ny: 16, phi_min: -Math.PI, phi_max: Math.PI, r_min: 0, r_max: 10, theta0: 0, init_velocity: 'rest' };

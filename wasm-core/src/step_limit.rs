@@ -66,8 +66,9 @@ impl Scheme {
     pub fn of(method: crate::classify::MapMethod, noisy: bool) -> Option<Scheme> {
         use crate::classify::MapMethod;
         match (method, noisy) {
-            (MapMethod::Etdrk4, false) => Some(Scheme::Etdrk4),
-            (MapMethod::Etdrk4, true) => Some(Scheme::ExpHeun),
+            // `auto` is decided per map (ClassifySettings::resolved); undecided, it is ETDRK4
+            (MapMethod::Etdrk4 | MapMethod::Auto, false) => Some(Scheme::Etdrk4),
+            (MapMethod::Etdrk4 | MapMethod::Auto, true) => Some(Scheme::ExpHeun),
             (MapMethod::Rk4, false) => Some(Scheme::Rk4),
             (MapMethod::Rk4, true) => Some(Scheme::Heun),
             (MapMethod::Dopri5, _) => None,

@@ -41,7 +41,7 @@ fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
         (&["ensemble", "--ic-spread-r", "-1"], "--ic-spread-r: -1 is not allowed"),
         (&["ensemble", "--dt", "0"], "--dt: 0 is not allowed"),
         (&["phase-diagram", "--realizations", "0"], "--realizations: '0' is not allowed: an integer in [1, 100000]"),
-        (&["phase-diagram", "--method", "euler"], "--method: 'euler' is not allowed: one of etdrk4, rk4, dopri5"),
+        (&["phase-diagram", "--method", "euler"], "--method: 'euler' is not allowed: one of auto, etdrk4, rk4, dopri5"),
         (&["fly"], "unknown subcommand 'fly'"),
     ];
     for (args, expected) in cases {
@@ -397,7 +397,7 @@ fn every_method_flag_is_honoured_or_refused() {
     for model in ["inertial", "overdamped"] {
         for cmd in ["phase-diagram", "classify"] {
             let mut seen: Vec<(String, String)> = Vec::new();
-            for method in ["etdrk4", "rk4", "dopri5"] {
+            for method in ["auto", "etdrk4", "rk4", "dopri5"] {
                 let mut args = vec![cmd, "--model", model, "--method", method, "--early", "off", "--t", "30"];
                 if cmd == "phase-diagram" {
                     args.extend(&maps[..4]);
@@ -410,14 +410,32 @@ fn every_method_flag_is_honoured_or_refused() {
                 // the fixed-step methods state their scheme and step, dopri5 none
                 let integration = if cmd == "phase-diagram" { &settings["integration"] } else { &v["integration"] };
                 assert_eq!(integration.is_null(), method == "dopri5", "{args:?}: {integration}");
+                // auto says which kernel it ran: at Fig. 4 the friction does not limit RK4's step,
+                // so classical RK4 (the faster at that step); on the overdamped model RK4
+                if method == "auto" && model == "inertial" {
+                    assert_eq!(integration["scheme"], "rk4", "{args:?}");
+                }
                 seen.push((method.to_string(), result(&v)));
             }
-            // on the overdamped model etdrk4 and rk4 are one scheme (it has no linear part): the
-            // same bits; every other pair differs
+            // the kernel each ran: on the overdamped model etdrk4 and rk4 are one scheme (it has
+            // no linear part), and auto is one of them; the same kernel gives the same bits, and
+            // every other pair differs
+            let kernel = |m: &str| match (model, m) {
+                (_, "dopri5") => "dopri5",
+                ("overdamped", _) => "rk4",
+                (_, "auto") => "rk4",
+                (_, other) => {
+                    if other == "etdrk4" {
+                        "etdrk4"
+                    } else {
+                        "rk4"
+                    }
+                }
+            };
             for (i, a) in seen.iter().enumerate() {
                 for b in &seen[i + 1..] {
-                    let same_scheme = model == "overdamped" && a.0 != "dopri5" && b.0 != "dopri5";
-                    assert_eq!(a.1 == b.1, same_scheme, "{cmd} {model}: {a:?} against {b:?}");
+                    let same = kernel(&a.0) == kernel(&b.0);
+                    assert_eq!(a.1 == b.1, same, "{cmd} {model}: {a:?} against {b:?}");
                 }
             }
         }

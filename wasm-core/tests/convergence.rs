@@ -74,8 +74,14 @@ fn within_bound(label: &str, s: &ClassifySettings, maps: &[Converged]) {
 #[test]
 fn the_maps_as_the_page_computes_them_are_within_the_bound() {
     let s = ClassifySettings::default();
-    assert_eq!((s.method, s.dt, s.early), (MapMethod::Etdrk4, DEFAULT_DT, EarlyStop::default()));
-    within_bound("default (ETDRK4 dt = 0.09, settle)", &s, &converged());
+    assert_eq!((s.method, s.dt, s.early), (MapMethod::Auto, DEFAULT_DT, EarlyStop::default()));
+    // on the paper's panels the friction does not limit classical RK4: auto runs it
+    for c in &converged() {
+        assert_eq!(s.resolved(&c.params), MapMethod::Rk4, "{}", c.name);
+    }
+    within_bound("default (auto: RK4 dt = 0.09, settle)", &s, &converged());
+    let etd = ClassifySettings { method: MapMethod::Etdrk4, ..s };
+    within_bound("ETDRK4 dt = 0.09, settle", &etd, &converged());
 }
 
 #[test]
@@ -101,7 +107,8 @@ fn the_largest_step_a_user_can_ask_for_is_capped_at_the_stability_limit_and_keep
     // dt = 1, the schema's end, is ten times the default: at Fig. 4 the step taken is the
     // limit ETDRK4_C/ρ (ρ = ω + 2√(k R_c) ≈ 21, limit ≈ 0.095), and the maps keep the bound
     let maps = converged();
-    let s = ClassifySettings { dt: 1.0, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    let s =
+        ClassifySettings { method: MapMethod::Etdrk4, dt: 1.0, early: EarlyStop::OFF, ..ClassifySettings::default() };
     for c in &maps {
         let step = s.step(&c.params).unwrap();
         assert!(step.used == step.limit && step.limit < 0.1, "{}: {step:?}", c.name);

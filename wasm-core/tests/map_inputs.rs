@@ -5,6 +5,7 @@
 
 use rototaxis_core::classify::{self, ClassifySettings, Grid, MapMethod, Outcome, TileRect};
 use rototaxis_core::params::{FieldError, Initial, ModelKind, Params};
+use rototaxis_core::step_limit;
 
 fn field(e: FieldError) -> (&'static str, String) {
     (e.field, e.to_string())
@@ -59,8 +60,8 @@ fn a_block_lies_inside_its_grid_and_holds_a_cell() {
 }
 
 #[test]
-fn the_method_is_spelled_etdrk4_rk4_or_dopri5() {
-    for m in [MapMethod::Etdrk4, MapMethod::Rk4, MapMethod::Dopri5] {
+fn the_method_is_spelled_auto_etdrk4_rk4_or_dopri5() {
+    for m in [MapMethod::Auto, MapMethod::Etdrk4, MapMethod::Rk4, MapMethod::Dopri5] {
         assert_eq!(MapMethod::parse(m.name()), Some(m));
     }
     assert_eq!(MapMethod::parse("etdrk4"), Some(MapMethod::Etdrk4));
@@ -69,8 +70,9 @@ fn the_method_is_spelled_etdrk4_rk4_or_dopri5() {
     for s in ["", "RK4", "Dopri5", "dp5", "rk45", " rk4", "rk4 ", "etd", "ETDRK4"] {
         assert_eq!(MapMethod::parse(s), None, "{s:?}");
     }
-    assert_eq!(MapMethod::ALLOWED, "one of etdrk4, rk4, dopri5");
-    assert_eq!(ClassifySettings::default().method, MapMethod::Etdrk4);
+    assert_eq!(MapMethod::parse("auto"), Some(MapMethod::Auto));
+    assert_eq!(MapMethod::ALLOWED, "one of auto, etdrk4, rk4, dopri5");
+    assert_eq!(ClassifySettings::default().method, MapMethod::Auto);
 }
 
 #[test]
@@ -182,4 +184,26 @@ fn the_reference_cells_fate_is_the_straight_lines() {
     // too stiff for any step: failed
     let stiff = Params { m: 1e-200, gamma: 1000.0, ..Params::default() };
     assert_eq!(cell(&stiff, ModelKind::Inertial, &Grid::default(), 3, 30, 10.0, 50.0, r).0, Outcome::Failed);
+}
+
+#[test]
+fn auto_runs_classical_rk4_where_the_friction_does_not_limit_it_and_etdrk4_where_it_would() {
+    let s = ClassifySettings::default();
+    let etd = ClassifySettings { method: MapMethod::Etdrk4, ..s };
+    // Fig. 4 d: RK4's limit 2/max(γ/m, γ_R/J) = 0.5 is above ETDRK4's step: the same step, RK4
+    let fig4 = Params::default();
+    assert_eq!(s.resolved(&fig4), MapMethod::Rk4);
+    assert_eq!(s.step(&fig4).unwrap().used, etd.step(&fig4).unwrap().used);
+    assert_eq!(s.step(&fig4).unwrap().scheme, step_limit::Scheme::Rk4);
+    // the sliders' corner: γ_R/J = 2e5 would cap RK4 at 1e-5; ETDRK4 keeps its step
+    let corner = Params { m: 0.01, gamma: 5.0, gamma_r: 5.0, l: 0.1, omega: 3.0, v0: 10.0, ..Params::default() };
+    assert_eq!(s.resolved(&corner), MapMethod::Etdrk4);
+    assert_eq!(s.step(&corner).unwrap().used, etd.step(&corner).unwrap().used);
+    // noise and the overdamped model: the exponential Heun step and the orbit, as etdrk4
+    assert_eq!(s.resolved(&Params { noise_r: 0.01, ..fig4 }), MapMethod::Etdrk4);
+    assert_eq!(ClassifySettings { model: ModelKind::Overdamped, ..s }.resolved(&fig4), MapMethod::Etdrk4);
+    // a forced method is kept
+    for m in [MapMethod::Etdrk4, MapMethod::Rk4, MapMethod::Dopri5] {
+        assert_eq!(ClassifySettings { method: m, ..s }.resolved(&corner), m);
+    }
 }

@@ -150,13 +150,13 @@ fn run_cells_any(
     keep_going: impl FnMut(u64) -> bool,
     done: impl FnMut(usize, CellResult),
 ) {
-    match settings.method {
+    match settings.resolved(p) {
         MapMethod::Dopri5 => super::adaptive::run_cells(p, settings, cert, next_cell, initial, keep_going, done),
         MapMethod::Etdrk4 => {
             let mut scheme = Exponential::new(p, settings.steps(p).1);
             run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
         }
-        MapMethod::Rk4 => {
+        MapMethod::Rk4 | MapMethod::Auto => {
             let mut scheme = Classical { q: InertialCoeffs::new(p), lanes: StepLanes::default() };
             run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
         }

@@ -106,7 +106,7 @@ impl Default for ClassifySettings {
             model: ModelKind::Inertial,
             t_end: 200.0,
             cutoff: 50.0,
-            method: MapMethod::Etdrk4,
+            method: MapMethod::Auto,
             rtol: DEFAULT_RTOL,
             dt: DEFAULT_DT,
             early: EarlyStop::default(),
@@ -138,6 +138,11 @@ pub const DEFAULT_RTOL: f64 = 1e-4;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum MapMethod {
+    /// the default: classical RK4 where its step is the one ETDRK4 takes (the friction does not
+    /// limit it: the paper's panels), ETDRK4 where the friction would (light, stiff swimmers), at
+    /// equal steps the faster of the two (`ClassifySettings::resolved`); with noise and on the
+    /// overdamped model as `etdrk4`
+    Auto,
     /// fixed-step ETDRK4 (integrate/etd.rs), the friction terms solved exactly; with noise its
     /// exponential Heun step. On the overdamped model, which has no linear part, RK4 and Heun.
     Etdrk4,
@@ -149,10 +154,11 @@ pub enum MapMethod {
 }
 
 impl MapMethod {
-    pub const ALLOWED: &'static str = "one of etdrk4, rk4, dopri5";
+    pub const ALLOWED: &'static str = "one of auto, etdrk4, rk4, dopri5";
 
     pub fn parse(s: &str) -> Option<Self> {
         match s {
+            "auto" => Some(MapMethod::Auto),
             "etdrk4" => Some(MapMethod::Etdrk4),
             "rk4" => Some(MapMethod::Rk4),
             "dopri5" => Some(MapMethod::Dopri5),
@@ -162,6 +168,7 @@ impl MapMethod {
 
     pub fn name(self) -> &'static str {
         match self {
+            MapMethod::Auto => "auto",
             MapMethod::Etdrk4 => "etdrk4",
             MapMethod::Rk4 => "rk4",
             MapMethod::Dopri5 => "dopri5",
@@ -220,8 +227,29 @@ impl ClassifySettings {
 
     /// The fixed step of a start whose spin exceeds ω_M by `start_spin` (step_limit::start_rate).
     pub fn step_at(&self, p: &Params, start_spin: f64) -> Option<StepChoice> {
-        Scheme::of(self.method, p.has_noise())
+        Scheme::of(self.resolved(p), p.has_noise())
             .map(|s| StepChoice::new(p, self.model, self.cutoff, s, self.dt, start_spin))
+    }
+
+    /// The method a map of these settings runs at p: `auto` decided, the others as they are.
+    /// `auto` is classical RK4 where RK4's stability limit (which also holds the friction rates
+    /// γ/m and γ_R/J) is no smaller than the step ETDRK4 takes, so that both take the same step
+    /// and RK4's lighter kernel (about 2.5 times the steps per second) is the faster; else ETDRK4.
+    /// Decided once per map at its common step, so every cell of a map runs the same kernel.
+    pub fn resolved(&self, p: &Params) -> MapMethod {
+        if self.method != MapMethod::Auto {
+            return self.method;
+        }
+        if self.model == ModelKind::Overdamped || p.has_noise() {
+            return MapMethod::Etdrk4;
+        }
+        let etd = StepChoice::new(p, self.model, self.cutoff, Scheme::Etdrk4, self.dt, 0.0);
+        let rk4 = StepChoice::new(p, self.model, self.cutoff, Scheme::Rk4, self.dt, 0.0);
+        if rk4.used >= etd.used {
+            MapMethod::Rk4
+        } else {
+            MapMethod::Etdrk4
+        }
     }
 
     /// The number of fixed steps and their size at parameters p: n = ⌈T/dt⌉ steps of T/n ≤ dt,
@@ -426,7 +454,7 @@ fn classify_realization(
     orbit: Option<&orbit::Orbits>,
 ) -> CellResult {
     let mut rng = p.has_noise().then(|| Rng::stream(realization_seed(p.seed, r), stream));
-    match (settings.model, settings.method) {
+    match (settings.model, settings.resolved(p)) {
         (ModelKind::Inertial, MapMethod::Dopri5) => {
             // the adaptive kernel on one cell: its result is the map cell's (no shortcut)
             let sys = Inertial::new(*p);
@@ -446,7 +474,8 @@ fn classify_realization(
         (ModelKind::Inertial, MapMethod::Etdrk4) => {
             classify_inertial(p, &Inertial::new(*p).initial_state(ic), settings, rng.as_mut())
         }
-        (ModelKind::Inertial, MapMethod::Rk4) => {
+        // (`resolved` never gives `auto`)
+        (ModelKind::Inertial, MapMethod::Rk4 | MapMethod::Auto) => {
             let sys = Inertial::new(*p);
             let u0 = sys.initial_state(ic);
             let origin = Bounds::new(p, ModelKind::Inertial, settings.cutoff).start(&u0);
@@ -467,7 +496,7 @@ fn classify_realization(
             }
         }
         (ModelKind::Overdamped, MapMethod::Dopri5) => adaptive_overdamped(p, ic, settings),
-        (ModelKind::Overdamped, MapMethod::Etdrk4 | MapMethod::Rk4) => {
+        (ModelKind::Overdamped, MapMethod::Etdrk4 | MapMethod::Rk4 | MapMethod::Auto) => {
             let sys = Overdamped::new(*p);
             classify_state(&sys, p, sys.initial_state(ic), Start::default(), settings, rng.as_mut())
         }

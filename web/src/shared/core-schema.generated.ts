@@ -106,7 +106,7 @@ export const CORE_SCHEMA = {
   "map_integration": {
     "brute_force_dt": 0.025,
     "dt": 0.09,
-    "method": "etdrk4",
+    "method": "auto",
     "noisy_dt": 0.025,
     "rtol": 0.0001
   },

@@ -87,7 +87,7 @@ refine: number, };
 
 export type EarlyStop = { escape: boolean, settle: boolean, };
 
-export type MapMethod = "etdrk4" | "rk4" | "dopri5";
+export type MapMethod = "auto" | "etdrk4" | "rk4" | "dopri5";
 
 export type Grid = { nx: number, ny: number, phi_min: number, phi_max: number, r_min: number, r_max: number, 
 /**

@@ -23,9 +23,11 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "  --nx N --ny N      cells in phi and R (default 128)
   --phi-min A --phi-max B --r-min C --r-max D   the box (default (-pi, pi) x (0, 10))
   --t T --cutoff C   classification time and radial cut-off (default 200, 50)
-  --method M         etdrk4 (default: exponential RK4 at a fixed step, friction solved
-                     exactly; overdamped: RK4, and with --early settle the exact orbit of the
-                     invariant), rk4 (classical RK4 in the rest frame), dopri5 (adaptive DP5,
+  --method M         auto (default: classical RK4 where the friction does not limit its step,
+                     else etdrk4; the JSON's integration.scheme says which ran), etdrk4
+                     (exponential RK4 at a fixed step, friction solved exactly; overdamped:
+                     RK4, and with --early settle the exact orbit of the invariant), rk4
+                     (classical RK4 in the rest frame), dopri5 (adaptive DP5,
                      a step per cell, at --rtol, default 1e-4; noise-free only), or reference
                      (the convergence study's converged map: scalar DP5 at --rtol, default
                      1e-10, steps at most --dt-max, 0.05; no shortcut; steps = rhs evaluations)

@@ -432,16 +432,27 @@ mod tests {
     use crate::classify::Grid;
     use crate::models::Inertial;
 
+    /// The scalar path of the kernel the settings resolve to.
     fn scalar_cell(p: &Params, u0: [f64; 8], settings: &ClassifySettings) -> CellResult {
-        crate::classify::classify_inertial(p, &u0, settings, None)
+        match settings.resolved(p) {
+            MapMethod::Etdrk4 => crate::classify::classify_inertial(p, &u0, settings, None),
+            _ => {
+                let origin = crate::physical::Bounds::new(p, settings.model, settings.cutoff).start(&u0);
+                crate::classify::classify_state(&Inertial::new(*p), p, u0, origin, settings, None)
+            }
+        }
     }
 
     #[test]
     fn batched_cells_are_bit_identical_to_scalar_ones() {
-        for m in [0.05, 0.1, 0.2, 0.4] {
+        // the default (auto: RK4 at these masses), ETDRK4 and RK4, each against its scalar path
+        for (m, method) in [0.05, 0.1, 0.2, 0.4]
+            .into_iter()
+            .flat_map(|m| [MapMethod::Auto, MapMethod::Etdrk4, MapMethod::Rk4].map(|x| (m, x)))
+        {
             let p = Params { m, gamma_r: 0.2, ..Params::default() };
             let g = Grid { nx: 23, ny: 17, ..Grid::default() };
-            let s = ClassifySettings { t_end: 60.0, cutoff: 30.0, ..ClassifySettings::default() };
+            let s = ClassifySettings { t_end: 60.0, cutoff: 30.0, method, ..ClassifySettings::default() };
             let sys = Inertial::new(p);
             let init = |k: usize| sys.initial_state(&g.initial((k % 23) as u32, (k / 23) as u32));
             let mut results = vec![None; 23 * 17];
@@ -461,8 +472,8 @@ mod tests {
             for (k, r) in results.iter().enumerate() {
                 let r = r.expect("every cell done");
                 let reference = scalar_cell(&p, init(k), &s);
-                assert_eq!(r.outcome, reference.outcome, "cell {k} m {m}");
-                assert_eq!(r.value.to_bits(), reference.value.to_bits(), "cell {k} m {m}");
+                assert_eq!(r.outcome, reference.outcome, "cell {k} m {m} {method:?}");
+                assert_eq!(r.value.to_bits(), reference.value.to_bits(), "cell {k} m {m} {method:?}");
                 assert_eq!(r.steps, reference.steps);
             }
         }

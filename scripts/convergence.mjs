@@ -190,46 +190,17 @@ function samplePoint(u, k) {
 }
 
 /** The stiffest corners the sliders and the planes reach, and the issue's reported points. */
+/** The paper's units at the Fig. 5 friction (v0 = 1/γ, l = ω = 1), the map the page opens with. */
+const PAPER_UNITS = { model: 'inertial', gamma: 0.5, mu: 1, l: 1, omega: 1, v0: 2, torque_m: 0, init_velocity: 'rest', t: 200, cutoff: 50, r_max: 10 };
 const CORNERS = [
+  { ...PAPER_UNITS, name: 'corner-light-stiff', m: 0.01, gamma: 5, gamma_r: 5, l: 0.1, omega: 3, v0: 10, t: 20 },
+  { ...PAPER_UNITS, name: 'corner-plane-light', m: 0.001, gamma: 5, gamma_r: 5, v0: 0.2, t: 50 },
   {
-    name: 'corner-light-stiff',
-    model: 'inertial',
-    m: 0.01,
-    gamma: 5,
-    gamma_r: 5,
-    mu: 1,
-    l: 0.1,
-    omega: 3,
-    v0: 10,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 20,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'corner-plane-light',
-    model: 'inertial',
-    m: 0.001,
-    gamma: 5,
-    gamma_r: 5,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 0.2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 50,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
+    ...PAPER_UNITS,
     name: 'corner-heavy-spin',
-    model: 'inertial',
     m: 2,
     gamma: 0.05,
     gamma_r: 0.01,
-    mu: 1,
     l: 3,
     omega: 3,
     v0: 10,
@@ -240,8 +211,8 @@ const CORNERS = [
     r_max: 30,
   },
   {
+    ...PAPER_UNITS,
     name: 'corner-negative-mu',
-    model: 'inertial',
     m: 0.01,
     gamma: 0.05,
     gamma_r: 0.01,
@@ -253,104 +224,13 @@ const CORNERS = [
     init_velocity: 'fluid',
     t: 50,
     cutoff: 5,
-    r_max: 10,
   },
-  {
-    name: 'issue-m0.02-gr0.3033',
-    model: 'inertial',
-    m: 0.02,
-    gamma: 0.5,
-    gamma_r: 0.3033,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'issue-m0.032-gr0.25',
-    model: 'inertial',
-    m: 0.032,
-    gamma: 0.5,
-    gamma_r: 0.25,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'issue-m0.03-gr1',
-    model: 'inertial',
-    m: 0.03,
-    gamma: 0.5,
-    gamma_r: 1,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'od-kappa5',
-    model: 'overdamped',
-    m: 1,
-    gamma: 0.5,
-    gamma_r: 0.1,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'od-kappa20',
-    model: 'overdamped',
-    m: 2,
-    gamma: 0.5,
-    gamma_r: 0.05,
-    mu: 1,
-    l: 1,
-    omega: 1,
-    v0: 2,
-    torque_m: 0,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
-  {
-    name: 'od-kappa-negative',
-    model: 'overdamped',
-    m: 2,
-    gamma: 0.5,
-    gamma_r: 0.01,
-    mu: -1,
-    l: 3,
-    omega: 3,
-    v0: 2,
-    torque_m: 0.5,
-    init_velocity: 'rest',
-    t: 200,
-    cutoff: 50,
-    r_max: 10,
-  },
+  { ...PAPER_UNITS, name: 'issue-m0.02-gr0.3033', m: 0.02, gamma_r: 0.3033 },
+  { ...PAPER_UNITS, name: 'issue-m0.032-gr0.25', m: 0.032, gamma_r: 0.25 },
+  { ...PAPER_UNITS, name: 'issue-m0.03-gr1', m: 0.03, gamma_r: 1 },
+  { ...PAPER_UNITS, name: 'od-kappa5', model: 'overdamped', m: 1, gamma_r: 0.1 },
+  { ...PAPER_UNITS, name: 'od-kappa20', model: 'overdamped', m: 2, gamma_r: 0.05 },
+  { ...PAPER_UNITS, name: 'od-kappa-negative', model: 'overdamped', m: 2, gamma_r: 0.01, mu: -1, l: 3, omega: 3, torque_m: 0.5 },
 ];
 
 function pointFlags(p) {
@@ -411,20 +291,21 @@ function domainStudy() {
     let n;
     let ref;
     let dp5;
+    let rk4Limit;
     if (fixtures) {
       const f = fixtures.get(p.name);
       n = f.grid.nx;
       ref = [...f.codes].map(Number);
     } else {
-      const limit = cli(['classify', ...cell, '--method', 'rk4']).integration.limit;
-      const rho = 2 / cli(['classify', ...cell]).integration.limit;
-      n = side(p, rho, 2 / limit);
+      // ρ from ETDRK4's limit 2/ρ (asked for by name: auto may run RK4), and RK4's own limit
+      rk4Limit = cli(['classify', ...cell, '--method', 'rk4']).integration.limit;
+      const rho = 2 / cli(['classify', ...cell, '--method', 'etdrk4']).integration.limit;
+      n = side(p, rho, 2 / rk4Limit);
     }
     const base = [...pointFlags(p), '--nx', String(n), '--ny', String(n), '--threads', threads];
     if (!fixtures) {
       dp5 = cli(['phase-diagram', ...base, '--method', 'reference', '--rtol', '1e-10']);
-      const limit = cli(['classify', ...cell, '--method', 'rk4']).integration.limit;
-      const dtRk4 = Math.min(0.01, limit / 4);
+      const dtRk4 = Math.min(0.01, rk4Limit / 4);
       const rk4 = cli(['phase-diagram', ...base, '--method', 'rk4', '--dt', String(dtRk4), '--early', 'off']);
       // the same starts moved by 1e-8: a fate that changes with them is not determined
       const nudged = base.map((a, i) => (['--r-max'].includes(base[i - 1]) ? String(Number(a) + 1e-8) : a));

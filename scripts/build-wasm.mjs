@@ -7,21 +7,39 @@
 //   node scripts/build-wasm.mjs --if-stale   rebuild only when the stamp does not match the
 //                                            sources (npm start, npm run build)
 //   node scripts/build-wasm.mjs --check      exit 1 when the committed stamp does not match
+//                                            the sources, or the committed files their hashes
+//   node scripts/build-wasm.mjs --verify     build from source into a scratch directory
+//                                            (wasm-core/target/pkg-verify) and exit 1 unless
+//                                            its files are the committed ones, bit for bit
+//                                            (npm test: it writes no tracked file)
 //   node scripts/build-wasm.mjs --test-hooks the browser tests' build, with the core's
 //                                            test-hooks feature, into web/wasm/pkg-test/
+//                                            (not tracked)
 import { execFileSync, spawnSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { ensure } from './requirements.mjs';
-import { builtHashes, pkgDir, root, sourceHash, stampFile, stampStatus } from './wasm-stamp.mjs';
+import { builtHashes, pkgDir, pkgFiles, readStamp, root, sourceHash, stampFile, stampStatus } from './wasm-stamp.mjs';
 
 const core = join(root, 'wasm-core');
 const mode = process.argv[2] ?? '';
 
+/** The committed files whose bytes are not the ones the stamp names. */
+function tamperedFiles() {
+  const stamp = readStamp();
+  const now = builtHashes();
+  return pkgFiles.filter((f) => stamp?.files_sha256?.[f] !== now[f]);
+}
+
 if (mode === '--check') {
   const status = stampStatus();
   if (status === 'fresh') {
-    console.log('web/wasm/pkg: the committed WASM build matches the Rust sources');
+    const bad = tamperedFiles();
+    if (bad.length) {
+      console.error(`web/wasm/pkg: ${bad.join(', ')} differ from the hashes in STAMP.json: run \`npm run build:wasm\` and commit web/wasm/pkg.`);
+      process.exit(1);
+    }
+    console.log('web/wasm/pkg: the committed WASM build matches the Rust sources and its stamp');
     process.exit(0);
   }
   console.error(
@@ -70,7 +88,7 @@ function buildInto(dir, testHooks) {
     { name: 'simd128', targetDir: join(core, 'target', `wasm${suffix}`), rustflags: flags('+') },
     { name: 'scalar', targetDir: join(core, 'target', `wasm-scalar${suffix}`), rustflags: flags('-') },
   ];
-  const scratch = join(root, 'web', 'wasm', `scalar-glue${suffix}`);
+  const scratch = join(core, 'target', `scalar-glue${suffix}`);
   for (const b of builds) {
     const features = testHooks ? ['--features', 'test-hooks'] : [];
     run('cargo', ['build', '--lib', '--release', '--target', 'wasm32-unknown-unknown', '--target-dir', b.targetDir, ...features], {
@@ -89,6 +107,29 @@ function buildInto(dir, testHooks) {
   rmSync(scratch, { recursive: true, force: true });
   // wasm-bindgen writes these for bundlers and npm; the page needs neither
   for (const f of ['rototaxis_core_bg.wasm.d.ts', 'package.json', '.gitignore']) rmSync(join(dir, f), { force: true });
+}
+
+if (mode === '--verify') {
+  // a build from source beside the committed one, never over it
+  const scratch = join(core, 'target', 'pkg-verify');
+  rmSync(scratch, { recursive: true, force: true });
+  buildInto(scratch, false);
+  const stamp = readStamp();
+  const fresh = builtHashes(scratch);
+  const differ = pkgFiles.filter((f) => fresh[f] !== stamp?.files_sha256?.[f]);
+  if (differ.length) {
+    console.error(
+      `a build from these sources differs from the committed web/wasm/pkg in ${differ.join(', ')} (its STAMP.json files_sha256): run \`npm run build:wasm\` and commit web/wasm/pkg (with the pinned toolchain, rust-toolchain.toml).`,
+    );
+    process.exit(1);
+  }
+  const tampered = tamperedFiles();
+  if (tampered.length) {
+    console.error(`web/wasm/pkg: ${tampered.join(', ')} differ from STAMP.json: run \`npm run build:wasm\` and commit web/wasm/pkg.`);
+    process.exit(1);
+  }
+  console.log(`web/wasm/pkg: a build from source (${scratch}) is the committed one, bit for bit`);
+  process.exit(0);
 }
 
 if (mode === '--test-hooks') {

@@ -24,3 +24,4 @@ export function plan(facts: Facts): Step[];
 export function facts(need: string[], env?: NodeJS.ProcessEnv): Facts;
 export function chromiumPath(env?: NodeJS.ProcessEnv): string;
 export function ensure(need: string[], env?: NodeJS.ProcessEnv): NodeJS.ProcessEnv;
+export function pinnedToolchain(text?: string | null): string | null;

@@ -3,7 +3,7 @@
 // command to run. `plan()` is the decision alone (unit-tested); `ensure()` gathers the facts and
 // carries it out.
 import { spawnSync } from 'node:child_process';
-import { accessSync, constants, existsSync, readFileSync } from 'node:fs';
+import { accessSync, constants, existsSync, readFileSync, symlinkSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -116,6 +116,41 @@ function aptGet(env) {
   return ran('sh', ['-c', 'command -v apt-get']) ? 'apt-get' : null;
 }
 
+/** The Rust release rust-toolchain.toml pins ("1.95.0"), or null without one. */
+export function pinnedToolchain(text = readIfThere(join(root, 'rust-toolchain.toml'))) {
+  return /^\s*channel\s*=\s*"([^"]+)"/m.exec(text ?? '')?.[1] ?? null;
+}
+
+function readIfThere(path) {
+  return existsSync(path) ? readFileSync(path, 'utf8') : null;
+}
+
+/**
+ * rustup runs the toolchain rust-toolchain.toml pins. Where it is not installed under its own
+ * name but the default (stable) toolchain is that release, it is linked to it (rustup's download
+ * server may be out of reach: nothing is fetched); else stop with the command that installs it.
+ */
+function ensurePinnedToolchain(env) {
+  const channel = pinnedToolchain();
+  if (!channel || ran('rustup', ['--version']) === null) return;
+  const quiet = { ...env, RUSTUP_AUTO_INSTALL: '0' };
+  const list = spawnSync('rustup', ['toolchain', 'list'], { encoding: 'utf8', env: quiet }).stdout ?? '';
+  if (list.split('\n').some((l) => l.startsWith(`${channel}-`))) return;
+  const stable = spawnSync('rustc', ['+stable', '-vV'], { encoding: 'utf8', env: quiet }).stdout ?? '';
+  const host = /^host: (\S+)/m.exec(stable)?.[1];
+  const home = (spawnSync('rustup', ['show', 'home'], { encoding: 'utf8', env: quiet }).stdout ?? '').trim();
+  if (host && home && stable.includes(`release: ${channel}\n`)) {
+    const to = join(home, 'toolchains', `${channel}-${host}`);
+    console.log(`$ ln -s ${join(home, 'toolchains', `stable-${host}`)} ${to}   (rust-toolchain.toml pins ${channel}, the installed stable)`);
+    symlinkSync(join(home, 'toolchains', `stable-${host}`), to);
+    return;
+  }
+  console.error(
+    `\nnpm test cannot run: Rust ${channel} (rust-toolchain.toml) is missing: run \`rustup toolchain install ${channel} --component clippy rustfmt --target wasm32-unknown-unknown\`.`,
+  );
+  process.exit(1);
+}
+
 /** Gather the facts `plan` decides on. */
 export function facts(need, env = process.env) {
   const cargo = ran('cargo', ['--version']) !== null;
@@ -141,6 +176,7 @@ export function facts(need, env = process.env) {
  * line and exit(1). Returns the environment the tests should run with.
  */
 export function ensure(need, env = process.env) {
+  if (need.some((w) => ['cargo', 'clippy', 'rustfmt', 'wasm32', 'wasm-bindgen'].includes(w))) ensurePinnedToolchain(env);
   const steps = plan(facts(need, env));
   const out = { ...env };
   for (const s of steps) {

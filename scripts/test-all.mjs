@@ -1,9 +1,10 @@
 // `npm test`: everything, in order — what the tests need (installed when missing, see
-// scripts/requirements.mjs), the committed WASM stamp, a fresh WASM build from source, cargo
+// scripts/requirements.mjs), the committed WASM stamp, a fresh WASM build from source into a
+// scratch directory compared with the committed one bit for bit, cargo
 // tests, clippy and rustfmt, the TypeScript type checks and lint, Vitest unit tests (including
 // WASM against the native CLI), the production build and the browser tests in headless Chromium.
-// Ends with one line: `all: N passed, N failed`.
-import { spawn } from 'node:child_process';
+// It writes no tracked file (checked last). Ends with one line: `all: N passed, N failed`.
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { ensure } from './requirements.mjs';
@@ -12,6 +13,13 @@ import { ensure } from './requirements.mjs';
 const env = ensure(['node_modules', 'cargo', 'clippy', 'rustfmt', 'wasm32', 'wasm-bindgen', 'chromium']);
 
 const results = [];
+
+/** `git status --porcelain` of the tracked files, or null outside a git checkout. */
+function trackedChanges() {
+  const r = spawnSync('git', ['status', '--porcelain', '--untracked-files=no'], { encoding: 'utf8' });
+  return r.status === 0 ? r.stdout : null;
+}
+const trackedBefore = trackedChanges();
 
 function run(name, cmd, args, opts = {}) {
   return new Promise((resolve) => {
@@ -109,11 +117,11 @@ function firstLine(text) {
   );
 }
 
-// the committed build (what `npm start` serves without Rust) must come from these sources; the
-// tests then run on a build made here from source
+// the committed build (what `npm start` serves without Rust) must come from these sources: its
+// stamp, then a build from source beside it that must be the same bits; the tests then run on it
 await check('committed WASM stamp matches the Rust sources', 'node', ['scripts/build-wasm.mjs', '--check']);
 const built =
-  (await check('build wasm from source', 'node', ['scripts/build-wasm.mjs'])) &&
+  (await check('a build from source is the committed WASM, bit for bit', 'node', ['scripts/build-wasm.mjs', '--verify'])) &&
   (await check('build wasm with test hooks', 'node', ['scripts/build-wasm.mjs', '--test-hooks']));
 if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core' });
 await cargoTests();
@@ -132,6 +140,14 @@ if (built) {
   const offline = site && (await check('vite build (offline, one file)', 'npx', ['vite', 'build', '-c', 'vite.offline.config.ts']));
   const testBuild = offline && (await check('vite build --mode test (with test hooks)', 'npx', ['vite', 'build', '--mode', 'test']));
   if (testBuild) await vitest('browser tests', 'vitest.e2e.config.ts');
+}
+
+// the tests wrote no tracked file (their builds and reports go to ignored directories)
+if (trackedBefore !== null) {
+  const after = trackedChanges();
+  const wrote = after === trackedBefore;
+  if (!wrote) console.log(`\n=== npm test changed tracked files:\n${after}`);
+  results.push({ name: 'npm test wrote no tracked file', passed: wrote ? 1 : 0, failed: wrote ? 0 : 1 });
 }
 
 console.log('\n=== summary');

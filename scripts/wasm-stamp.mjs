@@ -28,9 +28,14 @@ function walk(dir, out) {
 export function sourceFiles() {
   const core = join(root, 'wasm-core');
   const lib = walk(join(core, 'src'), []).filter((p) => !relative(core, p).split(sep).includes('bin') && p.endsWith('.rs'));
-  return [join(core, 'Cargo.toml'), join(core, 'Cargo.lock'), join(core, '.cargo', 'config.toml'), ...lib, join(root, 'scripts', 'build-wasm.mjs')].map((p) =>
-    relative(root, p).split(sep).join('/'),
-  );
+  return [
+    join(root, 'rust-toolchain.toml'),
+    join(core, 'Cargo.toml'),
+    join(core, 'Cargo.lock'),
+    join(core, '.cargo', 'config.toml'),
+    ...lib,
+    join(root, 'scripts', 'build-wasm.mjs'),
+  ].map((p) => relative(root, p).split(sep).join('/'));
 }
 
 /** SHA-256 over every source file's path and bytes, in a fixed order. */
@@ -62,14 +67,17 @@ export function stampStatus() {
   return stamp.sources_sha256 === sourceHash() ? 'fresh' : 'stale';
 }
 
-/** SHA-256 of each built file, for the stamp and for comparing a fresh build with the committed one. */
-export function builtHashes() {
+/** SHA-256 of each built file in `dir` (the committed build by default), for the stamp and for
+ *  comparing a fresh build with the committed one. A missing file hashes as ''. */
+export function builtHashes(dir = pkgDir) {
   return Object.fromEntries(
     pkgFiles.map((f) => [
       f,
-      createHash('sha256')
-        .update(readFileSync(join(pkgDir, f)))
-        .digest('hex'),
+      existsSync(join(dir, f))
+        ? createHash('sha256')
+            .update(readFileSync(join(dir, f)))
+            .digest('hex')
+        : '',
     ]),
   );
 }

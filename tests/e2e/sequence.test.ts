@@ -162,7 +162,7 @@ describe('the lecture sequence', () => {
     await waitIdle(page, 60_000);
     await page.waitForFunction(() => new URL(location.href).searchParams.get('m') === '0.05');
     const link = page.url();
-    expect(new URL(link).search).toBe('?v=1&m=0.05&pres=1&scene=4');
+    expect(new URL(link).search).toBe('?v=1&scene=4&m=0.05&pres=1');
     const again = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
     await again.goto(link);
     await waitIdle(again, 60_000);

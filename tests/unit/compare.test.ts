@@ -9,7 +9,7 @@ describe('cmp=', () => {
   it('holds the physics that differ from the defaults and reads back to the same parameters', () => {
     const a = { ...DEFAULTS, m: 0.05, gr: 0.2, R0: 3, ph0: Math.PI / 2, Dr: 1e-4, model: 'overdamped' as const };
     const text = encodeComparison(a);
-    expect(text).toBe('model:overdamped,m:0.05,gr:0.2,Dr:0.0001,R0:3,ph0:pi/2');
+    expect(text).toBe('model:overdamped,m:0.05,gr:0.2,R0:3,ph0:pi/2,Dr:0.0001');
     const { state, messages } = decodeComparison(text, { ...DEFAULTS, T: 50, m: 0.3, map: false });
     expect(messages).toEqual([]);
     expect(state).toMatchObject({ model: 'overdamped', m: 0.05, gr: 0.2, R0: 3, ph0: Math.PI / 2, Dr: 1e-4, g: DEFAULTS.g });

@@ -4,7 +4,7 @@ import { chmodSync, existsSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { plan, type Step } from '../../scripts/requirements.mjs';
+import { pinnedToolchain, plan, type Step } from '../../scripts/requirements.mjs';
 
 const all = ['node_modules', 'cargo', 'clippy', 'rustfmt', 'wasm32', 'wasm-bindgen', 'chromium'];
 
@@ -121,5 +121,15 @@ describe('node scripts/requirements.mjs chromium', () => {
     expect(lines[0]).toBe(
       'npm test cannot run: Chromium is missing at /nonexistent/chromium: install Chromium with your package manager, or set CHROMIUM_PATH to a Chromium binary.',
     );
+  });
+});
+
+describe('pinnedToolchain', () => {
+  it('reads the release rust-toolchain.toml pins, the committed file included', () => {
+    expect(pinnedToolchain('[toolchain]\nchannel = "1.95.0"\n')).toBe('1.95.0');
+    expect(pinnedToolchain('# no pin\n')).toBeNull();
+    expect(pinnedToolchain(null)).toBeNull();
+    // the committed pin is the rustc the committed WASM build was stamped with
+    expect(pinnedToolchain()).toMatch(/^\d+\.\d+\.\d+$/);
   });
 });

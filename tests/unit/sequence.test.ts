@@ -78,8 +78,8 @@ describe('scene= in a link', () => {
 
   it('is written against the scene: an untouched scene is one short link, a change one key more', () => {
     const s = decodeUrl('?scene=4&pres=1').state;
-    expect(encodeUrl(s)).toBe('?v=1&pres=1&scene=4');
-    expect(encodeUrl({ ...s, m: 0.05 })).toBe('?v=1&m=0.05&pres=1&scene=4');
+    expect(encodeUrl(s)).toBe('?v=1&scene=4&pres=1');
+    expect(encodeUrl({ ...s, m: 0.05 })).toBe('?v=1&scene=4&m=0.05&pres=1');
     // a value set back to the page's default differs from the scene's: it is written
     const fig2 = decodeUrl('?scene=2').state;
     expect(fig2.model).toBe('overdamped');

@@ -14,9 +14,10 @@ use crate::classify::MapModel;
 use crate::integrate::etd::Layer;
 use crate::integrate::{exp_heun_step, ExpHeunCoeffs};
 use crate::models::{Inertial, Overdamped, Relative};
-use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::params::{FieldError, Initial, ModelKind, Params};
 use crate::physical::{Bounds, Start};
 use crate::rng::Rng;
+use crate::schema::ensemble as ranges;
 use crate::step_limit::{Scheme, StepChoice};
 use serde::{Deserialize, Serialize};
 
@@ -64,43 +65,32 @@ impl Default for EnsembleSettings {
 }
 
 /// Most swimmers of one ensemble (the CLI; the page allows 10⁴).
-pub const N_MAX: u32 = 1_000_000;
+pub const N_MAX: u32 = ranges::N.max_u32();
 /// Most swimmers whose positions are kept.
-pub const CLOUD_MAX: u32 = 4096;
+pub const CLOUD_MAX: u32 = ranges::CLOUD.max_u32();
 
 impl EnsembleSettings {
     pub fn validate(&self) -> Result<(), FieldError> {
-        let int = |field, v: u32, lo: u32, hi: u32, allowed| {
-            if v < lo || v > hi {
-                Err(FieldError { field, value: v.to_string(), allowed })
-            } else {
-                Ok(())
-            }
-        };
-        int("n", self.n, 1, N_MAX, "an integer in [1, 1000000]")?;
-        int("samples", self.samples, 2, 100_000, "an integer in [2, 100000]")?;
-        int("bins", self.bins, 1, 10_000, "an integer in [1, 10000]")?;
-        int("cloud", self.cloud, 0, CLOUD_MAX, "an integer in [0, 4096]")?;
+        ranges::N.check(self.n.into())?;
+        ranges::SAMPLES.check(self.samples.into())?;
+        ranges::BINS.check(self.bins.into())?;
+        ranges::CLOUD.check(self.cloud.into())?;
         if self.cloud as u64 * self.samples as u64 > 4_000_000 {
-            return Err(FieldError {
-                field: "cloud",
-                value: self.cloud.to_string(),
-                allowed: "at most 4e6 kept positions (cloud × samples)",
-            });
+            return Err(FieldError::new("cloud", self.cloud, "at most 4e6 kept positions (cloud × samples)"));
         }
-        check_range("t", self.t_end, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
-        check_range("dt", self.dt, 1e-5, 1.0, false, "a finite number in [1e-5, 1]")?;
+        ranges::T.check(self.t_end)?;
+        ranges::DT.check(self.dt)?;
         if let Some(c) = self.cutoff {
-            check_range("cutoff", c, 0.0, 1e6, true, "a finite number in (0, 1e6]")?;
+            ranges::CUTOFF.check(c)?;
         }
-        check_range("ic_spread_r", self.spread_r, 0.0, 1e4, false, "a finite number in [0, 10000]")?;
-        check_range("ic_spread_phi", self.spread_phi, 0.0, 1e4, false, "a finite number in [0, 10000]")?;
+        ranges::SPREAD_R.check(self.spread_r)?;
+        ranges::SPREAD_PHI.check(self.spread_phi)?;
         let steps = self.steps_per_sample() as f64 * (self.samples - 1) as f64 * self.n as f64;
         if steps > 1e12 {
             return Err(FieldError {
                 field: "n",
                 value: self.n.to_string(),
-                allowed: "at most 1e12 swimmer-steps in all: fewer swimmers, a shorter t or a larger dt",
+                allowed: "at most 1e12 swimmer-steps in all: fewer swimmers, a shorter t or a larger dt".into(),
             });
         }
         Ok(())
@@ -315,8 +305,11 @@ impl Block {
     }
 
     fn sums(&self, samples: usize) -> Result<Sums, FieldError> {
-        let bad =
-            |what: &'static str| FieldError { field: "blocks", value: format!("block {}", self.index), allowed: what };
+        let bad = |what: &'static str| FieldError {
+            field: "blocks",
+            value: format!("block {}", self.index),
+            allowed: what.into(),
+        };
         let lens =
             [self.msd_mean.len(), self.msd_m2.len(), self.cos_mean.len(), self.cos_m2.len(), self.confined.len()];
         if lens.iter().any(|&l| l != samples) {
@@ -411,7 +404,7 @@ impl EnsembleRun {
             return Err(FieldError {
                 field: "n",
                 value: s.n.to_string(),
-                allowed: "at most 1e12 swimmer-steps at the step these parameters allow: fewer swimmers, a shorter t or a smaller cut-off",
+                allowed: "at most 1e12 swimmer-steps at the step these parameters allow: fewer swimmers, a shorter t or a smaller cut-off".into(),
             });
         }
         let k = s.samples as usize;
@@ -430,7 +423,7 @@ impl EnsembleRun {
             return Err(FieldError {
                 field: "blocks",
                 value: format!("{} blocks", blocks.len()),
-                allowed: "every block of the run once, in order",
+                allowed: "every block of the run once, in order".into(),
             });
         }
         for b in blocks {
@@ -757,7 +750,7 @@ pub fn block_range(
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
         field: "threads",
         value: threads.to_string(),
-        allowed: "a thread count this machine can start",
+        allowed: "a thread count this machine can start".into(),
     })?;
     let blocks: Vec<u32> = range.filter(|&b| b < block_count(s)).collect();
     Ok(pool.install(|| {

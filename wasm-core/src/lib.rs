@@ -9,9 +9,11 @@ pub mod physical;
 pub mod rng;
 pub mod schema;
 pub mod step_limit;
+pub mod system;
 pub mod trajectory;
 
-pub use params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+pub use params::{InitVelocity, Initial, ModelKind, Params};
+pub use schema::FieldError;
 
 /// The theory panel's answer: the overdamped quantities and every circle with its stability.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -35,6 +37,7 @@ impl Analysis {
 /// The engine version carried by exported data.
 pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
 
+pub mod catalog;
 pub mod classify;
 pub mod ensemble;
 pub mod limit_cycles;

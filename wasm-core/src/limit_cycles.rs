@@ -7,7 +7,8 @@
 //!   rotational:  γ_R (ω0 − ω) = M − (m/2) μ̃ l ω² R0 sin Δ
 
 use crate::models::{Inertial, System};
-use crate::params::{check_range, FieldError, Params};
+use crate::params::{FieldError, Params};
+use crate::schema::limit_cycles as ranges;
 use nalgebra::SMatrix;
 use serde::Serialize;
 
@@ -458,9 +459,9 @@ fn split(re: &impl Fn(f64) -> Option<f64>, x: Sample, y: Sample, slope: f64, dep
 /// Sorted by m.
 pub fn transitions(p: &Params, m_min: f64, m_max: f64, n: usize) -> Result<Vec<Transition>, FieldError> {
     p.validate()?;
-    check_range("m_min", m_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
-    check_range("m_max", m_max, m_min, 1e3, true, "a finite number in (m_min, 1000]")?;
-    let n = n.clamp(8, 100_000);
+    ranges::M_MIN.check(m_min)?;
+    ranges::M_MAX.check_above(m_max, m_min)?;
+    let n = n.clamp(ranges::N.min as usize, ranges::N.max as usize);
     let mut out = Vec::new();
     if p.torque_m != 0.0 {
         return Ok(out);

@@ -5,18 +5,7 @@
 
 use crate::params::{InitVelocity, Initial, Params};
 
-/// An autonomous ODE system ẏ = f(y) with a state of N components.
-pub trait System<const N: usize> {
-    fn rhs(&self, y: &[f64; N], dy: &mut [f64; N]);
-
-    /// Additive noise: σ_i such that dy_i gains σ_i dW_i. Zero for deterministic systems.
-    fn noise_amplitudes(&self) -> [f64; N] {
-        [0.0; N]
-    }
-
-    /// Restore invariants after a step that broke them (the noise moves φ but not cos φ, sin φ).
-    fn resync(&self, _y: &mut [f64; N]) {}
-}
+pub use crate::system::System;
 
 /// Indices of the inertial state [x, y, vx, vy, φ, φ̇, cos φ, sin φ].
 pub mod ix {

@@ -2,7 +2,8 @@
 
 use crate::integrate::{Dopri5, IntegrationError, Tolerances};
 use crate::models::Reduced;
-use crate::params::{check_range, FieldError, Initial, Params};
+use crate::params::{FieldError, Initial, Params};
+use crate::schema::overdamped as ranges;
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -88,15 +89,19 @@ pub struct LinearAccuracy {
     pub failure: Option<IntegrationError>,
 }
 
+/// The error of an analysis that needs the fixed point R* (eq. 9).
+fn no_fixed_point(p: &Params) -> FieldError {
+    FieldError::number("mu", p.mu, "needs mu > 0, v0 > 0 (a fixed point R* exists)")
+}
+
 /// Δ_R for a start at (R* + δR0, π/2 + δα0): integrate the reduced system for `periods` linear
 /// periods with tight tolerance and take the largest radial excursion. Needs M = 0 and κ0 > 0.
 pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<LinearAccuracy, FieldError> {
     p.validate()?;
-    let allowed = "needs mu > 0, v0 > 0 (a fixed point R* exists)";
-    let rs = r_star(p).ok_or(FieldError { field: "mu", value: format!("{}", p.mu), allowed })?;
-    check_range("dR0", d_r0, -rs, 1e4, true, "a finite number > -R*")?;
-    check_range("dalpha0", d_alpha0, -PI, PI, false, "a finite number in [-pi, pi]")?;
-    check_range("periods", periods, 0.0, 1e4, true, "a finite number in (0, 10000]")?;
+    let rs = r_star(p).ok_or_else(|| no_fixed_point(p))?;
+    ranges::D_R0.check_above(d_r0, -rs)?;
+    ranges::D_ALPHA0.check(d_alpha0)?;
+    ranges::PERIODS.check(periods)?;
     let sys = Reduced::new(p);
     let period = 2.0 * PI / linear_frequency(p).unwrap_or(1.0);
     let t_end = periods * period;
@@ -180,12 +185,11 @@ pub fn portrait_grid(
     na: usize,
 ) -> Result<Vec<f64>, FieldError> {
     p.validate()?;
-    check_range("r_max", r_max, 0.0, 1e4, true, "a finite number in (0, 10000]")?;
-    check_range("a_min", a_min, -10.0, 10.0, false, "a finite number in [-10, 10]")?;
-    check_range("a_max", a_max, a_min, 10.0, true, "a finite number in (a_min, 10]")?;
-    if nr == 0 || na == 0 || nr > 2048 || na > 2048 {
-        return Err(FieldError { field: "n", value: format!("{nr}x{na}"), allowed: "1 to 2048 cells per side" });
-    }
+    ranges::PORTRAIT_R_MAX.check(r_max)?;
+    ranges::PORTRAIT_A_MIN.check(a_min)?;
+    ranges::PORTRAIT_A_MAX.check_above(a_max, a_min)?;
+    ranges::PORTRAIT_SIDE.named("nr").check(nr as u64)?;
+    ranges::PORTRAIT_SIDE.named("na").check(na as u64)?;
     let sys = Reduced::new(p);
     let mut out = Vec::with_capacity(nr * na * 3);
     for i in 0..nr {
@@ -213,22 +217,16 @@ pub fn accuracy_tile(
     rect: (usize, usize, usize, usize),
     periods: f64,
 ) -> Result<AccuracyTile, FieldError> {
-    let rs = r_star(p).ok_or(FieldError {
-        field: "mu",
-        value: format!("{}", p.mu),
-        allowed: "needs mu > 0, v0 > 0 (a fixed point R* exists)",
-    })?;
+    let rs = r_star(p).ok_or_else(|| no_fixed_point(p))?;
     let (x0, x1, y0, y1) = bounds;
     for (field, v) in [("x_min", x0), ("x_max", x1), ("y_min", y0), ("y_max", y1)] {
-        check_range(field, v, -0.99, 10.0, false, "a finite number in [-0.99, 10]")?;
+        ranges::ACCURACY_BOX.named(field).check(v)?;
     }
+    ranges::ACCURACY_SIDE.check(nx as u64)?;
+    ranges::ACCURACY_SIDE.named("ny").check(ny as u64)?;
     let (col0, row0, cols, rows) = rect;
-    if nx == 0 || ny == 0 || nx > 1024 || ny > 1024 || cols == 0 || rows == 0 || col0 + cols > nx || row0 + rows > ny {
-        return Err(FieldError {
-            field: "rect",
-            value: format!("{cols}x{rows} at ({col0},{row0})"),
-            allowed: "a block inside a grid of at most 1024 per side",
-        });
+    if cols == 0 || rows == 0 || col0 + cols > nx || row0 + rows > ny {
+        return Err(FieldError::new("rect", format!("{cols}x{rows} at ({col0},{row0})"), "a block inside the grid"));
     }
     let mut out = AccuracyTile { codes: Vec::with_capacity(cols * rows), values: Vec::with_capacity(cols * rows) };
     for row in row0..row0 + rows {

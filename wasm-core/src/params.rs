@@ -4,55 +4,8 @@
 //! length and time, so with the defaults l = ω = 1 and v0 = 1/γ.
 
 use serde::{Deserialize, Serialize};
-use std::fmt;
 
-/// An invalid input: names the field, the value given and the allowed range.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FieldError {
-    pub field: &'static str,
-    pub value: String,
-    pub allowed: &'static str,
-}
-
-impl fmt::Display for FieldError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is not allowed: {}", self.field, self.value, self.allowed)
-    }
-}
-
-impl std::error::Error for FieldError {}
-
-/// Check that `value` is finite and lies in [lo, hi] (or (lo, hi] when `open_lo`).
-pub fn check_range(
-    field: &'static str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    open_lo: bool,
-    allowed: &'static str,
-) -> Result<(), FieldError> {
-    let ok = value.is_finite() && value <= hi && if open_lo { value > lo } else { value >= lo };
-    if ok {
-        Ok(())
-    } else {
-        Err(FieldError { field, value: format_value(value), allowed })
-    }
-}
-
-fn format_value(v: f64) -> String {
-    if v.is_nan() {
-        "NaN".into()
-    } else if v.is_infinite() {
-        if v > 0.0 {
-            "inf".into()
-        } else {
-            "-inf".into()
-        }
-    } else {
-        format!("{v}")
-    }
-}
-
+pub use crate::schema::FieldError;
 pub use crate::schema::PARAM_MAX;
 use crate::schema::{initial as initial_ranges, params as ranges};
 
@@ -126,11 +79,11 @@ impl Params {
         ];
         for (field, ratio, value) in ratios {
             if !ratio.is_finite() {
-                return Err(FieldError {
+                return Err(FieldError::number(
                     field,
-                    value: format_value(value),
-                    allowed: "a value whose ratios in the equations (γ/m, γ_R/J, κ0, γv0/m) stay finite",
-                });
+                    value,
+                    "a value whose ratios in the equations (γ/m, γ_R/J, κ0, γv0/m) stay finite",
+                ));
             }
         }
         Ok(())

@@ -5,7 +5,8 @@
 
 use crate::classify::{compute_tile, ClassifySettings, Grid, Outcome, TileRect};
 use crate::limit_cycles::{self, circles, eigenvalues, lambda_star, linear_matrix, Branch};
-use crate::params::{check_range, FieldError, Params};
+use crate::params::{FieldError, Params};
+use crate::schema::planes as ranges;
 use serde::{Deserialize, Serialize};
 
 /// The stability code's bits: which circles are stable (Re λ* < 0 of eq. 23), and whether B±
@@ -47,16 +48,12 @@ pub struct PlaneAxes {
 
 impl PlaneAxes {
     pub fn validate(&self) -> Result<(), FieldError> {
-        check_range("m_min", self.m_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
-        check_range("m_max", self.m_max, self.m_min, 1e3, false, "a finite number in [m_min, 1000]")?;
-        check_range("y_min", self.y_min, 0.0, 1e3, true, "a finite number in (0, 1000]")?;
-        check_range("y_max", self.y_max, self.y_min, 1e3, false, "a finite number in [y_min, 1000]")?;
-        for (field, n) in [("nx", self.nx), ("ny", self.ny)] {
-            if !(1..=4096).contains(&n) {
-                return Err(FieldError { field, value: n.to_string(), allowed: "an integer in [1, 4096]" });
-            }
-        }
-        Ok(())
+        ranges::M_MIN.check(self.m_min)?;
+        ranges::M_MAX.check_above(self.m_max, self.m_min)?;
+        ranges::Y_MIN.check(self.y_min)?;
+        ranges::Y_MAX.check_above(self.y_max, self.y_min)?;
+        ranges::NX.check(self.nx.into())?;
+        ranges::NY.check(self.ny.into())
     }
 
     fn spaced(lo: f64, hi: f64, n: u32, i: u32) -> f64 {

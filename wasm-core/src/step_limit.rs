@@ -62,19 +62,6 @@ pub enum Scheme {
 }
 
 impl Scheme {
-    /// The scheme of a map method, with or without noise (dopri5 has none: None).
-    pub fn of(method: crate::classify::MapMethod, noisy: bool) -> Option<Scheme> {
-        use crate::classify::MapMethod;
-        match (method, noisy) {
-            // `auto` is decided per map (ClassifySettings::resolved); undecided, it is ETDRK4
-            (MapMethod::Etdrk4 | MapMethod::Auto, false) => Some(Scheme::Etdrk4),
-            (MapMethod::Etdrk4 | MapMethod::Auto, true) => Some(Scheme::ExpHeun),
-            (MapMethod::Rk4, false) => Some(Scheme::Rk4),
-            (MapMethod::Rk4, true) => Some(Scheme::Heun),
-            (MapMethod::Dopri5, _) => None,
-        }
-    }
-
     pub fn name(self) -> &'static str {
         match self {
             Scheme::Etdrk4 => "etdrk4",

@@ -6,7 +6,7 @@ use crate::integrate::{
     all_finite, etd, etdrk4_step, exp_heun_step, Dopri5, ExpHeunCoeffs, IntegrationError, Split, Tolerances,
 };
 use crate::models::{Inertial, Overdamped, Relative, System};
-use crate::params::{check_range, FieldError, Initial, ModelKind, Params};
+use crate::params::{FieldError, Initial, ModelKind, Params};
 use crate::rng::Rng;
 use crate::schema;
 use crate::step_limit::{Scheme, StepChoice};
@@ -36,13 +36,11 @@ impl Default for Method {
 impl Method {
     pub fn validate(&self) -> Result<(), FieldError> {
         match *self {
-            Method::Rk4 { dt } | Method::Etdrk4 { dt } => {
-                check_range("dt", dt, 1e-6, 1.0, false, "a finite number in [1e-6, 1]")
-            }
+            Method::Rk4 { dt } | Method::Etdrk4 { dt } => schema::trajectory::DT.check(dt),
             Method::Dopri5 { rtol, atol, dt_max } => {
-                check_range("rtol", rtol, 1e-14, 1e-2, false, "a finite number in [1e-14, 1e-2]")?;
-                check_range("atol", atol, 1e-16, 1e-2, false, "a finite number in [1e-16, 1e-2]")?;
-                check_range("dt_max", dt_max, 1e-6, 1e3, false, "a finite number in [1e-6, 1000]")
+                schema::trajectory::RTOL.check(rtol)?;
+                schema::trajectory::ATOL.check(atol)?;
+                schema::trajectory::DT_MAX.check(dt_max)
             }
         }
     }
@@ -79,7 +77,7 @@ const THETA_SUBSTEPS: usize = 8;
 /// Largest simulated time accepted.
 pub use crate::schema::T_MAX;
 /// Largest number of samples of one trajectory.
-pub const SAMPLES_MAX: usize = 10_000_000;
+pub const SAMPLES_MAX: usize = schema::trajectory::SAMPLES.max as usize;
 
 /// One instant of a trajectory: everything Figs. 3 and 5 plot.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
@@ -441,17 +439,8 @@ impl TrajectorySettings {
         if let Some(r) = self.r_stop {
             schema::trajectory::R_STOP.check(r)?;
         }
-        if self.max_steps == 0 {
-            return Err(FieldError { field: "max_steps", value: "0".into(), allowed: "an integer ≥ 1" });
-        }
-        if self.samples < 2 || self.samples > SAMPLES_MAX {
-            return Err(FieldError {
-                field: "samples",
-                value: self.samples.to_string(),
-                allowed: "an integer in [2, 10000000]",
-            });
-        }
-        Ok(())
+        schema::trajectory::MAX_STEPS.check(self.max_steps)?;
+        schema::trajectory::SAMPLES.check(self.samples as u64)
     }
 }
 
@@ -541,7 +530,8 @@ impl Simulation {
                 return Err(FieldError {
                     field: "t",
                     value: format!("{}", settings.t_end),
-                    allowed: "a run within the step budget at the step these parameters allow: a shorter t, or dopri5",
+                    allowed: "a run within the step budget at the step these parameters allow: a shorter t, or dopri5"
+                        .into(),
                 });
             }
         }

@@ -25,7 +25,7 @@ pub fn engine_version() -> String {
 /// The allowed range of every input field (schema.rs), as JSON.
 #[wasm_bindgen]
 pub fn schema() -> String {
-    crate::schema::schema().to_string()
+    crate::catalog::schema().to_string()
 }
 
 /// Validate parameters: throws the first bad field.

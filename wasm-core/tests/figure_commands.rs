@@ -162,7 +162,7 @@ fn a_bad_format_is_named() {
     for (args, expected) in [
         (&["trajectory", "--format", "xml"][..], "--format: 'xml' is not allowed: json or csv"),
         (&["limit-cycles", "--format", "csv"][..], "--format: csv is not available for limit-cycles"),
-        (&["accuracy-map", "--box", "2"][..], "--box: 2 is not allowed: a half width in (0, 0.99]"),
+        (&["accuracy-map", "--box", "2"][..], "--box: 2 is not allowed: a finite number in (0, 0.99]"),
         (&["stability-curve", "--m-list", "0.1,-2"][..], "--m-list: '0.1,-2' is not allowed"),
     ] {
         let (code, out, err) = rototaxis(args);

@@ -230,9 +230,10 @@ fn the_portrait_shows_the_fixed_point_and_the_start() {
     assert_eq!(at(&p, 6.0), 7.5);
     assert_eq!(at(&Params { mu: 0.0, ..p }, 0.4), 1.0);
     assert_eq!(at(&Params { v0: 0.01, ..p }, 0.2), 1.0); // R* = 0.2
-    for (nr, na) in [(0, 8), (8, 0), (2049, 8), (8, 2049)] {
+    for (nr, na, field, value) in [(0, 8, "nr", 0), (8, 0, "na", 0), (2049, 8, "nr", 2049), (8, 2049, "na", 2049)] {
         let e = overdamped::portrait_grid(&p, 5.0, -PI, PI, nr, na).unwrap_err();
-        assert_eq!((e.field, e.value), ("n", format!("{nr}x{na}")));
+        assert_eq!((e.field, e.value), (field, value.to_string()));
+        assert_eq!(e.allowed, "an integer in [1, 2048]");
     }
     assert_eq!(overdamped::portrait_grid(&p, 5.0, -PI, PI, 2048, 1).unwrap().len(), 2048 * 3);
     assert_eq!(overdamped::portrait_grid(&p, 5.0, -PI, PI, 1, 2048).unwrap().len(), 2048 * 3);
@@ -287,13 +288,13 @@ fn a_fig7_block_is_the_linear_accuracy_at_its_cell_centres() {
     }
     let block = overdamped::accuracy_tile(&p, bounds, nx, ny, (1, 2, 2, 2), periods).unwrap();
     assert_eq!(block.values, [whole.values[7], whole.values[8], whole.values[10], whole.values[11]]);
-    // a block outside its grid, an empty one or a grid past 1024 a side names rect; a bound
-    // outside [-0.99, 10] names itself; no fixed point names μ̃
+    // a grid side of 0 or past 1024 names its side; a block outside its grid or an empty one
+    // names rect; a bound outside [-0.99, 10] names itself; no fixed point names μ̃
+    for (nx, ny, field) in [(0, 4, "nx"), (3, 0, "ny"), (1025, 4, "nx"), (3, 1025, "ny")] {
+        let e = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, 1, 1), periods).unwrap_err();
+        assert_eq!((e.field, e.allowed.as_str()), (field, "an integer in [1, 1024]"));
+    }
     for (nx, ny, rect) in [
-        (0, 4, (0, 0, 1, 1)),
-        (3, 0, (0, 0, 1, 1)),
-        (1025, 4, (0, 0, 1, 1)),
-        (3, 1025, (0, 0, 1, 1)),
         (3, 4, (0, 0, 0, 1)),
         (3, 4, (0, 0, 1, 0)),
         (3, 4, (2, 0, 2, 1)),

@@ -9,8 +9,8 @@
 //! 2–7× fewer right-hand-side evaluations than RK4 at dt = 0.025, and fewer than any fixed RK4
 //! step that meets the same bound.
 
-use super::batch::next_inside;
 use super::early::{Certificates, CHECK_EVERY};
+use super::lanes::next_inside;
 use super::lanes::{rhs, Block, LANES, NC, S, X, Y};
 use super::{CellResult, ClassifySettings, Outcome};
 use crate::models::InertialCoeffs;

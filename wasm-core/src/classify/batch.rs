@@ -4,15 +4,14 @@
 //! `integrate::etdrk4_step`, in the same order and without fused multiply-adds, so each cell's
 //! result is bit-identical to the scalar path (tested below), natively and in WASM.
 
+use super::decide::decide;
 use super::early::Certificates;
-use super::lanes::{self, carried, lane, Block, Etd, StepLanes, EMPTY, NC, X, Y};
-use super::{decide, starts_beyond, CellResult, ClassifySettings, MapMethod};
+use super::lanes::{self, carried, lane, next_inside, Block, Etd, StepLanes, EMPTY, LANES, NC, X, Y};
+use super::{CellResult, ClassifySettings};
 use crate::integrate::etd::Layer;
 use crate::models::{InertialCoeffs, Relative};
 use crate::params::Params;
 use crate::physical::{Bounds, Start};
-
-pub use super::lanes::LANES;
 
 /// How the lanes are stepped, and in which variables they carry the velocity. Each lane has its
 /// own step: the run's, or a faster-spinning start's own (step_limit::start_rate).
@@ -113,35 +112,9 @@ impl Scheme for Classical {
     }
 }
 
-/// [`run_cells_generic`] compiled for the best instruction set this CPU has (same bits: no FMA).
-/// Benchmarks only: skip the AVX2 path and run the baseline (SSE2, two f64 per register — the
-/// width of WASM's simd128), to compare WASM with native at equal SIMD width. Same bits either way.
-#[cfg(not(target_arch = "wasm32"))]
-pub static BASELINE_ONLY: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-pub fn run_cells(
-    p: &Params,
-    settings: &ClassifySettings,
-    cert: &Certificates,
-    next_cell: impl FnMut() -> Option<usize>,
-    initial: impl Fn(usize) -> [f64; 8],
-    keep_going: impl FnMut(u64) -> bool,
-    done: impl FnMut(usize, CellResult),
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if !BASELINE_ONLY.load(std::sync::atomic::Ordering::Relaxed) && std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { run_cells_avx2(p, settings, cert, next_cell, initial, keep_going, done) };
-            return;
-        }
-    }
-    run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
-}
-
-/// The kernel of the settings' method: adaptive DP5 (adaptive.rs), ETDRK4 or RK4.
+/// ETDRK4 lanes in the relative variables (the `etdrk4` method).
 #[inline(always)]
-fn run_cells_any(
+pub(super) fn run_exponential(
     p: &Params,
     settings: &ClassifySettings,
     cert: &Certificates,
@@ -150,22 +123,13 @@ fn run_cells_any(
     keep_going: impl FnMut(u64) -> bool,
     done: impl FnMut(usize, CellResult),
 ) {
-    match settings.resolved(p) {
-        MapMethod::Dopri5 => super::adaptive::run_cells(p, settings, cert, next_cell, initial, keep_going, done),
-        MapMethod::Etdrk4 => {
-            let mut scheme = Exponential::new(p, settings.steps(p).1);
-            run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
-        }
-        MapMethod::Rk4 | MapMethod::Auto => {
-            let mut scheme = Classical { q: InertialCoeffs::new(p), lanes: StepLanes::default() };
-            run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
-        }
-    }
+    let mut scheme = Exponential::new(p, settings.steps(p).1);
+    run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn run_cells_avx2(
+/// Classical RK4 lanes in rest-frame variables (the `rk4` method, and `auto` where it is RK4).
+#[inline(always)]
+pub(super) fn run_classical(
     p: &Params,
     settings: &ClassifySettings,
     cert: &Certificates,
@@ -174,7 +138,8 @@ unsafe fn run_cells_avx2(
     keep_going: impl FnMut(u64) -> bool,
     done: impl FnMut(usize, CellResult),
 ) {
-    run_cells_any(p, settings, cert, next_cell, initial, keep_going, done)
+    let mut scheme = Classical { q: InertialCoeffs::new(p), lanes: StepLanes::default() };
+    run_cells_generic(&mut scheme, p, settings, cert, next_cell, initial, keep_going, done)
 }
 
 /// LANES cells in flight: their batched state (relative variables), which cell each lane holds,
@@ -327,26 +292,6 @@ fn refill(
     }
 }
 
-/// The next cell `next_cell()` hands out that starts inside the cut-off, with its state and R²;
-/// a cell that starts beyond it is decided at once (both kernels refill their lanes with this).
-#[inline(always)]
-pub(super) fn next_inside(
-    settings: &ClassifySettings,
-    next_cell: &mut impl FnMut() -> Option<usize>,
-    initial: &impl Fn(usize) -> [f64; 8],
-    done: &mut impl FnMut(usize, CellResult),
-) -> Option<(usize, [f64; 8], f64)> {
-    while let Some(k) = next_cell() {
-        let u = initial(k);
-        let r2 = u[0] * u[0] + u[1] * u[1];
-        match starts_beyond(r2, settings) {
-            Some(r) => done(k, r),
-            None => return Some((k, u, r2)),
-        }
-    }
-    None
-}
-
 /// Classify the cells `next_cell()` hands out, LANES at a time, refilling a lane as soon as its
 /// cell is decided (by `decide`, the rules the scalar path uses too, or by a certificate).
 /// Stops handing out new cells once `keep_going(steps)` says no and returns when every started
@@ -422,60 +367,6 @@ fn run_cells_generic(
         due = lanes.next_due();
         if checking {
             next_check = lanes.next_check();
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::classify::Grid;
-    use crate::models::Inertial;
-
-    /// The scalar path of the kernel the settings resolve to.
-    fn scalar_cell(p: &Params, u0: [f64; 8], settings: &ClassifySettings) -> CellResult {
-        match settings.resolved(p) {
-            MapMethod::Etdrk4 => crate::classify::classify_inertial(p, &u0, settings, None),
-            _ => {
-                let origin = crate::physical::Bounds::new(p, settings.model, settings.cutoff).start(&u0);
-                crate::classify::classify_state(&Inertial::new(*p), p, u0, origin, settings, None)
-            }
-        }
-    }
-
-    #[test]
-    fn batched_cells_are_bit_identical_to_scalar_ones() {
-        // the default (auto: RK4 at these masses), ETDRK4 and RK4, each against its scalar path
-        for (m, method) in [0.05, 0.1, 0.2, 0.4]
-            .into_iter()
-            .flat_map(|m| [MapMethod::Auto, MapMethod::Etdrk4, MapMethod::Rk4].map(|x| (m, x)))
-        {
-            let p = Params { m, gamma_r: 0.2, ..Params::default() };
-            let g = Grid { nx: 23, ny: 17, ..Grid::default() };
-            let s = ClassifySettings { t_end: 60.0, cutoff: 30.0, method, ..ClassifySettings::default() };
-            let sys = Inertial::new(p);
-            let init = |k: usize| sys.initial_state(&g.initial((k % 23) as u32, (k / 23) as u32));
-            let mut results = vec![None; 23 * 17];
-            let mut next = 0usize;
-            run_cells(
-                &p,
-                &s,
-                &Certificates::new(&p, s.cutoff, s.t_end, crate::classify::EarlyStop::OFF),
-                || {
-                    next += 1;
-                    (next <= 23 * 17).then_some(next - 1)
-                },
-                init,
-                |_| true,
-                |k, r| results[k] = Some(r),
-            );
-            for (k, r) in results.iter().enumerate() {
-                let r = r.expect("every cell done");
-                let reference = scalar_cell(&p, init(k), &s);
-                assert_eq!(r.outcome, reference.outcome, "cell {k} m {m} {method:?}");
-                assert_eq!(r.value.to_bits(), reference.value.to_bits(), "cell {k} m {m} {method:?}");
-                assert_eq!(r.steps, reference.steps);
-            }
         }
     }
 }

@@ -24,28 +24,8 @@ use super::basin::Basin;
 use super::{CellResult, ClassifySettings, Outcome};
 use crate::limit_cycles;
 use crate::params::Params;
-use serde::{Deserialize, Serialize};
 
-/// Which shortcuts a map may take. Both are exact (codes equal to brute force). The escape
-/// certificate is off by default: it saves little (escapes are fast) and its time is only an
-/// upper bound on the crossing (often tens of time units late), where brute force gives the time.
-#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct EarlyStop {
-    pub escape: bool,
-    pub settle: bool,
-}
-
-impl Default for EarlyStop {
-    fn default() -> Self {
-        EarlyStop { escape: false, settle: true }
-    }
-}
-
-impl EarlyStop {
-    pub const OFF: EarlyStop = EarlyStop { escape: false, settle: false };
-}
+pub use super::settings::EarlyStop;
 
 /// Steps between two checks of the certificates (cheap next to the integration).
 pub const CHECK_EVERY: u64 = 40;

@@ -10,6 +10,8 @@
 // the loops run over the lanes and index several arrays at once: written for the vectoriser
 #![allow(clippy::needless_range_loop)]
 
+use super::decide::starts_beyond;
+use super::{CellResult, ClassifySettings};
 use crate::integrate::EtdCoeffs;
 use crate::models::{InertialCoeffs, Relative};
 
@@ -294,4 +296,24 @@ pub fn project(q: &Relative, y: &mut Block) {
         y[VX][l] += q.v0 * (c - y[C][l]);
         y[VY][l] += q.v0 * (s - y[S][l]);
     }
+}
+
+/// The next cell `next_cell()` hands out that starts inside the cut-off, with its state and R²;
+/// a cell that starts beyond it is decided at once (both kernels refill their lanes with this).
+#[inline(always)]
+pub(super) fn next_inside(
+    settings: &ClassifySettings,
+    next_cell: &mut impl FnMut() -> Option<usize>,
+    initial: &impl Fn(usize) -> [f64; 8],
+    done: &mut impl FnMut(usize, CellResult),
+) -> Option<(usize, [f64; 8], f64)> {
+    while let Some(k) = next_cell() {
+        let u = initial(k);
+        let r2 = u[0] * u[0] + u[1] * u[1];
+        match starts_beyond(r2, settings) {
+            Some(r) => done(k, r),
+            None => return Some((k, u, r2)),
+        }
+    }
+    None
 }

@@ -65,7 +65,7 @@ pub fn mosaic(
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
         field: "threads",
         value: threads.to_string(),
-        allowed: "a thread count this machine can start",
+        allowed: "a thread count this machine can start".into(),
     })?;
     let done: Vec<Result<Tile, FieldError>> =
         pool.install(|| rects.par_iter().map(|r| compute_tile(p, g, r, s)).collect());

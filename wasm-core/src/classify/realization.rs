@@ -3,11 +3,12 @@
 //! `Rng::stream(seed + r·φ64, k)` (`realization_seed`), so a map refines by adding realisations:
 //! the counts of `0..8` and `8..16` add up to those of `0..16`, bit for bit, in any tile layout.
 
-use super::{classify_realization, ClassifySettings, Grid, Outcome, TileRect};
+use super::cell::classify_realization;
+use super::{ClassifySettings, Grid, Outcome, TileRect};
 use crate::params::{FieldError, Initial, Params};
 
 /// Realisations per tile request at most: the counts fit the page's byte per cell.
-pub const MAX_REALIZATIONS_PER_JOB: u32 = 255;
+pub const MAX_REALIZATIONS_PER_JOB: u32 = crate::schema::classify::REALIZATIONS_PER_JOB.max_u32();
 
 /// The realisations of one cell from `r_from` to `r_to`: (confined at T, counted), where a
 /// failed run (non-finite state) is not counted.
@@ -64,12 +65,10 @@ impl RealizationJob {
         grid.validate()?;
         rect.validate(grid)?;
         settings.validate()?;
-        if r_to <= r_from || r_to - r_from > MAX_REALIZATIONS_PER_JOB {
-            return Err(FieldError {
-                field: "realizations",
-                value: format!("{r_from}..{r_to}"),
-                allowed: "a range of 1 to 255 realisations (r_from < r_to ≤ r_from + 255)",
-            });
+        let per_job = crate::schema::classify::REALIZATIONS_PER_JOB;
+        if r_to <= r_from || !per_job.contains((r_to - r_from).into()) {
+            let allowed = format!("r_from < r_to, r_to − r_from {}", per_job.allowed());
+            return Err(FieldError::new("realizations", format!("{r_from}..{r_to}"), allowed));
         }
         let n = rect.len();
         Ok(RealizationJob {
@@ -118,6 +117,37 @@ impl RealizationJob {
         }
         self.is_done()
     }
+}
+
+/// The confinement probability of every cell of a noisy map over realisations
+/// `r_from..r_to` (issue #15, `rototaxis phase-diagram --realizations K`): per cell, the
+/// realisations confined at T and those that did not fail. Without noise every realisation is
+/// the same run. Also the integration steps spent.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn realizations(
+    p: &Params,
+    grid: &Grid,
+    settings: &ClassifySettings,
+    r_from: u32,
+    r_to: u32,
+    threads: usize,
+) -> Result<(Vec<(u32, u32)>, u64), FieldError> {
+    use rayon::prelude::*;
+    p.validate()?;
+    grid.validate()?;
+    settings.validate_for(p)?;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|_| FieldError {
+        field: "threads",
+        value: threads.to_string(),
+        allowed: "a thread count this machine can start".into(),
+    })?;
+    let cells: Vec<(u32, u32, u64)> = pool.install(|| {
+        (0..grid.nx * grid.ny)
+            .into_par_iter()
+            .map(|k| count_cell(p, &grid.initial(k % grid.nx, k / grid.nx), settings, k as u64, r_from..r_to))
+            .collect()
+    });
+    Ok((cells.iter().map(|&(c, n, _)| (c, n)).collect(), cells.iter().map(|c| c.2).sum()))
 }
 
 #[cfg(test)]

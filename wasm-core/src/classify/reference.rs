@@ -19,6 +19,13 @@ pub struct Reference {
     pub h_max: f64,
 }
 
+impl Reference {
+    pub fn validate(&self) -> Result<(), crate::schema::FieldError> {
+        crate::schema::reference::RTOL.check(self.rtol)?;
+        crate::schema::reference::H_MAX.check(self.h_max)
+    }
+}
+
 /// The fate of one cell at T (cut-off `cutoff`), and the right-hand-side evaluations it took.
 #[allow(clippy::too_many_arguments)]
 pub fn cell(

@@ -11,7 +11,8 @@
 //! changes against brute force. A tile's edges are always on the lattice, so a domain wall that
 //! crosses a tile boundary is found on both sides of it.
 
-use super::{FieldError, Outcome, TileRect};
+use super::{Outcome, TileRect};
+use crate::params::FieldError;
 
 /// The strides allowed (powers of two: each level halves the spacing).
 pub const STRIDES: [u32; 5] = [1, 2, 4, 8, 16];
@@ -20,7 +21,7 @@ pub fn validate(stride: u32) -> Result<(), FieldError> {
     if STRIDES.contains(&stride) {
         Ok(())
     } else {
-        Err(FieldError { field: "refine", value: stride.to_string(), allowed: "one of 1 (off), 2, 4, 8, 16" })
+        Err(FieldError { field: "refine", value: stride.to_string(), allowed: "one of 1 (off), 2, 4, 8, 16".into() })
     }
 }
 

@@ -2,7 +2,7 @@
 //! and its fourth-order continuous extension for dense output.
 
 use super::{all_finite, IntegrationError};
-use crate::models::System;
+use crate::system::System;
 
 // The nodes c_i are not needed: every system here is autonomous.
 pub(crate) const A21: f64 = 1.0 / 5.0;

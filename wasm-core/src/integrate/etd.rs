@@ -28,7 +28,6 @@
 //! series where |z| < 1, where the recurrence would cancel, and by the recurrence elsewhere, where
 //! it is well conditioned; only libm's exp, so the same bits natively and in WASM.
 
-use crate::models::System;
 use crate::rng::Rng;
 
 /// φ1(z), φ2(z), φ3(z): φ1 = (e^z − 1)/z, φ2 = (e^z − 1 − z)/z², φ3 = (e^z − 1 − z − z²/2)/z³.
@@ -106,22 +105,7 @@ impl EtdCoeffs {
     }
 }
 
-/// A system u̇ = L u + N(u): `rates()[i] = −L_ii ≥ 0`, `pairs()` the (slow, fast) components with
-/// L_slow,fast = 1 (a slow component that integrates a fast one, which has a rate of its own), and
-/// `nonlinear` writes N(u) = f(u) − L u for every component.
-pub trait Split<const N: usize>: System<N> {
-    fn rates(&self) -> [f64; N];
-    fn nonlinear(&self, u: &[f64; N], du: &mut [f64; N]);
-    /// The pairs (slow, fast) of the block structure; none by default.
-    fn pairs(&self) -> &'static [(usize, usize)] {
-        &[]
-    }
-    /// Put the state back on an invariant the exact flow conserves and the scheme does not (the
-    /// unit circle of cos φ, sin φ), after a deterministic step; a projection onto the invariant
-    /// keeps the order of the method (Hairer, Lubich & Wanner, Geometric Numerical Integration,
-    /// IV.4). None by default.
-    fn project(&self, _u: &mut [f64; N]) {}
-}
+pub use crate::system::Split;
 
 /// The coefficients of every component of a split system at step h (one per component; the
 /// components with rate 0 are stepped as RK4 and ignore theirs).

@@ -1,5 +1,5 @@
-use crate::models::System;
 use crate::rng::Rng;
+use crate::system::System;
 
 /// One stochastic Heun step for additive noise (strong order 1 when the noise is additive):
 /// predictor ỹ = y + f(y)h + σ ΔW, corrector y' = y + (f(y) + f(ỹ))h/2 + σ ΔW.

@@ -1,4 +1,4 @@
-use crate::models::System;
+use crate::system::System;
 
 /// One classical fourth-order Runge–Kutta step of size h, in place:
 /// y ← (((y + h/6 k1) + h/3 k2) + h/3 k3) + h/6 k4. The batched phase-diagram kernel repeats

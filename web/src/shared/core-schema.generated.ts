@@ -15,6 +15,27 @@ export const CORE_SCHEMA = {
       "min": 1e-7,
       "open_min": false
     },
+    "realizations": {
+      "allowed": "an integer in [1, 100000]",
+      "integer": true,
+      "max": 100000,
+      "min": 1,
+      "open_min": false
+    },
+    "realizations_per_job": {
+      "allowed": "an integer in [1, 255]",
+      "integer": true,
+      "max": 255,
+      "min": 1,
+      "open_min": false
+    },
+    "refine": {
+      "allowed": "an integer in [1, 16]",
+      "integer": true,
+      "max": 16,
+      "min": 1,
+      "open_min": false
+    },
     "rtol": {
       "allowed": "a finite number in [1e-12, 0.01]",
       "max": 0.01,
@@ -24,6 +45,66 @@ export const CORE_SCHEMA = {
     "t": {
       "allowed": "a finite number in (0, 1e7]",
       "max": 10000000,
+      "min": 0,
+      "open_min": true
+    }
+  },
+  "ensemble": {
+    "bins": {
+      "allowed": "an integer in [1, 10000]",
+      "integer": true,
+      "max": 10000,
+      "min": 1,
+      "open_min": false
+    },
+    "cloud": {
+      "allowed": "an integer in [0, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 0,
+      "open_min": false
+    },
+    "cutoff": {
+      "allowed": "a finite number in (0, 1e6]",
+      "max": 1000000,
+      "min": 0,
+      "open_min": true
+    },
+    "dt": {
+      "allowed": "a finite number in [1e-5, 1]",
+      "max": 1,
+      "min": 0.00001,
+      "open_min": false
+    },
+    "ic_spread_phi": {
+      "allowed": "a finite number in [0, 10000]",
+      "max": 10000,
+      "min": 0,
+      "open_min": false
+    },
+    "ic_spread_r": {
+      "allowed": "a finite number in [0, 10000]",
+      "max": 10000,
+      "min": 0,
+      "open_min": false
+    },
+    "n": {
+      "allowed": "an integer in [1, 1000000]",
+      "integer": true,
+      "max": 1000000,
+      "min": 1,
+      "open_min": false
+    },
+    "samples": {
+      "allowed": "an integer in [2, 100000]",
+      "integer": true,
+      "max": 100000,
+      "min": 2,
+      "open_min": false
+    },
+    "t": {
+      "allowed": "a finite number in (0, 1e6]",
+      "max": 1000000,
       "min": 0,
       "open_min": true
     }
@@ -51,6 +132,20 @@ export const CORE_SCHEMA = {
     ]
   },
   "grid": {
+    "nx": {
+      "allowed": "an integer in [1, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 1,
+      "open_min": false
+    },
+    "ny": {
+      "allowed": "an integer in [1, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 1,
+      "open_min": false
+    },
     "phi_max": {
       "allowed": "a finite number in [-100, 100], phi_min < phi_max",
       "max": 100,
@@ -80,6 +175,13 @@ export const CORE_SCHEMA = {
       "max": 10000,
       "min": -10000,
       "open_min": false
+    },
+    "tile": {
+      "allowed": "an integer in [2, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 2,
+      "open_min": false
     }
   },
   "grid_side_max": 4096,
@@ -100,6 +202,28 @@ export const CORE_SCHEMA = {
       "allowed": "a finite number in [-10000, 10000]",
       "max": 10000,
       "min": -10000,
+      "open_min": false
+    }
+  },
+  "limit_cycles": {
+    "m_max": {
+      "allowed": "a finite number in (m_min, 1000]",
+      "max": 1000,
+      "min": 0,
+      "min_from": "m_min",
+      "open_min": true
+    },
+    "m_min": {
+      "allowed": "a finite number in (0, 1000]",
+      "max": 1000,
+      "min": 0,
+      "open_min": true
+    },
+    "n": {
+      "allowed": "an integer in [8, 100000]",
+      "integer": true,
+      "max": 100000,
+      "min": 8,
       "open_min": false
     }
   },
@@ -139,6 +263,72 @@ export const CORE_SCHEMA = {
       ]
     }
   ],
+  "overdamped": {
+    "a_max": {
+      "allowed": "a finite number in (a_min, 10]",
+      "max": 10,
+      "min": -10,
+      "min_from": "a_min",
+      "open_min": true
+    },
+    "a_min": {
+      "allowed": "a finite number in [-10, 10]",
+      "max": 10,
+      "min": -10,
+      "open_min": false
+    },
+    "box": {
+      "allowed": "a finite number in (0, 0.99]",
+      "max": 0.99,
+      "min": 0,
+      "open_min": true
+    },
+    "dR0": {
+      "allowed": "a finite number in (-R*, 10000]",
+      "max": 10000,
+      "min": -10000,
+      "min_from": "-R*",
+      "open_min": true
+    },
+    "dalpha0": {
+      "allowed": "a finite number in [-3.141592653589793, 3.141592653589793]",
+      "max": 3.141592653589793,
+      "min": -3.141592653589793,
+      "open_min": false
+    },
+    "n": {
+      "allowed": "an integer in [1, 2048]",
+      "integer": true,
+      "max": 2048,
+      "min": 1,
+      "open_min": false
+    },
+    "nx": {
+      "allowed": "an integer in [1, 1024]",
+      "integer": true,
+      "max": 1024,
+      "min": 1,
+      "open_min": false
+    },
+    "periods": {
+      "allowed": "a finite number in (0, 10000]",
+      "max": 10000,
+      "min": 0,
+      "open_min": true
+    },
+    "r_max": {
+      "allowed": "a finite number in (0, 10000]",
+      "max": 10000,
+      "min": 0,
+      "open_min": true
+    },
+    "x_min": {
+      "allowed": "a finite number in [-0.99, 10]",
+      "max": 10,
+      "min": -0.99,
+      "open_min": false
+    }
+  },
   "params": {
     "gamma": {
       "allowed": "a finite number in (0, 1000]",
@@ -188,6 +378,13 @@ export const CORE_SCHEMA = {
       "min": -1000,
       "open_min": false
     },
+    "seed": {
+      "allowed": "an integer in [0, 18446744073709551615]",
+      "integer": true,
+      "max": 9007199254740991,
+      "min": 0,
+      "open_min": false
+    },
     "torque_m": {
       "allowed": "a finite number in [-1000, 1000]",
       "max": 1000,
@@ -201,12 +398,122 @@ export const CORE_SCHEMA = {
       "open_min": false
     }
   },
+  "plane_bits": {
+    "a_stable": 1,
+    "b_exist": 8,
+    "b_minus_stable": 2,
+    "b_plus_stable": 4,
+    "stable_birth": 16
+  },
+  "planes": {
+    "m_max": {
+      "allowed": "a finite number in [m_min, 1000]",
+      "max": 1000,
+      "min": 0,
+      "min_from": "m_min",
+      "open_min": false
+    },
+    "m_min": {
+      "allowed": "a finite number in (0, 1000]",
+      "max": 1000,
+      "min": 0,
+      "open_min": true
+    },
+    "nx": {
+      "allowed": "an integer in [1, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 1,
+      "open_min": false
+    },
+    "ny": {
+      "allowed": "an integer in [1, 4096]",
+      "integer": true,
+      "max": 4096,
+      "min": 1,
+      "open_min": false
+    },
+    "y_max": {
+      "allowed": "a finite number in [y_min, 1000]",
+      "max": 1000,
+      "min": 0,
+      "min_from": "y_min",
+      "open_min": false
+    },
+    "y_min": {
+      "allowed": "a finite number in (0, 1000]",
+      "max": 1000,
+      "min": 0,
+      "open_min": true
+    }
+  },
+  "reference": {
+    "h_max": {
+      "allowed": "a finite number in (0, 10]",
+      "max": 10,
+      "min": 0,
+      "open_min": true
+    },
+    "rtol": {
+      "allowed": "a finite number in [1e-13, 0.001]",
+      "max": 0.001,
+      "min": 1e-13,
+      "open_min": false
+    }
+  },
+  "run": {
+    "threads": {
+      "allowed": "an integer in [1, 256]",
+      "integer": true,
+      "max": 256,
+      "min": 1,
+      "open_min": false
+    }
+  },
   "trajectory": {
+    "atol": {
+      "allowed": "a finite number in [1e-16, 0.01]",
+      "max": 0.01,
+      "min": 1e-16,
+      "open_min": false
+    },
+    "dt": {
+      "allowed": "a finite number in [1e-6, 1]",
+      "max": 1,
+      "min": 0.000001,
+      "open_min": false
+    },
+    "dt_max": {
+      "allowed": "a finite number in [1e-6, 1000]",
+      "max": 1000,
+      "min": 0.000001,
+      "open_min": false
+    },
+    "max_steps": {
+      "allowed": "an integer in [1, 18446744073709551615]",
+      "integer": true,
+      "max": 9007199254740991,
+      "min": 1,
+      "open_min": false
+    },
     "r_stop": {
       "allowed": "a finite number in (0, 1e12]",
       "max": 1000000000000,
       "min": 0,
       "open_min": true
+    },
+    "rtol": {
+      "allowed": "a finite number in [1e-14, 0.01]",
+      "max": 0.01,
+      "min": 1e-14,
+      "open_min": false
+    },
+    "samples": {
+      "allowed": "an integer in [2, 10000000]",
+      "integer": true,
+      "max": 10000000,
+      "min": 2,
+      "open_min": false
     },
     "t": {
       "allowed": "a finite number in (0, 1e7]",

@@ -2,7 +2,8 @@
 // its default and yields a message naming the key, the value and the allowed range.
 
 import { SCENES } from './scenes';
-import { COMPARISON_KEYS, DEFAULTS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
+import { LINK_BASES } from './link-versions';
+import { COMPARISON_KEYS, FIELD_BY_KEY, FIELDS, SCHEMA_VERSION, describeRange, inRange, type Field, type State } from './schema';
 import { decodeSequence } from './sequence';
 
 export interface UrlMessage {
@@ -109,19 +110,31 @@ export function decodeUrl(search: string): Decoded {
   const messages: UrlMessage[] = [];
   // URLSearchParams reads any string (a bad %-escape stays as it is): nothing here throws
   const params = new URLSearchParams(search);
+  const version = linkVersion(params.get('v'), messages);
   // the lecture sequence first: a scene's state is the base the rest of the link is read against
-  const lecture = decodeLecture(params, messages);
-  const base = lecture.scene > 0 ? sceneBase(lecture.seq, lecture.scene, messages) : DEFAULTS;
-  const state = decodeInto(params, { ...base, ...lecture }, messages, LECTURE_KEYS);
+  const lecture = decodeLecture(params, version, messages);
+  const base = lecture.scene > 0 ? sceneBase(lecture.seq, lecture.scene, messages, version) : LINK_BASES[version];
+  const state = decodeInto(params, { ...base, ...lecture }, messages, LECTURE_KEYS, version);
   return { state, messages };
+}
+
+/** The version a link is read as: its `v=`, or the newest when it has none or an unknown one
+ *  (state/link-versions.ts). */
+function linkVersion(raw: string | null, messages: UrlMessage[]): number {
+  if (raw === null) return SCHEMA_VERSION;
+  const v = Number(raw);
+  if (String(v) === raw && LINK_BASES[v] !== undefined) return v;
+  messages.push({ key: 'v', value: raw, message: `v = ${shown(raw)} is not a known link version: read as v=${SCHEMA_VERSION}` });
+  return SCHEMA_VERSION;
 }
 
 const LECTURE_KEYS: ReadonlySet<string> = new Set(['scene', 'seq']);
 
 /** `scene=` and `seq=`: a bad sequence falls back to the built-in one, a scene past its end to
  *  its last scene, each with a message. */
-function decodeLecture(params: URLSearchParams, messages: UrlMessage[]): { scene: number; seq: string } {
-  const picked = decodeInto(new URLSearchParams([...params].filter(([k]) => LECTURE_KEYS.has(ALIASES[k] ?? k))), { ...DEFAULTS }, messages, new Set());
+function decodeLecture(params: URLSearchParams, version: number, messages: UrlMessage[]): { scene: number; seq: string } {
+  const lectureOnly = new URLSearchParams([...params].filter(([k]) => LECTURE_KEYS.has(ALIASES[k] ?? k)));
+  const picked = decodeInto(lectureOnly, { ...LINK_BASES[version] }, messages, new Set(), version);
   let { seq, scene } = picked;
   const decoded = decodeSequence(seq);
   if (!decoded.ok) {
@@ -142,11 +155,12 @@ function decodeLecture(params: URLSearchParams, messages: UrlMessage[]): { scene
 
 const baseCache = new Map<string, { state: State; messages: UrlMessage[] }>();
 
-/** The state of scene `n` (from 1) of a sequence: its query over the defaults, with the display
- *  and lecture fields at their defaults. */
+/** The state of scene `n` (from 1) of a sequence: its query over the base of link version
+ *  `version`, with the display and lecture fields at that base's. */
 // Stryker disable next-line ArrayDeclaration: the messages of a caller that passes none are not read
-export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): State {
-  const key = `${n}|${seq}`;
+export function sceneBase(seq: string, n: number, messages: UrlMessage[] = [], version = SCHEMA_VERSION): State {
+  const key = `${version}|${n}|${seq}`;
+  const linkBase = LINK_BASES[version];
   let hit = baseCache.get(key);
   // Stryker disable next-line ConditionalExpression: the cache; computing again gives the same state
   if (!hit) {
@@ -154,8 +168,8 @@ export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): 
     const scenes = decoded.ok ? decoded.scenes : SCENES;
     const scene = scenes[Math.min(Math.max(1, n), scenes.length) - 1];
     const own: UrlMessage[] = [];
-    const state = decodeInto(new URLSearchParams(scene.query), { ...DEFAULTS }, own, new Set());
-    for (const f of FIELDS) if (f.category === 'display' || f.category === 'lecture') (state as unknown as Record<string, unknown>)[f.key] = DEFAULTS[f.key];
+    const state = decodeInto(new URLSearchParams(scene.query), { ...linkBase }, own, new Set(), version);
+    for (const f of FIELDS) if (f.category === 'display' || f.category === 'lecture') (state as unknown as Record<string, unknown>)[f.key] = linkBase[f.key];
     hit = { state, messages: own.map((m) => ({ ...m, message: `scene ${n}: ${m.message}` })) };
     // Stryker disable next-line ConditionalExpression,EqualityOperator: the cache's bound; clearing it sooner or later changes no result
     if (baseCache.size > 64) baseCache.clear();
@@ -167,19 +181,15 @@ export function sceneBase(seq: string, n: number, messages: UrlMessage[] = []): 
 
 /** Read the keys of a link onto `base`, skipping `skip`; every refused value keeps the base's
  *  and says why. */
-function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[], skip: ReadonlySet<string>): State {
+function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[], skip: ReadonlySet<string>, version: number): State {
   const state: State = { ...base };
   const seen = new Set<string>();
   const given = new Set<string>();
   for (const [rawKey, raw] of params) {
     const key = ALIASES[rawKey] ?? rawKey;
     if (skip.has(key)) continue;
-    if (key === 'v') {
-      if (raw !== String(SCHEMA_VERSION)) {
-        messages.push({ key, value: raw, message: `v = ${shown(raw)} is not a known link version: read as v=${SCHEMA_VERSION}` });
-      }
-      continue;
-    }
+    // (read first, by linkVersion)
+    if (key === 'v') continue;
     const f = FIELD_BY_KEY.get(key);
     if (!f) {
       messages.push({ key: rawKey, value: raw, message: `unknown key ${shown(rawKey)} ignored` });
@@ -195,7 +205,7 @@ function decodeInto(params: URLSearchParams, base: State, messages: UrlMessage[]
       (state as unknown as Record<string, unknown>)[key] = r.value;
       given.add(key);
     } else {
-      const whose = sameValue(base[f.key], DEFAULTS[f.key]) ? 'default' : "scene's";
+      const whose = sameValue(base[f.key], LINK_BASES[version][f.key]) ? 'default' : "scene's";
       // an empty default (no tomography masses) is named, not left as a gap in the sentence
       const kept = formatValue(f, base[f.key]);
       const value = kept === '' ? `, ${f.kind === 'list' ? 'an empty list' : 'an empty value'},` : ` ${kept}`;
@@ -227,12 +237,17 @@ export function sameValue(a: unknown, b: unknown): boolean {
   return a === b;
 }
 
-/** The link for a state: v=1 and every value that differs from its default; in a lecture
- *  sequence, `scene=` (and `seq=`) and every value that differs from the scene's. */
+/** The order of a link's keys: the lecture's first (a scene is the base of the rest), then the
+ *  fields in the order of the controls. */
+const LINK_ORDER: readonly Field[] = [...FIELDS.filter((f) => f.category === 'lecture'), ...FIELDS.filter((f) => f.category !== 'lecture')];
+
+/** The link for a state: the newest version and every value that differs from that version's
+ *  base; in a lecture sequence, `scene=` (and `seq=`) and every value that differs from the
+ *  scene's. */
 export function encodeUrl(state: State): string {
   const parts = [`v=${SCHEMA_VERSION}`];
-  const base = state.scene > 0 ? sceneBase(state.seq, state.scene) : DEFAULTS;
-  for (const f of FIELDS) {
+  const base = state.scene > 0 ? sceneBase(state.seq, state.scene) : LINK_BASES[SCHEMA_VERSION];
+  for (const f of LINK_ORDER) {
     const v = state[f.key];
     // a scene's base has its display and lecture fields at their defaults (sceneBase)
     const d = base[f.key];

@@ -1,7 +1,7 @@
 // The controls, built from the schema: a slider and a numeric input for every number (the input
 // accepts the whole allowed range and "pi/4"), a select for every choice, a checkbox per switch.
 
-import { BASIC_KEYS, DEFAULTS, FIELDS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
+import { BASIC_KEYS, DEFAULTS, FIELDS, SECTIONS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { formatNumber, parseNumber, sameValue } from '../state/url';
 
@@ -12,20 +12,13 @@ export interface Group {
   open?: boolean;
 }
 
-/** The control panel: what the paper varies first and open, the rest in collapsed groups. */
-export const GROUPS: readonly Group[] = [
-  { title: 'Model', keys: ['model', 'pu', 'iv'], open: true },
-  { title: 'Parameters', keys: ['m', 'g', 'gr'], open: true },
-  { title: 'Initial condition', keys: ['R0', 'th0', 'ph0'], open: true },
-  // the interface level in an open group: ui=basic can always be left from the page
-  { title: 'Run and view', keys: ['T', 'speed', 'circ', 'play', 'ui'], open: true },
-  { title: 'More parameters', keys: ['v0', 'mu', 'w', 'l', 'M'] },
-  { title: 'Noise', keys: ['Dt', 'Dr', 'seed', 'ens', 'ensN', 'ensdr', 'ensdp', 'enscl', 'enssw', 'pmap', 'pK'] },
-  { title: 'Phase diagram', keys: ['map', 'res', 'mapT', 'cut', 'phmin', 'phmax', 'rmin', 'rmax', 'early', 'refine', 'kernel', 'tomo'] },
-  { title: 'Parameter planes', keys: ['plane', 'ply', 'plm0', 'plm1', 'ply0', 'ply1', 'plres', 'plfres', 'plic'] },
-  { title: 'Theory views', keys: ['portrait', 'stab', 'smin', 'smax', 'sn', 'acc', 'accx', 'accn'] },
-  { title: 'Display', keys: ['pres', 'theme', 'embed'] },
-];
+/** The control panel, in the schema's sections (state/schema.ts): what the paper varies first
+ *  and open, the rest in collapsed groups; a section set elsewhere on the page has none. */
+export const GROUPS: readonly Group[] = SECTIONS.filter((s) => !('controls' in s)).map((s) => ({
+  title: s.title,
+  keys: s.fields.map((f) => f.key),
+  ...('open' in s ? { open: s.open } : {}),
+}));
 
 /** The phone's sticky strip: the three the paper varies, beside the views. */
 export const QUICK: readonly Group[] = [{ title: 'Quick', keys: ['m', 'g', 'gr'], open: true }];

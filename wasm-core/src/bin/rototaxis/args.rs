@@ -3,6 +3,7 @@
 
 use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, DEFAULT_DT, DEFAULT_RTOL, NOISY_DT};
 use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
+use rototaxis_core::schema::{self, IntRange};
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
 use std::collections::BTreeMap;
 
@@ -76,12 +77,13 @@ impl Flags {
         }
     }
 
-    pub fn uint(&self, name: &str, default: u64, lo: u64, hi: u64) -> Result<u64, UsageError> {
+    /// `--name`, an integer in the core's `range` (wasm-core/src/schema.rs).
+    pub fn uint(&self, name: &str, default: u64, range: IntRange) -> Result<u64, UsageError> {
         match self.raw(name) {
             None => Ok(default),
             Some(v) => match v.trim().parse::<u64>() {
-                Ok(x) if (lo..=hi).contains(&x) => Ok(x),
-                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: an integer in [{lo}, {hi}]"))),
+                Ok(x) if range.contains(x) => Ok(x),
+                _ => Err(UsageError(format!("--{name}: '{v}' is not allowed: {}", range.allowed()))),
             },
         }
     }
@@ -129,7 +131,7 @@ impl Flags {
             torque_m: self.f64("torque-m", d.torque_m)?,
             noise_t: self.f64("noise-t", d.noise_t)?,
             noise_r: self.f64("noise-r", d.noise_r)?,
-            seed: self.uint("seed", d.seed, 0, u64::MAX)?,
+            seed: self.uint("seed", d.seed, schema::params::SEED)?,
         };
         p.validate()?;
         Ok(p)
@@ -176,7 +178,7 @@ impl Flags {
             model: self.model()?,
             method: self.method()?,
             t_end: self.f64("t", d.t_end)?,
-            samples: self.uint("samples", d.samples as u64, 2, 10_000_000)? as usize,
+            samples: self.uint("samples", d.samples as u64, schema::trajectory::SAMPLES)? as usize,
             // an escaping swimmer ends as an escape at max(100, 20 R_int), as on the page; `none`: never
             r_stop: match self.string("r-stop").as_deref() {
                 Some("none") => None,
@@ -202,7 +204,7 @@ impl Flags {
             // a noisy map steps with stochastic Heun at NOISY_DT unless told otherwise
             dt: self.f64("dt", if self.params()?.has_noise() { NOISY_DT } else { DEFAULT_DT })?,
             early: self.early()?,
-            refine: self.uint("refine", 1, 1, 16)? as u32,
+            refine: self.uint("refine", 1, schema::classify::REFINE)? as u32,
         };
         s.validate_for(&self.params()?)?;
         Ok(s)
@@ -233,8 +235,8 @@ impl Flags {
     pub fn grid(&self) -> Result<Grid, UsageError> {
         let d = Grid::default();
         let g = Grid {
-            nx: self.uint("nx", d.nx as u64, 1, 4096)? as u32,
-            ny: self.uint("ny", d.ny as u64, 1, 4096)? as u32,
+            nx: self.uint("nx", d.nx as u64, schema::grid::NX)? as u32,
+            ny: self.uint("ny", d.ny as u64, schema::grid::NY)? as u32,
             phi_min: self.f64("phi-min", d.phi_min)?,
             phi_max: self.f64("phi-max", d.phi_max)?,
             r_min: self.f64("r-min", d.r_min)?,

@@ -10,6 +10,7 @@ use rototaxis_core::classify::{Grid, Outcome, Tile};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::{Initial, ModelKind, Params};
+use rototaxis_core::schema;
 use rototaxis_core::trajectory::{Method, Series, Simulation, TrajectorySettings, SERIES_NAMES};
 use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Value};
@@ -157,11 +158,9 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
 pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let half = f.f64("box", 0.1)?;
-    if !(half > 0.0 && half <= 0.99) {
-        return Err(UsageError(format!("--box: {half} is not allowed: a half width in (0, 0.99]")));
-    }
-    let nx = f.uint("nx", 64, 1, 1024)? as usize;
-    let ny = f.uint("ny", nx as u64, 1, 1024)? as usize;
+    schema::overdamped::ACCURACY_HALF_WIDTH.check(half)?;
+    let nx = f.uint("nx", 64, schema::overdamped::ACCURACY_SIDE)? as usize;
+    let ny = f.uint("ny", nx as u64, schema::overdamped::ACCURACY_SIDE)? as usize;
     let periods = f.f64("periods", 3.0)?;
     let bounds = (-half, half, -half, half);
     let tile = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, nx, ny), periods)?;
@@ -185,8 +184,8 @@ pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError
 pub fn cmd_portrait(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let ic = f.initial()?;
-    let nr = f.uint("nr", 140, 1, 2048)? as usize;
-    let na = f.uint("na", 180, 1, 2048)? as usize;
+    let nr = f.uint("nr", 140, schema::overdamped::PORTRAIT_SIDE)? as usize;
+    let na = f.uint("na", 180, schema::overdamped::PORTRAIT_SIDE)? as usize;
     let pt = overdamped::portrait(&p, &ic, nr, na)?;
     let rows = (0..nr * na).map(|k| {
         let (i, j) = (k / na, k % na);

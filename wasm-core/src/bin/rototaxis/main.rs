@@ -16,6 +16,7 @@ use rototaxis_core::ensemble;
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
 use rototaxis_core::params::Params;
+use rototaxis_core::schema;
 use rototaxis_core::trajectory::{self, SERIES_NAMES};
 use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Map, Value};
@@ -99,7 +100,7 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
         "accuracy-map" => figures_cmd::cmd_accuracy_map(&flags)?,
         "portrait" => figures_cmd::cmd_portrait(&flags)?,
         "bench" => json(cmd_bench(&flags)?),
-        "schema" => json(rototaxis_core::schema::schema()),
+        "schema" => json(rototaxis_core::catalog::schema()),
         other => return Err(UsageError(format!("unknown subcommand '{other}'; {}", help::usage()))),
     };
     // `--format csv`: the rows of the page's CSV file of the same data (figure bundles)
@@ -162,12 +163,7 @@ fn reference_map(
     threads: usize,
 ) -> Result<Tile, UsageError> {
     use rayon::prelude::*;
-    if !(r.rtol >= 1e-13 && r.rtol <= 1e-3) {
-        return Err(UsageError(format!("--rtol: {} is not allowed: a tolerance in [1e-13, 1e-3]", r.rtol)));
-    }
-    if !(r.h_max > 0.0 && r.h_max <= 10.0) {
-        return Err(UsageError(format!("--dt-max: {} is not allowed: a step in (0, 10]", r.h_max)));
-    }
+    r.validate().map_err(|e| UsageError::from(rename_field(e, &[("h_max", "dt-max")])))?;
     if p.has_noise() {
         return Err(UsageError("--method: dopri5 maps are noise-free: drop --noise-t and --noise-r".into()));
     }
@@ -191,8 +187,8 @@ fn reference_map(
 fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let g = f.grid()?;
-    let threads = f.uint("threads", 1, 1, 256)? as usize;
-    let tile_side = f.uint("tile", 32, 2, 4096)? as u32;
+    let threads = f.uint("threads", 1, schema::run::THREADS)? as usize;
+    let tile_side = f.uint("tile", 32, schema::grid::TILE)? as u32;
     let png = f.string("png");
     let mut shard_of = None;
     let mut first_cell = 0;
@@ -214,7 +210,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         (tile, json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff}))
     } else if f.string("realizations").is_some() {
         // K noisy realisations per cell: the confinement probability in `values`, the majority in `codes`
-        let k = f.uint("realizations", 1, 1, 100_000)? as u32;
+        let k = f.uint("realizations", 1, schema::classify::REALIZATIONS)? as u32;
         let s = f.classify_settings()?;
         let (counts, steps) = classify::realizations(&p, &g, &s, 0, k, threads)?;
         let values: Vec<f64> =
@@ -303,17 +299,17 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
     };
     let s = ensemble::EnsembleSettings {
         model: f.model()?,
-        n: f.uint("n", d.n as u64, 1, ensemble::N_MAX as u64)? as u32,
+        n: f.uint("n", d.n as u64, schema::ensemble::N)? as u32,
         t_end: f.f64("t", d.t_end)?,
-        samples: f.uint("samples", d.samples as u64, 2, 100_000)? as u32,
+        samples: f.uint("samples", d.samples as u64, schema::ensemble::SAMPLES)? as u32,
         dt: f.f64("dt", d.dt)?,
         cutoff,
         spread_r: f.f64("ic-spread-r", 0.0)?,
         spread_phi: f.f64("ic-spread-phi", 0.0)?,
-        bins: f.uint("bins", d.bins as u64, 1, 10_000)? as u32,
-        cloud: f.uint("cloud", 0, 0, ensemble::CLOUD_MAX as u64)? as u32,
+        bins: f.uint("bins", d.bins as u64, schema::ensemble::BINS)? as u32,
+        cloud: f.uint("cloud", 0, schema::ensemble::CLOUD)? as u32,
     };
-    let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let threads = f.uint("threads", 1, schema::run::THREADS)? as usize;
     // `--shard K/N`: only blocks of swimmers K of N, their sums for `merge`
     if let Some(shard) = planes_cmd::Shard::parse(f)? {
         let total = ensemble::block_count(&s) as usize;
@@ -394,7 +390,7 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
     let p = f.params()?;
     let m_min = f.f64("m-min", 0.01)?;
     let m_max = f.f64("m-max", 1.0)?;
-    let n = f.uint("n", 400, 8, 100_000)? as usize;
+    let n = f.uint("n", 400, schema::limit_cycles::N)? as usize;
     let t = limit_cycles::transitions(&p, m_min, m_max, n)
         .map_err(|e| UsageError::from(rename_field(e, &[("m_min", "m-min"), ("m_max", "m-max")])))?;
     let list: Vec<Value> = t
@@ -443,7 +439,7 @@ fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
 /// cut-off 100, single thread.
 fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
     let p = Params { m: f.f64("m", 0.2)?, ..Params::default() };
-    let n = f.uint("n", 128, 1, 4096)? as u32;
+    let n = f.uint("n", 128, schema::grid::NX)? as u32;
     let g = Grid { nx: n, ny: n, ..Grid::default() };
     let s = ClassifySettings {
         t_end: f.f64("t", 200.0)?,
@@ -452,7 +448,7 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         rtol: f.f64("rtol", classify::DEFAULT_RTOL)?,
         dt: f.f64("dt", classify::DEFAULT_DT)?,
         early: f.early()?,
-        refine: f.uint("refine", 1, 1, 16)? as u32,
+        refine: f.uint("refine", 1, schema::classify::REFINE)? as u32,
         ..ClassifySettings::default()
     };
     s.validate()?;
@@ -464,7 +460,7 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         v => return Err(UsageError(format!("--isa: '{v}' is not allowed: auto or baseline"))),
     }
     let start = Instant::now();
-    let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, 2, 4096)? as u32)?;
+    let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, schema::grid::TILE)? as u32)?;
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(

@@ -5,6 +5,7 @@ use crate::args::{Flags, UsageError};
 use rototaxis_core::classify::{ClassifySettings, Grid};
 use rototaxis_core::params::Params;
 use rototaxis_core::planes::{self, PlaneAxes, PlaneY};
+use rototaxis_core::schema;
 use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Value};
 
@@ -45,15 +46,18 @@ pub fn axis(f: &Flags, name: &str, count_flag: &str, default: (f64, f64)) -> Res
     if let Some(list) = f.string(&format!("{name}-list")) {
         let values: Result<Vec<f64>, _> = list.split(',').map(|v| v.trim().parse::<f64>()).collect();
         return match values {
-            Ok(v) if !v.is_empty() && v.len() <= 4096 && v.iter().all(|x| x.is_finite() && *x > 0.0) => Ok(v),
+            Ok(v) if schema::planes::NX.contains(v.len() as u64) && v.iter().all(|x| x.is_finite() && *x > 0.0) => {
+                Ok(v)
+            }
             _ => Err(UsageError(format!(
-                "--{name}-list: '{list}' is not allowed: 1 to 4096 positive numbers, comma-separated"
+                "--{name}-list: '{list}' is not allowed: {} positive numbers, comma-separated",
+                schema::planes::NX.max
             ))),
         };
     }
     let lo = f.f64(&format!("{name}-min"), default.0)?;
     let hi = f.f64(&format!("{name}-max"), default.1)?;
-    let n = f.uint(count_flag, 32, 1, 4096)? as u32;
+    let n = f.uint(count_flag, 32, schema::planes::NX)? as u32;
     let a = PlaneAxes {
         m_min: lo,
         m_max: hi,
@@ -131,7 +135,7 @@ pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
     let v0_follows = !f.has("v0");
     let ms = axis(f, "m", "nx", (0.02, 1.0))?;
     let (y, ys) = vertical(f)?;
-    let n = f.uint("ic-n", 32, 1, 4096)? as u32;
+    let n = f.uint("ic-n", 32, schema::grid::NX)? as u32;
     let d = Grid::default();
     let grid = Grid {
         nx: n,
@@ -145,7 +149,7 @@ pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
     };
     grid.validate()?;
     let settings: ClassifySettings = f.classify_settings()?;
-    let threads = f.uint("threads", 1, 1, 256)? as usize;
+    let threads = f.uint("threads", 1, schema::run::THREADS)? as usize;
     let shard = Shard::parse(f)?;
     let total = ms.len() * ys.len();
     let (from, to) = shard.map_or((0, total), |s| s.range(total));

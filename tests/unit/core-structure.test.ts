@@ -4,6 +4,7 @@ import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { codeOnly, cycles, moduleGraph } from '../../scripts/core-modules.mjs';
+import { functions, LIMIT, longFunctions } from '../../scripts/long-functions.mjs';
 
 const root = join(__dirname, '..', '..');
 const src = join(root, 'wasm-core', 'src');
@@ -13,6 +14,15 @@ function rustFiles(dir: string, out: string[] = []): string[] {
     const p = join(dir, name);
     if (statSync(p).isDirectory()) rustFiles(p, out);
     else if (name.endsWith('.rs')) out.push(p);
+  }
+  return out;
+}
+
+function tsFiles(dir: string, out: string[] = []): string[] {
+  for (const name of readdirSync(dir).sort()) {
+    const p = join(dir, name);
+    if (statSync(p).isDirectory()) tsFiles(p, out);
+    else if (/\.(ts|css|html)$/.test(name) && !name.includes('.generated.')) out.push(p);
   }
   return out;
 }
@@ -70,10 +80,40 @@ describe('the core', () => {
     expect(found).toEqual([]);
   });
 
+  it('the sources carry no issue numbers: what a comment says stands on its own', () => {
+    const found: string[] = [];
+    const files = [...rustFiles(src), ...tsFiles(join(root, 'web', 'src'))];
+    for (const file of files) {
+      readFileSync(file, 'utf8')
+        .split('\n')
+        .forEach((line, i) => {
+          if (/\bissues? #\d+|\(#\d+\)/i.test(line)) found.push(`${relative(root, file)}:${i + 1}: ${line.trim()}`);
+        });
+    }
+    expect(found).toEqual([]);
+  });
+
   it('the range test sees a range written by hand', () => {
     expect(RANGE_TEXT.test('a finite number in [0, 10]')).toBe(true);
     expect(RANGE_TEXT.test('an integer in [1, 4096]')).toBe(true);
     expect(RANGE_TEXT.test('1 to 2048 cells per side')).toBe(true);
     expect(RANGE_TEXT.test('a block inside the grid')).toBe(false);
+  });
+});
+
+describe('small pieces', () => {
+  it(`no function of the core or the page is longer than ${LIMIT} lines without saying why ("long:" above it)`, () => {
+    const unexplained = longFunctions()
+      .filter((f) => !f.reason)
+      .map((f) => `${f.file}:${f.line} ${f.name}: ${f.length} lines`);
+    expect(unexplained).toEqual([]);
+  });
+
+  it('measures a function from its signature to its closing brace', () => {
+    const mine = functions(join(root, 'web', 'src', 'app', 'signal.ts'));
+    expect(mine.map((f) => [f.name, f.length])).toEqual([
+      ['connect', 3],
+      ['emit', 3],
+    ]);
   });
 });

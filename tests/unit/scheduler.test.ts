@@ -55,7 +55,14 @@ const inputs: MapInputs = {
 };
 
 function jobs(owner: string, gen: number, n: number, cells = 1): TileJob[] {
-  return Array.from({ length: n }, (_, i) => ({ owner, gen, key: `${owner}-${gen}-${i}`, inputs, rect: { col0: i, row0: 0, cols: cells, rows: 1 } }));
+  return Array.from({ length: n }, (_, i) => ({
+    kind: 'map' as const,
+    owner,
+    gen,
+    key: `${owner}-${gen}-${i}`,
+    inputs,
+    rect: { col0: i, row0: 0, cols: cells, rows: 1 },
+  }));
 }
 
 function setup(size = 2) {

@@ -41,6 +41,11 @@ pub fn schema() -> Value {
             "refine": crate::classify::refine::STRIDES,
         },
         "grid_side_max": crate::schema::SIDE_MAX,
+        // the page's tiles at full resolution: from `from` cells per side on, `tile` a side
+        "map_tiles": crate::classify::mosaic::TILE_SIDES
+            .iter()
+            .map(|(from, tile)| json!({ "from": from, "tile": tile }))
+            .collect::<Vec<_>>(),
         // how the page's maps integrate (classify::ClassifySettings::default): the step and the
         // method of the convergence study (docs/physics.md, "Accuracy of the maps")
         "map_integration": {

@@ -1,4 +1,4 @@
-//! Ensembles of noisy swimmers (issue #15): N copies of the model with the thermal noise of the
+//! Ensembles of noisy swimmers: N copies of the model with the thermal noise of the
 //! paper's equations of motion, f = γ√(2D_t) ξ on the translation and g = γ_R√(2D_r) ξ on the
 //! rotation (docs/physics.md, "Noise"), integrated with the stochastic Heun scheme, and the
 //! statistics the page and `rototaxis ensemble` show: the mean squared displacement, the

@@ -105,7 +105,7 @@ impl System<8> for Inertial {
         du[ix::X] = vx;
         du[ix::Y] = vy;
         // eq. (1): m R̈ = −γ(Ṙ − ω × R) + γ v0 n̂,  ω × R = ω(−y, x);
-        // eq. (2): J φ̈ = −γ_R(φ̇ − ω) + M + τ, τ from eq. (3) = −(m/2)μ̃lω²(y cos φ − x sin φ)
+        // eq. (2): J φ̈ = −γ_R(φ̇ − ω) + M + τ, τ from eq. (4) = −(m/2)μ̃lω²(y cos φ − x sin φ)
         let (ax, ay, aw) = self.c.accel(x, y, vx, vy, w, c, s);
         du[ix::VX] = ax;
         du[ix::VY] = ay;

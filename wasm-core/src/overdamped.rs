@@ -89,7 +89,7 @@ pub struct LinearAccuracy {
     pub failure: Option<IntegrationError>,
 }
 
-/// The error of an analysis that needs the fixed point R* (eq. 9).
+/// The error of an analysis that needs the fixed point R* = √(v0/κ0) (below eq. 12).
 fn no_fixed_point(p: &Params) -> FieldError {
     FieldError::number("mu", p.mu, "needs mu > 0, v0 > 0 (a fixed point R* exists)")
 }
@@ -114,15 +114,38 @@ pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Re
             failure = Some(e);
             break;
         }
-        // the excursion is extremal where Ṙ = v0 cos α = 0: sample the step densely
-        for k in 1..=16 {
-            let t = d.t_prev() + (d.t - d.t_prev()) * k as f64 / 16.0;
-            max_dev = max_dev.max((d.interpolate(t)[0] - rs).abs());
-        }
+        max_dev = max_dev.max(step_excursion(&d, rs));
     }
     let linear = epicycle_amplitude(p, d_r0, d_alpha0);
     let ratio = if max_dev > 0.0 { linear / max_dev } else { 1.0 };
     Ok(LinearAccuracy { linear, numerical: max_dev, ratio, deviation: (ratio - 1.0).abs(), failure })
+}
+
+/// The largest |R − R*| within the last step of `d`: the excursion is extremal where
+/// Ṙ = v0 cos α = 0, so the step's dense output is sampled at 17 points and an interior extremum
+/// is then located by golden-section search on the interpolant, to its own accuracy rather than
+/// to the sampling's (which would depend on the step the controller chose).
+fn step_excursion(d: &Dopri5<2>, rs: f64) -> f64 {
+    const SAMPLES: usize = 16;
+    let (t0, t1) = (d.t_prev(), d.t);
+    let at = |t: f64| (d.interpolate(t)[0] - rs).abs();
+    let times: Vec<f64> = (0..=SAMPLES).map(|k| t0 + (t1 - t0) * k as f64 / SAMPLES as f64).collect();
+    let (k, best) =
+        times.iter().map(|&t| at(t)).enumerate().fold((0, f64::MIN), |b, (k, v)| if v > b.1 { (k, v) } else { b });
+    if k == 0 || k == SAMPLES {
+        return best;
+    }
+    let (mut a, mut b) = (times[k - 1], times[k + 1]);
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..60 {
+        let (c, e) = (b - g * (b - a), a + g * (b - a));
+        if at(c) >= at(e) {
+            b = e;
+        } else {
+            a = c;
+        }
+    }
+    best.max(at(0.5 * (a + b)))
 }
 
 /// The code of a Fig. 7 cell with a result; a failed one has `Outcome::Failed`'s code, 2, as in
@@ -135,6 +158,14 @@ pub const CELL_OK: u8 = 0;
 pub struct AccuracyTile {
     pub codes: Vec<u8>,
     pub values: Vec<f64>,
+    /// the cell centres of the block's columns in δR0/R*, and of its rows in δα0/π
+    pub xs: Vec<f64>,
+    pub ys: Vec<f64>,
+}
+
+/// The centre of cell i of n over [lo, hi]: lo + (hi − lo)(i + ½)/n (Fig. 7's grid).
+pub fn cell_centre(lo: f64, hi: f64, n: usize, i: usize) -> f64 {
+    lo + (hi - lo) * (i as f64 + 0.5) / n as f64
 }
 
 /// The overdamped phase portrait of Fig. 2 around an initial condition, with everything the view
@@ -228,11 +259,16 @@ pub fn accuracy_tile(
     if cols == 0 || rows == 0 || col0 + cols > nx || row0 + rows > ny {
         return Err(FieldError::new("rect", format!("{cols}x{rows} at ({col0},{row0})"), "a block inside the grid"));
     }
-    let mut out = AccuracyTile { codes: Vec::with_capacity(cols * rows), values: Vec::with_capacity(cols * rows) };
+    let mut out = AccuracyTile {
+        codes: Vec::with_capacity(cols * rows),
+        values: Vec::with_capacity(cols * rows),
+        xs: (col0..col0 + cols).map(|c| cell_centre(x0, x1, nx, c)).collect(),
+        ys: (row0..row0 + rows).map(|r| cell_centre(y0, y1, ny, r)).collect(),
+    };
     for row in row0..row0 + rows {
-        let da = PI * (y0 + (y1 - y0) * (row as f64 + 0.5) / ny as f64);
+        let da = PI * cell_centre(y0, y1, ny, row);
         for col in col0..col0 + cols {
-            let dr = rs * (x0 + (x1 - x0) * (col as f64 + 0.5) / nx as f64);
+            let dr = rs * cell_centre(x0, x1, nx, col);
             let a = linear_accuracy(p, dr, da, periods)?;
             match a.failure {
                 None => {

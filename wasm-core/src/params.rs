@@ -9,7 +9,7 @@ pub use crate::schema::FieldError;
 pub use crate::schema::PARAM_MAX;
 use crate::schema::{initial as initial_ranges, params as ranges};
 
-/// The physical parameters of eqs. (1)-(3).
+/// The physical parameters of eqs. (1)–(4).
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -94,7 +94,7 @@ impl Params {
         self.m * self.l * self.l / 4.0
     }
 
-    /// (m/2) μ̃ l ω²: the prefactor of the rototactic torque, eq. (3).
+    /// (m/2) μ̃ l ω²: the prefactor of the rototactic torque, eq. (4).
     pub fn torque_coefficient(&self) -> f64 {
         0.5 * self.m * self.mu * self.l * self.omega * self.omega
     }
@@ -104,7 +104,7 @@ impl Params {
         self.torque_coefficient() / self.gamma_r
     }
 
-    /// eq. (3): τ = −(m/2) μ̃ l ω² R sin(θ − φ) = −(m/2) μ̃ l ω² (y cos φ − x sin φ).
+    /// eq. (4): τ = −(m/2) μ̃ l ω² R sin(θ − φ) = −(m/2) μ̃ l ω² (y cos φ − x sin φ).
     #[inline(always)]
     pub fn torque(&self, x: f64, y: f64, c: f64, s: f64) -> f64 {
         -self.torque_coefficient() * (y * c - x * s)
@@ -308,7 +308,7 @@ mod tests {
 
     #[test]
     fn torque_cartesian_equals_polar_form() {
-        // eq. (3): −(m/2)μ̃lω² R sin(θ − φ)
+        // eq. (4): −(m/2)μ̃lω² R sin(θ − φ)
         let p = Params { m: 0.3, mu: 0.7, l: 1.3, omega: 0.9, ..Params::default() };
         let (r, th, ph) = (2.3_f64, 0.4_f64, -1.1_f64);
         let polar = -p.torque_coefficient() * r * (th - ph).sin();

@@ -1,4 +1,4 @@
-//! Parameter planes (issue #16): over (m, γ_R), or (m, γ), which circular limit cycles exist and
+//! Parameter planes: over (m, γ_R), or (m, γ), which circular limit cycles exist and
 //! which are stable (eq. 23), and the fraction of a grid of initial conditions (the Fig. 4 box)
 //! that stays confined. The parameter plane beside the initial-condition plane, as the
 //! Mandelbrot set beside its Julia sets.
@@ -72,6 +72,14 @@ impl PlaneAxes {
     /// γ_R (or γ) of row j.
     pub fn y_value(&self, j: u32) -> f64 {
         Self::spaced(self.y_min, self.y_max, self.ny, j)
+    }
+
+    /// The masses of a block's columns and the γ_R (or γ) of its rows.
+    pub fn block_values(&self, rect: &TileRect) -> (Vec<f64>, Vec<f64>) {
+        (
+            (rect.col0..rect.col0 + rect.cols).map(|i| self.m(i)).collect(),
+            (rect.row0..rect.row0 + rect.rows).map(|j| self.y_value(j)).collect(),
+        )
     }
 
     /// The parameters of point (i, j): `base` with its m and γ_R (or γ, and v0 with it).

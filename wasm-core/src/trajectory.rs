@@ -722,3 +722,46 @@ pub fn trajectory(
     while sim.advance(settings.t_end, u64::MAX, &mut out) != Progress::Done {}
     Ok((out, sim.failure()))
 }
+
+/// Fig. 6's R(T) of one mass: the radius at T of the simulation from the initial condition (the
+/// stop radius when it escaped), or why the integration failed. The page's sweep and
+/// `rototaxis stability-curve` both take it from here.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FinalRadius {
+    pub r_t: Option<f64>,
+    pub failure: Option<String>,
+    pub escaped: bool,
+}
+
+/// R(T) of an escaped run: the stop radius.
+pub const FINAL_RADIUS_STOP: f64 = 1e3;
+
+/// How Fig. 6's R(T) is integrated: DP5 at rtol 1e-8, the two samples 0 and T, stopped past R =
+/// `FINAL_RADIUS_STOP`.
+pub fn final_radius_settings(model: ModelKind, t_end: f64) -> TrajectorySettings {
+    TrajectorySettings {
+        model,
+        method: Method::Dopri5 { rtol: 1e-8, atol: 1e-10, dt_max: 0.1 },
+        t_end,
+        samples: 2,
+        r_stop: Some(FINAL_RADIUS_STOP),
+        max_steps: 5_000_000,
+    }
+}
+
+/// R(T) from the initial condition at parameters p (Fig. 6).
+pub fn final_radius(p: &Params, ic: &Initial, model: ModelKind, t_end: f64) -> Result<FinalRadius, FieldError> {
+    let s = final_radius_settings(model, t_end);
+    s.validate()?;
+    let mut sim = Simulation::new(p, ic, &s)?;
+    let mut out = Series::default();
+    while !sim.is_done() {
+        sim.advance(f64::INFINITY, u64::MAX, &mut out);
+    }
+    let escaped = sim.escaped().is_some();
+    if let Some(e) = sim.failure() {
+        return Ok(FinalRadius { r_t: None, failure: Some(e.to_string()), escaped });
+    }
+    let r = if escaped { FINAL_RADIUS_STOP } else { *out.columns()[9].last().unwrap_or(&f64::NAN) };
+    Ok(FinalRadius { r_t: Some(r), failure: None, escaped })
+}

@@ -141,7 +141,7 @@ impl TileRun {
     }
 }
 
-/// A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+/// A tile of a noisy probability map: realisations `r_from..r_to` of every cell,
 /// run in chunks like `TileRun`.
 #[wasm_bindgen]
 pub struct RealizationTileRun {
@@ -205,13 +205,24 @@ impl RealizationTileRun {
     }
 }
 
-/// A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+/// A block of the stability plane: per point the bit mask of planes.rs, row-major.
 #[wasm_bindgen(js_name = stabilityTile)]
 pub fn stability_tile(params: &str, axes: &str, rect: &str) -> Result<Vec<u8>, JsError> {
     let p: Params = parse("params", params)?;
     let a: crate::planes::PlaneAxes = parse("axes", axes)?;
     let r: TileRect = parse("rect", rect)?;
     crate::planes::stability_tile(&p, &a, &r).map_err(field)
+}
+
+/// The masses of a plane block's columns, then the γ_R (or γ) of its rows, as the core spaces
+/// them (`PlaneAxes::block_values`).
+#[wasm_bindgen(js_name = planeBlockValues)]
+pub fn plane_block_values(axes: &str, rect: &str) -> Result<Vec<f64>, JsError> {
+    let a: crate::planes::PlaneAxes = parse("axes", axes)?;
+    let r: TileRect = parse("rect", rect)?;
+    a.validate().map_err(field)?;
+    let (m, y) = a.block_values(&r);
+    Ok([m, y].concat())
 }
 
 /// A block of the confinement plane in progress: per point the confined fraction of a map of
@@ -284,6 +295,17 @@ pub fn stability_curve(params: &str, masses: &[f64]) -> Result<String, JsError> 
     Ok(serde_json::Value::Array(rows).to_string())
 }
 
+/// Fig. 6's R(T) at parameters `params` from `initial` (trajectory::final_radius), as JSON
+/// {r_t, failure, escaped}.
+#[wasm_bindgen(js_name = finalRadius)]
+pub fn final_radius(params: &str, initial: &str, model: &str, t_end: f64) -> Result<String, JsError> {
+    let p: Params = parse("params", params)?;
+    let ic: Initial = parse("initial", initial)?;
+    let model: crate::params::ModelKind = parse("model", &format!("\"{model}\""))?;
+    let r = crate::trajectory::final_radius(&p, &ic, model, t_end).map_err(field)?;
+    Ok(serde_json::to_string(&r).unwrap_or_default())
+}
+
 /// Fig. 7 at one initial deviation, as JSON.
 #[wasm_bindgen(js_name = linearAccuracy)]
 pub fn linear_accuracy(params: &str, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<String, JsError> {
@@ -351,6 +373,13 @@ impl AccuracyTile {
     }
     pub fn values(&self) -> Vec<f64> {
         self.tile.values.clone()
+    }
+    /// The cell centres of the block's columns (δR0/R*) and rows (δα0/π).
+    pub fn xs(&self) -> Vec<f64> {
+        self.tile.xs.clone()
+    }
+    pub fn ys(&self) -> Vec<f64> {
+        self.tile.ys.clone()
     }
 }
 

@@ -74,7 +74,7 @@ fn within_bound(label: &str, s: &ClassifySettings, maps: &[Converged]) {
 #[test]
 fn the_maps_as_the_page_computes_them_are_within_the_bound() {
     let s = ClassifySettings::default();
-    assert_eq!((s.method, s.dt, s.early), (MapMethod::Auto, DEFAULT_DT, EarlyStop::default()));
+    assert_eq!((s.method, s.dt_for(&Params::default()), s.early), (MapMethod::Auto, DEFAULT_DT, EarlyStop::default()));
     // on the paper's panels the friction does not limit classical RK4: auto runs it
     for c in &converged() {
         assert_eq!(s.resolved(&c.params), MapMethod::Rk4, "{}", c.name);
@@ -88,7 +88,7 @@ fn the_maps_as_the_page_computes_them_are_within_the_bound() {
 fn brute_force_is_within_the_bound() {
     let s = ClassifySettings {
         method: MapMethod::Rk4,
-        dt: BRUTE_FORCE_DT,
+        dt: Some(BRUTE_FORCE_DT),
         early: EarlyStop::OFF,
         ..ClassifySettings::default()
     };
@@ -107,8 +107,12 @@ fn the_largest_step_a_user_can_ask_for_is_capped_at_the_stability_limit_and_keep
     // dt = 1, the schema's end, is ten times the default: at Fig. 4 the step taken is the
     // limit ETDRK4_C/ρ (ρ = ω + 2√(k R_c) ≈ 21, limit ≈ 0.095), and the maps keep the bound
     let maps = converged();
-    let s =
-        ClassifySettings { method: MapMethod::Etdrk4, dt: 1.0, early: EarlyStop::OFF, ..ClassifySettings::default() };
+    let s = ClassifySettings {
+        method: MapMethod::Etdrk4,
+        dt: Some(1.0),
+        early: EarlyStop::OFF,
+        ..ClassifySettings::default()
+    };
     for c in &maps {
         let step = s.step(&c.params).unwrap();
         assert!(step.used == step.limit && step.limit < 0.1, "{}: {step:?}", c.name);

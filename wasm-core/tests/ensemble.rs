@@ -188,7 +188,7 @@ fn bad_settings_name_their_field() {
 fn probability_maps_refine_by_adding_realisations() {
     use rototaxis_core::classify::{compute_tile, realizations, ClassifySettings, Grid, TileRect};
     let g = Grid { nx: 6, ny: 5, ..Grid::default() };
-    let s = ClassifySettings { t_end: 60.0, dt: 0.025, ..ClassifySettings::default() };
+    let s = ClassifySettings { t_end: 60.0, dt: Some(0.025), ..ClassifySettings::default() };
     let noisy = Params { m: 0.2, gamma_r: 0.2, noise_r: 0.02, seed: 2, ..Params::default() };
     let k8 = realizations(&noisy, &g, &s, 0, 8, 2).unwrap().0;
     let k16 = realizations(&noisy, &g, &s, 0, 16, 2).unwrap().0;

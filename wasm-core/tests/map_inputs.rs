@@ -84,11 +84,11 @@ fn the_settings_refuse_each_field_out_of_its_range() {
         (ClassifySettings { t_end: f64::NAN, ..s }, "t"),
         (ClassifySettings { cutoff: 0.0, ..s }, "cutoff"),
         (ClassifySettings { cutoff: 2e6, ..s }, "cutoff"),
-        (ClassifySettings { dt: 0.0, ..s }, "dt"),
-        (ClassifySettings { dt: 1.5, ..s }, "dt"),
+        (ClassifySettings { dt: Some(0.0), ..s }, "dt"),
+        (ClassifySettings { dt: Some(1.5), ..s }, "dt"),
         (ClassifySettings { rtol: 0.1, ..s }, "rtol"),
         (ClassifySettings { refine: 3, ..s }, "refine"),
-        (ClassifySettings { t_end: 1e6, dt: 1e-4, ..s }, "t"),
+        (ClassifySettings { t_end: 1e6, dt: Some(1e-4), ..s }, "t"),
     ];
     for (bad, name) in cases {
         assert_eq!(bad.validate().unwrap_err().field, name, "{bad:?}");
@@ -108,7 +108,7 @@ fn the_stiffest_start_is_the_overdamped_limit_for_etdrk4_refused_for_rk4_and_fai
     let s = ClassifySettings { t_end: 10.0, early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
     let step = s.step(&p).unwrap();
     // the requested step in time units of these parameters (step_limit::time_unit), not the limit
-    assert!(step.used == step.accuracy && step.used < step.limit && step.used <= s.dt, "{step:?}");
+    assert!(step.used == step.accuracy && step.used < step.limit && step.used <= s.dt_for(&p), "{step:?}");
     let ic = Initial { r0: 2.0, ..Initial::default() };
     let c = classify::classify(&p, &ic, &s, 0).unwrap();
     let od = classify::classify(&p, &ic, &ClassifySettings { model: ModelKind::Overdamped, ..s }, 0).unwrap();

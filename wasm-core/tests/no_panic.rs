@@ -95,7 +95,7 @@ proptest! {
     fn tiles_complete_with_valid_codes(p in params(), t in prop_oneof![9 => 1.0..30.0f64, 1 => any_f64()], cutoff in prop_oneof![9 => 1.0..100.0f64, 1 => any_f64()], od in any::<bool>(), dp5 in any::<bool>(), refine in prop_oneof![6 => Just(1u32), 2 => Just(2u32), 2 => Just(4u32), 1 => 0..40u32]) {
         let model = if od { ModelKind::Overdamped } else { ModelKind::Inertial };
         let method = if dp5 { MapMethod::Dopri5 } else { MapMethod::Rk4 };
-        let s = ClassifySettings { model, t_end: t, cutoff, method, rtol: 1e-4, dt: 0.05, early: EarlyStop { escape: true, settle: true }, refine };
+        let s = ClassifySettings { model, t_end: t, cutoff, method, rtol: 1e-4, dt: Some(0.05), early: EarlyStop { escape: true, settle: true }, refine };
         let g = Grid { nx: 5, ny: 4, ..Grid::default() };
         match classify::compute_tile(&p, &g, &TileRect::whole(&g), &s) {
             Err(e) => prop_assert!(field_named(&e), "{e}"),

@@ -149,10 +149,10 @@ fn the_noisy_paths_agree_with_their_converged_runs_at_the_stiffest_corner() {
     // the probability map: per cell the fraction of 64 realisations confined at T, both schemes
     let g = Grid { nx: 3, ny: 2, r_min: 1.0, r_max: 6.0, ..Grid::default() };
     for method in [MapMethod::Etdrk4, MapMethod::Rk4] {
-        let map = ClassifySettings { method, t_end: 5.0, cutoff: 50.0, dt: 0.025, ..ClassifySettings::default() };
+        let map = ClassifySettings { method, t_end: 5.0, cutoff: 50.0, dt: Some(0.025), ..ClassifySettings::default() };
         let (coarse, _) = classify::realizations(&p, &g, &map, 0, 64, 2).unwrap();
         let (converged, _) =
-            classify::realizations(&p, &g, &ClassifySettings { dt: 0.025 / 8.0, ..map }, 0, 64, 2).unwrap();
+            classify::realizations(&p, &g, &ClassifySettings { dt: Some(0.025 / 8.0), ..map }, 0, 64, 2).unwrap();
         for (k, (c, f)) in coarse.iter().zip(&converged).enumerate() {
             let (pc, pf) = (c.0 as f64 / c.1 as f64, f.0 as f64 / f.1 as f64);
             assert!(z(pc, pf, 64.0) < 4.0, "{method:?} cell {k}: {pc} against {pf}");

@@ -247,7 +247,7 @@ fn phase_diagram_tiles_scale_bit_for_bit_by_powers_of_two() {
     // unit is clamped at 1 and the step (twice the base map's) must be asked for
     let base = s.step(&p).unwrap().used;
     for sc in [0.5, 2.0, 4.0] {
-        let dt = if sc > 1.0 { s.dt } else { base / sc };
+        let dt = Some(if sc > 1.0 { s.dt_for(&p) } else { base / sc });
         let t = ClassifySettings { t_end: s.t_end / sc, dt, ..s };
         let b = classify::compute_tile(&time(&p, sc), &g, &TileRect::whole(&g), &t).unwrap();
         assert_eq!(b.codes, a.codes, "s = {sc}");

@@ -1,4 +1,6 @@
-// Rototaxis Explorer: wires the store, the engine worker and the page's sections.
+// Rototaxis Explorer: builds the store, the workers and the page's sections, and connects them:
+// each section gets what it needs at construction or by `connect` on another's signal, and no
+// callback is ever replaced (docs/architecture.md).
 
 import './style.css';
 import { AnalysisSection } from './app/analysis';
@@ -63,8 +65,7 @@ status.describe = (view) => {
   }
   return VIEW_NAMES[view] ?? view;
 };
-// the page is built in three tasks, so that no one task holds the main thread for the sum
-// (issue #17): the controls and the trajectory first, then the maps and the analysis, then the
+// the page is built in three tasks, so that no one task holds the main thread for the sum: the controls and the trajectory first, then the maps and the analysis, then the
 // start. Busy until the last has run.
 status.set('start', true);
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
@@ -87,8 +88,8 @@ trackStrip(document.querySelector('.playbar')!);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
 buildGallery($('presets'), $('gallery'), store);
 const sequence = new SequenceSection(store, engine, status);
-trajectory.onAnalysed = (r) => sequence.setAnalysis(r);
-sequence.onLayout = () => trajectory.relayout();
+trajectory.analysed.connect((r) => sequence.setAnalysis(r));
+sequence.layoutChanged.connect(() => trajectory.relayout());
 new Lecture(store, trajectory.player, trajectory.stepSize, sequence, (busy) => status.set('key', busy));
 await nextTask();
 
@@ -97,9 +98,8 @@ const phase = new PhaseSection($('phase'), store, {
   message: (id, text) => messages.set(id, text, 'error'),
   engine: () => ENGINE_VERSION,
 });
-trajectory.whenCoarseDrawn = (f) => phase.afterCoarse(f);
-trajectory.latestWhenCoarseDrawn = (key, f) => phase.afterCoarseLatest(key, f);
-trajectory.onComplete = (buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped);
+trajectory.waitFor(phase);
+trajectory.completed.connect((buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped));
 
 const planes = new PlanesSection($('planes'), store, phase.scheduler, phase.cache, {
   busy: (view, busy) => status.set(view, busy),
@@ -117,11 +117,8 @@ const analysis = new AnalysisSection(
   (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
-analysis.onCloud = (cloud) => trajectory.setCloud(cloud);
-trajectory.onAnalysed = (r) => {
-  sequence.setAnalysis(r);
-  analysis.setAnalysis(r);
-};
+analysis.cloudChanged.connect((cloud) => trajectory.setCloud(cloud));
+trajectory.analysed.connect((r) => analysis.setAnalysis(r));
 addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
 addFigureExports(phase.probability.view.root, 'probability-map', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));

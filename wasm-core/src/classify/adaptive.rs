@@ -11,8 +11,9 @@
 
 use super::early::{Certificates, CHECK_EVERY};
 use super::lanes::next_inside;
-use super::lanes::{rhs, Block, LANES, NC, S, X, Y};
+use super::lanes::{carried, rhs, Block, C, LANES, NC, S, VX, VY, W, X, Y};
 use super::{CellResult, ClassifySettings, Outcome};
+use crate::integrate::step_control::factor;
 use crate::models::InertialCoeffs;
 use crate::params::Params;
 
@@ -87,11 +88,12 @@ impl Lanes {
     }
 
     fn load(&mut self, q: &InertialCoeffs, l: usize, k: usize, u: &[f64; 8], r2: f64) {
-        // φ itself (u[4]) is not carried: cos φ and sin φ are
-        self.set(l, &[u[0], u[1], u[2], u[3], u[5], u[6], u[7]]);
+        // φ itself is not carried: cos φ and sin φ are
+        let c = carried(u);
+        self.set(l, &c);
         // the first stage, as `rhs` computes it for this lane
-        let (ax, ay, aw) = q.accel(u[0], u[1], u[2], u[3], u[5], u[6], u[7]);
-        for (i, v) in [u[2], u[3], ax, ay, aw, -u[7] * u[5], u[6] * u[5]].into_iter().enumerate() {
+        let (ax, ay, aw) = q.accel(c[X], c[Y], c[VX], c[VY], c[W], c[C], c[S]);
+        for (i, v) in [(X, c[VX]), (Y, c[VY]), (VX, ax), (VY, ay), (W, aw), (C, -c[S] * c[W]), (S, c[C] * c[W])] {
             self.k1[i][l] = v;
         }
         self.cell[l] = k;
@@ -193,14 +195,6 @@ fn attempt(q: &InertialCoeffs, y: &Block, k1: &Block, h: &[f64; LANES], rtol: f6
     for e in err.iter_mut() {
         *e = (*e / NC as f64).sqrt();
     }
-}
-
-/// The step-size factor for a scaled error: 0.9 err^(−1/4), within [0.2, 5]; a NaN gives 0.2
-/// (`max` returns the number). Branch-free, so the lanes' square roots run as one SIMD op.
-#[inline(always)]
-#[allow(clippy::manual_clamp)] // clamp keeps a NaN, and a NaN error must shrink the step
-fn factor(err: f64) -> f64 {
-    (0.9 / err.sqrt().sqrt()).max(0.2).min(5.0)
 }
 
 /// Classify the cells `next_cell()` hands out with per-lane adaptive DP5 (the contract of
@@ -378,7 +372,7 @@ fn accepted(
     }
     if checking && lanes.countdown[l] == 0 {
         lanes.countdown[l] = cert.next_check_in(r2);
-        let u = [x, y, lanes.y[2][l], lanes.y[3][l], lanes.y[4][l], lanes.y[5][l], lanes.y[S][l]];
+        let u = [x, y, lanes.y[VX][l], lanes.y[VY][l], lanes.y[W][l], lanes.y[C][l], lanes.y[S][l]];
         return cert.certify(u, t, r2, settings).map(|r| CellResult { steps, ..r });
     }
     None

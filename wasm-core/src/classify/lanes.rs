@@ -13,7 +13,7 @@
 use super::decide::starts_beyond;
 use super::{CellResult, ClassifySettings};
 use crate::integrate::EtdCoeffs;
-use crate::models::{InertialCoeffs, Relative};
+use crate::models::{ix, InertialCoeffs, Relative};
 
 /// Cells per batch: four fill AVX2's 256-bit registers natively; in WASM, whose simd128 holds two
 /// f64, two lanes measured fastest (npm run bench). The lane count changes no bit.
@@ -22,14 +22,26 @@ pub const LANES: usize = 4;
 #[cfg(target_arch = "wasm32")]
 pub const LANES: usize = 2;
 
-// component indices of the batched state: x, y, the velocity (rest-frame or relative), φ̇, cos φ, sin φ
-pub const X: usize = 0;
-pub const Y: usize = 1;
-pub const VX: usize = 2;
-pub const VY: usize = 3;
-pub const W: usize = 4;
-pub const C: usize = 5;
-pub const S: usize = 6;
+/// Where component `i` of the 8-component state (models::ix) sits in the batched one, which
+/// carries every component but φ itself (`ix::PHI`).
+const fn carried_index(i: usize) -> usize {
+    assert!(i != ix::PHI, "φ is not carried");
+    if i > ix::PHI {
+        i - 1
+    } else {
+        i
+    }
+}
+
+// component indices of the batched state: x, y, the velocity (rest-frame or relative), φ̇, cos φ,
+// sin φ, in the order of models::ix
+pub const X: usize = carried_index(ix::X);
+pub const Y: usize = carried_index(ix::Y);
+pub const VX: usize = carried_index(ix::VX);
+pub const VY: usize = carried_index(ix::VY);
+pub const W: usize = carried_index(ix::W);
+pub const C: usize = carried_index(ix::C);
+pub const S: usize = carried_index(ix::S);
 pub const NC: usize = 7;
 
 pub type Block = [[f64; LANES]; NC];
@@ -37,13 +49,17 @@ pub type Block = [[f64; LANES]; NC];
 /// The 7 carried components of an 8-component state [x, y, vx, vy, φ, φ̇, cos φ, sin φ].
 #[inline(always)]
 pub fn carried(u: &[f64; 8]) -> [f64; NC] {
-    [u[0], u[1], u[2], u[3], u[5], u[6], u[7]]
+    [u[ix::X], u[ix::Y], u[ix::VX], u[ix::VY], u[ix::W], u[ix::C], u[ix::S]]
 }
 
 /// Lane l of a block as an 8-component state (φ, not carried, set to 0).
 #[inline(always)]
 pub fn lane(y: &Block, l: usize) -> [f64; 8] {
-    [y[X][l], y[Y][l], y[VX][l], y[VY][l], 0.0, y[W][l], y[C][l], y[S][l]]
+    let mut u = [0.0; 8];
+    for (i, slot) in [(ix::X, X), (ix::Y, Y), (ix::VX, VX), (ix::VY, VY), (ix::W, W), (ix::C, C), (ix::S, S)] {
+        u[i] = y[slot][l];
+    }
+    u
 }
 
 /// A resting, finite state for an empty lane.
@@ -153,7 +169,8 @@ const PLAIN: [usize; 2] = [C, S];
 const PAIRS: [(usize, usize); 2] = [(X, VX), (Y, VY)];
 
 /// One ETDRK4 step of every lane: `integrate::etdrk4_step` on `Relative`, component by
-/// component in the same order (tested bit for bit), then the heading projected.
+/// component in the same order (tested bit for bit), then the heading projected. long: the four
+/// stages written out in one function, so that the vectoriser keeps a block in registers.
 #[inline(always)]
 pub fn etdrk4(q: &Relative, e: &StepLanes, y: &mut Block) {
     let lin = [(VX, &e.u), (VY, &e.u), (W, &e.w)];

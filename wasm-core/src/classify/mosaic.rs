@@ -42,6 +42,16 @@ pub fn place(all: &mut Tile, g: &Grid, rect: &TileRect, t: &Tile) {
     all.steps += t.steps;
 }
 
+/// The side of the page's tiles at full resolution, by the map's side: (from this side on, this
+/// tile). A refined map depends on its tiles, so the CLI's `--tile` defaults to the same
+/// (`tile_side`); the page reads this table from `rototaxis schema`.
+pub const TILE_SIDES: [(u32, u32); 2] = [(0, 16), (256, 32)];
+
+/// The page's tile side for a map of `side` cells per side.
+pub fn tile_side(side: u32) -> u32 {
+    TILE_SIDES.iter().rev().find(|(from, _)| side >= *from).map_or(TILE_SIDES[0].1, |t| t.1)
+}
+
 /// The tiles the CLI cuts a grid into: bands of two rows for brute force and the exact
 /// shortcuts, `side` × `side` squares with refinement (as the page does).
 pub fn cli_tiles(g: &Grid, s: &ClassifySettings, side: u32) -> Vec<TileRect> {

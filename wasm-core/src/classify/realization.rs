@@ -1,4 +1,4 @@
-//! Noisy phase diagrams (issue #15): the probability that a cell stays confined, estimated from
+//! Noisy phase diagrams: the probability that a cell stays confined, estimated from
 //! realisations `r_from..r_to` of its noise. Realisation r of cell k draws from
 //! `Rng::stream(seed + r·φ64, k)` (`realization_seed`), so a map refines by adding realisations:
 //! the counts of `0..8` and `8..16` add up to those of `0..16`, bit for bit, in any tile layout.
@@ -120,7 +120,7 @@ impl RealizationJob {
 }
 
 /// The confinement probability of every cell of a noisy map over realisations
-/// `r_from..r_to` (issue #15, `rototaxis phase-diagram --realizations K`): per cell, the
+/// `r_from..r_to` (`rototaxis phase-diagram --realizations K`): per cell, the
 /// realisations confined at T and those that did not fail. Without noise every realisation is
 /// the same run. Also the integration steps spent.
 #[cfg(not(target_arch = "wasm32"))]
@@ -159,7 +159,7 @@ mod tests {
         let p = Params { noise_t: 1e-3, noise_r: 1e-3, seed: 11, ..Params::default() };
         // not a whole turn in φ: a cell taken from the wrong column is another start
         let g = Grid { nx: 6, ny: 5, r_max: 8.0, phi_min: -2.0, phi_max: 2.5, ..Grid::default() };
-        let s = ClassifySettings { t_end: 30.0, dt: 0.025, ..ClassifySettings::default() };
+        let s = ClassifySettings { t_end: 30.0, dt: Some(0.025), ..ClassifySettings::default() };
         (p, g, s)
     }
 

@@ -45,8 +45,9 @@ pub struct ClassifySettings {
     /// DP5's relative tolerance (absolute: 1e-2 of it)
     pub rtol: f64,
     /// the accuracy step in the parameters' time unit (step_limit::time_unit), capped at the
-    /// scheme's stability limit (`step`); the noisy maps' too
-    pub dt: f64,
+    /// scheme's stability limit (`step`); None: the maps' default for the parameters'
+    /// noise, `DEFAULT_DT` or `NOISY_DT` (`dt_for`)
+    pub dt: Option<f64>,
     /// exact shortcuts: stop a cell once its fate is certain (noise-free maps)
     pub early: EarlyStop,
     /// boundary-only refinement (approximate, opt-in): the coarse lattice spacing; 1 = off
@@ -61,7 +62,7 @@ impl Default for ClassifySettings {
             cutoff: 50.0,
             method: MapMethod::Auto,
             rtol: DEFAULT_RTOL,
-            dt: DEFAULT_DT,
+            dt: None,
             early: EarlyStop::default(),
             refine: 1,
         }
@@ -168,10 +169,13 @@ impl ClassifySettings {
     pub fn validate(&self) -> Result<(), FieldError> {
         schema::classify::T.check(self.t_end)?;
         schema::classify::CUTOFF.check(self.cutoff)?;
-        schema::classify::DT.check(self.dt)?;
+        if let Some(dt) = self.dt {
+            schema::classify::DT.check(dt)?;
+        }
         schema::classify::RTOL.check(self.rtol)?;
         refine::validate(self.refine)?;
-        if self.t_end / self.dt > 1e9 {
+        // (the defaults cannot exceed it: T_MAX / NOISY_DT < 1e9)
+        if self.dt.is_some_and(|dt| self.t_end / dt > 1e9) {
             return Err(FieldError {
                 field: "t",
                 value: format!("{}", self.t_end),
@@ -194,7 +198,15 @@ impl ClassifySettings {
     pub fn step_at(&self, p: &Params, start_spin: f64) -> Option<StepChoice> {
         self.resolved(p)
             .scheme(p.has_noise())
-            .map(|s| StepChoice::new(p, self.model, self.cutoff, s, self.dt, start_spin))
+            .map(|s| StepChoice::new(p, self.model, self.cutoff, s, self.dt_for(p), start_spin))
+    }
+
+    /// The accuracy step asked for at parameters p: `dt`, or by default `NOISY_DT` for a noisy
+    /// map (stochastic Heun, whose step the convergence study does not cover) and `DEFAULT_DT`
+    /// for a noise-free one. The one place that rule is written: the page and the CLI leave
+    /// `dt` out.
+    pub fn dt_for(&self, p: &Params) -> f64 {
+        self.dt.unwrap_or(if p.has_noise() { NOISY_DT } else { DEFAULT_DT })
     }
 
     /// The method a map of these settings runs at p: `auto` decided, the others as they are.
@@ -209,8 +221,8 @@ impl ClassifySettings {
         if self.model == ModelKind::Overdamped || p.has_noise() {
             return MapMethod::Etdrk4;
         }
-        let etd = StepChoice::new(p, self.model, self.cutoff, Scheme::Etdrk4, self.dt, 0.0);
-        let rk4 = StepChoice::new(p, self.model, self.cutoff, Scheme::Rk4, self.dt, 0.0);
+        let etd = StepChoice::new(p, self.model, self.cutoff, Scheme::Etdrk4, self.dt_for(p), 0.0);
+        let rk4 = StepChoice::new(p, self.model, self.cutoff, Scheme::Rk4, self.dt_for(p), 0.0);
         if rk4.used >= etd.used {
             MapMethod::Rk4
         } else {
@@ -226,7 +238,7 @@ impl ClassifySettings {
 
     /// `steps` for a start whose spin exceeds ω_M by `start_spin`.
     pub fn steps_at(&self, p: &Params, start_spin: f64) -> (u64, f64) {
-        steps_of(self.t_end, self.step_at(p, start_spin).map_or(self.dt, |c| c.used))
+        steps_of(self.t_end, self.step_at(p, start_spin).map_or(self.dt_for(p), |c| c.used))
     }
 }
 
@@ -270,7 +282,7 @@ mod tests {
         // dt = 2⁻¹³ and T = 1e9 dt are exact in binary: T/dt is exactly 1e9
         let dt = 2f64.powi(-13);
         let t = 1e9 * dt;
-        let s = |t_end: f64| ClassifySettings { t_end, dt, ..ClassifySettings::default() };
+        let s = |t_end: f64| ClassifySettings { t_end, dt: Some(dt), ..ClassifySettings::default() };
         assert_eq!(t / dt, 1e9);
         assert!(s(t).validate().is_ok());
         let e = s(t * (1.0 + 1e-15)).validate().unwrap_err();

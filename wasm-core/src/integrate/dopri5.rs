@@ -208,9 +208,7 @@ impl<const N: usize> Dopri5<N> {
                 }
                 continue;
             }
-            // libm::pow, not f64::powf: the same bits natively and in WASM
-            let mut fac = 0.9 * libm::pow(err.max(1e-10), -0.2);
-            fac = fac.clamp(0.2, 10.0);
+            let mut fac = super::step_control::factor(err);
             if err <= 1.0 {
                 if rejected_once {
                     fac = fac.min(1.0);

@@ -7,6 +7,7 @@ mod error;
 pub mod etd;
 mod heun;
 mod rk4;
+pub mod step_control;
 
 pub use dopri5::{Dopri5, Tolerances};
 pub use error::{all_finite, IntegrationError};

@@ -1,6 +1,8 @@
 // The paper's analysis, live (Figs. 2, 6, 7): each view follows the current parameters, is
 // computed in the workers and shows its own busy/idle state.
 
+import { linkPrecision } from '../state/url';
+import { Signal } from './signal';
 import { provenanceLink } from './links';
 import type { EngineClient } from '../engine/client';
 import type { TileCache } from '../phase/cache';
@@ -44,8 +46,8 @@ export class AnalysisSection {
   private stabilityBox: HTMLElement;
   private accuracyBox: HTMLElement;
   readonly ensemble: EnsembleView;
-  /** told the ensemble's cloud for the frames (null: a new ensemble started, or none) */
-  onCloud: (cloud: Omit<Cloud, 'tails'> | null) => void = () => {};
+  /** the ensemble's cloud for the frames (null: a new ensemble started, or none) */
+  readonly cloudChanged = new Signal<[cloud: Omit<Cloud, 'tails'> | null]>();
   private ensembleBox: HTMLElement;
   /** the state and masses of the Fig. 6 sweep shown, and whether it is complete */
   private stabilityRun: { state: State; masses: number[]; done: boolean } | null = null;
@@ -75,7 +77,7 @@ export class AnalysisSection {
       return s;
     };
     this.portraitBox = box('view-portrait', 'Overdamped phase portrait (Fig. 2)');
-    this.portrait = new PortraitView(this.portraitBox, (r, a) => this.store.set({ model: 'overdamped', R0: round(r), th0: round(a), ph0: 0 }));
+    this.portrait = new PortraitView(this.portraitBox, (r, a) => this.store.set({ model: 'overdamped', R0: linkPrecision(r), th0: linkPrecision(a), ph0: 0 }));
     this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
     this.stability = new StabilityView(this.stabilityBox);
     // what every export of these views carries: the citation, the link, the engine and the inputs
@@ -157,7 +159,7 @@ export class AnalysisSection {
     }
     this.busy('ensemble', true);
     this.ensemble.busy(s.ensN);
-    this.onCloud(null);
+    this.cloudChanged.emit(null);
     this.ensemble.showSweep(s.enssw);
     if (!s.enssw) this.engine.cancelSweep();
     let pending = s.enssw ? 2 : 1;
@@ -173,7 +175,7 @@ export class AnalysisSection {
           this.ensemble.update(stats, now.ensN, done);
           if (cloud) {
             const samples = stats.times.length;
-            this.onCloud({ xy: cloud, swimmers: cloud.length / (2 * samples), samples, tEnd: now.T, omega: coreParams(now).omega });
+            this.cloudChanged.emit({ xy: cloud, swimmers: cloud.length / (2 * samples), samples, tEnd: now.T, omega: coreParams(now).omega });
           }
           if (done) finished();
         },
@@ -294,7 +296,16 @@ export class AnalysisSection {
   }
 
   /** The Fig. 7 map shown, once complete, with the state it was computed for. */
-  accuracyData(): { state: State; n: number; half: number; periods: number; codes: Uint8Array; values: Float64Array } | null {
+  accuracyData(): {
+    state: State;
+    n: number;
+    half: number;
+    periods: number;
+    codes: Uint8Array;
+    values: Float64Array;
+    xs: Float64Array;
+    ys: Float64Array;
+  } | null {
     const d = this.accuracy.data();
     if (!d || !this.accuracyState || this.accuracyBox.hidden || this.accuracyBox.querySelector('[data-state="busy"]')) return null;
     return { state: this.accuracyState, periods: PERIODS, ...d };
@@ -309,10 +320,9 @@ export class AnalysisSection {
     }
     this.accuracy.setBox(s.accx);
     this.accuracyState = s;
-    this.accuracyMap.update(mapInputs(s), s.accn, { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS });
+    this.accuracyMap.update(mapInputs(s), s.accn, {
+      kind: 'accuracy',
+      accuracy: { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS },
+    });
   }
-}
-
-function round(v: number): number {
-  return Number(v.toPrecision(4));
 }

@@ -1,4 +1,4 @@
-// One-click figure bundles (issue #16): a zip per paper figure with every panel's data (CSV and
+// One-click figure bundles: a zip per paper figure with every panel's data (CSV and
 // JSON with provenance), the figure laid out like the paper's (SVG and PNG, with a caption of
 // the parameters), a README.txt with the command lines that regenerate each CSV byte for byte,
 // and check.sh that runs them. A button opens the figure's state when the page shows another,

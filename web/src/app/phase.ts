@@ -1,6 +1,7 @@
 // The phase-diagram section: the main map (Fig. 4) and its tomography over masses, fed by one
 // worker pool and one tile cache; exports with provenance.
 
+import { linkPrecision } from '../state/url';
 import { provenanceLink } from './links';
 import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
@@ -39,7 +40,6 @@ const TOMO_RES = 128;
 /** A map's inputs; `noise` false: the noise-free map (beside a probability map). */
 export function mapInputs(s: State, m = s.m, res = s.res, noise = true): MapInputs {
   const params = noise ? { ...coreParams(s), m } : { ...coreParams(s), m, noise_t: 0, noise_r: 0 };
-  const noisy = params.noise_t > 0 || params.noise_r > 0;
   return {
     params,
     grid: { nx: res, ny: res, phi_min: s.phmin, phi_max: s.phmax, r_min: s.rmin, r_max: s.rmax, theta0: s.th0, init_velocity: s.iv },
@@ -49,8 +49,8 @@ export function mapInputs(s: State, m = s.m, res = s.res, noise = true): MapInpu
       cutoff: s.cut,
       method: MAP_INTEGRATION.method,
       rtol: MAP_INTEGRATION.rtol,
-      // a noisy map steps with stochastic Heun, whose step the convergence study does not cover
-      dt: noisy ? MAP_INTEGRATION.noisy_dt : MAP_INTEGRATION.dt,
+      // the core's accuracy step for the map's noise (ClassifySettings::dt_for)
+      dt: null,
       early: { escape: s.early === 'all', settle: s.early !== 'off' },
       refine: s.refine === 'off' ? 1 : Number(s.refine),
     },
@@ -115,13 +115,13 @@ export class PhaseSection {
       title: 'confined (blue) · escaping (yellow)',
       onPick: (phi, r) => {
         this.preview.show();
-        this.store.set({ ph0: round(phi), R0: round(r) });
+        this.store.set({ ph0: linkPrecision(phi), R0: linkPrecision(r) });
       },
     });
     this.probability = new ProbabilityPanel(mainBox, {
       onPick: (phi, r) => {
         this.preview.show();
-        this.store.set({ ph0: round(phi), R0: round(r) });
+        this.store.set({ ph0: linkPrecision(phi), R0: linkPrecision(r) });
       },
       export: (format) => this.exportProbability(format),
     });
@@ -282,7 +282,7 @@ export class PhaseSection {
     if (key === this.lastProbability) return;
     this.lastProbability = key;
     this.probability.begin(s.pK);
-    this.probabilityCtl.update(inputs, s.res, undefined, s.pK);
+    this.probabilityCtl.update(inputs, s.res, { kind: 'probability', realizations: s.pK });
     const d = this.main.data();
     if (d && this.main.root.dataset.state === 'idle') this.probability.setReference(d.res, d.codes);
   }
@@ -354,7 +354,7 @@ export class PhaseSection {
           compact: true,
           onPick: (phi, r) => {
             this.preview.show();
-            this.store.set({ m: this.store.get().tomo[i], ph0: round(phi), R0: round(r) });
+            this.store.set({ m: this.store.get().tomo[i], ph0: linkPrecision(phi), R0: linkPrecision(r) });
           },
         });
         v.root.dataset.panel = letters[i];
@@ -515,8 +515,4 @@ export function phaseRows(d: PhaseExport): string {
     }
   }
   return `${csvFormatRows(rows)}\n`;
-}
-
-function round(v: number): number {
-  return Number(v.toPrecision(4));
 }

@@ -1,13 +1,15 @@
-// The parameter planes (issue #16): beside the phase diagram of initial conditions, the plane of
+// The parameter planes: beside the phase diagram of initial conditions, the plane of
 // parameters — over (m, γ_R), or (m, γ) — as the Mandelbrot set beside its Julia sets. The
 // stability plane colours each point by the circles that are stable there (eq. 23), the B+
 // stability boundary (the m* curve) drawn as a contour; the confinement plane by the fraction of
 // its map of initial conditions that stays confined. A click sets m and γ_R (γ): the map and
 // the trajectory follow; the current point is marked in both.
 
+import { linkPrecision } from '../state/url';
 import { MapController } from '../phase/controller';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
+import { CORE_SCHEMA } from '../shared/core-schema.generated';
 import type { PlaneAxes } from '../shared/core-types.generated';
 import { CONFINED, ESCAPED, type MapInputs, type PlaneSpec } from '../shared/tiles';
 import type { State } from '../state/schema';
@@ -17,13 +19,9 @@ import { PROBABILITY_STYLE, RAMP } from '../views/probability';
 import { mapInputs } from './phase';
 import { decodeComparison } from '../state/compare';
 
-/** The stability code's bits (planes.rs). */
-const A = 1;
-const BM = 2;
-const BP = 4;
-const EXIST = 8;
-/** a stable B± member is born or dies within the point's interval of m (a window narrower than a point) */
-const BIRTH = 16;
+/** The stability code's bits, as the core sets them (planes.rs, exported by `rototaxis schema`);
+ *  BIRTH: a stable B± member is born or dies within the point's interval of m. */
+const { a_stable: A, b_minus_stable: BM, b_plus_stable: BP, b_exist: EXIST, stable_birth: BIRTH } = CORE_SCHEMA.plane_bits;
 
 /** What a stability code means, its colour and its words (the legend lists these). */
 export const STABILITY_CLASSES: readonly { test: (c: number) => boolean; rgb: readonly [number, number, number]; text: string }[] = [
@@ -83,7 +81,7 @@ export class PlanesSection {
     root.append(h, note, box);
     const pick = (m: number, y: number) => {
       const key = this.store.get().ply === 'g' ? 'g' : 'gr';
-      this.store.set({ m: round(m), [key]: round(y) } as Partial<State>);
+      this.store.set({ m: linkPrecision(m), [key]: linkPrecision(y) } as Partial<State>);
     };
     const axes = { x: 'm', y: 'γ_R' };
     this.stability = new PhaseMapView(box, { title: 'stable circles', cell: STABILITY_STYLE, axes, onPick: pick });
@@ -160,10 +158,10 @@ export class PlanesSection {
     const keys = [JSON.stringify([this.hooks.engine(), stability]), JSON.stringify([this.hooks.engine(), fraction])];
     if (keys[0] !== this.last[0]) {
       this.stability.setReferenceWalls(0, null);
-      this.stabilityCtl.update(stability.inputs, s.plres, undefined, undefined, stability.plane);
+      this.stabilityCtl.update(stability.inputs, s.plres, { kind: 'plane', plane: stability.plane });
     }
     if (keys[1] !== this.last[1]) {
-      this.fractionCtl.update(fraction.inputs, s.plfres, undefined, undefined, fraction.plane);
+      this.fractionCtl.update(fraction.inputs, s.plfres, { kind: 'plane', plane: fraction.plane });
     }
     this.last = keys;
   }
@@ -199,8 +197,4 @@ export class PlanesSection {
       { inputs: plane(s.plfres), plane: { kind: 'fraction', axes: axes(s.plfres), grid: map.grid } },
     ];
   }
-}
-
-function round(v: number): number {
-  return Number(v.toPrecision(4));
 }

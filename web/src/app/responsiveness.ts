@@ -1,4 +1,4 @@
-// How long the main thread keeps a person waiting, measured in the page (issue #17): long tasks
+// How long the main thread keeps a person waiting, measured in the page: long tasks
 // (over 50 ms, the Long Tasks API) with their total blocking time, and the latency of each
 // interaction (Event Timing: from the input to the next paint) with the page's interaction to
 // next paint, INP, as Core Web Vitals define it (the worst interaction, or the 98th percentile

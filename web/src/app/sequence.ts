@@ -3,6 +3,7 @@
 // filled from the core, and the editor that builds a lecturer's own sequence (`seq=`).
 // PageDown / PageUp (what clickers send) and `s` come through app/lecture.ts.
 
+import { Signal } from './signal';
 import type { EngineClient } from '../engine/client';
 import { pageAddress } from './links';
 import type { AnalysisResult, Transition } from '../shared/protocol';
@@ -49,7 +50,7 @@ export class SequenceSection {
   private pendingTransitions = false;
   private editor: HTMLDialogElement | null = null;
   /** the views moved (shown or hidden): the plots refit */
-  onLayout: () => void = () => {};
+  readonly layoutChanged = new Signal<[]>();
 
   constructor(
     private readonly store: Store,
@@ -177,7 +178,7 @@ export class SequenceSection {
     if (playbar) playbar.dataset.frames = scene === null || scene.show.includes('frames') ? '1' : '0';
     this.root.replaceChildren();
     if (scene) this.build(scene);
-    this.onLayout();
+    this.layoutChanged.emit();
   }
 
   private build(scene: Scene): void {

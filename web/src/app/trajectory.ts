@@ -2,11 +2,12 @@
 // trajectory from the engine worker and played back by the player; its exports (CSV, JSON,
 // video, PNG/SVG of the frames).
 
+import { type CoarseGate, OPEN_GATE, Signal } from './signal';
 import { provenanceLink } from './links';
 import { type EngineClient, escapeRadius } from '../engine/client';
 import type { AnalysisResult } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
-import { formatNumber } from '../state/url';
+import { formatNumber, linkPrecision } from '../state/url';
 import type { Store } from '../state/store';
 import { TrajectoryBuffer } from '../trajectory/buffer';
 import { type Cloud, FrameView, type Overlay } from '../views/frames';
@@ -43,11 +44,6 @@ function $(id: string): HTMLElement {
   return e;
 }
 
-/** Four significant digits: what a drag writes into the link. */
-function round(v: number): number {
-  return Number(v.toPrecision(4));
-}
-
 export class TrajectorySection {
   readonly buffer = new TrajectoryBuffer();
   /** the comparison's trajectory (B, `cmp=`), empty when there is none */
@@ -70,14 +66,12 @@ export class TrajectorySection {
   private plotTimer: ReturnType<typeof setTimeout> | undefined;
   private plotting = 0;
   private framePending = false;
-  /** told when a trajectory is complete (the map's preview draws it) */
-  onComplete: (buffer: TrajectoryBuffer, escaped: boolean) => void = () => {};
-  /** told each analysis the theory panel shows (the lecture card names its numbers) */
-  onAnalysed: (r: AnalysisResult) => void = () => {};
-  /** heavy redraws wait until the phase diagram's coarse level is drawn (set once it exists) */
-  whenCoarseDrawn: (f: () => void) => void = (f) => f();
-  /** as whenCoarseDrawn, the newest request under a key only (the theory panel's) */
-  latestWhenCoarseDrawn: (key: string, f: () => void) => void = (_key, f) => f();
+  /** a trajectory is complete (the map's preview draws it) */
+  readonly completed = new Signal<[buffer: TrajectoryBuffer, escaped: boolean]>();
+  /** each analysis the theory panel shows (the lecture card names its numbers) */
+  readonly analysed = new Signal<[r: AnalysisResult]>();
+  /** heavy redraws wait until the phase diagram's coarse level is drawn (`waitFor`) */
+  private gate: CoarseGate = OPEN_GATE;
 
   constructor(
     private readonly store: Store,
@@ -89,8 +83,8 @@ export class TrajectorySection {
     this.rest = new FrameView($('frames'), {
       kind: 'rest',
       title: 'rest frame',
-      onPlace: (x, y) => store.set({ R0: round(Math.hypot(x, y)), th0: round(Math.atan2(y, x)) }),
-      onAim: (phi) => store.set({ ph0: round(phi) }),
+      onPlace: (x, y) => store.set({ R0: linkPrecision(Math.hypot(x, y)), th0: linkPrecision(Math.atan2(y, x)) }),
+      onAim: (phi) => store.set({ ph0: linkPrecision(phi) }),
     });
     this.rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
     this.series = new TimeSeriesView($('series'));
@@ -260,6 +254,12 @@ export class TrajectorySection {
   }
 
   /** The analysis views follow the trajectory once they exist. */
+  /** From now on heavy redraws wait for `gate` (the phase diagram, once it exists). */
+  waitFor(gate: CoarseGate): void {
+    if (this.gate !== OPEN_GATE) throw new Error('the trajectory already waits for a phase diagram');
+    this.gate = gate;
+  }
+
   follow(f: TrajectoryFollower): void {
     this.follower = f;
     f.setTrajectory(this.buffer);
@@ -360,7 +360,7 @@ export class TrajectorySection {
     this.plotTimer = undefined;
     this.plotting++;
     this.status.set('series', true);
-    this.whenCoarseDrawn(() => {
+    this.gate.afterCoarse(() => {
       const drawn = this.series.update(this.buffer, this.store.get().T, this.comparison.length > 0 ? this.comparison : null);
       void drawn.finally(() => {
         this.plotting--;
@@ -444,7 +444,7 @@ export class TrajectorySection {
         );
         this.redrawFrames();
         this.replot();
-        this.onComplete(this.buffer, escaped !== null);
+        this.completed.emit(this.buffer, escaped !== null);
         this.status.set('trajectory', false);
       },
       onError: (message) => {
@@ -462,13 +462,13 @@ export class TrajectorySection {
     this.status.set('theory', true);
     this.theory.busy();
     // the first map after a change comes first: the engine is asked once its coarse level is drawn
-    this.latestWhenCoarseDrawn('theory', () =>
+    this.gate.afterCoarseLatest('theory', () =>
       this.engine.analysis(
         this.store.get(),
         (r) => {
           this.theory.render(r, this.store.get());
           this.setOverlays(r);
-          this.onAnalysed(r);
+          this.analysed.emit(r);
           this.status.set('theory', false);
         },
         (m) => {

@@ -2,7 +2,8 @@
 // finished tiles from the cache at once, submits the rest to the scheduler and hands every tile
 // of the current generation to its view.
 
-import type { MapInputs, PlaneSpec, Rect, TileJob } from '../shared/tiles';
+import { CORE_SCHEMA } from '../shared/core-schema.generated';
+import type { AccuracySpec, MapInputs, PlaneSpec, RealizationRange, Rect, TileJob, TileWork } from '../shared/tiles';
 import { tileKey, type CachedTile, type TileCache } from './cache';
 import type { Scheduler, TileDone } from './scheduler';
 
@@ -15,7 +16,7 @@ export interface Level {
   index: number;
   tiles: Rect[];
   /** a probability map's pass: the realisations it adds to every cell */
-  realizations?: { from: number; to: number };
+  realizations?: RealizationRange;
 }
 
 export function tilesFor(res: number, tile: number): Rect[] {
@@ -28,9 +29,15 @@ export function tilesFor(res: number, tile: number): Rect[] {
   return out;
 }
 
+/** The side of a full-resolution tile of a map of `res` cells per side, as the core's table has
+ *  it (classify::mosaic::TILE_SIDES: the CLI's `--tile` defaults to the same). */
+export function tileSide(res: number): number {
+  return [...CORE_SCHEMA.map_tiles].reverse().find((t) => res >= t.from)?.tile ?? CORE_SCHEMA.map_tiles[0].tile;
+}
+
 /** The levels of a map of `res` cells per side: coarse 64² first when res is larger. */
 export function levels(res: number): Level[] {
-  const tile = res >= 256 ? 32 : 16;
+  const tile = tileSide(res);
   const full: Level = { res, index: 1, tiles: tilesFor(res, tile) };
   if (res <= COARSE) return [{ ...full, index: 0 }];
   return [{ res: COARSE, index: 0, tiles: tilesFor(COARSE, 16) }, full];
@@ -72,8 +79,49 @@ export function planeLevels(res: number, kind: PlaneSpec['kind']): Level[] {
   return res <= 8 ? [{ ...full, index: 0 }] : [{ res: 8, index: 0, tiles: tilesFor(8, 4) }, full];
 }
 
-/** A Fig. 7 map instead of a classification map (the tile job's `accuracy`). */
-export type AccuracySpec = NonNullable<TileJob['accuracy']>;
+export type { AccuracySpec };
+
+/** What a whole map computes, one kind each (its tiles' `TileWork`): a map of initial
+ *  conditions, a noisy map's probability of confinement over `realizations` realisations, a
+ *  Fig. 7 map, or a parameter plane. */
+export type MapWork =
+  | { kind: 'map' }
+  | { kind: 'probability'; realizations: number }
+  | { kind: 'accuracy'; accuracy: AccuracySpec }
+  | { kind: 'plane'; plane: PlaneSpec };
+
+/** The levels of a map of `res` cells per side. */
+function levelsOf(work: MapWork, res: number): Level[] {
+  switch (work.kind) {
+    case 'map':
+      return levels(res);
+    case 'probability':
+      return probabilityLevels(res, work.realizations);
+    // a Fig. 7 map in one level of 8² tiles
+    case 'accuracy':
+      return [{ res, index: 0, tiles: tilesFor(res, 8) }];
+    case 'plane':
+      return planeLevels(res, work.plane.kind);
+  }
+}
+
+/** What one tile of `level` computes, and the prefix of its cache key (a map's tile: none). */
+function tileWork(work: MapWork, level: Level): { work: TileWork; prefix: string } {
+  switch (work.kind) {
+    case 'map':
+      return { work, prefix: '' };
+    case 'probability': {
+      const r = level.realizations!;
+      return { work: { kind: 'probability', realizations: r }, prefix: `real|${r.from}|${r.to}|` };
+    }
+    case 'accuracy':
+      return { work, prefix: `acc|${JSON.stringify(work.accuracy)}|` };
+    case 'plane': {
+      const plane = { ...work.plane, axes: { ...work.plane.axes, nx: level.res, ny: level.res } };
+      return { work: { kind: 'plane', plane }, prefix: `plane|${JSON.stringify(plane)}|` };
+    }
+  }
+}
 
 export interface MapSink {
   /** a new map starts: clear */
@@ -109,20 +157,11 @@ export class MapController {
     return this.gen;
   }
 
-  /**
-   * A new map of `res` cells per side; with `accuracy`, a Fig. 7 map in one level of 8² tiles;
-   * with `realizations`, a noisy map's probability of confinement over that many realisations.
-   */
-  update(inputs: MapInputs, res: number, accuracy?: AccuracySpec, realizations?: number, plane?: PlaneSpec): void {
+  /** A new map of `res` cells per side: what `work` says, of `inputs`. */
+  update(inputs: MapInputs, res: number, work: MapWork = { kind: 'map' }): void {
     this.stopped = false;
     const gen = ++this.gen;
-    this.levelsNow = accuracy
-      ? [{ res, index: 0, tiles: tilesFor(res, 8) }]
-      : realizations
-        ? probabilityLevels(res, realizations)
-        : plane
-          ? planeLevels(res, plane.kind)
-          : levels(res);
+    this.levelsNow = levelsOf(work, res);
     this.outstanding.clear();
     this.done = 0;
     this.cellsComputed = 0;
@@ -133,33 +172,16 @@ export class MapController {
     const jobs: TileJob[] = [];
     for (const level of this.levelsNow) {
       const levelInputs: MapInputs = { ...inputs, grid: { ...inputs.grid, nx: level.res, ny: level.res } };
-      const levelPlane = plane && { ...plane, axes: { ...plane.axes, nx: level.res, ny: level.res } };
+      const { work: tile, prefix } = tileWork(work, level);
       for (const rect of level.tiles) {
-        const base = tileKey(this.engine(), levelInputs, rect);
-        const r = level.realizations;
-        const key = accuracy
-          ? `acc|${JSON.stringify(accuracy)}|${base}`
-          : r
-            ? `real|${r.from}|${r.to}|${base}`
-            : levelPlane
-              ? `plane|${JSON.stringify(levelPlane)}|${base}`
-              : base;
+        const key = `${prefix}${tileKey(this.engine(), levelInputs, rect)}`;
         const hit = this.cache.get(key);
         if (hit) {
           this.done++;
           this.sink.tile(level, rect, hit, true);
         } else {
           this.outstanding.set(key, { level, rect });
-          jobs.push({
-            owner: this.name,
-            gen,
-            key,
-            inputs: levelInputs,
-            rect,
-            ...(accuracy ? { accuracy } : {}),
-            ...(r ? { realizations: r } : {}),
-            ...(levelPlane ? { plane: levelPlane } : {}),
-          });
+          jobs.push({ ...tile, owner: this.name, gen, key, inputs: levelInputs, rect });
         }
       }
     }

@@ -1,4 +1,4 @@
-// A noisy map's probability of confinement (issue #15): adds up the realisations of its passes
+// A noisy map's probability of confinement: adds up the realisations of its passes
 // (probabilityLevels) per cell and hands the map view, per tile, the majority fate as the code
 // and the fraction confined as the value. The sum does not depend on the order tiles arrive in.
 

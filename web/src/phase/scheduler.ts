@@ -62,7 +62,7 @@ function failedTile(job: TileJob): TileResult {
     gen: job.gen,
     key: job.key,
     rect: job.rect,
-    codes: new Uint8Array(n).fill(job.realizations ? 0 : FAILED),
+    codes: new Uint8Array(n).fill(job.kind === 'probability' ? 0 : FAILED),
     values: new Float64Array(n),
     phis: none,
     radii: none,

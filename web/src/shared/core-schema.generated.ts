@@ -234,6 +234,16 @@ export const CORE_SCHEMA = {
     "noisy_dt": 0.025,
     "rtol": 0.0001
   },
+  "map_tiles": [
+    {
+      "from": 0,
+      "tile": 16
+    },
+    {
+      "from": 256,
+      "tile": 32
+    }
+  ],
   "outcomes": [
     {
       "code": 0,

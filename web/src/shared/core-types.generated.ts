@@ -73,9 +73,10 @@ method: MapMethod,
 rtol: number, 
 /**
  * the accuracy step in the parameters' time unit (step_limit::time_unit), capped at the
- * scheme's stability limit (`step`); the noisy maps' too
+ * scheme's stability limit (`step`); None: the maps' default for the parameters'
+ * noise, `DEFAULT_DT` or `NOISY_DT` (`dt_for`)
  */
-dt: number, 
+dt: number | null, 
 /**
  * exact shortcuts: stop a cell once its fate is certain (noise-free maps)
  */

@@ -16,7 +16,34 @@ export interface MapInputs {
   settings: ClassifySettings;
 }
 
-export interface TileJob {
+/** A Fig. 7 map: |Δ_R − 1| per cell of the (δR0/R*, δα0/π) box `bounds`. */
+export interface AccuracySpec {
+  bounds: [number, number, number, number];
+  nx: number;
+  ny: number;
+  periods: number;
+}
+
+/** Realisations `from` to `to` (at most 255) of every cell of a noisy map. */
+export interface RealizationRange {
+  from: number;
+  to: number;
+}
+
+/** What a tile computes, one kind each: a map of initial conditions (confined, escaped or
+ *  failed per cell), the probability of confinement over realisations of a noisy map, Fig. 7's
+ *  accuracy, or a block of a parameter plane. */
+export type TileWork =
+  | { kind: 'map' }
+  | { kind: 'probability'; realizations: RealizationRange }
+  | { kind: 'accuracy'; accuracy: AccuracySpec }
+  /** its points are (m, γ_R) or (m, γ) of `plane.axes`, the other parameters `inputs.params`; a
+   *  confinement plane classifies each point's map `plane.grid` with `inputs.settings` */
+  | { kind: 'plane'; plane: PlaneSpec };
+export type TileKind = TileWork['kind'];
+
+/** One tile of one map: who asked, for which generation of its inputs, what it computes. */
+export type TileJob = TileWork & {
   /** who asked (one map on the page) and for which generation of its inputs */
   owner: string;
   gen: number;
@@ -26,15 +53,7 @@ export interface TileJob {
   rect: Rect;
   /** how many times this tile was already handed to a worker that failed on it */
   attempt?: number;
-  /** a Fig. 7 tile instead of a classification tile: |Δ_R − 1| per cell of the (δR0/R*, δα0/π) box */
-  accuracy?: { bounds: [number, number, number, number]; nx: number; ny: number; periods: number };
-  /** a probability tile of a noisy map instead (issue #15): realisations `from` to `to` (at most 255) of every cell */
-  realizations?: { from: number; to: number };
-  /** a block of a parameter plane instead (issue #16): its points are (m, γ_R) or (m, γ) of
-   *  `axes`, the other parameters `inputs.params`; a confinement plane classifies each point's
-   *  map `grid` of initial conditions with `inputs.settings` (`inputs.grid` is the plane's box) */
-  plane?: PlaneSpec;
-}
+};
 
 /** A parameter plane: the stability codes (planes.rs bits) or the confined fraction per point. */
 export interface PlaneSpec {

@@ -1,4 +1,4 @@
-// The comparison (issue #16): a second parameter set B, drawn over the first. In the link it is
+// The comparison: a second parameter set B, drawn over the first. In the link it is
 // `cmp=m:0.05,gr:0.25`: the physics fields of B that differ from the defaults, in the link's own
 // notation (the rest of B is the defaults), so B stays what it was when the first set moves.
 

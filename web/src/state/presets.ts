@@ -112,7 +112,7 @@ export function presetHref(p: Pick<Preset, 'query' | 'view'>, current: State): s
   return `${encodeUrl({ ...target, ...display } as State)}#${p.view}`;
 }
 
-/** A claim of the paper that the explorer tests beyond its figures (issue #15), as a link. */
+/** A claim of the paper that the explorer tests beyond its figures, as a link. */
 export interface Claim {
   id: string;
   title: string;
@@ -141,7 +141,7 @@ export const CLAIMS: readonly Claim[] = [
   },
 ];
 
-/** Two parameter sets side by side (issue #16): the first in the frames, B (`cmp=`) over it. */
+/** Two parameter sets side by side: the first in the frames, B (`cmp=`) over it. */
 export const COMPARISONS: readonly Claim[] = [
   {
     id: 'fig5-left-right',

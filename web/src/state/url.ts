@@ -46,6 +46,12 @@ export function parseNumber(text: string): number {
   return NaN;
 }
 
+/** A value a drag, a click or a slider writes into the link: four significant digits, so the
+ *  link stays short and reads as typed. */
+export function linkPrecision(v: number): number {
+  return Number(v.toPrecision(4));
+}
+
 /** kπ/n for small k, n when v is exactly that number, else the shortest decimal. */
 export function formatNumber(v: number, angle = false): string {
   if (angle) {

@@ -36,6 +36,9 @@ export class AccuracyView implements MapSink {
   private canvas: HTMLCanvasElement;
   private svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
   private values = new Float64Array(0);
+  /** the cells' centres in δR0/R* and δα0/π, as the core computed them (its tiles') */
+  private xs = new Float64Array(0);
+  private ys = new Float64Array(0);
   private known = new Uint8Array(0);
   private n = 0;
   private half = 0.1;
@@ -78,6 +81,8 @@ export class AccuracyView implements MapSink {
     this.n = n;
     this.values = new Float64Array(n * n);
     this.known = new Uint8Array(n * n);
+    this.xs = new Float64Array(n);
+    this.ys = new Float64Array(n);
     this.canvas.width = n;
     this.canvas.height = n;
     this.canvas.getContext('2d')!.clearRect(0, 0, n, n);
@@ -114,6 +119,8 @@ export class AccuracyView implements MapSink {
   }
 
   private paint(rect: Rect, tile: CachedTile): void {
+    this.xs.set(tile.phis, rect.col0);
+    this.ys.set(tile.radii, rect.row0);
     const ctx = this.canvas.getContext('2d')!;
     const img = ctx.createImageData(rect.cols, rect.rows);
     for (let k = 0; k < rect.cols * rect.rows; k++) {
@@ -136,10 +143,10 @@ export class AccuracyView implements MapSink {
 
   /** The map as computed: n × n cells over ±half, row-major from the smallest δα0; per cell
    *  the core's code (0 a deviation, 2 failed) and value. Null until every tile is in. */
-  data(): { n: number; half: number; codes: Uint8Array; values: Float64Array } | null {
+  data(): { n: number; half: number; codes: Uint8Array; values: Float64Array; xs: Float64Array; ys: Float64Array } | null {
     if (this.n === 0 || this.total === 0 || this.done < this.total) return null;
     const codes = Uint8Array.from(this.known, (k) => (k === 2 ? FAILED : 0));
-    return { n: this.n, half: this.half, codes, values: this.values.slice() };
+    return { n: this.n, half: this.half, codes, values: this.values.slice(), xs: this.xs.slice(), ys: this.ys.slice() };
   }
 
   /** The largest deviation over the cells with a result: the paper says within 5 % inside ±10 %. */

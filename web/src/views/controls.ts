@@ -3,7 +3,7 @@
 
 import { BASIC_KEYS, DEFAULTS, FIELDS, SECTIONS, describeRange, inRange, type Field, type NumberField, type State } from '../state/schema';
 import type { Store } from '../state/store';
-import { formatNumber, parseNumber, sameValue } from '../state/url';
+import { formatNumber, linkPrecision, parseNumber, sameValue } from '../state/url';
 
 export interface Group {
   title: string;
@@ -39,8 +39,8 @@ function fromSlider(f: NumberField, s: number): number {
   const u = s / SLIDER_STEPS;
   const v = log ? min * (max / min) ** u : min + u * (max - min);
   if (f.integer) return Math.round(v);
-  // a readable value: 4 significant digits
-  return Number(v.toPrecision(4));
+  // a readable value, as the link writes it
+  return linkPrecision(v);
 }
 
 /** Fields whose value paper units fix. */
@@ -81,7 +81,7 @@ export class Controls {
     this.render(store.get());
   }
 
-  /** One control row for a field. Long on purpose: one branch per field kind (number, enum,
+  /** One control row for a field. long: one branch per field kind (number, enum,
    *  bool, list), so that a new kind of field is added in this one place. */
   private build(f: Field): HTMLElement {
     const row = document.createElement('div');

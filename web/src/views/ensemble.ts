@@ -1,4 +1,4 @@
-// The noise ensemble (issue #15): four small plots of what N noisy swimmers do — the confined
+// The noise ensemble: four small plots of what N noisy swimmers do — the confined
 // fraction against time, the MSD (linear or log–log), the orientation correlation, and P(R) at T
 // with R* and the stable circle's b marked — and a line with the mean first-passage time. Drawn
 // with D3 as the statistics stream in from the engine worker.

@@ -27,7 +27,7 @@ export interface Initial {
   phi: number;
 }
 
-/** An ensemble's swimmers, moving with the clock (issue #15): their rest-frame positions at
+/** An ensemble's swimmers, moving with the clock: their rest-frame positions at
  *  `samples` times evenly spaced on [0, tEnd], swimmer-major, x then y. */
 export interface Cloud {
   xy: Float64Array;

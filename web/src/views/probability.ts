@@ -1,4 +1,4 @@
-// The noisy probability map (issue #15): beside the noise-free phase diagram, each cell coloured
+// The noisy probability map: beside the noise-free phase diagram, each cell coloured
 // by the fraction of its K noisy realisations still confined at T, from the paper's escaping
 // yellow (0) through grey to its confined blue (1); its own p = ½ contour solid and the
 // noise-free domain walls dashed; a colour bar; CSV and JSON with every count.

@@ -71,7 +71,7 @@ export class StabilityView {
     this.root.dataset.mStar = this.transitions.map((t) => `${t.branch}:${t.m}`).join(',');
   }
 
-  /** The whole Fig. 6 figure in one Plotly call. Long on purpose: its traces, the m* lines and
+  /** The whole Fig. 6 figure in one Plotly call. long: its traces, the m* lines and
    *  their labels, and the three stacked axes share one layout and must be built together. */
   async draw(currentM: number): Promise<void> {
     if (!Number.isNaN(currentM)) this.currentM = currentM;

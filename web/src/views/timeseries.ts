@@ -284,7 +284,9 @@ export class TimeSeriesView {
     return lines;
   }
 
-  /** Draw panel k at its box's width, over the time window. */
+  /** Draw panel k at its box's width, over the time window. long: its scales, axes, traces, the
+   *  predicted circles, the hover rule and the brush share the panel's D3 selections and are
+   *  built together in one pass (splitting it is noted in the issue tracker, not done). */
   private drawPanel(k: number, type: Type): void {
     const p = PANELS[k];
     const div = this.divs[k];

@@ -1,7 +1,7 @@
 // The engine worker: owns one WASM instance, integrates trajectories in chunks (so a newer
 // request or a cancel is seen between chunks) and answers analysis requests.
 
-import { EnsembleRun, TrajectoryRun, analysis, engineVersion, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
+import { EnsembleRun, TrajectoryRun, analysis, engineVersion, finalRadius, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { failureOf } from '../shared/failure';
 import { loadCore } from './core';
 import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
@@ -57,29 +57,14 @@ function pump(job: { id: number; run: TrajectoryRun; slot: Slot }): void {
 /** The running Fig. 6 sweep: one mass per step, so a newer request is seen between masses. */
 let sweep: { id: number } | null = null;
 
-function finalRadius(req: Requests['stability'], m: number): { rT: number | null; rTFailure: string | null; escaped: boolean } {
-  const settings = {
-    model: req.model,
-    method: { kind: 'dopri5', rtol: 1e-8, atol: 1e-10, dt_max: 0.1 },
-    t_end: req.t_end,
-    samples: 2,
-    r_stop: 1e3,
-    max_steps: 5_000_000,
+/** Fig. 6's R(T) of one mass, as the core integrates it (trajectory::final_radius). */
+function finalRadiusOf(req: Requests['stability'], m: number): { rT: number | null; rTFailure: string | null; escaped: boolean } {
+  const r = JSON.parse(finalRadius(JSON.stringify({ ...req.params, m }), JSON.stringify(req.initial), req.model, req.t_end)) as {
+    r_t: number | null;
+    failure: string | null;
+    escaped: boolean;
   };
-  const run = new TrajectoryRun(JSON.stringify({ ...req.params, m }), JSON.stringify(req.initial), JSON.stringify(settings));
-  try {
-    let rows: Float64Array = new Float64Array(0);
-    while (!run.done()) {
-      const r = run.advance(Infinity, 100_000);
-      if (r.length) rows = r;
-    }
-    const escaped = run.escaped() !== undefined;
-    const failure = run.failure();
-    if (failure !== undefined) return { rT: null, rTFailure: failure, escaped };
-    return { rT: escaped ? 1e3 : rows[rows.length - 13 + 9], rTFailure: null, escaped };
-  } finally {
-    run.free();
-  }
+  return { rT: r.r_t, rTFailure: r.failure, escaped: r.escaped };
 }
 
 /** Masses sampled for a sign change of Re λ* before the root is refined. */
@@ -95,7 +80,7 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
     if (sweep !== job) return;
     const m = req.masses[k];
     const row = JSON.parse(stabilityCurve(params, new Float64Array([m])))[0] as { circles: CircleStability[] | null; error: string | null };
-    batch.push({ m, circles: row.circles ?? [], error: row.error, ...finalRadius(req, m) });
+    batch.push({ m, circles: row.circles ?? [], error: row.error, ...finalRadiusOf(req, m) });
     if (performance.now() - last > 60) {
       post({ type: 'stability', id: req.id, rows: batch, done: false, transitions: null });
       batch = [];
@@ -162,6 +147,8 @@ async function ensembleSweep(req: Requests['ensembleSweep']): Promise<void> {
   sweepJob = null;
 }
 
+/** One request of the page. long: one case per request type of shared/protocol.ts, each a few
+ *  lines, in one switch so that a new type is added in one place. */
 function handle(req: Request): void {
   switch (req.type) {
     case 'trajectory': {

@@ -1,12 +1,12 @@
 // A tile worker: one WASM instance, one tile at a time, computed in chunks so that a cancel (a
 // slider moved) is seen within one chunk.
 
-import { FractionTileRun, RealizationTileRun, TileRun, accuracyTile, engineVersion, stabilityTile } from '../../wasm/pkg/rototaxis_core.js';
+import { FractionTileRun, RealizationTileRun, TileRun, accuracyTile, engineVersion, planeBlockValues, stabilityTile } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
 import { betweenChunks, testMessage } from './tile-hooks';
 import { failureOf } from '../shared/failure';
 import type { Request, Response } from '../shared/protocol';
-import type { StepChoice, TileJob } from '../shared/tiles';
+import type { StepChoice, TileJob, TileKind } from '../shared/tiles';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -17,8 +17,8 @@ const CHUNK_STEPS = 60_000;
  * A warm-up tile at start: V8 first runs WASM in its baseline compiler and compiles the hot
  * kernel with its optimising one in the background once it has run a little, and a WASM call
  * never switches tier midway. A few milliseconds of kernel at start-up (8 × 8 cells, T = 20)
- * start that compile, so the first map after a change runs on optimised code (measured in
- * Chromium: 18 M steps/s in the first 50 ms of a cold worker, 35–49 after a warm-up).
+ * start that compile, so the first map after a change runs on optimised code (the figures:
+ * docs/performance.md).
  */
 function warmUp(): void {
   const params = { m: 0.2, mu: 1, l: 1, gamma: 0.5, gamma_r: 0.2, v0: 2, omega: 1, torque_m: 0, noise_t: 0, noise_r: 0, seed: 1 };
@@ -56,81 +56,100 @@ function yieldToInbox(): Promise<void> {
   });
 }
 
+/** A tile being computed: `run` takes about `budget` steps and says whether it is done;
+ *  `result` is then what the tile holds (TileResult); `free` releases the core's memory. */
+interface TileCompute {
+  run(budget: number): boolean;
+  result(): { codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; steps: number; step?: StepChoice | null };
+  free(): void;
+}
+
+type JobOf<K extends TileKind> = Extract<TileJob, { kind: K }>;
+const json = (v: unknown) => JSON.stringify(v);
+
+/** A computation done at once (no chunks). */
+function done(result: ReturnType<TileCompute['result']>): TileCompute {
+  return { run: () => true, result: () => result, free: () => {} };
+}
+
+/** A map tile or a probability tile: the core's TileRun or RealizationTileRun, in chunks. */
+function classification(job: JobOf<'map'> | JobOf<'probability'>): TileCompute {
+  const { params, grid, settings } = job.inputs;
+  const args = [json(params), json(grid), json(job.rect), json(settings)] as const;
+  if (job.kind === 'probability') {
+    const run = new RealizationTileRun(...args, job.realizations.from, job.realizations.to);
+    return {
+      run: (budget) => run.run(budget),
+      // the realisations counted and confined per cell (TileResult)
+      result: () => ({
+        codes: run.counted(),
+        values: Float64Array.from(run.confined()),
+        phis: run.phis(),
+        radii: run.radii(),
+        steps: run.steps(),
+        step: JSON.parse(run.step()),
+      }),
+      free: () => run.free(),
+    };
+  }
+  const run = new TileRun(...args);
+  return {
+    run: (budget) => run.run(budget),
+    result: () => ({ codes: run.codes(), values: run.values(), phis: run.phis(), radii: run.radii(), steps: run.steps(), step: JSON.parse(run.step()) }),
+    free: () => run.free(),
+  };
+}
+
+/** What computes each kind of tile. */
+const HANDLERS: { [K in TileKind]: (job: JobOf<K>) => TileCompute } = {
+  map: classification,
+  probability: classification,
+  accuracy: (job) => {
+    const { bounds, nx, ny, periods } = job.accuracy;
+    const r = job.rect;
+    const t = accuracyTile(json(job.inputs.params), ...bounds, nx, ny, r.col0, r.row0, r.cols, r.rows, periods);
+    // its cells' centres in δR0/R* (columns) and δα0/π (rows), as the core places them
+    const result = { codes: t.codes(), values: t.values(), phis: t.xs(), radii: t.ys(), steps: 0 };
+    t.free();
+    return done(result);
+  },
+  plane: (job) => {
+    // its columns' masses and its rows' γ_R (γ), as the core spaces them
+    const { axes, kind, grid } = job.plane;
+    const r = job.rect;
+    const both = planeBlockValues(json(axes), json(r));
+    const [phis, radii] = [both.slice(0, r.cols), both.slice(r.cols)];
+    const p = json(job.inputs.params);
+    if (kind === 'stability') {
+      const codes = stabilityTile(p, json(axes), json(r));
+      return done({ codes, values: new Float64Array(codes.length), phis, radii, steps: 0 });
+    }
+    const run = new FractionTileRun(p, json(axes), json(r), json(grid), json(job.inputs.settings));
+    return {
+      run: (budget) => run.run(budget),
+      result: () => {
+        const values = run.fractions();
+        // the majority: confined from one half
+        return { codes: Uint8Array.from(values, (f) => (f >= 0.5 ? 0 : 1)), values, phis, radii, steps: run.steps() };
+      },
+      free: () => run.free(),
+    };
+  },
+};
+
+function start(job: TileJob): TileCompute {
+  return (HANDLERS[job.kind] as (job: TileJob) => TileCompute)(job);
+}
+
+/** One tile: its handler run in chunks, a cancel seen between two of them. */
 async function compute({ id, job }: Queued): Promise<void> {
   const current = { id, job, cancelled: false };
   running = current;
   const t0 = performance.now();
-  let tile: TileRun | RealizationTileRun | FractionTileRun | null = null;
+  let tile: TileCompute | null = null;
   try {
-    if (job.accuracy) {
-      const a = job.accuracy;
-      const r = job.rect;
-      const t = accuracyTile(JSON.stringify(job.inputs.params), ...a.bounds, a.nx, a.ny, r.col0, r.row0, r.cols, r.rows, a.periods);
-      const codes = t.codes();
-      const values = t.values();
-      t.free();
-      const none = new Float64Array(0);
-      post(
-        {
-          type: 'tile',
-          id,
-          owner: job.owner,
-          gen: job.gen,
-          key: job.key,
-          rect: r,
-          codes,
-          values,
-          phis: none,
-          radii: none,
-          steps: 0,
-          ms: performance.now() - t0,
-        },
-        [codes.buffer, values.buffer],
-      );
-      return;
-    }
-    if (job.plane) {
-      // a block of a parameter plane: its columns' masses and its rows' γ_R (γ), as the core spaces them
-      const { axes, kind } = job.plane;
-      const r = job.rect;
-      const spaced = (lo: number, hi: number, n: number, i: number) => (n === 1 ? lo : lo + ((hi - lo) * i) / (n - 1));
-      const phis = Float64Array.from({ length: r.cols }, (_, i) => spaced(axes.m_min, axes.m_max, axes.nx, r.col0 + i));
-      const radii = Float64Array.from({ length: r.rows }, (_, j) => spaced(axes.y_min, axes.y_max, axes.ny, r.row0 + j));
-      let codes: Uint8Array;
-      let values: Float64Array;
-      let steps = 0;
-      const p = JSON.stringify(job.inputs.params);
-      if (kind === 'stability') {
-        codes = stabilityTile(p, JSON.stringify(axes), JSON.stringify(r));
-        values = new Float64Array(codes.length);
-      } else {
-        const run = new FractionTileRun(p, JSON.stringify(axes), JSON.stringify(r), JSON.stringify(job.plane.grid), JSON.stringify(job.inputs.settings));
-        tile = run;
-        while (!run.run(CHUNK_STEPS)) {
-          await yieldToInbox();
-          betweenChunks();
-          if (current.cancelled) {
-            post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
-            return;
-          }
-        }
-        values = run.fractions();
-        codes = Uint8Array.from(values, (f) => (f >= 0.5 ? 0 : 1));
-        steps = run.steps();
-      }
-      post({ type: 'tile', id, owner: job.owner, gen: job.gen, key: job.key, rect: r, codes, values, phis, radii, steps, ms: performance.now() - t0 }, [
-        codes.buffer,
-        values.buffer,
-        phis.buffer,
-        radii.buffer,
-      ]);
-      return;
-    }
-    const { params, grid, settings } = job.inputs;
-    const json = [JSON.stringify(params), JSON.stringify(grid), JSON.stringify(job.rect), JSON.stringify(settings)] as const;
-    const run = job.realizations ? new RealizationTileRun(...json, job.realizations.from, job.realizations.to) : new TileRun(...json);
-    tile = run;
-    while (!run.run(CHUNK_STEPS)) {
+    tile = start(job);
+    while (!tile.run(CHUNK_STEPS)) {
       await yieldToInbox();
       betweenChunks();
       if (current.cancelled) {
@@ -138,25 +157,13 @@ async function compute({ id, job }: Queued): Promise<void> {
         return;
       }
     }
-    // a probability tile: the realisations counted and confined per cell (TileResult)
-    const [codes, values] = run instanceof RealizationTileRun ? [run.counted(), Float64Array.from(run.confined())] : [run.codes(), run.values()];
-    const phis = run.phis();
-    const radii = run.radii();
-    const step = JSON.parse(run.step()) as StepChoice | null;
-    const done = {
-      owner: job.owner,
-      gen: job.gen,
-      key: job.key,
-      rect: job.rect,
-      codes,
-      values,
-      phis,
-      radii,
-      steps: run.steps(),
-      ms: performance.now() - t0,
-      step,
-    };
-    post({ type: 'tile', id, ...done }, [codes.buffer, values.buffer, phis.buffer, radii.buffer]);
+    const r = tile.result();
+    post({ type: 'tile', id, owner: job.owner, gen: job.gen, key: job.key, rect: job.rect, ...r, ms: performance.now() - t0 }, [
+      r.codes.buffer,
+      r.values.buffer,
+      r.phis.buffer,
+      r.radii.buffer,
+    ]);
   } catch (e) {
     post({ type: 'error', id, ...failureOf(e) });
   } finally {

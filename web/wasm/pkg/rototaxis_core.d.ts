@@ -11,6 +11,11 @@ export class AccuracyTile {
     [Symbol.dispose](): void;
     codes(): Uint8Array;
     values(): Float64Array;
+    /**
+     * The cell centres of the block's columns (δR0/R*) and rows (δα0/π).
+     */
+    xs(): Float64Array;
+    ys(): Float64Array;
 }
 
 /**
@@ -77,7 +82,7 @@ export class Portrait {
 }
 
 /**
- * A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+ * A tile of a noisy probability map: realisations `r_from..r_to` of every cell,
  * run in chunks like `TileRun`.
  */
 export class RealizationTileRun {
@@ -185,9 +190,21 @@ export function analysis(params: string, initial: string): string;
 export function engineVersion(): string;
 
 /**
+ * Fig. 6's R(T) at parameters `params` from `initial` (trajectory::final_radius), as JSON
+ * {r_t, failure, escaped}.
+ */
+export function finalRadius(params: string, initial: string, model: string, t_end: number): string;
+
+/**
  * Fig. 7 at one initial deviation, as JSON.
  */
 export function linearAccuracy(params: string, d_r0: number, d_alpha0: number, periods: number): string;
+
+/**
+ * The masses of a plane block's columns, then the γ_R (or γ) of its rows, as the core spaces
+ * them (`PlaneAxes::block_values`).
+ */
+export function planeBlockValues(axes: string, rect: string): Float64Array;
 
 /**
  * The portrait around an initial condition on an nr × na grid of the R–α plane.
@@ -207,7 +224,7 @@ export function schema(): string;
 export function stabilityCurve(params: string, masses: Float64Array | number[]): string;
 
 /**
- * A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+ * A block of the stability plane: per point the bit mask of planes.rs, row-major.
  */
 export function stabilityTile(params: string, axes: string, rect: string): Uint8Array;
 
@@ -235,6 +252,8 @@ export interface InitOutput {
     readonly accuracyTile: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number, k: number, l: number, m: number) => [number, number, number];
     readonly accuracytile_codes: (a: number) => [number, number];
     readonly accuracytile_values: (a: number) => [number, number];
+    readonly accuracytile_xs: (a: number) => [number, number];
+    readonly accuracytile_ys: (a: number) => [number, number];
     readonly analysis: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly engineVersion: () => [number, number];
     readonly ensemblerun_cloud: (a: number) => [number, number];
@@ -243,11 +262,13 @@ export interface InitOutput {
     readonly ensemblerun_stats: (a: number) => [number, number];
     readonly ensemblerun_steps: (a: number) => number;
     readonly ensemblerun_swimmersDone: (a: number) => number;
+    readonly finalRadius: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number, number];
     readonly fractiontilerun_fractions: (a: number) => [number, number];
     readonly fractiontilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number) => [number, number, number];
     readonly fractiontilerun_run: (a: number, b: number) => number;
     readonly fractiontilerun_steps: (a: number) => number;
     readonly linearAccuracy: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
+    readonly planeBlockValues: (a: number, b: number, c: number, d: number) => [number, number, number, number];
     readonly portrait: (a: number, b: number, c: number, d: number, e: number, f: number) => [number, number, number];
     readonly portrait_alphaCentres: (a: number) => [number, number];
     readonly portrait_fixedPointInvariant: (a: number) => [number, number];

@@ -39,6 +39,25 @@ export class AccuracyTile {
         wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
         return v1;
     }
+    /**
+     * The cell centres of the block's columns (δR0/R*) and rows (δα0/π).
+     * @returns {Float64Array}
+     */
+    xs() {
+        const ret = wasm.accuracytile_xs(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
+    /**
+     * @returns {Float64Array}
+     */
+    ys() {
+        const ret = wasm.accuracytile_ys(this.__wbg_ptr);
+        var v1 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+        wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+        return v1;
+    }
 }
 if (Symbol.dispose) AccuracyTile.prototype[Symbol.dispose] = AccuracyTile.prototype.free;
 
@@ -298,7 +317,7 @@ export class Portrait {
 if (Symbol.dispose) Portrait.prototype[Symbol.dispose] = Portrait.prototype.free;
 
 /**
- * A tile of a noisy probability map (issue #15): realisations `r_from..r_to` of every cell,
+ * A tile of a noisy probability map: realisations `r_from..r_to` of every cell,
  * run in chunks like `TileRun`.
  */
 export class RealizationTileRun {
@@ -742,6 +761,49 @@ export function engineVersion() {
 }
 
 /**
+ * Fig. 6's R(T) at parameters `params` from `initial` (trajectory::final_radius), as JSON
+ * {r_t, failure, escaped}.
+ * @param {string} params
+ * @param {string} initial
+ * @param {string} model
+ * @param {number} t_end
+ * @returns {string}
+ */
+export function finalRadius(params, initial, model, t_end) {
+    let deferred6_0;
+    let deferred6_1;
+    try {
+        const val4 = +t_end;
+        let ptr0, len0, ptr1, len1, ptr2, len2;
+        try {
+            ptr0 = passStringToWasm0(params, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len0 = WASM_VECTOR_LEN;
+            ptr1 = passStringToWasm0(initial, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len1 = WASM_VECTOR_LEN;
+            ptr2 = passStringToWasm0(model, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+            len2 = WASM_VECTOR_LEN;
+        } catch (e) {
+            if (ptr2) { wasm.__wbindgen_free(ptr2, len2 * 1, 1); }
+            if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+            if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+            throw e;
+        }
+        const ret = wasm.finalRadius(ptr0, len0, ptr1, len1, ptr2, len2, val4);
+        var ptr5 = ret[0];
+        var len5 = ret[1];
+        if (ret[3]) {
+            ptr5 = 0; len5 = 0;
+            throw takeFromExternrefTable0(ret[2]);
+        }
+        deferred6_0 = ptr5;
+        deferred6_1 = len5;
+        return getStringFromWasm0(ptr5, len5);
+    } finally {
+        wasm.__wbindgen_free(deferred6_0, deferred6_1, 1);
+    }
+}
+
+/**
  * Fig. 7 at one initial deviation, as JSON.
  * @param {string} params
  * @param {number} d_r0
@@ -771,6 +833,34 @@ export function linearAccuracy(params, d_r0, d_alpha0, periods) {
     } finally {
         wasm.__wbindgen_free(deferred6_0, deferred6_1, 1);
     }
+}
+
+/**
+ * The masses of a plane block's columns, then the γ_R (or γ) of its rows, as the core spaces
+ * them (`PlaneAxes::block_values`).
+ * @param {string} axes
+ * @param {string} rect
+ * @returns {Float64Array}
+ */
+export function planeBlockValues(axes, rect) {
+    let ptr0, len0, ptr1, len1;
+    try {
+        ptr0 = passStringToWasm0(axes, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len0 = WASM_VECTOR_LEN;
+        ptr1 = passStringToWasm0(rect, wasm.__wbindgen_malloc, wasm.__wbindgen_realloc);
+        len1 = WASM_VECTOR_LEN;
+    } catch (e) {
+        if (ptr1) { wasm.__wbindgen_free(ptr1, len1 * 1, 1); }
+        if (ptr0) { wasm.__wbindgen_free(ptr0, len0 * 1, 1); }
+        throw e;
+    }
+    const ret = wasm.planeBlockValues(ptr0, len0, ptr1, len1);
+    if (ret[3]) {
+        throw takeFromExternrefTable0(ret[2]);
+    }
+    var v3 = getArrayF64FromWasm0(ret[0], ret[1]).slice();
+    wasm.__wbindgen_free(ret[0], ret[1] * 8, 8);
+    return v3;
 }
 
 /**
@@ -858,7 +948,7 @@ export function stabilityCurve(params, masses) {
 }
 
 /**
- * A block of the stability plane (issue #16): per point the bit mask of planes.rs, row-major.
+ * A block of the stability plane: per point the bit mask of planes.rs, row-major.
  * @param {string} params
  * @param {string} axes
  * @param {string} rect

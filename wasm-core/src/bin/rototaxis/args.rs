@@ -1,7 +1,7 @@
 //! Command-line flags: `--name value` or `--name=value` (tokenised by lexopt), each parsed with
 //! an error that names the flag, the value and the allowed range.
 
-use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, DEFAULT_DT, DEFAULT_RTOL, NOISY_DT};
+use rototaxis_core::classify::{ClassifySettings, EarlyStop, Grid, MapMethod, DEFAULT_RTOL};
 use rototaxis_core::params::{FieldError, InitVelocity, Initial, ModelKind, Params};
 use rototaxis_core::schema::{self, IntRange};
 use rototaxis_core::trajectory::{Method, TrajectorySettings};
@@ -201,8 +201,8 @@ impl Flags {
             cutoff: self.f64("cutoff", d.cutoff)?,
             method: self.map_method()?,
             rtol: self.f64("rtol", DEFAULT_RTOL)?,
-            // a noisy map steps with stochastic Heun at NOISY_DT unless told otherwise
-            dt: self.f64("dt", if self.params()?.has_noise() { NOISY_DT } else { DEFAULT_DT })?,
+            // without --dt, the core's default for the map's noise (ClassifySettings::dt_for)
+            dt: self.raw("dt").is_some().then(|| self.f64("dt", 0.0)).transpose()?,
             early: self.early()?,
             refine: self.uint("refine", 1, schema::classify::REFINE)? as u32,
         };

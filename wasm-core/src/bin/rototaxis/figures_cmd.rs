@@ -9,9 +9,9 @@ use crate::csv_out::{js_number, table};
 use rototaxis_core::classify::{Grid, Outcome, Tile};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
-use rototaxis_core::params::{Initial, ModelKind, Params};
+use rototaxis_core::params::Params;
 use rototaxis_core::schema;
-use rototaxis_core::trajectory::{Method, Series, Simulation, TrajectorySettings, SERIES_NAMES};
+use rototaxis_core::trajectory::{self, Series, SERIES_NAMES};
 use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Value};
 
@@ -42,45 +42,6 @@ pub fn phase_diagram_csv(g: &Grid, tile: &Tile, first_cell: usize) -> String {
     table(&["phi_int", "R_int", "code", "fate", "value"], rows)
 }
 
-/// How the page's Fig. 6 sweep runs each mass's simulation for R(T) (engine.worker.ts
-/// `finalRadius`): DP5 at rtol 1e-8, the two samples 0 and T, stopped past R = 1000.
-fn final_radius_settings(model: ModelKind, t_end: f64) -> TrajectorySettings {
-    TrajectorySettings {
-        model,
-        method: Method::Dopri5 { rtol: 1e-8, atol: 1e-10, dt_max: 0.1 },
-        t_end,
-        samples: 2,
-        r_stop: Some(FINAL_RADIUS_STOP),
-        max_steps: 5_000_000,
-    }
-}
-
-/// R(T) of an escaped run: the stop radius.
-const FINAL_RADIUS_STOP: f64 = 1e3;
-
-/// R(T) from the initial condition (None and the reason when the integration failed), and
-/// whether the swimmer escaped.
-fn final_radius(
-    p: &Params,
-    ic: &Initial,
-    model: ModelKind,
-    t_end: f64,
-) -> Result<(Option<f64>, Option<String>, bool), UsageError> {
-    let s = final_radius_settings(model, t_end);
-    s.validate()?;
-    let mut sim = Simulation::new(p, ic, &s)?;
-    let mut out = Series::default();
-    while !sim.is_done() {
-        sim.advance(f64::INFINITY, u64::MAX, &mut out);
-    }
-    let escaped = sim.escaped().is_some();
-    if let Some(e) = sim.failure() {
-        return Ok((None, Some(e.to_string()), escaped));
-    }
-    let r = if escaped { FINAL_RADIUS_STOP } else { *out.columns()[9].last().unwrap_or(&f64::NAN) };
-    Ok((Some(r), None, escaped))
-}
-
 /// `rototaxis stability-curve`: Fig. 6 at the masses given, per mass every circular branch
 /// with λ* (eq. 23) and R(T) of the simulation from the initial condition.
 pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
@@ -93,7 +54,8 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
     let mut csv_rows: Vec<Vec<String>> = Vec::new();
     for &m in &masses {
         let pm = Params { m, ..p };
-        let (r_t, r_failure, escaped) = final_radius(&pm, &ic, model, t_end)?;
+        let trajectory::FinalRadius { r_t, failure: r_failure, escaped } =
+            trajectory::final_radius(&pm, &ic, model, t_end)?;
         let (circles, error) = match limit_cycles::stability(&pm) {
             Ok(list) => (list, None),
             Err(e) => (Vec::new(), Some(e.to_string())),
@@ -164,10 +126,13 @@ pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError
     let periods = f.f64("periods", 3.0)?;
     let bounds = (-half, half, -half, half);
     let tile = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, nx, ny), periods)?;
-    let x = |col: usize| bounds.0 + (bounds.1 - bounds.0) * (col as f64 + 0.5) / nx as f64;
-    let y = |row: usize| bounds.2 + (bounds.3 - bounds.2) * (row as f64 + 0.5) / ny as f64;
     let rows = (0..nx * ny).map(|k| {
-        vec![js_number(x(k % nx)), js_number(y(k / nx)), tile.codes[k].to_string(), js_number(tile.values[k])]
+        vec![
+            js_number(tile.xs[k % nx]),
+            js_number(tile.ys[k / nx]),
+            tile.codes[k].to_string(),
+            js_number(tile.values[k]),
+        ]
     });
     let csv = table(&["dR0_over_Rstar", "dalpha0_over_pi", "code", "value"], rows);
     let out = json!({

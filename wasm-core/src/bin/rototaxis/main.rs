@@ -184,11 +184,13 @@ fn reference_map(
     })
 }
 
+/// `rototaxis phase-diagram`. long: one set of flags, read once, and the three ways a map is run
+/// (the reference, realisations, tiles, each with or without a shard) share them.
 fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let p = f.params()?;
     let g = f.grid()?;
     let threads = f.uint("threads", 1, schema::run::THREADS)? as usize;
-    let tile_side = f.uint("tile", 32, schema::grid::TILE)? as u32;
+    let tile_side = f.uint("tile", mosaic::tile_side(g.nx.max(g.ny)).into(), schema::grid::TILE)? as u32;
     let png = f.string("png");
     let mut shard_of = None;
     let mut first_cell = 0;
@@ -446,7 +448,7 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         cutoff: f.f64("cutoff", 100.0)?,
         method: f.map_method()?,
         rtol: f.f64("rtol", classify::DEFAULT_RTOL)?,
-        dt: f.f64("dt", classify::DEFAULT_DT)?,
+        dt: Some(f.f64("dt", classify::DEFAULT_DT)?),
         early: f.early()?,
         refine: f.uint("refine", 1, schema::classify::REFINE)? as u32,
         ..ClassifySettings::default()
@@ -460,12 +462,12 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         v => return Err(UsageError(format!("--isa: '{v}' is not allowed: auto or baseline"))),
     }
     let start = Instant::now();
-    let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", 32, schema::grid::TILE)? as u32)?;
+    let tile = phase_diagram(&p, &g, &s, 1, f.uint("tile", mosaic::tile_side(n).into(), schema::grid::TILE)? as u32)?;
     let secs = start.elapsed().as_secs_f64();
     let cells = tile.codes.len() as f64;
     eprintln!(
         "bench: native {:?} (rtol {}, dt {}), {}-cell batches, isa={isa}, {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
-        s.method, s.rtol, s.dt, classify::LANES, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
+        s.method, s.rtol, s.dt_for(&p), classify::LANES, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
     Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
 }

@@ -1,4 +1,4 @@
-//! `rototaxis stability-map`, `fraction-map` and `merge` (issue #16): the parameter planes, and
+//! `rototaxis stability-map`, `fraction-map` and `merge`: the parameter planes, and
 //! the shards of a sweep run as array jobs joined into the JSON of one run, bit for bit.
 
 use crate::args::{Flags, UsageError};
@@ -181,7 +181,8 @@ pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
 }
 
 /// `rototaxis merge FILE…`: the shards of one run (any order) joined into its JSON. Every shard
-/// must come from the same run (all other keys equal) and the shards must cover it once.
+/// must come from the same run (all other keys equal) and the shards must cover it once. long:
+/// the checks every kind of shard shares, then one join per kind (fraction map, map, ensemble).
 pub fn merge(files: &[String]) -> Result<Value, UsageError> {
     if files.is_empty() {
         return Err(UsageError("merge: no files; usage: rototaxis merge shard-1.json shard-2.json …".into()));

@@ -56,8 +56,10 @@ function earlyName(e: ClassifySettings['early']): string {
 
 /** `rototaxis phase-diagram`: a map of initial conditions (the page's MapInputs). */
 export function phaseDiagramCommand(p: Params, g: Grid, s: ClassifySettings): string {
-  // the map's own method: the fixed-step ones (etdrk4, rk4) with the accuracy step asked for
-  const method = s.method === 'dopri5' ? [flag('method', 'dopri5'), flag('rtol', s.rtol)] : [flag('method', s.method), flag('dt', s.dt)];
+  // the map's own method: the fixed-step ones (etdrk4, rk4, auto) with the accuracy step asked
+  // for, or none: the core's default for the map's noise, as the page asks
+  const dt = s.dt === null ? [] : [flag('dt', s.dt)];
+  const method = s.method === 'dopri5' ? [flag('method', 'dopri5'), flag('rtol', s.rtol)] : [flag('method', s.method), ...dt];
   return [
     'rototaxis phase-diagram',
     ...modelFlags(s.model),

@@ -1,4 +1,4 @@
-// What a figure bundle holds (issue #16): for one of the paper's figures, every panel's data
+// What a figure bundle holds: for one of the paper's figures, every panel's data
 // as CSV and JSON with its provenance and the command line that regenerates the CSV, and the
 // figure drawn like the paper's (views/figure-sheet.ts). Built from what the page computed and
 // shows; a part still computing is a `BundleError` naming it.
@@ -52,7 +52,7 @@ export interface BundleSources {
   runs(): { main: { buffer: TrajectoryBuffer; state: State }; comparison: { buffer: TrajectoryBuffer; state: State } | null } | null;
   tomography(): PhaseExport[] | null;
   stability(): { state: State; masses: number[]; csv: string; data: { rows: unknown[]; transitions: unknown[] } } | null;
-  accuracy(): { state: State; n: number; half: number; periods: number; codes: Uint8Array; values: Float64Array } | null;
+  accuracy(): { state: State; n: number; half: number; periods: number; codes: Uint8Array; values: Float64Array; xs: Float64Array; ys: Float64Array } | null;
   portrait(): { state: State; nr: number; na: number; data: PortraitData } | null;
 }
 
@@ -295,10 +295,9 @@ function fig7(src: BundleSources): FigureContents {
   const params = coreParams(a.state);
   const x0 = -a.half;
   const x1 = a.half;
-  // the core's cell centres (overdamped::accuracy_tile), in the same arithmetic
-  const centre = (i: number) => x0 + ((x1 - x0) * (i + 0.5)) / a.n;
+  // the cells' centres as the core placed them (overdamped::cell_centre)
   const rows: string[] = ['dR0_over_Rstar,dalpha0_over_pi,code,value'];
-  for (let k = 0; k < a.n * a.n; k++) rows.push(`${centre(k % a.n)},${centre(Math.floor(k / a.n))},${a.codes[k]},${a.values[k]}`);
+  for (let k = 0; k < a.n * a.n; k++) rows.push(`${a.xs[k % a.n]},${a.ys[Math.floor(k / a.n)]},${a.codes[k]},${a.values[k]}`);
   const viridis = (v: number) => rgbOf(d3.interpolateViridis(Math.min(1, v / SCALE_MAX)));
   return {
     figure: 7,

@@ -1,0 +1,1 @@
+export function cliMarkdown(): string;

@@ -1,5 +1,6 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { defineConfig, type Plugin, type UserConfig } from 'vite';
+import { PRESETS, presetChip, presetLink } from './web/src/state/figures';
 
 // the physics core's version, carried by cache keys and exported data
 const engine = /^version = "([^"]+)"/m.exec(readFileSync(new URL('./wasm-core/Cargo.toml', import.meta.url), 'utf8'))?.[1] ?? 'unknown';
@@ -24,13 +25,43 @@ function testHooks(): Plugin {
   };
 }
 
+/** Whether `npm start` can open a browser here: a desktop (macOS, Windows, or X11/Wayland with
+ *  xdg-open on the PATH), not CI, not NO_OPEN. Elsewhere vite prints the URL alone, with no
+ *  "spawn xdg-open ENOENT" stack trace after it. */
+export function canOpenBrowser(env: NodeJS.ProcessEnv = process.env, platform: NodeJS.Platform = process.platform): boolean {
+  if (env.CI || env.NO_OPEN) return false;
+  if (platform === 'darwin' || platform === 'win32') return true;
+  const display = Boolean(env.DISPLAY || env.WAYLAND_DISPLAY);
+  const path = (env.PATH ?? '').split(':');
+  return display && path.some((dir) => dir !== '' && existsSync(`${dir}/xdg-open`));
+}
+
+/** The header's figure chips, written into index.html, so that the header has its final size at
+ *  the first paint and nothing below it moves when the script runs (no layout shift). */
+function figureChips(): Plugin {
+  const attr = (t: string) => t.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+  return {
+    name: 'rototaxis-figure-chips',
+    transformIndexHtml(html) {
+      const chips = PRESETS.map((p) => {
+        const c = presetChip(p);
+        return `<a data-preset="${p.id}" title="${attr(c.title)}" href="${attr(presetLink(p))}">${attr(c.label)}</a>`;
+      }).join('');
+      return html.replace(
+        '<nav id="presets" class="presets" aria-label="Paper figures"></nav>',
+        `<nav id="presets" class="presets" aria-label="Paper figures">${chips}</nav>`,
+      );
+    },
+  };
+}
+
 export function config(mode: string): UserConfig {
   const test = mode === 'test';
   return {
     root: 'web',
     base: './',
     publicDir: '../public',
-    plugins: test ? [testHooks()] : [],
+    plugins: test ? [testHooks(), figureChips()] : [figureChips()],
     build: {
       outDir: test ? '../dist-test' : '../dist',
       emptyOutDir: true,
@@ -39,7 +70,7 @@ export function config(mode: string): UserConfig {
     },
     worker: { format: 'es', plugins: () => (test ? [testHooks()] : []) },
     define: { ENGINE_VERSION: JSON.stringify(engine) },
-    server: { open: !process.env.CI && !process.env.NO_OPEN },
+    server: { open: canOpenBrowser() },
   };
 }
 

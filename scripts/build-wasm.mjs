@@ -91,11 +91,14 @@ function buildInto(dir, testHooks) {
   const scratch = join(core, 'target', `scalar-glue${suffix}`);
   for (const b of builds) {
     const features = testHooks ? ['--features', 'test-hooks'] : [];
-    run('cargo', ['build', '--lib', '--release', '--target', 'wasm32-unknown-unknown', '--target-dir', b.targetDir, ...features], {
+    // the test build skips link-time optimisation (Cargo.toml, profile wasm-test): same bits, a
+    // quarter of the build time
+    const profile = testHooks ? ['--profile', 'wasm-test'] : ['--release'];
+    run('cargo', ['build', '--lib', ...profile, '--target', 'wasm32-unknown-unknown', '--target-dir', b.targetDir, ...features], {
       cwd: core,
       env: { ...process.env, RUSTFLAGS: undefined, CARGO_ENCODED_RUSTFLAGS: b.rustflags },
     });
-    const wasm = join(b.targetDir, 'wasm32-unknown-unknown', 'release', 'rototaxis_core.wasm');
+    const wasm = join(b.targetDir, 'wasm32-unknown-unknown', testHooks ? 'wasm-test' : 'release', 'rototaxis_core.wasm');
     if (!existsSync(wasm)) throw new Error(`missing ${wasm}`);
     const out = b.name === 'simd128' ? dir : scratch;
     mkdirSync(out, { recursive: true });

@@ -92,7 +92,12 @@ describe('a long run (T = 5000, 100,001 samples)', () => {
   });
 });
 
-describe('a run of T = 10⁶ (400,001 samples)', () => {
+/** The soak run's T: 4·10⁵ in `npm test`, 10⁶ in `npm run fuzz`; either way the page keeps its
+ *  most samples, 400,001 (engine/client.ts), so the buffer thins as far. */
+const SOAK_T = Number(process.env.SOAK_T ?? 4e5);
+const SOAK_SAMPLES = Math.min(400_001, Math.ceil(SOAK_T * 20) + 1);
+
+describe(`a run of T = ${SOAK_T} (${SOAK_SAMPLES} samples)`, () => {
   it('keeps its memory bounded to the end: the buffer thins, the heap does not grow with t', async () => {
     // a browser of its own: a renderer that earlier tests' pages shared would lend them its heap
     const browser = await launch();
@@ -100,7 +105,7 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     const seen = watch(page);
     await installHeapProbe(page);
     const t0 = Date.now();
-    await page.goto(`${env.url}?v=1&T=1000000&m=0.15&map=0&portrait=0&play=0`);
+    await page.goto(`${env.url}?v=1&T=${SOAK_T}&m=0.15&map=0&portrait=0&play=0`);
     const snapshot = () =>
       page.evaluate(() => ({
         heap: heapAfterGc(),
@@ -125,9 +130,9 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     await waitIdle(page, 170_000);
     expect(await progress.isVisible()).toBe(false);
     const end = await snapshot();
-    expect(end.t).toBe(1e6);
+    expect(end.t).toBe(SOAK_T);
     expect(end.points).toBeLessThanOrEqual(40_000);
-    expect(end.decimation).toBeGreaterThanOrEqual(10);
+    expect(end.decimation).toBeGreaterThanOrEqual(Math.floor(SOAK_SAMPLES / 40_000));
     // five times the samples of `early` have streamed in; kept, they would add > 40 MB
     expect(
       end.heap - early.heap,
@@ -135,7 +140,7 @@ describe('a run of T = 10⁶ (400,001 samples)', () => {
     ).toBeLessThan(10e6);
     expect(seen.consoleErrors).toEqual([]);
     console.log(
-      `T = 10⁶ run: ${((Date.now() - t0) / 1000).toFixed(0)} s; at t ≈ ${early.t.toFixed(0)} ${early.points} samples kept, JS heap after GC ${(early.heap / 1e6).toFixed(1)} MB; at t = 10⁶ ${end.points} samples (decimation ${end.decimation}), JS heap after GC ${(end.heap / 1e6).toFixed(1)} MB`,
+      `T = ${SOAK_T} run: ${((Date.now() - t0) / 1000).toFixed(0)} s; at t ≈ ${early.t.toFixed(0)} ${early.points} samples kept, JS heap after GC ${(early.heap / 1e6).toFixed(1)} MB; at t = ${SOAK_T} ${end.points} samples (decimation ${end.decimation}), JS heap after GC ${(end.heap / 1e6).toFixed(1)} MB`,
     );
     await browser.close();
   }, 200_000);

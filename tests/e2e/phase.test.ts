@@ -98,8 +98,12 @@ describe('a light, stiff swimmer (issue #29)', () => {
     const confined = Number(await page.getAttribute('#phasemap', 'data-confined'));
     expect(confined).toBeCloseTo(ref.confined_fraction, 12);
     expect(confined).toBeGreaterThan(0.9);
-    // the caption, on screen under the map, states the step the core took
+    // the caption under the map states, one tap away, the step the core took; the default view
+    // shows no engine jargon
     const caption = page.locator('#phasemap .map-integration');
+    expect(await caption.isVisible()).toBe(false);
+    expect(await page.locator('#phasemap .map-status').textContent()).toBe('how this map was computed');
+    await page.click('#phasemap .map-status');
     expect(await caption.isVisible()).toBe(true);
     const used = ref.settings.integration.used as number;
     expect(await caption.textContent()).toBe(`ETDRK4, dt = ${Number(used.toPrecision(3))} (0.09 in units of the fastest turning rate)`);

@@ -109,6 +109,8 @@ describe('the lecture sequence', () => {
     expect(await page.locator('.scene-next').isDisabled()).toBe(true);
     await page.keyboard.press('PageDown');
     expect((await card(page)).count).toBe('Scene 7 of 7');
+    // and the notice says it is the end, not "Next scene"
+    await page.waitForFunction(() => document.querySelector('.toast')?.textContent?.includes('The last scene (7 of 7)'));
     await page.keyboard.press('PageUp');
     await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
     await page.click('.scene-prev');
@@ -116,6 +118,33 @@ describe('the lecture sequence', () => {
     await page.click('.scene-next');
     await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
     await waitIdle(page, 60_000);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('plays a scene opened in the middle as it plays when reached from scene 1, and says where the sequence ends', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
+    const seen = watch(page);
+    // scene 6 holds play=0 (the stability sweep); scene 5 and the ones before play
+    await page.goto(`${env.url}?scene=6&pres=1`);
+    await waitIdle(page, 60_000);
+    for (const n of [5, 4]) {
+      await page.keyboard.press('PageUp');
+      await page.waitForFunction((k) => document.querySelector('.scene-count')?.textContent === `Scene ${k} of 7`, n);
+      await waitIdle(page, 60_000);
+      const playing = SCENES[n - 1].show.includes('frames');
+      if (playing) await page.waitForSelector('#play[aria-pressed="true"]');
+    }
+    await page.goto(`${env.url}?scene=1&pres=1`);
+    await waitIdle(page, 60_000);
+    await page.keyboard.press('PageUp');
+    await page.waitForFunction(() => document.querySelector('.toast')?.textContent?.includes('The first scene (1 of 7)'));
+    expect((await card(page)).count).toBe('Scene 1 of 7');
+    // opening the scenes without frames directly logs no error
+    for (const n of [5, 6]) {
+      await page.goto(`${env.url}?scene=${n}&pres=1`);
+      await waitIdle(page, 60_000);
+    }
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
   });
@@ -158,9 +187,14 @@ describe('the lecture sequence', () => {
     const page = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
     await page.goto(`${env.url}?scene=4&pres=1`);
     await waitIdle(page, 60_000);
+    expect((await card(page)).text).toMatch(/locks onto a circle of radius b = /);
     await page.click('.scene-do');
     await waitIdle(page, 60_000);
     await page.waitForFunction(() => new URL(location.href).searchParams.get('m') === '0.05');
+    // below m* the card says what the frames show: no circle is stable, no radius b is named
+    const below = (await card(page)).text;
+    expect(below).toContain('At m = 0.05 no circle is stable');
+    expect(below).not.toMatch(/locks onto a circle of radius/);
     const link = page.url();
     expect(new URL(link).search).toBe('?v=1&scene=4&m=0.05&pres=1');
     const again = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });

@@ -90,6 +90,7 @@ buildGallery($('presets'), $('gallery'), store);
 const sequence = new SequenceSection(store, engine, status);
 trajectory.analysed.connect((r) => sequence.setAnalysis(r));
 sequence.layoutChanged.connect(() => trajectory.relayout());
+sequence.sceneOpened.connect((scene) => (scene.play ? trajectory.player.play() : trajectory.player.pause()));
 new Lecture(store, trajectory.player, trajectory.stepSize, sequence, (busy) => status.set('key', busy));
 await nextTask();
 
@@ -165,7 +166,7 @@ await nextTask();
 // a first visit says what the page shows and what its symbols mean (not on a projector or in an embed)
 {
   const s = store.get();
-  showWelcome(document.querySelector('.views')!, s.pres || s.embed || s.scene > 0 || s.ui === 'none');
+  showWelcome($('frames'), s.pres || s.embed || s.scene > 0 || s.ui === 'none');
 }
 
 // ---- start ----

@@ -2,14 +2,12 @@
 // links carry the current display fields, so a lecturer in presentation mode and the projector
 // theme stays in them: they are rewritten whenever one changes.
 
-import { CLAIMS, COMPARISONS, PRESETS, presetHref } from '../state/presets';
+import { CLAIMS, COMPARISONS, keyName, PRESETS, presetChip, presetHref } from '../state/presets';
 import { keysOf } from '../state/schema';
 import type { Store } from '../state/store';
 
 /** The key that opens a preset, as the help and the captions name it. */
-export function keyName(hotkey: string): string {
-  return hotkey === 'l' ? 'L' : hotkey;
-}
+export { keyName };
 
 /** A gallery entry: its link (returned, for the caller to mark and point) and its caption. */
 function item(list: Element | null, title: string, caption: string): HTMLAnchorElement {
@@ -24,15 +22,44 @@ function item(list: Element | null, title: string, caption: string): HTMLAnchorE
   return link;
 }
 
+/** On a phone the header's figure links are behind one button (style.css): it opens and closes
+ *  them, Esc and a chosen link close them. */
+function figuresMenu(nav: HTMLElement): void {
+  const button = document.getElementById('figures-button');
+  const top = nav.closest<HTMLElement>('.top');
+  if (!button || !top) return;
+  const set = (open: boolean) => {
+    top.classList.toggle('figures-open', open);
+    button.setAttribute('aria-expanded', String(open));
+  };
+  button.addEventListener('click', () => set(!top.classList.contains('figures-open')));
+  nav.addEventListener('click', (e) => {
+    if ((e.target as HTMLElement).closest('a')) set(false);
+  });
+  top.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && top.classList.contains('figures-open')) {
+      set(false);
+      button.focus();
+    }
+  });
+}
+
 export function buildGallery(header: HTMLElement, gallery: HTMLElement, store: Store): void {
+  figuresMenu(header);
   const list = gallery.querySelector('ul');
   const links: { a: HTMLAnchorElement; preset: { query: string; view: string } }[] = [];
   for (const p of PRESETS) {
-    const a = document.createElement('a');
-    a.textContent = `Fig. ${p.figure}${p.id.endsWith('left') ? ' L' : p.id.endsWith('right') ? ' R' : ''}`;
-    a.title = `${p.title}: ${p.caption} (key ${keyName(p.hotkey)})`;
-    a.dataset.preset = p.id;
-    header.appendChild(a);
+    // the build wrote the chip into index.html (its size is there at the first paint); a page
+    // served without the build (vite dev) gets it here
+    let a = header.querySelector<HTMLAnchorElement>(`a[data-preset="${p.id}"]`);
+    if (!a) {
+      a = document.createElement('a');
+      const chip = presetChip(p);
+      a.textContent = chip.label;
+      a.title = chip.title;
+      a.dataset.preset = p.id;
+      header.appendChild(a);
+    }
     const link = item(list, p.title, ` ${p.caption} Tests ${p.equation}. (key ${keyName(p.hotkey)})`);
     link.dataset.preset = p.id;
     links.push({ a, preset: p }, { a: link, preset: p });

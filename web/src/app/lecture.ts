@@ -247,7 +247,16 @@ export class Lecture {
         // outside a sequence the keys scroll the page, as everywhere
         if (!this.sequence.active) return;
         const next = e.key === 'PageDown';
-        this.afterPaint(next ? 'Next scene' : 'Previous scene', () => {
+        // at either end the notice says so, and nothing changes
+        const n = this.store.get().scene;
+        const notice = next
+          ? n >= this.sequence.count
+            ? `The last scene (${n} of ${this.sequence.count}) · PageUp goes back`
+            : 'Next scene'
+          : n <= 1
+            ? `The first scene (1 of ${this.sequence.count}) · PageDown goes on`
+            : 'Previous scene';
+        this.afterPaint(notice, () => {
           if (!this.sequence.active) return;
           if (next) this.sequence.next();
           else this.sequence.previous();

@@ -47,10 +47,14 @@ export class SequenceSection {
   readonly root: HTMLElement;
   private scenes: Scene[] = [];
   private numbers: Partial<CoreNumbers> = {};
+  /** a circle is stable at the analysed parameters (null: not analysed yet) */
+  private locked: boolean | null = null;
   private pendingTransitions = false;
   private editor: HTMLDialogElement | null = null;
   /** the views moved (shown or hidden): the plots refit */
   readonly layoutChanged = new Signal<[]>();
+  /** a scene was opened: its state (a scene that plays on load plays) */
+  readonly sceneOpened = new Signal<[scene: State]>();
 
   constructor(
     private readonly store: Store,
@@ -93,6 +97,13 @@ export class SequenceSection {
     for (const f of FIELDS) if (f.category === 'physics' || f.category === 'view') patch[f.key] = base[f.key];
     this.store.set(patch as Partial<State>);
     window.scrollTo({ top: 0, behavior: 'instant' });
+    // a scene plays as its link does, however it was reached (from scene 1 or a link to scene 6)
+    this.sceneOpened.emit(base);
+  }
+
+  /** The scenes of the sequence on screen. */
+  get count(): number {
+    return this.scenes.length;
   }
 
   next(): void {
@@ -114,6 +125,7 @@ export class SequenceSection {
   setAnalysis(r: AnalysisResult): void {
     const stable = r.circles.find((c) => c.stable === true) ?? r.circles.find((c) => c.branch === 'B+') ?? null;
     this.numbers = { ...this.numbers, 'R*': r.overdamped.r_star, kappa0: r.overdamped.kappa0, b: stable?.b ?? null };
+    this.locked = r.circles.some((c) => c.stable === true);
     if (this.active) this.fill();
   }
 
@@ -229,7 +241,8 @@ export class SequenceSection {
       if (e) e.textContent = this.filled(text);
     };
     set('.scene-title', scene.title);
-    set('.scene-text', scene.text);
+    // a card that names the circle says so only while one is stable
+    set('.scene-text', scene.unlocked && this.locked === false ? scene.unlocked : scene.text);
     set('.scene-equation', scene.equation);
     set('.scene-try-text', scene.tryThis);
     this.root.querySelector('.scene-equation')?.toggleAttribute('hidden', scene.equation === '');

@@ -5,7 +5,7 @@
 const REMEMBER = 'rototaxis.welcomed';
 
 export const FIRST_LINE =
-  'A self-propelled dumbbell swims through a rotating fluid: watch it in the rest frame and the rotating frame. Try a figure of the paper above, drag the swimmer’s green ring to start it elsewhere, or click a cell of the phase diagram.';
+  'A swimmer in a rotating fluid, shown in the rest frame and the rotating frame. Drag its green ring to start it elsewhere, or pick a figure of the paper.';
 
 const NS = 'http://www.w3.org/2000/svg';
 
@@ -70,8 +70,10 @@ export function symbolLegend(): HTMLElement {
   return dl;
 }
 
-/** The first-visit card above the views, unless it was closed before or the page is on show. */
-export function showWelcome(views: HTMLElement, quiet: boolean): void {
+/** The first-visit line over the top of the frames, with the legend folded, unless it was closed
+ *  before or the page is on show. It lies over the frames rather than above them, so that it
+ *  moves nothing when it appears (no layout shift) and the swimmer stays on the first screen. */
+export function showWelcome(frames: HTMLElement, quiet: boolean): void {
   let seen = false;
   try {
     seen = localStorage.getItem(REMEMBER) === '1';
@@ -86,7 +88,10 @@ export function showWelcome(views: HTMLElement, quiet: boolean): void {
   const line = document.createElement('p');
   line.className = 'welcome-line';
   line.textContent = FIRST_LINE;
-  const title = document.createElement('h2');
+  // the legend one tap away: the first screen keeps the swimmer in view
+  const legend = document.createElement('details');
+  legend.className = 'welcome-legend';
+  const title = document.createElement('summary');
   title.textContent = 'What the frames show';
   const close = document.createElement('button');
   close.type = 'button';
@@ -101,6 +106,7 @@ export function showWelcome(views: HTMLElement, quiet: boolean): void {
   const note = document.createElement('p');
   note.className = 'welcome-note';
   note.textContent = 'The legend stays in the help: press ? or the ? button.';
-  card.append(line, title, symbolLegend(), note, close);
-  views.prepend(card);
+  legend.append(title, symbolLegend(), note);
+  card.append(line, legend, close);
+  frames.prepend(card);
 }

@@ -15,6 +15,9 @@ export type SceneBlock = (typeof SCENE_BLOCKS)[number];
 export interface Scene {
   title: string;
   text: string;
+  /** the text while no circle is stable at the current parameters, for a card whose `text`
+   *  names the circle the swimmer locks onto: a card says only what holds for what is shown */
+  unlocked?: string;
   equation: string;
   tryThis: string;
   /** fields the "Do it" button sets, as a query ("Dr=0"); empty: no button */
@@ -65,6 +68,8 @@ export const SCENES: readonly Scene[] = [
   {
     title: 'With inertia: lock on or escape',
     text: 'Give the swimmer a mass m. Above m* = {m*} it locks onto a circle of radius b = {b}: the phases lock and the torque becomes constant. Lighter swimmers stay on epicycles.',
+    unlocked:
+      'At m = {m} no circle is stable (the circle is stable from m* = {m*} on): the phases do not lock and the torque keeps oscillating, so the swimmer stays on epicycles or escapes.',
     equation: 'eq. (22): b = γv0 / √(m²ω0⁴ + γ²(ω − ω0)²)',
     tryThis: 'Make the swimmer lighter, m = {try:m} (below m*): the circle is unstable and the orbit stays epicyclic, as in Fig. 5 left.',
     tryQuery: 'm=0.05',

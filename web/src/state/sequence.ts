@@ -16,6 +16,7 @@ export const MAX_SCENES = (FIELD_BY_KEY.get('scene') as NumberField).max;
 const LIMITS: Readonly<Record<Exclude<keyof Scene, 'show'>, number>> = {
   title: 120,
   text: 600,
+  unlocked: 600,
   equation: 160,
   tryThis: 300,
   tryQuery: 400,
@@ -64,6 +65,8 @@ function sceneOf(item: unknown): Scene | string {
   const o = item as Record<string, unknown>;
   const scene = {} as Record<keyof typeof LIMITS, string>;
   for (const [key, max] of Object.entries(LIMITS) as [keyof typeof LIMITS, number][]) {
+    // a text for another regime is there only when a scene has one
+    if (key === 'unlocked' && o[key] === undefined) continue;
     const v = o[key] ?? (key === 'title' || key === 'query' ? undefined : '');
     if (typeof v !== 'string') return `${key} must be text`;
     if (v.length > max) return `${key} is longer than ${max} characters`;

@@ -263,6 +263,8 @@ export class FrameView {
     const cx = this.x(0);
     const cy = this.y(0);
     const k = this.x(1) - this.x(0);
+    // a hidden frame (a scene without it) has no width: nothing to lay out, and no negative radius
+    if (!(k > 0)) return;
     const extent = this.extent * 1.02;
     const M = this.margin;
     // their labels are measured (a layout read): not in every frame of the animation, only when

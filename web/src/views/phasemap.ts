@@ -56,6 +56,10 @@ export class PhaseMapView implements MapSink {
   private svg: d3.Selection<SVGSVGElement, unknown, null, undefined>;
   private readout: HTMLElement;
   private progressText: HTMLElement;
+  /** what the default view shows of the computation: a short status; the engine's account
+   *  (tiles, cells/s, kernel, scheme and step) is one tap away, in `details` */
+  private status: HTMLElement;
+  private warning: HTMLElement;
   private image: ImageData | null = null;
   private res = 0;
   /** codes and values per level; the finest known one answers the hover */
@@ -140,7 +144,15 @@ export class PhaseMapView implements MapSink {
     this.failedNote.hidden = true;
     this.readout = document.createElement('span');
     this.readout.className = 'map-readout';
-    caption.append(this.progressText, this.integration, this.failedNote, this.readout);
+    this.warning = document.createElement('span');
+    this.warning.className = 'map-warning';
+    this.warning.hidden = true;
+    const details = document.createElement('details');
+    details.className = 'map-details';
+    this.status = document.createElement('summary');
+    this.status.className = 'map-status';
+    details.append(this.status, this.progressText, this.integration);
+    caption.append(this.warning, this.failedNote, details, this.readout);
     this.root.appendChild(caption);
     plot.addEventListener('pointermove', (e) => this.hover(e));
     plot.addEventListener('pointerleave', () => (this.readout.textContent = ''));
@@ -318,6 +330,11 @@ export class PhaseMapView implements MapSink {
     const [done, total, cellsPerSecond] = this.lastProgress;
     const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
     this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
+    this.status.textContent = total > 0 && done < total ? `computing: ${done} of ${total} tiles` : 'how this map was computed';
+    // an approximate map says so in the default view, not only in the details
+    const approximate = this.mode.includes('APPROXIMATE');
+    this.warning.hidden = !approximate;
+    this.warning.textContent = approximate ? this.mode.slice(this.mode.indexOf('APPROXIMATE')) : '';
     this.root.dataset.mode = this.mode;
     this.root.dataset.tilesDone = String(done);
     this.root.dataset.tilesTotal = String(total);

@@ -70,7 +70,11 @@ export class TheoryPanel {
         tr.dataset.branch = c.branch;
         tr.dataset.b = String(c.b);
         tr.dataset.stable = String(c.stable);
-        const cells = [c.branch, fmt(c.b), fmt(c.omega0), fmt(c.delta), fmt(c.lambda_star?.re), fmt(c.lambda_star?.im)];
+        // a real eigenvalue's imaginary part is a rounding error (−1.1e-16): written as the 0 it is
+        const im = c.lambda_star && Math.abs(c.lambda_star.im) <= 1e-12 * Math.max(1, Math.abs(c.lambda_star.re)) ? 0 : c.lambda_star?.im;
+        // so is a frequency ω0 of 1e-16 (B− at ω0 = 0, Fig. 2)
+        const omega0 = Math.abs(c.omega0) < 1e-12 ? 0 : c.omega0;
+        const cells = [c.branch, fmt(c.b), fmt(omega0), fmt(c.delta), fmt(c.lambda_star?.re), fmt(im)];
         for (const v of cells) tr.appendChild(el('td', v));
         const verdict = c.failure !== null ? 'failed' : c.stable === null ? 'unknown' : c.stable ? 'stable' : 'unstable';
         const cell = el('td', verdict, `verdict ${verdict}`);

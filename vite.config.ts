@@ -1,6 +1,6 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { defineConfig, type Plugin, type UserConfig } from 'vite';
-import { PRESETS, presetChip, presetLink } from './web/src/state/figures';
+import { PRESETS, presetChip, presetLink } from './web/src/state/figures.ts';
 
 // the physics core's version, carried by cache keys and exported data
 const engine = /^version = "([^"]+)"/m.exec(readFileSync(new URL('./wasm-core/Cargo.toml', import.meta.url), 'utf8'))?.[1] ?? 'unknown';

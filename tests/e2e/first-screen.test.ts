@@ -117,4 +117,33 @@ describe('the first screen', () => {
       await context.close();
     });
   }
+
+  it('laptop 1366×900: no view lies over another anywhere down the page, the parameter planes on', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
+    const seen = watch(page);
+    await page.goto(`${env.url}?v=1&plane=1`);
+    await waitIdle(page, 60_000);
+    const height = await page.evaluate(() => document.documentElement.scrollHeight);
+    for (let y = 0; y < height; y += 450) {
+      await page.evaluate((top) => window.scrollTo(0, top), y);
+      // the boxes as the person sees them at this scroll: any two views that share area
+      const overlaps = await page.evaluate(() => {
+        const blocks = [...document.querySelectorAll('.views > *')].filter((e) => e.getClientRects().length > 0 && !e.classList.contains('welcome'));
+        const out: string[] = [];
+        for (const [i, a] of blocks.entries()) {
+          for (const b of blocks.slice(i + 1)) {
+            const p = a.getBoundingClientRect();
+            const q = b.getBoundingClientRect();
+            const w = Math.min(p.right, q.right) - Math.max(p.left, q.left);
+            const h = Math.min(p.bottom, q.bottom) - Math.max(p.top, q.top);
+            if (w > 1 && h > 1) out.push(`${a.id || a.className} × ${b.id || b.className}: ${Math.round(w)}×${Math.round(h)}`);
+          }
+        }
+        return out;
+      });
+      expect(overlaps, `scrolled to ${y}`).toEqual([]);
+    }
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
 });

@@ -9,13 +9,14 @@ import { SCENES } from '../../web/src/state/scenes';
 import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle, watch } from './browser';
 import { legibility } from './legibility';
+import { slideBoxes } from './slide';
 
 const env = useEnvironment();
 
 /** The element of each view a scene may show, and what it shows once it is complete. */
 const VIEW_OF: Record<string, string> = {
   frames: '.frame-rest[data-points]:not([data-points="0"])',
-  series: '#series .series-plot',
+  series: '#series',
   theory: '#theory',
   map: '#phasemap[data-state="idle"][data-tiles-done]',
   portrait: '.portrait[data-state="idle"][data-levels]',
@@ -63,65 +64,87 @@ async function placed(page: Page, sel: string): Promise<{ displayed: boolean; to
 const sig4 = (v: number) => String(Number(v.toPrecision(4)));
 
 describe('the lecture sequence', () => {
-  it('moves through the seven scenes with PageDown, each on screen with its views, pres and theme kept', async () => {
-    const page = await env.browser.newPage({ viewport: { width: 1920, height: 1080 } });
-    const seen = watch(page);
-    await page.goto(`${env.url}?scene=1&pres=1&theme=projector`);
-    for (let n = 1; n <= SCENES.length; n++) {
-      if (n > 1) await page.keyboard.press('PageDown');
-      await page.waitForFunction((k) => document.querySelector('.scene-count')?.textContent === `Scene ${k} of 7`, n);
-      await waitIdle(page, 60_000);
-      const c = await card(page);
-      expect(c.title).toBe(SCENES[n - 1].title);
-      // every number is filled in: nothing pending, no token left
-      expect(c.all).not.toMatch(/[{}]|…/);
-      const { shown, hidden } = viewsOf(n);
-      for (const v of shown) {
-        await page.waitForSelector(VIEW_OF[v], { state: 'attached' });
-        const p = await placed(page, VIEW_OF[v]);
-        expect(p.displayed, `scene ${n}: ${v}`).toBe(true);
-        // on the one screen: its top is inside the window
-        expect(p.top, `scene ${n}: ${v} top`).toBeGreaterThanOrEqual(0);
-        expect(p.top, `scene ${n}: ${v} top`).toBeLessThan(1080 * 0.75);
-      }
-      for (const v of hidden) expect((await placed(page, VIEW_OF[v].split('[')[0])).displayed, `scene ${n}: ${v} hidden`).toBe(false);
-      // the card is on screen, beside the views, and in large type
-      const box = (await page.locator('#scene').boundingBox())!;
-      expect(box.x + box.width).toBeLessThan(1920 * 0.3);
-      expect(box.y + box.height).toBeLessThanOrEqual(1080);
-      const sizes = await page.evaluate(() => ({
-        title: parseFloat(getComputedStyle(document.querySelector('.scene-title')!).fontSize),
-        text: parseFloat(getComputedStyle(document.querySelector('.scene-text')!).fontSize),
-      }));
-      expect(sizes.title).toBeGreaterThanOrEqual(26);
-      expect(sizes.text).toBeGreaterThanOrEqual(22);
-      const q = new URL(page.url()).searchParams;
-      expect([q.get('scene'), q.get('pres'), q.get('theme')]).toEqual([String(n), '1', 'projector']);
-      // read from the back row: every tick and title large, nothing clipped or overprinted
-      const read = await legibility(page);
-      expect(read.smallestTick, `scene ${n}: ticks`).toBeGreaterThanOrEqual(22);
-      expect(read.smallestTitle, `scene ${n}: titles`).toBeGreaterThanOrEqual(26);
-      expect(read.clipped, `scene ${n}: clipped`).toEqual([]);
-      expect(read.overprinted, `scene ${n}: overprinted`).toEqual([]);
-      await page.screenshot({ path: `test-results/scene-${n}.png` });
-    }
-    // past the end nothing moves; PageUp goes back
-    expect(await page.locator('.scene-next').isDisabled()).toBe(true);
-    await page.keyboard.press('PageDown');
-    expect((await card(page)).count).toBe('Scene 7 of 7');
-    // and the notice says it is the end, not "Next scene"
-    await page.waitForFunction(() => document.querySelector('.toast')?.textContent?.includes('The last scene (7 of 7)'));
-    await page.keyboard.press('PageUp');
-    await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
-    await page.click('.scene-prev');
-    await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 5 of 7');
-    await page.click('.scene-next');
-    await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
-    await waitIdle(page, 60_000);
-    expect(seen.consoleErrors).toEqual([]);
-    await page.close();
-  });
+  // a slide at a projector's three sizes; the type scales with the height (22 px at 1080p)
+  for (const [width, height] of [
+    [1920, 1080],
+    [1366, 768],
+    [1280, 720],
+  ] as const) {
+    it(`at ${width}×${height}: moves through the seven scenes with PageDown, each a slide with its views, pres and theme kept`, async () => {
+      await walk(width, height);
+    });
+  }
+});
 
+/** Move through the sequence as a lecturer does, and measure each scene as the hall sees it. */
+async function walk(width: number, height: number): Promise<void> {
+  const scale = height / 1080;
+  const page = await env.browser.newPage({ viewport: { width, height } });
+  const seen = watch(page);
+  await page.goto(`${env.url}?scene=1&pres=1&theme=projector`);
+  for (let n = 1; n <= SCENES.length; n++) {
+    if (n > 1) await page.keyboard.press('PageDown');
+    await page.waitForFunction((k) => document.querySelector('.scene-count')?.textContent === `Scene ${k} of 7`, n);
+    await waitIdle(page, 60_000);
+    const c = await card(page);
+    expect(c.title).toBe(SCENES[n - 1].title);
+    // every number is filled in: nothing pending, no token left
+    expect(c.all).not.toMatch(/[{}]|…/);
+    const { shown, hidden } = viewsOf(n);
+    for (const v of shown) {
+      await page.waitForSelector(VIEW_OF[v], { state: 'attached' });
+      const p = await placed(page, VIEW_OF[v]);
+      expect(p.displayed, `scene ${n}: ${v}`).toBe(true);
+      // on the one screen: its top is inside the window
+      expect(p.top, `scene ${n}: ${v} top`).toBeGreaterThanOrEqual(0);
+      expect(p.top, `scene ${n}: ${v} top`).toBeLessThan(height * 0.75);
+    }
+    for (const v of hidden) expect((await placed(page, VIEW_OF[v].split('[')[0])).displayed, `scene ${n}: ${v} hidden`).toBe(false);
+    // the card is on screen, beside the views, and in large type
+    const box = (await page.locator('#scene').boundingBox())!;
+    expect(box.x + box.width).toBeLessThan(width * 0.3);
+    expect(box.y + box.height).toBeLessThanOrEqual(height);
+    const sizes = await page.evaluate(() => ({
+      title: parseFloat(getComputedStyle(document.querySelector('.scene-title')!).fontSize),
+      text: parseFloat(getComputedStyle(document.querySelector('.scene-text')!).fontSize),
+    }));
+    expect(sizes.title).toBeGreaterThanOrEqual(26 * scale - 0.01);
+    expect(sizes.text).toBeGreaterThanOrEqual(22 * scale - 0.01);
+    const q = new URL(page.url()).searchParams;
+    expect([q.get('scene'), q.get('pres'), q.get('theme')]).toEqual([String(n), '1', 'projector']);
+    // read from the back row: every tick and title large, nothing clipped or overprinted
+    const read = await legibility(page);
+    expect(read.smallestTick, `scene ${n}: ticks`).toBeGreaterThanOrEqual(22 * scale - 0.01);
+    expect(read.smallestTitle, `scene ${n}: titles`).toBeGreaterThanOrEqual(26 * scale - 0.01);
+    expect(read.clipped, `scene ${n}: clipped`).toEqual([]);
+    expect(read.overprinted, `scene ${n}: overprinted`).toEqual([]);
+    // a slide: all of it on the screen, nothing to scroll, the figures large
+    const slide = await slideBoxes(page);
+    expect(slide.outside, `scene ${n}: blocks outside the screen`).toEqual([]);
+    expect(slide.scroll, `scene ${n}: scrolls`).toEqual({ width, height });
+    expect(slide.mainFigure, `scene ${n}: the main figure`).toBeGreaterThanOrEqual(height / 2);
+    for (const plot of slide.seriesPlots) expect(plot, `scene ${n}: a time-series plot area`).toBeGreaterThanOrEqual(height / 4);
+    if (SCENES[n - 1].show.includes('series')) expect(slide.seriesPlots, `scene ${n}: its two panels`).toHaveLength(2);
+    await page.screenshot({ path: `test-results/scene-${n}-${width}.png` });
+  }
+  // past the end nothing moves; PageUp goes back
+  expect(await page.locator('.scene-next').isDisabled()).toBe(true);
+  await page.keyboard.press('PageDown');
+  expect((await card(page)).count).toBe('Scene 7 of 7');
+  // and the notice says it is the end, not "Next scene"
+  await page.waitForFunction(() => document.querySelector('.toast')?.textContent?.includes('The last scene (7 of 7)'));
+  await page.keyboard.press('PageUp');
+  await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
+  await page.click('.scene-prev');
+  await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 5 of 7');
+  await page.click('.scene-next');
+  await page.waitForFunction(() => document.querySelector('.scene-count')?.textContent === 'Scene 6 of 7');
+  await waitIdle(page, 60_000);
+  expect(seen.consoleErrors).toEqual([]);
+  await page.close();
+}
+
+describe('the lecture sequence, opened and edited', () => {
   it('plays a scene opened in the middle as it plays when reached from scene 1, and says where the sequence ends', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
     const seen = watch(page);

@@ -177,6 +177,17 @@ describe('seq= in a link', () => {
     expect((twice as { scenes: Scene[] }).scenes[0].show).toEqual(['series', 'frames']);
   });
 
+  it("keeps a scene's time-series panels, one or two of them, through a link", () => {
+    const [one] = custom(1);
+    for (const series of [['radial'], ['rates', 'torque']] as const) {
+      const back = decodeSequence(encodeSequence([{ ...one, series: [...series] }]));
+      expect(back).toEqual({ ok: true, scenes: [{ ...one, series: [...series] }] });
+    }
+    // the built-in scenes with frames and series each name two panels, which a link carries
+    for (const scene of SCENES.filter((x) => x.show.includes('series'))) expect(scene.series).toHaveLength(2);
+    expect(decodeSequence(encodeSequence(SCENES))).toEqual({ ok: true, scenes: [...SCENES] });
+  });
+
   it('takes each text up to its bound, and refuses one character more', () => {
     const limits = { title: 120, text: 600, equation: 160, tryThis: 300, tryQuery: 400, query: 2000 };
     for (const [key, max] of Object.entries(limits)) {
@@ -198,6 +209,10 @@ describe('seq= in a link', () => {
     ['[{"title":"   ","query":""}]', 'scene 1: title is empty'],
     ['[{"title":"a","query":"","show":"frames"}]', 'scene 1: show must list some of frames, series, theory'],
     ['[{"title":"a","query":"","show":["frames","map"]}]', 'scene 1: show must list some of frames, series, theory'],
+    ['[{"title":"a","query":"","series":"torque"}]', 'scene 1: series must list one or two of angles, rates, torque, radial'],
+    ['[{"title":"a","query":"","series":[]}]', 'scene 1: series must list one or two of angles, rates, torque, radial'],
+    ['[{"title":"a","query":"","series":["angles","rates","torque"]}]', 'scene 1: series must list one or two of angles, rates, torque, radial'],
+    ['[{"title":"a","query":"","series":["torque","R"]}]', 'scene 1: series must list one or two of angles, rates, torque, radial'],
   ])('refuses the scene in %j, saying %j', (seq, reason) => {
     expect(decodeSequence(seq)).toEqual({ ok: false, reason });
   });

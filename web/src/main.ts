@@ -3,6 +3,7 @@
 // callback is ever replaced (docs/architecture.md).
 
 import './style.css';
+import './slide.css';
 import { AnalysisSection } from './app/analysis';
 import { CITATION, download } from './app/export';
 import { provenanceLink } from './app/links';

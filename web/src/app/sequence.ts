@@ -7,7 +7,7 @@ import { Signal } from './signal';
 import type { EngineClient } from '../engine/client';
 import { pageAddress } from './links';
 import type { AnalysisResult, Transition } from '../shared/protocol';
-import { SCENE_BLOCKS, type Scene, type SceneBlock } from '../state/scenes';
+import { DEFAULT_SCENE_SERIES, SCENE_BLOCKS, type Scene, type SceneBlock } from '../state/scenes';
 import { affects, DEFAULTS, FIELDS, keysOf, type State } from '../state/schema';
 import { decodeSequence, encodeSequence } from '../state/sequence';
 import type { Store } from '../state/store';
@@ -185,6 +185,11 @@ export class SequenceSection {
     this.root.hidden = !scene;
     for (const block of SCENE_BLOCKS) {
       for (const el of document.querySelectorAll<HTMLElement>(BLOCK_ELEMENTS[block])) el.hidden = scene !== null && !scene.show.includes(block);
+    }
+    // a scene shows its time-series panels only (two side by side fill a slide's lower part)
+    const panels: readonly string[] = scene?.series ?? DEFAULT_SCENE_SERIES;
+    for (const fig of document.querySelectorAll<HTMLElement>('#series > .series')) {
+      fig.hidden = scene !== null && !panels.includes(fig.querySelector<HTMLElement>('.series-plot')?.dataset.panel ?? '');
     }
     const playbar = document.querySelector<HTMLElement>('.playbar');
     if (playbar) playbar.dataset.frames = scene === null || scene.show.includes('frames') ? '1' : '0';

@@ -12,6 +12,13 @@
 export const SCENE_BLOCKS = ['frames', 'series', 'theory'] as const;
 export type SceneBlock = (typeof SCENE_BLOCKS)[number];
 
+/** The time-series panels (views/timeseries.ts): φ and θ; φ̇ and θ̇; τ; R, Ṙ and v². */
+export const SERIES_PANELS = ['angles', 'rates', 'torque', 'radial'] as const;
+export type SeriesPanel = (typeof SERIES_PANELS)[number];
+/** A scene that names none shows Fig. 3c and 3e: the phases and the torque. On a slide two panels
+ *  side by side are each a quarter of the screen high; four would be too small to read. */
+export const DEFAULT_SCENE_SERIES: readonly SeriesPanel[] = ['angles', 'torque'];
+
 export interface Scene {
   title: string;
   text: string;
@@ -25,6 +32,8 @@ export interface Scene {
   /** the state: a link's query (physics and view fields) */
   query: string;
   show: SceneBlock[];
+  /** the time-series panels it shows, at most two (none named: DEFAULT_SCENE_SERIES) */
+  series?: SeriesPanel[];
 }
 
 /** A scene's query: the switches of the views it shows on, every other view off (a scene shows
@@ -46,6 +55,7 @@ export const SCENES: readonly Scene[] = [
     tryQuery: 'ph0=0',
     query: only([], `${FIG5}&T=60`),
     show: ['frames', 'series'],
+    series: ['torque', 'angles'],
   },
   {
     title: 'Overdamped: rosettes about R*',
@@ -64,6 +74,7 @@ export const SCENES: readonly Scene[] = [
     tryQuery: 'Dr=0',
     query: only([], `${OVERDAMPED}&R0=1.5&th0=0&ph0=0&Dr=0.01&T=60`),
     show: ['frames', 'series'],
+    series: ['radial', 'torque'],
   },
   {
     title: 'With inertia: lock on or escape',
@@ -75,6 +86,7 @@ export const SCENES: readonly Scene[] = [
     tryQuery: 'm=0.05',
     query: only([], `${FIG5}&T=200`),
     show: ['frames', 'series'],
+    series: ['rates', 'torque'],
   },
   {
     title: 'Spiral basins: which starts stay confined',

@@ -4,7 +4,7 @@
 // the field and what is allowed, and the built-in sequence is used.
 
 import { compressToEncodedURIComponent, decompressFromEncodedURIComponent } from 'lz-string';
-import { SCENE_BLOCKS, SCENES, type Scene, type SceneBlock } from './scenes';
+import { SCENE_BLOCKS, SCENES, SERIES_PANELS, type Scene, type SceneBlock, type SeriesPanel } from './scenes';
 import { FIELD_BY_KEY, type NumberField } from './schema';
 
 /** Past this many characters (URI-encoded) the sequence is compressed. */
@@ -13,7 +13,7 @@ export const COMPRESS_ABOVE = 2000;
 export const MAX_SCENES = (FIELD_BY_KEY.get('scene') as NumberField).max;
 
 /** The longest text each part of a scene may hold. */
-const LIMITS: Readonly<Record<Exclude<keyof Scene, 'show'>, number>> = {
+const LIMITS: Readonly<Record<Exclude<keyof Scene, 'show' | 'series'>, number>> = {
   title: 120,
   text: 600,
   unlocked: 600,
@@ -77,7 +77,17 @@ function sceneOf(item: unknown): Scene | string {
   if (!Array.isArray(show) || !show.every((b): b is SceneBlock => (SCENE_BLOCKS as readonly unknown[]).includes(b))) {
     return `show must list some of ${SCENE_BLOCKS.join(', ')}`;
   }
-  return { ...scene, show: [...new Set(show)] };
+  const series = o.series;
+  if (series === undefined) return { ...scene, show: [...new Set(show)] };
+  if (
+    !Array.isArray(series) ||
+    series.length === 0 ||
+    series.length > 2 ||
+    !series.every((p): p is SeriesPanel => (SERIES_PANELS as readonly unknown[]).includes(p))
+  ) {
+    return `series must list one or two of ${SERIES_PANELS.join(', ')}`;
+  }
+  return { ...scene, show: [...new Set(show)], series: [...new Set(series)] };
 }
 
 /** How many scenes a `seq=` value holds (a bad one: the built-in sequence's). */

@@ -6,6 +6,7 @@
 import * as d3 from 'd3';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
+import type { SeriesPanel } from '../state/scenes';
 
 interface Trace {
   series: SeriesName;
@@ -15,7 +16,7 @@ interface Trace {
 }
 
 interface Panel {
-  id: string;
+  id: SeriesPanel;
   title: string;
   yTitle: string;
   traces: Trace[];
@@ -200,6 +201,205 @@ export function pathOf(line: Line, i0: number, i1: number, x: (v: number) => num
   return out.join('');
 }
 
+type SeriesSvg = d3.Selection<SVGSVGElement, null, HTMLDivElement, unknown>;
+
+/** Where everything of a panel goes: its size, margins, scales and ticks, and its legend's rows. */
+interface PanelLayout {
+  w: number;
+  h: number;
+  m: Margins;
+  x: d3.ScaleLinear<number, number>;
+  y: d3.ScaleLinear<number, number>;
+  xTicks: number;
+  yValues: number[];
+  yFormat: (v: d3.NumberValue) => string;
+  /** the gap between a tick and its label */
+  pad: number;
+  /** the title's line (and half a label under it) */
+  titleRow: number;
+  legend: ReturnType<typeof legendRows>;
+  /** the height of a legend row under the title */
+  row: number;
+  /** each trace's samples inside the time window */
+  ranges: (readonly [number, number])[];
+}
+
+/** Lay panel `p` out in a box of w × h px over the time window: the margins hold the title and
+ *  the legend above, the x labels and title below, the widest y label and the y title left. */
+function panelLayout(p: Panel, lines: Line[], [t0, t1]: readonly [number, number], { w, h }: { w: number; h: number }, type: Type): PanelLayout {
+  const { font, title } = type;
+  const titleWidth = textWidth(p.title, title, type.family);
+  const legend = legendRows(
+    lines.map((l) => l.name),
+    type,
+    w - 16,
+    titleWidth + 8,
+  );
+  const row = Math.round(font * 1.35);
+  // the title's line, and half a label under it: the top y label is centred on the plot's top
+  const titleRow = Math.ceil(1.3 * title + 0.6 * font + 2);
+  const top = titleRow + (legend.beside ? 0 : legend.rows.length * row);
+  // the x labels (a 6 px tick, a gap, a line of type) and the x title's line under them, apart
+  const pad = Math.round(font * 0.4);
+  const bottom = Math.ceil(6 + pad + 1.15 * font + 1.2 * title);
+  // y: the extent of what is on screen, A and B
+  let lo = Infinity;
+  let hi = -Infinity;
+  const ranges = lines.map((l) => {
+    const i0 = Math.max(0, lowerBound(l.t, t0) - 1);
+    const i1 = Math.min(l.t.length - 1, lowerBound(l.t, t1));
+    for (let i = i0; i <= i1; i++) {
+      const v = l.y[i];
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    return [i0, i1] as const;
+  });
+  if (!(lo <= hi)) [lo, hi] = [-1, 1];
+  if (lo === hi) [lo, hi] = [lo - (Math.abs(lo) || 1) * 0.1, hi + (Math.abs(hi) || 1) * 0.1];
+  const yTicks = Math.max(2, Math.floor((h - top - bottom) / (font * 1.9)));
+  const y = d3
+    .scaleLinear()
+    .domain([lo, hi])
+    .nice(yTicks)
+    .range([h - bottom, top]);
+  // as many y labels as fit apart: d3's count is a hint, so a low plot drops every other one
+  let yValues = y.ticks(yTicks);
+  while (yValues.length > 2 && (yValues.length - 1) * font * 1.3 > h - top - bottom) yValues = yValues.filter((_, i) => i % 2 === 0);
+  // the left margin holds the widest y label and the y title beside it, apart
+  const yFormat = y.tickFormat(yTicks);
+  const labels = Math.max(...yValues.map((v) => textWidth(yFormat(v), font, type.family)), font);
+  // the right margin holds half the last x label, which is centred on its tick
+  const x = d3.scaleLinear().domain([t0, t1]);
+  const xTicks = Math.max(2, Math.floor((w - 3 * font - labels) / (font * 5.5)));
+  const lastTick = x.ticks(xTicks).at(-1) ?? t1;
+  const r = Math.max(12, Math.ceil(textWidth(x.tickFormat(xTicks)(lastTick), font, type.family) / 2 + 4));
+  const m: Margins = { l: Math.ceil(6 + pad + labels + (p.yTitle ? title * 1.5 : 4)), r, t: top, b: bottom };
+  x.range([m.l, w - m.r]);
+  return { w, h, m, x, y, xTicks, yValues, yFormat, pad, titleRow, legend, row, ranges };
+}
+
+/** The grid, then the axes with their ticks. */
+function drawAxes(svg: SeriesSvg, { w, h, m, x, y, xTicks, yValues, yFormat, pad }: PanelLayout, font: number): void {
+  const grid = (axis: d3.Axis<d3.NumberValue>, at: string, across: number) =>
+    svg
+      .append('g')
+      .attr('class', 'series-gridlines')
+      .attr('transform', at)
+      .call(axis.tickSize(-Math.max(0, across)).tickFormat(() => ''))
+      .call((g) => g.select('.domain').remove());
+  grid(d3.axisBottom(x).ticks(xTicks), `translate(0,${h - m.b})`, h - m.t - m.b);
+  grid(d3.axisLeft(y).tickValues(yValues), `translate(${m.l},0)`, w - m.l - m.r);
+  svg
+    .append('g')
+    .attr('class', 'axis axis-x')
+    .attr('transform', `translate(0,${h - m.b})`)
+    .call(d3.axisBottom(x).ticks(xTicks).tickSizeOuter(0).tickPadding(pad))
+    .attr('font-size', font)
+    .attr('font-family', null);
+  svg
+    .append('g')
+    .attr('class', 'axis axis-y')
+    .attr('transform', `translate(${m.l},0)`)
+    .call(d3.axisLeft(y).tickValues(yValues).tickFormat(yFormat).tickSizeOuter(0).tickPadding(pad))
+    .attr('font-size', font)
+    .attr('font-family', null);
+}
+
+/** The traces, clipped to the plot (`clip`: the clip path's id, one per panel). */
+function drawTraces(svg: SeriesSvg, { w, h, m, x, y, ranges }: PanelLayout, lines: Line[], clip: string): void {
+  svg
+    .append('defs')
+    .append('clipPath')
+    .attr('id', clip)
+    .append('rect')
+    .attr('x', m.l)
+    .attr('y', m.t)
+    .attr('width', Math.max(0, w - m.l - m.r))
+    .attr('height', Math.max(0, h - m.t - m.b));
+  const columns = Math.max(1, Math.round(w - m.l - m.r));
+  const traces = svg.append('g').attr('class', 'series-traces').attr('clip-path', `url(#${clip})`);
+  lines.forEach((l, i) => {
+    traces
+      .append('path')
+      .attr('class', 'series-trace')
+      .attr('data-trace', l.name)
+      .attr('fill', 'none')
+      .attr('stroke', l.colour)
+      .attr('stroke-width', l.width)
+      .attr('stroke-dasharray', l.dash ? '5 3' : null)
+      .attr('d', pathOf(l, ranges[i][0], ranges[i][1], x, y, columns));
+  });
+}
+
+/** The panel's title and the axis titles. */
+function drawTitles(svg: SeriesSvg, { w, h, m, titleRow }: PanelLayout, p: Panel, type: Type): void {
+  const { title } = type;
+  svg
+    .append('text')
+    .attr('class', 'series-title')
+    .attr('x', 8)
+    .attr('y', Math.round(title * 1.05))
+    .attr('font-size', title)
+    .text(p.title);
+  svg
+    .append('text')
+    .attr('class', 'axis-label axis-label-x')
+    .attr('x', (m.l + w - m.r) / 2)
+    .attr('y', h - Math.round(title * 0.25))
+    .attr('text-anchor', 'middle')
+    .attr('font-size', title)
+    .text('t  (1/ω)');
+  if (!p.yTitle) return;
+  // centred on the plot; on a low plot moved down, clear of the title's line
+  const half = textWidth(p.yTitle, title, type.family) / 2;
+  const centre = Math.max((m.t + h - m.b) / 2, titleRow + half + 2);
+  svg
+    .append('text')
+    .attr('class', 'axis-label axis-label-y')
+    .attr('transform', `translate(${Math.round(title * 0.95)},${Math.min(centre, h - half - 2)}) rotate(-90)`)
+    .attr('text-anchor', 'middle')
+    .attr('font-size', title)
+    .text(p.yTitle);
+}
+
+/** The legend: a line sample and the name of each trace, right-aligned, beside the title or in
+ *  rows under it. */
+function drawLegend(svg: SeriesSvg, { w, m, legend, titleRow, row }: PanelLayout, lines: Line[], type: Type): void {
+  const { font, title } = type;
+  const swatch = Math.round(font * 1.8);
+  const gap = Math.round(font * 0.9);
+  const g = svg.append('g').attr('class', 'series-legend');
+  legend.rows.forEach((r, ri) => {
+    const baseline = legend.beside ? Math.round(title * 1.05) : titleRow + ri * row + Math.round(font * 0.2);
+    // right-aligned: the lefts from the right edge, then the entries in reading order
+    const lefts: number[] = [];
+    let right = w - m.r;
+    for (let j = r.names.length - 1; j >= 0; j--) {
+      lefts[j] = right - r.widths[j];
+      right = lefts[j] - gap;
+    }
+    for (const [j, left] of lefts.entries()) {
+      const l = lines.find((line) => line.name === r.names[j])!;
+      const mid = baseline - font * 0.35;
+      g.append('line')
+        .attr('x1', left)
+        .attr('x2', left + swatch)
+        .attr('y1', mid)
+        .attr('y2', mid)
+        .attr('stroke', l.colour)
+        .attr('stroke-width', Math.max(2, l.width))
+        .attr('stroke-dasharray', l.dash ? '5 3' : null);
+      g.append('text')
+        .attr('class', 'series-legend-name')
+        .attr('x', left + swatch + 4)
+        .attr('y', baseline)
+        .attr('font-size', font)
+        .text(r.names[j]);
+    }
+  });
+}
+
 export class TimeSeriesView {
   private divs: HTMLDivElement[] = [];
   private cursors: HTMLDivElement[] = [];
@@ -248,11 +448,12 @@ export class TimeSeriesView {
       this.unzoom.push(unzoom);
       this.drawn.push({ w: 0, h: 0, m: { l: 0, r: 0, t: 0, b: 0 }, x: null });
     }
-    // a new width (the window, presentation mode, a scene) redraws the plots, one per frame
-    let width = -1;
+    // a new size (the window, presentation mode, a scene's slide) redraws the plots, one per frame
+    let size = '';
     new ResizeObserver(() => {
-      if (container.clientWidth === width || !this.buffer) return;
-      width = container.clientWidth;
+      const now = `${container.clientWidth}×${container.clientHeight}`;
+      if (now === size || !this.buffer) return;
+      size = now;
       this.busyWhile(this.redraw());
     }).observe(container);
   }
@@ -284,184 +485,33 @@ export class TimeSeriesView {
     return lines;
   }
 
-  /** Draw panel k at its box's width, over the time window. long: its scales, axes, traces, the
-   *  predicted circles, the hover rule and the brush share the panel's D3 selections and are
-   *  built together in one pass (splitting it is noted in the issue tracker, not done). */
+  /** Draw panel k at its box's size, over the time window: its layout, then the axes, the
+   *  traces, the titles and the legend. */
   private drawPanel(k: number, type: Type): void {
     const p = PANELS[k];
     const div = this.divs[k];
     const lines = this.lines(p);
-    const [t0, t1] = this.window ?? [0, this.tMax];
+    const window = this.window ?? [0, this.tMax];
     // a hidden panel (a scene without the series) is drawn when it shows: the resize redraws it
     if (div.clientWidth === 0) return;
-    const w = Math.max(160, div.clientWidth);
-    const h = type.height;
-    const { font, title } = type;
-    const titleWidth = textWidth(p.title, title, type.family);
-    const legend = legendRows(
-      lines.map((l) => l.name),
-      type,
-      w - 16,
-      titleWidth + 8,
-    );
-    const row = Math.round(font * 1.35);
-    // the title's line, and half a label under it: the top y label is centred on the plot's top
-    const titleRow = Math.ceil(1.3 * title + 0.6 * font + 2);
-    const top = titleRow + (legend.beside ? 0 : legend.rows.length * row);
-    // the x labels (a 6 px tick, a gap, a line of type) and the x title's line under them, apart
-    const pad = Math.round(font * 0.4);
-    const bottom = Math.ceil(6 + pad + 1.15 * font + 1.2 * title);
-    // y: the extent of what is on screen, A and B
-    let lo = Infinity;
-    let hi = -Infinity;
-    const ranges = lines.map((l) => {
-      const i0 = Math.max(0, lowerBound(l.t, t0) - 1);
-      const i1 = Math.min(l.t.length - 1, lowerBound(l.t, t1));
-      for (let i = i0; i <= i1; i++) {
-        const v = l.y[i];
-        if (v < lo) lo = v;
-        if (v > hi) hi = v;
-      }
-      return [i0, i1] as const;
-    });
-    if (!(lo <= hi)) [lo, hi] = [-1, 1];
-    if (lo === hi) [lo, hi] = [lo - (Math.abs(lo) || 1) * 0.1, hi + (Math.abs(hi) || 1) * 0.1];
-    const yTicks = Math.max(2, Math.floor((h - top - bottom) / (font * 1.9)));
-    const y = d3
-      .scaleLinear()
-      .domain([lo, hi])
-      .nice(yTicks)
-      .range([h - bottom, top]);
-    // as many y labels as fit apart: d3's count is a hint, so a low plot drops every other one
-    let yValues = y.ticks(yTicks);
-    while (yValues.length > 2 && (yValues.length - 1) * font * 1.3 > h - top - bottom) yValues = yValues.filter((_, i) => i % 2 === 0);
-    // the left margin holds the widest y label and the y title beside it, apart
-    const format = y.tickFormat(yTicks);
-    const labels = Math.max(...yValues.map((v) => textWidth(format(v), font, type.family)), font);
-    // the right margin holds half the last x label, which is centred on its tick
-    const x = d3.scaleLinear().domain([t0, t1]);
-    const xTicks = Math.max(2, Math.floor((w - 3 * font - labels) / (font * 5.5)));
-    const lastTick = x.ticks(xTicks).at(-1) ?? t1;
-    const r = Math.max(12, Math.ceil(textWidth(x.tickFormat(xTicks)(lastTick), font, type.family) / 2 + 4));
-    const m: Margins = { l: Math.ceil(6 + pad + labels + (p.yTitle ? title * 1.5 : 4)), r, t: top, b: bottom };
-    x.range([m.l, w - m.r]);
+    // the box's size: the theme's --plot-height, or what a slide leaves for the panel
+    const box = { w: Math.max(160, div.clientWidth), h: div.clientHeight || type.height };
+    const layout = panelLayout(p, lines, window, box, type);
+    const { w, h, m, x } = layout;
     this.drawn[k] = { w, h, m, x };
 
     const svg = d3.select(div).selectAll<SVGSVGElement, null>('svg').data([null]).join('svg');
-    svg.attr('width', w).attr('height', h).attr('class', 'series-svg').attr('font-size', font).attr('font-family', type.family);
+    svg.attr('width', w).attr('height', h).attr('class', 'series-svg').attr('font-size', type.font).attr('font-family', type.family);
     svg.selectAll('*').remove();
-    const clip = `series-clip-${p.id}`;
-    svg
-      .append('defs')
-      .append('clipPath')
-      .attr('id', clip)
-      .append('rect')
-      .attr('x', m.l)
-      .attr('y', m.t)
-      .attr('width', Math.max(0, w - m.l - m.r))
-      .attr('height', Math.max(0, h - m.t - m.b));
-    // the grid, then the axes with their ticks
-    const grid = (axis: d3.Axis<d3.NumberValue>, at: string, across: number) =>
-      svg
-        .append('g')
-        .attr('class', 'series-gridlines')
-        .attr('transform', at)
-        .call(axis.tickSize(-Math.max(0, across)).tickFormat(() => ''))
-        .call((g) => g.select('.domain').remove());
-    grid(d3.axisBottom(x).ticks(xTicks), `translate(0,${h - m.b})`, h - m.t - m.b);
-    grid(d3.axisLeft(y).tickValues(yValues), `translate(${m.l},0)`, w - m.l - m.r);
-    svg
-      .append('g')
-      .attr('class', 'axis axis-x')
-      .attr('transform', `translate(0,${h - m.b})`)
-      .call(d3.axisBottom(x).ticks(xTicks).tickSizeOuter(0).tickPadding(pad))
-      .attr('font-size', font)
-      .attr('font-family', null);
-    svg
-      .append('g')
-      .attr('class', 'axis axis-y')
-      .attr('transform', `translate(${m.l},0)`)
-      .call(d3.axisLeft(y).tickValues(yValues).tickFormat(format).tickSizeOuter(0).tickPadding(pad))
-      .attr('font-size', font)
-      .attr('font-family', null);
-    // the traces, clipped to the plot
-    const columns = Math.max(1, Math.round(w - m.l - m.r));
-    const traces = svg.append('g').attr('class', 'series-traces').attr('clip-path', `url(#${clip})`);
-    lines.forEach((l, i) => {
-      traces
-        .append('path')
-        .attr('class', 'series-trace')
-        .attr('data-trace', l.name)
-        .attr('fill', 'none')
-        .attr('stroke', l.colour)
-        .attr('stroke-width', l.width)
-        .attr('stroke-dasharray', l.dash ? '5 3' : null)
-        .attr('d', pathOf(l, ranges[i][0], ranges[i][1], x, y, columns));
-    });
-    // the titles
-    svg
-      .append('text')
-      .attr('class', 'series-title')
-      .attr('x', 8)
-      .attr('y', Math.round(title * 1.05))
-      .attr('font-size', title)
-      .text(p.title);
-    svg
-      .append('text')
-      .attr('class', 'axis-label axis-label-x')
-      .attr('x', (m.l + w - m.r) / 2)
-      .attr('y', h - Math.round(title * 0.25))
-      .attr('text-anchor', 'middle')
-      .attr('font-size', title)
-      .text('t  (1/ω)');
-    if (p.yTitle) {
-      // centred on the plot; on a low plot moved down, clear of the title's line
-      const half = textWidth(p.yTitle, title, type.family) / 2;
-      const centre = Math.max((m.t + h - m.b) / 2, titleRow + half + 2);
-      svg
-        .append('text')
-        .attr('class', 'axis-label axis-label-y')
-        .attr('transform', `translate(${Math.round(title * 0.95)},${Math.min(centre, h - half - 2)}) rotate(-90)`)
-        .attr('text-anchor', 'middle')
-        .attr('font-size', title)
-        .text(p.yTitle);
-    }
-    // the legend: a line sample and the name of each trace, right-aligned
-    const swatch = Math.round(font * 1.8);
-    const gap = Math.round(font * 0.9);
-    const g = svg.append('g').attr('class', 'series-legend');
-    legend.rows.forEach((r, ri) => {
-      const baseline = legend.beside ? Math.round(title * 1.05) : titleRow + ri * row + Math.round(font * 0.2);
-      // right-aligned: the lefts from the right edge, then the entries in reading order
-      const lefts: number[] = [];
-      let right = w - m.r;
-      for (let j = r.names.length - 1; j >= 0; j--) {
-        lefts[j] = right - r.widths[j];
-        right = lefts[j] - gap;
-      }
-      for (const [j, left] of lefts.entries()) {
-        const l = lines.find((line) => line.name === r.names[j])!;
-        const mid = baseline - font * 0.35;
-        g.append('line')
-          .attr('x1', left)
-          .attr('x2', left + swatch)
-          .attr('y1', mid)
-          .attr('y2', mid)
-          .attr('stroke', l.colour)
-          .attr('stroke-width', Math.max(2, l.width))
-          .attr('stroke-dasharray', l.dash ? '5 3' : null);
-        g.append('text')
-          .attr('class', 'series-legend-name')
-          .attr('x', left + swatch + 4)
-          .attr('y', baseline)
-          .attr('font-size', font)
-          .text(r.names[j]);
-      }
-    });
+    drawAxes(svg, layout, type.font);
+    drawTraces(svg, layout, lines, `series-clip-${p.id}`);
+    drawTitles(svg, layout, p, type);
+    drawLegend(svg, layout, lines, type);
     if (this.mouse && w - m.l - m.r > 4 && h - m.t - m.b > 4) this.interact(svg, k, x, m, w, h);
     const n = this.buffer?.length ?? 0;
     div.dataset.points = String(n);
     div.dataset.traces = lines.map((l) => l.name).join('|');
+    const [t0, t1] = window;
     div.parentElement!.setAttribute(
       'aria-label',
       `${p.title}: ${p.traces.map((tr) => tr.name).join(', ')} against t from ${+t0.toPrecision(4)} to ${+t1.toPrecision(4)}, ${n} samples`,
@@ -471,14 +521,7 @@ export class TimeSeriesView {
 
   /** Hover and zoom, with a mouse: a line and the values at the time under the pointer; a drag
    *  across the plot zooms every panel to its time window, a double-click goes back. */
-  private interact(
-    svg: d3.Selection<SVGSVGElement, null, HTMLDivElement, unknown>,
-    k: number,
-    x: d3.ScaleLinear<number, number>,
-    m: Margins,
-    w: number,
-    h: number,
-  ): void {
+  private interact(svg: SeriesSvg, k: number, x: d3.ScaleLinear<number, number>, m: Margins, w: number, h: number): void {
     const hover = svg
       .append('line')
       .attr('class', 'series-hover')

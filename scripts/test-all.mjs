@@ -48,7 +48,7 @@ async function check(name, cmd, args, opts) {
 
 async function cargoTests() {
   // --features ts: also the check that the generated TypeScript wire types are up to date
-  const r = await run('cargo test', 'cargo', ['test', '--features', 'ts', '--color', 'never'], { cwd: 'wasm-core' });
+  const r = await run('cargo test', 'cargo', ['test', '--features', 'ts', '--color', 'never'], { cwd: 'wasm-core', env: FRESH_BUILD });
   let passed = 0;
   let failed = 0;
   for (const m of r.out.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
@@ -123,11 +123,18 @@ await check('committed WASM stamp matches the Rust sources', 'node', ['scripts/b
 const built =
   (await check('a build from source is the committed WASM, bit for bit', 'node', ['scripts/build-wasm.mjs', '--verify'])) &&
   (await check('build wasm with test hooks', 'node', ['scripts/build-wasm.mjs', '--test-hooks']));
-if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core' });
+// CI builds from nothing: incremental compilation's bookkeeping only costs there (12 s of the
+// test build's 2m50 on two cores)
+const FRESH_BUILD = { ...env, CARGO_INCREMENTAL: '0' };
+// the CLI the tests run, without the release profile's link-time optimisation (40 s less on two
+// cores): the same bits, since no optimisation contracts or reorders floating point
+const CLI_FOR_TESTS = { ...env, CARGO_PROFILE_RELEASE_LTO: 'false', CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16' };
+if (built) await check('build native CLI', 'cargo', ['build', '--release', '--bin', 'rototaxis'], { cwd: 'wasm-core', env: CLI_FOR_TESTS });
 await cargoTests();
 await check('cargo fmt --check', 'cargo', ['fmt', '--check'], { cwd: 'wasm-core' });
 await check('cargo clippy -D warnings', 'cargo', ['clippy', '--all-targets', '--features', 'ts', '--color', 'never', '--', '-D', 'warnings'], {
   cwd: 'wasm-core',
+  env: FRESH_BUILD,
 });
 if (built) {
   await check('typecheck page', 'npx', ['tsc', '-p', 'web/tsconfig.json', '--noEmit']);

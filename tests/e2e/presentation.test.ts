@@ -241,10 +241,14 @@ describe('presentation mode, read from the back row (1920×1080, projector theme
     await page.close();
   });
 
-  // the paper's claims put to the test: the noise ensemble, its D_r sweep, the probability map
+  // the paper's claims put to the test: the noise ensemble, its D_r sweep, the probability map.
+  // Their labels and layout do not depend on how many swimmers or realisations are run, so the
+  // legibility is read at a quarter of them (a minute less of CI); ensemble.test.ts and
+  // probability.test.ts check the numbers at the sizes the captions state.
+  const lighter = (query: string) => query.replace('ensN=512', 'ensN=128').replace('pK=16', 'pK=4');
   for (const claim of CLAIMS) {
     it(`${claim.id}: every label ≥ 22 px and title ≥ 26 px, none clipped or overprinted`, async () => {
-      const page = await open(`${claim.query}&pres=1&theme=projector#${claim.view}`, { width: 1920, height: 1080 });
+      const page = await open(`${lighter(claim.query)}&pres=1&theme=projector#${claim.view}`, { width: 1920, height: 1080 });
       const read = await legibility(page);
       expect(read.smallestTick).toBeGreaterThanOrEqual(22);
       expect(read.smallestTitle).toBeGreaterThanOrEqual(26);

@@ -24,7 +24,8 @@ if (!existsSync('dist/index.html')) throw new Error('no dist/: run `npm run buil
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 /** Chromium's flags: headless, and none of its background traffic into the closed network. */
-const FLAGS = '--headless=new --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking --disable-component-update --disable-sync';
+const FLAGS =
+  '--headless=new --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking --disable-component-update --disable-sync';
 
 /** One Lighthouse run of `url` with a preset ('mobile' is Lighthouse's default). Asynchronous:
  *  the server that answers it runs in this process. */
@@ -58,9 +59,7 @@ async function audit(url, preset) {
       si: metric('speed-index'),
       dom: metric('dom-size'),
       bootup: metric('bootup-time'),
-      failed: report.categories.accessibility.auditRefs
-        .filter((a) => report.audits[a.id]?.score === 0 && a.weight > 0)
-        .map((a) => a.id),
+      failed: report.categories.accessibility.auditRefs.filter((a) => report.audits[a.id]?.score === 0 && a.weight > 0).map((a) => a.id),
     };
   } finally {
     rmSync(dir, { recursive: true, force: true });

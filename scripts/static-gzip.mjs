@@ -42,7 +42,9 @@ export function serveStatic(dir) {
     const gzip = COMPRESSED.has(ext) && /\bgzip\b/.test(String(req.headers['accept-encoding'] ?? ''));
     if (gzip) {
       res.writeHead(200, { ...headers, 'Content-Encoding': 'gzip', Vary: 'Accept-Encoding' });
-      createReadStream(file).pipe(createGzip({ level: 9 })).pipe(res);
+      createReadStream(file)
+        .pipe(createGzip({ level: 9 }))
+        .pipe(res);
     } else {
       res.writeHead(200, { ...headers, 'Content-Length': statSync(file).size });
       createReadStream(file).pipe(res);

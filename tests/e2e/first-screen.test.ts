@@ -123,6 +123,9 @@ describe('the first screen', () => {
     const seen = watch(page);
     await page.goto(`${env.url}?v=1&plane=1`);
     await waitIdle(page, 60_000);
+    // the phase portrait far below the first screen is not drawn at load, only when it comes near
+    const orbits = () => page.locator('#view-portrait .orbits path').count();
+    expect(await orbits(), 'the portrait drawn while far below the screen').toBe(0);
     const height = await page.evaluate(() => document.documentElement.scrollHeight);
     for (let y = 0; y < height; y += 450) {
       await page.evaluate((top) => window.scrollTo(0, top), y);
@@ -143,6 +146,8 @@ describe('the first screen', () => {
       });
       expect(overlaps, `scrolled to ${y}`).toEqual([]);
     }
+    await page.waitForSelector('#view-portrait .portrait[data-levels]');
+    expect(await orbits(), 'the portrait drawn once it came near').toBeGreaterThan(0);
     expect(seen.consoleErrors).toEqual([]);
     await page.close();
   });

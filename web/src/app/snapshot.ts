@@ -2,7 +2,7 @@
 // layers embedded as images, so the file looks like the screen without the page's style sheet.
 
 import { button } from '../views/button';
-import { sheetPng } from '../views/figure-sheet';
+import { BEFORE_SNAPSHOT, sheetPng } from '../views/figure-sheet';
 
 const STYLE_PROPS = [
   'fill',
@@ -32,6 +32,8 @@ const CAPTION_LINE = 16;
 /** A standalone SVG document of a figure (its first <svg> plus every <canvas> in it), with a
  *  caption under it when given (its parameters, the engine, the paper). */
 export function figureSvg(figure: HTMLElement, caption: string[] = []): string {
+  // a view that draws only near the screen draws now
+  figure.dispatchEvent(new Event(BEFORE_SNAPSHOT));
   const svg = figure.querySelector('svg');
   const box = figure.getBoundingClientRect();
   const w = Math.round(svg?.clientWidth || box.width);

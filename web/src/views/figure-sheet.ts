@@ -5,6 +5,10 @@
 import * as d3 from 'd3';
 import { gridPath } from './grid-projection';
 
+/** The event a figure gets before it is exported: a view that draws only near the screen
+ *  (the phase portrait) draws then. */
+export const BEFORE_SNAPSHOT = 'before-snapshot';
+
 export interface SheetLine {
   x: ArrayLike<number>;
   y: ArrayLike<number>;

@@ -5,6 +5,7 @@
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
+import { BEFORE_SNAPSHOT } from './figure-sheet';
 import { gridPath } from './grid-projection';
 import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 
@@ -58,7 +59,25 @@ export class PortraitView {
       if (this.data && r > 0 && r < this.data.rMax && Math.abs(a) <= Math.PI) this.onPick(r, a);
     });
     new ResizeObserver(() => this.resize()).observe(plot);
+    // drawn only near the screen: the orbits are contoured on the main thread (a sixth of a
+    // phone's load, under a page whose first screen does not show them)
+    new IntersectionObserver(
+      ([entry]) => {
+        this.near = entry.isIntersecting;
+        if (this.near && this.pending) this.draw();
+      },
+      { rootMargin: '50% 0px' },
+    ).observe(this.root);
+    // an export of the figure (a PNG, an SVG, a figure bundle) draws it first, wherever it is
+    this.root.addEventListener(BEFORE_SNAPSHOT, () => {
+      if (this.pending) this.draw(true);
+    });
   }
+
+  /** near the screen (or on it): a new grid is drawn at once, else when it comes near */
+  private near = false;
+  /** a grid or a size waits to be drawn until the view comes near the screen */
+  private pending = false;
 
   busy(): void {
     this.root.dataset.state = 'busy';
@@ -84,18 +103,23 @@ export class PortraitView {
 
   setTrajectory(buffer: TrajectoryBuffer): void {
     this.buffer = buffer;
-    this.drawTrajectory();
+    if (this.near) this.drawTrajectory();
+    else this.pending ||= this.data !== null;
   }
 
+  /** The animation's sample: away from the screen it only waits for the next draw. */
   show(index: number): void {
     this.index = index;
-    this.drawNow();
+    if (this.near) this.drawNow();
+    else this.pending ||= this.data !== null;
   }
 
-  private draw(): void {
+  private draw(now = false): void {
     const d = this.data;
     const { w, h } = this.size;
     if (!d || w === 0) return;
+    this.pending = !(this.near || now);
+    if (this.pending) return;
     const MARGIN = margin();
     this.x.range([MARGIN.left, w - MARGIN.right]);
     this.y.domain([0, d.rMax]).range([h - MARGIN.bottom, MARGIN.top]);

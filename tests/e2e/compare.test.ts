@@ -1,7 +1,8 @@
 // The comparison (issue #16): a second parameter set B over the first, as a person uses it —
 // from the gallery's Fig. 5 left-against-right link, or by keeping the current state as B and
 // moving on; B's path in both frames, its time series over the first's, its words under the
-// frames, and all of it in the link.
+// frames, and all of it in the link; the trajectory exports with B beside the first run.
+import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { COMPARISONS } from '../../web/src/state/presets';
@@ -44,6 +45,23 @@ describe('the comparison B', () => {
     );
     expect(names.length).toBeGreaterThanOrEqual(4);
     for (const panel of names) expect(panel.some((n) => n.endsWith('(B)'))).toBe(true);
+    // the trajectory exports hold B beside the first run, with B's inputs
+    const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+    const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
+    expect([data.params.m, data.comparison.params.m, data.comparison.t_end]).toEqual([0.15, 0.05, data.t_end]);
+    expect(data.comparison.series.r.length).toBeGreaterThan(1000);
+    expect(data.comparison.series.r).not.toEqual(data.series.r);
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+    const lines = readFileSync((await csv.path())!, 'utf8')
+      .trim()
+      .split('\n');
+    expect(JSON.parse(lines.find((l) => l.startsWith('# comparison: '))!.slice('# comparison: '.length)).params.m).toBe(0.05);
+    const header = lines.find((l) => !l.startsWith('#'))!.split(',');
+    expect(header.slice(0, 2)).toEqual(['t', 'x']);
+    expect(header.slice(13, 15)).toEqual(['B_t', 'B_x']);
+    const rIndex = header.indexOf('B_r');
+    const firstRow = lines[lines.findIndex((l) => !l.startsWith('#')) + 1].split(',');
+    expect(Number(firstRow[rIndex])).toBe(data.comparison.series.r[0]);
     await page.locator('#frames').screenshot({ path: 'test-results/comparison-fig5.png' });
     expect(seen.consoleErrors).toEqual([]);
     await page.close();

@@ -29,6 +29,14 @@ fn bad_flags_and_values_exit_2_with_one_line_naming_them() {
         (&["classify", "--init-velocity", "up"], "--init-velocity: 'up' is not allowed: one of rest, fluid, swim"),
         (&["classify", "--cutoff", "-5"], "--cutoff: -5 is not allowed"),
         (&["classify", "--bogus", "1"], "--bogus: unknown flag"),
+        // a flag of the subcommand that does not apply to what was asked says when it does
+        (&["trajectory", "--dt", "0.5"], "--dt applies with --method rk4 or etdrk4"),
+        (&["trajectory", "--method", "rk4", "--rtol", "1e-6"], "--rtol applies with --method dopri5"),
+        (&["trajectory", "--method", "etdrk4", "--dt-max", "0.1"], "--dt-max applies with --method dopri5"),
+        (
+            &["phase-diagram", "--method", "reference", "--shard", "1/2"],
+            "--shard applies to the maps of every --method but reference",
+        ),
         (&["classify", "--m"], "--m: missing value"),
         (&["phase-diagram", "--nx", "0"], "--nx: '0' is not allowed: an integer in [1, 4096]"),
         (&["phase-diagram", "--r-min", "5", "--r-max", "2"], "--r-max: 2 is not allowed"),
@@ -156,6 +164,8 @@ fn every_subcommand_accepts_the_common_flags_and_has_help() {
         let (code, out, err) = rototaxis(&[cmd, "--help"]);
         assert_eq!(code, 0, "{cmd} --help: {err}");
         assert!(out.starts_with(&format!("rototaxis {cmd} ")) && out.contains("--init-velocity"), "{out}");
+        // every help states the units of what it reads and prints
+        assert!(out.contains("Units: the paper's. Lengths") && out.contains("in 1/omega"), "{cmd}: {out}");
         // the model, parameter and initial-condition flags, in both spellings
         let mut args =
             vec![cmd, "--model", "overdamped", "--m=2", "--gamma-r", "1", "--v0", "1", "--r0", "5", "--phi0", "0"];
@@ -315,8 +325,24 @@ fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
 fn shards_merge_into_the_bits_of_one_run() {
     let dir = std::env::temp_dir().join(format!("rototaxis-shards-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let runs: [&[&str]; 3] = [
+    let runs: [&[&str]; 4] = [
         &["phase-diagram", "--nx", "14", "--ny", "11", "--m", "0.15", "--t", "80"],
+        // a noisy map: three realisations per cell
+        &[
+            "phase-diagram",
+            "--nx",
+            "7",
+            "--ny",
+            "5",
+            "--t",
+            "30",
+            "--noise-t",
+            "0.001",
+            "--noise-r",
+            "0.001",
+            "--realizations",
+            "3",
+        ],
         // 600 noisy swimmers: three blocks of 256, the first 300 in the cloud
         &[
             "ensemble",
@@ -371,10 +397,46 @@ fn shards_merge_into_the_bits_of_one_run() {
         let (code, merged, err) = rototaxis(&merge);
         assert_eq!(code, 0, "{err}");
         assert_eq!(merged, whole, "{}: the merged JSON is the one run's, byte for byte", args[0]);
-        // a missing shard is named
+        // a missing shard is named: the files given are shards 3 and 1
         let (code, _, err) = rototaxis(&merge[..3]);
         assert_eq!(code, 2);
-        assert!(err.contains("2 shards given, the run has 3"), "{err}");
+        assert!(err.contains("shard 2 of 3 missing"), "{err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn merge_names_what_it_refuses() {
+    let dir = std::env::temp_dir().join(format!("rototaxis-refusals-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, args: &[&str]| {
+        let (code, out, err) = rototaxis(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        let path = dir.join(name).to_string_lossy().into_owned();
+        std::fs::write(&path, out).unwrap();
+        path
+    };
+    let map = ["phase-diagram", "--nx", "6", "--ny", "6", "--t", "20"];
+    fn shard<'a>(map: &[&'a str], k: &'a str) -> Vec<&'a str> {
+        [map, &["--shard", k]].concat()
+    }
+    let a1 = write("a1.json", &shard(&map, "1/2"));
+    let a2 = write("a2.json", &shard(&map, "2/2"));
+    let again = write("a2-again.json", &shard(&map, "2/2"));
+    let other = write("b2.json", &[&shard(&map, "2/2")[..], &["--m", "0.16"]].concat());
+    let of3 = write("c2.json", &shard(&map, "2/3"));
+    let ensemble = write("e1.json", &["ensemble", "--n", "300", "--t", "2", "--samples", "3", "--shard", "1/2"]);
+    let cases: [(&[&str], String); 5] = [
+        (&[&a1, &a2, &again], format!("merge: {a2} and {again} are both shard 2 of 2")),
+        (&[&a1, &other], format!("merge: {other}: not a shard of the same run: params.m is 0.16 in it, 0.2 in {a1}")),
+        (&[&a1, &of3], format!("merge: {of3} is shard 2 of 3 (36 items), {a1} one of 2 (36 items): not the same run")),
+        (&[&a1, &ensemble], "is a shard of an ensemble".into()),
+        (&[&a1], "merge: shard 2 of 2 missing".into()),
+    ];
+    for (files, expected) in cases {
+        let (code, out, err) = rototaxis(&[&["merge"][..], files].concat());
+        assert_eq!((code, out.is_empty(), err.lines().count()), (2, true, 1), "{files:?}: {err}");
+        assert!(err.contains(&expected), "{files:?}: {err}\nexpected: {expected}");
     }
     std::fs::remove_dir_all(&dir).ok();
 }

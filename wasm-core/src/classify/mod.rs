@@ -41,7 +41,7 @@ pub use kernel::BASELINE_ONLY;
 pub use lanes::LANES;
 pub use outcome::{CellResult, Outcome};
 #[cfg(not(target_arch = "wasm32"))]
-pub use realization::realizations;
+pub use realization::{realizations, realizations_rows};
 pub use settings::{
     steps_of, ClassifySettings, EarlyStop, MapMethod, BRUTE_FORCE_DT, DEFAULT_DT, DEFAULT_RTOL, NOISY_DT,
 };

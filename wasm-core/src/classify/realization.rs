@@ -132,6 +132,21 @@ pub fn realizations(
     r_to: u32,
     threads: usize,
 ) -> Result<(Vec<(u32, u32)>, u64), FieldError> {
+    realizations_rows(p, grid, settings, 0..grid.ny, r_from, r_to, threads)
+}
+
+/// As `realizations`, for the rows `rows` of the grid only (a shard of a noisy map): each cell
+/// is the same run, with the same seeds, as in the whole map, so the shards joined are its bits.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn realizations_rows(
+    p: &Params,
+    grid: &Grid,
+    settings: &ClassifySettings,
+    rows: std::ops::Range<u32>,
+    r_from: u32,
+    r_to: u32,
+    threads: usize,
+) -> Result<(Vec<(u32, u32)>, u64), FieldError> {
     use rayon::prelude::*;
     p.validate()?;
     grid.validate()?;
@@ -142,7 +157,7 @@ pub fn realizations(
         allowed: "a thread count this machine can start".into(),
     })?;
     let cells: Vec<(u32, u32, u64)> = pool.install(|| {
-        (0..grid.nx * grid.ny)
+        (rows.start.min(grid.ny) * grid.nx..rows.end.min(grid.ny) * grid.nx)
             .into_par_iter()
             .map(|k| count_cell(p, &grid.initial(k % grid.nx, k / grid.nx), settings, k as u64, r_from..r_to))
             .collect()

@@ -29,14 +29,38 @@ export function csvHeader(p: Provenance): string[] {
   return Object.entries(p).map(([k, v]) => `# ${k}: ${typeof v === 'string' ? v : JSON.stringify(v)}`);
 }
 
-export function trajectoryJson(p: Provenance, b: TrajectoryBuffer): string {
-  const series: Record<string, number[]> = {};
-  for (const name of SERIES) series[name] = Array.from(b.column(name));
-  return JSON.stringify({ ...p, decimation: b.decimation, series });
+/** The comparison B (`cmp=`) of a trajectory export: what made it, and its samples. */
+export interface ComparisonRun {
+  /** B's model, parameters, initial condition and T, under the first run's key names */
+  made: Record<string, unknown>;
+  buffer: TrajectoryBuffer;
 }
 
-export function trajectoryCsv(p: Provenance, b: TrajectoryBuffer): string {
-  return `${csvHeader({ ...p, decimation: b.decimation }).join('\n')}\n${trajectoryRows(b)}`;
+function seriesOf(b: TrajectoryBuffer): Record<string, number[]> {
+  const series: Record<string, number[]> = {};
+  for (const name of SERIES) series[name] = Array.from(b.column(name));
+  return series;
+}
+
+/** The run as JSON; with a comparison, B's series beside it under `comparison`, with B's inputs. */
+export function trajectoryJson(p: Provenance, b: TrajectoryBuffer, cmp: ComparisonRun | null = null): string {
+  const comparison = cmp ? { comparison: { ...cmp.made, decimation: cmp.buffer.decimation, series: seriesOf(cmp.buffer) } } : {};
+  return JSON.stringify({ ...p, decimation: b.decimation, series: seriesOf(b), ...comparison });
+}
+
+/** The run as CSV; with a comparison, B's columns (`B_t`, `B_x`, …) beside the first run's and B's
+ *  inputs in a `# comparison:` line (a run that stopped earlier leaves its cells empty). */
+export function trajectoryCsv(p: Provenance, b: TrajectoryBuffer, cmp: ComparisonRun | null = null): string {
+  const header = csvHeader({ ...p, decimation: b.decimation });
+  if (!cmp) return `${header.join('\n')}\n${trajectoryRows(b)}`;
+  header.push(`# comparison: ${JSON.stringify({ ...cmp.made, decimation: cmp.buffer.decimation })}`);
+  const [a, c] = [SERIES.map((n) => b.column(n)), SERIES.map((n) => cmp.buffer.column(n))];
+  const rows: string[][] = [[...SERIES, ...SERIES.map((n) => `B_${n}`)]];
+  for (let i = 0; i < Math.max(b.length, cmp.buffer.length); i++) {
+    const cell = (col: Float64Array, n: number) => (i < n ? String(col[i]) : '');
+    rows.push([...a.map((col) => cell(col, b.length)), ...c.map((col) => cell(col, cmp.buffer.length))]);
+  }
+  return `${header.join('\n')}\n${csvFormatRows(rows)}\n`;
 }
 
 /** The samples, a column per series: what `rototaxis trajectory --format csv` prints for the

@@ -14,7 +14,7 @@ import { type Cloud, FrameView, type Overlay } from '../views/frames';
 import type { Messages } from '../views/messages';
 import { TheoryPanel } from '../views/theory';
 import { PANELS, TimeSeriesView } from '../views/timeseries';
-import { CITATION, download, trajectoryCsv, trajectoryJson } from './export';
+import { CITATION, type ComparisonRun, download, trajectoryCsv, trajectoryJson } from './export';
 import { Player } from './player';
 import { addFigureExports, exportMenu } from './snapshot';
 import type { Status } from './status';
@@ -300,15 +300,21 @@ export class TrajectorySection {
   private provenance() {
     this.store.flushUrl();
     const s = this.store.get();
-    return { citation: CITATION, link: provenanceLink(), engine: ENGINE_VERSION, params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
+    return { citation: CITATION, link: provenanceLink(), engine: ENGINE_VERSION, ...made(s) };
+  }
+
+  /** The comparison B as the exports hold it: its inputs and samples, once its run is complete. */
+  private comparisonExport(): ComparisonRun | null {
+    const run = this.comparisonRun;
+    return run?.done ? { made: made(run.state), buffer: this.comparison } : null;
   }
 
   private wireExports(): void {
     $('export-csv').addEventListener('click', () =>
-      download(new Blob([trajectoryCsv(this.provenance(), this.buffer)], { type: 'text/csv' }), 'trajectory.csv'),
+      download(new Blob([trajectoryCsv(this.provenance(), this.buffer, this.comparisonExport())], { type: 'text/csv' }), 'trajectory.csv'),
     );
     $('export-json').addEventListener('click', () =>
-      download(new Blob([trajectoryJson(this.provenance(), this.buffer)], { type: 'application/json' }), 'trajectory.json'),
+      download(new Blob([trajectoryJson(this.provenance(), this.buffer, this.comparisonExport())], { type: 'application/json' }), 'trajectory.json'),
     );
     const video = $('export-video') as HTMLButtonElement;
     if (!videoSupported()) {
@@ -493,4 +499,10 @@ export class TrajectorySection {
     this.rotating.setOverlays(this.overlays);
     this.redrawFrames();
   }
+}
+
+/** What made a run, under the key names every export uses: the model, the parameters, the
+ *  initial condition and T. */
+function made(s: State): { params: ReturnType<typeof coreParams>; model: State['model']; initial: ReturnType<typeof coreInitial>; t_end: number } {
+  return { params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
 }

@@ -118,8 +118,6 @@ export class PortraitView {
     const d = this.data;
     const { w, h } = this.size;
     if (!d || w === 0) return;
-    this.pending = !(this.near || now);
-    if (this.pending) return;
     const MARGIN = margin();
     this.x.range([MARGIN.left, w - MARGIN.right]);
     this.y.domain([0, d.rMax]).range([h - MARGIN.bottom, MARGIN.top]);
@@ -137,6 +135,10 @@ export class PortraitView {
       );
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${MARGIN.left},0)`).call(d3.axisLeft(this.y).ticks(6));
     placeTitles(this.svg, MARGIN, w, h);
+    // the axes and titles always (cheap, and in place for whoever reads the figure); the orbits,
+    // the flow and the trajectory once the view is near the screen
+    this.pending = !(this.near || now);
+    if (this.pending) return;
     this.drawOrbits(d);
     this.drawFlow(d);
     this.drawFixedPoints(d);

@@ -20,6 +20,9 @@ impl From<FieldError> for UsageError {
 pub struct Flags {
     values: BTreeMap<String, String>,
     used: std::cell::RefCell<Vec<String>>,
+    /// flags of this subcommand that do not apply to what was asked, each with the condition
+    /// under which it does: given, they are refused with that, not as unknown
+    inapplicable: std::cell::RefCell<BTreeMap<String, String>>,
     /// `--help` or `-h` was given
     pub help: bool,
 }
@@ -50,7 +53,7 @@ impl Flags {
                 }
             }
         }
-        Ok(Flags { values, used: Default::default(), help })
+        Ok(Flags { values, used: Default::default(), inapplicable: Default::default(), help })
     }
 
     /// The model, parameter and initial-condition flags every subcommand accepts: parsed and
@@ -97,12 +100,22 @@ impl Flags {
         self.raw(name).cloned()
     }
 
+    /// `--name` is a flag of this subcommand that does not apply to what was asked: given, it
+    /// is refused as "--name applies {when}" rather than as an unknown flag.
+    pub fn applies_only(&self, name: &str, when: &str) {
+        self.inapplicable.borrow_mut().insert(name.to_string(), when.to_string());
+    }
+
     /// Every flag given must have been read by the subcommand.
     pub fn finish(&self) -> Result<(), UsageError> {
         let used = self.used.borrow();
+        let inapplicable = self.inapplicable.borrow();
         for name in self.values.keys() {
             if !used.contains(name) {
-                return Err(UsageError(format!("--{name}: unknown flag for this subcommand")));
+                return Err(UsageError(match inapplicable.get(name) {
+                    Some(when) => format!("--{name} applies {when}"),
+                    None => format!("--{name}: unknown flag for this subcommand"),
+                }));
             }
         }
         Ok(())
@@ -158,14 +171,26 @@ impl Flags {
     }
 
     pub fn method(&self) -> Result<Method, UsageError> {
+        let fixed = || {
+            for name in ["rtol", "atol", "dt-max"] {
+                self.applies_only(name, "with --method dopri5 (the default)");
+            }
+            self.f64("dt", 0.01)
+        };
         let method = match self.string("method").as_deref() {
-            None | Some("dopri5") => Method::Dopri5 {
-                rtol: self.f64("rtol", 1e-9)?,
-                atol: self.f64("atol", 1e-11)?,
-                dt_max: self.f64("dt-max", 0.1)?,
-            },
-            Some("rk4") => Method::Rk4 { dt: self.f64("dt", 0.01)? },
-            Some("etdrk4") => Method::Etdrk4 { dt: self.f64("dt", 0.01)? },
+            None | Some("dopri5") => {
+                self.applies_only(
+                    "dt",
+                    "with --method rk4 or etdrk4 (a fixed step; dopri5 takes --rtol, --atol, --dt-max)",
+                );
+                Method::Dopri5 {
+                    rtol: self.f64("rtol", 1e-9)?,
+                    atol: self.f64("atol", 1e-11)?,
+                    dt_max: self.f64("dt-max", 0.1)?,
+                }
+            }
+            Some("rk4") => Method::Rk4 { dt: fixed()? },
+            Some("etdrk4") => Method::Etdrk4 { dt: fixed()? },
             Some(v) => return Err(UsageError(format!("--method: '{v}' is not allowed: one of dopri5, etdrk4, rk4"))),
         };
         method.validate()?;

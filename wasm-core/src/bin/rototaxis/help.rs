@@ -43,7 +43,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      codes = the majority (realisation r of cell c: seed + r * 0x9E3779B97F4A7C15)
   --threads K        threads (the result does not depend on them)
   --tile N           tile side with refinement (default 32)
-  --shard K/N        compute only part K of N of the rows (not with --refine; merge joins them)
+  --shard K/N        compute only part K of N of the rows, with or without --realizations (not
+                     with --refine or --method reference; merge joins them)
   --png FILE         also write the map as a PNG
   --format csv       the page's phase-diagram.csv rows instead of JSON (a row per cell)",
     ),
@@ -107,7 +108,12 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     (
         "merge",
         "the shards of one fraction-map, phase-diagram or ensemble run (--shard K/N), as files, joined into the JSON of one run",
-        "  rototaxis merge shard-1.json shard-2.json ...   (any order; each part once)",
+        "  rototaxis merge shard-1.json shard-2.json ...   (any order; each part once)
+
+  The joined JSON is the unsharded run's, byte for byte. Merge refuses, with exit 2 and one line:
+  a shard given twice (naming both files); a missing shard (naming its number); a shard of
+  another run (naming the first key that differs, e.g. params.m, and both values); a shard of
+  another split (K/N with another N); a shard of another subcommand (naming both kinds).",
     ),
     ("overdamped", "the overdamped quantities: kappa0, R*, the linear frequency, the invariant (eq. 12)", ""),
     (
@@ -147,6 +153,11 @@ pub const COMMON: &str = "  --model M          inertial (eqs. 1-2, default) or o
   --r0 R --theta0 T --phi0 P   the initial condition (default 2.5, 0, pi/4)
   --init-velocity V  rest (default), fluid or swim (docs/physics.md)";
 
+/// The units of every number a subcommand reads or prints (docs/physics.md).
+pub const UNITS: &str = "Units: the paper's. Lengths (--l, --r0, --cutoff, R, b) in units of l, times (--t, --dt, T)
+in 1/omega, rates (omega0, Re and Im lambda, D_r) in omega, angles in radians; --v0 in l omega,
+D_t in l^2 omega. With the defaults l = omega = 1.";
+
 pub fn usage() -> String {
     let names: Vec<&str> = SUBCOMMANDS.iter().map(|s| s.0).collect();
     format!("usage: rototaxis <{}> [--flag value ...]; rototaxis <subcommand> --help", names.join("|"))
@@ -158,7 +169,7 @@ pub fn overview() -> String {
     for (name, what, _) in SUBCOMMANDS {
         out += &format!("  {name:<16} {what}\n");
     }
-    out += &format!("\nFlags of every subcommand:\n{COMMON}\n");
+    out += &format!("\nFlags of every subcommand:\n{COMMON}\n\n{UNITS}\n");
     out += "\nExit codes: 0 done; 1 the run finished but part of it failed (a trajectory that stopped,\nfailed cells or swimmers: the JSON, printed all the same, says which); 2 a bad flag or value,\nwith one line naming it and its allowed range.\n";
     out
 }
@@ -166,5 +177,7 @@ pub fn overview() -> String {
 pub fn subcommand(name: &str) -> Option<String> {
     let (name, what, own) = SUBCOMMANDS.iter().find(|s| s.0 == name)?;
     let own = if own.is_empty() { String::new() } else { format!("\nFlags:\n{own}\n") };
-    Some(format!("rototaxis {name} [--flag value ...]\n\n{what}\n{own}\nFlags of every subcommand:\n{COMMON}\n"))
+    Some(format!(
+        "rototaxis {name} [--flag value ...]\n\n{what}\n{own}\nFlags of every subcommand:\n{COMMON}\n\n{UNITS}\n"
+    ))
 }

@@ -196,6 +196,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let mut first_cell = 0;
     // `--method reference`: the convergence study's DP5 at a tight tolerance, no shortcut
     let (tile, settings) = if f.string("method").as_deref() == Some("reference") {
+        f.applies_only("shard", "to the maps of every --method but reference (one converged run)");
         let r = classify::reference::Reference {
             rtol: f.f64("rtol", 1e-10)?,
             h_max: f.f64("dt-max", classify::reference::H_MAX)?,
@@ -211,10 +212,21 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         let tile = reference_map(&p, &g, &s, r, threads)?;
         (tile, json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff}))
     } else if f.string("realizations").is_some() {
-        // K noisy realisations per cell: the confinement probability in `values`, the majority in `codes`
+        // K noisy realisations per cell: the confinement probability in `values`, the majority in
+        // `codes`; a shard computes its rows, each cell as in the whole map
         let k = f.uint("realizations", 1, schema::classify::REALIZATIONS)? as u32;
         let s = f.classify_settings()?;
-        let (counts, steps) = classify::realizations(&p, &g, &s, 0, k, threads)?;
+        let shard = planes_cmd::Shard::parse(f)?;
+        if shard.is_some() && png.is_some() {
+            return Err(UsageError("--shard: not with --png (a shard holds part of the map)".into()));
+        }
+        let (r0, r1) = shard.map_or((0, g.ny as usize), |sh| sh.range(g.ny as usize));
+        if let Some(sh) = shard {
+            let cells = (r0 * g.nx as usize, r1 * g.nx as usize);
+            shard_of = Some(sh.json(cells.0, cells.1, (g.nx * g.ny) as usize));
+            first_cell = cells.0;
+        }
+        let (counts, steps) = classify::realizations_rows(&p, &g, &s, r0 as u32..r1 as u32, 0, k, threads)?;
         let values: Vec<f64> =
             counts.iter().map(|&(c, n)| if n > 0 { c as f64 / n as f64 } else { f64::NAN }).collect();
         let codes: Vec<u8> = counts

@@ -180,9 +180,12 @@ pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
     Ok(out)
 }
 
+/// A shard as merge reads it: its first item, its "shard" key, its JSON and its file.
+type ReadShard = (u64, Value, Value, String);
+
 /// `rototaxis merge FILE…`: the shards of one run (any order) joined into its JSON. Every shard
-/// must come from the same run (all other keys equal) and the shards must cover it once. long:
-/// the checks every kind of shard shares, then one join per kind (fraction map, map, ensemble).
+/// must come from the same run (all other keys equal) and the shards must cover it once
+/// (`check_cover`); then one join per kind (fraction map, map, ensemble).
 pub fn merge(files: &[String]) -> Result<Value, UsageError> {
     if files.is_empty() {
         return Err(UsageError("merge: no files; usage: rototaxis merge shard-1.json shard-2.json …".into()));
@@ -199,31 +202,13 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
         shards.push((from, s, v, path.clone()));
     }
     shards.sort_by_key(|s| s.0);
-    let total = shards[0].1["total"].as_u64().unwrap_or(0);
-    let count = shards[0].1["count"].as_u64().unwrap_or(0);
-    if shards.len() as u64 != count {
-        return Err(UsageError(format!("merge: {} shards given, the run has {count}", shards.len())));
-    }
-    let mut next = 0;
-    for (from, s, _, path) in &shards {
-        if *from != next || s["total"].as_u64() != Some(total) || s["count"].as_u64() != Some(count) {
-            return Err(UsageError(format!("merge: {path}: shard {} does not follow the ones before it", s["index"])));
-        }
-        next = s["to"].as_u64().unwrap_or(0);
-    }
-    if next != total {
-        return Err(UsageError(format!("merge: the shards end at {next} of {total}")));
-    }
+    let kinds = check_cover(&shards)?;
     // the keys that are split, per kind of run; everything else must agree
     let first = &shards[0].2;
-    let split: &[&str] = if first.get("blocks").is_some() {
-        &["blocks"]
-    } else if first.get("confined_fraction").is_some_and(Value::is_array) {
-        &["confined_fraction"]
-    } else if first.get("codes").is_some() {
-        &["codes", "values"]
-    } else {
-        return Err(UsageError("merge: shards of a fraction-map, a phase-diagram or an ensemble only".into()));
+    let split: &[&str] = match kinds[0] {
+        Some("an ensemble") => &["blocks"],
+        Some("a fraction-map") => &["confined_fraction"],
+        _ => &["codes", "values"],
     };
     // summed, or worked out again from the joined codes
     let derived: &[&str] = &["steps", "confined_fraction", "escaped_fraction", "failed"];
@@ -241,7 +226,11 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
             r.remove(*key);
         }
         if r != o {
-            return Err(UsageError(format!("merge: {path}: not a shard of the same run (its other keys differ)")));
+            let (key, in_first, in_this) = first_difference(&Value::Object(o.clone()), &rest, "").unwrap_or_default();
+            return Err(UsageError(format!(
+                "merge: {path}: not a shard of the same run: {key} is {in_this} in it, {in_first} in {}",
+                shards[0].3
+            )));
         }
     }
     for key in split {
@@ -264,6 +253,95 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
         o.insert("failed".into(), json!(count(2)));
     }
     Ok(out)
+}
+
+/// The shards (sorted by their first item) are of one kind of run and one split, and cover it
+/// once; each refusal names the files and numbers at fault. Returns each shard's kind.
+fn check_cover(shards: &[ReadShard]) -> Result<Vec<Option<&'static str>>, UsageError> {
+    // one kind of run: each shard's kind, the first file's the reference
+    let kinds: Vec<Option<&'static str>> = shards.iter().map(|s| kind_of(&s.2)).collect();
+    for ((_, _, _, path), kind) in shards.iter().zip(&kinds) {
+        let Some(kind) = kind else {
+            return Err(UsageError(format!(
+                "merge: {path}: not a shard of a fraction-map, a phase-diagram or an ensemble"
+            )));
+        };
+        if Some(*kind) != kinds[0] {
+            return Err(UsageError(format!(
+                "merge: {path} is a shard of {kind}, {} one of {}",
+                shards[0].3,
+                kinds[0].unwrap_or("?")
+            )));
+        }
+    }
+    let total = shards[0].1["total"].as_u64().unwrap_or(0);
+    let count = shards[0].1["count"].as_u64().unwrap_or(0);
+    for (_, s, _, path) in shards {
+        if s["count"].as_u64() != Some(count) || s["total"].as_u64() != Some(total) {
+            return Err(UsageError(format!(
+                "merge: {path} is shard {} of {} ({} items), {} one of {count} ({total} items): not the same run",
+                s["index"], s["count"], s["total"], shards[0].3
+            )));
+        }
+    }
+    // each part once: a part given twice is named with both files, a part not given by its number
+    let mut seen: std::collections::BTreeMap<u64, &str> = Default::default();
+    for (_, s, _, path) in shards {
+        let index = s["index"].as_u64().unwrap_or(0);
+        if let Some(other) = seen.insert(index, path) {
+            return Err(UsageError(format!("merge: {other} and {path} are both shard {index} of {count}")));
+        }
+    }
+    let missing: Vec<String> = (1..=count).filter(|k| !seen.contains_key(k)).map(|k| k.to_string()).collect();
+    if !missing.is_empty() {
+        let which = if missing.len() == 1 { "shard" } else { "shards" };
+        return Err(UsageError(format!("merge: {which} {} of {count} missing", missing.join(", "))));
+    }
+    let mut next = 0;
+    for (from, s, _, path) in shards {
+        if *from != next {
+            return Err(UsageError(format!("merge: {path}: shard {} starts at {from}, not at {next}", s["index"])));
+        }
+        next = s["to"].as_u64().unwrap_or(0);
+    }
+    if next != total {
+        return Err(UsageError(format!("merge: the shards end at {next} of {total}")));
+    }
+    Ok(kinds)
+}
+
+/// What run a shard is of: an ensemble (its blocks), a fraction-map (its list of fractions) or a
+/// phase-diagram (its codes); None: none of them.
+fn kind_of(v: &Value) -> Option<&'static str> {
+    if v.get("blocks").is_some() {
+        Some("an ensemble")
+    } else if v.get("confined_fraction").is_some_and(Value::is_array) {
+        Some("a fraction-map")
+    } else if v.get("codes").is_some() {
+        Some("a phase-diagram")
+    } else {
+        None
+    }
+}
+
+/// The first place two JSON values differ: its path (`params.m`, `grid.nx`) and both values.
+fn first_difference(a: &Value, b: &Value, at: &str) -> Option<(String, String, String)> {
+    let here = |key: &str| if at.is_empty() { key.to_string() } else { format!("{at}.{key}") };
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => {
+            let keys: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+            keys.into_iter().find_map(|k| match (x.get(k), y.get(k)) {
+                (Some(p), Some(q)) => first_difference(p, q, &here(k)),
+                (p, q) => Some((here(k), show(p), show(q))),
+            })
+        }
+        _ if a == b => None,
+        _ => Some((if at.is_empty() { "the run".into() } else { at.to_string() }, a.to_string(), b.to_string())),
+    }
+}
+
+fn show(v: Option<&Value>) -> String {
+    v.map_or_else(|| "absent".into(), Value::to_string)
 }
 
 /// An ensemble's blocks, joined: the statistics of one run, bit for bit (ensemble.rs merges the

@@ -2,6 +2,7 @@
 // `--help`, wasm-core/src/bin/rototaxis/help.rs): `npm run docs` writes it, and
 // tests/unit/docs.test.ts fails while the committed file differs.
 import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { root } from './wasm-stamp.mjs';
 
@@ -23,6 +24,27 @@ gives the same bits as the page. Sweeps on a cluster: [sweeps.md](sweeps.md).
 
 \`\`\`text
 ${overview}
+\`\`\`
+
+## The contract a script can rely on
+
+- Exit codes: 0 done; 1 the run finished but part of it failed (its JSON, printed all the same,
+  says which part); 2 a bad flag or value, one line on stderr naming it and its allowed range.
+- A map (\`phase-diagram\`) carries \`params\` (the parameters as run), \`grid\`, \`settings\`
+  (with \`integration\`, the step taken) and \`engine\` (the core's version).
+- A shard (\`--shard K/N\`) carries \`shard\`: \`index\`, \`count\`, \`from\`, \`to\`, \`total\`.
+  \`rototaxis merge\` joins the shards into the unsharded JSON byte for byte, and refuses with
+  exit 2 and one line a shard given twice, a missing one, one of another run (naming the key
+  that differs), of another split or of another subcommand.
+
+## A script over a sharded sweep
+
+[\`docs/examples/sweep.py\`](examples/sweep.py): the sweep in its first lines, then the part
+that reads and summarises (the standard library only; \`wasm-core/tests/cli.rs\` runs it on a
+small sweep), and the plot lines (numpy and matplotlib, not run by the tests).
+
+\`\`\`python
+${readFileSync(join(root, 'docs', 'examples', 'sweep.py'), 'utf8').trimEnd()}
 \`\`\`
 
 ${sections.join('\n\n')}

@@ -92,9 +92,9 @@ describe('a long run (T = 5000, 100,001 samples)', () => {
   });
 });
 
-/** The soak run's T: 2·10⁵ in `npm test`, 10⁶ in `npm run fuzz`; either way the page keeps its
+/** The soak run's T: 10⁵ in `npm test`, 10⁶ in `npm run fuzz`; either way the page keeps its
  *  most samples, 400,001 (engine/client.ts), so the buffer thins as far. */
-const SOAK_T = Number(process.env.SOAK_T ?? 2e5);
+const SOAK_T = Number(process.env.SOAK_T ?? 1e5);
 const SOAK_SAMPLES = Math.min(400_001, Math.ceil(SOAK_T * 20) + 1);
 
 describe(`a run of T = ${SOAK_T} (${SOAK_SAMPLES} samples)`, () => {

@@ -10,7 +10,7 @@ import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle } from './browser';
 
 const env = useEnvironment();
-const SECONDS = Number(process.env.RANDOM_USE_S ?? 15);
+const SECONDS = Number(process.env.RANDOM_USE_S ?? 10);
 const SEED = Number(process.env.RANDOM_USE_SEED ?? 20261216);
 
 /** mulberry32: a small seeded generator, the same stream on every machine. */

@@ -125,6 +125,9 @@ fn classify_limit_cycles_stability_transition_overdamped() {
     let ms: Vec<f64> = v["m_star"].as_array().unwrap().iter().map(|t| t["m"].as_f64().unwrap()).collect();
     assert_eq!(ms.len(), 2, "{v}");
     assert!(ms[0] > 0.05 && ms[0] < 0.15 && ms[1] > 0.15 && ms[1] < 1.0);
+    // the mass is scanned: the output names the scan and leaves the unused --m out of params
+    assert_eq!((v["masses"]["m_min"].as_f64(), v["masses"]["m_max"].as_f64()), (Some(0.01), Some(1.0)));
+    assert!(v["params"].get("m").is_none() && v["params"]["gamma_r"] == 0.25, "{v}");
 
     // Fig. 3 preset: κ0 = 1, v0 = 1 → R* = 1, frequency √2
     let v = json(&[
@@ -548,4 +551,42 @@ fn a_failed_run_exits_1_with_its_json_and_says_why() {
     let v = json(&["classify", "--m", "0.02", "--gamma-r", "0.3033", "--r0", "5", "--phi0", "0"]);
     assert_eq!(v["class"], "confined", "{v}");
     assert!(v["r_final"].as_f64().unwrap() < 50.0);
+}
+
+#[test]
+fn the_sweep_script_of_the_docs_reads_a_merged_sweep() {
+    // docs/examples/sweep.py (shown in docs/cli.md) on a small sweep made as its comment says:
+    // two masses, each map in 4 shards, merged; its summary names each run's numbers
+    let dir = std::env::temp_dir().join(format!("rototaxis-sweep-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut expected = Vec::new();
+    for m in ["0.1", "0.2"] {
+        let map = ["phase-diagram", "--m", m, "--nx", "12", "--ny", "10", "--t", "40"];
+        let mut merge = vec!["merge".to_string()];
+        for k in 1..=4 {
+            let (code, out, err) = rototaxis(&[&map[..], &["--shard", &format!("{k}/4")]].concat());
+            assert_eq!(code, 0, "{err}");
+            let path = dir.join(format!("m{m}-{k}.json"));
+            std::fs::write(&path, out).unwrap();
+            merge.push(path.to_string_lossy().into_owned());
+        }
+        let (code, merged, err) = rototaxis(&merge.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(code, 0, "{err}");
+        std::fs::write(dir.join(format!("m{m}.json")), &merged).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&merged).unwrap();
+        expected.push(format!(
+            "m = {m}: confined {:.4}, failed {}",
+            v["confined_fraction"].as_f64().unwrap(),
+            v["failed"]
+        ));
+    }
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/examples/sweep.py");
+    let out = Command::new("python3").arg(script).arg(&dir).output().expect("python3 runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let lines: Vec<String> = String::from_utf8_lossy(&out.stdout).lines().map(str::to_string).collect();
+    assert_eq!(lines.len(), 2, "{lines:?}");
+    for (line, want) in lines.iter().zip(&expected) {
+        assert!(line.starts_with(want), "{line}\nexpected it to start with: {want}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

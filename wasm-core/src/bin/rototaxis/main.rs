@@ -415,8 +415,17 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
         "m_star": list,
         "b_pair_edges": limit_cycles::b_pair_edges(&p).map(|(a, b)| json!({"dies": a, "born": b})),
         "masses": {"m_min": m_min, "m_max": m_max, "scan": n},
-        "params": params_json(&p), "engine": ENGINE_VERSION,
+        // the mass is scanned (`masses`), so the parameters are the others: --m is not used
+        "params": without(params_json(&p), "m"), "engine": ENGINE_VERSION,
     }))
+}
+
+/// `v` (an object) without its key `key`.
+fn without(mut v: Value, key: &str) -> Value {
+    if let Some(o) = v.as_object_mut() {
+        o.remove(key);
+    }
+    v
 }
 
 fn rename_field(

@@ -27,6 +27,7 @@ import { decodeUrl } from './state/url';
 import { Controls, QUICK } from './views/controls';
 import { Drawer, trackStrip } from './views/drawer';
 import { Messages } from './views/messages';
+import { reflectShown } from './views/shown-class';
 
 declare const ENGINE_VERSION: string;
 
@@ -85,6 +86,8 @@ new Controls($('controls'), store);
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer
 new Controls($('quick'), store, QUICK, 'quick-');
 new Drawer($('controls'), $('controls-button'));
+const views = document.querySelector('.views')!;
+reflectShown(views, 'shows-phase', [$('phase')]);
 trackStrip(document.querySelector('.playbar')!);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
 buildGallery($('presets'), $('gallery'), store);
@@ -119,6 +122,9 @@ const analysis = new AnalysisSection(
   (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
+reflectShown(views, 'shows-portrait', [$('view-portrait')]);
+reflectShown($('analysis'), 'shows-none', [...$('analysis').querySelectorAll<HTMLElement>(':scope > .analysis-view')], 'none');
+reflectShown($('phase'), 'shows-tomography', [...$('phase').querySelectorAll<HTMLElement>('.tomography')]);
 analysis.cloudChanged.connect((cloud) => trajectory.setCloud(cloud));
 trajectory.analysed.connect((r) => analysis.setAnalysis(r));
 addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);

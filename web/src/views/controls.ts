@@ -76,6 +76,9 @@ export class Controls {
         if (f) group.appendChild(this.build(f));
       }
       container.appendChild(group);
+      // the basic interface hides a group of advanced controls only (a class, not a :has() the
+      // style sheet would evaluate again on every change inside the controls)
+      group.classList.toggle('all-advanced', ![...group.querySelectorAll<HTMLElement>('.control')].some((c) => BASIC_KEYS.has(c.dataset.key as keyof State)));
     }
     store.subscribe((s) => this.render(s));
     this.render(store.get());
@@ -187,7 +190,8 @@ export class Controls {
         if (c.slider && c.slider.value !== sv) c.slider.value = sv;
         c.input.disabled = derived;
         if (c.slider) c.slider.disabled = derived;
-        c.note.textContent = derived ? (key === 'v0' ? 'paper units: v0 = 1/γ' : 'paper units: 1') : '';
+        const note = derived ? (key === 'v0' ? 'paper units: v0 = 1/γ' : 'paper units: 1') : '';
+        if (c.note.textContent !== note) c.note.textContent = note;
       } else if (f.kind === 'enum') {
         (c.input as HTMLSelectElement).value = s[key] as string;
       } else if (f.kind === 'list') {

@@ -63,6 +63,28 @@ const HIT_RADIUS = 22;
 /** Segments per stroke of the path. */
 const STROKE_PIECE = 256;
 
+/** What the canvas and the legend take from the style sheet, read once per look (below). */
+interface FrameLook {
+  pathWidth: number;
+  path: string;
+  future: string;
+  comparison: string;
+  cloud: string;
+  /** the legend's font, for measuring its labels on a canvas rather than in the layout */
+  legendFont: string;
+  /** the frame title's right end, in px from the svg's left edge */
+  titleEnd: number;
+  /** the width kept clear at the top right for the figure's PNG/SVG buttons */
+  exportsWidth: number;
+}
+
+/** The style sheet's inputs to a frame's look: the mode, the theme, the interface and the
+ *  viewport (the type scales with it in a slide). */
+function lookKey(size: number): string {
+  const html = document.documentElement.dataset;
+  return [html.pres, html.theme, html.ui, size, window.innerWidth, window.innerHeight].join(' ');
+}
+
 export class FrameView {
   readonly root: HTMLElement;
   private canvas: HTMLCanvasElement;
@@ -84,9 +106,14 @@ export class FrameView {
   private comparison: TrajectoryBuffer | null = null;
   private comparisonCache = document.createElement('canvas');
   private comparisonDirty = true;
-  /** the whole path, drawn once per data change; each frame adds the trail on top */
+  /** the whole path; each frame adds the trail on top */
   private pathCache = document.createElement('canvas');
   private pathDirty = true;
+  /** the cache is drawn again from the start (a new scale, run or look), not only extended */
+  private pathFull = true;
+  /** the cache holds the path up to this sample; while a run streams in only the rest is added */
+  private pathDrawn = 0;
+  private pathLook = '';
   /** the trail up to sample `pastUpto`, extended as the animation advances */
   private pastCache = document.createElement('canvas');
   private pastUpto = -1;
@@ -96,6 +123,14 @@ export class FrameView {
   private streaming = false;
   private nextPathAt = 0;
   private pathTimer: ReturnType<typeof setTimeout> | undefined;
+  /** the style sheet's values, read again only when their inputs change: a computed-style read
+   *  after a change of the DOM recalculates the page's style, and a slider move changes it */
+  private look: FrameLook | null = null;
+  private lookFor = '';
+  private lookHasLegend = false;
+  /** a canvas repaint is due: the calls of one task (new data, the clock, B) paint once */
+  private paintPending = false;
+  private measure = document.createElement('canvas').getContext('2d');
 
   constructor(
     container: HTMLElement,
@@ -200,20 +235,26 @@ export class FrameView {
       .attr('y', M.top - 12);
     this.plot.select('.centre').attr('transform', `translate(${this.x(0)},${this.y(0)})`);
     this.pathDirty = true;
+    this.pathFull = true;
     this.comparisonDirty = true;
     this.draw();
   }
 
   /** New data (or more of it): the extent follows the largest radius. */
   setData(buffer: TrajectoryBuffer, geometry: Geometry, initial: Initial, minExtent: number, streaming = false): void {
-    // presentation mode changes the margins even where the frame keeps its size
-    this.resize();
+    // presentation mode changes the margins even where the frame keeps its size (a size of its
+    // own comes with the observer: a measure here would lay the page out on every new sample)
+    if (margin() !== this.margin) this.resize();
+    if (buffer !== this.buffer) this.pathFull = true;
     this.buffer = buffer;
     this.geometry = geometry;
     this.initial = initial;
     this.streaming = streaming;
     // a new run or a thinned buffer: the trail's indices changed
-    if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) this.pastUpto = -1;
+    if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) {
+      this.pastUpto = -1;
+      this.pathFull = true;
+    }
     this.lastLength = buffer.length;
     this.pastDecimation = buffer.decimation;
     // B's path fits the view too
@@ -246,11 +287,12 @@ export class FrameView {
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
       .data(overlays.filter((o) => Number.isFinite(o.r) && o.r > 0));
-    const enter = sel.enter().append('g');
+    const enter = sel.enter().append('g').attr('class', 'overlay');
     enter.append('circle');
     enter.append('line');
     enter.append('text');
     sel.exit().remove();
+    if (!enter.empty() && !this.lookHasLegend) this.lookFor = '';
     this.overlayVersion++;
     this.drawOverlays();
   }
@@ -276,12 +318,13 @@ export class FrameView {
     // the circles' labels form a legend in the row above the plot, right-aligned, each after a
     // sample of its circle's line: a label never lies on the path, on a circle or on another
     // label. One that would reach the frame's title is left out, its circle kept.
-    const title = (this.svg.select<SVGTextElement>('.frame-title').node()?.getBBox?.().width ?? 0) + M.left + 16;
+    const look = this.currentLook();
+    const title = look.titleEnd + 16;
     // and clear of the frame's PNG/SVG buttons, where they are shown
-    const exports = this.root.querySelector<HTMLElement>('.figure-exports');
-    const reserved = exports && exports.offsetWidth > 0 ? exports.offsetWidth + 10 : 0;
+    const reserved = look.exportsWidth > 0 ? look.exportsWidth + 10 : 0;
     let right = this.size - M.right - reserved;
     const baseline = M.top - 12;
+    const width = (text: string) => this.textWidth(text, look);
     this.plot
       .select('.overlays')
       .selectAll<SVGGElement, Overlay>('g')
@@ -297,7 +340,7 @@ export class FrameView {
           .attr('cy', cy)
           .attr('r', o.r * k);
         const text = g.select<SVGTextElement>('text').attr('text-anchor', 'end').attr('x', right).attr('y', baseline).text(o.label);
-        const w = visible ? (text.node()?.getComputedTextLength?.() ?? 0) : 0;
+        const w = visible ? width(o.label) : 0;
         const sample = Math.max(18, 0.03 * right);
         const fits = visible && right - w - sample - 8 >= title;
         text.attr('visibility', fits ? null : 'hidden');
@@ -330,8 +373,8 @@ export class FrameView {
   private drawComparison(ctx: CanvasRenderingContext2D, dpr: number): void {
     const b = this.comparison;
     if (!b || b.length < 2) return;
-    const style = getComputedStyle(this.root);
-    const colour = style.getPropertyValue('--comparison').trim() || '#9b2d9b';
+    const look = this.currentLook();
+    const colour = look.comparison;
     const [xs, ys] = this.opts.kind === 'rest' ? [b.column('x'), b.column('y')] : [b.column('x_rot'), b.column('y_rot')];
     if (this.comparisonDirty) {
       this.comparisonDirty = false;
@@ -342,7 +385,7 @@ export class FrameView {
       if (!c) return;
       c.setTransform(dpr, 0, 0, dpr, 0, 0);
       c.strokeStyle = colour;
-      c.lineWidth = (parseFloat(style.getPropertyValue('--path-width')) || 1.6) * 0.9;
+      c.lineWidth = look.pathWidth * 0.9;
       c.setLineDash([6, 4]);
       // at most 20,000 segments: the line is for the eye, the numbers are in B's own exports
       const stride = Math.max(1, Math.ceil(b.length / 20_000));
@@ -394,8 +437,8 @@ export class FrameView {
   private drawCloud(ctx: CanvasRenderingContext2D, dpr: number): void {
     const c = this.cloud;
     if (!c || c.swimmers === 0) return;
-    const style = getComputedStyle(this.root);
-    const colour = style.getPropertyValue('--cloud').trim() || 'rgba(208, 49, 45, 0.55)';
+    const look = this.currentLook();
+    const colour = look.cloud;
     const [x0, x1] = this.x.range();
     const [y1, y0] = this.y.range();
     ctx.save();
@@ -405,7 +448,7 @@ export class FrameView {
     ctx.clip();
     const t = this.time;
     const step = c.tEnd / (c.samples - 1);
-    const dot = Math.max(1.8, (parseFloat(style.getPropertyValue('--path-width')) || 1.6) * 1.3);
+    const dot = Math.max(1.8, look.pathWidth * 1.3);
     ctx.fillStyle = colour;
     ctx.strokeStyle = colour;
     ctx.lineWidth = dot * 0.6;
@@ -439,10 +482,49 @@ export class FrameView {
     return [b.column('x_rot')[i], b.column('y_rot')[i], b.column('phi')[i] - this.geometry.omega * t];
   }
 
+  private currentLook(): FrameLook {
+    const key = lookKey(this.size);
+    if (this.look && key === this.lookFor) return this.look;
+    const style = getComputedStyle(this.root);
+    const css = (name: string, fallback: string) => style.getPropertyValue(name).trim() || fallback;
+    const legend = this.plot.select<SVGTextElement>('.overlays text').node() ?? this.svg.select<SVGTextElement>('.frame-title').node();
+    const font = legend ? getComputedStyle(legend) : style;
+    const exports = this.root.querySelector<HTMLElement>('.figure-exports');
+    this.look = {
+      pathWidth: parseFloat(css('--path-width', '1.6')) || 1.6,
+      path: css('--path', '#1f4e9c'),
+      future: css('--path-future', '#bbb'),
+      comparison: css('--comparison', '#9b2d9b'),
+      cloud: css('--cloud', 'rgba(208, 49, 45, 0.55)'),
+      legendFont: `${font.fontStyle} ${font.fontWeight} ${font.fontSize} ${font.fontFamily}`,
+      titleEnd: (this.svg.select<SVGTextElement>('.frame-title').node()?.getBBox?.().width ?? 0) + this.margin.left,
+      exportsWidth: exports && exports.offsetWidth > 0 ? exports.offsetWidth : 0,
+    };
+    // the buttons are added after the frame; the legend's font is known once a label exists
+    // (setOverlays reads the look again then)
+    this.lookFor = exports ? key : '';
+    this.lookHasLegend = legend?.closest('.overlays') != null;
+    return this.look;
+  }
+
+  /** A label's width in the legend's font. */
+  private textWidth(text: string, look: FrameLook): number {
+    const ctx = this.measure;
+    if (!ctx) return 8 * text.length;
+    ctx.font = look.legendFont;
+    return ctx.measureText(text).width;
+  }
+
   private draw(): void {
     if (this.size <= 0) return;
     this.drawOverlays();
-    this.drawPath();
+    if (!this.paintPending) {
+      this.paintPending = true;
+      queueMicrotask(() => {
+        this.paintPending = false;
+        this.drawPath();
+      });
+    }
     const { x, y } = this;
     const init = this.initial;
     this.plot.select('.marker-initial').attr('cx', x(init.x)).attr('cy', y(init.y));
@@ -529,8 +611,8 @@ export class FrameView {
     const dpr = window.devicePixelRatio || 1;
     const n = this.buffer?.length ?? 0;
     const upto = Math.min(this.index, n - 1);
-    const style = getComputedStyle(this.root);
-    const base = parseFloat(style.getPropertyValue('--path-width')) || 1.6;
+    const look = this.currentLook();
+    const base = look.pathWidth;
     const now = performance.now();
     let rebuilt = false;
     if (this.pathDirty && this.streaming && now < this.nextPathAt) {
@@ -544,15 +626,23 @@ export class FrameView {
       }
     } else if (this.pathDirty) {
       this.pathDirty = false;
-      this.pastUpto = -1;
-      for (const cache of [this.pathCache, this.pastCache]) {
-        cache.width = this.canvas.width;
-        cache.height = this.canvas.height;
+      const pen = `${look.future} ${base}`;
+      if (this.pathFull || n - 1 < this.pathDrawn || this.pathLook !== pen) {
+        this.pathFull = false;
+        this.pathLook = pen;
+        this.pathDrawn = 0;
+        this.pastUpto = -1;
+        for (const cache of [this.pathCache, this.pastCache]) {
+          cache.width = this.canvas.width;
+          cache.height = this.canvas.height;
+        }
       }
+      // a streaming run only adds to its path: the new segments, not the whole path again
       const c = this.pathCache.getContext('2d');
-      if (c && n >= 2) {
+      if (c && n >= 2 && n - 1 > this.pathDrawn) {
         c.setTransform(dpr, 0, 0, dpr, 0, 0);
-        this.stroke(c, 0, n - 1, style.getPropertyValue('--path-future').trim() || '#bbb', base * 0.75);
+        this.stroke(c, this.pathDrawn, n - 1, look.future, base * 0.75);
+        this.pathDrawn = n - 1;
       }
       rebuilt = true;
     }
@@ -576,7 +666,7 @@ export class FrameView {
       if (upto > this.pastUpto) {
         // only the new part of the trail: drawing it all every frame would cost as much as the path
         past.setTransform(dpr, 0, 0, dpr, 0, 0);
-        this.stroke(past, this.pastUpto, upto, style.getPropertyValue('--path').trim() || '#1f4e9c', base);
+        this.stroke(past, this.pastUpto, upto, look.path, base);
         this.pastUpto = upto;
       }
       ctx.drawImage(this.pastCache, 0, 0);

@@ -194,6 +194,25 @@ export class PhaseMapView implements MapSink {
     const { w, h } = this.size;
     this.x.domain([g.phi_min, g.phi_max]).range([m.left, w - m.right]);
     this.y.domain([g.r_min, g.r_max]).range([h - m.bottom, m.top]);
+    // the axes and titles are laid out again only when what they show changes: placing the title
+    // measures it (a layout read), and every change of a slider begins a map
+    const html = document.documentElement.dataset;
+    const title = this.svg.select('.map-title').text();
+    const key = [g.phi_min, g.phi_max, g.r_min, g.r_max, w, h, html.pres, html.theme, html.ui, title, ...this.names].join(' ');
+    if (key !== this.axesFor) {
+      this.axesFor = key;
+      this.drawAxes(w, h);
+    }
+    this.drawWalls();
+    this.drawReference();
+    this.drawMarker();
+  }
+
+  private axesFor = '';
+
+  private drawAxes(w: number, h: number): void {
+    const g = this.inputs!.grid;
+    const m = this.margin;
     const ticks = this.opts.compact ? 3 : 5;
     const span = g.phi_max - g.phi_min;
     const step = this.opts.compact ? Math.PI : span > 1.5 * Math.PI ? Math.PI / 2 : Math.PI / 4;
@@ -207,9 +226,6 @@ export class PhaseMapView implements MapSink {
       .call(piTicks);
     this.svg.select<SVGGElement>('.axis-y').attr('transform', `translate(${m.left},0)`).call(d3.axisLeft(this.y).ticks(ticks));
     placeTitles(this.svg, m, w, h);
-    this.drawWalls();
-    this.drawReference();
-    this.drawMarker();
   }
 
   // ---- MapSink ----

@@ -30,8 +30,21 @@ ${overview}
 
 - Exit codes: 0 done; 1 the run finished but part of it failed (its JSON, printed all the same,
   says which part); 2 a bad flag or value, one line on stderr naming it and its allowed range.
-- A map (\`phase-diagram\`) carries \`params\` (the parameters as run), \`grid\`, \`settings\`
-  (with \`integration\`, the step taken) and \`engine\` (the core's version).
+- Every run's JSON names what made it, under the same keys in every subcommand (the table at
+  the end of the help above; \`wasm-core/tests/cli.rs\` runs every subcommand against it):
+  - \`model\`: \`inertial\` (eqs. 1–2) or \`overdamped\` (eqs. 5–6);
+  - \`params\`: the parameters as run, less those a sweep scans (they are its \`axes\`);
+  - \`unused\`: the names in \`params\` the run does not read (γ in the overdamped model, the
+    seed and noise of a noise-free computation);
+  - \`engine\`: the core's version (also in \`schema\`);
+  - \`initial\`: \`r0\`, \`theta0\`, \`phi0\` and \`init_velocity\`, where the run has one initial condition;
+  - \`settings\`: the run's settings as used (T, the cut-off, the method, rtol, dt, …);
+  - \`integration\`: the fixed step taken, its accuracy step and its stability limit; \`null\`
+    where the step adapts (the settings then hold the method's tolerances); per point in a
+    \`fraction-map\`, whose step depends on the point;
+  - \`axes\`: for a sweep, each scanned quantity's values in the order of its \`layout\` (a map's
+    cell centres \`phi_int\`, \`R_int\`; a plane's \`m\` and \`gamma_r\` or \`gamma\`; for
+    \`transition\`, which searches, the range it scans).
 - A shard (\`--shard K/N\`) carries \`shard\`: \`index\`, \`count\`, \`from\`, \`to\`, \`total\`.
   \`rototaxis merge\` joins the shards into the unsharded JSON byte for byte, and refuses with
   exit 2 and one line a shard given twice, a missing one, one of another run (naming the key

@@ -136,7 +136,7 @@ function paperStudy() {
       const d = differ(r.codes, rk4.codes);
       worst.set(c.label, Math.max(worst.get(c.label), d / cells));
       const flag = d / cells > PAPER_BOUND ? '  ✗ beyond 0.05 %' : '';
-      const dt = r.settings.integration ? `dt ${Number(r.settings.integration.used.toPrecision(4))}` : 'adaptive';
+      const dt = r.integration ? `dt ${Number(r.integration.used.toPrecision(4))}` : 'adaptive';
       console.log(
         `  ${c.label.padEnd(40)} ${String(d).padStart(6)} cells differ (${pct(d / cells)}), ${dt}, ${Math.round(r.steps / cells).toLocaleString('en-US')} steps per cell${flag}`,
       );
@@ -337,7 +337,7 @@ function domainStudy() {
       const share = d / (ref.length - open || 1);
       if (open / ref.length <= SENSITIVE) {
         totals[k].off += d;
-        totals[k].worst.push({ name: p.name, share, d, cells: ref.length - open, p, dt: r.settings.integration?.used });
+        totals[k].worst.push({ name: p.name, share, d, cells: ref.length - open, p, dt: r.integration?.used });
       }
       return d;
     });

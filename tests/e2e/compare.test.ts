@@ -48,7 +48,7 @@ describe('the comparison B', () => {
     // the trajectory exports hold B beside the first run, with B's inputs
     const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
     const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
-    expect([data.params.m, data.comparison.params.m, data.comparison.t_end]).toEqual([0.15, 0.05, data.t_end]);
+    expect([data.params.m, data.comparison.params.m, data.comparison.settings.t_end]).toEqual([0.15, 0.05, data.settings.t_end]);
     expect(data.comparison.series.r.length).toBeGreaterThan(1000);
     expect(data.comparison.series.r).not.toEqual(data.series.r);
     const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);

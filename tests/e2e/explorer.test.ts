@@ -70,6 +70,10 @@ describe('the Fig. 5 (m = 0.15) link', () => {
     const data = JSON.parse(readFileSync((await json.path())!, 'utf8'));
     expect(data.params.m).toBe(0.15);
     expect(data.engine).toMatch(/^\d+\.\d+\.\d+$/);
+    // what made it, under the CLI's keys (docs/cli.md, "The contract"): its adaptive step has no
+    // one integration
+    expect([data.model, data.unused, data.settings.method.kind, data.integration]).toEqual(['inertial', ['seed'], 'dopri5', null]);
+    expect(Object.keys(data.initial).sort()).toEqual(['init_velocity', 'phi0', 'r0', 'theta0']);
     expect(data.series.r).toHaveLength(lines.length - lines.indexOf(header) - 1);
     expect(seen.consoleErrors).toEqual([]);
     expect(seen.failedRequests).toEqual([]);

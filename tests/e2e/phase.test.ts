@@ -105,7 +105,7 @@ describe('a light, stiff swimmer (issue #29)', () => {
     expect(await page.locator('#phasemap .map-status').textContent()).toBe('how this map was computed');
     await page.click('#phasemap .map-status');
     expect(await caption.isVisible()).toBe(true);
-    const used = ref.settings.integration.used as number;
+    const used = ref.integration.used as number;
     expect(await caption.textContent()).toBe(`ETDRK4, dt = ${Number(used.toPrecision(3))} (0.09 in units of the fastest turning rate)`);
     const [mapBox, captionBox] = [await page.locator('#phasemap canvas').boundingBox(), await caption.boundingBox()];
     expect(captionBox!.y).toBeGreaterThan(mapBox!.y + mapBox!.height - 1);
@@ -118,7 +118,7 @@ describe('a light, stiff swimmer (issue #29)', () => {
     // torque's frequency at the cut-off limits ETDRK4 below the accuracy step
     const page = await open('?v=1&pu=0&m=2&g=0.5&v0=2&gr=0.01&l=3&w=3&cut=500&mapT=20&res=16&play=0');
     const ref = native('--m 2 --gamma 0.5 --v0 2 --gamma-r 0.01 --l 3 --omega 3 --cutoff 500 --t 20 --nx 16 --ny 16'.split(' '));
-    const { used, limit, accuracy } = ref.settings.integration;
+    const { used, limit, accuracy } = ref.integration;
     expect(used).toBe(limit);
     expect(limit).toBeLessThan(accuracy);
     expect(await page.getAttribute('#phasemap', 'data-dt-limited')).toBe('true');
@@ -256,6 +256,14 @@ describe('clicking a cell', () => {
     expect(json.link).toContain('R0=');
     expect(json.engine).toMatch(/^\d+\.\d+\.\d+$/);
     expect(json.codes).toHaveLength(32 * 32);
+    // under the CLI's keys, with the CLI's values for the same map (docs/cli.md, "The contract")
+    const cli = JSON.parse(
+      execFileSync('wasm-core/target/release/rototaxis', ['phase-diagram', ...'--m 0.2 --gamma-r 0.2 --nx 32 --ny 32'.split(' ')], {
+        encoding: 'utf8',
+        maxBuffer: 1 << 26,
+      }),
+    );
+    for (const key of ['model', 'params', 'unused', 'grid', 'settings', 'integration', 'axes', 'codes']) expect(json[key], key).toEqual(cli[key]);
     const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#phase .exports button:text("CSV")')]);
     const lines = readFileSync((await csv.path())!, 'utf8')
       .trim()

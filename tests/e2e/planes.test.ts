@@ -9,7 +9,8 @@ import { useEnvironment, waitIdle, watch } from './browser';
 const env = useEnvironment();
 const QUERY = '?v=1&plane=1&map=0&portrait=0&play=0&m=0.2&gr=0.2&plres=32&plfres=4&plic=8&mapT=60';
 
-function cli(args: string[]): Record<string, number[]> {
+/** What the planes print (docs/cli.md): the codes or fractions, row-major, and the axes' values. */
+function cli(args: string[]): { codes: number[]; confined_fraction: number[]; axes: Record<string, number[]> } {
   return JSON.parse(execFileSync('wasm-core/target/release/rototaxis', args, { encoding: 'utf8', maxBuffer: 1 << 26 }));
 }
 
@@ -121,7 +122,7 @@ describe('the parameter planes', () => {
       '--ny',
       '16',
     ]);
-    expect(s.gamma).toHaveLength(16);
+    expect(s.axes.gamma).toHaveLength(16);
     expect((await data(page, 'stability')).codes).toEqual(s.codes);
     // a click sets γ, and v0 follows it in paper units
     await page.locator('#stability-plane').scrollIntoViewIfNeeded();

@@ -94,6 +94,19 @@ fn no_fixed_point(p: &Params) -> FieldError {
     FieldError::number("mu", p.mu, "needs mu > 0, v0 > 0 (a fixed point R* exists)")
 }
 
+/// How `linear_accuracy` integrates (the CLI prints it as the run's `integration`): adaptive
+/// DP5 at these tolerances, its step at most 1/`steps_per_period` of a linear period.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct AccuracyIntegration {
+    pub method: &'static str,
+    pub rtol: f64,
+    pub atol: f64,
+    pub steps_per_period: f64,
+}
+
+pub const ACCURACY_INTEGRATION: AccuracyIntegration =
+    AccuracyIntegration { method: "dopri5", rtol: 1e-12, atol: 1e-13, steps_per_period: 50.0 };
+
 /// Δ_R for a start at (R* + δR0, π/2 + δα0): integrate the reduced system for `periods` linear
 /// periods with tight tolerance and take the largest radial excursion. Needs M = 0 and κ0 > 0.
 pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Result<LinearAccuracy, FieldError> {
@@ -105,8 +118,9 @@ pub fn linear_accuracy(p: &Params, d_r0: f64, d_alpha0: f64, periods: f64) -> Re
     let sys = Reduced::new(p);
     let period = 2.0 * PI / linear_frequency(p).unwrap_or(1.0);
     let t_end = periods * period;
-    let mut d = Dopri5::new(0.0, [rs + d_r0, FRAC_PI_2 + d_alpha0], Tolerances { rtol: 1e-12, atol: 1e-13 });
-    d.h_max = period / 50.0;
+    let how = ACCURACY_INTEGRATION;
+    let mut d = Dopri5::new(0.0, [rs + d_r0, FRAC_PI_2 + d_alpha0], Tolerances { rtol: how.rtol, atol: how.atol });
+    d.h_max = period / how.steps_per_period;
     let mut max_dev = d_r0.abs();
     let mut failure = None;
     while d.t < t_end {

@@ -2,6 +2,11 @@
 
 use std::process::Command;
 
+// the list of keys each subcommand prints, as the CLI holds it
+#[allow(dead_code)]
+#[path = "../src/bin/rototaxis/contract.rs"]
+mod contract;
+
 fn rototaxis(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_rototaxis")).args(args).output().expect("runs");
     (
@@ -126,7 +131,7 @@ fn classify_limit_cycles_stability_transition_overdamped() {
     assert_eq!(ms.len(), 2, "{v}");
     assert!(ms[0] > 0.05 && ms[0] < 0.15 && ms[1] > 0.15 && ms[1] < 1.0);
     // the mass is scanned: the output names the scan and leaves the unused --m out of params
-    assert_eq!((v["masses"]["m_min"].as_f64(), v["masses"]["m_max"].as_f64()), (Some(0.01), Some(1.0)));
+    assert_eq!((v["axes"]["m"]["min"].as_f64(), v["axes"]["m"]["max"].as_f64()), (Some(0.01), Some(1.0)));
     assert!(v["params"].get("m").is_none() && v["params"]["gamma_r"] == 0.25, "{v}");
 
     // Fig. 3 preset: κ0 = 1, v0 = 1 → R* = 1, frequency √2
@@ -268,11 +273,11 @@ fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
         "--ny",
         "3",
     ]);
-    assert_eq!(s["m"].as_array().unwrap().len(), 5);
-    assert_eq!(s["m"][0], 0.05);
-    assert_eq!(s["m"][4], 0.45);
+    assert_eq!(s["axes"]["m"].as_array().unwrap().len(), 5);
+    assert_eq!(s["axes"]["m"][0], 0.05);
+    assert_eq!(s["axes"]["m"][4], 0.45);
     assert_eq!(
-        s["gamma_r"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect::<Vec<_>>(),
+        s["axes"]["gamma_r"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect::<Vec<_>>(),
         vec![0.2, 0.25, 0.3]
     );
     let codes = s["codes"].as_array().unwrap();
@@ -310,7 +315,7 @@ fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
         "60",
     ]);
     assert_eq!(f["confined_fraction"][1], pd["confined_fraction"]);
-    assert_eq!(f["gamma_r"][0], 0.25);
+    assert_eq!(f["axes"]["gamma_r"][0], 0.25);
     for (args, expected) in [
         (&["stability-map", "--m-min", "-1"][..], "--m-min: -1 is not allowed"),
         (&["stability-map", "--gr-min", "0.5", "--gr-max", "0.1"][..], "--gr-max: 0.1 is not allowed"),
@@ -473,7 +478,7 @@ fn every_method_flag_is_honoured_or_refused() {
                 let settings = &v["settings"];
                 assert_eq!(settings["method"], method, "{args:?}");
                 // the fixed-step methods state their scheme and step, dopri5 none
-                let integration = if cmd == "phase-diagram" { &settings["integration"] } else { &v["integration"] };
+                let integration = &v["integration"];
                 assert_eq!(integration.is_null(), method == "dopri5", "{args:?}: {integration}");
                 // auto says which kernel it ran: at Fig. 4 the friction does not limit RK4's step,
                 // so classical RK4 (the faster at that step); on the overdamped model RK4
@@ -589,4 +594,79 @@ fn the_sweep_script_of_the_docs_reads_a_merged_sweep() {
         assert!(line.starts_with(want), "{line}\nexpected it to start with: {want}");
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn every_run_names_what_made_it_under_the_same_keys() {
+    // a small run of every subcommand the contract lists
+    let runs: &[&[&str]] = &[
+        &["trajectory", "--t", "1", "--samples", "3"],
+        &["phase-diagram", "--nx", "3", "--ny", "2", "--t", "1"],
+        &["classify", "--t", "1"],
+        &["ensemble", "--n", "4", "--t", "1", "--samples", "3", "--noise-r", "0.1"],
+        &["limit-cycles"],
+        &["stability"],
+        &["transition", "--n", "20"],
+        &["stability-curve", "--m-list", "0.1,0.2", "--t", "5"],
+        &["stability-map", "--nx", "3", "--ny", "2"],
+        &["fraction-map", "--nx", "3", "--ny", "2", "--ic-n", "2", "--t", "1"],
+        &["overdamped", "--model", "overdamped", "--m", "2", "--v0", "1"],
+        &["linear-accuracy", "--m", "2", "--v0", "1", "--gamma-r", "1"],
+        &["accuracy-map", "--m", "2", "--v0", "1", "--gamma-r", "1", "--nx", "3", "--ny", "2"],
+        &["portrait", "--m", "2", "--v0", "1", "--nr", "2", "--na", "3"],
+        &["bench", "--n", "4", "--t", "1"],
+    ];
+    let listed: Vec<&str> = contract::KEYS.iter().map(|k| k.0).collect();
+    assert_eq!(runs.iter().map(|r| r[0]).collect::<Vec<_>>(), listed, "every subcommand of the contract is run");
+    let engine = json(&["schema"])["engine"].clone();
+    assert!(engine.is_string());
+    let optional = ["initial", "settings", "integration", "axes"];
+    for (args, (name, keys)) in runs.iter().zip(contract::KEYS) {
+        let v = json(args);
+        let o = v.as_object().unwrap();
+        for key in contract::ALWAYS.iter().chain(keys.iter()) {
+            assert!(o.contains_key(*key), "{name}: no \"{key}\"");
+        }
+        // the list is exact: a key it does not give is not printed
+        for key in optional.iter().filter(|k| !keys.contains(k)) {
+            assert!(!o.contains_key(*key), "{name}: \"{key}\" is not in its list");
+        }
+        assert_eq!(v["engine"], engine, "{name}");
+        assert!(["inertial", "overdamped"].contains(&v["model"].as_str().unwrap()), "{name}");
+        let params = v["params"].as_object().unwrap();
+        for key in ["mu", "l", "gamma_r", "v0", "omega"].iter().filter(|k| v["axes"].get(**k).is_none()) {
+            assert!(params[*key].is_number(), "{name}: params.{key}");
+        }
+        // a scanned parameter is an axis, not a parameter; unused names parameters that are there
+        if let Some(axes) = v["axes"].as_object() {
+            assert!(!axes.is_empty(), "{name}");
+            for axis in axes.keys() {
+                assert!(!params.contains_key(axis), "{name}: {axis} is both an axis and a parameter");
+            }
+        }
+        for u in v["unused"].as_array().unwrap() {
+            assert!(params.contains_key(u.as_str().unwrap()), "{name}: unused {u} is not a parameter");
+        }
+        if keys.contains(&"initial") {
+            for key in ["r0", "theta0", "phi0", "init_velocity"] {
+                assert!(v["initial"].get(key).is_some(), "{name}: initial.{key}");
+            }
+        }
+        if let Some(step) = v.get("integration").filter(|s| s.is_object()) {
+            assert!(step["used"].as_f64().unwrap() > 0.0, "{name}: {step}");
+        }
+    }
+    // the overdamped model does not read γ, a noise-free run not its seed
+    let od = json(&["overdamped", "--m", "2", "--v0", "1"]);
+    assert_eq!(od["unused"], serde_json::json!(["gamma", "seed", "noise_t", "noise_r"]));
+    let noisy = json(&["classify", "--t", "1", "--noise-t", "0.01"]);
+    assert_eq!(noisy["unused"], serde_json::json!([]));
+    // the axes are the run's: a plane's values, the map's cell centres
+    let pd = json(&["phase-diagram", "--nx", "4", "--ny", "2", "--t", "1", "--r-min", "0", "--r-max", "10"]);
+    assert_eq!(pd["axes"]["R_int"], serde_json::json!([2.5, 7.5]));
+    assert_eq!(pd["axes"]["phi_int"].as_array().unwrap().len(), 4);
+    let plane = json(&["stability-map", "--nx", "3", "--ny", "2", "--g-min", "0.2", "--g-max", "0.4"]);
+    assert_eq!(plane["axes"]["gamma"], serde_json::json!([0.2, 0.4]));
+    // v0 = 1/γ follows the axis in paper units: it is scanned too, so not a parameter
+    assert!(plane["params"].get("v0").is_none() && plane["params"].get("gamma").is_none(), "{plane}");
 }

@@ -16,6 +16,15 @@ export interface Provenance {
   [extra: string]: unknown;
 }
 
+/** The parameters a run does not read, as the CLI's `unused` names them (contract.rs): γ in the
+ *  overdamped model, which sees only κ0 and v0; the seed where there is no noise. */
+export function unusedParams(model: 'inertial' | 'overdamped', p: CoreParams): string[] {
+  const unused: string[] = [];
+  if (model === 'overdamped') unused.push('gamma');
+  if (p.noise_t === 0 && p.noise_r === 0) unused.push('seed');
+  return unused;
+}
+
 export function download(blob: Blob, name: string): void {
   const a = document.createElement('a');
   a.href = URL.createObjectURL(blob);

@@ -7,11 +7,11 @@ import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
-import { OUTCOMES, type MapInputs } from '../shared/tiles';
+import { OUTCOMES, type MapInputs, type StepChoice } from '../shared/tiles';
 import { affects, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import { PhaseMapView } from '../views/phasemap';
-import { CITATION, download } from './export';
+import { CITATION, download, unusedParams } from './export';
 import { TrajectoryPreview } from '../views/preview';
 import { addFigureExports, exportMenu, figurePng } from './snapshot';
 import { createTileWorker } from './workers';
@@ -293,14 +293,13 @@ export class PhaseSection {
     const counts = this.probability.sink.finestCounts();
     if (!d || !counts || counts.res !== d.res) return;
     const data = {
-      ...this.provenance(d.inputs),
+      ...this.provenance(d.inputs, d.step),
       realizations: this.probability.sink.realizations,
       seeds: 'realisation r of cell k: Rng::stream(seed + r * 0x9E3779B97F4A7C15, k), k = row * nx + column',
       layout: 'row-major, row 0 = smallest R_int, cell centres',
       nx: d.res,
       ny: d.res,
-      phi_int: Array.from(d.phis),
-      R_int: Array.from(d.radii),
+      axes: { phi_int: Array.from(d.phis), R_int: Array.from(d.radii) },
       confined: Array.from(counts.confined),
       counted: Array.from(counts.counted),
     };
@@ -323,8 +322,8 @@ export class PhaseSection {
       for (let col = 0; col < d.res; col++) {
         const k = row * d.res + col;
         rows.push([
-          String(data.phi_int[col]),
-          String(data.R_int[row]),
+          String(data.axes.phi_int[col]),
+          String(data.axes.R_int[row]),
           String(data.confined[k]),
           String(data.counted[k]),
           String(data.confined[k] / data.counted[k]),
@@ -432,16 +431,22 @@ export class PhaseSection {
 
   /** What every map export carries: the paper, the link that reproduces it (the URL flushed
    *  first), the engine and its WASM build, the map's inputs. */
-  private provenance(inputs: MapInputs) {
+  private provenance(inputs: MapInputs, step: StepChoice | null) {
     this.store.flushUrl();
+    const model = inputs.settings.model;
     return {
       citation: CITATION,
       link: provenanceLink(),
       engine: this.hooks.engine(),
       kernel: this.scheduler.kernel,
+      // the CLI's keys (docs/cli.md, "The contract"): the model, the parameters and those the
+      // run does not read, the grid and settings, the step taken (null: adaptive)
+      model,
       params: inputs.params,
+      unused: unusedParams(model, inputs.params),
       grid: inputs.grid,
       settings: inputs.settings,
+      integration: step,
     };
   }
 
@@ -458,13 +463,12 @@ export class PhaseSection {
     const d = view.data();
     if (!d) return null;
     return {
-      ...this.provenance(d.inputs),
+      ...this.provenance(d.inputs, d.step),
       codes_legend: Object.fromEntries(OUTCOMES.map((o) => [o.code, o.name])),
       layout: 'row-major, row 0 = smallest R_int, cell centres',
       nx: d.res,
       ny: d.res,
-      phi_int: Array.from(d.phis),
-      R_int: Array.from(d.radii),
+      axes: { phi_int: Array.from(d.phis), R_int: Array.from(d.radii) },
       codes: Array.from(d.codes),
       values: Array.from(d.values),
     };
@@ -477,16 +481,20 @@ export interface PhaseExport {
   engine: string;
   /** the WASM build that computed it (the bits are the same in either) */
   kernel: string;
+  model: MapInputs['settings']['model'];
   params: MapInputs['params'];
+  /** the parameters the map does not read (export.ts unusedParams) */
+  unused: string[];
   grid: MapInputs['grid'];
   settings: MapInputs['settings'];
+  /** the fixed step its cells took (null: adaptive DP5) */
+  integration: StepChoice | null;
   codes_legend: Record<number, string>;
   layout: string;
   nx: number;
   ny: number;
   /** the core's cell centres: φ_int of each column, R_int of each row */
-  phi_int: number[];
-  R_int: number[];
+  axes: { phi_int: number[]; R_int: number[] };
   codes: number[];
   values: number[];
 }
@@ -511,7 +519,7 @@ export function phaseRows(d: PhaseExport): string {
   for (let row = 0; row < d.ny; row++) {
     for (let col = 0; col < d.nx; col++) {
       const k = row * d.nx + col;
-      rows.push([String(d.phi_int[col]), String(d.R_int[row]), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
+      rows.push([String(d.axes.phi_int[col]), String(d.axes.R_int[row]), String(d.codes[k]), d.codes_legend[d.codes[k]] ?? 'unknown', String(d.values[k])]);
     }
   }
   return `${csvFormatRows(rows)}\n`;

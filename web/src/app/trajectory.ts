@@ -4,7 +4,7 @@
 
 import { type CoarseGate, OPEN_GATE, Signal } from './signal';
 import { provenanceLink } from './links';
-import { type EngineClient, escapeRadius } from '../engine/client';
+import { type EngineClient, escapeRadius, trajectorySettings } from '../engine/client';
 import type { AnalysisResult } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import { formatNumber, linkPrecision } from '../state/url';
@@ -14,7 +14,7 @@ import { type Cloud, FrameView, type Overlay } from '../views/frames';
 import type { Messages } from '../views/messages';
 import { TheoryPanel } from '../views/theory';
 import { PANELS, TimeSeriesView } from '../views/timeseries';
-import { CITATION, type ComparisonRun, download, trajectoryCsv, trajectoryJson } from './export';
+import { CITATION, type ComparisonRun, download, trajectoryCsv, trajectoryJson, unusedParams } from './export';
 import { Player } from './player';
 import { addFigureExports, exportMenu } from './snapshot';
 import type { Status } from './status';
@@ -503,6 +503,10 @@ export class TrajectorySection {
 
 /** What made a run, under the key names every export uses: the model, the parameters, the
  *  initial condition and T. */
-function made(s: State): { params: ReturnType<typeof coreParams>; model: State['model']; initial: ReturnType<typeof coreInitial>; t_end: number } {
-  return { params: coreParams(s), model: s.model, initial: coreInitial(s), t_end: s.T };
+/** What made a trajectory, under the CLI's keys (docs/cli.md, "The contract"): the model, the
+ *  parameters and those it does not read, the initial condition, the settings as run; its
+ *  adaptive step has no one `integration`. */
+function made(s: State) {
+  const params = coreParams(s);
+  return { model: s.model, params, unused: unusedParams(s.model, params), initial: coreInitial(s), settings: trajectorySettings(s), integration: null };
 }

@@ -434,10 +434,11 @@ export class PhaseMapView implements MapSink {
   }
 
   /** The full-resolution codes (row 0 = smallest R) and values, when complete. */
-  data(): { res: number; codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; inputs: MapInputs } | null {
+  /** The finest level drawn, with its inputs and the step its cells took (null: adaptive). */
+  data(): { res: number; codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; inputs: MapInputs; step: StepChoice | null } | null {
     const full = this.grids[this.grids.length - 1];
     if (!full || !this.inputs) return null;
-    return { res: full.res, codes: full.codes, values: full.values, phis: full.phis, radii: full.radii, inputs: this.inputs };
+    return { res: full.res, codes: full.codes, values: full.values, phis: full.phis, radii: full.radii, inputs: this.inputs, step: this.step ?? null };
   }
 
   setMarker(phi: number, r: number): void {

@@ -5,14 +5,14 @@
 //! byte for byte (the bundle test runs them).
 
 use crate::args::{Flags, UsageError};
+use crate::contract;
 use crate::csv_out::{js_number, table};
 use rototaxis_core::classify::{Grid, Outcome, Tile};
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
-use rototaxis_core::params::Params;
+use rototaxis_core::params::{ModelKind, Params};
 use rototaxis_core::schema;
 use rototaxis_core::trajectory::{self, Series, SERIES_NAMES};
-use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Value};
 
 /// `--format json|csv` (default json).
@@ -111,8 +111,14 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
         ],
         csv_rows,
     );
-    let out = json!({ "rows": json_rows, "t_end": t_end, "model": model, "params": p, "initial": ic, "engine": ENGINE_VERSION });
-    Ok((out, csv_wanted(f)?.then_some(csv)))
+    // R(T) adapts its step (DP5): no one fixed step, so `integration` is null as for a dopri5
+    // trajectory; the settings name the method and its tolerances
+    let out = json!({
+        "rows": json_rows, "axes": {"m": masses},
+        "settings": trajectory::final_radius_settings(model, t_end), "integration": Value::Null,
+        "initial": ic,
+    });
+    Ok((contract::stamp(out, model, &p, &["m"], &[]), csv_wanted(f)?.then_some(csv)))
 }
 
 /// `rototaxis accuracy-map`: Fig. 7 on an nx × ny grid of (δR0/R*, δα0/π) within ±box: per
@@ -125,6 +131,9 @@ pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError
     let ny = f.uint("ny", nx as u64, schema::overdamped::ACCURACY_SIDE)? as usize;
     let periods = f.f64("periods", 3.0)?;
     let bounds = (-half, half, -half, half);
+    let mut settings = json!(overdamped::ACCURACY_INTEGRATION);
+    settings["box"] = json!(half);
+    settings["periods"] = json!(periods);
     let tile = overdamped::accuracy_tile(&p, bounds, nx, ny, (0, 0, nx, ny), periods)?;
     let rows = (0..nx * ny).map(|k| {
         vec![
@@ -136,11 +145,15 @@ pub fn cmd_accuracy_map(f: &Flags) -> Result<(Value, Option<String>), UsageError
     });
     let csv = table(&["dR0_over_Rstar", "dalpha0_over_pi", "code", "value"], rows);
     let out = json!({
-        "nx": nx, "ny": ny, "box": half, "periods": periods,
+        "nx": nx, "ny": ny,
         "layout": "row-major, row 0 = smallest dalpha0, cell centres",
         "codes": tile.codes, "values": tile.values,
-        "params": p, "engine": ENGINE_VERSION,
+        "axes": {"dR0_over_Rstar": tile.xs, "dalpha0_over_pi": tile.ys},
+        // the step adapts (DP5): the settings hold its tolerances, `integration` is null
+        "settings": settings,
+        "integration": Value::Null,
     });
+    let out = contract::stamp(out, ModelKind::Overdamped, &p, &[], &contract::NOISE);
     Ok((out, csv_wanted(f)?.then_some(csv)))
 }
 
@@ -167,9 +180,11 @@ pub fn cmd_portrait(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let out = json!({
         "nr": nr, "na": na, "r_max": pt.r_max, "r_star": pt.r_star,
         "fixed_point_invariant": pt.fixed_point_invariant, "level": pt.level,
-        "R": pt.r_centres, "alpha": pt.alpha_centres, "grid": pt.grid,
+        "axes": {"alpha": pt.alpha_centres, "R": pt.r_centres}, "grid": pt.grid,
         "layout": "[invariant, R_dot, alpha_dot] per cell, row-major, row 0 = smallest R",
-        "params": p, "initial": ic, "engine": ENGINE_VERSION,
+        "initial": ic,
     });
+    // the closed forms of eqs. (10)-(12), no integration
+    let out = contract::stamp(out, ModelKind::Overdamped, &p, &[], &contract::NOISE);
     Ok((out, csv_wanted(f)?.then_some(csv)))
 }

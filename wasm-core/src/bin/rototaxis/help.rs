@@ -35,7 +35,7 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      |omega + M/gamma_R|) (default 0.09: the maps stay within 0.05 % of the
                      converged ones, docs/physics.md); with noise the exponential Heun step,
                      default 0.025. Every fixed step is capped at the scheme's stability limit
-                     at these parameters: the JSON's settings.integration says the step taken
+                     at these parameters: the JSON's integration says the step taken
   --early E          settle (default), all, escape or off (no shortcut)
                      brute force, the bench's baseline: --method rk4 --dt 0.025 --early off
   --refine S         boundary-only refinement stride 1 (off), 2, 4, 8, 16 (approximate)
@@ -171,6 +171,22 @@ pub fn overview() -> String {
     }
     out += &format!("\nFlags of every subcommand:\n{COMMON}\n\n{UNITS}\n");
     out += "\nExit codes: 0 done; 1 the run finished but part of it failed (a trajectory that stopped,\nfailed cells or swimmers: the JSON, printed all the same, says which); 2 a bad flag or value,\nwith one line naming it and its allowed range.\n";
+    out += &contract_text();
+    out
+}
+
+/// What each run's JSON names (contract.rs), as a table of keys per subcommand.
+fn contract_text() -> String {
+    use crate::contract::{ALWAYS, KEYS};
+    let mut out = format!(
+        "\nWhat every run's JSON names: {} (the parameters a sweep scans are\nits axes, not params; unused lists the params the run does not read), and per subcommand:\n",
+        ALWAYS.join(", ")
+    );
+    for (name, keys) in KEYS {
+        let keys = if keys.is_empty() { "-".to_string() } else { keys.join(", ") };
+        out += &format!("  {name:<16} {keys}\n");
+    }
+    out += "initial: r0, theta0, phi0, init_velocity; settings: as run (T, cut-off, method, rtol, dt, ...);\nintegration: the fixed step taken and its stability limit (null where the step adapts: the\nsettings hold the method and its tolerances);\naxes: per scanned quantity its values, in the order of the layout. merge prints the keys of\nthe run it joins; schema prints engine.\n";
     out
 }
 

@@ -4,6 +4,7 @@
 //! with one line naming it.
 
 mod args;
+mod contract;
 mod csv_out;
 mod figures_cmd;
 mod help;
@@ -15,6 +16,7 @@ use rototaxis_core::classify::{self, mosaic, ClassifySettings, Grid, Tile};
 use rototaxis_core::ensemble;
 use rototaxis_core::limit_cycles;
 use rototaxis_core::overdamped;
+use rototaxis_core::params::ModelKind;
 use rototaxis_core::params::Params;
 use rototaxis_core::schema;
 use rototaxis_core::trajectory::{self, SERIES_NAMES};
@@ -100,7 +102,7 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
         "accuracy-map" => figures_cmd::cmd_accuracy_map(&flags)?,
         "portrait" => figures_cmd::cmd_portrait(&flags)?,
         "bench" => json(cmd_bench(&flags)?),
-        "schema" => json(rototaxis_core::catalog::schema()),
+        "schema" => json(with_engine(rototaxis_core::catalog::schema())),
         other => return Err(UsageError(format!("unknown subcommand '{other}'; {}", help::usage()))),
     };
     // `--format csv`: the rows of the page's CSV file of the same data (figure bundles)
@@ -116,8 +118,10 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
     }
 }
 
-fn params_json(p: &Params) -> Value {
-    serde_json::to_value(p).unwrap_or(Value::Null)
+/// `v` (an object) with the core's version: the schema is of this engine.
+fn with_engine(mut v: Value) -> Value {
+    v["engine"] = json!(ENGINE_VERSION);
+    v
 }
 
 fn cmd_trajectory(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
@@ -134,12 +138,11 @@ fn cmd_trajectory(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     obj.insert("failure".into(), sim.failure().map(|e| json!(e.to_string())).unwrap_or(Value::Null));
     // an escape is a result: the time R passed r_stop
     obj.insert("escaped".into(), json!(sim.escaped()));
+    obj.insert("initial".into(), json!(ic));
     obj.insert("settings".into(), json!(s));
     obj.insert("integration".into(), json!(sim.step()));
-    obj.insert("params".into(), params_json(&p));
-    obj.insert("engine".into(), json!(ENGINE_VERSION));
     let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::trajectory_csv(&series));
-    Ok((Value::Object(obj), csv))
+    Ok((contract::stamp(Value::Object(obj), s.model, &p, &[], &[]), csv))
 }
 
 /// The whole grid on `threads` threads, cut as `classify::mosaic::cli_tiles` cuts it.
@@ -194,8 +197,9 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let png = f.string("png");
     let mut shard_of = None;
     let mut first_cell = 0;
+    let model = f.model()?;
     // `--method reference`: the convergence study's DP5 at a tight tolerance, no shortcut
-    let (tile, settings) = if f.string("method").as_deref() == Some("reference") {
+    let (tile, settings, integration) = if f.string("method").as_deref() == Some("reference") {
         f.applies_only("shard", "to the maps of every --method but reference (one converged run)");
         let r = classify::reference::Reference {
             rtol: f.f64("rtol", 1e-10)?,
@@ -210,7 +214,9 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         };
         s.validate()?;
         let tile = reference_map(&p, &g, &s, r, threads)?;
-        (tile, json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff}))
+        // the step adapts in every cell: no one step to name
+        let settings = json!({"method": "reference", "rtol": r.rtol, "dt_max": r.h_max, "t_end": s.t_end, "cutoff": s.cutoff, "model": s.model});
+        (tile, settings, Value::Null)
     } else if f.string("realizations").is_some() {
         // K noisy realisations per cell: the confinement probability in `values`, the majority in
         // `codes`; a shard computes its rows, each cell as in the whole map
@@ -241,7 +247,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
                 }
             })
             .collect();
-        (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s, "integration": s.step(&p) }))
+        (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }), json!(s.step(&p)))
     } else if let Some(shard) = planes_cmd::Shard::parse(f)? {
         // rows (r0..r1) of the map: every cell of them, in the tiles of the whole run
         let s = f.classify_settings()?;
@@ -266,17 +272,17 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         };
         shard_of = Some(shard.json(cells.0, cells.1, (g.nx * g.ny) as usize));
         first_cell = cells.0;
-        (part, settings_json(&s, &p))
+        (part, json!(s), json!(s.step(&p)))
     } else {
         let s = f.classify_settings()?;
-        (phase_diagram(&p, &g, &s, threads, tile_side)?, settings_json(&s, &p))
+        (phase_diagram(&p, &g, &s, threads, tile_side)?, json!(s), json!(s.step(&p)))
     };
     if let Some(path) = &png {
         png_map::write(path, g.nx, g.ny, &tile.codes).map_err(|e| UsageError(format!("--png: {path}: {e}")))?;
     }
     let n = tile.codes.len() as f64;
     let count = |c: u8| tile.codes.iter().filter(|&&x| x == c).count();
-    let mut out = json!({
+    let out = json!({
         "nx": g.nx, "ny": g.ny,
         "codes": tile.codes,
         "values": tile.values,
@@ -284,9 +290,11 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         "escaped_fraction": count(1) as f64 / n,
         "failed": count(2),
         "steps": tile.steps,
-        "grid": g, "settings": settings, "params": params_json(&p),
-        "engine": ENGINE_VERSION,
+        "layout": "row-major, row 0 = the smallest R_int, cell centres",
+        "axes": grid_axes(&g),
+        "grid": g, "settings": settings, "integration": integration,
     });
+    let mut out = contract::stamp(out, model, &p, &[], &[]);
     if let Some(s) = shard_of {
         out["shard"] = s;
     }
@@ -294,12 +302,12 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     Ok((out, csv))
 }
 
-/// A map's settings as run: the settings, and the step they take at these parameters (None for
-/// dopri5, whose step adapts).
-fn settings_json(s: &ClassifySettings, p: &Params) -> Value {
-    let mut v = json!(s);
-    v["integration"] = json!(s.step(p));
-    v
+/// A map of initial conditions' axes: the cell centres of φ_int (columns) and R_int (rows).
+pub fn grid_axes(g: &Grid) -> Value {
+    json!({
+        "phi_int": (0..g.nx).map(|i| g.phi(i)).collect::<Vec<f64>>(),
+        "R_int": (0..g.ny).map(|j| g.r(j)).collect::<Vec<f64>>(),
+    })
 }
 
 /// `rototaxis ensemble`: N noisy swimmers (ensemble.rs), their statistics as one JSON object.
@@ -329,11 +337,12 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
         let total = ensemble::block_count(&s) as usize;
         let (b0, b1) = shard.range(total);
         let blocks = ensemble::block_range(&p, &ic, &s, b0 as u32..b1 as u32, threads)?;
-        return Ok(json!({
+        let out = json!({
             "shard": shard.json(b0, b1, total),
             "blocks": blocks,
-            "settings": s, "integration": s.step(&p, &ic), "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
-        }));
+            "settings": s, "integration": s.step(&p, &ic), "initial": ic,
+        });
+        return Ok(contract::stamp(out, s.model, &p, &[], &[]));
     }
     let run = ensemble::run_blocks(&p, &ic, &s, threads)?;
     Ok(ensemble_json(&run, &s, &p, &ic))
@@ -353,11 +362,9 @@ pub fn ensemble_json(
         }
         o.insert("settings".into(), json!(s));
         o.insert("integration".into(), json!(s.step(p, ic)));
-        o.insert("params".into(), params_json(p));
         o.insert("initial".into(), json!(ic));
-        o.insert("engine".into(), json!(ENGINE_VERSION));
     }
-    v
+    contract::stamp(v, s.model, p, &[], &[])
 }
 
 fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {
@@ -365,15 +372,15 @@ fn cmd_classify(f: &Flags) -> Result<Value, UsageError> {
     let ic = f.initial()?;
     let s = f.classify_settings()?;
     let c = classify::classify(&p, &ic, &s, 0)?;
-    Ok(json!({
+    let out = json!({
         "class": c.outcome.name(),
         "r_final": c.r_final,
         "t_escape": if c.outcome == classify::Outcome::Escaped { json!(c.value) } else { Value::Null },
         "t_failed": if c.outcome == classify::Outcome::Failed { json!(c.value) } else { Value::Null },
         "steps": c.steps,
-        "settings": s, "integration": classify::cell_step(&p, &ic, &s),
-        "params": params_json(&p), "initial": ic, "engine": ENGINE_VERSION,
-    }))
+        "settings": s, "integration": classify::cell_step(&p, &ic, &s), "initial": ic,
+    });
+    Ok(contract::stamp(out, s.model, &p, &[], &[]))
 }
 
 fn cmd_limit_cycles(f: &Flags, full: bool) -> Result<Value, UsageError> {
@@ -397,7 +404,8 @@ fn cmd_limit_cycles(f: &Flags, full: bool) -> Result<Value, UsageError> {
             v
         })
         .collect();
-    Ok(json!({ "solutions": solutions, "params": params_json(&p) }))
+    // the circles of the noise-free inertial model, eqs. (15)-(23)
+    Ok(contract::stamp(json!({ "solutions": solutions }), ModelKind::Inertial, &p, &[], &contract::NOISE))
 }
 
 fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
@@ -411,21 +419,16 @@ fn cmd_transition(f: &Flags) -> Result<Value, UsageError> {
         .iter()
         .map(|t| json!({"branch": t.branch.name(), "m": t.m, "direction": t.direction, "kind": t.kind}))
         .collect();
-    Ok(json!({
+    let out = json!({
         "m_star": list,
         "b_pair_edges": limit_cycles::b_pair_edges(&p).map(|(a, b)| json!({"dies": a, "born": b})),
-        "masses": {"m_min": m_min, "m_max": m_max, "scan": n},
-        // the mass is scanned (`masses`), so the parameters are the others: --m is not used
-        "params": without(params_json(&p), "m"), "engine": ENGINE_VERSION,
-    }))
-}
-
-/// `v` (an object) without its key `key`.
-fn without(mut v: Value, key: &str) -> Value {
-    if let Some(o) = v.as_object_mut() {
-        o.remove(key);
-    }
-    v
+        // a search, not a list: n masses evenly spaced on [m_min, m_max], each sign change of
+        // Re λ* or edge of the pair B± then bisected
+        "axes": {"m": {"min": m_min, "max": m_max, "scan": n}},
+        "settings": {"scan": n},
+    });
+    // the mass is scanned (`axes`), so the parameters are the others: --m is not used
+    Ok(contract::stamp(out, ModelKind::Inertial, &p, &["m"], &contract::NOISE))
 }
 
 fn rename_field(
@@ -442,11 +445,13 @@ fn cmd_overdamped(f: &Flags) -> Result<Value, UsageError> {
     let p = f.params()?;
     let ic = f.initial()?;
     let s = overdamped::summary(&p, &ic)?;
-    Ok(json!({
+    let out = json!({
         "kappa0": s.kappa0, "r_star": s.r_star, "linear_frequency": s.linear_frequency,
         "alpha_int": s.alpha_int, "invariant": s.invariant, "delta_r_max": s.epicycle_amplitude,
-        "params": params_json(&p),
-    }))
+        "initial": ic,
+    });
+    // closed forms of the noise-free overdamped model (eqs. 10-14): no integration
+    Ok(contract::stamp(out, ModelKind::Overdamped, &p, &[], &contract::NOISE))
 }
 
 fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
@@ -455,7 +460,15 @@ fn cmd_linear_accuracy(f: &Flags) -> Result<Value, UsageError> {
     let da = f.f64("dalpha0", 0.1)?;
     let periods = f.f64("periods", 3.0)?;
     let a = overdamped::linear_accuracy(&p, dr, da, periods)?;
-    Ok(serde_json::to_value(a).unwrap_or(Value::Null))
+    let mut out = serde_json::to_value(a).unwrap_or(Value::Null);
+    // the step adapts (DP5): the settings hold its tolerances, `integration` is null
+    let mut settings = json!(overdamped::ACCURACY_INTEGRATION);
+    settings["dr0"] = json!(dr);
+    settings["dalpha0"] = json!(da);
+    settings["periods"] = json!(periods);
+    out["settings"] = settings;
+    out["integration"] = Value::Null;
+    Ok(contract::stamp(out, ModelKind::Overdamped, &p, &[], &contract::NOISE))
 }
 
 /// Cells per second on the Fig. 4 grid: m = 0.2, γ = 0.5, γ_R = 0.2, μ̃ = 1, 128×128, T = 200,
@@ -490,5 +503,9 @@ fn cmd_bench(f: &Flags) -> Result<Value, UsageError> {
         "bench: native {:?} (rtol {}, dt {}), {}-cell batches, isa={isa}, {}x{} T={} cutoff={} early={:?} refine={}: {:.0} cells/s ({:.2} s, {:.1} M steps/s)",
         s.method, s.rtol, s.dt_for(&p), classify::LANES, n, n, s.t_end, s.cutoff, s.early, s.refine, cells / secs, secs, tile.steps as f64 / secs / 1e6
     );
-    Ok(json!({ "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps, "dt": s.dt }))
+    let out = json!({
+        "cells_per_second": cells / secs, "seconds": secs, "cells": cells, "steps": tile.steps,
+        "axes": grid_axes(&g), "grid": g, "settings": s, "integration": s.step(&p), "isa": isa,
+    });
+    Ok(contract::stamp(out, s.model, &p, &[], &[]))
 }

@@ -2,11 +2,11 @@
 //! the shards of a sweep run as array jobs joined into the JSON of one run, bit for bit.
 
 use crate::args::{Flags, UsageError};
+use crate::contract;
 use rototaxis_core::classify::{ClassifySettings, Grid};
-use rototaxis_core::params::Params;
+use rototaxis_core::params::{ModelKind, Params};
 use rototaxis_core::planes::{self, PlaneAxes, PlaneY};
 use rototaxis_core::schema;
-use rototaxis_core::ENGINE_VERSION;
 use serde_json::{json, Value};
 
 /// `--shard K/N`: this run computes part K (from 1) of N; None: the whole.
@@ -97,6 +97,15 @@ fn point(base: &Params, y: PlaneY, v0_follows: bool, m: f64, v: f64) -> Params {
     }
 }
 
+/// The parameters a plane scans: m and its vertical one (and v0 where it follows γ).
+fn swept(y: PlaneY, v0_follows: bool) -> Vec<&'static str> {
+    let mut keys = vec!["m", y_key(y)];
+    if y == PlaneY::Gamma && v0_follows {
+        keys.push("v0");
+    }
+    keys
+}
+
 fn y_key(y: PlaneY) -> &'static str {
     match y {
         PlaneY::GammaR => "gamma_r",
@@ -120,13 +129,12 @@ pub fn cmd_stability_map(f: &Flags) -> Result<Value, UsageError> {
             codes.push(planes::stability_code(&p) | planes::stable_birth_bit(&p, spacing));
         }
     }
-    Ok(json!({
-        "m": ms, y_key(y): ys, "codes": codes,
+    let out = json!({
+        "axes": {"m": ms, y_key(y): ys}, "codes": codes,
         "bits": {"A_stable": planes::A_STABLE, "B_minus_stable": planes::B_MINUS_STABLE, "B_plus_stable": planes::B_PLUS_STABLE, "B_exist": planes::B_EXIST, "stable_birth": planes::STABLE_BIRTH},
         "layout": "row-major, row 0 = the smallest of the vertical axis",
-        "params": serde_json::to_value(base).unwrap_or(Value::Null),
-        "engine": ENGINE_VERSION,
-    }))
+    });
+    Ok(contract::stamp(out, ModelKind::Inertial, &base, &swept(y, v0_follows), &contract::NOISE))
 }
 
 pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
@@ -165,15 +173,16 @@ pub fn cmd_fraction_map(f: &Flags) -> Result<Value, UsageError> {
     let results: Result<Vec<(f64, u64)>, _> =
         pool.install(|| points.par_iter().map(|p| planes::confined_fraction(p, &grid, &settings)).collect());
     let results = results?;
-    let mut out = json!({
-        "m": ms, y_key(y): ys,
+    let out = json!({
+        "axes": {"m": ms, y_key(y): ys},
         "confined_fraction": results.iter().map(|r| r.0).collect::<Vec<f64>>(),
         "steps": results.iter().map(|r| r.1).sum::<u64>(),
         "layout": "row-major, row 0 = the smallest of the vertical axis",
         "grid": grid, "settings": settings,
-        "params": serde_json::to_value(base).unwrap_or(Value::Null),
-        "engine": ENGINE_VERSION,
+        // the step depends on the point (its stability limit): one per point, in the layout
+        "integration": points.iter().map(|p| settings.step(p)).collect::<Vec<_>>(),
     });
+    let mut out = contract::stamp(out, settings.model, &base, &swept(y, v0_follows), &[]);
     if let Some(s) = shard {
         out["shard"] = s.json(from, to, total);
     }
@@ -207,7 +216,7 @@ pub fn merge(files: &[String]) -> Result<Value, UsageError> {
     let first = &shards[0].2;
     let split: &[&str] = match kinds[0] {
         Some("an ensemble") => &["blocks"],
-        Some("a fraction-map") => &["confined_fraction"],
+        Some("a fraction-map") => &["confined_fraction", "integration"],
         _ => &["codes", "values"],
     };
     // summed, or worked out again from the joined codes

@@ -203,9 +203,20 @@ function fig4(src: BundleSources): FigureContents {
     panels: maps.map((d, i) => ({
       file: `fig4-${letters[i]}`,
       title: `(${letters[i]}) m = ${sig(d.params.m)}`,
-      meta: { citation: d.citation, link: d.link, engine: d.engine, kernel: d.kernel, params: d.params, grid: d.grid, settings: d.settings },
+      meta: {
+        citation: d.citation,
+        link: d.link,
+        engine: d.engine,
+        kernel: d.kernel,
+        model: d.model,
+        params: d.params,
+        unused: d.unused,
+        grid: d.grid,
+        settings: d.settings,
+        integration: d.integration,
+      },
       rows: phaseRows(d),
-      data: { codes_legend: d.codes_legend, layout: d.layout, nx: d.nx, ny: d.ny, phi_int: d.phi_int, R_int: d.R_int, codes: d.codes, values: d.values },
+      data: { codes_legend: d.codes_legend, layout: d.layout, nx: d.nx, ny: d.ny, axes: d.axes, codes: d.codes, values: d.values },
       command: phaseDiagramCommand(d.params, d.grid, d.settings),
     })),
     sheet: {

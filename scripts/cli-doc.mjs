@@ -48,7 +48,9 @@ ${overview}
 - A shard (\`--shard K/N\`) carries \`shard\`: \`index\`, \`count\`, \`from\`, \`to\`, \`total\`.
   \`rototaxis merge\` joins the shards into the unsharded JSON byte for byte, and refuses with
   exit 2 and one line a shard given twice, a missing one, one of another run (naming the key
-  that differs), of another split or of another subcommand.
+  that differs), of another split or of another subcommand, and a shard edited after it was
+  run: \`shard.inputs\` and \`shard.data\` are the SHA-256 of the JSON of its inputs (every
+  key but its part) and of its part, and merge computes both again.
 
 ## A script over a sharded sweep
 

@@ -99,11 +99,18 @@ describe('figure bundles', () => {
         mkdirSync(dirname(join(dir, n)), { recursive: true });
         writeFileSync(join(dir, n), data);
       }
-      const check = execFileSync('bash', [join(dir, folder, 'check.sh')], {
+      // with --shards, every sharded form of the README too: a map's or a sweep's JSON in parts,
+      // merged, is the plain command's JSON
+      const check = execFileSync('bash', [join(dir, folder, 'check.sh'), '--shards'], {
         encoding: 'utf8',
         env: { ...process.env, PATH: `${dirname(CLI)}:${process.env.PATH}` },
       });
-      expect(check.trim().split('\n')).toEqual(PANELS[figure].map((p) => `${p}.csv: the same bytes`));
+      const sharded = (p: string) => readme.includes(`--shard $k/4 > ${p}.part$k.json`);
+      // Fig. 4's maps and Fig. 6's sweep shard; a trajectory, Fig. 2 and Fig. 7 do not
+      expect(PANELS[figure].map(sharded)).toEqual(PANELS[figure].map(() => figure === 4 || figure === 6));
+      expect(check.trim().split('\n')).toEqual(
+        PANELS[figure].flatMap((p) => [`${p}.csv: the same bytes`, ...(sharded(p) ? [`${p}: its 4 shards merge to the same bytes`] : [])]),
+      );
     }
     expect(seen.consoleErrors).toEqual([]);
     await page.close();

@@ -333,8 +333,12 @@ fn the_planes_print_their_contract_and_agree_with_phase_diagram() {
 fn shards_merge_into_the_bits_of_one_run() {
     let dir = std::env::temp_dir().join(format!("rototaxis-shards-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let runs: [&[&str]; 4] = [
+    let runs: [&[&str]; 6] = [
         &["phase-diagram", "--nx", "14", "--ny", "11", "--m", "0.15", "--t", "80"],
+        // the stability plane by points (the stable-birth bit reads each point's neighbours)
+        &["stability-map", "--nx", "5", "--ny", "4", "--m-min", "0.05", "--m-max", "0.5"],
+        // Fig. 6 by masses
+        &["stability-curve", "--m-list", "0.05,0.1,0.15,0.2,0.3", "--t", "20"],
         // a noisy map: three realisations per cell
         &[
             "phase-diagram",
@@ -434,7 +438,41 @@ fn merge_names_what_it_refuses() {
     let other = write("b2.json", &[&shard(&map, "2/2")[..], &["--m", "0.16"]].concat());
     let of3 = write("c2.json", &shard(&map, "2/3"));
     let ensemble = write("e1.json", &["ensemble", "--n", "300", "--t", "2", "--samples", "3", "--shard", "1/2"]);
-    let cases: [(&[&str], String); 5] = [
+    // a shard edited after it was run: one code flipped, one parameter changed, the digests gone
+    let edit = |name: &str, change: &dyn Fn(&mut serde_json::Value)| {
+        let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&a2).unwrap()).unwrap();
+        change(&mut v);
+        let path = dir.join(name).to_string_lossy().into_owned();
+        std::fs::write(&path, v.to_string()).unwrap();
+        path
+    };
+    let flipped = edit("a2-code.json", &|v| v["codes"][0] = serde_json::json!(1 - v["codes"][0].as_u64().unwrap()));
+    let retuned = edit("a2-param.json", &|v| v["params"]["gamma_r"] = serde_json::json!(0.21));
+    let unsealed = edit("a2-unsealed.json", &|v| {
+        v["shard"].as_object_mut().unwrap().remove("data");
+    });
+    // and each kind of shard is sealed: a fraction-map's and an ensemble's edit is refused too
+    let plane =
+        write("f2.json", &["fraction-map", "--nx", "2", "--ny", "1", "--ic-n", "2", "--t", "1", "--shard", "2/2"]);
+    let mut f: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&plane).unwrap()).unwrap();
+    f["confined_fraction"][0] = serde_json::json!(0.5);
+    std::fs::write(&plane, f.to_string()).unwrap();
+    let mut e: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&ensemble).unwrap()).unwrap();
+    e["settings"]["t_end"] = serde_json::json!(3.0);
+    let ensemble_edited = dir.join("e1-edited.json").to_string_lossy().into_owned();
+    std::fs::write(&ensemble_edited, e.to_string()).unwrap();
+    let cases: [(&[&str], String); 10] = [
+        (
+            &[&a1, &flipped],
+            format!("merge: {flipped}: edited after it was run: its data do not match the digest shard.data"),
+        ),
+        (
+            &[&a1, &retuned],
+            format!("merge: {retuned}: edited after it was run: its inputs (params, settings, …) do not match"),
+        ),
+        (&[&a1, &unsealed], format!("merge: {unsealed}: its \"shard\" carries no digests")),
+        (&[&plane], format!("merge: {plane}: edited after it was run: its data")),
+        (&[&ensemble_edited], format!("merge: {ensemble_edited}: edited after it was run: its inputs")),
         (&[&a1, &a2, &again], format!("merge: {a2} and {again} are both shard 2 of 2")),
         (&[&a1, &other], format!("merge: {other}: not a shard of the same run: params.m is 0.16 in it, 0.2 in {a1}")),
         (&[&a1, &of3], format!("merge: {of3} is shard 2 of 3 (36 items), {a1} one of 2 (36 items): not the same run")),

@@ -14,6 +14,7 @@ import { sheetPng, sheetSvg } from '../views/figure-sheet';
 import { BUNDLED_FIGURES, BundleError, type BundleSources, type FigureContents, figureContents, panelCsv, panelJson } from './bundle/contents';
 import { CITATION } from './export';
 import { isLocal, LOCAL_NOTE } from './links';
+import { jsonCommand, SHARDS, shardedCommand } from './bundle/commands';
 
 /** The link each figure's bundle is made from: its preset (Fig. 5: left against right). */
 function figureLink(figure: number): { query: string; view: string } {
@@ -65,8 +66,12 @@ export function bundleReadme(c: FigureContents, link: string, engine: string): s
     "  wasm-core/target/release on your PATH. The lines of each CSV below its '#' lines are what",
     '  its command prints:',
     '',
-    ...c.panels.flatMap((p) => [`${p.file}.csv:`, `  ${p.command}`, '']),
-    'Check them all: bash check.sh',
+    ...c.panels.flatMap((p) => {
+      const sharded = shardedCommand(p.command, p.file);
+      const parts = sharded ? [`  or its JSON in ${SHARDS} shards (a cluster's array job), merged into the same bytes:`, `  ${sharded}`] : [];
+      return [`${p.file}.csv:`, `  ${p.command}`, ...parts, ''];
+    }),
+    'Check them all: bash check.sh (and bash check.sh --shards: the sharded forms too)',
     '',
   ];
   return out.join('\n');
@@ -77,14 +82,23 @@ export function bundleCheck(c: FigureContents): string {
     '#!/usr/bin/env bash',
     '# Regenerates every CSV of this bundle with the CLI (rototaxis on the PATH) and compares it',
     "# with the file's rows below its '#' lines, byte for byte.",
+    '# With --shards: also runs each sharded form and compares the merged JSON with the plain one.',
     'cd "$(dirname "$0")" || exit 2',
     'status=0',
+    'shards=0; [ "$1" = --shards ] && shards=1',
+    'parts=$(mktemp -d) || exit 2',
   ];
   for (const p of c.panels) {
     lines.push(
       `if diff <(grep -v '^#' ${p.file}.csv) <(${p.command}) > /dev/null; then echo "${p.file}.csv: the same bytes"; else echo "${p.file}.csv: DIFFERS"; status=1; fi`,
     );
+    const sharded = shardedCommand(p.command, `"$parts"/${p.file}`);
+    if (sharded)
+      lines.push(
+        `if [ $shards = 1 ]; then if diff <(${jsonCommand(p.command)}) <(${sharded}) > /dev/null; then echo "${p.file}: its ${SHARDS} shards merge to the same bytes"; else echo "${p.file}: the shards DIFFER"; status=1; fi; fi`,
+      );
   }
+  lines.push('rm -rf "$parts"');
   lines.push('exit $status', '');
   return lines.join('\n');
 }

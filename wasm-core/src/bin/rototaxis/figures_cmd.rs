@@ -50,9 +50,12 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
     let model = f.model()?;
     let t_end = f.f64("t", 200.0)?;
     let masses = crate::planes_cmd::axis(f, "m", "n", (0.02, 1.0))?;
+    // `--shard K/N`: only masses K of N, each row as in the whole sweep
+    let shard = crate::shards::Shard::parse(f)?;
+    let (from, to) = shard.map_or((0, masses.len()), |s| s.range(masses.len()));
     let mut json_rows = Vec::new();
     let mut csv_rows: Vec<Vec<String>> = Vec::new();
-    for &m in &masses {
+    for &m in &masses[from..to] {
         let pm = Params { m, ..p };
         let trajectory::FinalRadius { r_t, failure: r_failure, escaped } =
             trajectory::final_radius(&pm, &ic, model, t_end)?;
@@ -118,7 +121,12 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
         "settings": trajectory::final_radius_settings(model, t_end), "integration": Value::Null,
         "initial": ic,
     });
-    Ok((contract::stamp(out, model, &p, &["m"], &[]), csv_wanted(f)?.then_some(csv)))
+    let mut out = contract::stamp(out, model, &p, &["m"], &[]);
+    if let Some(s) = shard {
+        out["shard"] = s.json(from, to, masses.len());
+        out = crate::shards::seal(out);
+    }
+    Ok((out, csv_wanted(f)?.then_some(csv)))
 }
 
 /// `rototaxis accuracy-map`: Fig. 7 on an nx × ny grid of (δR0/R*, δα0/π) within ±box: per

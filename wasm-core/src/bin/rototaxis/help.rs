@@ -84,7 +84,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "Fig. 6: per mass every circular branch with lambda* and R(T) from the initial condition",
         "  --m-list a,b,...   the masses (or --m-min A --m-max B --n N, both ends included)
   --t T              time of R(T) (default 200; DP5 at rtol 1e-8, stopped past R = 1000)
-  --format csv       the page's stability.csv rows instead of JSON",
+  --format csv       the page's stability.csv rows instead of JSON
+  --shard K/N        compute only part K of N of the masses (merge joins the parts)",
     ),
     (
         "stability-map",
@@ -92,7 +93,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "  --m-min A --m-max B --nx NX   NX masses, both ends included (default 0.02, 1, 32)
   --gr-min C --gr-max D --ny NY  NY values of gamma_R likewise (default 0.05, 1, 32); row 0 the
                      smallest; or --g-min --g-max: the (m, gamma) plane (v0 = 1/gamma unless --v0)
-  --m-list a,b,... --gr-list ... --g-list ...   explicit values instead",
+  --m-list a,b,... --gr-list ... --g-list ...   explicit values instead
+  --shard K/N        compute only part K of N of the points, row-major (merge joins the parts)",
     ),
     (
         "fraction-map",
@@ -107,13 +109,15 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
     ),
     (
         "merge",
-        "the shards of one fraction-map, phase-diagram or ensemble run (--shard K/N), as files, joined into the JSON of one run",
+        "the shards of one phase-diagram, ensemble, fraction-map, stability-map or stability-curve run (--shard K/N), as files, joined into the JSON of one run",
         "  rototaxis merge shard-1.json shard-2.json ...   (any order; each part once)
 
   The joined JSON is the unsharded run's, byte for byte. Merge refuses, with exit 2 and one line:
   a shard given twice (naming both files); a missing shard (naming its number); a shard of
   another run (naming the first key that differs, e.g. params.m, and both values); a shard of
-  another split (K/N with another N); a shard of another subcommand (naming both kinds).",
+  another split (K/N with another N); a shard of another subcommand (naming both kinds); a
+  shard edited after it was run (each carries SHA-256 digests of its inputs and of its data,
+  shard.inputs and shard.data), or one without them.",
     ),
     ("overdamped", "the overdamped quantities: kappa0, R*, the linear frequency, the invariant (eq. 12)", ""),
     (

@@ -10,6 +10,7 @@ mod figures_cmd;
 mod help;
 mod planes_cmd;
 mod png_map;
+mod shards;
 
 use args::{Flags, UsageError};
 use rototaxis_core::classify::{self, mosaic, ClassifySettings, Grid, Tile};
@@ -77,7 +78,7 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
     }
     // files, not flags: the shards of one run
     if cmd == "merge" && !argv[1..].iter().any(|a| a == "--help" || a == "-h") {
-        return planes_cmd::merge(&argv[1..]).map(Output::Json);
+        return shards::merge(&argv[1..]).map(Output::Json);
     }
     let flags = Flags::parse(&argv[1..])?;
     if flags.help {
@@ -222,7 +223,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
         // `codes`; a shard computes its rows, each cell as in the whole map
         let k = f.uint("realizations", 1, schema::classify::REALIZATIONS)? as u32;
         let s = f.classify_settings()?;
-        let shard = planes_cmd::Shard::parse(f)?;
+        let shard = shards::Shard::parse(f)?;
         if shard.is_some() && png.is_some() {
             return Err(UsageError("--shard: not with --png (a shard holds part of the map)".into()));
         }
@@ -248,7 +249,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
             })
             .collect();
         (Tile { codes, values, steps }, json!({ "realizations": k, "classify": s }), json!(s.step(&p)))
-    } else if let Some(shard) = planes_cmd::Shard::parse(f)? {
+    } else if let Some(shard) = shards::Shard::parse(f)? {
         // rows (r0..r1) of the map: every cell of them, in the tiles of the whole run
         let s = f.classify_settings()?;
         if s.refine > 1 || png.is_some() {
@@ -297,6 +298,7 @@ fn cmd_phase_diagram(f: &Flags) -> Result<(Value, Option<String>), UsageError> {
     let mut out = contract::stamp(out, model, &p, &[], &[]);
     if let Some(s) = shard_of {
         out["shard"] = s;
+        out = shards::seal(out);
     }
     let csv = figures_cmd::csv_wanted(f)?.then(|| figures_cmd::phase_diagram_csv(&g, &tile, first_cell));
     Ok((out, csv))
@@ -333,7 +335,7 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
     };
     let threads = f.uint("threads", 1, schema::run::THREADS)? as usize;
     // `--shard K/N`: only blocks of swimmers K of N, their sums for `merge`
-    if let Some(shard) = planes_cmd::Shard::parse(f)? {
+    if let Some(shard) = shards::Shard::parse(f)? {
         let total = ensemble::block_count(&s) as usize;
         let (b0, b1) = shard.range(total);
         let blocks = ensemble::block_range(&p, &ic, &s, b0 as u32..b1 as u32, threads)?;
@@ -342,7 +344,7 @@ fn cmd_ensemble(f: &Flags) -> Result<Value, UsageError> {
             "blocks": blocks,
             "settings": s, "integration": s.step(&p, &ic), "initial": ic,
         });
-        return Ok(contract::stamp(out, s.model, &p, &[], &[]));
+        return Ok(shards::seal(contract::stamp(out, s.model, &p, &[], &[])));
     }
     let run = ensemble::run_blocks(&p, &ic, &s, threads)?;
     Ok(ensemble_json(&run, &s, &p, &ic))

@@ -103,3 +103,21 @@ export function accuracyMapCommand(p: Params, n: number, half: number, periods: 
 export function portraitCommand(p: Params, ic: Initial, nr: number, na: number): string {
   return ['rototaxis portrait', ...paramFlags(p), ...initialFlags(ic), flag('nr', nr), flag('na', na), '--format csv'].join(' ');
 }
+
+/** Parts of a bundle's sharded commands: a small cluster's array job. */
+export const SHARDS = 4;
+
+/** The sharded form of a command that shards (`phase-diagram` without --refine, whose cells
+ *  depend on their tiles, and `stability-curve`): its JSON in SHARDS parts, each part a job of
+ *  an array, joined by `rototaxis merge` into the bytes the command prints without
+ *  `--format csv`. Null for a command that does not shard. */
+export function shardedCommand(command: string, file: string): string | null {
+  if (!/^rototaxis (phase-diagram|stability-curve) /.test(command) || command.includes('--refine')) return null;
+  const json = command.replace(/ --format csv$/, '');
+  return `for k in $(seq ${SHARDS}); do ${json} --shard $k/${SHARDS} > ${file}.part$k.json; done; rototaxis merge ${file}.part*.json`;
+}
+
+/** A command's JSON form: the command without `--format csv`. */
+export function jsonCommand(command: string): string {
+  return command.replace(/ --format csv$/, '');
+}

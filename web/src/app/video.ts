@@ -40,13 +40,22 @@ export async function recordVideo(figures: HTMLElement[], finished: () => boolea
         x += sizes[k].width;
       });
     });
-  // keep drawing until the animation ends (at least one frame)
+  // keep drawing until the animation ends, and for at least MIN_SECONDS: the stream takes a frame
+  // only when the canvas changes, and a run that ended at once left the recorder with no frame
+  // and the download empty
+  let frames = 0;
   do {
     await drawOnce();
+    frames++;
     await new Promise((r) => requestAnimationFrame(r));
-  } while (!finished() && performance.now() - start < maxSeconds * 1000);
+  } while ((!finished() || performance.now() - start < MIN_SECONDS * 1000 || frames < 3) && performance.now() - start < maxSeconds * 1000);
   await drawOnce();
+  recorder.requestData();
   recorder.stop();
   await stopped;
+  if (chunks.length === 0) throw new Error('the browser recorded no frame');
   return new Blob(chunks, { type: 'video/webm' });
 }
+
+/** The shortest video, in seconds: a few of the recorder's 250 ms slices. */
+const MIN_SECONDS = 0.6;

@@ -78,11 +78,17 @@ interface FrameLook {
   exportsWidth: number;
 }
 
+/** How many times the viewport has been resized: the type scales with it in a slide. Counted
+ *  from the resize event, because reading window.innerWidth in every draw forced a layout there
+ *  (866 ms of a phone's load at Lighthouse's 4× slowdown). */
+let viewportEpoch = 0;
+addEventListener('resize', () => viewportEpoch++);
+
 /** The style sheet's inputs to a frame's look: the mode, the theme, the interface and the
- *  viewport (the type scales with it in a slide). */
+ *  viewport. */
 function lookKey(size: number): string {
   const html = document.documentElement.dataset;
-  return [html.pres, html.theme, html.ui, size, window.innerWidth, window.innerHeight].join(' ');
+  return [html.pres, html.theme, html.ui, size, viewportEpoch].join(' ');
 }
 
 export class FrameView {

@@ -71,31 +71,7 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
         .flatten()
         .collect::<Vec<_>>()
         .join("; ");
-        let base = vec![js_number(m), r_t.map(js_number).unwrap_or_default(), escaped.to_string()];
-        let opt = |x: Option<f64>| x.map(js_number).unwrap_or_default();
-        if circles.is_empty() {
-            let mut row = base.clone();
-            row.extend(std::iter::repeat_n(String::new(), 7));
-            row.push(failure.clone());
-            csv_rows.push(row);
-        }
-        for c in &circles {
-            let mut row = base.clone();
-            row.extend([
-                serde_json::to_value(c.circle.branch)
-                    .ok()
-                    .and_then(|v| v.as_str().map(String::from))
-                    .unwrap_or_default(),
-                js_number(c.circle.b),
-                js_number(c.circle.omega0),
-                js_number(c.circle.delta),
-                opt(c.lambda_star.map(|l| l.re)),
-                opt(c.lambda_star.map(|l| l.im)),
-                c.stable.map(|s| s.to_string()).unwrap_or_default(),
-                failure.clone(),
-            ]);
-            csv_rows.push(row);
-        }
+        csv_rows.extend(curve_csv_rows(m, r_t, escaped, &circles, &failure));
         json_rows.push(json!({ "m": m, "R_T": r_t, "escaped": escaped, "circles": circles, "error": error, "R_T_failure": r_failure }));
     }
     let csv = table(
@@ -127,6 +103,44 @@ pub fn cmd_stability_curve(f: &Flags) -> Result<(Value, Option<String>), UsageEr
         out = crate::shards::seal(out);
     }
     Ok((out, csv_wanted(f)?.then_some(csv)))
+}
+
+/// The stability.csv rows of one mass: one per circle, or one with the failure where none.
+fn curve_csv_rows(
+    m: f64,
+    r_t: Option<f64>,
+    escaped: bool,
+    circles: &[limit_cycles::Stability],
+    failure: &str,
+) -> Vec<Vec<String>> {
+    let base = vec![js_number(m), r_t.map(js_number).unwrap_or_default(), escaped.to_string()];
+    let opt = |x: Option<f64>| x.map(js_number).unwrap_or_default();
+    if circles.is_empty() {
+        let mut row = base;
+        row.extend(std::iter::repeat_n(String::new(), 7));
+        row.push(failure.to_string());
+        return vec![row];
+    }
+    circles
+        .iter()
+        .map(|c| {
+            let mut row = base.clone();
+            row.extend([
+                serde_json::to_value(c.circle.branch)
+                    .ok()
+                    .and_then(|v| v.as_str().map(String::from))
+                    .unwrap_or_default(),
+                js_number(c.circle.b),
+                js_number(c.circle.omega0),
+                js_number(c.circle.delta),
+                opt(c.lambda_star.map(|l| l.re)),
+                opt(c.lambda_star.map(|l| l.im)),
+                c.stable.map(|s| s.to_string()).unwrap_or_default(),
+                failure.to_string(),
+            ]);
+            row
+        })
+        .collect()
 }
 
 /// `rototaxis accuracy-map`: Fig. 7 on an nx × ny grid of (δR0/R*, δα0/π) within ±box: per

@@ -7,6 +7,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { COMPARISONS } from '../../web/src/state/presets';
 import { useEnvironment, waitIdle, watch } from './browser';
+import { seenPixels } from './frame-pixels';
 
 const env = useEnvironment();
 
@@ -18,14 +19,7 @@ async function open(query: string): Promise<Page> {
 }
 
 /** Pixels in B's purple on a frame's canvas. */
-const purple = (page: Page, frame: 'rest' | 'rotating') =>
-  page.evaluate((f) => {
-    const c = document.querySelector<HTMLCanvasElement>(`.frame-${f} canvas`)!;
-    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i] > 120 && d[i] < 190 && d[i + 1] < 80 && d[i + 2] > 120 && d[i + 2] < 190 && d[i + 3] > 100) n++;
-    return n;
-  }, frame);
+const purple = async (page: Page, frame: 'rest' | 'rotating') => (await seenPixels(page, `.frame-${frame}`, 'purple'))[0];
 
 describe('the comparison B', () => {
   it('Fig. 5 left against right: B on its epicycles over the locked circle, in both frames and the time series', async () => {

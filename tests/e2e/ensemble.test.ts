@@ -6,6 +6,7 @@ import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { type Watched, useEnvironment, waitIdle, watch } from './browser';
+import { seenPixels } from './frame-pixels';
 
 const env = useEnvironment();
 
@@ -99,15 +100,7 @@ describe('the noise ensemble', () => {
     // the cloud moves in both frames: red points on the canvas at t > 0, none with enscl=off
     await page.locator('#frames').scrollIntoViewIfNeeded();
     for (let i = 0; i < 40; i++) await page.click('#step');
-    const red = () =>
-      page.evaluate(() =>
-        [...document.querySelectorAll<HTMLCanvasElement>('#frames figure canvas')].map((c) => {
-          const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-          let n = 0;
-          for (let i = 0; i < d.length; i += 4) if (d[i] > 150 && d[i + 1] < 110 && d[i + 2] < 110 && d[i + 3] > 60) n++;
-          return n;
-        }),
-      );
+    const red = () => seenPixels(page, '#frames figure', 'red');
     const shown = await red();
     expect(shown.length).toBe(2);
     // the swimmers still inside the cut-off (an escaped one is followed no further, and leaves

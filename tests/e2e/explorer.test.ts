@@ -5,6 +5,7 @@ import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
 import { useEnvironment, waitIdle, watch, type Watched } from './browser';
+import { seenPixels } from './frame-pixels';
 
 const env = useEnvironment();
 const SHOTS = 'test-results';
@@ -21,15 +22,9 @@ async function open(query: string, viewport = { width: 1280, height: 800 }): Pro
   return { page, seen };
 }
 
-/** Pixels of a frame's canvas that are not background: the drawn path. */
-function inkedPixels(page: Page, frame: 'rest' | 'rotating'): Promise<number> {
-  return page.evaluate((f) => {
-    const canvas = document.querySelector<HTMLCanvasElement>(`.frame-${f} canvas`)!;
-    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-    let n = 0;
-    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) n++;
-    return n;
-  }, frame);
+/** Pixels of a frame's canvases that are not background: the drawn path. */
+async function inkedPixels(page: Page, frame: 'rest' | 'rotating'): Promise<number> {
+  return (await seenPixels(page, `.frame-${frame}`, 'any'))[0];
 }
 
 function messages(page: Page): Promise<string[]> {

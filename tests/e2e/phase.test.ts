@@ -193,7 +193,7 @@ describe('changing m while the map computes', () => {
   it('never paints a tile of the old m afterwards, and going back is served from the cache', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=256&play=0`);
-    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 3);
+    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints?.length > 3);
     const before = await page.evaluate(() => {
       const paints = (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints;
       const n = paints.length;
@@ -309,7 +309,7 @@ describe('a tile worker that dies mid-tile', () => {
   it('is replaced, its tiles are computed again, and the map completes with no gap and no duplicate', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 900 } });
     await page.goto(`${env.url}?v=1&m=0.2&gr=0.2&res=128&play=0&portrait=0`);
-    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints.length > 4);
+    await page.waitForFunction(() => (window as unknown as { __rototaxis: { paints: unknown[] } }).__rototaxis.paints?.length > 4);
     const crashedAt = await page.evaluate(() => {
       const w = window as unknown as { __rototaxis: { crashTileWorker: (i: number) => void } };
       w.__rototaxis.crashTileWorker(0);

@@ -67,8 +67,10 @@ status.describe = (view) => {
   }
   return VIEW_NAMES[view] ?? view;
 };
-// the page is built in three tasks, so that no one task holds the main thread for the sum: the controls and the trajectory first, then the maps and the analysis, then the
-// start. Busy until the last has run.
+// the page is built in a task per section, so that no one task holds the main thread for the
+// sum (a phone at Lighthouse's 4× slowdown counted every task past 50 ms as blocking): the
+// controls and the trajectory first, then the maps, the planes, the analysis and the bundles,
+// then the start. Busy until the last has run.
 status.set('start', true);
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 const messages = new Messages($('messages'));
@@ -83,6 +85,7 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
   status.set('theory', false);
 });
 new Controls($('controls'), store);
+await nextTask();
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer
 new Controls($('quick'), store, QUICK, 'quick-');
 new Drawer($('controls'), $('controls-button'));
@@ -90,6 +93,7 @@ const views = document.querySelector('.views')!;
 reflectShown(views, 'shows-phase', [$('phase')]);
 trackStrip(document.querySelector('.playbar')!);
 const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
+await nextTask();
 buildGallery($('presets'), $('gallery'), store);
 const sequence = new SequenceSection(store, engine, status);
 trajectory.analysed.connect((r) => sequence.setAnalysis(r));
@@ -104,12 +108,21 @@ const phase = new PhaseSection($('phase'), store, {
   engine: () => ENGINE_VERSION,
 });
 trajectory.waitFor(phase);
+// the test build's handles, each as soon as its section exists (the page is built over tasks)
+Object.defineProperty(metrics, 'cloud', { get: () => trajectory.cloudData });
+Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
+Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
+Object.defineProperty(metrics, 'phase', { get: () => phase });
+Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
 trajectory.completed.connect((buffer, escaped) => phase.preview.draw(buffer, store.get().R0, escaped));
+await nextTask();
 
 const planes = new PlanesSection($('planes'), store, phase.scheduler, phase.cache, {
   busy: (view, busy) => status.set(view, busy),
   engine: () => ENGINE_VERSION,
 });
+Object.defineProperty(metrics, 'planes', { get: () => planes });
+await nextTask();
 
 const analysis = new AnalysisSection(
   $('analysis'),
@@ -122,6 +135,7 @@ const analysis = new AnalysisSection(
   (key, f) => phase.afterCoarseLatest(key, f),
 );
 trajectory.follow(analysis);
+Object.defineProperty(metrics, 'analysis', { get: () => analysis });
 reflectShown(views, 'shows-portrait', [$('view-portrait')]);
 reflectShown($('analysis'), 'shows-none', [...$('analysis').querySelectorAll<HTMLElement>(':scope > .analysis-view')], 'none');
 reflectShown($('phase'), 'shows-tomography', [...$('phase').querySelectorAll<HTMLElement>('.tomography')]);
@@ -131,6 +145,7 @@ addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
 addFigureExports(phase.probability.view.root, 'probability-map', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
 addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));
+await nextTask();
 
 // one zip per paper figure: its data, its drawing and the commands that regenerate it
 new FigureBundles(
@@ -152,13 +167,6 @@ new FigureBundles(
   download,
 );
 
-Object.defineProperty(metrics, 'mapTimings', { get: () => phase.timings });
-Object.defineProperty(metrics, 'paints', { get: () => phase.main.paints });
-Object.defineProperty(metrics, 'phase', { get: () => phase });
-Object.defineProperty(metrics, 'mapData', { get: () => () => phase.exportData() });
-Object.defineProperty(metrics, 'analysis', { get: () => analysis });
-Object.defineProperty(metrics, 'cloud', { get: () => trajectory.cloudData });
-Object.defineProperty(metrics, 'planes', { get: () => planes });
 
 store.subscribe((_s, changed) => {
   if (changed.has('kernel')) {

@@ -91,6 +91,21 @@ function lookKey(size: number): string {
   return [html.pres, html.theme, html.ui, size, viewportEpoch].join(' ');
 }
 
+/** A canvas layer of a frame (`.frame canvas` stacks them over one another). */
+function layer(): HTMLCanvasElement {
+  const c = document.createElement('canvas');
+  c.setAttribute('aria-hidden', 'true');
+  return c;
+}
+
+/** Clear a whole canvas. */
+function clear(c: HTMLCanvasElement): void {
+  const ctx = c.getContext('2d');
+  if (!ctx) return;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, c.width, c.height);
+}
+
 export class FrameView {
   readonly root: HTMLElement;
   private canvas: HTMLCanvasElement;
@@ -112,16 +127,20 @@ export class FrameView {
   private comparison: TrajectoryBuffer | null = null;
   private comparisonCache = document.createElement('canvas');
   private comparisonDirty = true;
-  /** the whole path; each frame adds the trail on top */
-  private pathCache = document.createElement('canvas');
+  /** the whole path, on its own canvas under the trail: the compositor stacks the layers, so a
+   *  frame of the animation strokes only the trail's new segments, and copies no full-size
+   *  image (two copies per frame and view were most of a frame's cost without a GPU) */
+  private pathCache = layer();
   private pathDirty = true;
   /** the cache is drawn again from the start (a new scale, run or look), not only extended */
   private pathFull = true;
   /** the cache holds the path up to this sample; while a run streams in only the rest is added */
   private pathDrawn = 0;
   private pathLook = '';
-  /** the trail up to sample `pastUpto`, extended as the animation advances */
-  private pastCache = document.createElement('canvas');
+  /** the trail up to sample `pastUpto`, extended as the animation advances, on its own layer */
+  private pastCache = layer();
+  /** the top layer (this.canvas) holds nothing: B and the cloud are off */
+  private topClear = true;
   private pastUpto = -1;
   private pastDecimation = 1;
   private lastLength = 0;
@@ -146,9 +165,9 @@ export class FrameView {
     this.root.className = `frame frame-${opts.kind}`;
     this.root.dataset.frame = opts.kind;
     container.appendChild(this.root);
-    this.canvas = document.createElement('canvas');
-    this.canvas.setAttribute('aria-hidden', 'true');
-    this.root.appendChild(this.canvas);
+    // three layers, bottom up: the path, the trail, and B with the cloud (this.canvas)
+    this.canvas = layer();
+    this.root.append(this.pathCache, this.pastCache, this.canvas);
     this.svg = d3.select(this.root).append('svg').attr('role', 'img');
     this.svg.append('title').text(opts.title);
     this.plot = this.svg.append('g');
@@ -209,10 +228,13 @@ export class FrameView {
     this.size = size;
     this.margin = m;
     const dpr = window.devicePixelRatio || 1;
-    this.canvas.width = size * dpr;
-    this.canvas.height = size * dpr;
-    this.canvas.style.width = `${size}px`;
-    this.canvas.style.height = `${size}px`;
+    for (const c of [this.pathCache, this.pastCache, this.canvas]) {
+      c.width = size * dpr;
+      c.height = size * dpr;
+      c.style.width = `${size}px`;
+      c.style.height = `${size}px`;
+    }
+    this.topClear = true;
     this.svg.attr('width', size).attr('height', size).attr('viewBox', `0 0 ${size} ${size}`);
     this.rescale();
   }
@@ -403,6 +425,7 @@ export class FrameView {
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(this.comparisonCache, 0, 0);
+    this.topClear = false;
     const i = Math.min(b.indexAt(this.time), b.length - 1);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = colour;
@@ -443,6 +466,7 @@ export class FrameView {
   private drawCloud(ctx: CanvasRenderingContext2D, dpr: number): void {
     const c = this.cloud;
     if (!c || c.swimmers === 0) return;
+    this.topClear = false;
     const look = this.currentLook();
     const colour = look.cloud;
     const [x0, x1] = this.x.range();
@@ -638,10 +662,7 @@ export class FrameView {
         this.pathLook = pen;
         this.pathDrawn = 0;
         this.pastUpto = -1;
-        for (const cache of [this.pathCache, this.pastCache]) {
-          cache.width = this.canvas.width;
-          cache.height = this.canvas.height;
-        }
+        for (const cache of [this.pathCache, this.pastCache]) clear(cache);
       }
       // a streaming run only adds to its path: the new segments, not the whole path again
       const c = this.pathCache.getContext('2d');
@@ -652,30 +673,33 @@ export class FrameView {
       }
       rebuilt = true;
     }
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    if (!this.topClear) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+      this.topClear = true;
+    }
     if (n < 2) {
+      // no run (yet): no path and no trail
+      if (this.pathDrawn > 0 || this.pastUpto > 0) {
+        for (const cache of [this.pathCache, this.pastCache]) clear(cache);
+        this.pathDrawn = 0;
+        this.pastUpto = -1;
+      }
       this.drawCloud(ctx, dpr);
       return;
     }
-    ctx.drawImage(this.pathCache, 0, 0);
-    // the first use of a new path rasterises it: that is the cost to space out
+    // the first stroke of a new path rasterises it: that is the cost to space out
     if (rebuilt) this.nextPathAt = performance.now() + 4 * (performance.now() - now);
-    if (upto > 0) {
-      const past = this.pastCache.getContext('2d');
-      if (!past) return;
-      if (upto < this.pastUpto || this.pastUpto < 0) {
-        past.setTransform(1, 0, 0, 1, 0, 0);
-        past.clearRect(0, 0, this.pastCache.width, this.pastCache.height);
-        this.pastUpto = 0;
-      }
-      if (upto > this.pastUpto) {
-        // only the new part of the trail: drawing it all every frame would cost as much as the path
-        past.setTransform(dpr, 0, 0, dpr, 0, 0);
-        this.stroke(past, this.pastUpto, upto, look.path, base);
-        this.pastUpto = upto;
-      }
-      ctx.drawImage(this.pastCache, 0, 0);
+    const past = this.pastCache.getContext('2d');
+    if (past && (upto < this.pastUpto || this.pastUpto < 0 || upto <= 0)) {
+      if (this.pastUpto !== 0) clear(this.pastCache);
+      this.pastUpto = 0;
+    }
+    if (past && upto > this.pastUpto) {
+      // only the new part of the trail: drawing it all every frame would cost as much as the path
+      past.setTransform(dpr, 0, 0, dpr, 0, 0);
+      this.stroke(past, this.pastUpto, upto, look.path, base);
+      this.pastUpto = upto;
     }
     this.drawComparison(ctx, dpr);
     this.drawCloud(ctx, dpr);

@@ -167,7 +167,6 @@ new FigureBundles(
   download,
 );
 
-
 store.subscribe((_s, changed) => {
   if (changed.has('kernel')) {
     // the workers load their WASM build once: a new choice takes a fresh start, the URL kept

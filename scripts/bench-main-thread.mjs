@@ -2,7 +2,7 @@
 // (JavaScript and WASM, gzipped) and the offline file's size; at load, the longest task and the
 // total blocking time until the page is idle; for each flow of the people the page is for, the
 // worst interaction latency (INP, Event Timing) with the longest task and the blocking time; the
-// longest stall of the seeded random-use test at three seeds.
+// longest stall of the seeded random-use test at six seeds.
 // Reads the page's own observer (web/src/app/responsiveness.ts) in the test build, and the
 // production build's files (dist/) for the sizes. Part of `npm run bench`.
 import { spawnSync } from 'node:child_process';
@@ -71,7 +71,9 @@ for (const [name, query] of [
   ['Fig. 4', '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4#phase'],
 ]) {
   const r = await load(query);
-  console.log(`  ${name}: idle after ${r.ms} ms; longest task ${r.longest.toFixed(0)} ms, total blocking ${r.tbt.toFixed(0)} ms`);
+  // Fig. 4 is idle once its main map and the six panels are complete: all seven on screen
+  const seven = name === 'Fig. 4' ? ' (all seven maps complete; target ≤ 1 s)' : '';
+  console.log(`  ${name}: idle after ${r.ms} ms${seven}; longest task ${r.longest.toFixed(0)} ms, total blocking ${r.tbt.toFixed(0)} ms`);
   await r.context.close();
 }
 
@@ -185,9 +187,10 @@ console.log(`  the worst over the flows: ${Math.max(...inps).toFixed(0)} ms (tar
 await browser.close();
 await server.close();
 
-// ---- random use: the seeded test of npm test, at three seeds, its longest stalls ----
+// ---- random use: the seeded test of npm test at six seeds, its longest stalls ----
 console.log('\nRandom use (tests/e2e/random-use.test.ts, 30 s per viewport; target: longest stall ≤ 250 ms):');
-for (const seed of [20261216, 7, 99]) {
+// npm test's seed, and the seeds #34 names
+for (const seed of [20261216, 7, 11, 12, 13, 99]) {
   const r = spawnSync('npx', ['vitest', 'run', '-c', 'vitest.e2e.config.ts', 'tests/e2e/random-use.test.ts'], {
     env: { ...process.env, RANDOM_USE_SEED: String(seed), RANDOM_USE_S: '30', NO_COLOR: '1' },
     encoding: 'utf8',

@@ -234,7 +234,9 @@ export class FrameView {
       c.style.width = `${size}px`;
       c.style.height = `${size}px`;
     }
+    // a new size cleared every layer: the path is drawn again now, not after a streaming pause
     this.topClear = true;
+    this.nextPathAt = 0;
     this.svg.attr('width', size).attr('height', size).attr('viewBox', `0 0 ${size} ${size}`);
     this.rescale();
   }

@@ -433,8 +433,8 @@ export class PhaseMapView implements MapSink {
     return null;
   }
 
-  /** The full-resolution codes (row 0 = smallest R) and values, when complete. */
-  /** The finest level drawn, with its inputs and the step its cells took (null: adaptive). */
+  /** The full-resolution codes (row 0 = smallest R) and values, with the map's inputs and the
+   *  step its cells took (null: adaptive DP5). */
   data(): { res: number; codes: Uint8Array; values: Float64Array; phis: Float64Array; radii: Float64Array; inputs: MapInputs; step: StepChoice | null } | null {
     const full = this.grids[this.grids.length - 1];
     if (!full || !this.inputs) return null;

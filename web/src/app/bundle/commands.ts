@@ -113,8 +113,7 @@ export const SHARDS = 4;
  *  `--format csv`. Null for a command that does not shard. */
 export function shardedCommand(command: string, file: string): string | null {
   if (!/^rototaxis (phase-diagram|stability-curve) /.test(command) || command.includes('--refine')) return null;
-  const json = command.replace(/ --format csv$/, '');
-  return `for k in $(seq ${SHARDS}); do ${json} --shard $k/${SHARDS} > ${file}.part$k.json; done; rototaxis merge ${file}.part*.json`;
+  return `for k in $(seq ${SHARDS}); do ${jsonCommand(command)} --shard $k/${SHARDS} > ${file}.part$k.json; done; rototaxis merge ${file}.part*.json`;
 }
 
 /** A command's JSON form: the command without `--format csv`. */

@@ -29,6 +29,21 @@ export async function waitIdle(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.state === 'idle', undefined, { timeout });
 }
 
+/**
+ * Scroll to a view as a person does (its top at the top of the screen) and wait until it and
+ * everything else shown is complete. A section below the screen starts its work only when it
+ * comes near (web/src/app/deferral.ts), so a test looks at it the way a person does: after
+ * scrolling to it, never by reading it from below the screen.
+ */
+export async function seeView(page: Page, selector: string, timeout = 60_000): Promise<void> {
+  await page
+    .locator(selector)
+    .first()
+    .evaluate((e) => e.scrollIntoView({ block: 'start', behavior: 'instant' }));
+  await page.waitForFunction((sel) => !document.querySelector(sel)?.closest('[data-deferred]'), selector, { timeout });
+  await waitIdle(page, timeout);
+}
+
 export interface Environment {
   browser: Browser;
   url: string;

@@ -4,7 +4,7 @@ import { mkdirSync, readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
-import { useEnvironment, waitIdle, watch, type Watched } from './browser';
+import { seeView, useEnvironment, waitIdle, watch, type Watched } from './browser';
 import { seenPixels } from './frame-pixels';
 
 const env = useEnvironment();
@@ -45,7 +45,8 @@ describe('the Fig. 5 (m = 0.15) link', () => {
     expect(Number(await bplus.getAttribute('data-b'))).toBeCloseTo(2.582, 3);
     expect(await bplus.getAttribute('data-stable')).toBe('true');
     expect(await page.locator('.theory tr[data-branch="B+"] td').first().textContent()).toBe('B+');
-    // the time series are plotted from the same samples
+    // the time series are plotted from the same samples, once scrolled to
+    await seeView(page, '#series');
     const panels = await page.$$eval('.series-plot', (els) => els.map((e) => Number((e as HTMLElement).dataset.points)));
     expect(panels).toHaveLength(4);
     for (const n of panels) expect(n).toBeGreaterThan(1000);
@@ -219,6 +220,7 @@ describe('the Content Security Policy', () => {
 describe("Plotly's toolbar", () => {
   it('shows only the buttons that work: no "Share chart...", no selections', async () => {
     const { page } = await open('?v=1&play=0&stab=1');
+    await seeView(page, '#view-stability');
     const titles = await page.evaluate(() =>
       [...document.querySelectorAll('.js-plotly-plot')].map((p) => [...p.querySelectorAll('.modebar-btn')].map((b) => b.getAttribute('data-title'))),
     );

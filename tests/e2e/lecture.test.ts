@@ -2,7 +2,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { seeView, useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 
@@ -128,6 +128,7 @@ describe('exports of the views', () => {
     expect(svg).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/);
     expect(svg).toContain('<image href="data:image/png;base64,');
     expect(svg).toContain('rest frame');
+    await seeView(page, '#view-stability');
     const csv = (await get('.stability .view-bar button:text("CSV")')).toString().trim().split('\n');
     expect(csv[0]).toContain('Zheng and H. Löwen');
     const header = csv.findIndex((l) => l.startsWith('m,R_T'));

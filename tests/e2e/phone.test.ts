@@ -7,7 +7,7 @@ import type { BrowserContext, CDPSession, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { PRESETS } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { seeView, useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 
@@ -215,12 +215,50 @@ describe('target sizes with a mouse', () => {
   });
 });
 
+describe("a phone's load", () => {
+  it('computes only what its first screen shows: the map starts, with its workers, when scrolled to', async () => {
+    const context = await phone(PHONES[1]);
+    const page = await open(context, '?v=1&m=0.2&gr=0.2&play=0&res=32');
+    const state = () =>
+      page.evaluate(() => {
+        const map = document.getElementById('phasemap')!;
+        const phase = (window as unknown as { __rototaxis: { phase: { scheduler: { slots: unknown[] } } } }).__rototaxis.phase;
+        return {
+          deferred: [...document.querySelectorAll('[data-deferred]')].map((e) => e.id),
+          workers: phase.scheduler.slots.length,
+          tiles: [map.dataset.tilesDone ?? null, map.dataset.tilesTotal ?? null],
+          status: map.querySelector('.map-status')!.textContent,
+          traces: document.querySelectorAll('#series .series-trace').length,
+        };
+      });
+    // idle with the map, the series and the analysis below the screen, none of them started
+    const before = await state();
+    expect(before).toEqual({
+      deferred: ['series', 'phase', 'planes', 'analysis'],
+      workers: 0,
+      tiles: [null, null],
+      status: 'not computed yet: it starts on screen',
+      traces: 0,
+    });
+    await seeView(page, '#phase');
+    const after = await state();
+    expect(after.deferred).not.toContain('phase');
+    expect(after.workers).toBeGreaterThan(0);
+    expect(after.tiles[0]).toBe(after.tiles[1]);
+    expect(Number(after.tiles[1])).toBeGreaterThan(0);
+    expect(after.status).toBe('how this map was computed');
+    await seeView(page, '#series');
+    expect(await page.locator('#series .series-trace').count()).toBeGreaterThan(0);
+    await context.close();
+  });
+});
+
 describe('linked views', () => {
   it('on a phone, tapping a map cell draws its trajectory right under the map', async () => {
     const context = await phone(PHONES[1]);
     const page = await open(context, '?v=1&m=0.2&gr=0.2&play=0&res=32');
     const map = page.locator('#phasemap canvas').first();
-    await map.evaluate((e) => e.scrollIntoView({ block: 'start', behavior: 'instant' }));
+    await seeView(page, '#phasemap canvas', 60_000);
     const b = (await map.boundingBox())!;
     await page.touchscreen.tap(b.x + b.width * 0.25, b.y + b.height * 0.7);
     await waitIdle(page, 60_000);

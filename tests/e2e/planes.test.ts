@@ -4,7 +4,7 @@
 import { execFileSync } from 'node:child_process';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { seeView, useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 const QUERY = '?v=1&plane=1&map=0&portrait=0&play=0&m=0.2&gr=0.2&plres=32&plfres=4&plic=8&mapT=60';
@@ -29,7 +29,7 @@ describe('the parameter planes', () => {
     await waitIdle(page, 120_000);
     const stability = page.locator('#stability-plane');
     const fraction = page.locator('#fraction-plane');
-    await stability.scrollIntoViewIfNeeded();
+    await seeView(page, '#stability-plane', 120_000);
     expect(await stability.isVisible()).toBe(true);
     const a = (await stability.boundingBox())!;
     const b = (await fraction.boundingBox())!;
@@ -89,7 +89,7 @@ describe('the parameter planes', () => {
     // with a comparison B, its point is marked in both planes too (a diamond)
     await page.goto(`${env.url}${QUERY}&cmp=m:0.5,gr:0.6`);
     await waitIdle(page, 120_000);
-    await stability.scrollIntoViewIfNeeded();
+    await seeView(page, '#stability-plane', 120_000);
     for (const plane of [stability, fraction]) expect(await plane.locator('.ic-marker-b').getAttribute('visibility')).toBe('visible');
     const bMark = (await stability.locator('.ic-marker-b').boundingBox())!;
     const cross = (await stability.locator('.ic-marker').boundingBox())!;
@@ -102,6 +102,7 @@ describe('the parameter planes', () => {
     const page = await env.browser.newPage({ viewport: { width: 1366, height: 900 } });
     await page.goto(`${env.url}?v=1&plane=1&ply=g&map=0&portrait=0&play=0&gr=0.25&plm0=0.05&plm1=0.6&ply0=0.2&ply1=1.2&plres=16&plfres=2&plic=4&mapT=20`);
     await waitIdle(page, 120_000);
+    await seeView(page, '#stability-plane', 120_000);
     expect(await page.locator('#stability-plane .axis-label-y').textContent()).toBe('γ');
     const s = cli([
       'stability-map',

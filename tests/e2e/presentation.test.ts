@@ -5,7 +5,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { CLAIMS, PRESETS } from '../../web/src/state/presets';
 import { decodeUrl } from '../../web/src/state/url';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { seeView, useEnvironment, waitIdle, watch } from './browser';
 import { legibility } from './legibility';
 
 const env = useEnvironment();
@@ -154,6 +154,10 @@ describe('the figure keys in a lecture', () => {
 describe('presentation mode, read from the back row (1920×1080, projector theme)', () => {
   it('ticks ≥ 22 px, titles ≥ 26 px, thick lines, labels clear of the plot and of each other, a parameter strip, no status captions', async () => {
     const page = await open(`${BASE}&pres=1`, { width: 1920, height: 1080 });
+    // the map and the series lie below the first screen: scrolled to, as the lecturer does
+    await seeView(page, '#phasemap');
+    await seeView(page, '#series');
+    await page.evaluate(() => scrollTo(0, 0));
     const m = await page.evaluate(() => {
       const size = (sel: string) =>
         [...document.querySelectorAll(sel)]

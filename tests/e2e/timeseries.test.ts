@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { useEnvironment, waitIdle, watch } from './browser';
+import { seeView, useEnvironment, waitIdle, watch } from './browser';
 
 const env = useEnvironment();
 const FIG5_RIGHT = '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&play=0&map=0&portrait=0';
@@ -141,6 +141,8 @@ describe('the time series', () => {
     const page = await context.newPage();
     await page.goto(`${env.url}${FIG5_RIGHT}`);
     await waitIdle(page, 60_000);
+    // below the phone's first screen: drawn once scrolled to
+    await seeView(page, '#series');
     expect(await page.locator('#series .series-brush').count()).toBe(0);
     const boxes = await page.$$eval('#series .series-plot', (ps) => ps.map((p) => p.getBoundingClientRect().toJSON() as DOMRect));
     expect(boxes.map((b) => b.width)).toEqual(boxes.map(() => boxes[0].width));

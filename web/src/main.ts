@@ -21,6 +21,7 @@ import { observeResponsiveness } from './app/responsiveness';
 import { exposeForTests } from './app/test-hooks';
 import { TrajectorySection } from './app/trajectory';
 import { createEngineWorker } from './app/workers';
+import { startAllDeferred } from './app/deferral';
 import { EngineClient } from './engine/client';
 import { Store } from './state/store';
 import { decodeUrl } from './state/url';
@@ -184,6 +185,8 @@ await nextTask();
 }
 
 // ---- start ----
+// a lecture scene opened by its link shows its views at once (below the screen or not)
+if (store.get().scene > 0) startAllDeferred();
 trajectory.compute();
 trajectory.analyse();
 if (store.get().play) trajectory.player.play();

@@ -1,6 +1,7 @@
 // The paper's analysis, live (Figs. 2, 6, 7): each view follows the current parameters, is
 // computed in the workers and shows its own busy/idle state.
 
+import { Deferral } from './deferral';
 import { linkPrecision } from '../state/url';
 import { Signal } from './signal';
 import { provenanceLink } from './links';
@@ -17,7 +18,7 @@ import { PortraitView } from '../views/portrait';
 import { EnsembleView } from '../views/ensemble';
 import type { Cloud } from '../views/frames';
 import { StabilityView } from '../views/stability';
-import { CITATION, csvHeader, download } from './export';
+import { CITATION, csvHeader, download, type Provenance } from './export';
 import { mapInputs } from './phase';
 import { ENSEMBLE_DT, ensembleSettings } from '../engine/client';
 
@@ -54,6 +55,9 @@ export class AnalysisSection {
   /** the states the portrait and the Fig. 7 map shown were asked for */
   private portraitRun: { state: State; done: boolean } | null = null;
   private accuracyState: State | null = null;
+  private readonly deferral: Deferral;
+  private readonly busy: (view: string, busy: boolean) => void;
+  private readonly afterCoarse: (key: string, f: () => void) => void;
 
   constructor(
     root: HTMLElement,
@@ -62,10 +66,14 @@ export class AnalysisSection {
     scheduler: Scheduler,
     cache: TileCache,
     engineVersion: () => string,
-    private readonly busy: (view: string, busy: boolean) => void,
+    report: (view: string, busy: boolean) => void,
     /** run the newest request under a key once the main map's coarse level is drawn */
-    private readonly afterCoarse: (key: string, f: () => void) => void = (_key, f) => f(),
+    coarse: (key: string, f: () => void) => void = (_key, f) => f(),
   ) {
+    // the views' requests wait until the section comes near the screen
+    this.deferral = new Deferral(root, 'analysis', report);
+    this.busy = this.deferral.busy;
+    this.afterCoarse = (key, f) => this.deferral.run(key, () => coarse(key, f));
     const box = (id: string, title: string) => {
       const s = document.createElement('section');
       s.id = id;
@@ -102,27 +110,11 @@ export class AnalysisSection {
     this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, 10);
     this.ensembleBox = box('view-ensemble', 'Noise ensemble: N swimmers with D_t and D_r');
     this.ensemble = new EnsembleView(this.ensembleBox);
-    this.ensemble.onExport = (format) => {
-      const stats = this.ensemble.last;
-      if (!stats) return;
-      const { s, p: base } = provenance();
-      const p = { ...base, settings: ensembleSettings(s) };
-      if (format === 'JSON') {
-        download(new Blob([JSON.stringify({ ...p, ...stats })], { type: 'application/json' }), 'ensemble.json');
-        return;
-      }
-      const rows = [['t', 'msd', 'msd_se', 'orientation_correlation', 'orientation_se', 'confined_fraction'].join(',')];
-      for (let i = 0; i < stats.times.length; i++)
-        rows.push(
-          [stats.times[i], stats.msd[i], stats.msd_se[i], stats.orientation_correlation[i], stats.orientation_se[i], stats.confined_fraction[i]].join(','),
-        );
-      const extra = { n: stats.n, failed: stats.failed, mfpt: stats.mfpt, r_histogram: stats.r_histogram };
-      download(new Blob([`${[...csvHeader({ ...p, ...extra }), ...rows].join('\n')}\n`], { type: 'text/csv' }), 'ensemble.csv');
-    };
+    this.ensemble.onExport = (format) => this.exportEnsemble(format, provenance);
     store.subscribe((s, changed) => {
       if (affects('portrait', changed)) this.updatePortrait(s);
       if (affects('stability', changed)) this.updateStability(s);
-      else if (changed.has('m') && s.stab) void this.stability.draw(s.m);
+      else if (changed.has('m') && s.stab) this.deferral.run('stability-m', () => void this.stability.draw(this.store.get().m));
       if (affects('accuracy', changed)) this.updateAccuracy(s);
       if (affects('ensemble', changed)) this.updateEnsemble(s);
     });
@@ -131,6 +123,25 @@ export class AnalysisSection {
     this.updateStability(s);
     this.updateAccuracy(s);
     this.updateEnsemble(s);
+  }
+
+  /** The ensemble's statistics with their provenance, as JSON or CSV. */
+  private exportEnsemble(format: 'CSV' | 'JSON', provenance: () => { s: State; p: Provenance }): void {
+    const stats = this.ensemble.last;
+    if (!stats) return;
+    const { s, p: base } = provenance();
+    const p = { ...base, settings: ensembleSettings(s) };
+    if (format === 'JSON') {
+      download(new Blob([JSON.stringify({ ...p, ...stats })], { type: 'application/json' }), 'ensemble.json');
+      return;
+    }
+    const rows = [['t', 'msd', 'msd_se', 'orientation_correlation', 'orientation_se', 'confined_fraction'].join(',')];
+    for (let i = 0; i < stats.times.length; i++)
+      rows.push(
+        [stats.times[i], stats.msd[i], stats.msd_se[i], stats.orientation_correlation[i], stats.orientation_se[i], stats.confined_fraction[i]].join(','),
+      );
+    const extra = { n: stats.n, failed: stats.failed, mfpt: stats.mfpt, r_histogram: stats.r_histogram };
+    download(new Blob([`${[...csvHeader({ ...p, ...extra }), ...rows].join('\n')}\n`], { type: 'text/csv' }), 'ensemble.csv');
   }
 
   /** R* and the stable circle's b from the theory panel's analysis, marked on P(R). */
@@ -157,6 +168,8 @@ export class AnalysisSection {
       this.busy('ensemble', false);
       return;
     }
+    // the ensemble's cloud is drawn over the frames, on the first screen: it runs wherever its view is
+    if (s.enscl !== 'off') this.deferral.start();
     this.busy('ensemble', true);
     this.ensemble.busy(s.ensN);
     this.cloudChanged.emit(null);
@@ -314,15 +327,17 @@ export class AnalysisSection {
   private updateAccuracy(s: State): void {
     this.accuracyBox.hidden = !s.acc;
     if (!s.acc) {
-      this.accuracyMap.stop();
+      this.deferral.run('accuracy-map', () => this.accuracyMap.stop());
       this.accuracy.stop();
       return;
     }
     this.accuracy.setBox(s.accx);
     this.accuracyState = s;
-    this.accuracyMap.update(mapInputs(s), s.accn, {
-      kind: 'accuracy',
-      accuracy: { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS },
-    });
+    this.deferral.run('accuracy-map', () =>
+      this.accuracyMap.update(mapInputs(s), s.accn, {
+        kind: 'accuracy',
+        accuracy: { bounds: [-s.accx, s.accx, -s.accx, s.accx], nx: s.accn, ny: s.accn, periods: PERIODS },
+      }),
+    );
   }
 }

@@ -4,6 +4,7 @@
 // and check.sh that runs them. A button opens the figure's state when the page shows another,
 // waits until every view is complete, then builds and downloads the zip.
 
+import { startAllDeferred } from './deferral';
 import { strToU8, zipSync } from 'fflate';
 import { COMPARISONS, PRESETS } from '../state/presets';
 import { keysOf, type State } from '../state/schema';
@@ -167,6 +168,8 @@ export class FigureBundles {
     this.running = true;
     this.busy(true);
     this.status.dataset.result = '';
+    // a bundle holds every panel of its figure, on the screen or not
+    startAllDeferred();
     try {
       const link = figureLink(figure);
       const target = decodeUrl(link.query).state;

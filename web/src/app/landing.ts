@@ -2,6 +2,8 @@
 // near the top of the screen once the page has laid out, and again whenever the layout above it
 // moves (plots growing to their size, tiles arriving, fonts loading), until the person scrolls.
 
+import { startAllDeferred } from './deferral';
+
 /** Where the view's top goes, in px from the top of the screen. */
 const OFFSET = 8;
 /** Keys that scroll the page: pressing one means the person has taken over. */
@@ -10,6 +12,8 @@ const SCROLL_KEYS = new Set(['PageDown', 'PageUp', 'ArrowDown', 'ArrowUp', 'Home
 export function landOnView(id: string): void {
   const target = document.getElementById(id);
   if (!target) return;
+  // the sections above the view move it as they fill in: start them all now, not as they pass
+  startAllDeferred();
   let done = false;
   const place = () => {
     if (done) return;

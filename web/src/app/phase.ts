@@ -6,6 +6,7 @@ import { provenanceLink } from './links';
 import { csvFormatRows } from 'd3-dsv';
 import { MapController } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
+import { Deferral } from './deferral';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
 import { OUTCOMES, type MapInputs, type StepChoice } from '../shared/tiles';
 import { affects, coreParams, type State } from '../state/schema';
@@ -82,6 +83,8 @@ export class PhaseSection {
   private lastMain = '';
   private lastTomo = '';
   timings = { changedAt: 0, coarseMs: NaN, fullMs: NaN };
+  /** the maps' tiles wait until the section comes near the screen (a phone's load) */
+  readonly deferral: Deferral;
   /** work done inside the tile workers: integration steps, cells, milliseconds */
   readonly workerStats = { steps: 0, cells: 0, ms: 0 };
 
@@ -90,6 +93,8 @@ export class PhaseSection {
     private readonly store: Store,
     private readonly hooks: PhaseSectionHooks,
   ) {
+    this.deferral = new Deferral(root, 'phase', hooks.busy);
+    const busy = this.deferral.busy;
     const factory = (): WorkerLike => createTileWorker(store.get().kernel) as unknown as WorkerLike;
     this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
     this.scheduler.onKernel = () => this.main.setMode(this.modeLabel(this.store.get()));
@@ -125,11 +130,11 @@ export class PhaseSection {
       },
       export: (format) => this.exportProbability(format),
     });
-    this.probability.view.onBusy = (b) => this.hooks.busy('probability', b);
+    this.probability.view.onBusy = (b) => busy('probability', b);
     this.probabilityCtl = new MapController('probability', this.scheduler, this.cache, hooks.engine, this.probability.sink, 0.5);
     this.preview = new TrajectoryPreview(mainBox);
     this.main.root.id = 'phasemap';
-    this.main.onBusy = (b) => this.hooks.busy('map', b);
+    this.main.onBusy = (b) => busy('map', b);
     this.main.onComplete = () => {
       if (Number.isNaN(this.timings.fullMs)) this.timings.fullMs = performance.now() - this.timings.changedAt;
       // the noise-free walls, dashed over the probability map
@@ -228,6 +233,12 @@ export class PhaseSection {
     };
   }
 
+  /** Hand a map controller its work now, or when the section comes near the screen (the newest
+   *  request per controller). */
+  private feed(controller: string, f: () => void): void {
+    this.deferral.run(controller, f);
+  }
+
   private mark(s: State): void {
     this.main.setMarker(s.ph0, s.R0);
   }
@@ -237,12 +248,12 @@ export class PhaseSection {
     if (this.root.hidden === s.map) this.root.hidden = !s.map;
     if (!s.map) {
       this.coarseDrawn();
-      this.mainCtl.stop();
-      this.probabilityCtl.stop();
-      for (const c of this.tomoCtls) c.stop();
-      this.hooks.busy('map', false);
-      this.hooks.busy('probability', false);
-      this.hooks.busy('tomography', false);
+      this.feed('main', () => this.mainCtl.stop());
+      this.feed('probability', () => this.probabilityCtl.stop());
+      for (const [i, c] of this.tomoCtls.entries()) this.feed(`tomo-${i}`, () => c.stop());
+      this.deferral.busy('map', false);
+      this.deferral.busy('probability', false);
+      this.deferral.busy('tomography', false);
       this.lastProbability = '';
       return;
     }
@@ -253,10 +264,12 @@ export class PhaseSection {
     if (key !== this.lastMain) {
       this.lastMain = key;
       this.hooks.message('map', '');
-      this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
       this.main.mode = this.modeLabel(s);
       this.probability.setReference(0, null);
-      this.mainCtl.update(inputs, s.res);
+      this.feed('main', () => {
+        this.timings = { changedAt: performance.now(), coarseMs: NaN, fullMs: NaN };
+        this.mainCtl.update(inputs, s.res);
+      });
     }
     this.updateProbability(s);
     this.updateTomography(s);
@@ -272,8 +285,8 @@ export class PhaseSection {
     }
     this.probability.show(s.pmap, noisy);
     if (!s.pmap || !noisy) {
-      this.probabilityCtl.stop();
-      this.hooks.busy('probability', false);
+      this.feed('probability', () => this.probabilityCtl.stop());
+      this.deferral.busy('probability', false);
       this.lastProbability = '';
       return;
     }
@@ -282,7 +295,7 @@ export class PhaseSection {
     if (key === this.lastProbability) return;
     this.lastProbability = key;
     this.probability.begin(s.pK);
-    this.probabilityCtl.update(inputs, s.res, { kind: 'probability', realizations: s.pK });
+    this.feed('probability', () => this.probabilityCtl.update(inputs, s.res, { kind: 'probability', realizations: s.pK }));
     const d = this.main.data();
     if (d && this.main.root.dataset.state === 'idle') this.probability.setReference(d.res, d.codes);
   }
@@ -370,7 +383,7 @@ export class PhaseSection {
         });
         for (const b of [...this.exportMenu.children].slice(before)) (b as HTMLElement).dataset.panel = letters[i];
         v.onBusy = () =>
-          this.hooks.busy(
+          this.deferral.busy(
             'tomography',
             this.tomoViews.some((x) => x.root.dataset.state === 'busy'),
           );
@@ -383,9 +396,10 @@ export class PhaseSection {
       const v = this.tomoViews[i];
       v.root.dataset.m = String(m);
       v.root.querySelector('.map-title')!.textContent = `(${'abcdefghijkl'[i]}) m = ${m}`;
-      this.tomoCtls[i].update(mapInputs(s, m, res), res);
+      const ctl = this.tomoCtls[i];
+      this.feed(`tomo-${i}`, () => ctl.update(mapInputs(s, m, res), res));
     });
-    if (s.tomo.length === 0) this.hooks.busy('tomography', false);
+    if (s.tomo.length === 0) this.deferral.busy('tomography', false);
   }
 
   private exportButtons(): HTMLElement {

@@ -5,6 +5,7 @@
 // its map of initial conditions that stays confined. A click sets m and γ_R (γ): the map and
 // the trajectory follow; the current point is marked in both.
 
+import { Deferral } from './deferral';
 import { linkPrecision } from '../state/url';
 import { MapController } from '../phase/controller';
 import type { TileCache } from '../phase/cache';
@@ -63,6 +64,8 @@ export class PlanesSection {
   private stabilityCtl: MapController;
   private fractionCtl: MapController;
   private last = ['', ''];
+  /** the planes' tiles wait until the section comes near the screen */
+  private readonly deferral: Deferral;
 
   constructor(
     private readonly root: HTMLElement,
@@ -71,6 +74,7 @@ export class PlanesSection {
     cache: TileCache,
     private readonly hooks: PlanesHooks,
   ) {
+    this.deferral = new Deferral(root, 'planes', hooks.busy);
     const h = document.createElement('h2');
     h.textContent = 'Parameter planes';
     const note = document.createElement('p');
@@ -107,7 +111,7 @@ export class PlanesSection {
   }
 
   private busy(): void {
-    this.hooks.busy(
+    this.deferral.busy(
       'planes',
       [this.stability, this.fraction].some((v) => v.root.dataset.state === 'busy'),
     );
@@ -141,10 +145,10 @@ export class PlanesSection {
     // this runs on every change of the state: touch the DOM only where something changes
     if (this.root.hidden === s.plane) this.root.hidden = !s.plane;
     if (!s.plane) {
-      this.stabilityCtl.stop();
-      this.fractionCtl.stop();
+      this.deferral.run('stability', () => this.stabilityCtl.stop());
+      this.deferral.run('fraction', () => this.fractionCtl.stop());
       this.last = ['', ''];
-      this.hooks.busy('planes', false);
+      this.deferral.busy('planes', false);
       return;
     }
     const yName = s.ply === 'g' ? 'γ' : 'γ_R';
@@ -158,10 +162,10 @@ export class PlanesSection {
     const keys = [JSON.stringify([this.hooks.engine(), stability]), JSON.stringify([this.hooks.engine(), fraction])];
     if (keys[0] !== this.last[0]) {
       this.stability.setReferenceWalls(0, null);
-      this.stabilityCtl.update(stability.inputs, s.plres, { kind: 'plane', plane: stability.plane });
+      this.deferral.run('stability', () => this.stabilityCtl.update(stability.inputs, s.plres, { kind: 'plane', plane: stability.plane }));
     }
     if (keys[1] !== this.last[1]) {
-      this.fractionCtl.update(fraction.inputs, s.plfres, { kind: 'plane', plane: fraction.plane });
+      this.deferral.run('fraction', () => this.fractionCtl.update(fraction.inputs, s.plfres, { kind: 'plane', plane: fraction.plane }));
     }
     this.last = keys;
   }

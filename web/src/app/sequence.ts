@@ -3,6 +3,7 @@
 // filled from the core, and the editor that builds a lecturer's own sequence (`seq=`).
 // PageDown / PageUp (what clickers send) and `s` come through app/lecture.ts.
 
+import { startAllDeferred } from './deferral';
 import { Signal } from './signal';
 import type { EngineClient } from '../engine/client';
 import { pageAddress } from './links';
@@ -97,6 +98,8 @@ export class SequenceSection {
     for (const f of FIELDS) if (f.category === 'physics' || f.category === 'view') patch[f.key] = base[f.key];
     this.store.set(patch as Partial<State>);
     window.scrollTo({ top: 0, behavior: 'instant' });
+    // a scene shows what it shows at once, whatever was below the screen before
+    startAllDeferred();
     // a scene plays as its link does, however it was reached (from scene 1 or a link to scene 6)
     this.sceneOpened.emit(base);
   }

@@ -10,7 +10,10 @@ interface Internals {
 
 export function exposeForTests(internals: Internals): void {
   const crashTileWorker = (i: number, reason: 'crash' | 'trap' = 'crash') => {
-    const slots = (internals.phase?.scheduler as { slots?: { worker: Worker }[] } | undefined)?.slots;
+    // the workers start with the first tiles: start them, so that worker i exists to be told
+    const scheduler = internals.phase?.scheduler as { slots?: { worker: Worker }[]; startWorkers?: () => void } | undefined;
+    scheduler?.startWorkers?.();
+    const slots = scheduler?.slots;
     slots?.[i]?.worker.postMessage({ type: 'crash', reason });
   };
   internals.crashTileWorker = crashTileWorker;

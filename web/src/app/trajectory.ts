@@ -2,6 +2,7 @@
 // trajectory from the engine worker and played back by the player; its exports (CSV, JSON,
 // video, PNG/SVG of the frames).
 
+import { Deferral } from './deferral';
 import { type CoarseGate, OPEN_GATE, Signal } from './signal';
 import { provenanceLink } from './links';
 import { type EngineClient, escapeRadius, trajectorySettings } from '../engine/client';
@@ -57,6 +58,8 @@ export class TrajectorySection {
   readonly rotating: FrameView;
   readonly player: Player;
   private series: TimeSeriesView;
+  /** the time series are drawn once they come near the screen (below a phone's first screen) */
+  private seriesNear: Deferral;
   private theory: TheoryPanel;
   private computing = false;
   private escapedAt: number | null = null;
@@ -88,6 +91,7 @@ export class TrajectorySection {
     });
     this.rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
     this.series = new TimeSeriesView($('series'));
+    this.seriesNear = new Deferral($('series'), 'series', (view, busy) => status.set(view, busy));
     this.series.onBusy = (busy) => this.status.set('series-fit', busy);
     this.theory = new TheoryPanel($('theory'));
     this.player = this.makePlayer();
@@ -364,6 +368,10 @@ export class TrajectorySection {
   private replot(): void {
     clearTimeout(this.plotTimer);
     this.plotTimer = undefined;
+    if (this.seriesNear.waiting) {
+      this.seriesNear.run('plot', () => this.replot());
+      return;
+    }
     this.plotting++;
     this.status.set('series', true);
     this.gate.afterCoarse(() => {

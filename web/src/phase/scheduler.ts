@@ -79,11 +79,18 @@ export class Scheduler {
   /** every result, current or stale, for the cache */
   onResult: ((r: TileDone) => void) | null = null;
 
+  /** The workers start with the first tiles, not before: a page whose maps are all below the
+   *  screen loads no tile worker (and no copy of the core) until one comes near it. */
   constructor(
     private readonly factory: () => WorkerLike,
     readonly size: number,
-  ) {
-    for (let i = 0; i < size; i++) this.slots.push(this.spawn());
+  ) {}
+
+  private terminated = false;
+
+  private startWorkers(): void {
+    if (this.slots.length > 0 || this.terminated) return;
+    for (let i = 0; i < this.size; i++) this.slots.push(this.spawn());
   }
 
   private spawn(): Slot {
@@ -130,6 +137,7 @@ export class Scheduler {
     const prev = this.owners.get(name);
     if (prev && prev.gen > gen) throw new Error(`generation went back for ${name}`);
     this.owners.set(name, { gen, owner, priority });
+    if (jobs.length > 0) this.startWorkers();
     this.queue = this.queue.filter((q) => q.job.owner !== name || q.job.gen >= gen);
     for (const slot of this.slots) {
       if (slot.jobs.some((j) => j.owner === name && j.gen < gen)) slot.worker.postMessage({ type: 'cancelTiles', owner: name, gen });
@@ -231,6 +239,7 @@ export class Scheduler {
   terminate(): void {
     for (const s of this.slots) s.worker.terminate();
     this.slots = [];
+    this.terminated = true;
     this.queue = [];
   }
 }

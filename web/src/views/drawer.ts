@@ -47,6 +47,7 @@ export function trackStrip(strip: HTMLElement): void {
     const sticky = getComputedStyle(strip).position === 'sticky';
     document.documentElement.style.setProperty('--strip', `${sticky ? strip.getBoundingClientRect().height : 0}px`);
   };
+  // the observer's first report comes after the first layout, before the first paint: a measure
+  // here would lay out the page while it is still being built (35 ms of a phone's load at 4×)
   new ResizeObserver(set).observe(strip);
-  set();
 }

@@ -50,6 +50,12 @@ const COMPACT_PRES = { top: 52, right: 12, bottom: 44, left: 64, labelX: 4, labe
 
 let clipIds = 0;
 
+/** 1234567 → "1,234,567": toLocaleString made an ICU formatter per progress line (90 ms of a
+ *  phone's load at 4× CPU). */
+function grouped(n: number): string {
+  return String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
+}
+
 export class PhaseMapView implements MapSink {
   readonly root: HTMLElement;
   private canvas: HTMLCanvasElement;
@@ -151,6 +157,8 @@ export class PhaseMapView implements MapSink {
     details.className = 'map-details';
     this.status = document.createElement('summary');
     this.status.className = 'map-status';
+    // a map below the screen is computed when it comes near (app/deferral.ts)
+    this.status.textContent = 'not computed yet: it starts on screen';
     details.append(this.status, this.progressText, this.integration);
     caption.append(this.warning, this.failedNote, details, this.readout);
     this.root.appendChild(caption);
@@ -344,7 +352,7 @@ export class PhaseMapView implements MapSink {
     if (this.progressFrame) cancelAnimationFrame(this.progressFrame);
     this.progressFrame = 0;
     const [done, total, cellsPerSecond] = this.lastProgress;
-    const rate = cellsPerSecond > 0 ? ` · ${Math.round(cellsPerSecond).toLocaleString('en-US')} cells/s` : '';
+    const rate = cellsPerSecond > 0 ? ` · ${grouped(Math.round(cellsPerSecond))} cells/s` : '';
     this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
     this.status.textContent = total > 0 && done < total ? `computing: ${done} of ${total} tiles` : 'how this map was computed';
     // an approximate map says so in the default view, not only in the details

@@ -77,6 +77,38 @@ for (const [name, query] of [
   await r.context.close();
 }
 
+// Fig. 4's key on the default page: a new document with seven maps. Timed from the key to the
+// first whole picture of all seven (every map painted at its coarse level at least, data-whole),
+// and to idle (all seven complete), three times.
+{
+  const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+  const page = await context.newPage();
+  const runs = [];
+  for (let run = 0; run < 3; run++) {
+    await page.goto(`${url}?v=1&play=0`);
+    await idle(page);
+    const t0 = Date.now();
+    await page.keyboard.press('4');
+    await page.waitForURL(/tomo=/);
+    await page.waitForFunction(
+      () => {
+        const maps = [...document.querySelectorAll('#phasemap, #phase .tomography figure.phasemap')];
+        return maps.length === 7 && maps.every((m) => m.dataset.whole);
+      },
+      undefined,
+      { timeout: 120_000, polling: 'raf' },
+    );
+    const whole = Date.now() - t0;
+    await idle(page);
+    runs.push({ whole, idle: Date.now() - t0 });
+  }
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  console.log(
+    `\nFig. 4's key (1366×768, three runs): all seven maps whole on screen after ${median(runs.map((r) => r.whole))} ms (median; target ≤ 1 s), all seven complete after ${median(runs.map((r) => r.idle))} ms; runs ${runs.map((r) => `${r.whole}/${r.idle}`).join(', ')} ms`,
+  );
+  await context.close();
+}
+
 /** A flow: from an idle page, the actions, then idle again; the interactions' worst latency. */
 async function flow(name, query, viewport, touch, actions) {
   const r = await load(query, viewport, touch);
@@ -188,7 +220,9 @@ await browser.close();
 await server.close();
 
 // ---- random use: the seeded test of npm test at six seeds, its longest stalls ----
-console.log('\nRandom use (tests/e2e/random-use.test.ts, 30 s per viewport; target: longest stall ≤ 250 ms):');
+console.log(
+  '\nRandom use (tests/e2e/random-use.test.ts, 30 s per viewport; target: longest stall ≤ 250 ms), with the five longest frames of each run, the action under way and their scripts:',
+);
 // npm test's seed, and the seeds #34 names
 for (const seed of [20261216, 7, 11, 12, 13, 99]) {
   const r = spawnSync('npx', ['vitest', 'run', '-c', 'vitest.e2e.config.ts', 'tests/e2e/random-use.test.ts'], {

@@ -46,6 +46,14 @@ const SIZES = [
   [800, 900],
 ];
 
+/** A long animation frame (Chromium's Long Animation Frames API): when it began (ms since the
+ *  epoch), how long it took, and the scripts that ran in it, longest first. */
+interface LongFrame {
+  at: number;
+  ms: number;
+  scripts: string[];
+}
+
 interface Run {
   actions: number;
   stall: number;
@@ -53,6 +61,24 @@ interface Run {
   stallAfter: string;
   errors: string[];
   log: string[];
+  /** when each action of `log` began (ms since the epoch) */
+  began: number[];
+  frames: LongFrame[];
+}
+
+/** The action under way when `at` came: the last begun at or before it ('the load' before any). */
+function actionAt(run: Run, at: number): string {
+  let k = -1;
+  for (let i = 0; i < run.began.length && run.began[i] <= at; i++) k = i;
+  return k < 0 ? 'the load' : `action ${k + 1} (${run.log[k]})`;
+}
+
+/** The five longest frames, each with the action under way when it began and its scripts. */
+function worstFrames(run: Run): string[] {
+  return [...run.frames]
+    .sort((a, b) => b.ms - a.ms)
+    .slice(0, 5)
+    .map((f) => `${f.ms.toFixed(0)} ms in ${actionAt(run, f.at)}: ${f.scripts.slice(0, 3).join('; ') || 'no script (style, layout, paint)'}`);
 }
 
 /** A probe in every document of the page: every 50 ms it measures how late it runs and reports
@@ -62,6 +88,27 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
     if (ms > run.stall) {
       run.stall = ms;
       run.stallAfter = run.log.at(-1) ?? 'the load';
+    }
+  });
+  await page.exposeFunction('__reportFrame', (f: LongFrame) => run.frames.push(f));
+  await context.addInitScript(() => {
+    // every frame over 100 ms, with its scripts (where Chromium has the Long Animation Frames API)
+    type Script = { duration: number; sourceURL: string; sourceFunctionName: string; invoker: string };
+    type Frame = PerformanceEntry & { scripts: Script[] };
+    if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries() as Frame[]) {
+          if (e.duration < 100) continue;
+          const scripts = [...e.scripts]
+            .sort((a, b) => b.duration - a.duration)
+            .map((s) => `${s.invoker || s.sourceFunctionName || '?'} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]})`);
+          (window as unknown as { __reportFrame?: (f: unknown) => void }).__reportFrame?.({
+            at: performance.timeOrigin + e.startTime,
+            ms: e.duration,
+            scripts,
+          });
+        }
+      }).observe({ type: 'long-animation-frame', buffered: true });
     }
   });
   await context.addInitScript(() => {
@@ -99,6 +146,7 @@ async function act(page: Page, rnd: () => number, touch: boolean, run: Run): Pro
   const pick = <T>(xs: readonly T[]): T => xs[Math.floor(rnd() * xs.length)];
   const kind = pick(['click', 'click', 'point', 'drag', 'key', 'key', 'slider', 'select', 'text', 'wheel', touch ? 'wheel' : 'resize'] as const);
   run.log.push(kind);
+  run.began.push(Date.now());
   switch (kind) {
     case 'click': {
       // buttons, summaries, and links within the page (a gallery link opens another state)
@@ -180,7 +228,7 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   // no action of a person waits long for an element: a locator that does not resolve gives up
   context.setDefaultTimeout(5_000);
   const page = await context.newPage();
-  const run: Run = { actions: 0, stall: 0, stallAfter: '', errors: [], log: [] };
+  const run: Run = { actions: 0, stall: 0, stallAfter: '', errors: [], log: [], began: [], frames: [] };
   page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
   page.on('console', (m) => {
     if (m.type() === 'error') run.errors.push(`console: ${m.text()}`);
@@ -230,6 +278,7 @@ describe('random use', () => {
       async () => {
         const run = await randomUse(options, SEED);
         console.log(`random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms (in: ${run.stallAfter})`);
+        for (const f of worstFrames(run)) console.log(`random use, ${name}, seed ${SEED}, long frame: ${f}`);
         expect(run.errors, `seed ${SEED} (replay: RANDOM_USE_SEED=${SEED} RANDOM_USE_S=${SECONDS}); the last actions: ${run.log.slice(-12).join(' ')}`).toEqual(
           [],
         );

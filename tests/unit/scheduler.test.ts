@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { TileCache, inputsKey, tileKey } from '../../web/src/phase/cache';
-import { levels } from '../../web/src/phase/controller';
+import { levels, MapController, QUEUE_ORDER } from '../../web/src/phase/controller';
 import { DEPTH_CELLS, DEPTH_MAX, Scheduler, poolSize, type TileDone, type WorkerLike } from '../../web/src/phase/scheduler';
 import type { Request, Response } from '../../web/src/shared/protocol';
 import type { MapInputs, TileJob } from '../../web/src/shared/tiles';
@@ -161,6 +161,24 @@ describe('Scheduler', () => {
     s.submit('main', 2, [], owner, 0);
     expect(s.pending('tomo')).toEqual({ queued: 0, running: 0, generations: [] });
     expect(s.pending('main').generations).toEqual([1]);
+  });
+
+  it("takes every map's coarse level before any full level: Fig. 4's main map and its panels are whole first", () => {
+    const { s, workers } = setup(1);
+    const sink = { begin() {}, tile() {}, progress() {}, complete() {}, error() {} };
+    const cache = new TileCache();
+    const main = new MapController('main', s, cache, () => 'test', sink, QUEUE_ORDER.main);
+    const panels = [0, 1].map((i) => new MapController(`tomo-${i}`, s, cache, () => 'test', sink, QUEUE_ORDER.tomography(i)));
+    main.update(inputs, 256);
+    for (const [i, p] of panels.entries()) p.update({ ...inputs, params: { ...inputs.params, m: 0.1 + i / 10 } }, 128);
+    const taken: string[] = [];
+    while (workers[0].current) {
+      const j = workers[0].current;
+      const what = `${j.owner} ${j.inputs.grid.nx}`;
+      if (taken.at(-1) !== what) taken.push(what);
+      workers[0].finish();
+    }
+    expect(taken).toEqual(['main 64', 'tomo-0 64', 'tomo-1 64', 'main 256', 'tomo-0 128', 'tomo-1 128']);
   });
 
   it('replaces a crashed worker and computes its tiles again, each delivered once', () => {

@@ -40,6 +40,7 @@ pub const ENGINE_VERSION: &str = env!("CARGO_PKG_VERSION");
 pub mod catalog;
 pub mod classify;
 pub mod ensemble;
+pub mod fit;
 pub mod limit_cycles;
 pub mod overdamped;
 pub mod planes;

@@ -347,8 +347,17 @@ pub mod run {
     pub const INTS: [IntRange; 1] = [THREADS];
 }
 
+/// Fitting a track (src/fit): shooting windows (at most one per three samples is taken whatever
+/// is asked) and starts of the optimiser.
+pub mod fit {
+    use super::*;
+    pub const WINDOWS: IntRange = IntRange::new("windows", 1, 100_000);
+    pub const STARTS: IntRange = IntRange::new("starts", 1, 50);
+    pub const INTS: [IntRange; 2] = [WINDOWS, STARTS];
+}
+
 /// Every group of ranges, by the name the export gives it.
-pub const GROUPS: [(&str, &[Range], &[IntRange]); 11] = [
+pub const GROUPS: [(&str, &[Range], &[IntRange]); 12] = [
     ("params", &params::ALL, &params::INTS),
     ("initial", &initial::ALL, &[]),
     ("classify", &classify::ALL, &classify::INTS),
@@ -360,6 +369,7 @@ pub const GROUPS: [(&str, &[Range], &[IntRange]); 11] = [
     ("limit_cycles", &limit_cycles::ALL, &limit_cycles::INTS),
     ("reference", &reference::ALL, &[]),
     ("run", &[], &run::INTS),
+    ("fit", &[], &fit::INTS),
 ];
 
 #[cfg(test)]

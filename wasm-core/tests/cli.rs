@@ -653,6 +653,7 @@ fn every_run_names_what_made_it_under_the_same_keys() {
         &["accuracy-map", "--m", "2", "--v0", "1", "--gamma-r", "1", "--nx", "3", "--ny", "2"],
         &["portrait", "--m", "2", "--v0", "1", "--nr", "2", "--na", "3"],
         &["bench", "--n", "4", "--t", "1"],
+        &["fit", "--data", "../public/fit-example.csv", "--free", "m,gamma_r", "--m", "0.15"],
     ];
     let listed: Vec<&str> = contract::KEYS.iter().map(|k| k.0).collect();
     assert_eq!(runs.iter().map(|r| r[0]).collect::<Vec<_>>(), listed, "every subcommand of the contract is run");
@@ -707,4 +708,95 @@ fn every_run_names_what_made_it_under_the_same_keys() {
     assert_eq!(plane["axes"]["gamma"], serde_json::json!([0.2, 0.4]));
     // v0 = 1/γ follows the axis in paper units: it is scanned too, so not a parameter
     assert!(plane["params"].get("v0").is_none() && plane["params"].get("gamma").is_none(), "{plane}");
+}
+
+/// A file in the test's scratch directory with `text`.
+fn scratch_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("rototaxis-fit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+#[test]
+fn fit_prints_the_estimates_their_errors_the_fate_and_the_link() {
+    // both models: m is fixed (the overdamped model sees m and gamma_r only as kappa0)
+    let v = json(&[
+        "fit",
+        "--data",
+        "../public/fit-example.csv",
+        "--model",
+        "both",
+        "--free",
+        "gamma_r,v0",
+        "--m",
+        "0.15",
+        "--gamma-r",
+        "0.25",
+    ]);
+    let fits = v["fits"].as_array().unwrap();
+    assert_eq!(fits.len(), 2);
+    let inertial = &fits[0];
+    assert_eq!(inertial["model"], "inertial");
+    // the example's truth (its header): m = 0.15, gamma_r = 0.2, v0 = 2
+    for (name, truth) in [("gamma_r", 0.2), ("v0", 2.0)] {
+        let (est, se) =
+            (inertial["estimates"][name].as_f64().unwrap(), inertial["standard_errors"][name].as_f64().unwrap());
+        assert!((est - truth).abs() < 4.0 * se && se > 0.0, "{name}: {est} ± {se}");
+        assert!((inertial["correlation"][name][name].as_f64().unwrap() - 1.0).abs() < 1e-12);
+    }
+    assert!((inertial["sigma"].as_f64().unwrap() - 0.02).abs() < 0.004, "{}", inertial["sigma"]);
+    assert!((inertial["sigma_phi"].as_f64().unwrap() - 0.05).abs() < 0.01, "{}", inertial["sigma_phi"]);
+    assert_eq!(inertial["converged"], true);
+    assert_eq!(inertial["residuals"]["x"].as_array().unwrap().len(), 301);
+    assert_eq!(inertial["fitted"]["phi"].as_array().unwrap().len(), 301);
+    // the example swimmer is Fig. 5's confined one: on the stable circle B+
+    assert_eq!(inertial["outcome"]["class"], "confined");
+    assert_eq!(inertial["outcome"]["circle"]["branch"], "B+");
+    assert_eq!(inertial["outcome"]["circle"]["stable"], true);
+    let link = inertial["page_link"].as_str().unwrap();
+    assert!(link.starts_with("?v=1&model=inertial&pu=0&m=0.1") && link.contains("&iv=rest"), "{link}");
+    // the inertial model made the track: both criteria say so
+    assert_eq!(v["preferred"]["bic"], "inertial");
+    assert_eq!(v["preferred"]["aic"], "inertial");
+    assert_eq!(v["data"]["ignored_columns"].as_array().unwrap().len(), 0);
+    // a column it does not read is named
+    let path = scratch_file(
+        "extra.csv",
+        "t,x,y,frame\n0,2.5,0,1\n0.1,2.52,0.06,2\n0.2,2.57,0.21,3\n0.3,2.64,0.44,4\n0.4,2.7,0.73,5\n",
+    );
+    let v = json(&["fit", "--data", &path, "--free", "v0", "--model", "overdamped"]);
+    assert_eq!(v["data"]["ignored_columns"], serde_json::json!(["frame"]));
+}
+
+#[test]
+fn fit_refuses_a_bad_file_in_one_line_naming_the_row_and_the_problem() {
+    let cases = [
+        ("empty.csv", "", "the file is empty"),
+        ("nocol.csv", "t,x\n0,1\n", "no column y"),
+        ("nan.csv", "t,x,y\n0,1,2\n0.1,abc,2\n", "row 3"),
+        ("order.csv", "t,x,y\n0,1,2\n0.2,1,2\n0.1,1,2\n", "row 4"),
+        ("few.csv", "t,x,y\n0,1,2\n0.1,1,2\n0.2,1,2\n", "too few"),
+    ];
+    for (name, text, says) in cases {
+        let path = scratch_file(name, text);
+        let (code, _, err) = rototaxis(&["fit", "--data", &path, "--free", "m,gamma_r"]);
+        assert_eq!((code, err.lines().count()), (2, 1), "{name}: {err}");
+        assert!(err.contains(says), "{name}: {err}");
+    }
+    let (code, _, err) = rototaxis(&["fit", "--data", "no-such-file.csv", "--free", "m"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--data: cannot read 'no-such-file.csv'"), "{err}");
+    // free parameters the track cannot tell apart, named with the combination it can fit
+    let (code, _, err) = rototaxis(&["fit", "--data", "../public/fit-example.csv", "--free", "m,gamma,gamma_r"]);
+    assert_eq!((code, err.lines().count()), (2, 1), "{err}");
+    assert!(err.starts_with("rototaxis: --free: m, gamma and gamma_r"), "{err}");
+    let (code, _, err) = rototaxis(&["fit", "--data", "../public/fit-example.csv", "--free", "m,nu"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("nu"), "{err}");
+    // the initial condition is fitted, not given
+    let (code, _, err) = rototaxis(&["fit", "--data", "../public/fit-example.csv", "--free", "m", "--r0", "3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--r0 applies to runs from an initial condition"), "{err}");
 }

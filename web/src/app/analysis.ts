@@ -12,7 +12,7 @@ import type { AnalysisResult, PortraitData } from '../shared/protocol';
 import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import type { Store } from '../state/store';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
-import { MapController } from '../phase/controller';
+import { MapController, QUEUE_ORDER } from '../phase/controller';
 import { AccuracyView, PERIODS } from '../views/accuracy';
 import { PortraitView } from '../views/portrait';
 import { EnsembleView } from '../views/ensemble';
@@ -107,7 +107,7 @@ export class AnalysisSection {
     this.accuracyBox = box('view-accuracy', 'Accuracy of the linear theory (Fig. 7)');
     this.accuracy = new AccuracyView(this.accuracyBox);
     this.accuracy.onBusy = (b) => this.busy('accuracy', b);
-    this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, 10);
+    this.accuracyMap = new MapController('accuracy', scheduler, cache, engineVersion, this.accuracy, QUEUE_ORDER.accuracy);
     this.ensembleBox = box('view-ensemble', 'Noise ensemble: N swimmers with D_t and D_r');
     this.ensemble = new EnsembleView(this.ensembleBox);
     this.ensemble.onExport = (format) => this.exportEnsemble(format, provenance);

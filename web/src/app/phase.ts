@@ -4,7 +4,7 @@
 import { linkPrecision } from '../state/url';
 import { provenanceLink } from './links';
 import { csvFormatRows } from 'd3-dsv';
-import { MapController } from '../phase/controller';
+import { MapController, QUEUE_ORDER } from '../phase/controller';
 import { TileCache, inputsKey } from '../phase/cache';
 import { Deferral } from './deferral';
 import { Scheduler, poolSize, type WorkerLike } from '../phase/scheduler';
@@ -131,7 +131,7 @@ export class PhaseSection {
       export: (format) => this.exportProbability(format),
     });
     this.probability.view.onBusy = (b) => busy('probability', b);
-    this.probabilityCtl = new MapController('probability', this.scheduler, this.cache, hooks.engine, this.probability.sink, 0.5);
+    this.probabilityCtl = new MapController('probability', this.scheduler, this.cache, hooks.engine, this.probability.sink, QUEUE_ORDER.probability);
     this.preview = new TrajectoryPreview(mainBox);
     this.main.root.id = 'phasemap';
     this.main.onBusy = (b) => busy('map', b);
@@ -141,7 +141,7 @@ export class PhaseSection {
       const d = this.main.data();
       if (d && this.store.get().pmap) this.probability.setReference(d.res, d.codes);
     };
-    this.mainCtl = new MapController('main', this.scheduler, this.cache, hooks.engine, this.sinkWithTimings(), 0);
+    this.mainCtl = new MapController('main', this.scheduler, this.cache, hooks.engine, this.sinkWithTimings(), QUEUE_ORDER.main);
     this.tomoBox = document.createElement('div');
     this.tomoBox.className = 'tomography';
     root.appendChild(this.tomoBox);
@@ -388,7 +388,7 @@ export class PhaseSection {
             this.tomoViews.some((x) => x.root.dataset.state === 'busy'),
           );
         this.tomoViews.push(v);
-        this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, 1 + i));
+        this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, QUEUE_ORDER.tomography(i)));
       });
     }
     this.tomoBox.hidden = s.tomo.length === 0;

@@ -7,7 +7,7 @@
 
 import { Deferral } from './deferral';
 import { linkPrecision } from '../state/url';
-import { MapController } from '../phase/controller';
+import { MapController, QUEUE_ORDER } from '../phase/controller';
 import type { TileCache } from '../phase/cache';
 import type { Scheduler } from '../phase/scheduler';
 import { CORE_SCHEMA } from '../shared/core-schema.generated';
@@ -104,8 +104,8 @@ export class PlanesSection {
         );
     };
     this.fraction.onBusy = () => this.busy();
-    this.stabilityCtl = new MapController('plane-stability', scheduler, cache, hooks.engine, this.stability, 3);
-    this.fractionCtl = new MapController('plane-fraction', scheduler, cache, hooks.engine, this.fraction, 4);
+    this.stabilityCtl = new MapController('plane-stability', scheduler, cache, hooks.engine, this.stability, QUEUE_ORDER.stabilityPlane);
+    this.fractionCtl = new MapController('plane-fraction', scheduler, cache, hooks.engine, this.fraction, QUEUE_ORDER.fractionPlane);
     store.subscribe(() => this.update());
     this.update();
   }

@@ -10,6 +10,24 @@ import type { Scheduler, TileDone } from './scheduler';
 /** Side of the coarse level drawn first. */
 export const COARSE = 64;
 
+/**
+ * The order the tile workers take the page's maps in, lower first. Every map's coarse level
+ * comes before any full level, so Fig. 4's main map and its six panels are whole at 64² before
+ * one of them refines; then the full levels in the same order, then the parameter planes and
+ * Fig. 7's map.
+ */
+export const QUEUE_ORDER = {
+  main: 0,
+  probability: 0.5,
+  /** panel i of the tomography: 1 + i (six panels: 1 to 6) */
+  tomography: (i: number) => 1 + i,
+  /** added to a map's priority for its full level */
+  full: 10,
+  stabilityPlane: 20,
+  fractionPlane: 21,
+  accuracy: 30,
+} as const;
+
 export interface Level {
   res: number;
   /** 0: coarse, 1: full (a probability map: one per resolution, its passes share the finest) */
@@ -181,7 +199,8 @@ export class MapController {
           this.sink.tile(level, rect, hit, true);
         } else {
           this.outstanding.set(key, { level, rect });
-          jobs.push({ ...tile, owner: this.name, gen, key, inputs: levelInputs, rect });
+          const full = work.kind === 'map' && level.index > 0;
+          jobs.push({ ...tile, owner: this.name, gen, key, inputs: levelInputs, rect, ...(full && { rank: this.priority + QUEUE_ORDER.full }) });
         }
       }
     }

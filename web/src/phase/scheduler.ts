@@ -142,7 +142,7 @@ export class Scheduler {
     for (const slot of this.slots) {
       if (slot.jobs.some((j) => j.owner === name && j.gen < gen)) slot.worker.postMessage({ type: 'cancelTiles', owner: name, gen });
     }
-    for (const job of jobs) this.queue.push({ job, priority, order: this.order++ });
+    for (const job of jobs) this.queue.push({ job, priority: job.rank ?? priority, order: this.order++ });
     this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
     this.dispatch();
   }

@@ -131,6 +131,22 @@ export const CORE_SCHEMA = {
       16
     ]
   },
+  "fit": {
+    "starts": {
+      "allowed": "an integer in [1, 50]",
+      "integer": true,
+      "max": 50,
+      "min": 1,
+      "open_min": false
+    },
+    "windows": {
+      "allowed": "an integer in [1, 100000]",
+      "integer": true,
+      "max": 100000,
+      "min": 1,
+      "open_min": false
+    }
+  },
   "grid": {
     "nx": {
       "allowed": "an integer in [1, 4096]",

@@ -53,6 +53,8 @@ export type TileJob = TileWork & {
   rect: Rect;
   /** how many times this tile was already handed to a worker that failed on it */
   attempt?: number;
+  /** its place in the workers' queue when not its owner's (lower first): a map's full level */
+  rank?: number;
 };
 
 /** A parameter plane: the stability codes (planes.rs bits) or the confined fraction per point. */

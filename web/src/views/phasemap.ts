@@ -266,6 +266,7 @@ export class PhaseMapView implements MapSink {
     this.failedNote.hidden = true;
     this.root.dataset.state = 'busy';
     this.root.dataset.res = String(res);
+    delete this.root.dataset.whole;
     this.onBusy?.(true);
     this.axes();
   }
@@ -318,7 +319,11 @@ export class PhaseMapView implements MapSink {
     const ctx = this.canvas.getContext('2d')!;
     ctx.putImageData(this.image, 0, 0, x0, this.res - y1, x1 - x0, y1 - y0);
     this.paints.push({ gen: this.gen, m: this.inputs?.params.m ?? NaN, level: level.index });
-    if (grid.known === grid.res * grid.res) this.drawWalls();
+    if (grid.known === grid.res * grid.res) {
+      // a whole picture on screen, at this level's resolution (the bench times Fig. 4's seven)
+      this.root.dataset.whole = String(level.res);
+      this.drawWalls();
+    }
   }
 
   /** Is pixel (fx, fy) of the full resolution known in a level finer than `index`? */

@@ -40,6 +40,7 @@ pub const KEYS: &[(&str, &[&str])] = &[
     ("accuracy-map", &["settings", "integration", "axes"]),
     ("portrait", &["initial", "axes"]),
     ("bench", &["settings", "integration", "axes"]),
+    ("fit", &["settings"]),
 ];
 
 /// `out` (a JSON object) with `model`, `params` (less the `swept` ones), `unused` and `engine`.

@@ -146,6 +146,21 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
         "  --m M --n N --t T --cutoff C --method M --rtol R --dt H --early E --refine S --tile N
   --isa I            auto, or baseline (no AVX2: the SIMD width of WASM's simd128)",
     ),
+    (
+        "fit",
+        "the model fitted to a measured track: estimates, standard errors, noise, AIC/BIC, the fate and the page link (docs/fit.md)",
+        "  --data FILE        the track: CSV with a header naming t, x, y and optionally phi (the
+                     lab frame, paper units); other columns are ignored and named
+  --model M          inertial (eqs. 1-2, default), overdamped (eqs. 5-6) or both (compared
+                     by AIC and BIC)
+  --free LIST        the parameters to fit, of m, gamma, gamma_r, mu, v0, l, omega, torque_m;
+                     the parameter flags fix the others and give the free ones' first guess.
+                     A set the track cannot tell apart is refused, naming what it can fit
+  --windows K        shooting windows (default one per 2.5/omega of the track)
+  --starts N         starts of the optimiser (default 3; the best goes on)
+  The initial state (position, velocity, phi and its rate) is fitted: the initial-condition
+  flags do not apply. Exit 1 if a fit did not converge (its JSON is printed all the same).",
+    ),
     ("schema", "the allowed range of every input field, as the core validates it (JSON)", ""),
 ];
 

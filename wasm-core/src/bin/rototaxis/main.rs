@@ -7,6 +7,7 @@ mod args;
 mod contract;
 mod csv_out;
 mod figures_cmd;
+mod fit_cmd;
 mod help;
 mod planes_cmd;
 mod png_map;
@@ -85,6 +86,15 @@ fn run(argv: &[String]) -> Result<Output, UsageError> {
         return help::subcommand(cmd)
             .map(Output::Text)
             .ok_or_else(|| UsageError(format!("unknown subcommand '{cmd}'; {}", help::usage())));
+    }
+    if cmd == "fit" {
+        // its --model takes `both`, and it reads no initial condition: the initial state is fitted
+        for name in ["r0", "theta0", "phi0", "init-velocity"] {
+            flags.applies_only(name, "to runs from an initial condition: fit fits the initial state");
+        }
+        let out = fit_cmd::cmd_fit(&flags)?;
+        flags.finish()?;
+        return Ok(Output::Json(out));
     }
     let json = |v: Value| (v, None);
     let (out, csv) = match cmd.as_str() {

@@ -68,8 +68,23 @@ describe('touch on a phone', () => {
           .evaluate((e) => e.scrollIntoView({ block: 'center', behavior: 'instant' }));
         await settle(page);
         const before = { y: await page.evaluate(() => window.scrollY), url: page.url() };
-        const box = (await page.locator(sel).first().boundingBox())!;
-        await swipe(cdp, box.x + box.width * 0.3, box.y + box.height * 0.6, 0, -200);
+        // from a point of the view that is on screen and not under the sticky strip (a view
+        // taller than the screen, or one the strip overlaps, is swiped where a person would)
+        const start = await page
+          .locator(sel)
+          .first()
+          .evaluate((e) => {
+            const b = e.getBoundingClientRect();
+            const strip = document.querySelector('.playbar')?.getBoundingClientRect();
+            const top = Math.max(b.top, strip && getComputedStyle(document.querySelector('.playbar')!).position === 'sticky' ? strip.bottom : 0);
+            const bottom = Math.min(b.bottom, innerHeight);
+            const x = b.left + b.width * 0.3;
+            const y = top + (bottom - top) * 0.6;
+            const hit = document.elementFromPoint(x, y);
+            return { x, y, inside: hit !== null && e.contains(hit) };
+          });
+        expect(start.inside, `${sel}: the swipe starts on the view`).toBe(true);
+        await swipe(cdp, start.x, start.y, 0, -200);
         await settle(page);
         const after = { y: await page.evaluate(() => window.scrollY), url: page.url() };
         expect(after.y - before.y, `${sel}: scrolled`).toBeGreaterThan(100);

@@ -463,3 +463,26 @@ impl EnsembleRunJs {
         self.run.cloud()
     }
 }
+
+/// Fit the model to a measured track (fit::report, docs/fit.md): `csv` the file's text, `file`
+/// its name, `request` a `fit::report::Request` as JSON; `progress` is called with the name of
+/// each stage as it begins. The report as JSON, or the CLI's one-line message.
+#[wasm_bindgen(js_name = fitTrack)]
+pub fn fit_track(csv: &str, file: &str, request: &str, progress: &js_sys::Function) -> Result<String, JsError> {
+    use crate::fit::{report, track, FitError};
+    let track = track::parse_csv(csv).map_err(|e| JsError::new(&format!("{file}: {e}")))?;
+    let req: report::Request = parse("request", request)?;
+    req.params.validate().map_err(field)?;
+    let mut stage = |s: &str| {
+        // a progress line that cannot be shown is no reason to stop the fit
+        let _ = progress.call1(&JsValue::NULL, &JsValue::from_str(s));
+    };
+    let (out, _) = report::report(&track, &req, file, &mut stage).map_err(|e| {
+        JsError::new(&match e {
+            FitError::Unidentifiable(m) => format!("free parameters: {m}"),
+            FitError::TooFewSamples(m) => format!("{file}: {m}"),
+            FitError::NotIntegrable(m) => format!("{m}: set the sliders nearer the track and fit again"),
+        })
+    })?;
+    Ok(out.to_string())
+}

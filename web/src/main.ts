@@ -8,6 +8,7 @@ import { AnalysisSection } from './app/analysis';
 import { CITATION, download } from './app/export';
 import { provenanceLink } from './app/links';
 import { FigureBundles } from './app/bundles';
+import { FitSection } from './app/fit';
 import { buildGallery } from './app/gallery';
 import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
@@ -58,6 +59,7 @@ const VIEW_NAMES: Record<string, string> = {
   accuracy: 'linear-theory map',
   scene: 'lecture scene',
   bundle: 'figure bundle',
+  fit: 'the fit of a track',
   key: 'a key’s change',
   start: 'the page',
 };
@@ -146,6 +148,11 @@ addFigureExports(phase.main.root, 'phase-diagram', download, phase.exportMenu);
 addFigureExports(phase.probability.view.root, 'probability-map', download, phase.exportMenu);
 addFigureExports(analysis.portrait.root, 'phase-portrait', download, exportMenu($('view-portrait').querySelector('h2')!));
 addFigureExports(analysis.accuracy.root, 'linear-accuracy', download, exportMenu($('view-accuracy').querySelector('h2')!));
+await nextTask();
+
+// a measured track, fitted in a worker of its own (docs/fit.md)
+const fit = new FitSection($('fit'), store, { busy: (busy) => status.set('fit', busy), showTrack: (track) => trajectory.setTrack(track) });
+Object.defineProperty(metrics, 'fit', { get: () => fit });
 await nextTask();
 
 // one zip per paper figure: its data, its drawing and the commands that regenerate it

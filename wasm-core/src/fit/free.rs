@@ -79,7 +79,7 @@ impl Free {
     /// The fitted coordinate of a value (its logarithm for a positive parameter), and back.
     pub fn to_coord(self, v: f64) -> f64 {
         if self.positive() {
-            v.ln()
+            libm::log(v)
         } else {
             v
         }
@@ -87,7 +87,7 @@ impl Free {
 
     pub fn from_coord(self, u: f64) -> f64 {
         if self.positive() {
-            u.exp()
+            libm::exp(u)
         } else {
             u
         }

@@ -65,7 +65,7 @@ const TAU: f64 = 1e-3;
 const SCALE_FLOOR: f64 = 1e-12;
 
 /// JᵀJ and Jᵀr, each pair of columns over the rows both can be non-zero in.
-fn normal_equations(j: &DMatrix<f64>, r: &DVector<f64>, bands: &[(usize, usize)]) -> (DMatrix<f64>, DVector<f64>) {
+pub fn normal_equations(j: &DMatrix<f64>, r: &DVector<f64>, bands: &[(usize, usize)]) -> (DMatrix<f64>, DVector<f64>) {
     let n = j.ncols();
     let mut a = DMatrix::zeros(n, n);
     let mut g = DVector::zeros(n);
@@ -154,7 +154,8 @@ pub fn minimize<P: Problem>(problem: &P, x0: DVector<f64>, budget: usize) -> Rep
             };
             evaluations += 1;
             (a, g) = normal_equations(&jac, &r, &bands);
-            mu *= (1.0 - (2.0 * rho - 1.0).powi(3)).max(1.0 / 3.0);
+            let q = 2.0 * rho - 1.0;
+            mu *= (1.0 - q * q * q).max(1.0 / 3.0);
             nu = 2.0;
         } else {
             mu *= nu;

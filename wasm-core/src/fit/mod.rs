@@ -13,6 +13,7 @@
 pub mod free;
 pub mod lm;
 pub mod outcome;
+pub mod report;
 pub mod shoot;
 pub mod track;
 
@@ -423,9 +424,11 @@ fn raw_misfit(fit: &Shooting, res: &DVector<f64>) -> (f64, f64) {
     let mut r = 0;
     for k in 0..fit.windows.len() {
         for _ in fit.own(k) {
-            pos += (res[r] * fit.sigma).powi(2) + (res[r + 1] * fit.sigma).powi(2);
+            let (ex, ey) = (res[r] * fit.sigma, res[r + 1] * fit.sigma);
+            pos += ex * ex + ey * ey;
             if fit.track.phi.is_some() {
-                phi += (res[r + 2] * fit.sigma_phi).powi(2);
+                let ephi = res[r + 2] * fit.sigma_phi;
+                phi += ephi * ephi;
             }
             r += fit.per_sample();
         }
@@ -457,13 +460,18 @@ impl std::fmt::Display for FitError {
 
 /// The starts compete on the first, cheap stage (loosely tied windows, the coarse substep): the
 /// best, and the evaluations all of them took.
-fn best_start<'a>(track: &'a Track, spec: &'a FitSpec) -> Result<(Shooting<'a>, usize), FitError> {
+fn best_start<'a>(
+    track: &'a Track,
+    spec: &'a FitSpec,
+    progress: &mut dyn FnMut(&str),
+) -> Result<(Shooting<'a>, usize), FitError> {
     let duration = track.t[track.len() - 1] - track.t[0];
     let windows = cut(track, spec.windows.unwrap_or_else(|| (duration / WINDOW_T).ceil() as usize));
-    let r_max = (0..track.len()).map(|i| track.x[i].hypot(track.y[i])).fold(0.0, f64::max);
+    let r_max = (0..track.len()).map(|i| libm::hypot(track.x[i], track.y[i])).fold(0.0, f64::max);
     let mut evaluations = 0;
     let mut best: Option<(f64, Shooting)> = None;
     for start in 0..spec.starts.max(1) {
+        progress(&format!("start {} of {}", start + 1, spec.starts.max(1)));
         let mut base = spec.base;
         for (f, v) in spec.free.iter().zip(start_values(&spec.free, &spec.base, start)) {
             f.set(&mut base, v);
@@ -503,6 +511,11 @@ fn best_start<'a>(track: &'a Track, spec: &'a FitSpec) -> Result<(Shooting<'a>, 
 
 /// Fit one model to a track.
 pub fn fit(track: &Track, spec: &FitSpec) -> Result<ModelFit, FitError> {
+    fit_with_progress(track, spec, &mut |_| {})
+}
+
+/// Fit one model to a track, each stage named to `progress` as it begins.
+pub fn fit_with_progress(track: &Track, spec: &FitSpec, progress: &mut dyn FnMut(&str)) -> Result<ModelFit, FitError> {
     free::check_identifiable(spec.model, &spec.base, &spec.free).map_err(FitError::Unidentifiable)?;
     let d = state_dim(spec.model);
     let k_eff = spec.free.len() + d;
@@ -516,9 +529,10 @@ pub fn fit(track: &Track, spec: &FitSpec) -> Result<ModelFit, FitError> {
             k_eff + noise_levels + 1
         )));
     }
-    let (mut problem, mut evaluations) = best_start(track, spec)?;
+    let (mut problem, mut evaluations) = best_start(track, spec, progress)?;
     // the best start to the end of the first stage, then tie the windows tighter; on the fine
     // substep estimate the noise and fit again with it
+    progress("tying the windows into one trajectory");
     for &tie in &CONTINUITY[..CONTINUITY.len() - 1] {
         problem.tie = tie;
         evaluations += solve(&mut problem, PATIENCE).evaluations;
@@ -527,6 +541,7 @@ pub fn fit(track: &Track, spec: &FitSpec) -> Result<ModelFit, FitError> {
     // every row is in units of σ, so the optimum does not depend on σ itself, only on σ/σ_φ:
     // with φ, estimate both and fit again with their ratio
     if track.phi.is_some() {
+        progress("estimating the noise of x, y and φ");
         for _ in 0..NOISE_ROUNDS {
             evaluations += solve(&mut problem, PATIENCE).evaluations;
             let Some(res) = problem.residuals_at(&problem.x) else { break };
@@ -534,6 +549,7 @@ pub fn fit(track: &Track, spec: &FitSpec) -> Result<ModelFit, FitError> {
         }
     }
     // the last run on the fine substep, and the noise of its misfits
+    progress("the last run on the fine substep");
     problem.accuracy = shoot::H_ACCURACY;
     let report = solve(&mut problem, PATIENCE);
     evaluations += report.evaluations;
@@ -564,7 +580,7 @@ fn estimate_noise(problem: &mut Shooting, res: &DVector<f64>, k_eff: usize) {
 
 /// The Gaussian log-likelihood at the noise's maximum-likelihood estimate, of positions and φ.
 fn log_likelihood(track: &Track, pos: f64, phi: f64) -> f64 {
-    let part = |rss: f64, count: f64| -0.5 * count * ((std::f64::consts::TAU * rss / count).ln() + 1.0);
+    let part = |rss: f64, count: f64| -0.5 * count * (libm::log(std::f64::consts::TAU * rss / count) + 1.0);
     let n = track.len() as f64;
     part(pos, 2.0 * n) + if track.phi.is_some() { part(phi, n) } else { 0.0 }
 }
@@ -582,10 +598,14 @@ fn summarise(
     let d = problem.d();
     let x = problem.x.clone();
     let params = problem.params_at(&x);
-    // the covariance of the unknowns: (JᵀJ)⁻¹, the residuals being in units of the noise
+    // the covariance of the unknowns: (JᵀJ)⁻¹, the residuals being in units of the noise (JᵀJ
+    // by the optimiser's banded products and inverted by Cholesky: the same bits natively and
+    // in WASM, where a general product takes a fused multiply-add on one and not the other)
+    let bands = lm::Problem::bands(&problem);
     let cov = problem
         .jacobian_at(&x)
-        .and_then(|j| (j.transpose() * &j).try_inverse())
+        .and_then(|j| lm::normal_equations(&j, &DVector::zeros(j.nrows()), &bands).0.cholesky())
+        .map(|c| c.inverse())
         .unwrap_or_else(|| DMatrix::from_element(x.len(), x.len(), f64::NAN));
     let se_coord = |j: usize| cov[(j, j)].max(0.0).sqrt();
     let estimates: Vec<f64> = problem.free.iter().map(|f| f.get(&params)).collect();
@@ -614,7 +634,7 @@ fn summarise(
         sigma_phi: problem.track.phi.as_ref().map(|_| problem.sigma_phi),
         log_likelihood: ll,
         aic: 2.0 * k as f64 - 2.0 * ll,
-        bic: k as f64 * n_obs.ln() - 2.0 * ll,
+        bic: k as f64 * libm::log(n_obs) - 2.0 * ll,
         fitted_quantities: k,
         converged: converged && ll.is_finite(),
         termination,
@@ -648,7 +668,7 @@ fn stitch(problem: &Shooting, p: &Params) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, f64)
         }
         if k + 1 < problem.windows.len() {
             let (end, next) = (&states[(b - a) * d..], problem.state(&problem.x, k + 1));
-            jump = jump.max((end[0] - next[0]).hypot(end[1] - next[1]));
+            jump = jump.max(libm::hypot(end[0] - next[0], end[1] - next[1]));
         }
     }
     (fitted, residuals, jump)
@@ -659,12 +679,15 @@ fn stitch(problem: &Shooting, p: &Params) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, f64)
 /// page starts the swimmer from a convention, the fit from a velocity of its own.
 pub fn nearest_convention(p: &Params, s: &[f64]) -> (InitVelocity, f64) {
     let sys = Inertial::new(*p);
-    let (r0, theta0) = (s[0].hypot(s[1]), libm::atan2(s[1], s[0]));
+    let (r0, theta0) = (libm::hypot(s[0], s[1]), libm::atan2(s[1], s[0]));
     [InitVelocity::Rest, InitVelocity::Fluid, InitVelocity::Swim]
         .into_iter()
         .map(|iv| {
             let u = sys.initial_state(&Initial { r0, theta0, phi0: s[4], init_velocity: iv });
-            (iv, ((u[2] - s[2]).powi(2) + (u[3] - s[3]).powi(2) + (u[5] - s[5]).powi(2)).sqrt())
+            {
+                let (a, b, c) = (u[2] - s[2], u[3] - s[3], u[5] - s[5]);
+                (iv, (a * a + b * b + c * c).sqrt())
+            }
         })
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .unwrap_or((InitVelocity::Rest, f64::NAN))

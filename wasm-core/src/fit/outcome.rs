@@ -36,7 +36,7 @@ pub fn outcome(model: ModelKind, p: &Params, s0: &[f64]) -> Option<Outcome> {
     let d = state_dim(model);
     let mut s = s0[..d].to_vec();
     let mut t = 0.0;
-    let radius = |s: &[f64]| s[0].hypot(s[1]);
+    let radius = |s: &[f64]| libm::hypot(s[0], s[1]);
     while t < t_end {
         let next = (t + 1.0).min(t_end);
         let states = simulate(model, p, &s, &[t, next], h)?;

@@ -11,7 +11,7 @@ import { affects, coreInitial, coreParams, type State } from '../state/schema';
 import { formatNumber, linkPrecision } from '../state/url';
 import type { Store } from '../state/store';
 import { TrajectoryBuffer } from '../trajectory/buffer';
-import { type Cloud, FrameView, type Overlay } from '../views/frames';
+import { type Cloud, FrameView, type Overlay, type TrackOverlay } from '../views/frames';
 import type { Messages } from '../views/messages';
 import { TheoryPanel } from '../views/theory';
 import { PANELS, TimeSeriesView } from '../views/timeseries';
@@ -242,6 +242,12 @@ export class TrajectorySection {
   /** The cloud the frames were given (for tests: the positions are the core's). */
   get cloudData(): Omit<Cloud, 'tails'> | null {
     return this.cloud;
+  }
+
+  /** A measured track's samples over both frames (a fit's data; null: none). */
+  setTrack(track: TrackOverlay | null): void {
+    this.rest.setTrack(track);
+    this.rotating.setTrack(track);
   }
 
   /** The noise ensemble's cloud over both frames (null: none yet, or a new ensemble started). */

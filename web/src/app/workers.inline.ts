@@ -4,6 +4,7 @@
 // gets it as its first message (web/src/worker/wasm-source.inline.ts).
 
 import EngineWorker from '../worker/engine.worker.ts?worker&inline';
+import FitWorker from '../worker/fit.worker.ts?worker&inline';
 import TileWorker from '../worker/tile.worker.ts?worker&inline';
 import { scalarGz, simdGz } from 'virtual:core-wasm-gz';
 
@@ -32,4 +33,8 @@ export function createEngineWorker(kernel: KernelChoice): Worker {
 
 export function createTileWorker(kernel: KernelChoice): Worker {
   return withCore(new TileWorker({ name: workerName('tile', kernel) }));
+}
+
+export function createFitWorker(kernel: KernelChoice): Worker {
+  return withCore(new FitWorker({ name: workerName('fit', kernel) }));
 }

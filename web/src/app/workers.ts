@@ -10,3 +10,7 @@ export function createEngineWorker(kernel: KernelChoice): Worker {
 export function createTileWorker(kernel: KernelChoice): Worker {
   return new Worker(new URL('../worker/tile.worker.ts', import.meta.url), { type: 'module', name: workerName('tile', kernel) });
 }
+
+export function createFitWorker(kernel: KernelChoice): Worker {
+  return new Worker(new URL('../worker/fit.worker.ts', import.meta.url), { type: 'module', name: workerName('fit', kernel) });
+}

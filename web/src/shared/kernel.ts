@@ -4,7 +4,7 @@
 export type Kernel = 'simd128' | 'scalar';
 export type KernelChoice = 'auto' | Kernel;
 
-export function workerName(role: 'tile' | 'engine', choice: KernelChoice): string {
+export function workerName(role: 'tile' | 'engine' | 'fit', choice: KernelChoice): string {
   return `${role} kernel=${choice}`;
 }
 

@@ -65,6 +65,8 @@ export interface Requests {
   tile: { id: number; job: TileJob };
   /** a tile worker: drop the queued and running tiles of `owner` older than `gen` */
   cancelTiles: { owner: string; gen: number };
+  /** the fit worker: fit the model to a track (wasm-core/src/fit, docs/fit.md) */
+  fit: { id: number; csv: string; file: string; request: FitRequest };
 }
 
 export interface Responses {
@@ -85,7 +87,66 @@ export interface Responses {
   /** a tile is done, or was dropped by a `cancelTiles` */
   tile: { id: number } & TileResult;
   tileCancelled: { id: number; owner: string; gen: number; key: string };
+  /** the fit worker: the stage that begins */
+  fitProgress: { id: number; stage: string };
+  /** the fit worker: the report (fit::report, docs/fit.md "The output") */
+  fit: { id: number; report: FitReport };
   error: { id: number; code: FailureCode; message: string };
+}
+
+/** A fit's request (fit::report::Request): the parameters' JSON names in `free`. */
+export interface FitRequest {
+  models: Model[];
+  free: string[];
+  params: CoreParams;
+  windows: number | null;
+  starts: number;
+}
+
+/** Per sample t, x, y and φ (null without φ). */
+export interface FitSeries {
+  t: number[];
+  x: number[];
+  y: number[];
+  phi: (number | null)[];
+}
+
+/** One model's fit (fit::report::model_json). */
+export interface ModelFitReport {
+  model: Model;
+  estimates: Record<string, number>;
+  standard_errors: Record<string, number>;
+  correlation: Record<string, Record<string, number>>;
+  sigma: number;
+  sigma_phi: number | null;
+  log_likelihood: number;
+  aic: number;
+  bic: number;
+  converged: boolean;
+  termination: string;
+  iterations: number;
+  windows: number;
+  continuity: number;
+  initial_state: Record<string, number>;
+  params: CoreParams;
+  residuals: FitSeries;
+  fitted: FitSeries;
+  outcome: {
+    class: 'confined' | 'escaping';
+    t_escape: number | null;
+    r_final: number;
+    circle: (CircleStability & { stable: boolean | null }) | null;
+  } | null;
+  page_link: string;
+  page_link_initial_velocity: { convention: string; difference: number } | null;
+}
+
+/** The report of a fit (docs/fit.md, "The output"). */
+export interface FitReport {
+  fits: ModelFitReport[];
+  preferred: { bic: Model; aic: Model };
+  data: { file: string; samples: number; phi: boolean; ignored_columns: string[] };
+  failure: string | null;
 }
 
 /** One ensemble of a D_r sweep: the fraction confined at T out of n counted swimmers. */

@@ -38,6 +38,15 @@ export interface Cloud {
   tails: boolean;
 }
 
+/** A measured track over the frames (a fit's data): rest-frame samples, t from the fitted
+ *  state's time 0, and ω to turn them into the rotating frame. */
+export interface TrackOverlay {
+  t: Float64Array;
+  x: Float64Array;
+  y: Float64Array;
+  omega: number;
+}
+
 /** Samples behind each point of a cloud with tails. */
 const TAIL_SAMPLES = 4;
 
@@ -123,6 +132,7 @@ export class FrameView {
   /** the clock (the cloud follows it between samples) */
   private time = 0;
   private cloud: Cloud | null = null;
+  private track: TrackOverlay | null = null;
   /** the comparison's trajectory (B), drawn over the path; its whole path cached like the path */
   private comparison: TrajectoryBuffer | null = null;
   private comparisonCache = document.createElement('canvas');
@@ -436,6 +446,42 @@ export class FrameView {
     ctx.fill();
   }
 
+  /** A measured track's samples over the path (null: none). */
+  setTrack(track: TrackOverlay | null): void {
+    this.track = track;
+    this.root.dataset.track = String(track?.t.length ?? 0);
+    this.draw();
+  }
+
+  /** The track's samples as rings, each in this frame at its own time: the data the fitted
+   *  model is run against, all of them whatever the clock. */
+  private drawTrack(ctx: CanvasRenderingContext2D, dpr: number): void {
+    const tr = this.track;
+    if (!tr || tr.t.length === 0) return;
+    this.topClear = false;
+    const [x0, x1] = this.x.range();
+    const [y1, y0] = this.y.range();
+    ctx.save();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.beginPath();
+    ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    ctx.clip();
+    ctx.strokeStyle = this.currentLook().cloud;
+    ctx.lineWidth = 1.2;
+    const rotating = this.opts.kind === 'rotating';
+    ctx.beginPath();
+    for (let i = 0; i < tr.t.length; i++) {
+      const a = rotating ? -tr.omega * tr.t[i] : 0;
+      const [c, s] = [Math.cos(a), Math.sin(a)];
+      const px = this.x(c * tr.x[i] - s * tr.y[i]);
+      const py = this.y(s * tr.x[i] + c * tr.y[i]);
+      ctx.moveTo(px + 2.5, py);
+      ctx.arc(px, py, 2.5, 0, 2 * Math.PI);
+    }
+    ctx.stroke();
+    ctx.restore();
+  }
+
   /** An ensemble's cloud of swimmers over the path (null: none). */
   setCloud(cloud: Cloud | null): void {
     this.cloud = cloud;
@@ -688,6 +734,7 @@ export class FrameView {
         this.pastUpto = -1;
       }
       this.drawCloud(ctx, dpr);
+      this.drawTrack(ctx, dpr);
       return;
     }
     // the first stroke of a new path rasterises it: that is the cost to space out
@@ -705,6 +752,7 @@ export class FrameView {
     }
     this.drawComparison(ctx, dpr);
     this.drawCloud(ctx, dpr);
+    this.drawTrack(ctx, dpr);
   }
 
   /**

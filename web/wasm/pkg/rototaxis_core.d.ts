@@ -196,6 +196,13 @@ export function engineVersion(): string;
 export function finalRadius(params: string, initial: string, model: string, t_end: number): string;
 
 /**
+ * Fit the model to a measured track (fit::report, docs/fit.md): `csv` the file's text, `file`
+ * its name, `request` a `fit::report::Request` as JSON; `progress` is called with the name of
+ * each stage as it begins. The report as JSON, or the CLI's one-line message.
+ */
+export function fitTrack(csv: string, file: string, request: string, progress: Function): string;
+
+/**
  * Fig. 7 at one initial deviation, as JSON.
  */
 export function linearAccuracy(params: string, d_r0: number, d_alpha0: number, periods: number): string;
@@ -263,6 +270,7 @@ export interface InitOutput {
     readonly ensemblerun_steps: (a: number) => number;
     readonly ensemblerun_swimmersDone: (a: number) => number;
     readonly finalRadius: (a: number, b: number, c: number, d: number, e: number, f: number, g: number) => [number, number, number, number];
+    readonly fitTrack: (a: number, b: number, c: number, d: number, e: number, f: number, g: any) => [number, number, number, number];
     readonly fractiontilerun_fractions: (a: number) => [number, number];
     readonly fractiontilerun_new: (a: number, b: number, c: number, d: number, e: number, f: number, g: number, h: number, i: number, j: number) => [number, number, number];
     readonly fractiontilerun_run: (a: number, b: number) => number;
@@ -306,6 +314,8 @@ export interface InitOutput {
     readonly trajectoryrun_time: (a: number) => number;
     readonly transitions: (a: number, b: number, c: number, d: number, e: number) => [number, number, number, number];
     readonly validateParams: (a: number, b: number) => [number, number];
+    readonly __wbindgen_exn_store: (a: number) => void;
+    readonly __externref_table_alloc: () => number;
     readonly __wbindgen_externrefs: WebAssembly.Table;
     readonly __wbindgen_malloc: (a: number, b: number) => number;
     readonly __wbindgen_realloc: (a: number, b: number, c: number, d: number) => number;

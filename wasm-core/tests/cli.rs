@@ -771,6 +771,31 @@ fn fit_prints_the_estimates_their_errors_the_fate_and_the_link() {
 }
 
 #[test]
+fn fit_with_process_noise_adds_the_kalman_filters_estimates() {
+    // the example is noise-free in its motion: D_t and D_r come out small, σ stays the measured one
+    let v = json(&[
+        "fit",
+        "--data",
+        "../public/fit-example.csv",
+        "--free",
+        "m,gamma_r",
+        "--m",
+        "0.15",
+        "--process-noise",
+        "on",
+    ]);
+    let pn = &v["fits"][0]["process_noise"];
+    assert!(pn["noise_t"].as_f64().unwrap() < 1e-3, "{pn}");
+    assert!(pn["noise_r"].as_f64().unwrap() < 1e-2, "{pn}");
+    assert!((pn["sigma"].as_f64().unwrap() - 0.02).abs() < 0.005, "{pn}");
+    assert!(pn["estimates"]["m"].is_number() && pn["estimate_errors"]["gamma_r"].is_number(), "{pn}");
+    let (code, _, err) =
+        rototaxis(&["fit", "--data", "../public/fit-example.csv", "--free", "m", "--process-noise", "yes"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--process-noise: 'yes' is not allowed: on or off"), "{err}");
+}
+
+#[test]
 fn fit_refuses_a_bad_file_in_one_line_naming_the_row_and_the_problem() {
     let cases = [
         ("empty.csv", "", "the file is empty"),

@@ -238,3 +238,61 @@ fn the_example_track_is_the_synthetic_track_its_header_names_and_fits_back() {
     .unwrap();
     within_errors(&f, &truth);
 }
+
+/// The Kalman filter on noisy swimmers: D_t and D_r within 3 of their standard errors on each
+/// track (two in `npm test`; `KALMAN_TRACKS=20` for more), printed with σ and the parameters.
+#[test]
+fn the_kalman_filter_finds_the_process_noise_of_a_noisy_swimmer() {
+    use rototaxis_core::fit::kalman::fit_process_noise;
+    // Fig. 5's confined swimmer with intrinsic noise D_t, D_r, measured with noise σ
+    let (dt_true, dr_true, sigma) = (0.004, 0.01, 0.01);
+    let truth = Params { m: 0.15, noise_t: dt_true, noise_r: dr_true, seed: 3, ..Params::default() };
+    let settings = TrajectorySettings {
+        t_end: 60.0,
+        samples: 601,
+        method: Method::Etdrk4 { dt: 0.002 },
+        ..TrajectorySettings::default()
+    };
+    let tracks = std::env::var("KALMAN_TRACKS").map_or(2, |v| v.parse().unwrap());
+    for seed in 0..tracks {
+        let p = Params { seed: 100 + seed, ..truth };
+        let (s, failure) = trajectory(&p, &Initial::default(), &settings).unwrap();
+        assert!(failure.is_none());
+        let mut rng = Rng::new(500 + seed);
+        let track = Track {
+            t: s.t.clone(),
+            x: s.x.iter().map(|&v| v + sigma * rng.normal()).collect(),
+            y: s.y.iter().map(|&v| v + sigma * rng.normal()).collect(),
+            phi: None,
+            ignored: vec![],
+        };
+        // the deterministic fit first: its parameters and state start the filter's search
+        let det = fit(
+            &track,
+            &spec(ModelKind::Inertial, "m,gamma_r,v0", &Params { noise_t: 0.0, noise_r: 0.0, ..truth }, &[]),
+        )
+        .unwrap();
+        let mut p0 = nalgebra::Matrix6::zeros();
+        for (i, v) in [sigma, sigma, 0.1, 0.1, 0.1, 0.1].iter().enumerate() {
+            p0[(i, i)] = v * v;
+        }
+        let n = fit_process_noise(&track, &det.params, &det.free, &det.initial, &p0, det.sigma, (1e-3, 1e-3)).unwrap();
+        println!(
+            "track {seed}: D_t {:.5} ± {:.5} (truth {dt_true}), D_r {:.5} ± {:.5} (truth {dr_true}), σ {:.5} ± {:.5} (truth {sigma}); m, gamma_r, v0 {:.4?} ± {:.4?} (deterministic fit: m {:.4}, σ {:.3})",
+            n.noise_t, n.standard_errors[0], n.noise_r, n.standard_errors[1], n.sigma, n.standard_errors[2], n.estimates, n.estimate_errors, det.estimates[0], det.sigma
+        );
+        assert!(n.converged);
+        assert!(
+            (n.noise_t - dt_true).abs() < 3.0 * n.standard_errors[0],
+            "track {seed}: D_t {} ± {}",
+            n.noise_t,
+            n.standard_errors[0]
+        );
+        assert!(
+            (n.noise_r - dr_true).abs() < 3.0 * n.standard_errors[1],
+            "track {seed}: D_r {} ± {}",
+            n.noise_r,
+            n.standard_errors[1]
+        );
+    }
+}

@@ -11,6 +11,7 @@
 //! data's own units. Several starts; the best likelihood wins.
 
 pub mod free;
+pub mod kalman;
 pub mod lm;
 pub mod outcome;
 pub mod report;

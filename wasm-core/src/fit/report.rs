@@ -8,7 +8,7 @@ use serde_json::{json, Map, Value};
 use super::free::{self, Free};
 use super::outcome::outcome;
 use super::track::Track;
-use super::{fit_with_progress, nearest_convention, FitError, FitSpec, ModelFit};
+use super::{fit_with_progress, kalman, nearest_convention, FitError, FitSpec, ModelFit};
 use crate::params::{ModelKind, Params};
 
 /// What to fit, as the page sends it: `{"models": ["inertial"], "free": ["m", "gamma_r"],
@@ -24,6 +24,9 @@ pub struct Request {
     pub windows: Option<usize>,
     #[serde(default = "default_starts")]
     pub starts: usize,
+    /// also estimate the process noise D_t, D_r of the inertial fit (kalman.rs)
+    #[serde(default)]
+    pub process_noise: bool,
 }
 
 fn default_starts() -> usize {
@@ -57,8 +60,15 @@ pub fn report(
         return Err(FitError::Unidentifiable("no model to fit: name inertial, overdamped or both".into()));
     }
     let best = preferred(&fits, |m| m.bic);
+    let mut results: Vec<Value> = fits.iter().map(|m| model_json(m, track)).collect();
+    if request.process_noise {
+        for (m, out) in fits.iter().zip(results.iter_mut()).filter(|(m, _)| m.model == ModelKind::Inertial) {
+            progress("inertial: the process noise (Kalman filter)");
+            out["process_noise"] = process_noise_json(m, track);
+        }
+    }
     let mut out = json!({
-        "fits": fits.iter().map(|m| model_json(m, track)).collect::<Vec<_>>(),
+        "fits": results,
         "preferred": { "bic": fits[best].model, "aic": fits[preferred(&fits, |m| m.aic)].model },
         "data": { "file": file, "samples": track.len(), "phi": track.phi.is_some(), "ignored_columns": track.ignored },
         "settings": { "free": free_names, "windows": request.windows, "starts": request.starts, "models": request.models },
@@ -74,6 +84,31 @@ pub fn report(
         ))
     };
     Ok((out, fits.swap_remove(best)))
+}
+
+/// The process noise of an inertial fit (kalman.rs): D_t, D_r, σ (σ_φ) and the free
+/// parameters fitted again with them, each with its standard error; null where the filter
+/// could not run.
+fn process_noise_json(m: &ModelFit, track: &Track) -> Value {
+    let mut p0 = nalgebra::Matrix6::zeros();
+    // the filter starts unsure of the fitted state: σ in position, 0.1 in velocity and angle
+    for (i, v) in [m.sigma, m.sigma, 0.1, 0.1, 0.1, 0.1].iter().enumerate() {
+        p0[(i, i)] = v * v;
+    }
+    let Some(n) = kalman::fit_process_noise(track, &m.params, &m.free, &m.initial, &p0, m.sigma, (1e-3, 1e-3)) else {
+        return Value::Null;
+    };
+    let names: Vec<&str> = m.free.iter().map(|f| f.name()).collect();
+    let keyed = |values: &[f64]| -> Map<String, Value> {
+        names.iter().zip(values).map(|(k, v)| (k.to_string(), json!(v))).collect()
+    };
+    json!({
+        "noise_t": n.noise_t, "noise_r": n.noise_r, "sigma": n.sigma, "sigma_phi": n.sigma_phi,
+        "standard_errors": { "noise_t": n.standard_errors[0], "noise_r": n.standard_errors[1], "sigma": n.standard_errors[2],
+                             "sigma_phi": n.standard_errors.get(3) },
+        "estimates": keyed(&n.estimates), "estimate_errors": keyed(&n.estimate_errors),
+        "log_likelihood": n.log_likelihood, "evaluations": n.evaluations, "converged": n.converged,
+    })
 }
 
 /// The index of the fit with the least criterion.

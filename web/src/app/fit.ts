@@ -45,6 +45,7 @@ export class FitSection {
   private readonly fitButton: HTMLButtonElement;
   private readonly cancelButton: HTMLButtonElement;
   private readonly model: HTMLSelectElement;
+  private readonly processNoise: HTMLInputElement;
   private readonly free = new Map<string, HTMLInputElement>();
   private readonly results: HTMLElement;
   private readonly tables: HTMLElement;
@@ -81,9 +82,16 @@ export class FitSection {
     this.fitButton.disabled = true;
     this.cancelButton = button('Cancel', () => this.cancel('cancelled'), { className: 'fit-cancel' });
     this.cancelButton.hidden = true;
+    this.processNoise = document.createElement('input');
+    this.processNoise.type = 'checkbox';
+    this.processNoise.id = 'fit-process-noise';
+    const noiseLabel = document.createElement('label');
+    noiseLabel.htmlFor = this.processNoise.id;
+    noiseLabel.className = 'fit-check';
+    noiseLabel.append(this.processNoise, ' and the process noise D_t, D_r (inertial, Kalman filter)');
     const options = document.createElement('div');
     options.className = 'fit-row';
-    options.append(modelLabel, this.model, this.fitButton, this.cancelButton);
+    options.append(modelLabel, this.model, noiseLabel, this.fitButton, this.cancelButton);
 
     this.status = document.createElement('p');
     this.status.className = 'fit-status';
@@ -187,7 +195,7 @@ export class FitSection {
     const m = this.model.value;
     const models: Model[] = m === 'both' ? ['inertial', 'overdamped'] : [m as Model];
     const free = [...this.free].filter(([, c]) => c.checked).map(([name]) => name);
-    return { models, free, params: coreParams(s), windows: null, starts: 3 };
+    return { models, free, params: coreParams(s), windows: null, starts: 3, process_noise: this.processNoise.checked };
   }
 
   /** Start the fit in a new worker; a running one is ended first. */

@@ -101,6 +101,8 @@ export interface FitRequest {
   params: CoreParams;
   windows: number | null;
   starts: number;
+  /** also estimate D_t and D_r of the inertial fit (the Kalman filter, kalman.rs) */
+  process_noise: boolean;
 }
 
 /** Per sample t, x, y and φ (null without φ). */
@@ -139,6 +141,16 @@ export interface ModelFitReport {
   } | null;
   page_link: string;
   page_link_initial_velocity: { convention: string; difference: number } | null;
+  /** with `process_noise`: D_t, D_r, σ and the free parameters fitted with them */
+  process_noise?: {
+    noise_t: number;
+    noise_r: number;
+    sigma: number;
+    standard_errors: { noise_t: number; noise_r: number; sigma: number };
+    estimates: Record<string, number>;
+    estimate_errors: Record<string, number>;
+    converged: boolean;
+  } | null;
 }
 
 /** The report of a fit (docs/fit.md, "The output"). */

@@ -70,6 +70,15 @@ function table(f: ModelFitReport, preferred: FitReport['preferred']): HTMLElemen
   row(['AIC, BIC', `${f.aic.toFixed(1)}, ${f.bic.toFixed(1)}`]);
   row(['converged', f.converged ? `yes (${f.iterations} evaluations, ${f.windows} windows)` : `no: ${f.termination}`]);
   row(['the fitted swimmer', fateText(f)]);
+  const pn = f.process_noise;
+  if (pn) {
+    const e = pn.standard_errors;
+    row([
+      'process noise (Kalman)',
+      `D_t = ${withError(pn.noise_t, e.noise_t)}, D_r = ${withError(pn.noise_r, e.noise_r)}, σ = ${withError(pn.sigma, e.sigma)}`,
+    ]);
+    for (const k of Object.keys(pn.estimates)) row([`${LABELS[k] ?? k} with the noise`, withError(pn.estimates[k], pn.estimate_errors[k])]);
+  } else if (pn === null) row(['process noise (Kalman)', 'the filter could not run at the fitted parameters']);
   box.appendChild(t);
   const note = document.createElement('p');
   note.className = 'fit-note';

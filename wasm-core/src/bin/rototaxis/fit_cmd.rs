@@ -42,13 +42,13 @@ pub fn cmd_fit(f: &Flags) -> Result<Value, UsageError> {
     let base = f.params()?;
     let windows = f.has("windows").then(|| f.uint("windows", 0, WINDOWS)).transpose()?.map(|w| w as usize);
     let starts = f.uint("starts", 3, STARTS)? as usize;
-    let request = Request {
-        models: kinds,
-        free: free.iter().map(|f| f.name().to_string()).collect(),
-        params: base,
-        windows,
-        starts,
+    let process_noise = match f.string("process-noise").as_deref() {
+        None | Some("off") => false,
+        Some("on") => true,
+        Some(v) => return Err(UsageError(format!("--process-noise: '{v}' is not allowed: on or off"))),
     };
+    let free = free.iter().map(|f| f.name().to_string()).collect();
+    let request = Request { models: kinds, free, params: base, windows, starts, process_noise };
     let (out, best) = report(&track, &request, &path, &mut |_| {}).map_err(|e| match e {
         FitError::Unidentifiable(m) => UsageError(format!("--free: {m}")),
         FitError::TooFewSamples(m) => UsageError(format!("{path}: {m}")),

@@ -158,6 +158,8 @@ pub const SUBCOMMANDS: &[(&str, &str, &str)] = &[
                      A set the track cannot tell apart is refused, naming what it can fit
   --windows K        shooting windows (default one per 2.5/omega of the track)
   --starts N         starts of the optimiser (default 3; the best goes on)
+  --process-noise on also estimate D_t and D_r (inertial; an extended Kalman filter), with σ and
+                     the free parameters fitted again with them (default off)
   The initial state (position, velocity, phi and its rate) is fitted: the initial-condition
   flags do not apply. Exit 1 if a fit did not converge (its JSON is printed all the same).",
     ),

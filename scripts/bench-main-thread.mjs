@@ -231,5 +231,10 @@ for (const seed of [20261216, 7, 11, 12, 13, 99]) {
   });
   const lines = `${r.stdout}`.split('\n').filter((l) => l.startsWith('random use,'));
   for (const l of lines) console.log(`  ${l}`);
-  if (r.status !== 0) console.log(`  seed ${seed}: the test failed (exit ${r.status}); run it alone to see why`);
+  if (r.status !== 0) {
+    // what failed: the assertion lines vitest printed (a failure under the bench's load may not
+    // come back alone)
+    const why = `${r.stdout}\n${r.stderr}`.split('\n').filter((l) => /(AssertionError|Error:|expected )/.test(l));
+    console.log(`  seed ${seed}: the test failed (exit ${r.status}): ${[...new Set(why)].slice(0, 3).join(' | ') || 'no assertion printed'}`);
+  }
 }

@@ -93,7 +93,7 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
   await page.exposeFunction('__reportFrame', (f: LongFrame) => run.frames.push(f));
   await context.addInitScript(() => {
     // every frame over 100 ms, with its scripts (where Chromium has the Long Animation Frames API)
-    type Script = { duration: number; sourceURL: string; sourceFunctionName: string; invoker: string };
+    type Script = { duration: number; sourceURL: string; sourceFunctionName: string; sourceCharPosition: number; invoker: string };
     type Frame = PerformanceEntry & { scripts: Script[] };
     if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
       new PerformanceObserver((list) => {
@@ -101,7 +101,11 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
           if (e.duration < 100) continue;
           const scripts = [...e.scripts]
             .sort((a, b) => b.duration - a.duration)
-            .map((s) => `${s.invoker || s.sourceFunctionName || '?'} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]})`);
+            // the function and its offset in the bundle: where a source map finds the code
+            .map(
+              (s) =>
+                `${s.invoker || '?'} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]}${s.sourceFunctionName ? ` ${s.sourceFunctionName}` : ''}${s.sourceCharPosition >= 0 ? ` @${s.sourceCharPosition}` : ''})`,
+            );
           (window as unknown as { __reportFrame?: (f: unknown) => void }).__reportFrame?.({
             at: performance.timeOrigin + e.startTime,
             ms: e.duration,

@@ -92,14 +92,15 @@ export function renderTables(host: HTMLElement, report: FitReport): void {
   host.replaceChildren(...report.fits.map((f) => table(f, report.preferred)));
 }
 
-const MARGIN = { top: 12, right: 56, bottom: 40, left: 60 };
+/** room above the plot for the legend, so that it never lies over the axes' labels */
+const MARGIN = { top: 28, right: 56, bottom: 40, left: 60 };
 const COLOURS = { x: '#1f4e9c', y: '#c0392b', phi: '#2e7d32' };
 
 /** The residuals of one fit against t: x and y on the left axis (l), φ on the right (rad). */
 export function renderResiduals(host: HTMLElement, f: ModelFitReport): void {
   host.replaceChildren();
   const width = Math.max(280, host.clientWidth || 600);
-  const height = 220;
+  const height = 236;
   const svg = d3
     .select(host)
     .append('svg')
@@ -170,12 +171,12 @@ export function renderResiduals(host: HTMLElement, f: ModelFitReport): void {
 
 /** The residual plot's legend: x, y and, with φ, φ on the right axis. */
 function legendOf(svg: d3.Selection<SVGSVGElement, unknown, null, undefined>, withPhi: boolean): void {
-  const legend = svg.append('g').attr('transform', `translate(${MARGIN.left + 8},${MARGIN.top + 4})`);
+  const legend = svg.append('g').attr('transform', `translate(${MARGIN.left + 8},12)`);
   const names: [keyof typeof COLOURS, string][] = [
     ['x', 'x'],
     ['y', 'y'],
   ];
-  if (withPhi) names.push(['phi', 'φ (right axis, rad)']);
+  if (withPhi) names.push(['phi', 'φ, rad (right)']);
   names.forEach(([k, label], i) => {
     legend
       .append('circle')

@@ -446,6 +446,17 @@ export class FrameView {
     ctx.fill();
   }
 
+  /** Save the context, in CSS pixels, clipped to the plot area (the caller restores it). */
+  private clipToPlot(ctx: CanvasRenderingContext2D, dpr: number): void {
+    const [x0, x1] = this.x.range();
+    const [y1, y0] = this.y.range();
+    ctx.save();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.beginPath();
+    ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    ctx.clip();
+  }
+
   /** A measured track's samples over the path (null: none). */
   setTrack(track: TrackOverlay | null): void {
     this.track = track;
@@ -459,13 +470,7 @@ export class FrameView {
     const tr = this.track;
     if (!tr || tr.t.length === 0) return;
     this.topClear = false;
-    const [x0, x1] = this.x.range();
-    const [y1, y0] = this.y.range();
-    ctx.save();
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.beginPath();
-    ctx.rect(x0, y0, x1 - x0, y1 - y0);
-    ctx.clip();
+    this.clipToPlot(ctx, dpr);
     ctx.strokeStyle = this.currentLook().cloud;
     ctx.lineWidth = 1.2;
     const rotating = this.opts.kind === 'rotating';
@@ -517,13 +522,7 @@ export class FrameView {
     this.topClear = false;
     const look = this.currentLook();
     const colour = look.cloud;
-    const [x0, x1] = this.x.range();
-    const [y1, y0] = this.y.range();
-    ctx.save();
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.beginPath();
-    ctx.rect(x0, y0, x1 - x0, y1 - y0);
-    ctx.clip();
+    this.clipToPlot(ctx, dpr);
     const t = this.time;
     const step = c.tEnd / (c.samples - 1);
     const dot = Math.max(1.8, look.pathWidth * 1.3);

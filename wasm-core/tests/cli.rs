@@ -757,7 +757,10 @@ fn fit_prints_the_estimates_their_errors_the_fate_and_the_link() {
     assert_eq!(inertial["outcome"]["circle"]["stable"], true);
     let link = inertial["page_link"].as_str().unwrap();
     assert!(link.starts_with("?v=1&model=inertial&pu=0&m=0.1") && link.contains("&iv=rest"), "{link}");
-    // the inertial model made the track: both criteria say so
+    // the inertial model made the track: both criteria say so, and the overdamped model does
+    // not follow it (its σ far above the track's own noise), which is no failure beside it
+    assert_eq!((fits[1]["follows_track"].as_bool(), fits[1]["termination"].as_str()), (Some(false), Some("Misfit")));
+    assert!(v["failure"].is_null(), "{}", v["failure"]);
     assert_eq!(v["preferred"]["bic"], "inertial");
     assert_eq!(v["preferred"]["aic"], "inertial");
     assert_eq!(v["data"]["ignored_columns"].as_array().unwrap().len(), 0);
@@ -766,8 +769,13 @@ fn fit_prints_the_estimates_their_errors_the_fate_and_the_link() {
         "extra.csv",
         "t,x,y,frame\n0,2.5,0,1\n0.1,2.52,0.06,2\n0.2,2.57,0.21,3\n0.3,2.64,0.44,4\n0.4,2.7,0.73,5\n",
     );
-    let v = json(&["fit", "--data", &path, "--free", "v0", "--model", "overdamped"]);
+    // (five made-up points that no overdamped path follows: the fit says so, exit 1, and the
+    // JSON is printed all the same)
+    let (code, out, _) = rototaxis(&["fit", "--data", &path, "--free", "v0", "--model", "overdamped"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["data"]["ignored_columns"], serde_json::json!(["frame"]));
+    assert_eq!((code, v["fits"][0]["termination"].as_str()), (1, Some("Misfit")), "{}", v["failure"]);
+    assert!(v["failure"].as_str().unwrap().contains("does not follow the track"), "{}", v["failure"]);
 }
 
 #[test]

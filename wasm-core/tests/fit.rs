@@ -296,3 +296,36 @@ fn the_kalman_filter_finds_the_process_noise_of_a_noisy_swimmer() {
         );
     }
 }
+
+/// The fit wherever the sliders reach: the eight corners of (m, γ, γ_R) at the sliders' ends
+/// (m 0.01–2, γ 0.05–5, γ_R 0.01–5; v0 = 2), noise-free tracks without φ, m and γ_R free,
+/// guesses 20 % off. Light and stiff, heavy and free, confined and escaping to R = 2000: each
+/// gives the truth back to 1e-5 (measured: 6e-12 to 1.6e-6, the largest at the stiff swimmer
+/// escaping to R = 2000). One corner, heavy with γ = 5 and γ_R = 0.01 (a pendulum in φ with
+/// almost no damping, swinging faster as the swimmer escapes to R = 300, where a swim speed of 2
+/// barely shows in the positions), is not found: it must say so and never claim convergence.
+#[test]
+fn the_sliders_corners_give_the_truth_back_or_say_they_did_not() {
+    let mut wrong = vec![];
+    for &m in &[0.01, 2.0] {
+        for &gamma in &[0.05, 5.0] {
+            for &gamma_r in &[0.01, 5.0] {
+                let truth = Params { m, gamma, gamma_r, ..Params::default() };
+                let track = synthetic(&truth, &Initial::default(), ModelKind::Inertial, 20.0, 201, (0.0, None, 3));
+                let guess = [(Free::M, 1.2 * m), (Free::GammaR, 0.8 * gamma_r)];
+                let f = fit(&track, &spec(ModelKind::Inertial, "m,gamma_r", &truth, &guess)).unwrap();
+                let worst =
+                    f.estimates.iter().zip(truth_of(&f, &truth)).map(|(e, w)| ((e - w) / w).abs()).fold(0.0, f64::max);
+                eprintln!(
+                    "m {m} gamma {gamma} gamma_r {gamma_r}: {} {:?}, worst {worst:.1e}, sigma {:.1e}",
+                    f.termination, f.estimates, f.sigma
+                );
+                let hard = m == 2.0 && gamma == 5.0 && gamma_r == 0.01;
+                if (f.converged && worst > 1e-5) || (!f.converged && !hard) {
+                    wrong.push((m, gamma, gamma_r, f.termination.clone(), worst));
+                }
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:?}");
+}

@@ -58,7 +58,9 @@ pub struct Report {
 const FTOL: f64 = 1e-10;
 const XTOL: f64 = 1e-10;
 const GTOL: f64 = 1e-12;
-/// The first damping, relative to the largest diagonal element of JᵀJ.
+/// The first damping μ: the step solves (JᵀJ + μ diag(JᵀJ)) δ = −Jᵀr, so μ is relative to
+/// each unknown's own curvature (not to the largest of them: with residuals in units of a small
+/// σ that would start μ at 1e13 and stop at once on a step of nothing).
 const TAU: f64 = 1e-3;
 /// The floor of the scaling diag(JᵀJ), relative to its largest element: a column that is
 /// all but zero still damps its unknown.
@@ -99,8 +101,7 @@ pub fn minimize<P: Problem>(problem: &P, x0: DVector<f64>, budget: usize) -> Rep
     let Some(jac) = problem.jacobian(&x) else { return fail(x, evaluations, Termination::NotEvaluable) };
     evaluations += 1;
     let (mut a, mut g) = normal_equations(&jac, &r, &bands);
-    let largest = (0..a.nrows()).map(|i| a[(i, i)]).fold(0.0, f64::max);
-    let mut mu = TAU * largest.max(f64::MIN_POSITIVE);
+    let mut mu = TAU;
     let mut nu = 2.0;
     let report = |x, cost, evaluations, termination| Report { x, cost, evaluations, termination };
     loop {

@@ -1,6 +1,6 @@
 //! Fitting the model to a measured track: the free parameters of eqs. (1)–(2) or of
 //! the overdamped eqs. (5)–(6), and the swimmer's initial state with them, by multiple shooting
-//! and Levenberg–Marquardt (the `levenberg-marquardt` crate).
+//! and Levenberg–Marquardt on banded normal equations (lm.rs says why not a crate's).
 //!
 //! The track is cut into windows, each shot from a fitted state of its own; the residuals are
 //! the data's misfit, in units of the measurement noise, and the jumps between one window's end
@@ -8,7 +8,9 @@
 //! windows one trajectory at the optimum: a noise-free track is fitted exactly). The noise σ of
 //! the positions (and σ_φ of φ, when the track has it) is estimated from the residuals and the
 //! fit repeated with it, so the standard errors from the Jacobian at the optimum are in the
-//! data's own units. Several starts; the best likelihood wins.
+//! data's own units. Several starts; the best likelihood wins. A fit whose misfit stands far
+//! above the track's own noise (its third differences: no model needed) did not follow the
+//! track: it is fitted again with windows half as long, and if it still does not follow, says so.
 
 pub mod free;
 pub mod kalman;
@@ -37,6 +39,16 @@ const H_COARSE: f64 = 0.02;
 pub const WINDOW_T: f64 = 2.5;
 /// The half-width of the local quadratic the first guesses of velocity and heading come from.
 const GUESS_SPAN: f64 = 0.3;
+/// A fit follows the track when its σ is at most this many times the noise the track's third
+/// differences show (`noise_from_differences`, an upper bound of the true noise).
+const FOLLOWS: f64 = 2.0;
+/// How often a fit that does not follow the track is tried again, each time with windows half
+/// as long (where the windows were not given).
+const WINDOW_HALVINGS: usize = 2;
+/// The integrator's error (`model_error`) may be at most this share of σ; above it the substep
+/// is halved, `SUBSTEP_HALVINGS` times at most (H_ACCURACY / 4: 256 times less error).
+const MODEL_ERROR_SHARE: f64 = 0.1;
+const SUBSTEP_HALVINGS: usize = 2;
 /// Rounds of (estimate σ and σ_φ, fit again with their ratio) on a track with φ.
 const NOISE_ROUNDS: usize = 2;
 /// The optimiser's budget: this many evaluations per unknown and run.
@@ -95,6 +107,13 @@ pub struct ModelFit {
     pub residuals: Vec<[f64; 3]>,
     /// the largest jump between one window's end and the next one's start, in units of l
     pub continuity: f64,
+    /// the noise of the positions (and of φ) from the track's third differences, no model
+    /// needed (`noise_from_differences`)
+    pub data_noise: (f64, Option<f64>),
+    /// σ (and σ_φ) at most `FOLLOWS` times `data_noise`: the model follows the track
+    pub follows: bool,
+    /// a positive parameter that stopped at the end of its range (`schema::PARAM_MAX`)
+    pub at_range_edge: Option<Free>,
 }
 
 fn wrap(a: f64) -> f64 {
@@ -109,7 +128,8 @@ struct Shooting<'a> {
     track: &'a Track,
     /// sample ranges [a, b]: window k runs from sample a to sample b = the next window's a
     windows: Vec<(usize, usize)>,
-    r_max: f64,
+    /// the largest radius of each window's samples (its substep's stiffness and pendulum)
+    r_max: Vec<f64>,
     sigma: f64,
     sigma_phi: f64,
     /// the weight of the jumps between windows (a step of `CONTINUITY`)
@@ -187,10 +207,10 @@ impl Shooting<'_> {
         if p.validate().is_err() {
             return None;
         }
-        let h = substep(&p, self.model, self.r_max, self.accuracy);
         let mut all = Vec::new();
         for k in 0..self.windows.len() {
             let next = (k + 1 < self.windows.len()).then(|| self.state(x, k + 1));
+            let h = substep(&p, self.model, self.r_max[k], self.accuracy);
             all.extend(self.block(&p, h, k, self.state(x, k), next)?);
         }
         Some(DVector::from_vec(all))
@@ -218,10 +238,10 @@ impl Shooting<'_> {
             jac.set_column(j, &col);
         }
         let p = self.params_at(x);
-        let hs = substep(&p, self.model, self.r_max, self.accuracy);
         let d = self.d();
         let mut offset = 0;
         for k in 0..self.windows.len() {
+            let hs = substep(&p, self.model, self.r_max[k], self.accuracy);
             let next = (k + 1 < self.windows.len()).then(|| self.state(x, k + 1));
             for c in 0..d {
                 let j = self.free.len() + k * d + c;
@@ -405,7 +425,7 @@ fn fit_states(problem: &mut Shooting) {
             base: p,
             track: &part,
             windows: vec![(0, b - a)],
-            r_max: problem.r_max,
+            r_max: vec![problem.r_max[k]],
             sigma: 1.0,
             sigma_phi: 1.0,
             tie: 0.0,
@@ -464,11 +484,12 @@ impl std::fmt::Display for FitError {
 fn best_start<'a>(
     track: &'a Track,
     spec: &'a FitSpec,
+    windows: usize,
     progress: &mut dyn FnMut(&str),
 ) -> Result<(Shooting<'a>, usize), FitError> {
-    let duration = track.t[track.len() - 1] - track.t[0];
-    let windows = cut(track, spec.windows.unwrap_or_else(|| (duration / WINDOW_T).ceil() as usize));
-    let r_max = (0..track.len()).map(|i| libm::hypot(track.x[i], track.y[i])).fold(0.0, f64::max);
+    let windows = cut(track, windows);
+    let radius = |i: usize| libm::hypot(track.x[i], track.y[i]);
+    let r_max: Vec<f64> = windows.iter().map(|&(a, b)| (a..=b).map(radius).fold(0.0, f64::max)).collect();
     let mut evaluations = 0;
     let mut best: Option<(f64, Shooting)> = None;
     for start in 0..spec.starts.max(1) {
@@ -487,7 +508,7 @@ fn best_start<'a>(
             base: spec.base,
             track,
             windows: windows.clone(),
-            r_max,
+            r_max: r_max.clone(),
             sigma: 1.0,
             sigma_phi: 1.0,
             tie: CONTINUITY[0],
@@ -515,7 +536,9 @@ pub fn fit(track: &Track, spec: &FitSpec) -> Result<ModelFit, FitError> {
     fit_with_progress(track, spec, &mut |_| {})
 }
 
-/// Fit one model to a track, each stage named to `progress` as it begins.
+/// Fit one model to a track, each stage named to `progress` as it begins. A fit that does not
+/// follow the track (`FOLLOWS`) is tried again with windows half as long, `WINDOW_HALVINGS`
+/// times at most, where the request did not fix the windows; the best likelihood is kept.
 pub fn fit_with_progress(track: &Track, spec: &FitSpec, progress: &mut dyn FnMut(&str)) -> Result<ModelFit, FitError> {
     free::check_identifiable(spec.model, &spec.base, &spec.free).map_err(FitError::Unidentifiable)?;
     let d = state_dim(spec.model);
@@ -530,7 +553,123 @@ pub fn fit_with_progress(track: &Track, spec: &FitSpec, progress: &mut dyn FnMut
             k_eff + noise_levels + 1
         )));
     }
-    let (mut problem, mut evaluations) = best_start(track, spec, progress)?;
+    let duration = track.t[track.len() - 1] - track.t[0];
+    let mut windows = spec.windows.unwrap_or_else(|| (duration / WINDOW_T).ceil() as usize);
+    let (noise, noise_phi) = noise_from_differences(track);
+    let mut evaluations = 0;
+    let mut best: Option<ModelFit> = None;
+    for halving in 0..=WINDOW_HALVINGS {
+        let finer = cut(track, 2 * windows).len() > cut(track, windows).len();
+        let last = spec.windows.is_some() || halving == WINDOW_HALVINGS || !finer;
+        // a first stage far above the track's noise will not follow it: halve the windows at once
+        let f = match fit_windows(track, spec, windows, (!last).then_some(FOLLOWS * noise), progress)? {
+            Attempt::Loose { evaluations: e } => {
+                evaluations += e;
+                windows *= 2;
+                progress(&format!(
+                    "the first stage's misfit is far above the track's own noise: again with {windows} windows"
+                ));
+                continue;
+            }
+            Attempt::Done(f) => *f,
+        };
+        let mut f = f;
+        evaluations += f.evaluations;
+        f.data_noise = (noise, noise_phi);
+        f.follows = f.sigma <= FOLLOWS * noise && f.sigma_phi.zip(noise_phi).is_none_or(|(s, n)| s <= FOLLOWS * n);
+        let follows = f.follows;
+        if best.as_ref().is_none_or(|b| {
+            (f.follows && !b.follows) || (f.follows == b.follows && f.log_likelihood > b.log_likelihood)
+        }) {
+            best = Some(f);
+        }
+        if follows || last {
+            break;
+        }
+        windows *= 2;
+        progress(&format!("the misfit is far above the track's own noise: again with {windows} windows"));
+    }
+    let mut f = best.expect("one fit at least");
+    f.evaluations = evaluations;
+    if f.converged && !f.follows {
+        f.converged = false;
+        f.termination = "Misfit".into();
+    } else if f.converged && f.at_range_edge.is_some() {
+        f.converged = false;
+        f.termination = "RangeEdge".into();
+    }
+    Ok(f)
+}
+
+/// Why a fit did not converge, in a sentence (from its `termination`).
+pub fn why_not(f: &ModelFit) -> String {
+    match f.termination.as_str() {
+        "Misfit" => format!(
+            "its misfit sigma = {:.3e} is {:.0} times the noise the track's own third differences show ({:.3e}): \
+             it does not follow the track (a local minimum, or the wrong model); try more windows (--windows), more starts or a better first guess",
+            f.sigma,
+            f.sigma / f.data_noise.0,
+            f.data_noise.0
+        ),
+        "RangeEdge" => format!(
+            "{} stopped at the edge of its allowed range, so the optimum is not inside it; try a better first guess",
+            f.at_range_edge.map_or("a parameter", |p| p.name())
+        ),
+        other => format!("{other}; try more starts or a better first guess"),
+    }
+}
+
+/// The noise of the positions (and of φ) that the track shows without any model: its third
+/// differences. White noise of σ gives a third difference of variance 20σ²; a smooth path adds
+/// (Δt)³ x''', small where the sampling is dense. So this bounds the true noise from above, and
+/// a fit that follows the track leaves misfits no larger (infinite: fewer than 4 samples).
+pub fn noise_from_differences(track: &Track) -> (f64, Option<f64>) {
+    let n = track.len();
+    if n < 4 {
+        return (f64::INFINITY, track.phi.as_ref().map(|_| f64::INFINITY));
+    }
+    let third = |v: &[f64], i: usize| v[i + 3] - 3.0 * v[i + 2] + 3.0 * v[i + 1] - v[i];
+    // φ may be wrapped to (−π, π]: difference its steps, each wrapped
+    let third_phi = |v: &[f64], i: usize| {
+        let step = |j: usize| wrap(v[j + 1] - v[j]);
+        step(i + 2) - 2.0 * step(i + 1) + step(i)
+    };
+    let square = |v: f64| v * v;
+    let count = (n - 3) as f64;
+    let pos: f64 = (0..n - 3).map(|i| square(third(&track.x, i)) + square(third(&track.y, i))).sum();
+    let phi = track
+        .phi
+        .as_ref()
+        .map(|phi| ((0..n - 3).map(|i| square(third_phi(phi, i))).sum::<f64>() / (20.0 * count)).sqrt());
+    ((pos / (40.0 * count)).sqrt(), phi)
+}
+
+/// A fit with one number of windows: done, or given up after the first stage.
+enum Attempt {
+    Done(Box<ModelFit>),
+    /// the first stage's RMS misfit of the positions stood above `give_up`
+    Loose {
+        evaluations: usize,
+    },
+}
+
+/// One fit with `windows` windows: the best start, the windows tied, the noise, the fine substep;
+/// given up after the best start where its RMS misfit exceeds `give_up`.
+fn fit_windows(
+    track: &Track,
+    spec: &FitSpec,
+    windows: usize,
+    give_up: Option<f64>,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Attempt, FitError> {
+    let k_eff = spec.free.len() + state_dim(spec.model);
+    let (mut problem, mut evaluations) = best_start(track, spec, windows, progress)?;
+    if let (Some(limit), Some(res)) = (give_up, problem.residuals_at(&problem.x)) {
+        let (pos, _) = raw_misfit(&problem, &res);
+        if libm::sqrt(pos / (2.0 * track.len() as f64)) > limit {
+            return Ok(Attempt::Loose { evaluations });
+        }
+    }
     // the best start to the end of the first stage, then tie the windows tighter; on the fine
     // substep estimate the noise and fit again with it
     progress("tying the windows into one trajectory");
@@ -552,18 +691,32 @@ pub fn fit_with_progress(track: &Track, spec: &FitSpec, progress: &mut dyn FnMut
     // the last run on the fine substep, and the noise of its misfits
     progress("the last run on the fine substep");
     problem.accuracy = shoot::H_ACCURACY;
-    let report = solve(&mut problem, PATIENCE);
+    let mut report = solve(&mut problem, PATIENCE);
     evaluations += report.evaluations;
-    let termination = (format!("{:?}", report.termination), report.termination.converged());
     if let Some(res) = problem.residuals_at(&problem.x) {
         estimate_noise(&mut problem, &res, k_eff);
     }
+    // the integrator's own error must stay far below the noise, or it is what the estimates
+    // follow (a noise-free track): halve the substep (RK4: 16 times less error) and fit again
+    for _ in 0..SUBSTEP_HALVINGS {
+        if model_error(&problem) <= MODEL_ERROR_SHARE * problem.sigma {
+            break;
+        }
+        progress("the integrator's error is near the misfit: again on a finer substep");
+        problem.accuracy *= 0.5;
+        report = solve(&mut problem, PATIENCE);
+        evaluations += report.evaluations;
+        if let Some(res) = problem.residuals_at(&problem.x) {
+            estimate_noise(&mut problem, &res, k_eff);
+        }
+    }
+    let termination = (format!("{:?}", report.termination), report.termination.converged());
     let res = problem
         .residuals_at(&problem.x)
         .ok_or_else(|| FitError::NotIntegrable("the fitted model cannot be integrated over the track".into()))?;
     let (pos, phi) = raw_misfit(&problem, &res);
     let ll = log_likelihood(track, pos, phi);
-    Ok(summarise(problem, ll, termination.0, termination.1, evaluations, spec.starts.max(1)))
+    Ok(Attempt::Done(Box::new(summarise(problem, ll, termination.0, termination.1, evaluations, spec.starts.max(1)))))
 }
 
 /// σ of the positions and σ_φ of φ from the misfits (their sums of squares over the degrees of
@@ -573,7 +726,8 @@ fn estimate_noise(problem: &mut Shooting, res: &DVector<f64>, k_eff: usize) {
     let track = problem.track;
     let n = track.observations() as f64;
     let dof = |count: f64| (count - k_eff as f64 * count / n).max(1.0);
-    problem.sigma = (pos / dof(2.0 * track.len() as f64)).sqrt().max(1e-12 * problem.r_max.max(1.0));
+    let r_max = problem.r_max.iter().fold(1f64, |a, &b| a.max(b));
+    problem.sigma = (pos / dof(2.0 * track.len() as f64)).sqrt().max(1e-12 * r_max);
     if track.phi.is_some() {
         problem.sigma_phi = (phi / dof(track.len() as f64)).sqrt().max(1e-12);
     }
@@ -647,17 +801,34 @@ fn summarise(
         fitted,
         residuals,
         continuity,
+        data_noise: (f64::NAN, None),
+        follows: true,
+        at_range_edge: at_range_edge(&problem),
     }
+}
+
+/// A positive parameter (fitted as its logarithm) whose estimate cannot move up or down by
+/// 0.1 % and stay in its range: its range's end (`schema::PARAM_MAX`) is an arbitrary bound, not
+/// an optimum. (μ̃ = ±1 is not: that end is a swimmer with one bead massless.)
+fn at_range_edge(problem: &Shooting) -> Option<Free> {
+    problem.free.iter().enumerate().find_map(|(j, f)| {
+        let moved = |by: f64| {
+            let mut x = problem.x.clone();
+            x[j] += by;
+            problem.params_at(&x).validate().is_ok()
+        };
+        (f.positive() && !(moved(1e-3) && moved(-1e-3))).then_some(*f)
+    })
 }
 
 /// The model at every sample, each window from its own start, the misfits and the largest jump.
 fn stitch(problem: &Shooting, p: &Params) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, f64) {
     let d = problem.d();
-    let h = substep(p, problem.model, problem.r_max, problem.accuracy);
     let phi_at = if problem.model == ModelKind::Inertial { 4 } else { 2 };
     let (mut fitted, mut residuals, mut jump) = (vec![], vec![], 0.0f64);
     for k in 0..problem.windows.len() {
         let (a, b) = problem.windows[k];
+        let h = substep(p, problem.model, problem.r_max[k], problem.accuracy);
         let Some(states) = simulate(problem.model, p, problem.state(&problem.x, k), &problem.track.t[a..=b], h) else {
             break;
         };
@@ -673,6 +844,27 @@ fn stitch(problem: &Shooting, p: &Params) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, f64)
         }
     }
     (fitted, residuals, jump)
+}
+
+/// The RMS change of the fitted positions when the substep is halved: the integrator's error
+/// (RK4's error at h is 16/15 of this change).
+fn model_error(problem: &Shooting) -> f64 {
+    let p = problem.params_at(&problem.x);
+    let (coarse, ..) = stitch(problem, &p);
+    let finer = Shooting {
+        accuracy: 0.5 * problem.accuracy,
+        x: problem.x.clone(),
+        r_max: problem.r_max.clone(),
+        windows: problem.windows.clone(),
+        ..*problem
+    };
+    let (fine, ..) = stitch(&finer, &p);
+    if coarse.len() != fine.len() || coarse.is_empty() {
+        return f64::INFINITY;
+    }
+    let ss: f64 =
+        coarse.iter().zip(&fine).map(|(a, b)| (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1])).sum();
+    libm::sqrt(ss / (2.0 * coarse.len() as f64))
 }
 
 /// Of the page's initial-velocity conventions (params.rs, `InitVelocity`), the one nearest the

@@ -73,16 +73,18 @@ pub fn report(
         "data": { "file": file, "samples": track.len(), "phi": track.phi.is_some(), "ignored_columns": track.ignored },
         "settings": { "free": free_names, "windows": request.windows, "starts": request.starts, "models": request.models },
     });
-    let failed: Vec<&str> = fits.iter().filter(|m| !m.converged).map(|m| m.model.name()).collect();
-    out["failure"] = if failed.is_empty() {
-        Value::Null
-    } else {
-        json!(format!(
-            "the {} fit did not converge ({}); try more starts or a better first guess",
-            failed.join(" and "),
-            fits.iter().map(|m| m.termination.as_str()).collect::<Vec<_>>().join(", ")
-        ))
-    };
+    // a model that does not follow the track, beside one that converged, is the wrong model
+    // for it (what `--model both` asks), not a failure
+    let any_converged = fits.iter().any(|m| m.converged);
+    let failed: Vec<String> = fits
+        .iter()
+        .filter(|m| {
+            let wrong_model = any_converged && m.termination == "Misfit";
+            !m.converged && !wrong_model
+        })
+        .map(|m| format!("the {} fit did not converge: {}", m.model.name(), super::why_not(m)))
+        .collect();
+    out["failure"] = if failed.is_empty() { Value::Null } else { json!(failed.join("; ")) };
     Ok((out, fits.swap_remove(best)))
 }
 
@@ -151,6 +153,9 @@ pub fn model_json(m: &ModelFit, track: &Track) -> Value {
         "iterations": m.evaluations,
         "windows": m.windows,
         "continuity": m.continuity,
+        "noise_from_differences": { "positions": m.data_noise.0, "phi": m.data_noise.1 },
+        "follows_track": m.follows,
+        "at_range_edge": m.at_range_edge.map(|f| f.name()),
         "initial_state": state(&m.initial),
         "initial_state_errors": state(&m.initial_se),
         "params": m.params,

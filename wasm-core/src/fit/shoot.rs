@@ -21,11 +21,26 @@ pub fn state_dim(model: ModelKind) -> usize {
     }
 }
 
-/// The substep for `p` on a track that reaches radius `r_max`: `accuracy` (in units of 1/ω),
-/// or half RK4's stability limit where the swimmer is light and stiff.
+/// The substep for `p` on a stretch of track within radius `r_max`: `accuracy` in units of the
+/// fastest smooth rate (`smooth_rate`), or half RK4's stability limit where the swimmer is light
+/// and stiff.
 pub fn substep(p: &Params, model: ModelKind, r_max: f64, accuracy: f64) -> f64 {
     let stable = limit(p, model, 2.0 * r_max + 2.0 * p.l, Scheme::Rk4, 0.0);
-    (0.5 * stable).min(accuracy / p.omega.abs().max(1.0))
+    (0.5 * stable).min(accuracy / smooth_rate(p, model, r_max))
+}
+
+/// The fastest rate at which the state turns, within radius `r_max`: 1, the rotation |ω|, the
+/// spin |ω + M/γ_R| the internal torque drives, and, with inertia, the pendulum in φ that the
+/// torque of eq. (4) makes of eq. (2) about alignment, J φ̈ = −(m/2) μ̃ l ω² R (φ − θ), at the angular frequency
+/// ω_p = |ω| √(2 |μ̃| R / l) (J = m l²/4), counted at a third: H_ACCURACY was measured where
+/// R ≤ 4, ω_p ≤ 3 (shoot's test, 2.3e-8), and a swimmer escaping to R = 300 swings 9 times faster.
+pub fn smooth_rate(p: &Params, model: ModelKind, r_max: f64) -> f64 {
+    let spin = (p.omega + p.torque_m / p.gamma_r).abs();
+    let pendulum = match model {
+        ModelKind::Inertial => p.omega.abs() * libm::sqrt(2.0 * p.mu.abs() * r_max / p.l) / 3.0,
+        ModelKind::Overdamped => 0.0,
+    };
+    1f64.max(p.omega.abs()).max(spin).max(pendulum)
 }
 
 /// The fitted states at `times` (`times[0]` is the window's start, where the state is `s0`), or

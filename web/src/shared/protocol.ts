@@ -129,6 +129,12 @@ export interface ModelFitReport {
   iterations: number;
   windows: number;
   continuity: number;
+  /** the noise the track's third differences show, no model needed: an upper bound of σ */
+  noise_from_differences: { positions: number; phi: number | null };
+  /** σ (and σ_φ) within twice that bound: the model follows the track */
+  follows_track: boolean;
+  /** a positive parameter stopped at the end of its range, or null */
+  at_range_edge: string | null;
   initial_state: Record<string, number>;
   params: CoreParams;
   residuals: FitSeries;

@@ -42,6 +42,14 @@ export function fateText(f: ModelFitReport): string {
   return `confined, on circle ${c.branch} (R0 = ${c.R0.toFixed(3)}, ω0 = ${c.omega0.toFixed(3)}), ${stable}`;
 }
 
+/** Why a fit did not converge, in words (fit::why_not says it at length in the report's failure). */
+function notConverged(f: ModelFitReport): string {
+  if (f.termination === 'Misfit') return `it does not follow the track (${f.windows} windows)`;
+  if (f.termination === 'RangeEdge') return `${f.at_range_edge ?? 'a parameter'} stopped at the end of its range`;
+  if (f.termination === 'Budget') return 'the evaluations ran out';
+  return f.termination;
+}
+
 function table(f: ModelFitReport, preferred: FitReport['preferred']): HTMLElement {
   const box = document.createElement('div');
   box.className = 'fit-model';
@@ -65,10 +73,14 @@ function table(f: ModelFitReport, preferred: FitReport['preferred']): HTMLElemen
   const order = Object.keys(LABELS);
   const names = Object.keys(f.estimates).sort((a, b) => order.indexOf(a) - order.indexOf(b));
   for (const k of names) row([LABELS[k] ?? k, withError(f.estimates[k], f.standard_errors[k])]);
-  row(['σ (x, y)', `${f.sigma.toPrecision(3)} l`]);
+  const own = f.noise_from_differences.positions;
+  row([
+    'σ (x, y)',
+    `${f.sigma.toPrecision(3)} l (the track's own noise is at most ${own.toPrecision(3)} l${f.follows_track ? '' : ': the model does not follow the track'})`,
+  ]);
   if (f.sigma_phi !== null) row(['σ_φ', `${f.sigma_phi.toPrecision(3)} rad`]);
   row(['AIC, BIC', `${f.aic.toFixed(1)}, ${f.bic.toFixed(1)}`]);
-  row(['converged', f.converged ? `yes (${f.iterations} evaluations, ${f.windows} windows)` : `no: ${f.termination}`]);
+  row(['converged', f.converged ? `yes (${f.iterations} evaluations, ${f.windows} windows)` : `no: ${notConverged(f)}`]);
   row(['the fitted swimmer', fateText(f)]);
   const pn = f.process_noise;
   if (pn) {

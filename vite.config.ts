@@ -67,6 +67,9 @@ export function config(mode: string): UserConfig {
       emptyOutDir: true,
       target: 'es2022',
       chunkSizeWarningLimit: 6000,
+      // the test build keeps maps beside its bundles (never referenced from them), so that a long
+      // frame's script offset names its source (scripts/source-of.mjs)
+      sourcemap: test ? 'hidden' : false,
     },
     worker: { format: 'es', plugins: () => (test ? [testHooks()] : []) },
     define: { ENGINE_VERSION: JSON.stringify(engine) },

@@ -8,6 +8,7 @@ import type { BrowserContext, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { decodeUrl } from '../../web/src/state/url';
 import { useEnvironment, waitIdle } from './browser';
+import { withSources } from './source-of';
 
 const env = useEnvironment();
 const SECONDS = Number(process.env.RANDOM_USE_S ?? 10);
@@ -59,6 +60,9 @@ interface Run {
   stall: number;
   /** the action during which the longest stall came */
   stallAfter: string;
+  /** when the longest stall ended (ms since the epoch), and the document it was measured in */
+  stallAt: number;
+  stallIn: string;
   errors: string[];
   log: string[];
   /** when each action of `log` began (ms since the epoch) */
@@ -78,15 +82,26 @@ function worstFrames(run: Run): string[] {
   return [...run.frames]
     .sort((a, b) => b.ms - a.ms)
     .slice(0, 5)
-    .map((f) => `${f.ms.toFixed(0)} ms in ${actionAt(run, f.at)}: ${f.scripts.slice(0, 3).join('; ') || 'no script (style, layout, paint)'}`);
+    .map((f) => `${f.ms.toFixed(0)} ms in ${actionAt(run, f.at)}: ${f.scripts.slice(0, 3).map(withSources).join('; ') || 'no script (style, layout, paint)'}`);
+}
+
+/** The long frames that overlap the longest stall, or that none did (then the main thread was
+ *  not running a frame of this page: a document loading, a collection, the browser itself). */
+function framesDuring(run: Run): string {
+  const from = run.stallAt - run.stall - 50;
+  const during = run.frames.filter((f) => f.at < run.stallAt && f.at + f.ms > from);
+  if (during.length === 0) return 'no long frame of 100 ms or more overlapped it';
+  return `overlapping it: ${during.map((f) => `${f.ms.toFixed(0)} ms frame (${f.scripts.slice(0, 2).map(withSources).join('; ') || 'no script'})`).join(', ')}`;
 }
 
 /** A probe in every document of the page: every 50 ms it measures how late it runs and reports
  *  each new worst to the test. */
 async function probe(context: BrowserContext, page: Page, run: Run): Promise<void> {
-  await page.exposeFunction('__reportStall', (ms: number) => {
+  await page.exposeFunction('__reportStall', (ms: number, at: number, where: string) => {
     if (ms > run.stall) {
       run.stall = ms;
+      run.stallAt = at;
+      run.stallIn = where;
       run.stallAfter = run.log.at(-1) ?? 'the load';
     }
   });
@@ -94,7 +109,7 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
   await context.addInitScript(() => {
     // every frame over 100 ms, with its scripts (where Chromium has the Long Animation Frames API)
     type Script = { duration: number; sourceURL: string; sourceFunctionName: string; sourceCharPosition: number; invoker: string };
-    type Frame = PerformanceEntry & { scripts: Script[] };
+    type Frame = PerformanceEntry & { scripts: Script[]; renderStart: number; styleAndLayoutStart: number; blockingDuration: number };
     if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries() as Frame[]) {
@@ -106,6 +121,11 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
               (s) =>
                 `${s.invoker || '?'} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]}${s.sourceFunctionName ? ` ${s.sourceFunctionName}` : ''}${s.sourceCharPosition >= 0 ? ` @${s.sourceCharPosition}` : ''})`,
             );
+          // the frame's rendering: style and layout, then the rest of the update (paint)
+          const end = e.startTime + e.duration;
+          const layout = e.styleAndLayoutStart > 0 ? end - e.styleAndLayoutStart : 0;
+          const render = e.renderStart > 0 ? end - e.renderStart : 0;
+          scripts.unshift(`rendering ${render.toFixed(0)} ms, of it style and layout ${layout.toFixed(0)} ms`);
           (window as unknown as { __reportFrame?: (f: unknown) => void }).__reportFrame?.({
             at: performance.timeOrigin + e.startTime,
             ms: e.duration,
@@ -124,7 +144,9 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
       last = now;
       if (late > worst && document.visibilityState === 'visible') {
         worst = late;
-        (window as unknown as { __reportStall?: (ms: number) => void }).__reportStall?.(late);
+        const at = performance.timeOrigin + now;
+        const where = `${location.search.slice(0, 60)}, ${(now / 1000).toFixed(1)} s after its load`;
+        (window as unknown as { __reportStall?: (ms: number, at: number, w: string) => void }).__reportStall?.(late, at, where);
       }
     }, 50);
   });
@@ -232,7 +254,7 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   // no action of a person waits long for an element: a locator that does not resolve gives up
   context.setDefaultTimeout(5_000);
   const page = await context.newPage();
-  const run: Run = { actions: 0, stall: 0, stallAfter: '', errors: [], log: [], began: [], frames: [] };
+  const run: Run = { actions: 0, stall: 0, stallAfter: '', stallAt: 0, stallIn: '', errors: [], log: [], began: [], frames: [] };
   page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
   page.on('console', (m) => {
     if (m.type() === 'error') run.errors.push(`console: ${m.text()}`);
@@ -281,7 +303,9 @@ describe('random use', () => {
       `${name}: ${SECONDS} s of random actions end idle, without an error, with a link the codec takes`,
       async () => {
         const run = await randomUse(options, SEED);
-        console.log(`random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms (in: ${run.stallAfter})`);
+        console.log(
+          `random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms (in: ${run.stallAfter}; document ${run.stallIn}); ${framesDuring(run)}`,
+        );
         for (const f of worstFrames(run)) console.log(`random use, ${name}, seed ${SEED}, long frame: ${f}`);
         expect(run.errors, `seed ${SEED} (replay: RANDOM_USE_SEED=${SEED} RANDOM_USE_S=${SECONDS}); the last actions: ${run.log.slice(-12).join(' ')}`).toEqual(
           [],

@@ -156,21 +156,16 @@ export class PortraitView {
       .attr('x2', (a) => this.x(a))
       .attr('y1', this.y(0))
       .attr('y2', this.y(d.rMax));
-    // closed orbits: contours of I on the grid (cell centres → pixels)
-    const inv = new Float64Array(d.nr * d.na);
-    for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
-    const iMax = d.fixedPointInvariant ?? d3.max(inv, Math.abs) ?? 1;
-    const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
-    const contours = d3.contours().size([d.na, d.nr]).thresholds(levels);
+    // closed orbits: contours of I on the grid (cell centres → pixels), traced once per grid (a
+    // resize only projects them again)
+    const { levels, all, ic } = this.orbitsOf(d);
     const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
-    const all = levels.map((v) => contours.contour(Array.from(inv), v));
     this.svg
       .select('.orbits')
       .selectAll('path')
       .data(all)
       .join('path')
       .attr('d', (c) => path(c) ?? '');
-    const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(Array.from(inv), d.level)] : [];
     this.svg
       .select('.orbit-ic')
       .selectAll('path')
@@ -179,6 +174,23 @@ export class PortraitView {
       .attr('d', (c) => path(c) ?? '');
     this.root.dataset.levels = String(levels.length + ic.length);
   }
+
+  /** The level curves of I on grid `d`, in grid coordinates: the orbits' levels, their contours
+   *  and the initial condition's own (traced once per grid). */
+  private orbitsOf(d: PortraitData): { levels: number[]; all: d3.ContourMultiPolygon[]; ic: d3.ContourMultiPolygon[] } {
+    if (this.orbits?.data === d) return this.orbits;
+    const inv = new Array<number>(d.nr * d.na);
+    for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
+    const iMax = d.fixedPointInvariant ?? d3.max(inv, Math.abs) ?? 1;
+    const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
+    const contours = d3.contours().size([d.na, d.nr]);
+    const all = levels.map((v) => contours.contour(inv, v));
+    const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(inv, d.level)] : [];
+    this.orbits = { data: d, levels, all, ic };
+    return this.orbits;
+  }
+
+  private orbits: { data: PortraitData; levels: number[]; all: d3.ContourMultiPolygon[]; ic: d3.ContourMultiPolygon[] } | null = null;
 
   /** The flow (Ṙ, α̇) of eqs. (10)–(11) as arrows on a coarse subgrid of the core's cells. */
   private drawFlow(d: PortraitData): void {

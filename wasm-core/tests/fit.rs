@@ -329,3 +329,28 @@ fn the_sliders_corners_give_the_truth_back_or_say_they_did_not() {
     }
     assert!(wrong.is_empty(), "{wrong:?}");
 }
+
+/// The overdamped model at the corners of the sliders' m (0.01–2) and γ_R (0.01–5), v0 = 2: κ0
+/// from 0.001 to 100. Noise-free tracks without φ, m and v0 free from guesses 20 % off. Three
+/// give the truth back to 1e-6 (measured: 1e-10 to 8e-10); m = 2 with γ_R = 0.01 (κ0 = 100: the
+/// heading snaps to the torque's alignment within 0.01/ω) is not found, and must say so.
+#[test]
+fn the_overdamped_corners_give_the_truth_back_or_say_they_did_not() {
+    let mut wrong = vec![];
+    for &m in &[0.01, 2.0] {
+        for &gamma_r in &[0.01, 5.0] {
+            let truth = Params { m, gamma_r, ..Params::default() };
+            let track = synthetic(&truth, &Initial::default(), ModelKind::Overdamped, 20.0, 201, (0.0, None, 5));
+            let guess = [(Free::M, 1.2 * m), (Free::V0, 0.8 * truth.v0)];
+            let f = fit(&track, &spec(ModelKind::Overdamped, "m,v0", &truth, &guess)).unwrap();
+            let worst =
+                f.estimates.iter().zip(truth_of(&f, &truth)).map(|(e, w)| ((e - w) / w).abs()).fold(0.0, f64::max);
+            eprintln!("overdamped m {m} gamma_r {gamma_r}: {} {:?}, worst {worst:.1e}", f.termination, f.estimates);
+            let hard = m == 2.0 && gamma_r == 0.01;
+            if (f.converged && worst > 1e-6) || (!f.converged && !hard) {
+                wrong.push((m, gamma_r, f.termination.clone(), worst));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{wrong:?}");
+}

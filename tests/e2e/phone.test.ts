@@ -78,12 +78,21 @@ describe('touch on a phone', () => {
             const strip = document.querySelector('.playbar')?.getBoundingClientRect();
             const top = Math.max(b.top, strip && getComputedStyle(document.querySelector('.playbar')!).position === 'sticky' ? strip.bottom : 0);
             const bottom = Math.min(b.bottom, innerHeight);
-            const x = b.left + b.width * 0.3;
-            const y = top + (bottom - top) * 0.6;
-            const hit = document.elementFromPoint(x, y);
-            return { x, y, inside: hit !== null && e.contains(hit) };
+            // the first point of a few on the view that nothing lies over (a notice or the strip
+            // can still be settling over the one picked first)
+            let covered = '';
+            for (const fy of [0.6, 0.75, 0.45, 0.9, 0.3]) {
+              for (const fx of [0.3, 0.6]) {
+                const x = b.left + b.width * fx;
+                const y = top + (bottom - top) * fy;
+                const hit = document.elementFromPoint(x, y);
+                if (hit !== null && e.contains(hit)) return { x, y, inside: true, covered };
+                covered ||= hit ? `${hit.tagName.toLowerCase()}.${hit.className}` : 'nothing';
+              }
+            }
+            return { x: 0, y: 0, inside: false, covered };
           });
-        expect(start.inside, `${sel}: the swipe starts on the view`).toBe(true);
+        expect(start.inside, `${sel}: the swipe starts on the view (covered by ${start.covered})`).toBe(true);
         await swipe(cdp, start.x, start.y, 0, -200);
         await settle(page);
         const after = { y: await page.evaluate(() => window.scrollY), url: page.url() };

@@ -59,6 +59,30 @@ describe('the Fig. 4 preset at a small resolution', () => {
   });
 });
 
+describe("Fig. 4's link, with its seven maps", () => {
+  it('paints the main map first, then all six panels whole (at 32²), before any map refines', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
+    // every whole picture as it lands on screen: the map and the side it is whole at
+    await page.addInitScript(() => {
+      const order: string[] = [];
+      (window as unknown as { __wholes: string[] }).__wholes = order;
+      new MutationObserver((records) => {
+        for (const r of records) {
+          const el = r.target as HTMLElement;
+          if (el.dataset.whole) order.push(`${el.dataset.panel ?? 'main'} ${el.dataset.whole}`);
+        }
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-whole'] });
+    });
+    await page.goto(`${env.url}${fig4.query}&play=0`);
+    await waitIdle(page, 120_000);
+    const order = await page.evaluate(() => (window as unknown as { __wholes: string[] }).__wholes);
+    expect(order[0]).toBe('main 64');
+    expect(order.slice(1, 7).sort()).toEqual(['a 32', 'b 32', 'c 32', 'd 32', 'e 32', 'f 32']);
+    expect(order.slice(7).sort()).toEqual(['a 128', 'b 128', 'c 128', 'd 128', 'e 128', 'f 128', 'main 128']);
+    await page.close();
+  });
+});
+
 describe('the map computed in the workers', () => {
   const native = () =>
     JSON.parse(

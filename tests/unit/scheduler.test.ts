@@ -326,4 +326,14 @@ describe('levels(res)', () => {
     for (const l of ls) expect(l.tiles.reduce((n, t) => n + t.cols * t.rows, 0)).toBe(l.res * l.res);
     expect(levels(48).map((l) => l.res)).toEqual([48]);
   });
+
+  it('takes a smaller coarse side where asked (a tomography panel: 32² before 128²)', () => {
+    const ls = levels(128, 32);
+    expect(ls.map((l) => [l.res, l.index])).toEqual([
+      [32, 0],
+      [128, 1],
+    ]);
+    for (const l of ls) expect(l.tiles.reduce((n, t) => n + t.cols * t.rows, 0)).toBe(l.res * l.res);
+    expect(levels(32, 32).map((l) => l.res)).toEqual([32]);
+  });
 });

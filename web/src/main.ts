@@ -14,7 +14,7 @@ import { landOnView } from './app/landing';
 import { Lecture } from './app/lecture';
 import { SequenceSection } from './app/sequence';
 import { showWelcome } from './app/welcome';
-import { PhaseSection } from './app/phase';
+import { PhaseSection, tileScheduler } from './app/phase';
 import { addFigureExports, exportMenu } from './app/snapshot';
 import { PlanesSection } from './app/planes';
 import { Status } from './app/status';
@@ -87,6 +87,8 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
   status.set('trajectory', false);
   status.set('theory', false);
 });
+// the tile workers: started here when the page opens on its maps (a figure's link), else with the first tiles
+const tiles = tileScheduler(store.get());
 new Controls($('controls'), store);
 await nextTask();
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer
@@ -105,7 +107,7 @@ sequence.sceneOpened.connect((scene) => (scene.play ? trajectory.player.play() :
 new Lecture(store, trajectory.player, trajectory.stepSize, sequence, (busy) => status.set('key', busy));
 await nextTask();
 
-const phase = new PhaseSection($('phase'), store, {
+const phase = new PhaseSection($('phase'), store, tiles, {
   busy: (view, busy) => status.set(view, busy),
   message: (id, text) => messages.set(id, text, 'error'),
   engine: () => ENGINE_VERSION,

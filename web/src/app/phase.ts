@@ -38,6 +38,24 @@ const OVERDAMPED_MODE_LABELS: Record<State['early'], string> = {
 /** Tomography panels are computed at most at this resolution. */
 const TOMO_RES = 128;
 
+/** A tomography panel's coarse level: a quarter of its side, as the main map's 64² is of 256²,
+ *  so that the six panels are whole soon after the main map (its m = 0.08 and 0.1 take the
+ *  longest: no circle is stable there, so every cell runs to T). */
+const TOMO_COARSE = 32;
+
+/** A page that opens on its maps: a tomography (Fig. 4's link), or a link to the phase section. */
+function opensOnMaps(s: State): boolean {
+  return s.map && (s.tomo.length > 0 || location.hash === '#phase');
+}
+
+/** The tile workers' pool. A page that opens on its maps starts its workers at once, so that
+ *  they load the core while the page is built; any other page starts them with its first tiles. */
+export function tileScheduler(s: State): Scheduler {
+  const scheduler = new Scheduler(() => createTileWorker(s.kernel) as unknown as WorkerLike, poolSize(navigator.hardwareConcurrency));
+  if (opensOnMaps(s)) scheduler.warm();
+  return scheduler;
+}
+
 /** A map's inputs; `noise` false: the noise-free map (beside a probability map). */
 export function mapInputs(s: State, m = s.m, res = s.res, noise = true): MapInputs {
   const params = noise ? { ...coreParams(s), m } : { ...coreParams(s), m, noise_t: 0, noise_r: 0 };
@@ -65,7 +83,6 @@ export interface PhaseSectionHooks {
 }
 
 export class PhaseSection {
-  readonly scheduler: Scheduler;
   readonly cache = new TileCache();
   readonly main: PhaseMapView;
   /** the picked cell's trajectory, under the map (shown on a phone) */
@@ -91,12 +108,14 @@ export class PhaseSection {
   constructor(
     private readonly root: HTMLElement,
     private readonly store: Store,
+    /** the tile workers (`tileScheduler`), shared with the planes and the analysis */
+    readonly scheduler: Scheduler,
     private readonly hooks: PhaseSectionHooks,
   ) {
     this.deferral = new Deferral(root, 'phase', hooks.busy);
+    // the maps a link opens on are asked for now, not after the page's first layout
+    if (opensOnMaps(store.get())) this.deferral.start();
     const busy = this.deferral.busy;
-    const factory = (): WorkerLike => createTileWorker(store.get().kernel) as unknown as WorkerLike;
-    this.scheduler = new Scheduler(factory, poolSize(navigator.hardwareConcurrency));
     this.scheduler.onKernel = () => this.main.setMode(this.modeLabel(this.store.get()));
     this.scheduler.onRestart = (reason) => this.hooks.message('worker', `A tile worker ${reason} and was replaced; its tiles are computed again.`);
     this.scheduler.onResult = (r) => {
@@ -388,7 +407,7 @@ export class PhaseSection {
             this.tomoViews.some((x) => x.root.dataset.state === 'busy'),
           );
         this.tomoViews.push(v);
-        this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, QUEUE_ORDER.tomography(i)));
+        this.tomoCtls.push(new MapController(`tomo-${i}`, this.scheduler, this.cache, this.hooks.engine, v, QUEUE_ORDER.tomography(i), TOMO_COARSE));
       });
     }
     this.tomoBox.hidden = s.tomo.length === 0;

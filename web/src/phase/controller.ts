@@ -12,8 +12,8 @@ export const COARSE = 64;
 
 /**
  * The order the tile workers take the page's maps in, lower first. Every map's coarse level
- * comes before any full level, so Fig. 4's main map and its six panels are whole at 64² before
- * one of them refines; then the full levels in the same order, then the parameter planes and
+ * comes before any full level, so Fig. 4's main map and its six panels are whole (at 64² and
+ * 32²) before one of them refines; then the full levels in the same order, then the parameter planes and
  * Fig. 7's map.
  */
 export const QUEUE_ORDER = {
@@ -53,12 +53,13 @@ export function tileSide(res: number): number {
   return [...CORE_SCHEMA.map_tiles].reverse().find((t) => res >= t.from)?.tile ?? CORE_SCHEMA.map_tiles[0].tile;
 }
 
-/** The levels of a map of `res` cells per side: coarse 64² first when res is larger. */
-export function levels(res: number): Level[] {
+/** The levels of a map of `res` cells per side: a coarse `coarse`² first (64², or a
+ *  tomography panel's 32²) when res is larger. */
+export function levels(res: number, coarse = COARSE): Level[] {
   const tile = tileSide(res);
   const full: Level = { res, index: 1, tiles: tilesFor(res, tile) };
-  if (res <= COARSE) return [{ ...full, index: 0 }];
-  return [{ res: COARSE, index: 0, tiles: tilesFor(COARSE, 16) }, full];
+  if (res <= coarse) return [{ ...full, index: 0 }];
+  return [{ res: coarse, index: 0, tiles: tilesFor(coarse, 16) }, full];
 }
 
 /** Realisations of the first pass of a probability map, at every resolution. */
@@ -109,10 +110,10 @@ export type MapWork =
   | { kind: 'plane'; plane: PlaneSpec };
 
 /** The levels of a map of `res` cells per side. */
-function levelsOf(work: MapWork, res: number): Level[] {
+function levelsOf(work: MapWork, res: number, coarse: number): Level[] {
   switch (work.kind) {
     case 'map':
-      return levels(res);
+      return levels(res, coarse);
     case 'probability':
       return probabilityLevels(res, work.realizations);
     // a Fig. 7 map in one level of 8² tiles
@@ -169,6 +170,8 @@ export class MapController {
     private readonly engine: () => string,
     private readonly sink: MapSink,
     private readonly priority = 0,
+    /** the side of a map's coarse level (`levels`) */
+    private readonly coarse = COARSE,
   ) {}
 
   get generation(): number {
@@ -179,7 +182,7 @@ export class MapController {
   update(inputs: MapInputs, res: number, work: MapWork = { kind: 'map' }): void {
     this.stopped = false;
     const gen = ++this.gen;
-    this.levelsNow = levelsOf(work, res);
+    this.levelsNow = levelsOf(work, res, this.coarse);
     this.outstanding.clear();
     this.done = 0;
     this.cellsComputed = 0;

@@ -88,6 +88,12 @@ export class Scheduler {
 
   private terminated = false;
 
+  /** Start the workers now, before the first tiles: a page that opens on its maps (a figure's
+   *  link) lets them load the core while the page is still being built. */
+  warm(): void {
+    this.startWorkers();
+  }
+
   private startWorkers(): void {
     if (this.slots.length > 0 || this.terminated) return;
     for (let i = 0; i < this.size; i++) this.slots.push(this.spawn());

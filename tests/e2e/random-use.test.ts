@@ -1,7 +1,8 @@
 // Random use (issue #17): a seeded stream of clicks, drags, keys, slider moves, selects, text,
 // wheel turns and resizes over the whole page, at 1366×768 with a mouse and 390×844 with touch.
 // It must end with no page or console error, the page back to idle, and a link the codec takes
-// whole; the longest stall of the main thread (a probe every 50 ms, how late it runs) is printed.
+// whole; the longest stall of the main thread (a probe every 50 ms, how late it runs), how long an
+// input-priority task waited, the slowest interaction and the long frames are printed.
 // A failing run prints its seed: RANDOM_USE_SEED=… RANDOM_USE_S=… replays it (npm run fuzz runs
 // longer ones).
 import type { BrowserContext, Page } from 'playwright-core';
@@ -63,6 +64,12 @@ interface Run {
   /** when the longest stall ended (ms since the epoch), and the document it was measured in */
   stallAt: number;
   stallIn: string;
+  /** the longest an input-priority task waited (scheduler.postTask, 'user-blocking'), and when */
+  urgent: number;
+  urgentAfter: string;
+  /** the slowest interaction (Event Timing: from the input to the next paint) */
+  slowest: number;
+  slowestWhat: string;
   errors: string[];
   log: string[];
   /** when each action of `log` began (ms since the epoch) */
@@ -85,13 +92,16 @@ function worstFrames(run: Run): string[] {
     .map((f) => `${f.ms.toFixed(0)} ms in ${actionAt(run, f.at)}: ${f.scripts.slice(0, 3).map(withSources).join('; ') || 'no script (style, layout, paint)'}`);
 }
 
-/** The long frames that overlap the longest stall, or that none did (then the main thread was
- *  not running a frame of this page: a document loading, a collection, the browser itself). */
+/** The long frames that overlap the longest stall and how much of it they fill, or that none
+ *  did (then the main thread was not running a long frame of this page: short tasks, a document
+ *  loading, a collection, the browser itself). */
 function framesDuring(run: Run): string {
   const from = run.stallAt - run.stall - 50;
   const during = run.frames.filter((f) => f.at < run.stallAt && f.at + f.ms > from);
-  if (during.length === 0) return 'no long frame of 100 ms or more overlapped it';
-  return `overlapping it: ${during.map((f) => `${f.ms.toFixed(0)} ms frame (${f.scripts.slice(0, 2).map(withSources).join('; ') || 'no script'})`).join(', ')}`;
+  if (during.length === 0) return 'no long frame (50 ms or more) overlapped it';
+  const filled = during.reduce((n, f) => n + Math.min(run.stallAt, f.at + f.ms) - Math.max(from, f.at), 0);
+  const worst = [...during].sort((a, b) => b.ms - a.ms).slice(0, 3);
+  return `${during.length} long frames overlapped it, filling ${filled.toFixed(0)} ms of its ${(run.stall + 50).toFixed(0)}; the longest: ${worst.map((f) => `${f.ms.toFixed(0)} ms (${f.scripts.slice(0, 2).map(withSources).join('; ') || 'no script'})`).join(', ')}`;
 }
 
 /** A probe in every document of the page: every 50 ms it measures how late it runs and reports
@@ -106,14 +116,25 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
     }
   });
   await page.exposeFunction('__reportFrame', (f: LongFrame) => run.frames.push(f));
+  await page.exposeFunction('__reportUrgent', (ms: number) => {
+    if (ms > run.urgent) {
+      run.urgent = ms;
+      run.urgentAfter = run.log.at(-1) ?? 'the load';
+    }
+  });
+  await page.exposeFunction('__reportEvent', (ms: number, type: string) => {
+    if (ms > run.slowest) {
+      run.slowest = ms;
+      run.slowestWhat = `${type} in ${run.log.at(-1) ?? 'the load'}`;
+    }
+  });
   await context.addInitScript(() => {
-    // every frame over 100 ms, with its scripts (where Chromium has the Long Animation Frames API)
+    // every long frame (50 ms or more), with its scripts (where Chromium has the Long Animation Frames API)
     type Script = { duration: number; sourceURL: string; sourceFunctionName: string; sourceCharPosition: number; invoker: string };
     type Frame = PerformanceEntry & { scripts: Script[]; renderStart: number; styleAndLayoutStart: number; blockingDuration: number };
     if (PerformanceObserver.supportedEntryTypes.includes('long-animation-frame')) {
       new PerformanceObserver((list) => {
         for (const e of list.getEntries() as Frame[]) {
-          if (e.duration < 100) continue;
           const scripts = [...e.scripts]
             .sort((a, b) => b.duration - a.duration)
             // the function and its offset in the bundle: where a source map finds the code
@@ -146,9 +167,44 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
         worst = late;
         const at = performance.timeOrigin + now;
         const where = `${location.search.slice(0, 60)}, ${(now / 1000).toFixed(1)} s after its load`;
+        // a mark in a trace (RANDOM_USE_TRACE) where the stall ended
+        performance.mark(`stall ${late.toFixed(0)}`);
         (window as unknown as { __reportStall?: (ms: number, at: number, w: string) => void }).__reportStall?.(late, at, where);
       }
     }, 50);
+  });
+  // what a person's input meets: Chromium runs input before timers and worker messages, so a
+  // timer late behind many short tasks is not yet a page that cannot answer. A delayed task of
+  // input's priority ('user-blocking') says how late after its 50 ms it ran; and every
+  // interaction's latency (Event Timing, as INP counts it)
+  await context.addInitScript(() => {
+    type Report = (ms: number, type?: string) => void;
+    const w = window as unknown as {
+      __reportUrgent?: Report;
+      __reportEvent?: Report;
+      scheduler?: { postTask(f: () => void, o: { priority: string; delay: number }): Promise<void> };
+    };
+    let worst = 0;
+    const loop = () => {
+      const due = performance.now() + 50;
+      void w.scheduler?.postTask(
+        () => {
+          const waited = performance.now() - due;
+          if (waited > worst && document.visibilityState === 'visible') {
+            worst = waited;
+            w.__reportUrgent?.(waited);
+          }
+          loop();
+        },
+        { priority: 'user-blocking', delay: 50 },
+      );
+    };
+    if (w.scheduler) loop();
+    if (PerformanceObserver.supportedEntryTypes.includes('event')) {
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries() as (PerformanceEntry & { interactionId?: number })[]) if (e.interactionId) w.__reportEvent?.(e.duration, e.name);
+      }).observe({ type: 'event', buffered: true, durationThreshold: 16 } as PerformanceObserverInit);
+    }
   });
 }
 
@@ -222,7 +278,11 @@ async function act(page: Page, rnd: () => number, touch: boolean, run: Run): Pro
       if (els.length === 0) return;
       const el = pick(els);
       const values = await el.evaluate((s: HTMLSelectElement) => [...s.options].map((o) => o.value));
-      await el.selectOption(pick(values), { timeout: 2000 }).catch(() => {});
+      const value = pick(values);
+      // the log names the select and its new value (a stall or an error after it says what changed)
+      const name = await el.evaluate((s: HTMLSelectElement) => s.id || s.getAttribute('aria-label') || s.name || '?');
+      run.log[run.log.length - 1] = `select ${name} = ${value}`;
+      await el.selectOption(value, { timeout: 2000 }).catch(() => {});
       return;
     }
     case 'text': {
@@ -254,8 +314,25 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   // no action of a person waits long for an element: a locator that does not resolve gives up
   context.setDefaultTimeout(5_000);
   const page = await context.newPage();
-  const run: Run = { actions: 0, stall: 0, stallAfter: '', stallAt: 0, stallIn: '', errors: [], log: [], began: [], frames: [] };
-  page.on('pageerror', (e) => run.errors.push(`page error: ${e.message}`));
+  const run: Run = {
+    actions: 0,
+    stall: 0,
+    stallAfter: '',
+    stallAt: 0,
+    stallIn: '',
+    urgent: 0,
+    urgentAfter: '',
+    slowest: 0,
+    slowestWhat: '',
+    errors: [],
+    log: [],
+    began: [],
+    frames: [],
+  };
+  // a page error with the top of its stack (the test build's bundle offsets: tests/e2e/source-of.ts)
+  page.on('pageerror', (e) =>
+    run.errors.push(`page error: ${e.message} ${(e.stack ?? '').split('\n').slice(1, 4).join(' ').trim()} (in ${new URL(page.url()).search})`),
+  );
   page.on('console', (m) => {
     if (m.type() === 'error') run.errors.push(`console: ${m.text()}`);
   });
@@ -264,6 +341,11 @@ async function randomUse(options: { width: number; height: number; touch: boolea
     if (p !== page) void p.close();
   });
   await probe(context, page, run);
+  // RANDOM_USE_TRACE=file.json: a Chromium trace of the whole run, to find what a stall was
+  // (diagnosis only; RANDOM_USE_TRACE_CATEGORIES overrides the categories)
+  const trace = process.env.RANDOM_USE_TRACE;
+  const categories = (process.env.RANDOM_USE_TRACE_CATEGORIES ?? 'toplevel,devtools.timeline,blink.user_timing,v8').split(',');
+  if (trace) await env.browser.startTracing(page, { path: trace, categories });
   await page.goto(`${env.url}?v=1&res=64`);
   await waitIdle(page, 120_000);
   const rnd = generator(seed);
@@ -288,6 +370,7 @@ async function randomUse(options: { width: number; height: number; touch: boolea
   }
   await page.keyboard.press('Escape');
   await waitIdle(page, 180_000);
+  if (trace) await env.browser.stopTracing();
   const decoded = decodeUrl(new URL(page.url()).search);
   for (const m of decoded.messages) run.errors.push(`the link: ${m.message}`);
   await context.close();
@@ -305,6 +388,9 @@ describe('random use', () => {
         const run = await randomUse(options, SEED);
         console.log(
           `random use, ${name}, seed ${SEED}: ${run.actions} actions, longest stall ${run.stall.toFixed(0)} ms (in: ${run.stallAfter}; document ${run.stallIn}); ${framesDuring(run)}`,
+        );
+        console.log(
+          `random use, ${name}, seed ${SEED}: an input-priority task waited at most ${run.urgent.toFixed(0)} ms (in: ${run.urgentAfter}); the slowest interaction ${run.slowest.toFixed(0)} ms (${run.slowestWhat})`,
         );
         for (const f of worstFrames(run)) console.log(`random use, ${name}, seed ${SEED}, long frame: ${f}`);
         expect(run.errors, `seed ${SEED} (replay: RANDOM_USE_SEED=${SEED} RANDOM_USE_S=${SECONDS}); the last actions: ${run.log.slice(-12).join(' ')}`).toEqual(

@@ -117,6 +117,45 @@ describe('the time series', () => {
     await page.close();
   });
 
+  it('zoomed within its zoom again and again, stops at a window of four samples, its axis still labelled', async () => {
+    const page = await open(FIG5_RIGHT);
+    const seen = watch(page);
+    // each drag keeps 2 % of the window: eight of them would leave 5e-12 of T
+    for (let i = 0; i < 8; i++) {
+      const p = await at(page, 'torque', 0.49);
+      const q = await at(page, 'torque', 0.51);
+      await page.mouse.move(p.x, p.y);
+      await page.mouse.down();
+      await page.mouse.move(q.x, q.y, { steps: 4 });
+      await page.mouse.up();
+      await waitIdle(page);
+    }
+    // the window stops at four samples' spacing: every panel still has labelled ticks inside it
+    for (const ticks of await xTicks(page)) {
+      expect(ticks.length).toBeGreaterThanOrEqual(2);
+      expect(ticks.every(Number.isFinite)).toBe(true);
+      const span = Math.max(...ticks) - Math.min(...ticks);
+      expect(span).toBeGreaterThan(1e-6);
+      expect(span).toBeLessThan(2);
+    }
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
+  it('draws all four panels at the ends of the doubles (m = 1e-300: a torque of 1e-300), their y labels in powers of ten', async () => {
+    const page = await open('?v=1&model=overdamped&m=1e-300&g=1&gr=1&R0=5&th0=pi/4&ph0=0&T=60&v0=1&map=0&play=0&portrait=0');
+    const seen = watch(page);
+    const yLabels = await page.$$eval('#series .series-plot', (plots) =>
+      plots.map((p) => [...p.querySelectorAll('.axis-y .tick text')].map((t) => t.textContent ?? '')),
+    );
+    expect(yLabels).toHaveLength(4);
+    for (const labels of yLabels) expect(labels.length).toBeGreaterThanOrEqual(2);
+    // the torque panel (the third): labels like 1e-290, not a row of zeros
+    expect(yLabels[2].some((l) => /e-/.test(l))).toBe(true);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+
   it('exports a panel as PNG and as SVG, with its title and legend', async () => {
     const page = await open(FIG5_RIGHT);
     await page.hover('.series-plot[data-panel=radial]');

@@ -5,7 +5,8 @@
 // waits until every view is complete, then builds and downloads the zip.
 
 import { startAllDeferred } from './deferral';
-import { strToU8, zipSync } from 'fflate';
+import { strToU8, type Zippable } from 'fflate';
+import { createZipWorker } from './workers';
 import { COMPARISONS, PRESETS } from '../state/presets';
 import { keysOf, type State } from '../state/schema';
 import type { Store } from '../state/store';
@@ -121,8 +122,19 @@ export async function bundleZip(c: FigureContents, link: string, engine: string)
   }
   const folder = `rototaxis-${name}`;
   const tree = Object.fromEntries(Object.entries(files).map(([f, data]) => [`${folder}/${f}`, data]));
-  // a fixed date: the same inputs give the same zip
-  return { zip: zipSync(tree, { level: 6, mtime: new Date('2020-05-01T00:00:00Z') }), files: Object.keys(files) };
+  // a fixed date: the same inputs give the same zip (compressed in a worker: web/src/worker/zip.worker.ts)
+  return { zip: await zipped(tree, Date.parse('2020-05-01T00:00:00Z')), files: Object.keys(files) };
+}
+
+/** fflate's zipSync in a worker of its own, so that the main thread does not compress. */
+function zipped(tree: Zippable, mtime: number): Promise<Uint8Array> {
+  const worker = createZipWorker();
+  return new Promise<Uint8Array>((resolve, reject) => {
+    worker.onmessage = (e: MessageEvent<{ zip?: Uint8Array; error?: string }>) =>
+      e.data.zip ? resolve(e.data.zip) : reject(new Error(e.data.error ?? 'the zip worker failed'));
+    worker.onerror = (e) => reject(new Error(`the zip worker failed: ${e.message}`));
+    worker.postMessage({ tree, mtime });
+  }).finally(() => worker.terminate());
 }
 
 /** The bundle buttons in the gallery and what they do. */

@@ -6,6 +6,7 @@
 import EngineWorker from '../worker/engine.worker.ts?worker&inline';
 import FitWorker from '../worker/fit.worker.ts?worker&inline';
 import TileWorker from '../worker/tile.worker.ts?worker&inline';
+import ZipWorker from '../worker/zip.worker.ts?worker&inline';
 import { scalarGz, simdGz } from 'virtual:core-wasm-gz';
 
 import { CORE_WASM_MESSAGE, type CoreWasmMessage } from '../shared/core-wasm';
@@ -37,4 +38,8 @@ export function createTileWorker(kernel: KernelChoice): Worker {
 
 export function createFitWorker(kernel: KernelChoice): Worker {
   return withCore(new FitWorker({ name: workerName('fit', kernel) }));
+}
+
+export function createZipWorker(): Worker {
+  return new ZipWorker({ name: 'zip' });
 }

@@ -14,3 +14,8 @@ export function createTileWorker(kernel: KernelChoice): Worker {
 export function createFitWorker(kernel: KernelChoice): Worker {
   return new Worker(new URL('../worker/fit.worker.ts', import.meta.url), { type: 'module', name: workerName('fit', kernel) });
 }
+
+/** A figure bundle's zip (no WASM): one per bundle, ended when it has answered. */
+export function createZipWorker(): Worker {
+  return new Worker(new URL('../worker/zip.worker.ts', import.meta.url), { type: 'module', name: 'zip' });
+}

@@ -71,6 +71,9 @@ const HIT_RADIUS = 22;
 
 /** Segments per stroke of the path. */
 const STROKE_PIECE = 256;
+/** What a software rasteriser (Chromium without a GPU) takes per segment of a stroked path:
+ *  30,000 segments of a rosette took 220–265 ms on a 1200² canvas, 1–7 ms to record (2026-12) */
+const RASTER_MS_PER_SEGMENT = 0.008;
 
 /** What the canvas and the legend take from the style sheet, read once per look (below). */
 interface FrameLook {
@@ -154,6 +157,7 @@ export class FrameView {
   private pastUpto = -1;
   private pastDecimation = 1;
   private lastLength = 0;
+  private lastBuffer: TrajectoryBuffer | null = null;
   /** while samples stream in, the whole path is redrawn at most this often (adaptive) */
   private streaming = false;
   private nextPathAt = 0;
@@ -290,11 +294,20 @@ export class FrameView {
     this.geometry = geometry;
     this.initial = initial;
     this.streaming = streaming;
-    // a new run or a thinned buffer: the trail's indices changed
-    if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) {
+    // a thinned buffer (every other sample dropped, the kept ones at half their index) holds the
+    // same curve: what is drawn stays, and its indices follow. Redrawing it instead rasterised
+    // tens of thousands of segments in the next frame's commit, twice per view, each time a long
+    // run filled the buffer (300–750 ms stalls of the main thread under random use)
+    const thinned = buffer.decimation / this.pastDecimation;
+    if (buffer === this.lastBuffer && thinned > 1 && Number.isInteger(thinned) && buffer.length >= Math.floor(this.lastLength / thinned)) {
+      this.pathDrawn = Math.floor(this.pathDrawn / thinned);
+      if (this.pastUpto > 0) this.pastUpto = Math.floor(this.pastUpto / thinned);
+    } else if (buffer.length < this.lastLength || buffer.decimation !== this.pastDecimation) {
+      // a new run: the trail's indices changed
       this.pastUpto = -1;
       this.pathFull = true;
     }
+    this.lastBuffer = buffer;
     this.lastLength = buffer.length;
     this.pastDecimation = buffer.decimation;
     // B's path fits the view too
@@ -692,6 +705,7 @@ export class FrameView {
     const base = look.pathWidth;
     const now = performance.now();
     let rebuilt = false;
+    let segments = 0;
     if (this.pathDirty && this.streaming && now < this.nextPathAt) {
       // tens of thousands of segments cost a software rasteriser a lot: while samples stream
       // in, redraw the whole path only after four times the last redraw took
@@ -715,6 +729,7 @@ export class FrameView {
       const c = this.pathCache.getContext('2d');
       if (c && n >= 2 && n - 1 > this.pathDrawn) {
         c.setTransform(dpr, 0, 0, dpr, 0, 0);
+        segments = n - 1 - this.pathDrawn;
         this.stroke(c, this.pathDrawn, n - 1, look.future, base * 0.75);
         this.pathDrawn = n - 1;
       }
@@ -736,8 +751,9 @@ export class FrameView {
       this.drawTrack(ctx, dpr);
       return;
     }
-    // the first stroke of a new path rasterises it: that is the cost to space out
-    if (rebuilt) this.nextPathAt = performance.now() + 4 * (performance.now() - now);
+    // the strokes are recorded here and rasterised in the frame's commit, after this returns:
+    // the cost to space out is the larger of the recording and the raster's estimate
+    if (rebuilt) this.nextPathAt = performance.now() + 4 * Math.max(performance.now() - now, segments * RASTER_MS_PER_SEGMENT);
     const past = this.pastCache.getContext('2d');
     if (past && (upto < this.pastUpto || this.pastUpto < 0 || upto <= 0)) {
       if (this.pastUpto !== 0) clear(this.pastCache);

@@ -12,6 +12,11 @@ import { CONFINED, ESCAPED, FAILED, OUTCOMES, UNKNOWN, type MapInputs, type Rect
 /** The paper's two colours and a third for failed cells (RGB), as the core defines them. */
 export const COLOURS: Record<number, readonly [number, number, number]> = Object.fromEntries(OUTCOMES.map((o) => [o.code, o.rgb]));
 const UNKNOWN_RGB: [number, number, number] = [236, 238, 241];
+/** While a map fills in, its new pixels and its progress line reach the screen at most this
+ *  often (a whole level at once): a tile arrives every few milliseconds, and every frame that
+ *  changes the page costs its paint and commit, which the two cores then do not give the tile
+ *  workers. */
+const PAINT_EVERY_MS = 100;
 
 export interface PhaseMapOptions {
   title: string;
@@ -260,6 +265,9 @@ export class PhaseMapView implements MapSink {
     // one 32-bit fill (little-endian RGBA), not a loop of small arrays: this runs on every change
     new Uint32Array(this.image.data.buffer).fill((255 << 24) | (UNKNOWN_RGB[2] << 16) | (UNKNOWN_RGB[1] << 8) | UNKNOWN_RGB[0]);
     ctx.putImageData(this.image, 0, 0);
+    clearTimeout(this.flushTimer);
+    this.flushTimer = undefined;
+    this.dirty = null;
     this.svg.select('.walls').attr('d', null);
     this.step = undefined;
     this.integration.textContent = '';
@@ -316,15 +324,33 @@ export class PhaseMapView implements MapSink {
         data[pi + 2] = rgb[2];
       }
     }
-    const ctx = this.canvas.getContext('2d')!;
-    ctx.putImageData(this.image, 0, 0, x0, this.res - y1, x1 - x0, y1 - y0);
+    this.dirty = this.dirty
+      ? { x0: Math.min(this.dirty.x0, x0), x1: Math.max(this.dirty.x1, x1), y0: Math.min(this.dirty.y0, y0), y1: Math.max(this.dirty.y1, y1) }
+      : { x0, x1, y0, y1 };
     this.paints.push({ gen: this.gen, m: this.inputs?.params.m ?? NaN, level: level.index });
     if (grid.known === grid.res * grid.res) {
       // a whole picture on screen, at this level's resolution (the bench times Fig. 4's seven)
+      this.flush();
       this.root.dataset.whole = String(level.res);
       this.drawWalls();
+    } else if (this.flushTimer === undefined) {
+      this.flushTimer = setTimeout(() => this.flush(), PAINT_EVERY_MS);
     }
   }
+
+  /** The pixels written since the last flush, onto the canvas in one put. */
+  private flush(): void {
+    clearTimeout(this.flushTimer);
+    this.flushTimer = undefined;
+    const d = this.dirty;
+    if (!d || !this.image) return;
+    this.dirty = null;
+    this.canvas.getContext('2d')!.putImageData(this.image, 0, 0, d.x0, this.res - d.y1, d.x1 - d.x0, d.y1 - d.y0);
+  }
+
+  /** the part of the image written but not yet put on the canvas, in full-resolution pixels */
+  private dirty: { x0: number; x1: number; y0: number; y1: number } | null = null;
+  private flushTimer: ReturnType<typeof setTimeout> | undefined;
 
   /** Is pixel (fx, fy) of the full resolution known in a level finer than `index`? */
   private finerKnown(index: number, fx: number, fy: number): boolean {
@@ -344,18 +370,19 @@ export class PhaseMapView implements MapSink {
     this.writeProgress();
   }
 
-  /** The progress line follows at most once per frame: a tile arrives every few milliseconds. */
+  /** The progress line follows with the pixels (PAINT_EVERY_MS): a tile arrives every few
+   *  milliseconds. */
   progress(done: number, total: number, cellsPerSecond: number): void {
     this.lastProgress = [done, total, cellsPerSecond];
-    if (this.progressFrame) return;
-    this.progressFrame = requestAnimationFrame(() => this.writeProgress());
+    if (this.progressTimer !== undefined) return;
+    this.progressTimer = setTimeout(() => this.writeProgress(), PAINT_EVERY_MS);
   }
 
-  private progressFrame = 0;
+  private progressTimer: ReturnType<typeof setTimeout> | undefined;
 
   private writeProgress(): void {
-    if (this.progressFrame) cancelAnimationFrame(this.progressFrame);
-    this.progressFrame = 0;
+    clearTimeout(this.progressTimer);
+    this.progressTimer = undefined;
     const [done, total, cellsPerSecond] = this.lastProgress;
     const rate = cellsPerSecond > 0 ? ` · ${grouped(Math.round(cellsPerSecond))} cells/s` : '';
     this.progressText.textContent = `tiles ${done} / ${total}${rate}${this.mode ? ` · ${this.mode}` : ''}`;
@@ -399,6 +426,7 @@ export class PhaseMapView implements MapSink {
   }
 
   complete(): void {
+    this.flush();
     this.writeProgress();
     this.root.dataset.state = 'idle';
     const full = this.grids[this.grids.length - 1];

@@ -7,10 +7,54 @@ export type PlotlyLib = typeof PlotlyType;
 
 let plotly: Promise<PlotlyLib> | null = null;
 
-/** Plotly, once; its module's evaluation (about 100 ms) is a task of its own, apart from the
- *  first plot's. */
+/** The next task (a timer: input and the frames in between). */
+const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+/**
+ * A small plot off the screen with what Fig. 6 uses (markers, three y axes, a shape, an
+ * annotation, a legend), then gone: a first plot compiles most of Plotly's drawing code, and
+ * the real first plot took 155–193 ms in one task (measured under random use). Apart, each is
+ * about half of that.
+ */
+async function warmUp(Plotly: PlotlyLib): Promise<void> {
+  const div = document.createElement('div');
+  div.setAttribute('aria-hidden', 'true');
+  div.style.cssText = 'position:absolute;left:-10000px;top:0;width:240px;height:180px;';
+  document.body.appendChild(div);
+  try {
+    await Plotly.newPlot(
+      div,
+      [
+        { x: [0, 1], y: [0, 1], mode: 'lines+markers', yaxis: 'y' },
+        { x: [0, 1], y: [1, 0], mode: 'lines', line: { dash: 'dot' }, yaxis: 'y2' },
+      ],
+      {
+        width: 240,
+        height: 180,
+        xaxis: { title: { text: 'm' } },
+        yaxis: { domain: [0.5, 1] },
+        yaxis2: { domain: [0, 0.45], zeroline: true },
+        shapes: [{ type: 'line', x0: 0.5, x1: 0.5, y0: 0, y1: 1, yref: 'paper' }],
+        annotations: [{ x: 0.5, y: 1, yref: 'paper', text: 'm*', showarrow: false }],
+        legend: { orientation: 'h' },
+      },
+      { displaylogo: false, staticPlot: true },
+    );
+  } finally {
+    Plotly.purge(div);
+    div.remove();
+  }
+}
+
+/** Plotly, once: its module's evaluation (about 100–160 ms), the warm-up plot and the first
+ *  real plot are each a task of their own. */
 export function loadPlotly(): Promise<PlotlyLib> {
-  plotly ??= import('plotly.js-basic-dist-min').then((m) => new Promise<PlotlyLib>((resolve) => setTimeout(() => resolve(m.default), 0)));
+  plotly ??= import('plotly.js-basic-dist-min').then(async (m) => {
+    await nextTask();
+    await warmUp(m.default).catch(() => {});
+    await nextTask();
+    return m.default;
+  });
   return plotly;
 }
 

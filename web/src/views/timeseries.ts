@@ -8,6 +8,10 @@ import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { SeriesPanel } from '../state/scenes';
 
+/** The y axis's widest and narrowest extent (panelLayout): within both ends of the doubles. */
+const Y_LIMIT = 1e300;
+const Y_SPAN_MIN = 1e-290;
+
 interface Trace {
   series: SeriesName;
   name: string;
@@ -257,6 +261,11 @@ function panelLayout(p: Panel, lines: Line[], [t0, t1]: readonly [number, number
   });
   if (!(lo <= hi)) [lo, hi] = [-1, 1];
   if (lo === hi) [lo, hi] = [lo - (Math.abs(lo) || 1) * 0.1, hi + (Math.abs(hi) || 1) * 0.1];
+  // d3 steps its ticks in powers of ten, which stop at the ends of the doubles: a span of
+  // subnormal numbers (m = 1e-300 gives torques near 1e-310) or one past 1e308 asked it for an
+  // array of no length, and the panels after this one were never drawn
+  [lo, hi] = [Math.max(lo, -Y_LIMIT), Math.min(hi, Y_LIMIT)];
+  if (hi - lo < Y_SPAN_MIN) [lo, hi] = [(lo + hi) / 2 - Y_SPAN_MIN, (lo + hi) / 2 + Y_SPAN_MIN];
   const yTicks = Math.max(2, Math.floor((h - top - bottom) / (font * 1.9)));
   const y = d3
     .scaleLinear()
@@ -267,7 +276,10 @@ function panelLayout(p: Panel, lines: Line[], [t0, t1]: readonly [number, number
   let yValues = y.ticks(yTicks);
   while (yValues.length > 2 && (yValues.length - 1) * font * 1.3 > h - top - bottom) yValues = yValues.filter((_, i) => i % 2 === 0);
   // the left margin holds the widest y label and the y title beside it, apart
-  const yFormat = y.tickFormat(yTicks);
+  // ticks far from 1 (a torque of 1e-300, a speed past 1e7) in powers of ten, not in dozens of digits
+  const [d0, d1] = y.domain();
+  const far = Math.max(Math.abs(d0), Math.abs(d1)) >= 1e7 || d1 - d0 < 1e-4;
+  const yFormat = y.tickFormat(yTicks, far ? '~e' : undefined);
   const labels = Math.max(...yValues.map((v) => textWidth(yFormat(v), font, type.family)), font);
   // the right margin holds half the last x label, which is centred on its tick
   const x = d3.scaleLinear().domain([t0, t1]);
@@ -579,11 +591,23 @@ export class TimeSeriesView {
     tip.style.top = `${d.m.t + 4}px`;
   }
 
-  /** Zoom every panel to the time window (null: the whole run). */
+  /** Zoom every panel to the time window (null: the whole run), at least `narrowest` wide. */
   private zoom(window: [number, number] | null): void {
-    this.window = window;
+    this.window = window && this.narrowest(window);
     for (const tip of this.tips) tip.hidden = true;
     this.busyWhile(this.redraw());
+  }
+
+  /** A window at least four samples wide (and far wider than the rounding of its ends): drags
+   *  within drags narrowed it by a hundred each, until its ends were one rounding apart and the
+   *  axis asked d3 for more ticks than an array can hold. */
+  private narrowest([a, b]: [number, number]): [number, number] {
+    const t = this.buffer?.column('t');
+    const spacing = t && t.length > 1 ? (t[t.length - 1] - t[0]) / (t.length - 1) : this.tMax / 1000;
+    const min = Math.max(4 * spacing, 1e-9 * Math.max(1, Math.abs(a), Math.abs(b)));
+    if (b - a >= min) return [a, b];
+    const c = (a + b) / 2;
+    return [c - min / 2, c + min / 2];
   }
 
   /** Draw the four panels, one per frame after the next paint (what the person changed shows

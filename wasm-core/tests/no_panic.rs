@@ -24,6 +24,10 @@ fn any_f64() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// The most integration steps a tile of `tiles_complete_with_valid_codes` may take (a few seconds
+/// of the debug build).
+const MAX_TILE_STEPS: f64 = 4e6;
+
 /// Mostly valid parameters near the sliders' ranges, sometimes at or beyond their edges.
 fn params() -> impl Strategy<Value = Params> {
     (
@@ -97,6 +101,11 @@ proptest! {
         let method = if dp5 { MapMethod::Dopri5 } else { MapMethod::Rk4 };
         let s = ClassifySettings { model, t_end: t, cutoff, method, rtol: 1e-4, dt: Some(0.05), early: EarlyStop { escape: true, settle: true }, refine };
         let g = Grid { nx: 5, ny: 4, ..Grid::default() };
+        // valid parameters so stiff that the tile's 20 cells take more than MAX_TILE_STEPS steps
+        // (the core allows 1e9 a cell: an hour of this debug build, which one unseeded CI run
+        // drew) run the same code as the rest, only longer: left out, by RK4's count of steps
+        let rk4 = ClassifySettings { method: MapMethod::Rk4, ..s };
+        prop_assume!(rk4.validate_for(&p).is_err() || p.validate().is_err() || rk4.steps(&p).0 as f64 * 20.0 <= MAX_TILE_STEPS);
         match classify::compute_tile(&p, &g, &TileRect::whole(&g), &s) {
             Err(e) => prop_assert!(field_named(&e), "{e}"),
             Ok(tile) => {

@@ -128,8 +128,21 @@ describe('touch on a phone', () => {
   });
 });
 
-/** Boxes of what a person can tap, and of headings and legends, in the page. */
-function targets(page: Page) {
+/** Boxes of what a person can tap, and of headings and legends, in the page, once a person has
+ *  scrolled through it: a phone lays out a section below the first screen only when it comes
+ *  near the screen (content-visibility: auto), and until then its content is measured against
+ *  the height the section holds for it, which nobody sees. */
+async function targets(page: Page) {
+  await page.evaluate(async () => {
+    const frame = () => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    for (let y = 0; y < document.documentElement.scrollHeight; y += innerHeight / 2) {
+      scrollTo(0, y);
+      await frame();
+    }
+    scrollTo(0, 0);
+    await frame();
+  });
+  await waitIdle(page);
   return page.evaluate(() => {
     const shown = (e: Element) => {
       const r = e.getBoundingClientRect();

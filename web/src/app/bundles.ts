@@ -5,7 +5,7 @@
 // waits until every view is complete, then builds and downloads the zip.
 
 import { startAllDeferred } from './deferral';
-import { strToU8, type Zippable } from 'fflate';
+import type { Zippable } from 'fflate';
 import { createZipWorker } from './workers';
 import { COMPARISONS, PRESETS } from '../state/presets';
 import { keysOf, type State } from '../state/schema';
@@ -17,6 +17,11 @@ import { BUNDLED_FIGURES, BundleError, type BundleSources, type FigureContents, 
 import { CITATION } from './export';
 import { isLocal, LOCAL_NOTE } from './links';
 import { jsonCommand, SHARDS, shardedCommand } from './bundle/commands';
+
+/** A text file's bytes (fflate's strToU8 is the same UTF-8; importing it would evaluate fflate's
+ *  tables in the page's first task, where the zip itself runs in a worker). */
+const encoder = new TextEncoder();
+const utf8 = (text: string): Uint8Array => encoder.encode(text);
 
 /** The link each figure's bundle is made from: its preset (Fig. 5: left against right). */
 function figureLink(figure: number): { query: string; view: string } {
@@ -111,14 +116,14 @@ export async function bundleZip(c: FigureContents, link: string, engine: string)
   const svg = sheetSvg(c.title, c.sheet.panels, c.sheet.columns, [...c.caption, `rototaxis-core ${engine} · ${CITATION}`]);
   const png = new Uint8Array(await (await sheetPng(svg, 2)).arrayBuffer());
   const files: Record<string, Uint8Array> = {
-    'README.txt': strToU8(bundleReadme(c, link, engine)),
-    'check.sh': strToU8(bundleCheck(c)),
-    [`${name}.svg`]: strToU8(svg),
+    'README.txt': utf8(bundleReadme(c, link, engine)),
+    'check.sh': utf8(bundleCheck(c)),
+    [`${name}.svg`]: utf8(svg),
     [`${name}.png`]: png,
   };
   for (const p of c.panels) {
-    files[`${p.file}.csv`] = strToU8(panelCsv(p));
-    files[`${p.file}.json`] = strToU8(panelJson(p));
+    files[`${p.file}.csv`] = utf8(panelCsv(p));
+    files[`${p.file}.json`] = utf8(panelJson(p));
   }
   const folder = `rototaxis-${name}`;
   const tree = Object.fromEntries(Object.entries(files).map(([f, data]) => [`${folder}/${f}`, data]));

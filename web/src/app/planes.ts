@@ -16,7 +16,7 @@ import { CONFINED, ESCAPED, type MapInputs, type PlaneSpec } from '../shared/til
 import type { State } from '../state/schema';
 import type { Store } from '../state/store';
 import { type CellStyle, PhaseMapView } from '../views/phasemap';
-import { PROBABILITY_STYLE, RAMP } from '../views/probability';
+import { PROBABILITY_STYLE, rampColour } from '../views/probability';
 import { mapInputs } from './phase';
 import { decodeComparison } from '../state/compare';
 
@@ -134,7 +134,7 @@ export class PlanesSection {
     const ramp = document.createElement('li');
     const bar = document.createElement('span');
     bar.className = 'probability-bar';
-    bar.style.background = `linear-gradient(to right, ${[0, 0.5, 1].map((p) => `rgb(${RAMP[Math.round(p * 255)].join(',')}) ${p * 100}%`).join(', ')})`;
+    bar.style.background = `linear-gradient(to right, ${[0, 0.5, 1].map((p) => `rgb(${rampColour(p).join(',')}) ${p * 100}%`).join(', ')})`;
     ramp.append('confined fraction 0 ', bar, ' 1');
     legend.appendChild(ramp);
     box.appendChild(legend);

@@ -8,10 +8,15 @@ import type { Preset } from './figures';
 
 export { keyName, PRESETS, presetChip, presetLink, type Preset } from './figures';
 
+/** Each preset's state, decoded once: the gallery sets some fifty links at load and again on a
+ *  change of the display fields. */
+const decoded = new Map<string, State>();
+
 /** The link of a preset from the current state: its physics and views, the current display
  *  fields (pres, theme, ui, embed, kernel), opening at its view. */
 export function presetHref(p: Pick<Preset, 'query' | 'view'>, current: State): string {
-  const target = decodeUrl(p.query).state;
+  const target = decoded.get(p.query) ?? decodeUrl(p.query).state;
+  decoded.set(p.query, target);
   const display: Partial<Record<keyof State, unknown>> = {};
   for (const k of keysOf('display')) display[k] = current[k];
   return `${encodeUrl({ ...target, ...display } as State)}#${p.view}`;

@@ -103,6 +103,23 @@ function lookKey(size: number): string {
   return [html.pres, html.theme, html.ui, size, viewportEpoch].join(' ');
 }
 
+/** One observer for both frames: a report measures every frame before any resizes, so that the
+ *  second frame's measure does not lay out again what the first one's resize just wrote (a
+ *  forced layout of 67 ms in a phone's load at Lighthouse's 4× slowdown, 2026-12). */
+const framesOf = new WeakMap<Element, FrameView>();
+let frameObserver: ResizeObserver | null = null;
+function observeFrame(frame: FrameView): void {
+  frameObserver ??= new ResizeObserver((entries) => {
+    const sized = entries.flatMap((e) => {
+      const f = framesOf.get(e.target);
+      return f ? [[f, f.measureSize()] as const] : [];
+    });
+    for (const [f, size] of sized) f.resize(size);
+  });
+  framesOf.set(frame.root, frame);
+  frameObserver.observe(frame.root);
+}
+
 /** A canvas layer of a frame (`.frame canvas` stacks them over one another). */
 function layer(): HTMLCanvasElement {
   const c = document.createElement('canvas');
@@ -166,7 +183,6 @@ export class FrameView {
    *  after a change of the DOM recalculates the page's style, and a slider move changes it */
   private look: FrameLook | null = null;
   private lookFor = '';
-  private lookHasLegend = false;
   /** a canvas repaint is due: the calls of one task (new data, the clock, B) paint once */
   private paintPending = false;
   private measure = document.createElement('canvas').getContext('2d');
@@ -230,13 +246,23 @@ export class FrameView {
     if (opts.onPlace) this.plot.append('circle').attr('class', 'hit hit-place').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
     if (opts.onAim) this.plot.append('circle').attr('class', 'hit hit-aim').attr('r', HIT_RADIUS).attr('aria-hidden', 'true');
     if (opts.onPlace || opts.onAim) this.enableDrag();
+    // a hidden legend label, there from the start: the look reads the legend's font from it in
+    // the observer's first report, where the layout is clean, not when the circles first come
+    this.plot.append('g').attr('class', 'legend-probe').attr('visibility', 'hidden').attr('aria-hidden', 'true').append('text');
     // the first size comes with the observer's first report, after the page's first layout: a
     // measure here would lay out the page while it is still being built
-    new ResizeObserver(() => this.resize()).observe(this.root);
+    observeFrame(this);
   }
 
-  private resize(): void {
+  /** The observer's first half: the size and the look read while the layout is clean (before
+   *  any frame of this report writes); the second half, `resize`, writes. */
+  measureSize(): number {
     const size = Math.floor(Math.min(this.root.clientWidth, this.root.clientHeight || this.root.clientWidth));
+    if (size > 0) this.currentLook(size);
+    return size;
+  }
+
+  resize(size = this.measureSize()): void {
     const m = margin();
     if (size <= 0 || (size === this.size && m === this.margin)) return;
     this.size = size;
@@ -345,7 +371,6 @@ export class FrameView {
     enter.append('line');
     enter.append('text');
     sel.exit().remove();
-    if (!enter.empty() && !this.lookHasLegend) this.lookFor = '';
     this.overlayVersion++;
     this.drawOverlays();
   }
@@ -572,12 +597,12 @@ export class FrameView {
     return [b.column('x_rot')[i], b.column('y_rot')[i], b.column('phi')[i] - this.geometry.omega * t];
   }
 
-  private currentLook(): FrameLook {
-    const key = lookKey(this.size);
+  private currentLook(size = this.size): FrameLook {
+    const key = lookKey(size);
     if (this.look && key === this.lookFor) return this.look;
     const style = getComputedStyle(this.root);
     const css = (name: string, fallback: string) => style.getPropertyValue(name).trim() || fallback;
-    const legend = this.plot.select<SVGTextElement>('.overlays text').node() ?? this.svg.select<SVGTextElement>('.frame-title').node();
+    const legend = this.plot.select<SVGTextElement>('.legend-probe text').node();
     const font = legend ? getComputedStyle(legend) : style;
     const exports = this.root.querySelector<HTMLElement>('.figure-exports');
     this.look = {
@@ -587,13 +612,12 @@ export class FrameView {
       comparison: css('--comparison', '#9b2d9b'),
       cloud: css('--cloud', 'rgba(208, 49, 45, 0.55)'),
       legendFont: `${font.fontStyle} ${font.fontWeight} ${font.fontSize} ${font.fontFamily}`,
-      titleEnd: (this.svg.select<SVGTextElement>('.frame-title').node()?.getBBox?.().width ?? 0) + this.margin.left,
+      // the margins of the current mode: the observer reads the look before `resize` sets them
+      titleEnd: (this.svg.select<SVGTextElement>('.frame-title').node()?.getBBox?.().width ?? 0) + margin().left,
       exportsWidth: exports && exports.offsetWidth > 0 ? exports.offsetWidth : 0,
     };
-    // the buttons are added after the frame; the legend's font is known once a label exists
-    // (setOverlays reads the look again then)
+    // the buttons are added after the frame
     this.lookFor = exports ? key : '';
-    this.lookHasLegend = legend?.closest('.overlays') != null;
     return this.look;
   }
 

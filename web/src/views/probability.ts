@@ -9,19 +9,24 @@ import { CONFINED, ESCAPED, FAILED } from '../shared/tiles';
 import { button } from './button';
 import { COLOURS, type CellStyle, PhaseMapView } from './phasemap';
 
-/** 0 … 1 in 256 steps, interpolated in CIELAB between the escaping and the confined colour. */
-export const RAMP: readonly (readonly [number, number, number])[] = (() => {
-  const [e, c] = [COLOURS[ESCAPED], COLOURS[CONFINED]];
-  const lab = d3.interpolateLab(d3.rgb(...e), d3.rgb(...c));
-  return Array.from({ length: 256 }, (_, i) => {
-    const { r, g, b } = d3.rgb(lab(i / 255));
-    return [Math.round(r), Math.round(g), Math.round(b)] as const;
-  });
-})();
+/** 0 … 1 in 256 steps, interpolated in CIELAB between the escaping and the confined colour;
+ *  built at its first use, not in the page's first task. */
+let ramp: readonly (readonly [number, number, number])[] | null = null;
+export function rampColour(p: number): readonly [number, number, number] {
+  ramp ??= (() => {
+    const [e, c] = [COLOURS[ESCAPED], COLOURS[CONFINED]];
+    const lab = d3.interpolateLab(d3.rgb(...e), d3.rgb(...c));
+    return Array.from({ length: 256 }, (_, i) => {
+      const { r, g, b } = d3.rgb(lab(i / 255));
+      return [Math.round(r), Math.round(g), Math.round(b)] as const;
+    });
+  })();
+  return ramp[Math.round(p * 255)];
+}
 const NONE = COLOURS[FAILED];
 
 export const PROBABILITY_STYLE: CellStyle = {
-  rgb: (_code, p) => (Number.isNaN(p) ? NONE : RAMP[Math.round(p * 255)]),
+  rgb: (_code, p) => (Number.isNaN(p) ? NONE : rampColour(p)),
   text: (_code, p) => (Number.isNaN(p) ? 'every realisation failed' : `P(confined) = ${p.toFixed(3)}`),
   summary: 'mean value',
 };
@@ -62,7 +67,7 @@ export class ProbabilityPanel {
     bar.className = 'probability-bar';
     bar.setAttribute('role', 'img');
     bar.setAttribute('aria-label', 'colour scale: yellow, escapes in every realisation (P = 0), to blue, confined in every one (P = 1)');
-    bar.style.background = `linear-gradient(to right, ${[0, 0.25, 0.5, 0.75, 1].map((p) => `rgb(${RAMP[Math.round(p * 255)].join(',')}) ${p * 100}%`).join(', ')})`;
+    bar.style.background = `linear-gradient(to right, ${[0, 0.25, 0.5, 0.75, 1].map((p) => `rgb(${rampColour(p).join(',')}) ${p * 100}%`).join(', ')})`;
     legend.append(text('P = 0'), bar, text('1'), text('┄ walls without noise', 'probability-walls'));
     const exports = document.createElement('div');
     exports.className = 'probability-exports';

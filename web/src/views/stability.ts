@@ -76,6 +76,10 @@ export class StabilityView {
   async draw(currentM: number): Promise<void> {
     if (!Number.isNaN(currentM)) this.currentM = currentM;
     const Plotly = await loadPlotly();
+    // a task of its own: the sweep's last message, or Plotly's evaluation, came just before, and
+    // a timer or an input that has waited through it runs first (a Fig. 6 page's load held the
+    // main thread 280–360 ms in one stretch: the evaluation, then this plot, 2026-12-25)
+    await new Promise<void>((resolve) => setTimeout(resolve, 0));
     const ms = this.rows.map((r) => r.m);
     const ratio = this.rows.map((r) => {
       const b = r.circles.find((c) => c.branch === 'B+')?.b;

@@ -211,6 +211,22 @@ describe('the phone layout', () => {
     }
   }
 
+  it('412 px: each section below the first screen holds at load the height it has once drawn', async () => {
+    // the placeholders of style.css (`--placeholder`, the heights measured at 412 px): a section
+    // that is laid out only when it comes near the screen must not grow or shrink then
+    const context = await phone(PHONES[1]);
+    const page = await open(context, '?v=1&play=0');
+    const heights = () =>
+      page.evaluate(() =>
+        Object.fromEntries(['theory', 'analysis', 'fit', 'gallery'].map((id) => [id, Math.round(document.getElementById(id)!.getBoundingClientRect().height)])),
+      );
+    const atLoad = await heights();
+    await targets(page);
+    const drawn = await heights();
+    for (const [id, h] of Object.entries(drawn)) expect(Math.abs(atLoad[id] - h), `#${id}: ${atLoad[id]} px at load, ${h} px drawn`).toBeLessThanOrEqual(4);
+    await context.close();
+  });
+
   it('the drawer holds every control: Controls opens it, Close and Esc shut it', async () => {
     const context = await phone(PHONES[0]);
     const page = await open(context, '?v=1&play=0');

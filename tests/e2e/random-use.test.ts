@@ -140,7 +140,8 @@ async function probe(context: BrowserContext, page: Page, run: Run): Promise<voi
             // the function and its offset in the bundle: where a source map finds the code
             .map(
               (s) =>
-                `${s.invoker || '?'} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]}${s.sourceFunctionName ? ` ${s.sourceFunctionName}` : ''}${s.sourceCharPosition >= 0 ? ` @${s.sourceCharPosition}` : ''})`,
+                // an invoker can be an image's whole data: URL (a figure's PNG export): its start names it
+                `${(s.invoker || '?').replace(/(data:[^,;"]{0,40})[^\]]*/, '$1…')} ${s.duration.toFixed(0)} ms (${(s.sourceURL.split('/').pop() ?? '').split('?')[0]}${s.sourceFunctionName ? ` ${s.sourceFunctionName}` : ''}${s.sourceCharPosition >= 0 ? ` @${s.sourceCharPosition}` : ''})`,
             );
           // the frame's rendering: style and layout, then the rest of the update (paint)
           const end = e.startTime + e.duration;

@@ -215,15 +215,23 @@ describe('the phone layout', () => {
     // the placeholders of style.css (`--placeholder`, the heights measured at 412 px): a section
     // that is laid out only when it comes near the screen must not grow or shrink then
     const context = await phone(PHONES[1]);
-    const page = await open(context, '?v=1&play=0');
-    const heights = () =>
-      page.evaluate(() =>
-        Object.fromEntries(['theory', 'analysis', 'fit', 'gallery'].map((id) => [id, Math.round(document.getElementById(id)!.getBoundingClientRect().height)])),
-      );
-    const atLoad = await heights();
-    await targets(page);
-    const drawn = await heights();
-    for (const [id, h] of Object.entries(drawn)) expect(Math.abs(atLoad[id] - h), `#${id}: ${atLoad[id]} px at load, ${h} px drawn`).toBeLessThanOrEqual(4);
+    // the default page, and one with the parameter planes (light settings: their layout does not
+    // depend on the resolution)
+    for (const query of ['?v=1&play=0', '?v=1&play=0&plane=1&plres=32&plfres=4&plic=8&mapT=60']) {
+      const page = await open(context, query);
+      const heights = () =>
+        page.evaluate(() =>
+          Object.fromEntries(
+            ['theory', 'planes', 'analysis', 'fit', 'gallery'].map((id) => [id, Math.round(document.getElementById(id)!.getBoundingClientRect().height)]),
+          ),
+        );
+      const atLoad = await heights();
+      await targets(page);
+      const drawn = await heights();
+      for (const [id, h] of Object.entries(drawn))
+        expect(Math.abs(atLoad[id] - h), `${query} #${id}: ${atLoad[id]} px at load, ${h} px drawn`).toBeLessThanOrEqual(4);
+      await page.close();
+    }
     await context.close();
   });
 

@@ -29,6 +29,7 @@ import { decodeUrl } from './state/url';
 import { Controls, QUICK } from './views/controls';
 import { Drawer, trackStrip } from './views/drawer';
 import { Messages } from './views/messages';
+import { nextTask } from './views/next-task';
 import { reflectShown } from './views/shown-class';
 
 declare const ENGINE_VERSION: string;
@@ -75,7 +76,6 @@ status.describe = (view) => {
 // controls and the trajectory first, then the maps, the planes, the analysis and the bundles,
 // then the start. Busy until the last has run.
 status.set('start', true);
-const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 const messages = new Messages($('messages'));
 // a drag, a slider or a key that wrote a value out of range: clamped or refused, and said so
 store.onAdjusted = (key, message) => messages.set(`adjusted-${String(key)}`, message);

@@ -15,8 +15,11 @@ const decoded = new Map<string, State>();
 /** The link of a preset from the current state: its physics and views, the current display
  *  fields (pres, theme, ui, embed, kernel), opening at its view. */
 export function presetHref(p: Pick<Preset, 'query' | 'view'>, current: State): string {
-  const target = decoded.get(p.query) ?? decodeUrl(p.query).state;
-  decoded.set(p.query, target);
+  let target = decoded.get(p.query);
+  if (!target) {
+    target = decodeUrl(p.query).state;
+    decoded.set(p.query, target);
+  }
   const display: Partial<Record<keyof State, unknown>> = {};
   for (const k of keysOf('display')) display[k] = current[k];
   return `${encodeUrl({ ...target, ...display } as State)}#${p.view}`;

@@ -2,13 +2,11 @@
 // one), for Fig. 6's stability plot only: it loads once, when that view first sweeps.
 
 import type PlotlyType from 'plotly.js-basic-dist-min';
+import { nextTask } from './next-task';
 
 export type PlotlyLib = typeof PlotlyType;
 
 let plotly: Promise<PlotlyLib> | null = null;
-
-/** The next task (a timer: input and the frames in between). */
-const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
 /**
  * A small plot off the screen with what Fig. 6 uses (markers, three y axes, a shape, an

@@ -3,6 +3,7 @@
 // circle branch, the transitions m* found by root finding, and the current m.
 
 import type PlotlyType from 'plotly.js-basic-dist-min';
+import { nextTask } from './next-task';
 import { loadPlotly, plotConfig } from './plotly';
 import type { StabilityRow, Transition } from '../shared/protocol';
 import { button } from './button';
@@ -79,7 +80,7 @@ export class StabilityView {
     // a task of its own: the sweep's last message, or Plotly's evaluation, came just before, and
     // a timer or an input that has waited through it runs first (a Fig. 6 page's load held the
     // main thread 280–360 ms in one stretch: the evaluation, then this plot, 2026-12-25)
-    await new Promise<void>((resolve) => setTimeout(resolve, 0));
+    await nextTask();
     const ms = this.rows.map((r) => r.m);
     const ratio = this.rows.map((r) => {
       const b = r.circles.find((c) => c.branch === 'B+')?.b;

@@ -570,7 +570,9 @@ fn the_adaptive_kernels_error_falls_with_its_tolerance() {
 #[test]
 fn the_certificates_stop_cells_at_their_checks_and_change_no_code() {
     // RK4 maps: the certificates are checked every CHECK_EVERY = 40 steps of a cell (or 8 times
-    // that far from every circle), so a cell stopped in a basin took a multiple of 40 steps
+    // that far from every circle), so a cell stopped in a basin took a multiple of 40 steps, and
+    // one stopped by the approach to it (approach.rs) that multiple and the approach's own steps,
+    // of up to one time unit each (fewer than the remaining RK4 steps)
     let p = Params { m: 0.2, gamma_r: 0.2, ..Params::default() };
     let b = limit_cycles::circles(&p).into_iter().find(|c| c.branch == Branch::BPlus).unwrap();
     let off = ClassifySettings { early: classify::EarlyStop::OFF, ..ClassifySettings::default() };
@@ -588,11 +590,7 @@ fn the_certificates_stop_cells_at_their_checks_and_change_no_code() {
         };
         let one = classify::compute_tile(&p, &g, &TileRect::whole(&g), &settle).unwrap();
         assert_eq!((one.codes[0], one.values[0]), (Outcome::Confined as u8, b.r0), "R = {r}");
-        assert!(
-            one.steps.is_multiple_of(40) && one.steps >= 40 && one.steps < n,
-            "R = {r}: stopped after {} steps of {n}",
-            one.steps
-        );
+        assert!(one.steps >= 40 && one.steps < n, "R = {r}: stopped after {} steps of {n}", one.steps);
     }
     // the escape certificate (opt-in): the same codes in fewer steps, an escaped cell's time
     // never before the crossing of the full run, and some of them stopped before it

@@ -373,7 +373,7 @@ fn accepted(
     if checking && lanes.countdown[l] == 0 {
         lanes.countdown[l] = cert.next_check_in(r2);
         let u = [x, y, lanes.y[VX][l], lanes.y[VY][l], lanes.y[W][l], lanes.y[C][l], lanes.y[S][l]];
-        return cert.certify(u, t, r2, settings).map(|r| CellResult { steps, ..r });
+        return cert.certify(u, t, r2, settings).map(|r| CellResult { steps: steps + r.steps, ..r });
     }
     None
 }

@@ -188,15 +188,27 @@ impl Basin {
     /// V(z − z*) for the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ); NaN at R = 0.
     #[inline]
     pub fn lyapunov_value(&self, u: [f64; 7]) -> f64 {
+        self.value(&self.deviation(u))
+    }
+
+    /// e = z − z* of the Cartesian state (x, y, vx, vy, φ̇, cos φ, sin φ), α − Δ wrapped to
+    /// (−π, π]; NaN at R = 0.
+    #[inline]
+    pub fn deviation(&self, u: [f64; 7]) -> [f64; 5] {
         let [x, y, vx, vy, w_phi, c, s] = u;
         let r2 = x * x + y * y;
         let r = r2.sqrt();
         let r_dot = (x * vx + y * vy) / r;
         let theta_dot = (x * vy - y * vx) / r2;
-        // α = θ − φ: cos α = (x c + y s)/R, sin α = (y c − x s)/R; α − Δ wrapped to (−π, π]
+        // α = θ − φ: cos α = (x c + y s)/R, sin α = (y c − x s)/R
         let (ca, sa) = ((x * c + y * s) / r, (y * c - x * s) / r);
         let d_alpha = libm::atan2(sa * self.cd - ca * self.sd, ca * self.cd + sa * self.sd);
-        let e = [r - self.circle.r0, r_dot, d_alpha, theta_dot - self.circle.omega0, w_phi - self.circle.omega0];
+        [r - self.circle.r0, r_dot, d_alpha, theta_dot - self.circle.omega0, w_phi - self.circle.omega0]
+    }
+
+    /// V(e) = eᵀ P e.
+    #[inline]
+    pub fn value(&self, e: &[f64; 5]) -> f64 {
         let mut v = 0.0;
         for (a, &ea) in e.iter().enumerate() {
             let mut row = 0.0;
@@ -206,6 +218,11 @@ impl Basin {
             v += ea * row;
         }
         v
+    }
+
+    /// (cos Δ, sin Δ) of the circle.
+    pub fn direction(&self) -> (f64, f64) {
+        (self.cd, self.sd)
     }
 
     /// Whether the state lies in Ω.

@@ -350,7 +350,7 @@ fn run_cells_generic(
             let result = match decide(k, n, h, r2_prev, r2[l], settings, valid) {
                 Some(r) => Some(r),
                 None if check_due => {
-                    cert.certify(u, k as f64 * h, r2[l], settings).map(|r| CellResult { steps: k, ..r })
+                    cert.certify(u, k as f64 * h, r2[l], settings).map(|r| CellResult { steps: k + r.steps, ..r })
                 }
                 None => None,
             };

@@ -20,6 +20,7 @@
 //! Lyapunov sublevel set of the reduced co-rotating system, with the nonlinear remainder bounded
 //! on it) converges to the circle and stays inside R0 + ρe < cut-off: it is confined at T.
 
+use super::approach::{self, Approach};
 use super::basin::Basin;
 use super::{CellResult, ClassifySettings, Outcome};
 use crate::limit_cycles;
@@ -109,6 +110,8 @@ impl EscapeRegion {
 #[derive(Debug, Clone)]
 pub struct Attractors {
     pub basins: Vec<Basin>,
+    /// per basin, the approach to it (approach.rs), where it fits inside the cut-off
+    pub approaches: Vec<Option<Approach>>,
 }
 
 impl Attractors {
@@ -126,8 +129,9 @@ impl Attractors {
             .filter_map(|s| Basin::new(p, &s.circle))
             // the basin must lie inside the cut-off: R ≤ R0 + ρe there
             .filter(|b| b.circle.r0 + b.radius < cutoff)
-            .collect();
-        Attractors { basins }
+            .collect::<Vec<_>>();
+        let approaches = basins.iter().map(|b| Approach::new(p, b, cutoff)).collect();
+        Attractors { basins, approaches }
     }
 
     /// Whether radius r is farther than FAR basin radii from every stable circle.
@@ -142,6 +146,27 @@ impl Attractors {
     #[inline]
     pub fn settled(&self, u: [f64; 7], r: f64) -> Option<&Basin> {
         self.basins.iter().find(|b| (r - b.circle.r0).abs() <= b.radius && b.contains(u))
+    }
+
+    /// A state near a basin (V ≤ approach::START · level, at radius r), at time t: carried on to
+    /// the basin or to T in the circle's coordinates (approach.rs); None if it is near none, or
+    /// leaves the region on the way. The result's steps are the approach's.
+    #[inline]
+    pub fn approached(&self, u: [f64; 7], r: f64, t: f64, t_end: f64) -> Option<CellResult> {
+        // |e_R| ≤ √(V/level) radius/√0.99: farther than that in R (and 10 % more), V > START · level
+        let near = 1.1 * (approach::START / 0.99).sqrt();
+        for (b, a) in self.basins.iter().zip(&self.approaches) {
+            let Some(a) = a else { continue };
+            if !((r - b.circle.r0).abs() <= near * b.radius) {
+                continue;
+            }
+            let e = b.deviation(u);
+            let v = b.value(&e);
+            if v <= approach::START * b.level {
+                return a.run(b, e, v, t, t_end);
+            }
+        }
+        None
     }
 }
 
@@ -158,7 +183,7 @@ impl Certificates {
             attractors: if early.settle {
                 Attractors::new(p, cutoff, t_end)
             } else {
-                Attractors { basins: Vec::new() }
+                Attractors { basins: Vec::new(), approaches: Vec::new() }
             },
         }
     }
@@ -199,12 +224,10 @@ impl Certificates {
         }
         // R(T) of a settled cell is its circle's R0 to within the basin's radius (for every later
         // time, rigorously): R0 is the value, a better estimate of R(T) than R now
-        self.attractors.settled(u, r).map(|b| CellResult {
-            outcome: Outcome::Confined,
-            value: b.circle.r0,
-            r_final: r,
-            steps: 0,
-        })
+        if let Some(b) = self.attractors.settled(u, r) {
+            return Some(CellResult { outcome: Outcome::Confined, value: b.circle.r0, r_final: r, steps: 0 });
+        }
+        self.attractors.approached(u, r, t, s.t_end)
     }
 }
 

@@ -8,12 +8,13 @@
 //! - `decide`: the rules that end a cell's run, shared by every path;
 //! - `cell`: one cell at a time (every model, method and noise);
 //! - `lanes`, `batch`, `adaptive`, `kernel`: the batched noise-free inertial kernels;
-//! - `early`, `basin`, `orbit`: the exact shortcuts; `refine`: the boundary refinement;
+//! - `early`, `basin`, `approach`, `orbit`: the shortcuts; `refine`: the boundary refinement;
 //! - `job`: a tile in chunks; `mosaic`, `realization`, `reference`: whole maps for the CLI.
 //!
 //! This file only declares and re-exports.
 
 mod adaptive;
+pub mod approach;
 pub mod basin;
 mod batch;
 mod cell;

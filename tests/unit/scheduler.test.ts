@@ -95,6 +95,31 @@ describe('Scheduler', () => {
     expect(s.pending('main')).toEqual({ queued: 0, running: 0, generations: [] });
   });
 
+  it('holds busy workers for an input until released, once per hold, and new tiles end the hold', () => {
+    const { s, workers, owner } = setup(2);
+    s.submit('main', 1, jobs('main', 1, 2, 1024), owner);
+    const sent = (w: FakeWorker) => w.sent.filter((m) => m.type === 'holdTiles' || m.type === 'releaseTiles').map((m) => m.type);
+    s.hold(200);
+    s.hold(200);
+    expect(workers.map(sent)).toEqual([['holdTiles'], ['holdTiles']]);
+    expect(workers[0].sent.find((m) => m.type === 'holdTiles')).toEqual({ type: 'holdTiles', ms: 200 });
+    s.release();
+    s.release();
+    expect(workers.map(sent)).toEqual([
+      ['holdTiles', 'releaseTiles'],
+      ['holdTiles', 'releaseTiles'],
+    ]);
+    // an input whose handler asks for tiles (a slider moved): they start at once
+    s.hold(200);
+    s.submit('main', 2, jobs('main', 2, 2, 1024), owner);
+    expect(sent(workers[0]).slice(-2)).toEqual(['holdTiles', 'releaseTiles']);
+    // idle workers are not told to hold
+    const idle = setup(2);
+    idle.s.submit('main', 1, jobs('main', 1, 1, 1024), idle.owner);
+    idle.s.hold(200);
+    expect(idle.workers.map(sent)).toEqual([['holdTiles'], []]);
+  });
+
   it('sends all 16 tiles of a coarse map at once, and full-resolution tiles four at a time', () => {
     const coarse = setup(2);
     coarse.s.submit('main', 1, jobs('main', 1, 16, 256), coarse.owner);

@@ -15,6 +15,7 @@ import { Lecture } from './app/lecture';
 import { SequenceSection } from './app/sequence';
 import { showWelcome } from './app/welcome';
 import { PhaseSection, tileScheduler } from './app/phase';
+import { inputFirst } from './app/input-priority';
 import { addFigureExports, exportMenu } from './app/snapshot';
 import { PlanesSection } from './app/planes';
 import { Status } from './app/status';
@@ -89,6 +90,7 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
 });
 // the tile workers: started here when the page opens on its maps (a figure's link), else with the first tiles
 const tiles = tileScheduler(store.get());
+inputFirst(tiles);
 new Controls($('controls'), store);
 await nextTask();
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer

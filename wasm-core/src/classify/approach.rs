@@ -5,9 +5,9 @@
 //! ## Why
 //! Near the circle the deviation e = z − z* of the reduced state z = (R, Ṙ, α, w, u) (basin.rs)
 //! decays like e^{Re λ* t}, |Re λ*| ≈ 0.1 on Fig. 4's maps, while the map's fixed step is held by
-//! the stiffest region any cell may reach (dt ≈ 0.07 there). From V = 1000·level to the basin's
-//! level a cell needs ln 1000 / (2 |Re λ*|) ≈ 27 time units, some 400 of those steps: about half
-//! of a confined cell's work. Here the linear part is solved exactly and the steps are of order 1.
+//! the stiffest region any cell may reach (dt ≈ 0.07 there). From V = 10⁴·level to the basin's
+//! level a cell needs ln 10⁴ / (2 |Re λ*|) ≈ 36 time units, some 500 of those steps: most of a
+//! confined cell's work. Here the linear part is solved exactly and the steps are of order 1.
 //!
 //! ## The scheme
 //! e′ = J e + N(e), N(e) = f(z* + e) − J e, with J the reduced Jacobian at the circle and f the
@@ -33,9 +33,11 @@ use super::{CellResult, Outcome};
 use crate::models::InertialCoeffs;
 use crate::params::Params;
 
-/// The approach starts at V ≤ START · level: |ẽ| ≤ 32 ρe in the certificate's scaled coordinates
-/// (|e_R| ≤ 0.3, 15 % of R0, at Fig. 4 d).
-pub const START: f64 = 1000.0;
+/// The approach starts at V ≤ START · level: |ẽ| ≤ 100 ρe in the certificate's scaled
+/// coordinates (|e_R| ≤ 0.95, half of R0, at Fig. 4 d). Not a linear regime: the step control
+/// keeps the accuracy, and the tests hold it to the converged solution from there. (At 1000 the
+/// map at m = 0.19 took 0.69 of the steps without the approach, at 10⁴ 0.61.)
+pub const START: f64 = 10000.0;
 /// The longest step in time units (1/ω), and the number of halvings of it the approach may take.
 pub const H: f64 = 1.0;
 pub const LEVELS: usize = 4;

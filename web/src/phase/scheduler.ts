@@ -150,7 +150,26 @@ export class Scheduler {
     }
     for (const job of jobs) this.queue.push({ job, priority: job.rank ?? priority, order: this.order++ });
     this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
+    // an input that asks for tiles wants them now: its hold ends
+    if (jobs.length > 0) this.release();
     this.dispatch();
+  }
+
+  private held = false;
+
+  /** Pause the workers between two chunks (within about a millisecond) for at most `ms`, until
+   *  `release` or new tiles: the main thread then has the cores for an input's handlers and
+   *  its frame. */
+  hold(ms: number): void {
+    if (this.held) return;
+    this.held = true;
+    for (const slot of this.slots) if (slot.jobs.length > 0) slot.worker.postMessage({ type: 'holdTiles', ms });
+  }
+
+  release(): void {
+    if (!this.held) return;
+    this.held = false;
+    for (const slot of this.slots) slot.worker.postMessage({ type: 'releaseTiles' });
   }
 
   /** Stop all of `owner`'s work. */

@@ -65,6 +65,11 @@ export interface Requests {
   tile: { id: number; job: TileJob };
   /** a tile worker: drop the queued and running tiles of `owner` older than `gen` */
   cancelTiles: { owner: string; gen: number };
+  /** a tile worker: pause between two chunks until `releaseTiles`, for at most `ms` (the main
+   *  thread is handling an input and drawing its frame: app/input-priority.ts) */
+  holdTiles: { ms: number };
+  /** a tile worker: go on */
+  releaseTiles: { reason?: never };
   /** the fit worker: fit the model to a track (wasm-core/src/fit, docs/fit.md) */
   fit: { id: number; csv: string; file: string; request: FitRequest };
 }

@@ -56,6 +56,27 @@ function yieldToInbox(): Promise<void> {
   });
 }
 
+/** A hold of the main thread's (`holdTiles`): the time it ends, and who waits for it. */
+let holdEnds = 0;
+let resumeHold: (() => void) | null = null;
+function release(): void {
+  holdEnds = 0;
+  resumeHold?.();
+  resumeHold = null;
+}
+/** Wait out a hold: until `releaseTiles`, or its time is up (a hold never outlives its `ms`). */
+function heldBack(): Promise<void> | null {
+  const left = holdEnds - performance.now();
+  if (!(left > 0)) return null;
+  return new Promise((resolve) => {
+    const timer = setTimeout(release, left);
+    resumeHold = () => {
+      clearTimeout(timer);
+      resolve();
+    };
+  });
+}
+
 /** A tile being computed: `run` takes about `budget` steps and says whether it is done;
  *  `result` is then what the tile holds (TileResult); `free` releases the core's memory. */
 interface TileCompute {
@@ -151,6 +172,8 @@ async function compute({ id, job }: Queued): Promise<void> {
     tile = start(job);
     while (!tile.run(CHUNK_STEPS)) {
       await yieldToInbox();
+      const hold = heldBack();
+      if (hold) await hold;
       betweenChunks();
       if (current.cancelled) {
         post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
@@ -182,13 +205,21 @@ self.onmessage = (e: MessageEvent<Request | { type: string }>) => {
     queue.push({ id: msg.id, job: msg.job });
     void ready.then(drain);
   } else if (msg.type === 'cancelTiles') {
-    if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
+    if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) {
+      running.cancelled = true;
+      // the input that cancelled it wants its new tiles now, not after the hold
+      release();
+    }
     for (let i = queue.length - 1; i >= 0; i--) {
       if (queue[i].job.owner === msg.owner && queue[i].job.gen < msg.gen) {
         const [{ id, job }] = queue.splice(i, 1);
         post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
       }
     }
+  } else if (msg.type === 'holdTiles') {
+    holdEnds = Math.max(holdEnds, performance.now() + msg.ms);
+  } else if (msg.type === 'releaseTiles') {
+    release();
   } else if (!testMessage(e.data)) {
     const id = 'id' in msg ? msg.id : -1;
     post({ type: 'error', id, code: 'internal', message: `a tile worker computes no ${msg.type}` });

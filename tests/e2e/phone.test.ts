@@ -61,37 +61,44 @@ describe('touch on a phone', () => {
       const cdp = await context.newCDPSession(page);
       const seen = watch(page);
       for (const sel of VIEWS) {
-        // the view in the middle of the screen, then a swipe up from its middle
-        await page
-          .locator(sel)
-          .first()
-          .evaluate((e) => e.scrollIntoView({ block: 'center', behavior: 'instant' }));
-        await settle(page);
-        const before = { y: await page.evaluate(() => window.scrollY), url: page.url() };
-        // from a point of the view that is on screen and not under the sticky strip (a view
-        // taller than the screen, or one the strip overlaps, is swiped where a person would)
-        const start = await page
-          .locator(sel)
-          .first()
-          .evaluate((e) => {
-            const b = e.getBoundingClientRect();
-            const strip = document.querySelector('.playbar')?.getBoundingClientRect();
-            const top = Math.max(b.top, strip && getComputedStyle(document.querySelector('.playbar')!).position === 'sticky' ? strip.bottom : 0);
-            const bottom = Math.min(b.bottom, innerHeight);
-            // the first point of a few on the view that nothing lies over (a notice or the strip
-            // can still be settling over the one picked first)
-            let covered = '';
-            for (const fy of [0.6, 0.75, 0.45, 0.9, 0.3]) {
-              for (const fx of [0.3, 0.6]) {
-                const x = b.left + b.width * fx;
-                const y = top + (bottom - top) * fy;
-                const hit = document.elementFromPoint(x, y);
-                if (hit !== null && e.contains(hit)) return { x, y, inside: true, covered };
-                covered ||= hit ? `${hit.tagName.toLowerCase()}.${hit.className}` : 'nothing';
+        // the view in the middle of the screen, then a swipe up from its middle; from a point of
+        // the view that is on screen and not under the sticky strip (a view taller than the
+        // screen, or one the strip overlaps, is swiped where a person would). A section above
+        // that is laid out late can still move the view after the scroll (under load in CI it
+        // went under the strip): then it is brought back, as a person would scroll to it again.
+        const pick = () =>
+          page
+            .locator(sel)
+            .first()
+            .evaluate((e) => {
+              const b = e.getBoundingClientRect();
+              const strip = document.querySelector('.playbar')?.getBoundingClientRect();
+              const top = Math.max(b.top, strip && getComputedStyle(document.querySelector('.playbar')!).position === 'sticky' ? strip.bottom : 0);
+              const bottom = Math.min(b.bottom, innerHeight);
+              // the first point of a few on the view that nothing lies over (a notice or the strip
+              // can still be settling over the one picked first)
+              let covered = '';
+              for (const fy of [0.6, 0.75, 0.45, 0.9, 0.3]) {
+                for (const fx of [0.3, 0.6]) {
+                  const x = b.left + b.width * fx;
+                  const y = top + (bottom - top) * fy;
+                  const hit = document.elementFromPoint(x, y);
+                  if (hit !== null && e.contains(hit)) return { x, y, inside: true, covered };
+                  covered ||= hit ? `${hit.tagName.toLowerCase()}.${hit.className}` : 'nothing';
+                }
               }
-            }
-            return { x: 0, y: 0, inside: false, covered };
-          });
+              return { x: 0, y: 0, inside: false, covered };
+            });
+        let start = { x: 0, y: 0, inside: false, covered: '' };
+        for (let attempt = 0; attempt < 3 && !start.inside; attempt++) {
+          await page
+            .locator(sel)
+            .first()
+            .evaluate((e) => e.scrollIntoView({ block: 'center', behavior: 'instant' }));
+          await settle(page);
+          start = await pick();
+        }
+        const before = { y: await page.evaluate(() => window.scrollY), url: page.url() };
         expect(start.inside, `${sel}: the swipe starts on the view (covered by ${start.covered})`).toBe(true);
         await swipe(cdp, start.x, start.y, 0, -200);
         await settle(page);

@@ -49,12 +49,13 @@ type M5 = [[f64; 5]; 5];
 const N3: usize = 15;
 type M15 = [[f64; N3]; N3];
 
-fn mul15(a: &M15, b: &M15) -> M15 {
-    let mut c = [[0.0; N3]; N3];
-    for i in 0..N3 {
-        for k in 0..N3 {
+/// The product of two N×N matrices (each entry summed in k order from 0: the same bits for every N).
+fn mul<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N]) -> [[f64; N]; N] {
+    let mut c = [[0.0; N]; N];
+    for i in 0..N {
+        for k in 0..N {
             let aik = a[i][k];
-            for j in 0..N3 {
+            for j in 0..N {
                 c[i][j] += aik * b[k][j];
             }
         }
@@ -84,7 +85,7 @@ fn expm15(m: &M15) -> M15 {
         row[i] = 1.0;
     }
     for k in (1..=18).rev() {
-        let mut t = mul15(&a, &s);
+        let mut t = mul(&a, &s);
         for (i, row) in t.iter_mut().enumerate() {
             for v in row.iter_mut() {
                 *v /= k as f64;
@@ -94,7 +95,7 @@ fn expm15(m: &M15) -> M15 {
         s = t;
     }
     for _ in 0..squarings {
-        s = mul15(&s, &s);
+        s = mul(&s, &s);
     }
     s
 }
@@ -147,9 +148,6 @@ fn doubled((e, p1, p2): &(M5, M5, M5)) -> (M5, M5, M5) {
     for (i, row) in ie.iter_mut().enumerate() {
         row[i] += 1.0;
     }
-    let mul = |a: &M5, b: &M5| -> M5 {
-        std::array::from_fn(|i| std::array::from_fn(|j| (0..5).fold(0.0, |acc, k| acc + a[i][k] * b[k][j])))
-    };
     let e2 = mul(e, e);
     let p1_2 = mul(&ie, p1);
     let iep2 = mul(&ie, p2);

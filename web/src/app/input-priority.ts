@@ -2,7 +2,8 @@
 // main thread half a core while a map computes, and the handlers and the frame of an input ran
 // at half speed (a Chromium trace of random use: long tasks had 0.46–0.61 of their wall time on
 // the CPU). From a person's input to the end of its next frame the tile workers pause between
-// two chunks (about a millisecond); a cancel of their tile (a slider moved) ends the pause at once.
+// two chunks (about a millisecond); a submission of tiles (a slider moved: new tiles, or a cancel)
+// ends the pause at once (Scheduler.submit).
 
 import type { Scheduler } from '../phase/scheduler';
 

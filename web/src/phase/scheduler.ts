@@ -150,15 +150,15 @@ export class Scheduler {
     }
     for (const job of jobs) this.queue.push({ job, priority: job.rank ?? priority, order: this.order++ });
     this.queue.sort((a, b) => a.priority - b.priority || a.order - b.order);
-    // an input that asks for tiles wants them now: its hold ends
-    if (jobs.length > 0) this.release();
+    // an input that asks for tiles, or cancels them, wants that now: its hold ends
+    this.release();
     this.dispatch();
   }
 
   private held = false;
 
   /** Pause the workers between two chunks (within about a millisecond) for at most `ms`, until
-   *  `release` or new tiles: the main thread then has the cores for an input's handlers and
+   *  `release` or a submission: the main thread then has the cores for an input's handlers and
    *  its frame. */
   hold(ms: number): void {
     if (this.held) return;

@@ -205,11 +205,7 @@ self.onmessage = (e: MessageEvent<Request | { type: string }>) => {
     queue.push({ id: msg.id, job: msg.job });
     void ready.then(drain);
   } else if (msg.type === 'cancelTiles') {
-    if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) {
-      running.cancelled = true;
-      // the input that cancelled it wants its new tiles now, not after the hold
-      release();
-    }
+    if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
     for (let i = queue.length - 1; i >= 0; i--) {
       if (queue[i].job.owner === msg.owner && queue[i].job.gen < msg.gen) {
         const [{ id, job }] = queue.splice(i, 1);

@@ -166,6 +166,32 @@ describe('a link with bad values', () => {
   });
 });
 
+describe('parameters the portrait cannot span', () => {
+  it('say so in its place, with the core’s range, and a good value draws it again', async () => {
+    // μ̃ = 10⁻⁶: R* = √(2 γ_R v0 /(m μ̃ l ω²)) ≈ 3·10⁵ l, past the portrait's 10⁴ l
+    const { page, seen } = await open('?v=1&model=overdamped&m=0.01&gr=5&mu=0.000001&v0=10&l=0.1&play=0');
+    await seeView(page, '#view-portrait');
+    const note = page.locator('#view-portrait .failure-note');
+    await expect.poll(() => note.isVisible()).toBe(true);
+    expect(await note.textContent()).toContain('r_max = 822192.19');
+    expect(await note.textContent()).toContain('is not allowed: a finite number in (0, 10000]');
+    // the message where the figure was, and no drawing or caption of other parameters beside it
+    const noteBox = (await note.boundingBox())!;
+    const viewBox = (await page.locator('#view-portrait').boundingBox())!;
+    expect(noteBox.y - viewBox.y).toBeLessThan(80);
+    expect(await page.locator('#view-portrait svg').isVisible()).toBe(false);
+    expect(await page.locator('#view-portrait figcaption').isVisible()).toBe(false);
+    await page.fill('#ctl-mu', '1');
+    await page.press('#ctl-mu', 'Enter');
+    await seeView(page, '#view-portrait');
+    expect(await note.isVisible()).toBe(false);
+    expect(await page.locator('#view-portrait svg').isVisible()).toBe(true);
+    expect(await page.locator('#view-portrait .orbits path').count()).toBe(14);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('a long run (T = 10⁴)', () => {
   it('stays interactive, is cancelled by a slider move and keeps its memory bounded', async () => {
     const page = await env.browser.newPage({ viewport: { width: 1280, height: 800 } });

@@ -1,13 +1,14 @@
 // The analysis views' data come from the core and agree with it.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import * as d3 from 'd3';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { initSync, TrajectoryRun, portrait, transitions } from '../../web/wasm/pkg/rototaxis_core.js';
 import { sweepMasses } from '../../web/src/app/analysis';
 import { decodeUrl } from '../../web/src/state/url';
 import { PRESETS } from '../../web/src/state/presets';
 import { coreInitial, coreParams } from '../../web/src/state/schema';
+import type { ContourLines } from '../../web/src/shared/contour-lines';
+import { traceOrbits } from '../../web/src/shared/portrait-orbits';
 import { wrapAngle } from '../../web/src/views/portrait';
 
 beforeAll(() => {
@@ -46,13 +47,27 @@ describe('the Fig. 2 view', () => {
     const kappa0 = (0.5 * p.m * p.mu * p.l) / p.gamma_r;
     expect(rMax).toBeCloseTo(Math.max(2.6 * Math.sqrt(p.v0 / kappa0), 1.25 * s.R0, 1), 12);
     expect(level).toBeCloseTo(s.R0 * Math.sin(s.th0 - s.ph0) * Math.exp((-kappa0 * s.R0 ** 2) / (2 * p.v0)), 14);
-    const inv = Array.from({ length: nr * na }, (_, i) => grid[3 * i]);
-    const contour = d3.contours().size([na, nr]).contour(inv, level);
-    // the contour's vertices in (α, R); d3 places value k at the centre of cell k
-    const pts: [number, number][] = [];
-    for (const poly of contour.coordinates)
-      for (const ring of poly) for (const [x, y] of ring) pts.push([-Math.PI + ((x - 0.5) * 2 * Math.PI) / na, ((y - 0.5) * rMax) / nr]);
+    // the orbits as the engine worker traces them for the page
+    const orbits = traceOrbits(grid, nr, na, pt.fixedPointInvariant() ?? null, level);
+    // a contour's vertices in (α, R): d3 places value k at k + 1/2, the centre of cell k (as
+    // views/grid-projection.ts draws them; the core's centres are checked here too)
+    expect(pt.alphaCentres()[0]).toBeCloseTo(-Math.PI + Math.PI / na, 12);
+    expect(pt.rCentres()[0]).toBeCloseTo(rMax / nr / 2, 12);
+    const vertices = (c: ContourLines) =>
+      c.coordinates.flatMap((line) => line.map(([x, y]): [number, number] => [-Math.PI + (x * 2 * Math.PI) / na, (y * rMax) / nr]));
+    const pts = vertices(orbits.ic[0]);
     expect(pts.length).toBeGreaterThan(50);
+    // every drawn orbit lies on its level of eq. (12), written out here: within the change of I
+    // over half a cell (the contour interpolates linearly between cell centres)
+    const invariant = (a: number, r: number) => r * Math.sin(a) * Math.exp((-kappa0 * r ** 2) / (2 * p.v0));
+    const iStar = Math.sqrt(p.v0 / kappa0) * Math.exp(-0.5);
+    expect(orbits.levels).toHaveLength(14);
+    expect(Math.max(...orbits.levels.map(Math.abs))).toBeCloseTo(0.96 * iStar, 10);
+    orbits.levels.forEach((v, i) => {
+      const on = vertices(orbits.all[i]);
+      expect(on.length, `level ${v}`).toBeGreaterThan(20);
+      for (const [a, r] of on) expect(Math.abs(invariant(a, r) - v), `level ${v} at (${a}, ${r})`).toBeLessThan(2e-3 * iStar);
+    });
     const run = new TrajectoryRun(
       JSON.stringify(p),
       JSON.stringify(coreInitial(s)),

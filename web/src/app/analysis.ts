@@ -246,7 +246,10 @@ export class AnalysisSection {
           this.portrait.set(data);
           this.busy('portrait', false);
         },
-        () => this.busy('portrait', false),
+        (message) => {
+          this.portrait.fail(message);
+          this.busy('portrait', false);
+        },
       );
     });
   }
@@ -286,8 +289,8 @@ export class AnalysisSection {
           void this.stability.draw(this.store.get().m);
         }
       },
-      () => {
-        this.stability.done();
+      (message) => {
+        this.stability.fail(message);
         this.busy('stability', false);
       },
     );

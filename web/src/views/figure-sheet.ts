@@ -4,6 +4,7 @@
 
 import * as d3 from 'd3';
 import { gridPath } from './grid-projection';
+import { contourLines } from '../shared/contour-lines';
 
 /** The event a figure gets before it is exported: a view that draws only near the screen
  *  (the phase portrait) draws then. */
@@ -174,10 +175,9 @@ function drawMap(g: d3.Selection<SVGGElement, unknown, null, undefined>, p: MapP
     .attr('style', 'image-rendering:pixelated');
   const path = gridPath(p.cols, p.rows, [0, w], [h, 0]);
   for (const c of p.contours ?? []) {
-    const contours = d3.contours().size([p.cols, p.rows]);
     for (const level of c.levels)
       g.append('path')
-        .attr('d', path(contours.contour(Array.from(c.values), level)) ?? '')
+        .attr('d', path(contourLines(c.values, p.cols, p.rows, level)) ?? '')
         .attr('fill', 'none')
         .attr('stroke', c.colour)
         .attr('stroke-width', c.width ?? 1);

@@ -5,6 +5,7 @@
 import * as d3 from 'd3';
 import type { Level, MapSink } from '../phase/controller';
 import { gridPath } from './grid-projection';
+import { contourLines } from '../shared/contour-lines';
 import { type Margins, marginsFor, placeTitles, xTickPadding } from './plot-margins';
 import type { CachedTile } from '../phase/cache';
 import { CONFINED, ESCAPED, FAILED, OUTCOMES, UNKNOWN, type MapInputs, type Rect, type StepChoice } from '../shared/tiles';
@@ -540,18 +541,19 @@ export class PhaseMapView implements MapSink {
   private drawReference(): void {
     if (!this.reference || this.size.w === 0) return;
     const { res, escaped } = this.reference;
-    const [wall] = d3.contours().size([res, res]).thresholds([0.5])(escaped);
+    const wall = contourLines(escaped, res, res, 0.5);
     this.svg.select('.walls-reference').attr('d', gridPath(res, res, this.x.range(), this.y.range())(wall) ?? null);
   }
 
   private drawWalls(): void {
-    // the finest complete level: walls are the contour between escaped (1) and the rest (0)
+    // the finest complete level: walls are the contour between escaped (1) and the rest (0), not
+    // the map's edge
     const grid = [...this.grids].reverse().find((gr) => gr.known === gr.res * gr.res);
     const g = this.inputs?.grid;
     if (!grid || !g || this.size.w === 0) return;
     const inside = this.opts.cell?.inside;
     const escaped = Array.from(grid.codes, (c, i) => ((inside ? inside(c, grid.values[i]) : c === ESCAPED) ? 1 : 0));
-    const [wall] = d3.contours().size([grid.res, grid.res]).thresholds([0.5])(escaped);
+    const wall = contourLines(escaped, grid.res, grid.res, 0.5);
     this.svg.select('.walls').attr('d', gridPath(grid.res, grid.res, this.x.range(), this.y.range())(wall) ?? null);
   }
 

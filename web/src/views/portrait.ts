@@ -15,8 +15,6 @@ const MARGINS = {
   pres: { top: 54, right: 18, bottom: 82, left: 84, labelX: 10, labelY: 26 },
 };
 const margin = () => marginsFor(MARGINS.normal, MARGINS.pres);
-/** Fractions of the largest |I| (the core's I at the fixed point, R* e^(−1/2)) at which the closed orbits are drawn. */
-export const LEVELS = [0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.96];
 
 export function wrapAngle(a: number): number {
   return Math.atan2(Math.sin(a), Math.cos(a));
@@ -48,7 +46,14 @@ export class PortraitView {
     for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
     this.svg.append('text').attr('class', 'axis-label axis-label-x').attr('text-anchor', 'middle').text('α = θ − φ');
     this.svg.append('text').attr('class', 'axis-label axis-label-y').attr('text-anchor', 'middle').text('R / l');
+    // a failure's message above the plot's (hidden) place, where the figure was
+    this.failureNote = document.createElement('p');
+    this.failureNote.className = 'failure-note';
+    this.failureNote.setAttribute('role', 'status');
+    this.failureNote.hidden = true;
+    this.root.insertBefore(this.failureNote, plot);
     const caption = document.createElement('figcaption');
+    this.caption = caption;
     caption.textContent =
       'Closed curves: R sin α · e^(−κ0R²/2v0) = const. Dots: fixed points (R*, ±π/2). Dashed: α = 0, ±π (straight escape or collapse). Click to start an overdamped run there.';
     this.root.appendChild(caption);
@@ -97,9 +102,26 @@ export class PortraitView {
 
   set(data: PortraitData): void {
     this.data = data;
+    this.failureNote.hidden = true;
+    this.caption.hidden = false;
+    this.svg.attr('visibility', null);
     this.draw();
     this.root.dataset.state = 'idle';
   }
+
+  /** The core gave no portrait for these parameters: its message in place of the plot (no
+   *  portrait of other parameters stays beside these ones). */
+  fail(message: string): void {
+    this.data = null;
+    this.svg.attr('visibility', 'hidden');
+    this.caption.hidden = true;
+    this.failureNote.hidden = false;
+    this.failureNote.textContent = `The portrait cannot be drawn for these parameters (it spans R up to 2.6 R* or 1.25 R_int, at most 10⁴ l): ${message}`;
+    this.root.dataset.state = 'idle';
+  }
+
+  private failureNote: HTMLElement;
+  private caption: HTMLElement;
 
   setTrajectory(buffer: TrajectoryBuffer): void {
     this.buffer = buffer;
@@ -156,9 +178,9 @@ export class PortraitView {
       .attr('x2', (a) => this.x(a))
       .attr('y1', this.y(0))
       .attr('y2', this.y(d.rMax));
-    // closed orbits: contours of I on the grid (cell centres → pixels), traced once per grid (a
-    // resize only projects them again)
-    const { levels, all, ic } = this.orbitsOf(d);
+    // closed orbits: contours of I on the grid, traced by the engine worker (cell centres →
+    // pixels here; a resize only projects them again)
+    const { levels, all, ic } = d.orbits;
     const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
     this.svg
       .select('.orbits')
@@ -174,23 +196,6 @@ export class PortraitView {
       .attr('d', (c) => path(c) ?? '');
     this.root.dataset.levels = String(levels.length + ic.length);
   }
-
-  /** The level curves of I on grid `d`, in grid coordinates: the orbits' levels, their contours
-   *  and the initial condition's own (traced once per grid). */
-  private orbitsOf(d: PortraitData): { levels: number[]; all: d3.ContourMultiPolygon[]; ic: d3.ContourMultiPolygon[] } {
-    if (this.orbits?.data === d) return this.orbits;
-    const inv = new Array<number>(d.nr * d.na);
-    for (let i = 0; i < d.nr * d.na; i++) inv[i] = d.grid[3 * i];
-    const iMax = d.fixedPointInvariant ?? d3.max(inv, Math.abs) ?? 1;
-    const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
-    const contours = d3.contours().size([d.na, d.nr]);
-    const all = levels.map((v) => contours.contour(inv, v));
-    const ic = d.level !== null && Number.isFinite(d.level) ? [contours.contour(inv, d.level)] : [];
-    this.orbits = { data: d, levels, all, ic };
-    return this.orbits;
-  }
-
-  private orbits: { data: PortraitData; levels: number[]; all: d3.ContourMultiPolygon[]; ic: d3.ContourMultiPolygon[] } | null = null;
 
   /** The flow (Ṙ, α̇) of eqs. (10)–(11) as arrows on a coarse subgrid of the core's cells. */
   private drawFlow(d: PortraitData): void {

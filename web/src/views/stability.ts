@@ -59,6 +59,7 @@ export class StabilityView {
     this.rows = [];
     this.transitions = [];
     this.root.dataset.state = 'busy';
+    this.div.hidden = false;
     // Plotly's module is evaluated while the worker sweeps, not in the task of the first draw
     void loadPlotly();
   }
@@ -221,6 +222,17 @@ export class StabilityView {
   }
 
   done(): void {
+    this.root.dataset.state = 'idle';
+  }
+
+  /** The sweep failed as a whole: its message in place of the plot (no curve of other parameters
+   *  stays beside these ones). */
+  fail(message: string): void {
+    this.rows = [];
+    this.transitions = [];
+    this.div.hidden = true;
+    this.failureNote.hidden = false;
+    this.failureNote.textContent = `The stability sweep cannot be computed for these parameters: ${message}`;
     this.root.dataset.state = 'idle';
   }
 }

@@ -3,8 +3,9 @@
 
 import { EnsembleRun, TrajectoryRun, analysis, engineVersion, finalRadius, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { failureOf } from '../shared/failure';
+import { traceOrbits } from '../shared/portrait-orbits';
 import { loadCore } from './core';
-import type { AnalysisResult, CircleStability, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
+import type { AnalysisResult, CircleStability, PortraitData, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 
@@ -187,16 +188,20 @@ function handle(req: Request): void {
     case 'portrait':
       try {
         const p = portrait(JSON.stringify(req.params), JSON.stringify(req.initial), req.nr, req.na);
-        const data = {
-          grid: p.grid(),
+        const grid = p.grid();
+        const fixedPointInvariant = p.fixedPointInvariant() ?? null;
+        const level = p.level() ?? null;
+        const data: PortraitData = {
+          grid,
           nr: req.nr,
           na: req.na,
           rMax: p.rMax(),
           rCentres: p.rCentres(),
           alphaCentres: p.alphaCentres(),
           rStar: p.rStar() ?? null,
-          fixedPointInvariant: p.fixedPointInvariant() ?? null,
-          level: p.level() ?? null,
+          fixedPointInvariant,
+          level,
+          orbits: traceOrbits(grid, req.nr, req.na, fixedPointInvariant, level),
         };
         p.free();
         post({ type: 'portrait', id: req.id, portrait: data }, [data.grid.buffer]);

@@ -12,7 +12,6 @@ import type { TrajectoryBuffer } from '../../trajectory/buffer';
 import { CONTOUR, FAILED_COLOUR, SCALE_MAX } from '../../views/accuracy';
 import type { LinePanel, MapPanel, SheetPanel } from '../../views/figure-sheet';
 import { COLOURS } from '../../views/phasemap';
-import { LEVELS } from '../../views/portrait';
 import * as d3 from 'd3';
 import { csvHeader, trajectoryRows } from '../export';
 import { type PhaseExport, phaseRows } from '../phase';
@@ -360,8 +359,7 @@ function fig2(src: BundleSources): FigureContents {
     rows.push(`${d.rCentres[i]},${d.alphaCentres[j]},${d.grid[3 * k]},${d.grid[3 * k + 1]},${d.grid[3 * k + 2]}`);
   }
   const inv = Array.from({ length: d.nr * d.na }, (_, k) => d.grid[3 * k]);
-  const iMax = d.fixedPointInvariant ?? d3.max(inv, Math.abs) ?? 1;
-  const levels = [...LEVELS.map((f) => f * iMax), ...LEVELS.map((f) => -f * iMax)];
+  const levels = d.orbits.levels;
   return {
     figure: 2,
     title: 'Fig. 2 — the overdamped phase portrait in the R–α plane',

@@ -1,0 +1,18 @@
+import { launchChromium, startPreview, waitIdle } from './chromium.mjs';
+const server = await startPreview();
+const browser = await launchChromium();
+const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+page.on('console', (m) => console.log('console', m.type(), m.text()));
+page.on('worker', (w) => { w.on('console', (m) => console.log('worker console', m.text())); });
+page.on('pageerror', (e) => console.log('pageerror', e.message));
+await page.goto(`${server.url}${process.argv[2]}`);
+await waitIdle(page).catch((e) => console.log('wait', e.message));
+const sel = process.argv[3] ?? '#view-portrait';
+await page.locator(sel).scrollIntoViewIfNeeded();
+await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+await waitIdle(page);
+await page.locator(sel).screenshot({ path: process.argv[4] ?? '/tmp/shot.png' });
+console.log(await page.evaluate(() => document.documentElement.dataset.state + ' ' + document.documentElement.outerHTML.length));
+console.log(await page.locator('#view-portrait').evaluate((e) => e.outerHTML.slice(0, 600)));
+await browser.close();
+await server.close();

@@ -10,6 +10,7 @@ import type { Store } from '../state/store';
 import { encodeUrl } from '../state/url';
 import { button } from '../views/button';
 import { Toast } from '../views/toast';
+import { afterNextPaint } from '../views/next-task';
 import { symbolLegend } from './welcome';
 import { LOCAL_NOTE, isLocal, linkFor } from './links';
 
@@ -185,15 +186,13 @@ export class Lecture {
   private afterPaint(notice: string, change: () => void): void {
     this.toast.show(notice);
     if (this.pending++ === 0) this.busy(true);
-    requestAnimationFrame(() =>
-      setTimeout(() => {
-        try {
-          change();
-        } finally {
-          if (--this.pending === 0) this.busy(false);
-        }
-      }, 0),
-    );
+    void afterNextPaint().then(() => {
+      try {
+        change();
+      } finally {
+        if (--this.pending === 0) this.busy(false);
+      }
+    });
   }
 
   /** key changes waiting for their notice's paint */

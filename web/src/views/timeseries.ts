@@ -7,6 +7,7 @@ import * as d3 from 'd3';
 import type { SeriesName } from '../shared/protocol';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { SeriesPanel } from '../state/scenes';
+import { afterNextPaint } from './next-task';
 
 /** The y axis's widest and narrowest extent (panelLayout): within both ends of the doubles. */
 const Y_LIMIT = 1e300;
@@ -617,7 +618,7 @@ export class TimeSeriesView {
     const run = async () => {
       let type: Type | null = null;
       for (let k = 0; k < PANELS.length; k++) {
-        await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+        await afterNextPaint();
         if (generation !== this.generation) return;
         type ??= readType(); // a change of theme or mode after this starts a newer draw
         this.drawPanel(k, type);

@@ -6,6 +6,7 @@ import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { BEFORE_SNAPSHOT } from './figure-sheet';
+import { pixelPath } from './pixel-path';
 import { gridPath } from './grid-projection';
 import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 
@@ -41,6 +42,10 @@ export class PortraitView {
     const plot = document.createElement('div');
     plot.className = 'portrait-plot';
     this.root.appendChild(plot);
+    this.nowMarker = document.createElement('div');
+    this.nowMarker.className = 'portrait-now';
+    this.nowMarker.setAttribute('aria-hidden', 'true');
+    this.nowMarker.hidden = true;
     this.svg = d3.select(plot).append('svg').attr('role', 'img').attr('aria-label', 'overdamped phase portrait in the R–α plane');
     this.svg.append('text').attr('class', 'map-title').attr('x', MARGINS.normal.left).attr('y', 20).text('flow, eqs. (10)–(11); orbits of I, eq. (12)');
     for (const c of ['arrows', 'lines', 'orbits', 'orbit-ic', 'trajectory', 'fixed', 'now', 'axis-x', 'axis-y']) this.svg.append('g').attr('class', c);
@@ -52,6 +57,7 @@ export class PortraitView {
     this.failureNote.setAttribute('role', 'status');
     this.failureNote.hidden = true;
     this.root.insertBefore(this.failureNote, plot);
+    plot.appendChild(this.nowMarker);
     const caption = document.createElement('figcaption');
     this.caption = caption;
     caption.textContent =
@@ -76,6 +82,7 @@ export class PortraitView {
     // an export of the figure (a PNG, an SVG, a figure bundle) draws it first, wherever it is
     this.root.addEventListener(BEFORE_SNAPSHOT, () => {
       if (this.pending) this.draw(true);
+      this.snapshotNow();
     });
   }
 
@@ -114,6 +121,7 @@ export class PortraitView {
   fail(message: string): void {
     this.data = null;
     this.svg.attr('visibility', 'hidden');
+    this.nowMarker.hidden = true;
     this.caption.hidden = true;
     this.failureNote.hidden = false;
     this.failureNote.textContent = `The portrait cannot be drawn for these parameters (it spans R up to 2.6 R* or 1.25 R_int, at most 10⁴ l): ${message}`;
@@ -122,6 +130,7 @@ export class PortraitView {
 
   private failureNote: HTMLElement;
   private caption: HTMLElement;
+  private readonly nowMarker: HTMLElement;
 
   setTrajectory(buffer: TrajectoryBuffer): void {
     this.buffer = buffer;
@@ -132,6 +141,10 @@ export class PortraitView {
   /** The animation's sample: away from the screen it only waits for the next draw. */
   show(index: number): void {
     this.index = index;
+    if (this.nowInSvg) {
+      this.svg.select('.now').selectAll('circle').remove();
+      this.nowInSvg = false;
+    }
     if (this.near) this.drawNow();
     else this.pending ||= this.data !== null;
   }
@@ -259,15 +272,15 @@ export class PortraitView {
     const r = b.column('r');
     const th = b.column('theta');
     const ph = b.column('phi');
-    // break the line where α wraps around ±π
-    let d = '';
-    let prev = NaN;
-    for (let i = 0; i < b.length; i++) {
-      const a = wrapAngle(th[i] - ph[i]);
-      const cmd = Number.isNaN(prev) || Math.abs(a - prev) > Math.PI ? 'M' : 'L';
-      d += `${cmd}${this.x(a).toFixed(1)},${this.y(Math.min(r[i], this.data.rMax * 1.05)).toFixed(1)}`;
-      prev = a;
-    }
+    const rTop = this.data.rMax * 1.05;
+    const alpha = (i: number) => wrapAngle(th[i] - ph[i]);
+    // at the screen's resolution, each stretch once; the line breaks where α wraps around ±π
+    const d = pixelPath(
+      b.length,
+      (i) => this.x(alpha(i)),
+      (i) => this.y(Math.min(r[i], rTop)),
+      (i) => Math.abs(alpha(i) - alpha(i - 1)) > Math.PI,
+    );
     this.svg
       .select('.trajectory')
       .selectAll('path')
@@ -278,18 +291,40 @@ export class PortraitView {
     this.drawNow();
   }
 
+  /** Where the animation is: a marker of its own over the plot, moved by the compositor (in the
+   *  SVG, each move made the raster threads draw the orbits and the path under it again). */
   private drawNow(): void {
+    const p = this.nowPoint();
+    if (!p) {
+      this.nowMarker.hidden = true;
+      return;
+    }
+    this.nowMarker.hidden = false;
+    this.nowMarker.style.transform = `translate(${p[0].toFixed(1)}px, ${p[1].toFixed(1)}px)`;
+  }
+
+  /** The marker's place in the plot's pixels (null: nothing to mark). */
+  private nowPoint(): [number, number] | null {
     const b = this.buffer;
-    if (!b || !this.data || b.length === 0) return;
+    if (!b || !this.data || b.length === 0) return null;
     const i = Math.max(0, Math.min(this.index, b.length - 1));
     const a = wrapAngle(b.column('theta')[i] - b.column('phi')[i]);
+    return [this.x(a), this.y(Math.min(b.column('r')[i], this.data.rMax))];
+  }
+
+  /** An export draws the marker into the SVG, where the copy finds it; the next move takes it out. */
+  private snapshotNow(): void {
+    const p = this.nowPoint();
     this.svg
       .select('.now')
       .selectAll('circle')
-      .data([0])
+      .data(p ? [p] : [])
       .join('circle')
-      .attr('cx', this.x(a))
-      .attr('cy', this.y(Math.min(b.column('r')[i], this.data.rMax)))
+      .attr('cx', (q) => q[0])
+      .attr('cy', (q) => q[1])
       .attr('r', 6);
+    this.nowInSvg = p !== null;
   }
+
+  private nowInSvg = false;
 }

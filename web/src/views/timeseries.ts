@@ -644,6 +644,9 @@ export class TimeSeriesView {
     this.placeCursors();
   }
 
+  /** The cursors are layers of their own, moved by a transform: a frame of the animation lays
+   *  nothing out and paints nothing (moved by `left`, each frame had the raster threads draw the
+   *  panels' traces under both places again: 0.6 s of CPU a second at T = 10⁴, 2026-12-25). */
   private placeCursors(): void {
     for (let k = 0; k < this.divs.length; k++) {
       const { m, x, h } = this.drawn[k];
@@ -651,10 +654,13 @@ export class TimeSeriesView {
       if (!x) continue;
       const [a, b] = x.domain();
       const inside = this.cursor >= a && this.cursor <= b;
-      c.style.visibility = inside ? '' : 'hidden';
-      c.style.left = `${x(Math.min(b, Math.max(a, this.cursor)))}px`;
-      c.style.top = `${m.t}px`;
-      c.style.height = `${Math.max(0, h - m.t - m.b)}px`;
+      const visibility = inside ? '' : 'hidden';
+      if (c.style.visibility !== visibility) c.style.visibility = visibility;
+      c.style.transform = `translateX(${x(Math.min(b, Math.max(a, this.cursor))).toFixed(1)}px)`;
+      const top = `${m.t}px`;
+      const height = `${Math.max(0, h - m.t - m.b)}px`;
+      if (c.style.top !== top) c.style.top = top;
+      if (c.style.height !== height) c.style.height = height;
     }
   }
 }

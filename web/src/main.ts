@@ -16,6 +16,7 @@ import { SequenceSection } from './app/sequence';
 import { showWelcome } from './app/welcome';
 import { PhaseSection, tileScheduler } from './app/phase';
 import { inputFirst } from './app/input-priority';
+import { Pulse } from './app/pulse';
 import { addFigureExports, exportMenu } from './app/snapshot';
 import { PlanesSection } from './app/planes';
 import { Status } from './app/status';
@@ -91,6 +92,10 @@ const engine = new EngineClient(createEngineWorker(store.get().kernel), (m) => {
 // the tile workers: started here when the page opens on its maps (a figure's link), else with the first tiles
 const tiles = tileScheduler(store.get());
 inputFirst(tiles);
+// the main thread's pulse while the page computes: a worker that misses its beats leaves it the cores
+const pulse = new Pulse([tiles, engine]);
+status.onChange = (busy) => pulse.setBusy(busy);
+pulse.setBusy(document.documentElement.dataset.state === 'busy');
 new Controls($('controls'), store);
 await nextTask();
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer

@@ -8,6 +8,8 @@ export class Status {
   private lastSaid = '';
   /** words for the views still computing (e.g. a tile count); set by the page */
   describe: (view: string) => string = (view) => view;
+  /** the page turned busy or idle (the main thread's pulse follows it) */
+  onChange: (busy: boolean) => void = () => {};
 
   constructor() {
     this.live = document.createElement('div');
@@ -19,9 +21,11 @@ export class Status {
   }
 
   set(view: string, busy: boolean): void {
+    const was = this.busy.size > 0;
     if (busy) this.busy.add(view);
     else this.busy.delete(view);
     document.documentElement.dataset.state = this.busy.size > 0 ? 'busy' : 'idle';
+    if (was !== this.busy.size > 0) this.onChange(!was);
     document.documentElement.dataset.busy = [...this.busy].join(' ');
     // announce at most every 1.5 s, and the end at once
     if (this.busy.size === 0) this.say();

@@ -84,6 +84,11 @@ export class EngineClient {
     this.worker.postMessage(req);
   }
 
+  /** The main thread's beat (app/pulse.ts). */
+  pulse(on: boolean): void {
+    this.send({ type: 'pulse', on });
+  }
+
   /** Start a trajectory; any running one is cancelled and its late messages are ignored. */
   trajectory(state: State, handlers: TrajectoryHandlers): void {
     if (this.trajectoryId) this.send({ type: 'cancel', id: this.trajectoryId });

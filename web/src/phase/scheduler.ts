@@ -172,6 +172,11 @@ export class Scheduler {
     for (const slot of this.slots) slot.worker.postMessage({ type: 'releaseTiles' });
   }
 
+  /** The main thread's beat to every worker (app/pulse.ts). */
+  pulse(on: boolean): void {
+    for (const slot of this.slots) slot.worker.postMessage({ type: 'pulse', on });
+  }
+
   /** Stop all of `owner`'s work. */
   cancel(name: string): void {
     const o = this.owners.get(name);

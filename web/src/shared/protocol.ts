@@ -71,6 +71,9 @@ export interface Requests {
   holdTiles: { ms: number };
   /** a tile worker: go on */
   releaseTiles: { reason?: never };
+  /** the tile workers and the engine: the main thread's beat (`on`), or the end of its pulse
+   *  (app/pulse.ts, worker/pulse.ts) */
+  pulse: { on: boolean };
   /** the fit worker: fit the model to a track (wasm-core/src/fit, docs/fit.md) */
   fit: { id: number; csv: string; file: string; request: FitRequest };
 }

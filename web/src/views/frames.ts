@@ -641,51 +641,36 @@ export class FrameView {
     }
     const { x, y } = this;
     const init = this.initial;
-    this.plot.select('.marker-initial').attr('cx', x(init.x)).attr('cy', y(init.y));
-    this.plot.select('.hit-place').attr('cx', x(init.x)).attr('cy', y(init.y));
-    const aim = this.plot.select('.aim');
-    if (!aim.empty()) {
-      const tip = [x(init.x) + ARROW_PX * Math.cos(init.phi), y(init.y) - ARROW_PX * Math.sin(init.phi)];
-      aim.select('line').attr('x1', x(init.x)).attr('y1', y(init.y)).attr('x2', tip[0]).attr('y2', tip[1]);
-      aim.select('.aim-handle').attr('cx', tip[0]).attr('cy', tip[1]);
-      this.plot.select('.hit-aim').attr('cx', tip[0]).attr('cy', tip[1]);
+    // each frame sets only what moved: an attribute set again to its value still costs the
+    // element a style recalc and the SVG a layout (measured in a trace, 2026-12-25)
+    const node = (selector: string) => this.plot.select<SVGElement>(selector).node();
+    const [ix, iy] = [x(init.x), y(init.y)];
+    setChanged(node('.marker-initial'), { cx: ix, cy: iy });
+    setChanged(node('.hit-place'), { cx: ix, cy: iy });
+    if (node('.aim')) {
+      const tip = [ix + ARROW_PX * Math.cos(init.phi), iy - ARROW_PX * Math.sin(init.phi)];
+      setChanged(node('.aim line'), { x1: ix, y1: iy, x2: tip[0], y2: tip[1] });
+      setChanged(node('.aim .aim-handle'), { cx: tip[0], cy: tip[1] });
+      setChanged(node('.hit-aim'), { cx: tip[0], cy: tip[1] });
     }
     const n = this.buffer?.length ?? 0;
     const i = Math.min(this.index, n - 1);
     const [cx, cy, phi] = i >= 0 ? this.point(i) : [init.x, init.y, init.phi];
-    this.plot
-      .select('.marker-current')
-      .attr('cx', x(cx))
-      .attr('cy', y(cy))
-      .attr('visibility', i >= 0 ? 'visible' : 'hidden');
+    setChanged(node('.marker-current'), { cx: x(cx), cy: y(cy), visibility: i >= 0 ? 'visible' : 'hidden' });
     // beads: r1 = R − (l/2) n̂ (mass m1, heavy for μ̃ > 0), r2 = R + (l/2) n̂ (eq. above eq. 3)
     const { l, mu } = this.geometry;
     const k = x(1) - x(0);
     const halfPx = Math.max((l / 2) * k, 9);
     const [nx, ny] = [Math.cos(phi), -Math.sin(phi)];
     const [px, py] = [x(cx), y(cy)];
-    const body = this.plot.select('.dumbbell');
     const r1 = [px - halfPx * nx, py - halfPx * ny];
     const r2 = [px + halfPx * nx, py + halfPx * ny];
-    body.select('.rod').attr('x1', r1[0]).attr('y1', r1[1]).attr('x2', r2[0]).attr('y2', r2[1]);
+    setChanged(node('.dumbbell .rod'), { x1: r1[0], y1: r1[1], x2: r2[0], y2: r2[1] });
     const m1 = (1 + mu) / 2;
     const m2 = (1 - mu) / 2;
-    body
-      .select('.bead-heavy')
-      .attr('cx', r1[0])
-      .attr('cy', r1[1])
-      .attr('r', 3 + 6 * Math.sqrt(m1));
-    body
-      .select('.bead-light')
-      .attr('cx', r2[0])
-      .attr('cy', r2[1])
-      .attr('r', 3 + 6 * Math.sqrt(m2));
-    body
-      .select('.swim')
-      .attr('x1', r2[0])
-      .attr('y1', r2[1])
-      .attr('x2', r2[0] + 22 * nx)
-      .attr('y2', r2[1] + 22 * ny);
+    setChanged(node('.dumbbell .bead-heavy'), { cx: r1[0], cy: r1[1], r: 3 + 6 * Math.sqrt(m1) });
+    setChanged(node('.dumbbell .bead-light'), { cx: r2[0], cy: r2[1], r: 3 + 6 * Math.sqrt(m2) });
+    setChanged(node('.dumbbell .swim'), { x1: r2[0], y1: r2[1], x2: r2[0] + 22 * nx, y2: r2[1] + 22 * ny });
     if (this.root.dataset.points !== String(n)) {
       const b = this.buffer;
       const tEnd = b && n > 0 ? b.column('t')[n - 1] : 0;
@@ -849,4 +834,13 @@ export function niceExtent(v: number): number {
   const p = 10 ** Math.floor(Math.log10(v));
   for (const s of [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 10]) if (s * p >= v) return s * p;
   return 10 * p;
+}
+
+/** Set the attributes whose value differs from what the element holds (null: no element). */
+function setChanged(el: Element | null, attrs: Record<string, number | string>): void {
+  if (!el) return;
+  for (const [name, value] of Object.entries(attrs)) {
+    const text = String(value);
+    if (el.getAttribute(name) !== text) el.setAttribute(name, text);
+  }
 }

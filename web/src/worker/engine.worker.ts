@@ -5,6 +5,7 @@ import { EnsembleRun, TrajectoryRun, analysis, engineVersion, finalRadius, portr
 import { failureOf } from '../shared/failure';
 import { traceOrbits } from '../shared/portrait-orbits';
 import { loadCore } from './core';
+import { heard, mainThreadBusy } from './pulse';
 import type { AnalysisResult, CircleStability, PortraitData, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -14,6 +15,13 @@ const CHUNK_MS = 12;
 const STEPS_PER_CALL = 400;
 
 const ready = loadCore();
+
+/** Between two chunks: the inbox (a newer request, a cancel), then a wait while the main thread
+ *  misses its beats (worker/pulse.ts). */
+async function nextChunk(): Promise<void> {
+  await new Promise((r) => setTimeout(r, 0));
+  await mainThreadBusy();
+}
 type Slot = 'main' | 'cmp';
 /** The running trajectory of each slot: the first parameter set's and the comparison's. */
 const currents: Record<Slot, { id: number; run: TrajectoryRun; slot: Slot } | null> = { main: null, cmp: null };
@@ -52,7 +60,7 @@ function pump(job: { id: number; run: TrajectoryRun; slot: Slot }): void {
   const escaped = job.run.escaped() ?? null;
   post({ type: 'samples', id: job.id, rows, time: job.run.time(), done, failure, escaped }, [rows.buffer]);
   if (done) stop(job.slot);
-  else setTimeout(() => pump(job), 0);
+  else void nextChunk().then(() => pump(job));
 }
 
 /** The running Fig. 6 sweep: one mass per step, so a newer request is seen between masses. */
@@ -86,7 +94,7 @@ async function stabilitySweep(req: Requests['stability']): Promise<void> {
       post({ type: 'stability', id: req.id, rows: batch, done: false, transitions: null });
       batch = [];
       last = performance.now();
-      await new Promise((r) => setTimeout(r, 0));
+      await nextChunk();
     }
   }
   const lo = Math.min(...req.masses);
@@ -120,7 +128,7 @@ function pumpEnsemble(job: NonNullable<typeof ensemble>): void {
     post({ type: 'ensemble', id: job.id, stats, done, cloud }, [cloud.buffer]);
   } else post({ type: 'ensemble', id: job.id, stats, done });
   if (done) stopEnsemble();
-  else setTimeout(() => pumpEnsemble(job), 0);
+  else void nextChunk().then(() => pumpEnsemble(job));
 }
 
 /** The running D_r sweep: one ensemble per value, a point posted after each. */
@@ -134,7 +142,7 @@ async function ensembleSweep(req: Requests['ensembleSweep']): Promise<void> {
     const run = new EnsembleRun(JSON.stringify({ ...req.params, noise_r: noiseR }), JSON.stringify(req.initial), JSON.stringify(req.settings));
     try {
       while (!run.run(ENSEMBLE_STEPS * 4)) {
-        await new Promise((r) => setTimeout(r, 0));
+        await nextChunk();
         if (sweepJob !== job) return;
       }
       const stats = JSON.parse(run.stats()) as { confined_fraction: number[]; n: number };
@@ -178,6 +186,9 @@ function handle(req: Request): void {
     }
     case 'ensembleSweep':
       ensembleSweep(req).catch((e: unknown) => post({ type: 'error', id: req.id, ...failureOf(e) }));
+      break;
+    case 'pulse':
+      heard(req.on);
       break;
     case 'cancel':
       if (sweepJob?.id === req.id) sweepJob = null;

@@ -3,6 +3,7 @@
 
 import { FractionTileRun, RealizationTileRun, TileRun, accuracyTile, engineVersion, planeBlockValues, stabilityTile } from '../../wasm/pkg/rototaxis_core.js';
 import { loadCore } from './core';
+import { heard, mainThreadBusy } from './pulse';
 import { betweenChunks, testMessage } from './tile-hooks';
 import { failureOf } from '../shared/failure';
 import type { Request, Response } from '../shared/protocol';
@@ -172,7 +173,7 @@ async function compute({ id, job }: Queued): Promise<void> {
     tile = start(job);
     while (!tile.run(CHUNK_STEPS)) {
       await yieldToInbox();
-      const hold = heldBack();
+      const hold = heldBack() ?? mainThreadBusy();
       if (hold) await hold;
       betweenChunks();
       if (current.cancelled) {
@@ -216,6 +217,8 @@ self.onmessage = (e: MessageEvent<Request | { type: string }>) => {
     holdEnds = Math.max(holdEnds, performance.now() + msg.ms);
   } else if (msg.type === 'releaseTiles') {
     release();
+  } else if (msg.type === 'pulse') {
+    heard(msg.on);
   } else if (!testMessage(e.data)) {
     const id = 'id' in msg ? msg.id : -1;
     post({ type: 'error', id, code: 'internal', message: `a tile worker computes no ${msg.type}` });

@@ -54,21 +54,14 @@ describe('pixelPath', () => {
       (i) => i === 2,
     );
     expect(d).toBe('M0,5L10,5M20,5L30,5M50,5L60,5');
-    expect(
+    // one point, or the same point again and again: no segment
+    const still = (n: number) =>
       pixelPath(
-        1,
+        n,
         () => 3,
         () => 4,
         () => false,
-      ),
-    ).toBe('');
-    expect(
-      pixelPath(
-        5,
-        () => 3,
-        () => 4,
-        () => false,
-      ),
-    ).toBe('');
+      );
+    expect([still(1), still(5)]).toEqual(['', '']);
   });
 });

@@ -31,6 +31,19 @@ describe('TrajectoryBuffer', () => {
     }
   });
 
+  it('starts a new generation when kept samples move or go (a clear, a halving), not on an append with room', () => {
+    const b = new TrajectoryBuffer(8);
+    const g0 = b.generation;
+    b.append(rows(0, 8));
+    expect(b.generation).toBe(g0);
+    b.append(rows(8, 1));
+    expect(b.generation).toBe(g0 + 1);
+    b.clear();
+    expect(b.generation).toBe(g0 + 2);
+    b.append(rows(0, 3));
+    expect(b.generation).toBe(g0 + 2);
+  });
+
   it('finds the sample at a time', () => {
     const b = new TrajectoryBuffer(16);
     b.append(rows(0, 10));

@@ -1,6 +1,6 @@
 // The portrait's trajectory path at the screen's resolution (web/src/views/pixel-path.ts).
 import { describe, expect, it } from 'vitest';
-import { pixelPath } from '../../web/src/views/pixel-path';
+import { PixelPath, pixelPath } from '../../web/src/views/pixel-path';
 
 const segments = (d: string) => (d.match(/L/g) ?? []).length;
 const moves = (d: string) => (d.match(/M/g) ?? []).length;
@@ -63,5 +63,18 @@ describe('pixelPath', () => {
         () => false,
       );
     expect([still(1), still(5)]).toEqual(['', '']);
+  });
+
+  it('grows by the new points only, to the path it would have had from all of them at once', () => {
+    const n = 30_000;
+    const x = (i: number) => 200 + (50 + i / 300) * Math.cos(i / 150);
+    const y = (i: number) => 200 + 80 * Math.sin(i / 97);
+    const breakBefore = (i: number) => i % 7001 === 0;
+    const grown = new PixelPath();
+    // streamed in chunks of uneven sizes, some empty
+    for (let k = 0; k <= n; k += 1 + ((k * 7919) % 2500)) grown.add(k, { x, y, breakBefore });
+    grown.add(n, { x, y, breakBefore });
+    expect(grown.length).toBe(n);
+    expect(grown.d).toBe(pixelPath(n, x, y, breakBefore));
   });
 });

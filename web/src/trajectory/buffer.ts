@@ -13,6 +13,9 @@ export class TrajectoryBuffer {
   private stride = 1;
   private seen = 0;
   private rmax = 0;
+  /** Changes whenever kept samples are dropped or moved (a clear, a halving): a drawing that
+   *  follows the samples by index starts again then. */
+  generation = 0;
 
   constructor(capacity = 40_000) {
     if (capacity < 4 || capacity % 2 !== 0) throw new Error('capacity must be an even number ≥ 4');
@@ -35,6 +38,7 @@ export class TrajectoryBuffer {
   }
 
   clear(): void {
+    this.generation++;
     this.rmax = 0;
     this.n = 0;
     this.stride = 1;
@@ -57,6 +61,7 @@ export class TrajectoryBuffer {
   }
 
   private halve(): void {
+    this.generation++;
     for (const col of this.cols) {
       for (let i = 0; i < this.n / 2; i++) col[i] = col[2 * i];
     }

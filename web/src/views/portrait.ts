@@ -6,7 +6,7 @@ import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { BEFORE_SNAPSHOT } from './figure-sheet';
-import { pixelPath } from './pixel-path';
+import { PixelPath } from './pixel-path';
 import { gridPath } from './grid-projection';
 import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 
@@ -274,13 +274,20 @@ export class PortraitView {
     const ph = b.column('phi');
     const rTop = this.data.rMax * 1.05;
     const alpha = (i: number) => wrapAngle(th[i] - ph[i]);
-    // at the screen's resolution, each stretch once; the line breaks where α wraps around ±π
-    const d = pixelPath(
-      b.length,
-      (i) => this.x(alpha(i)),
-      (i) => this.y(Math.min(r[i], rTop)),
-      (i) => Math.abs(alpha(i) - alpha(i - 1)) > Math.PI,
-    );
+    // at the screen's resolution, each stretch once; the line breaks where α wraps around ±π.
+    // While a run streams in, only the new samples are added (the frames redraw this every
+    // animation frame): a new run or a halved buffer (a new generation) or new scales start the
+    // path again
+    const key = `${b.generation} ${this.x.range()} ${this.y.domain()} ${this.y.range()}`;
+    if (this.traced?.buffer !== b || this.traced.key !== key || b.length < this.traced.path.length) {
+      this.traced = { buffer: b, key, path: new PixelPath() };
+    }
+    this.traced.path.add(b.length, {
+      x: (i) => this.x(alpha(i)),
+      y: (i) => this.y(Math.min(r[i], rTop)),
+      breakBefore: (i) => Math.abs(alpha(i) - alpha(i - 1)) > Math.PI,
+    });
+    const d = this.traced.path.d;
     this.svg
       .select('.trajectory')
       .selectAll('path')
@@ -290,6 +297,9 @@ export class PortraitView {
     this.root.dataset.points = String(b.length);
     this.drawNow();
   }
+
+  /** The trajectory's path as drawn: its buffer, the buffer's generation and the scales it was traced at. */
+  private traced: { buffer: TrajectoryBuffer; key: string; path: PixelPath } | null = null;
 
   /** Where the animation is: a marker of its own over the plot, moved by the compositor (in the
    *  SVG, each move made the raster threads draw the orbits and the path under it again). */

@@ -121,8 +121,9 @@ describe(`a run of T = ${SOAK_T} (${SOAK_SAMPLES} samples)`, () => {
     // still running, still answering
     expect(await page.evaluate(() => document.documentElement.dataset.state)).toBe('busy');
     // a run this long says how far it is and how long it has left, and the bar goes at the end
+    // (the bar comes once the run has taken 0.5 s: the buffer can thin before that)
     const progress = page.locator('#run-progress');
-    expect(await progress.isVisible()).toBe(true);
+    await expect.poll(() => progress.isVisible(), { timeout: 10_000 }).toBe(true);
     expect(await progress.locator('.run-progress-text').textContent()).toMatch(/^computing t = [\d.e+]+ of [\d.e+]+ · \d+ (s|min) left$/);
     const value = await progress.locator('progress').evaluate((p) => (p as HTMLProgressElement).value);
     expect(value).toBeGreaterThan(0);

@@ -85,7 +85,11 @@ export class AnalysisSection {
       return s;
     };
     this.portraitBox = box('view-portrait', 'Overdamped phase portrait (Fig. 2)');
-    this.portrait = new PortraitView(this.portraitBox, (r, a) => this.store.set({ model: 'overdamped', R0: linkPrecision(r), th0: linkPrecision(a), ph0: 0 }));
+    this.portrait = new PortraitView(
+      this.portraitBox,
+      (r, a) => this.store.set({ model: 'overdamped', R0: linkPrecision(r), th0: linkPrecision(a), ph0: 0 }),
+      (b) => this.busy('portrait-orbits', b),
+    );
     this.stabilityBox = box('view-stability', 'Stability of the circular limit cycle against m (Fig. 6)');
     this.stability = new StabilityView(this.stabilityBox);
     // what every export of these views carries: the citation, the link, the engine and the inputs

@@ -3,7 +3,6 @@
 // request carries an id and every answer the id of its request; a failure carries a code.
 // Neither side imports the other's internals: only these types cross the boundary.
 
-import type { PortraitOrbits } from './portrait-orbits';
 import type {
   Analysis,
   Eigen,
@@ -198,8 +197,6 @@ export interface PortraitData {
   fixedPointInvariant: number | null;
   /** I at the initial condition: its orbit is drawn bold (null when M ≠ 0) */
   level: number | null;
-  /** the closed orbits, traced by the engine worker (shared/portrait-orbits.ts) */
-  orbits: PortraitOrbits;
 }
 
 export interface StabilityRow {

@@ -7,6 +7,8 @@ import type { TrajectoryBuffer } from '../trajectory/buffer';
 import type { PortraitData } from '../shared/protocol';
 import { BEFORE_SNAPSHOT } from './figure-sheet';
 import { PixelPath } from './pixel-path';
+import { nextTask } from './next-task';
+import { finish, orbitSteps, type PortraitOrbits } from '../shared/portrait-orbits';
 import { gridPath } from './grid-projection';
 import { marginsFor, placeTitles, xTickPadding } from './plot-margins';
 
@@ -31,9 +33,11 @@ export class PortraitView {
   private size = { w: 0, h: 0 };
   private index = -1;
 
+  /** `onBusy`: the view's orbits are being traced (true) or are drawn (false): the page's state. */
   constructor(
     container: HTMLElement,
     private readonly onPick: (r: number, alpha: number) => void,
+    private readonly onBusy: (busy: boolean) => void = () => {},
   ) {
     this.root = document.createElement('figure');
     this.root.className = 'portrait';
@@ -70,7 +74,7 @@ export class PortraitView {
       if (this.data && r > 0 && r < this.data.rMax && Math.abs(a) <= Math.PI) this.onPick(r, a);
     });
     new ResizeObserver(() => this.resize()).observe(plot);
-    // drawn only near the screen: the orbits are contoured on the main thread (a sixth of a
+    // drawn only near the screen: the orbits are traced on the main thread (a sixth of a
     // phone's load, under a page whose first screen does not show them)
     new IntersectionObserver(
       ([entry]) => {
@@ -120,6 +124,7 @@ export class PortraitView {
    *  portrait of other parameters stays beside these ones). */
   fail(message: string): void {
     this.data = null;
+    this.tracing = null;
     this.svg.attr('visibility', 'hidden');
     this.nowMarker.hidden = true;
     this.caption.hidden = true;
@@ -174,14 +179,14 @@ export class PortraitView {
     // the flow and the trajectory once the view is near the screen
     this.pending = !(this.near || now);
     if (this.pending) return;
-    this.drawOrbits(d);
+    this.drawOrbits(d, now);
     this.drawFlow(d);
     this.drawFixedPoints(d);
     this.drawTrajectory();
   }
 
   /** The invariant lines α = 0, ±π and the closed orbits: level curves of the invariant, eq. (12). */
-  private drawOrbits(d: PortraitData): void {
+  private drawOrbits(d: PortraitData, now = false): void {
     this.svg
       .select('.lines')
       .selectAll('line')
@@ -191,9 +196,11 @@ export class PortraitView {
       .attr('x2', (a) => this.x(a))
       .attr('y1', this.y(0))
       .attr('y2', this.y(d.rMax));
-    // closed orbits: contours of I on the grid, traced by the engine worker (cell centres →
-    // pixels here; a resize only projects them again)
-    const { levels, all, ic } = d.orbits;
+    // closed orbits: contours of I on the grid, traced once per grid a level per task (cell
+    // centres → pixels here; a resize only projects them again); none of an older grid meanwhile.
+    // An export (`now`) traces what is left at once
+    const orbits = this.orbitsOf(d, now);
+    const { levels, all, ic } = orbits ?? { levels: [], all: [], ic: [] };
     const path = gridPath(d.na, d.nr, this.x.range(), this.y.range());
     this.svg
       .select('.orbits')
@@ -207,8 +214,46 @@ export class PortraitView {
       .data(ic)
       .join('path')
       .attr('d', (c) => path(c) ?? '');
-    this.root.dataset.levels = String(levels.length + ic.length);
+    // how many orbits are drawn: none said while they are being traced
+    if (orbits) this.root.dataset.levels = String(levels.length + ic.length);
+    else delete this.root.dataset.levels;
   }
+
+  /** The orbits of grid `d` if traced; else their tracing is started (`now`: finished at once). */
+  private orbitsOf(d: PortraitData, now: boolean): PortraitOrbits | null {
+    if (this.orbits?.data === d) return this.orbits.orbits;
+    if (this.tracing?.data !== d) {
+      this.tracing = { data: d, steps: orbitSteps(d.grid, d.nr, d.na, d.fixedPointInvariant, d.level) };
+      if (!now) void this.trace(this.tracing);
+    }
+    if (!now) return null;
+    this.orbits = { data: d, orbits: finish(this.tracing.steps) };
+    this.tracing = null;
+    return this.orbits.orbits;
+  }
+
+  /** One level per task; then the orbits are drawn (a newer grid, or an export, ends this). */
+  private async trace(job: { data: PortraitData; steps: Generator<void, PortraitOrbits> }): Promise<void> {
+    this.onBusy(true);
+    try {
+      for (;;) {
+        await nextTask();
+        if (this.tracing !== job) return;
+        const r = job.steps.next();
+        if (r.done) {
+          this.tracing = null;
+          this.orbits = { data: job.data, orbits: r.value };
+          if (this.data === job.data) this.drawOrbits(job.data);
+          return;
+        }
+      }
+    } finally {
+      this.onBusy(false);
+    }
+  }
+
+  private tracing: { data: PortraitData; steps: Generator<void, PortraitOrbits> } | null = null;
+  private orbits: { data: PortraitData; orbits: PortraitOrbits } | null = null;
 
   /** The flow (Ṙ, α̇) of eqs. (10)–(11) as arrows on a coarse subgrid of the core's cells. */
   private drawFlow(d: PortraitData): void {

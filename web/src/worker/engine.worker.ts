@@ -3,7 +3,6 @@
 
 import { EnsembleRun, TrajectoryRun, analysis, engineVersion, finalRadius, portrait, stabilityCurve, transitions } from '../../wasm/pkg/rototaxis_core.js';
 import { failureOf } from '../shared/failure';
-import { traceOrbits } from '../shared/portrait-orbits';
 import { loadCore } from './core';
 import { heard, mainThreadBusy } from './pulse';
 import type { AnalysisResult, CircleStability, PortraitData, Request, Requests, Response, StabilityRow, SweepPoint, Transition } from '../shared/protocol';
@@ -199,20 +198,16 @@ function handle(req: Request): void {
     case 'portrait':
       try {
         const p = portrait(JSON.stringify(req.params), JSON.stringify(req.initial), req.nr, req.na);
-        const grid = p.grid();
-        const fixedPointInvariant = p.fixedPointInvariant() ?? null;
-        const level = p.level() ?? null;
         const data: PortraitData = {
-          grid,
+          grid: p.grid(),
           nr: req.nr,
           na: req.na,
           rMax: p.rMax(),
           rCentres: p.rCentres(),
           alphaCentres: p.alphaCentres(),
           rStar: p.rStar() ?? null,
-          fixedPointInvariant,
-          level,
-          orbits: traceOrbits(grid, req.nr, req.na, fixedPointInvariant, level),
+          fixedPointInvariant: p.fixedPointInvariant() ?? null,
+          level: p.level() ?? null,
         };
         p.free();
         post({ type: 'portrait', id: req.id, portrait: data }, [data.grid.buffer]);

@@ -13,6 +13,7 @@ import { CONTOUR, FAILED_COLOUR, SCALE_MAX } from '../../views/accuracy';
 import type { LinePanel, MapPanel, SheetPanel } from '../../views/figure-sheet';
 import { COLOURS } from '../../views/phasemap';
 import * as d3 from 'd3';
+import { orbitLevels } from '../../shared/portrait-orbits';
 import { csvHeader, trajectoryRows } from '../export';
 import { type PhaseExport, phaseRows } from '../phase';
 import { accuracyMapCommand, phaseDiagramCommand, portraitCommand, stabilityCurveCommand, trajectoryCommand } from './commands';
@@ -359,7 +360,7 @@ function fig2(src: BundleSources): FigureContents {
     rows.push(`${d.rCentres[i]},${d.alphaCentres[j]},${d.grid[3 * k]},${d.grid[3 * k + 1]},${d.grid[3 * k + 2]}`);
   }
   const inv = Array.from({ length: d.nr * d.na }, (_, k) => d.grid[3 * k]);
-  const levels = d.orbits.levels;
+  const levels = orbitLevels(d.grid, d.fixedPointInvariant);
   return {
     figure: 2,
     title: 'Fig. 2 — the overdamped phase portrait in the R–α plane',

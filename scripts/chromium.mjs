@@ -15,8 +15,11 @@ export const CHROMIUM_ARGS = [
   '--disable-background-networking',
   '--disable-component-update',
   '--disable-sync',
-  // window.gc(): the memory tests measure the heap after a full collection
+  // window.gc(): the memory tests measure the heap after a full collection; and
+  // performance.memory exact and current (without the flag Chromium rounds it to buckets and
+  // updates it at most every few seconds, so a heap read after gc() can be an older, coarser value)
   '--js-flags=--expose-gc',
+  '--enable-precise-memory-info',
 ];
 
 export function launchChromium() {

@@ -4,6 +4,7 @@
 
 import * as d3 from 'd3';
 import type { TrajectoryBuffer } from '../trajectory/buffer';
+import { nextTask } from './next-task';
 import { marginsFor, xTickPadding } from './plot-margins';
 
 export type FrameKind = 'rest' | 'rotating';
@@ -105,16 +106,23 @@ function lookKey(size: number): string {
 
 /** One observer for both frames: a report measures every frame before any resizes, so that the
  *  second frame's measure does not lay out again what the first one's resize just wrote (a
- *  forced layout of 67 ms in a phone's load at Lighthouse's 4× slowdown, 2026-12). */
+ *  forced layout of 67 ms in a phone's load at Lighthouse's 4× slowdown, 2026-12).
+ *  A frame's first size is drawn in a task of its own, after the paint: in the observer, the
+ *  two frames' first drawing (their axes, layers and marks, in code not yet compiled) was
+ *  60–112 ms of the load's longest frame, 200 ms under random use (2026-12-25). Later sizes are
+ *  drawn at once, so that a resized frame never shows its old drawing. */
 const framesOf = new WeakMap<Element, FrameView>();
 let frameObserver: ResizeObserver | null = null;
 function observeFrame(frame: FrameView): void {
   frameObserver ??= new ResizeObserver((entries) => {
     const sized = entries.flatMap((e) => {
       const f = framesOf.get(e.target);
-      return f ? [[f, f.measureSize()] as const] : [];
+      return f ? [[f, f.measureSize(), f.drawn] as const] : [];
     });
-    for (const [f, size] of sized) f.resize(size);
+    for (const [f, size, drawn] of sized) {
+      if (drawn) f.resize(size);
+      else void nextTask().then(() => f.resize(size));
+    }
   });
   framesOf.set(frame.root, frame);
   frameObserver.observe(frame.root);
@@ -256,6 +264,11 @@ export class FrameView {
 
   /** The observer's first half: the size and the look read while the layout is clean (before
    *  any frame of this report writes); the second half, `resize`, writes. */
+  /** Whether the frame has been drawn at a size yet. */
+  get drawn(): boolean {
+    return this.size > 0;
+  }
+
   measureSize(): number {
     const size = Math.floor(Math.min(this.root.clientWidth, this.root.clientHeight || this.root.clientWidth));
     if (size > 0) this.currentLook(size);

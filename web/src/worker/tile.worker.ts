@@ -5,6 +5,7 @@ import { FractionTileRun, RealizationTileRun, TileRun, accuracyTile, engineVersi
 import { loadCore } from './core';
 import { heard, mainThreadBusy } from './pulse';
 import { betweenChunks, testMessage } from './tile-hooks';
+import { TileQueue } from './tile-queue';
 import { failureOf } from '../shared/failure';
 import type { Request, Response } from '../shared/protocol';
 import type { StepChoice, TileJob, TileKind } from '../shared/tiles';
@@ -40,7 +41,6 @@ interface Queued {
   job: TileJob;
 }
 let running: { id: number; job: TileJob; cancelled: boolean } | null = null;
-const queue: Queued[] = [];
 
 function post(msg: Response, transfer: Transferable[] = []): void {
   self.postMessage(msg, transfer);
@@ -172,9 +172,7 @@ async function compute({ id, job }: Queued): Promise<void> {
   try {
     tile = start(job);
     while (!tile.run(CHUNK_STEPS)) {
-      await yieldToInbox();
-      const hold = heldBack() ?? mainThreadBusy();
-      if (hold) await hold;
+      await pause();
       betweenChunks();
       if (current.cancelled) {
         post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
@@ -196,22 +194,24 @@ async function compute({ id, job }: Queued): Promise<void> {
   }
 }
 
-async function drain(): Promise<void> {
-  while (queue.length > 0 && !running) await compute(queue.shift()!);
+/** Between two chunks, and before a tile (tile-queue.ts): the inbox (a cancel), then a hold
+ *  of the main thread's or its missed beats. */
+async function pause(): Promise<void> {
+  await yieldToInbox();
+  await (heldBack() ?? mainThreadBusy());
 }
+
+const queue = new TileQueue<Queued>(pause, compute);
 
 self.onmessage = (e: MessageEvent<Request | { type: string }>) => {
   const msg = e.data as Request;
   if (msg.type === 'tile') {
     queue.push({ id: msg.id, job: msg.job });
-    void ready.then(drain);
+    void ready.then(() => queue.drain());
   } else if (msg.type === 'cancelTiles') {
     if (running && running.job.owner === msg.owner && running.job.gen < msg.gen) running.cancelled = true;
-    for (let i = queue.length - 1; i >= 0; i--) {
-      if (queue[i].job.owner === msg.owner && queue[i].job.gen < msg.gen) {
-        const [{ id, job }] = queue.splice(i, 1);
-        post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
-      }
+    for (const { id, job } of queue.remove(({ job }) => job.owner === msg.owner && job.gen < msg.gen)) {
+      post({ type: 'tileCancelled', id, owner: job.owner, gen: job.gen, key: job.key });
     }
   } else if (msg.type === 'holdTiles') {
     holdEnds = Math.max(holdEnds, performance.now() + msg.ms);

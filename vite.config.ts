@@ -55,6 +55,18 @@ function figureChips(): Plugin {
   };
 }
 
+/**
+ * Plotly's chunk starts with V8's explicit compile hint (Chromium 136 and later; a comment to
+ * every other engine): its functions are compiled on a background thread while it loads, not
+ * one by one on the main thread as its evaluation calls them. Without it the evaluation was one
+ * task of 107–122 ms on an idle page here (86 % of it lazy compilation, in a trace), 180 ms and
+ * more under random use; with it no frame of the import reaches 50 ms. The page's own bundle
+ * gains nothing from it: a cold load stalled as long, for more work on the background threads.
+ */
+export function eagerCompileHint(chunk: { name: string }): string {
+  return chunk.name.startsWith('plotly') ? '//# allFunctionsCalledOnLoad' : '';
+}
+
 export function config(mode: string): UserConfig {
   const test = mode === 'test';
   return {
@@ -70,6 +82,7 @@ export function config(mode: string): UserConfig {
       // the test build keeps maps beside its bundles (never referenced from them), so that a long
       // frame's script offset names its source (scripts/source-of.mjs)
       sourcemap: test ? 'hidden' : false,
+      rolldownOptions: { output: { postBanner: eagerCompileHint } },
     },
     worker: { format: 'es', plugins: () => (test ? [testHooks()] : []) },
     define: { ENGINE_VERSION: JSON.stringify(engine) },

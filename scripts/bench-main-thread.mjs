@@ -69,6 +69,8 @@ for (const [name, query] of [
   ['default page', '?v=1'],
   ['Fig. 5 left', '?v=1&m=0.05&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200'],
   ['Fig. 4', '?v=1&m=0.2&g=0.5&gr=0.2&mu=1&tomo=0.08,0.1,0.15,0.2,0.25,0.4#phase'],
+  // Plotly's evaluation and its first plots (vite.config.ts, eagerCompileHint)
+  ['Fig. 6', '?v=1&m=0.15&g=0.5&gr=0.25&R0=2.5&th0=0&ph0=pi/4&T=200&stab=1&smin=0.02&smax=1&sn=60&map=0&play=0#view-stability'],
 ]) {
   const r = await load(query);
   // Fig. 4 is idle once its main map and the six panels are complete: all seven on screen

@@ -36,6 +36,14 @@ describe('the production bundle', () => {
     for (const h of ['__rototaxis', 'crashTileWorker', 'trapForTest']) expect(found).toContain(h);
   });
 
+  it('Plotly’s chunk, and only it, starts with V8’s compile hint (vite.config.ts, eagerCompileHint)', () => {
+    const HINT = '//# allFunctionsCalledOnLoad';
+    const chunks = readdirSync('dist/assets').filter((f) => f.endsWith('.js'));
+    const hinted = chunks.filter((f) => readFileSync(join('dist/assets', f), 'utf8').startsWith(HINT));
+    expect(hinted).toHaveLength(1);
+    expect(hinted[0]).toMatch(/^plotly-basic\.min-.*\.js$/);
+  });
+
   it('the offline file holds each WASM build once, gzipped, not a data: URL in every worker', () => {
     const html = readFileSync('dist/offline/index.html', 'latin1');
     expect(html).not.toContain('data:application/wasm');

@@ -44,8 +44,10 @@ async function warmUp(Plotly: PlotlyLib): Promise<void> {
   }
 }
 
-/** Plotly, once: its module's evaluation (about 100–160 ms), the warm-up plot and the first
- *  real plot are each a task of their own. */
+/** Plotly, once: its module's evaluation, the warm-up plot and the first real plot are each a
+ *  task of their own. The evaluation was 100–160 ms, most of it compiling Plotly's functions as
+ *  they were first called; its chunk now asks V8 to compile them all on a background thread
+ *  while it loads (vite.config.ts, eagerCompileHint). */
 export function loadPlotly(): Promise<PlotlyLib> {
   plotly ??= import('plotly.js-basic-dist-min').then(async (m) => {
     await nextTask();

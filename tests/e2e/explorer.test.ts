@@ -218,6 +218,45 @@ describe('a long run (T = 10⁴)', () => {
   });
 });
 
+describe('a path of 25,001 samples (overdamped, T = 10⁴)', () => {
+  it('is drawn over several animation frames, and the page is busy until it is whole', async () => {
+    const page = await env.browser.newPage({ viewport: { width: 1366, height: 768 } });
+    const seen = watch(page);
+    // every value the frames' data-drawing takes, from the document's start
+    await page.addInitScript(() => {
+      const w = window as unknown as { __drawing: string[] };
+      w.__drawing = [];
+      new MutationObserver((records) => {
+        for (const r of records) w.__drawing.push(`${(r.target as HTMLElement).dataset.frame}=${(r.target as HTMLElement).dataset.drawing}`);
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-drawing'] });
+    });
+    await page.goto(`${env.url}?v=1&model=overdamped&m=0.1539&gr=0.7853981633974483&R0=9.15&T=10000&play=0`);
+    await waitIdle(page, 60_000);
+    expect(await page.getAttribute('.frame-rest', 'data-points')).toBe('25001');
+    const drawing = await page.evaluate(() => (window as unknown as { __drawing: string[] }).__drawing);
+    // more than one frame's segments: the path was drawn in parts, and is whole at idle
+    for (const f of ['rest', 'rotating']) {
+      expect(drawing).toContain(`${f}=true`);
+      expect(drawing.filter((d) => d.startsWith(`${f}=`)).at(-1)).toBe(`${f}=false`);
+    }
+    const atIdle = await seenPixels(page, '.frame', 'any');
+    // nothing is left to draw after idle: ten animation frames later the frames hold the same ink
+    await page.evaluate(
+      () =>
+        new Promise<void>((resolve) => {
+          let n = 0;
+          const tick = () => (++n >= 10 ? resolve() : requestAnimationFrame(tick));
+          requestAnimationFrame(tick);
+        }),
+    );
+    expect(await seenPixels(page, '.frame', 'any')).toEqual(atIdle);
+    // and it covers the rosette out to R_int = 9.15: far more than a part of it would
+    for (const n of atIdle) expect(n).toBeGreaterThan(40_000);
+    expect(seen.consoleErrors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('the Content Security Policy', () => {
   it('allows only the page’s own scripts, workers and WASM, and the page works under it', async () => {
     const page = await env.browser.newPage();

@@ -53,6 +53,8 @@ const status = new Status();
 store.onUrlPending = (pending) => status.set('url', pending);
 const VIEW_NAMES: Record<string, string> = {
   trajectory: 'trajectory',
+  'path-rest': 'trajectory',
+  'path-rotating': 'trajectory',
   series: 'time series',
   'series-fit': 'time series',
   theory: 'theory',

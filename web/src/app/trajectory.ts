@@ -88,8 +88,13 @@ export class TrajectorySection {
       title: 'rest frame',
       onPlace: (x, y) => store.set({ R0: linkPrecision(Math.hypot(x, y)), th0: linkPrecision(Math.atan2(y, x)) }),
       onAim: (phi) => store.set({ ph0: linkPrecision(phi) }),
+      onDrawing: (drawing) => status.set('path-rest', drawing),
     });
-    this.rotating = new FrameView($('frames'), { kind: 'rotating', title: 'rotating frame' });
+    this.rotating = new FrameView($('frames'), {
+      kind: 'rotating',
+      title: 'rotating frame',
+      onDrawing: (drawing) => status.set('path-rotating', drawing),
+    });
     this.series = new TimeSeriesView($('series'));
     this.seriesNear = new Deferral($('series'), 'series', (view, busy) => status.set(view, busy));
     this.series.onBusy = (busy) => this.status.set('series-fit', busy);

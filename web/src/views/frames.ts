@@ -58,6 +58,8 @@ export interface FrameOptions {
   onPlace?: (x: number, y: number) => void;
   /** drag the initial arrow: set φ_int */
   onAim?: (phi: number) => void;
+  /** the path is being drawn over several animation frames (true), or is whole again (false) */
+  onDrawing?: (drawing: boolean) => void;
 }
 
 /** Margins and axis-label offsets, for the page's type and presentation mode's larger type. */
@@ -75,6 +77,11 @@ const STROKE_PIECE = 256;
 /** What a software rasteriser (Chromium without a GPU) takes per segment of a stroked path:
  *  30,000 segments of a rosette took 220–265 ms on a 1200² canvas, 1–7 ms to record (2026-12) */
 const RASTER_MS_PER_SEGMENT = 0.008;
+/** The most segments of the path, and of the trail, one animation frame draws. The canvas is
+ *  rasterised on the main thread in the frame's commit: an overdamped T = 10⁴ run arrived in one
+ *  or two messages, and its 25,000 segments held one frame for 150–250 ms (a trace: 186 ms of CPU
+ *  in one BeginMainFrame, 12 ms of it script). A longer path is drawn over the next frames. */
+const SEGMENTS_PER_FRAME = 2000;
 
 /** What the canvas and the legend take from the style sheet, read once per look (below). */
 interface FrameLook {
@@ -187,6 +194,8 @@ export class FrameView {
   private streaming = false;
   private nextPathAt = 0;
   private pathTimer: ReturnType<typeof setTimeout> | undefined;
+  /** the animation frame that goes on drawing a path or trail longer than SEGMENTS_PER_FRAME */
+  private pathFrame = 0;
   /** the style sheet's values, read again only when their inputs change: a computed-style read
    *  after a change of the DOM recalculates the page's style, and a slider move changes it */
   private look: FrameLook | null = null;
@@ -751,9 +760,11 @@ export class FrameView {
       const c = this.pathCache.getContext('2d');
       if (c && n >= 2 && n - 1 > this.pathDrawn) {
         c.setTransform(dpr, 0, 0, dpr, 0, 0);
-        segments = n - 1 - this.pathDrawn;
-        this.stroke(c, this.pathDrawn, n - 1, look.future, base * 0.75);
-        this.pathDrawn = n - 1;
+        const to = Math.min(n - 1, this.pathDrawn + SEGMENTS_PER_FRAME);
+        segments = to - this.pathDrawn;
+        this.stroke(c, this.pathDrawn, to, look.future, base * 0.75);
+        this.pathDrawn = to;
+        if (to < n - 1) this.pathDirty = true;
       }
       rebuilt = true;
     }
@@ -771,6 +782,7 @@ export class FrameView {
       }
       this.drawCloud(ctx, dpr);
       this.drawTrack(ctx, dpr);
+      this.continueDrawing(false);
       return;
     }
     // the strokes are recorded here and rasterised in the frame's commit, after this returns:
@@ -784,12 +796,30 @@ export class FrameView {
     if (past && upto > this.pastUpto) {
       // only the new part of the trail: drawing it all every frame would cost as much as the path
       past.setTransform(dpr, 0, 0, dpr, 0, 0);
-      this.stroke(past, this.pastUpto, upto, look.path, base);
-      this.pastUpto = upto;
+      const to = Math.min(upto, this.pastUpto + SEGMENTS_PER_FRAME);
+      this.stroke(past, this.pastUpto, to, look.path, base);
+      this.pastUpto = to;
     }
     this.drawComparison(ctx, dpr);
     this.drawCloud(ctx, dpr);
     this.drawTrack(ctx, dpr);
+    this.continueDrawing((this.pathDirty && !this.streaming) || (past !== null && upto > this.pastUpto));
+  }
+
+  /** A path or trail longer than one frame's segments goes on in the next animation frame (a
+   *  streaming run's path waits for its next redraw instead); the frame says while it draws. */
+  private continueDrawing(more: boolean): void {
+    if (more && this.pathFrame === 0) {
+      this.pathFrame = requestAnimationFrame(() => {
+        this.pathFrame = 0;
+        this.drawPath();
+      });
+    }
+    const drawing = more || this.pathFrame !== 0;
+    if ((this.root.dataset.drawing === 'true') !== drawing) {
+      this.root.dataset.drawing = String(drawing);
+      this.opts.onDrawing?.(drawing);
+    }
   }
 
   /**

@@ -1,7 +1,7 @@
 // Serve a built directory as a static host does: each file with its content type, text and WASM
 // compressed with gzip when the browser accepts it, hashed assets cached for a year, the page
-// itself revalidated. `vite preview` sends everything uncompressed, which no real host does and
-// which makes Lighthouse's scores worse than any visitor's.
+// itself revalidated: what Lighthouse audits (a host's caching, not `vite preview`'s, which gzips
+// each response on the fly and revalidates every asset).
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize } from 'node:path';

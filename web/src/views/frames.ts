@@ -271,13 +271,13 @@ export class FrameView {
     observeFrame(this);
   }
 
-  /** The observer's first half: the size and the look read while the layout is clean (before
-   *  any frame of this report writes); the second half, `resize`, writes. */
   /** Whether the frame has been drawn at a size yet. */
   get drawn(): boolean {
     return this.size > 0;
   }
 
+  /** The observer's first half: the size and the look read while the layout is clean (before
+   *  any frame of this report writes); the second half, `resize`, writes. */
   measureSize(): number {
     const size = Math.floor(Math.min(this.root.clientWidth, this.root.clientHeight || this.root.clientWidth));
     if (size > 0) this.currentLook(size);

@@ -2,7 +2,9 @@
 // serves it, audited by Lighthouse 12.2.3 (pinned in bench/lighthouse/, installed there on first
 // use so that `npm test` never needs it) in Debian's Chromium, mobile and desktop. Printed
 // figures, each next to its target, never assertions. LIGHTHOUSE_RUNS=… runs each preset that
-// many times (default 3) and prints the median and the range.
+// many times (default 5) and prints the median and the range, with Lighthouse's own measure of
+// the host's speed at each run (its benchmark index): the blocking time depends on the machine's
+// load as much as on the page (docs/performance.md, 2026-12-25, fifth sitting).
 import { execFile, execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,7 +15,7 @@ import { serveStatic } from './static-gzip.mjs';
 
 const HOME = 'bench/lighthouse';
 const CLI = join(HOME, 'node_modules', 'lighthouse', 'cli', 'index.js');
-const RUNS = Number(process.env.LIGHTHOUSE_RUNS ?? 3);
+const RUNS = Number(process.env.LIGHTHOUSE_RUNS ?? 5);
 
 if (!existsSync(CLI)) {
   console.log(`installing Lighthouse into ${HOME} (npm ci, once)`);
@@ -59,6 +61,7 @@ async function audit(url, preset) {
       si: metric('speed-index'),
       dom: metric('dom-size'),
       bootup: metric('bootup-time'),
+      benchmark: report.environment?.benchmarkIndex ?? NaN,
       failed: report.categories.accessibility.auditRefs.filter((a) => report.audits[a.id]?.score === 0 && a.weight > 0).map((a) => a.id),
     };
   } finally {
@@ -87,6 +90,8 @@ try {
     row('speed index', 'si', '', ' ms');
     row('script evaluation', 'bootup', '', ' ms');
     row('DOM elements', 'dom', '');
+    row('host benchmark index', 'benchmark', 'higher is faster');
+    if (preset === 'mobile') console.log(`  ${preset.padEnd(8)}blocking time per run (ms): ${runs.map((r) => Math.round(r.tbt)).join(', ')}`);
     const failed = [...new Set(runs.flatMap((r) => r.failed))];
     if (failed.length) console.log(`  ${preset.padEnd(8)}accessibility audits failed: ${failed.join(', ')}`);
   }

@@ -53,6 +53,7 @@ const status = new Status();
 store.onUrlPending = (pending) => status.set('url', pending);
 const VIEW_NAMES: Record<string, string> = {
   trajectory: 'trajectory',
+  frames: 'trajectory',
   'path-rest': 'trajectory',
   'path-rotating': 'trajectory',
   series: 'time series',
@@ -98,6 +99,8 @@ inputFirst(tiles);
 const pulse = new Pulse([tiles, engine]);
 status.onChange = (busy) => pulse.setBusy(busy);
 pulse.setBusy(document.documentElement.dataset.state === 'busy');
+// the module's evaluation is a task of its own (Lighthouse's phone counted it with the controls)
+await nextTask();
 new Controls($('controls'), store);
 await nextTask();
 // on a phone: m, γ, γ_R in the sticky strip beside the views, every control in a drawer
@@ -106,9 +109,11 @@ new Drawer($('controls'), $('controls-button'));
 const views = document.querySelector('.views')!;
 reflectShown(views, 'shows-phase', [$('phase')]);
 trackStrip(document.querySelector('.playbar')!);
-const trajectory = new TrajectorySection(store, engine, status, messages, metrics);
+await nextTask();
+const trajectory = await TrajectorySection.build(store, engine, status, messages, metrics);
 await nextTask();
 buildGallery($('presets'), $('gallery'), store);
+await nextTask();
 const sequence = new SequenceSection(store, engine, status);
 trajectory.analysed.connect((r) => sequence.setAnalysis(r));
 sequence.layoutChanged.connect(() => trajectory.relayout());

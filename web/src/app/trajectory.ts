@@ -21,6 +21,7 @@ import { addFigureExports, exportMenu } from './snapshot';
 import type { Status } from './status';
 import { recordVideo, videoSupported } from './video';
 import { button } from '../views/button';
+import { nextTask } from '../views/next-task';
 import { decodeComparison, describeComparison, encodeComparison } from '../state/compare';
 import { PRESETS } from '../state/presets';
 import { decodeUrl } from '../state/url';
@@ -45,7 +46,39 @@ function $(id: string): HTMLElement {
   return e;
 }
 
+/** The two frames, built in a task before the rest of the section (`TrajectorySection.build`). */
+interface Frames {
+  rest: FrameView;
+  rotating: FrameView;
+}
+
+function buildFrames(store: Store, status: Status): Frames {
+  return {
+    rest: new FrameView($('frames'), {
+      kind: 'rest',
+      title: 'rest frame',
+      onPlace: (x, y) => store.set({ R0: linkPrecision(Math.hypot(x, y)), th0: linkPrecision(Math.atan2(y, x)) }),
+      onAim: (phi) => store.set({ ph0: linkPrecision(phi) }),
+      onDrawing: (drawing) => status.set('path-rest', drawing),
+    }),
+    rotating: new FrameView($('frames'), {
+      kind: 'rotating',
+      title: 'rotating frame',
+      onDrawing: (drawing) => status.set('path-rotating', drawing),
+    }),
+  };
+}
+
 export class TrajectorySection {
+  /** The section, built in two tasks: the frames, then the series, the theory panel, the player
+   *  and the exports (in one task they were a phone's longest build step at load, 20–48 ms at
+   *  Lighthouse's 1× on this machine). */
+  static async build(store: Store, engine: EngineClient, status: Status, messages: Messages, metrics: Record<string, unknown>): Promise<TrajectorySection> {
+    const frames = buildFrames(store, status);
+    await nextTask();
+    return new TrajectorySection(store, engine, status, messages, metrics, frames);
+  }
+
   readonly buffer = new TrajectoryBuffer();
   /** the comparison's trajectory (B, `cmp=`), empty when there is none */
   readonly comparison = new TrajectoryBuffer();
@@ -68,7 +101,9 @@ export class TrajectorySection {
   private follower: TrajectoryFollower | null = null;
   private plotTimer: ReturnType<typeof setTimeout> | undefined;
   private plotting = 0;
+  /** a redraw of the frames is scheduled (`scheduleFrames`), and another is due after it */
   private framePending = false;
+  private frameAgain = false;
   /** a trajectory is complete (the map's preview draws it) */
   readonly completed = new Signal<[buffer: TrajectoryBuffer, escaped: boolean]>();
   /** each analysis the theory panel shows (the lecture card names its numbers) */
@@ -76,25 +111,16 @@ export class TrajectorySection {
   /** heavy redraws wait until the phase diagram's coarse level is drawn (`waitFor`) */
   private gate: CoarseGate = OPEN_GATE;
 
-  constructor(
+  private constructor(
     private readonly store: Store,
     private readonly engine: EngineClient,
     private readonly status: Status,
     private readonly messages: Messages,
     private readonly metrics: Record<string, unknown>,
+    frames: Frames,
   ) {
-    this.rest = new FrameView($('frames'), {
-      kind: 'rest',
-      title: 'rest frame',
-      onPlace: (x, y) => store.set({ R0: linkPrecision(Math.hypot(x, y)), th0: linkPrecision(Math.atan2(y, x)) }),
-      onAim: (phi) => store.set({ ph0: linkPrecision(phi) }),
-      onDrawing: (drawing) => status.set('path-rest', drawing),
-    });
-    this.rotating = new FrameView($('frames'), {
-      kind: 'rotating',
-      title: 'rotating frame',
-      onDrawing: (drawing) => status.set('path-rotating', drawing),
-    });
+    this.rest = frames.rest;
+    this.rotating = frames.rotating;
     this.series = new TimeSeriesView($('series'));
     this.seriesNear = new Deferral($('series'), 'series', (view, busy) => status.set(view, busy));
     this.series.onBusy = (busy) => this.status.set('series-fit', busy);
@@ -360,16 +386,17 @@ export class TrajectorySection {
     });
   }
 
-  private redrawFrames(): void {
+  /** Give the frames (both, or the one named) the samples so far, and show the clock. */
+  private redrawFrames(frames: FrameView[] = [this.rest, this.rotating]): void {
     const s = this.store.get();
     const p = coreParams(s);
     const geometry = { l: p.l, mu: p.mu, omega: p.omega };
     const start = { x: s.R0 * Math.cos(s.th0), y: s.R0 * Math.sin(s.th0), phi: s.ph0 };
     const minExtent = Math.max(3, ...this.overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
-    this.rest.setComparison(this.comparison.length > 0 ? this.comparison : null);
-    this.rotating.setComparison(this.comparison.length > 0 ? this.comparison : null);
-    this.rest.setData(this.buffer, geometry, start, minExtent, this.computing);
-    this.rotating.setData(this.buffer, geometry, start, minExtent, this.computing);
+    for (const frame of frames) {
+      frame.setComparison(this.comparison.length > 0 ? this.comparison : null);
+      frame.setData(this.buffer, geometry, start, minExtent, this.computing);
+    }
     this.follower?.setTrajectory(this.buffer);
     this.rest.root.dataset.decimation = String(this.buffer.decimation);
     this.showTime(this.player.time);
@@ -399,14 +426,28 @@ export class TrajectorySection {
     if (this.plotTimer === undefined) this.plotTimer = setTimeout(() => this.replot(), 1000);
   }
 
-  /** Frames redraw at most once per animation frame however fast samples arrive. */
+  /** New samples, a run's end or new circles: the rest frame is redrawn in the next animation
+   *  frame and the rotating frame in the one after, however fast samples arrive (both frames'
+   *  axes and paths in one task were a phone's longest task at load, 43 ms at Lighthouse's 1×).
+   *  A call while one is under way redraws both again after it; busy until the last has drawn. */
   private scheduleFrames(): void {
-    if (this.framePending) return;
+    if (this.framePending) {
+      this.frameAgain = true;
+      return;
+    }
     this.framePending = true;
+    this.frameAgain = false;
+    this.status.set('frames', true);
     requestAnimationFrame(() => {
-      this.framePending = false;
-      this.redrawFrames();
-      if (this.computing) this.showProgress(false);
+      this.redrawFrames([this.rest]);
+      requestAnimationFrame(() => {
+        this.redrawFrames([this.rotating]);
+        if (this.computing) this.showProgress(false);
+        this.framePending = false;
+        if (this.frameAgain) this.scheduleFrames();
+        // after the frames' own microtasks, which say whether a path goes on over more frames
+        queueMicrotask(() => this.status.set('frames', this.framePending));
+      });
     });
   }
 
@@ -467,7 +508,7 @@ export class TrajectorySection {
             ? ''
             : `Escaped: R passed ${escapeRadius(this.store.get())} at t = ${escaped.toFixed(1)} (positive rototaxis); the run stops there.`,
         );
-        this.redrawFrames();
+        this.scheduleFrames();
         this.replot();
         this.completed.emit(this.buffer, escaped !== null);
         this.status.set('trajectory', false);
@@ -516,7 +557,7 @@ export class TrajectorySection {
     }
     this.rest.setOverlays(this.overlays);
     this.rotating.setOverlays(this.overlays);
-    this.redrawFrames();
+    this.scheduleFrames();
   }
 }
 

@@ -142,8 +142,14 @@ function layer(): HTMLCanvasElement {
   return c;
 }
 
-/** Clear a whole canvas. */
+/** The layers that hold nothing since their last resize or clear: clearing one of them again is
+ *  work for nothing (a load cleared the path and the trail layers before anything was drawn). */
+const blank = new WeakSet<HTMLCanvasElement>();
+
+/** Clear a whole canvas (nothing to do when it is blank). */
 function clear(c: HTMLCanvasElement): void {
+  if (blank.has(c)) return;
+  blank.add(c);
   const ctx = c.getContext('2d');
   if (!ctx) return;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -295,6 +301,7 @@ export class FrameView {
       c.height = size * dpr;
       c.style.width = `${size}px`;
       c.style.height = `${size}px`;
+      blank.add(c);
     }
     // a new size cleared every layer: the path is drawn again now, not after a streaming pause
     this.topClear = true;
@@ -708,6 +715,7 @@ export class FrameView {
   }
 
   private stroke(ctx: CanvasRenderingContext2D, from: number, to: number, colour: string, width: number): void {
+    blank.delete(ctx.canvas);
     ctx.strokeStyle = colour;
     ctx.lineWidth = width;
     ctx.lineJoin = 'round';

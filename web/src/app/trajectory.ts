@@ -71,8 +71,8 @@ function buildFrames(store: Store, status: Status): Frames {
 
 export class TrajectorySection {
   /** The section, built in two tasks: the frames, then the series, the theory panel, the player
-   *  and the exports (in one task they were a phone's longest build step at load, 20–48 ms at
-   *  Lighthouse's 1× on this machine). */
+   *  and the exports (in one task they were a phone's longest build step at load,
+   *  19–49 ms at Lighthouse's 1× on this machine). */
   static async build(store: Store, engine: EngineClient, status: Status, messages: Messages, metrics: Record<string, unknown>): Promise<TrajectorySection> {
     const frames = buildFrames(store, status);
     await nextTask();
@@ -386,17 +386,26 @@ export class TrajectorySection {
     });
   }
 
-  /** Give the frames (both, or the one named) the samples so far, and show the clock. */
-  private redrawFrames(frames: FrameView[] = [this.rest, this.rotating]): void {
+  /** Both frames and what follows them (the portrait, the clock) get the samples so far. */
+  private redrawFrames(): void {
+    this.feedFrame(this.rest);
+    this.feedFrame(this.rotating);
+    this.followFrames();
+  }
+
+  /** One frame gets the samples so far, B's, and the extent the predicted circles ask for. */
+  private feedFrame(frame: FrameView): void {
     const s = this.store.get();
     const p = coreParams(s);
     const geometry = { l: p.l, mu: p.mu, omega: p.omega };
     const start = { x: s.R0 * Math.cos(s.th0), y: s.R0 * Math.sin(s.th0), phi: s.ph0 };
     const minExtent = Math.max(3, ...this.overlays.map((o) => (o.stable && o.r < 50 ? o.r * 1.15 : 0)));
-    for (const frame of frames) {
-      frame.setComparison(this.comparison.length > 0 ? this.comparison : null);
-      frame.setData(this.buffer, geometry, start, minExtent, this.computing);
-    }
+    frame.setComparison(this.comparison.length > 0 ? this.comparison : null);
+    frame.setData(this.buffer, geometry, start, minExtent, this.computing);
+  }
+
+  /** After the frames: the portrait's trajectory, the decimation the tests read, the clock. */
+  private followFrames(): void {
     this.follower?.setTrajectory(this.buffer);
     this.rest.root.dataset.decimation = String(this.buffer.decimation);
     this.showTime(this.player.time);
@@ -439,9 +448,10 @@ export class TrajectorySection {
     this.frameAgain = false;
     this.status.set('frames', true);
     requestAnimationFrame(() => {
-      this.redrawFrames([this.rest]);
+      this.feedFrame(this.rest);
       requestAnimationFrame(() => {
-        this.redrawFrames([this.rotating]);
+        this.feedFrame(this.rotating);
+        this.followFrames();
         if (this.computing) this.showProgress(false);
         this.framePending = false;
         if (this.frameAgain) this.scheduleFrames();

@@ -143,7 +143,8 @@ function layer(): HTMLCanvasElement {
 }
 
 /** The layers that hold nothing since their last resize or clear: clearing one of them again is
- *  work for nothing (a load cleared the path and the trail layers before anything was drawn). */
+ *  work for nothing (a load cleared the path and the trail layers before anything was drawn, and
+ *  the top layer, B's and the cloud's, is blank unless they are on). */
 const blank = new WeakSet<HTMLCanvasElement>();
 
 /** Clear a whole canvas (nothing to do when it is blank). */
@@ -190,8 +191,6 @@ export class FrameView {
   private pathLook = '';
   /** the trail up to sample `pastUpto`, extended as the animation advances, on its own layer */
   private pastCache = layer();
-  /** the top layer (this.canvas) holds nothing: B and the cloud are off */
-  private topClear = true;
   private pastUpto = -1;
   private pastDecimation = 1;
   private lastLength = 0;
@@ -304,7 +303,6 @@ export class FrameView {
       blank.add(c);
     }
     // a new size cleared every layer: the path is drawn again now, not after a streaming pause
-    this.topClear = true;
     this.nextPathAt = 0;
     this.svg.attr('width', size).attr('height', size).attr('viewBox', `0 0 ${size} ${size}`);
     this.rescale();
@@ -504,7 +502,7 @@ export class FrameView {
     }
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.drawImage(this.comparisonCache, 0, 0);
-    this.topClear = false;
+    blank.delete(this.canvas);
     const i = Math.min(b.indexAt(this.time), b.length - 1);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = colour;
@@ -536,7 +534,7 @@ export class FrameView {
   private drawTrack(ctx: CanvasRenderingContext2D, dpr: number): void {
     const tr = this.track;
     if (!tr || tr.t.length === 0) return;
-    this.topClear = false;
+    blank.delete(this.canvas);
     this.clipToPlot(ctx, dpr);
     ctx.strokeStyle = this.currentLook().cloud;
     ctx.lineWidth = 1.2;
@@ -586,7 +584,7 @@ export class FrameView {
   private drawCloud(ctx: CanvasRenderingContext2D, dpr: number): void {
     const c = this.cloud;
     if (!c || c.swimmers === 0) return;
-    this.topClear = false;
+    blank.delete(this.canvas);
     const look = this.currentLook();
     const colour = look.cloud;
     this.clipToPlot(ctx, dpr);
@@ -776,11 +774,8 @@ export class FrameView {
       }
       rebuilt = true;
     }
-    if (!this.topClear) {
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
-      this.topClear = true;
-    }
+    // the top layer holds B, the cloud and the track of the moment: cleared unless it is blank
+    clear(this.canvas);
     if (n < 2) {
       // no run (yet): no path and no trail
       if (this.pathDrawn > 0 || this.pastUpto > 0) {
